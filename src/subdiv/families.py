@@ -1,0 +1,372 @@
+"""Named masks and mask families of both papers, evaluated exactly at rational parameters.
+
+Pitolli (2014):
+
+- :func:`bspline` -- ``b_N(z) = (1+z+...+z^(m-1))^(N+1) / m^N`` (eq. (2.16); any arity).
+- :func:`bspline_explicit_as_printed` -- the explicit formula (2.17) exactly as printed.
+- :func:`bspline_explicit_corrected` -- (2.17) with the lower summation limit ``ceil(alpha/2)``.
+- :func:`pitolli_abc` -- the bell-shaped family ``a(gamma, zeta, eta)`` of Section 3.
+- :func:`a_tilde` -- ``a(1/8, 3/16, 3/8)`` (Section 3, Fig. 1).
+- :func:`a_tilde_2`, :func:`a_tilde_4` -- masks (5.1) and (5.2) as printed.
+- :func:`a_gamma_n_coefficients` -- ``a_{gamma,N}`` by the coefficient formula (5.3).
+- :func:`a_gamma_n_symbol` -- ``a_{gamma,N}`` by the symbol (5.4).
+- :func:`four_point_ternary` -- the ternary interpolatory 4-point scheme (5.5) with ``mu``.
+- :func:`binary_analogue_a_gamma` -- the binary analogue of (5.3) used for Fig. 6 (see there).
+
+Alshammari et al. (2025):
+
+- :func:`alshammari_rules` -- ``R_A(psi_0)`` read off the refinement rules (4).
+- :func:`alshammari_symbol` -- ``R_A(psi_0)`` read off the symbol (8).
+- :func:`alshammari_b_mask_sect5` -- the ``B`` mask of Section 5 as printed.
+- :func:`deslauriers_dubuc` -- the ``2n``-point Deslauriers--Dubuc scheme of any arity, built
+  independently from Lagrange interpolation (``R_D`` is the ternary 4-point case).
+
+Helpers: :func:`mask_from_rules` (refinement rules to mask), :data:`FAMILIES` (registry used
+by configs and sweeps), :func:`make_mask`.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from typing import Callable
+
+from .errors import SubdivError
+from .laurent import Laurent, box
+from .mask import Mask
+from .rational import parse_rational
+
+__all__ = [
+    "bspline",
+    "bspline_explicit_as_printed",
+    "bspline_explicit_corrected",
+    "pitolli_abc",
+    "a_tilde",
+    "a_tilde_2",
+    "a_tilde_4",
+    "a_gamma_n_coefficients",
+    "a_gamma_n_symbol",
+    "four_point_ternary",
+    "binary_analogue_a_gamma",
+    "alshammari_rules",
+    "alshammari_symbol",
+    "alshammari_b_mask_sect5",
+    "deslauriers_dubuc",
+    "mask_from_rules",
+    "FAMILIES",
+    "Family",
+    "make_mask",
+]
+
+F = Fraction
+
+
+def _nonneg_int(value, name: str, minimum: int = 0) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+        raise SubdivError(f"{name}={value!r} is invalid: it must be an integer >= {minimum}")
+    return value
+
+
+def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
+    """Mask of the scheme ``lam^(k+1)_(m alpha + r) = sum_j rules[r][j] * lam^k_(alpha + j)``.
+
+    The entry is ``a_(r - m j) = rules[r][j]`` by (2.2).
+
+    Examples
+    --------
+    >>> mask_from_rules({0: {0: 1}, 1: {0: F(1, 2), 1: F(1, 2)}}, arity=2).coefficient_strings()
+    ['1/2', '1', '1/2']
+    """
+    coeffs: dict[int, Fraction] = {}
+    for r, rule in rules.items():
+        for j, w in rule.items():
+            index = r - arity * j
+            if index in coeffs:
+                raise SubdivError(f"rules give mask index {index} twice")
+            coeffs[index] = F(w)
+    low, high = min(coeffs), max(coeffs)
+    return Mask(Laurent([coeffs.get(i, F(0)) for i in range(low, high + 1)], low), arity)
+
+
+# -- Pitolli (2014) ------------------------------------------------------------------
+def bspline(degree: int, arity: int = 3) -> Mask:
+    """B-spline mask ``b_N(z) = (1+z+...+z^(m-1))^(N+1) / m^N`` (Pitolli (2.16) for ``m = 3``).
+
+    Support ``[0, (m-1)(N+1)]``; the basic limit function is the cardinal B-spline of degree
+    ``N``.  ``arity=2`` gives the binary B-spline masks ``(1+z)^(N+1)/2^N``.
+
+    Examples
+    --------
+    >>> bspline(3).coefficient_strings()
+    ['1/27', '4/27', '10/27', '16/27', '19/27', '16/27', '10/27', '4/27', '1/27']
+    >>> bspline(3, arity=2).coefficient_strings()
+    ['1/8', '1/2', '3/4', '1/2', '1/8']
+    """
+    degree = _nonneg_int(degree, "N")
+    return Mask(box(arity) ** (degree + 1) * F(1, arity**degree), arity)
+
+
+def _explicit_b(degree: int, lower: Callable[[int], int]) -> Mask:
+    n = _nonneg_int(degree, "N")
+    coeffs = []
+    for alpha in range(0, 2 * (n + 1) + 1):
+        total = sum(math.comb(n + 1, beta) * math.comb(beta, alpha - beta) for beta in range(lower(alpha), alpha + 1))
+        coeffs.append(F(total, 3**n))
+    return Mask(Laurent(coeffs, 0), 3)
+
+
+def bspline_explicit_as_printed(degree: int) -> Mask:
+    """Pitolli (2.17) exactly as printed:
+    ``b_(alpha,N) = 3^-N sum_(beta=ceil((alpha+1)/2))^alpha C(N+1,beta) C(beta,alpha-beta)``.
+
+    As printed the lower limit drops the ``beta = alpha/2`` term for even ``alpha`` (e.g.
+    ``b_(0,N)`` comes out 0); compare :func:`bspline` and :func:`bspline_explicit_corrected`.
+
+    Examples
+    --------
+    >>> m = bspline_explicit_as_printed(1)     # true b_1 is 1/3 2/3 1 2/3 1/3 on [0, 4]
+    >>> m.offset, m.coefficient_strings()
+    (1, ['2/3', '1/3', '2/3'])
+    """
+    return _explicit_b(degree, lambda alpha: -(-(alpha + 1) // 2))
+
+
+def bspline_explicit_corrected(degree: int) -> Mask:
+    """(2.17) with lower limit ``ceil(alpha/2)``: the coefficient of ``z^alpha`` in
+    ``(1 + z(1+z))^(N+1) / 3^N``, equal to :func:`bspline` for every ``N``.
+
+    Examples
+    --------
+    >>> bspline_explicit_corrected(4) == bspline(4)
+    True
+    """
+    return _explicit_b(degree, lambda alpha: -(-alpha // 2))
+
+
+def pitolli_abc(gamma, zeta, eta) -> Mask:
+    """``a(gamma, zeta, eta) = {gamma, zeta, eta, 1-gamma-eta, 1-2 zeta, 1-gamma-eta, eta, zeta, gamma}``
+    (Pitolli Sect. 3); bell-shaped when ``0 < gamma < zeta < eta < 1-gamma-eta < 1-2 zeta``.
+
+    Examples
+    --------
+    >>> pitolli_abc("1/27", "4/27", "10/27") == bspline(3)
+    True
+    """
+    g, z, e = (parse_rational(v, what=name) for v, name in ((gamma, "gamma"), (zeta, "zeta"), (eta, "eta")))
+    return Mask(Laurent([g, z, e, 1 - g - e, 1 - 2 * z, 1 - g - e, e, z, g], 0), 3)
+
+
+def a_tilde() -> Mask:
+    """``a~ = a(1/8, 3/16, 3/8)`` (Pitolli Sect. 3, Fig. 1, Table 1)."""
+    return pitolli_abc(F(1, 8), F(3, 16), F(3, 8))
+
+
+def a_tilde_2() -> Mask:
+    """Mask (5.1) as printed: the C^2 scheme of Siddiqi--Rehan [20], support ``[0, 8]``."""
+    return Mask.from_coefficients("1/72 1/8 25/72 23/36 3/4 23/36 25/72 1/8 1/72")
+
+
+def a_tilde_4() -> Mask:
+    """Mask (5.2) as printed: the C^4 scheme of Siddiqi--Rehan [19], support ``[0, 14]``."""
+    return Mask.from_coefficients(
+        "1/31104 1/384 625/31104 599/7776 19/96 2879/7776 2761/5184 115/192 "
+        "2761/5184 2879/7776 19/96 599/7776 625/31104 1/384 1/31104"
+    )
+
+
+def _gamma(gamma) -> Fraction:
+    return parse_rational(gamma, what="gamma")
+
+
+def a_gamma_n_coefficients(gamma, n: int) -> Mask:
+    """``a_{gamma,N}`` by the coefficient formula (5.3):
+    ``a_alpha = gamma/3 b_(alpha,N-1) + (3-2 gamma)/3 b_(alpha-1,N-1) + gamma/3 b_(alpha-2,N-1)``.
+
+    Examples
+    --------
+    >>> a_gamma_n_coefficients(1, 3) == bspline(3)      # b_N = a_{1,N} (Pitolli Sect. 5)
+    True
+    """
+    g = _gamma(gamma)
+    n = _nonneg_int(n, "N", 1)
+    b = bspline(n - 1).symbol
+    combo = Laurent([g / 3, (3 - 2 * g) / 3, g / 3], 0)
+    coeffs = [sum((combo.coefficient(s) * b.coefficient(alpha - s) for s in range(3)), F(0)) for alpha in range(2 * (n + 1) + 1)]
+    return Mask(Laurent(coeffs, 0), 3)
+
+
+def a_gamma_n_symbol(gamma, n: int) -> Mask:
+    """``a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2 gamma) z + gamma) / 3^N`` (Pitolli (5.4))."""
+    g = _gamma(gamma)
+    n = _nonneg_int(n, "N", 1)
+    return Mask(box(3) ** n * Laurent([g, 3 - 2 * g, g], 0) * F(1, 3**n), 3)
+
+
+def four_point_ternary(mu) -> Mask:
+    """Ternary interpolatory 4-point scheme (5.5) of Hassan et al. [13], read off its rules.
+
+    ``lam_(3a) = lam_a``; ``lam_(3a+1) = ((-1-3mu) lam_(a-1) + (13+9mu) lam_a + (7-9mu) lam_(a+1)
+    + (-1+3mu) lam_(a+2)) / 18`` and the mirror rule for ``3a+2``.  Support ``[-5, 5]``.
+    """
+    u = parse_rational(mu, what="mu")
+    w = [(-1 - 3 * u) / 18, (13 + 9 * u) / 18, (7 - 9 * u) / 18, (-1 + 3 * u) / 18]
+    rules = {
+        0: {0: F(1)},
+        1: {-1: w[0], 0: w[1], 1: w[2], 2: w[3]},
+        2: {-1: w[3], 0: w[2], 1: w[1], 2: w[0]},
+    }
+    return mask_from_rules(rules, 3)
+
+
+def binary_analogue_a_gamma(gamma, n: int = 3) -> Mask:
+    """Binary analogue of (5.3) used for Pitolli Fig. 6: ``(1+z)^N/2^(N-1) * (gamma + (2-2gamma) z + gamma z^2)/2``.
+
+    Pitolli calls it "a binary 3-point approximating scheme generating C^2 limit functions
+    (cf. [10])".  Gori--Pitolli [10] is not available here, so we take the literal binary
+    counterpart of (5.3): the same combination ``gamma, 3-2gamma, gamma`` of three shifted
+    B-spline masks of degree ``N-1`` with 3 replaced by the binary arity 2.  For ``N = 3`` the
+    mask has 6 entries, so each of the two binary rules is a 3-point rule, and it is C^2 for
+    ``0 < gamma < 2`` (the contractivity test of :mod:`subdiv.smoothness` certifies this),
+    which matches the description.  ``gamma = 1/2`` gives the binary quartic B-spline.
+
+    Examples
+    --------
+    >>> binary_analogue_a_gamma("1/2") == bspline(4, arity=2)
+    True
+    """
+    g = _gamma(gamma)
+    n = _nonneg_int(n, "N", 1)
+    return Mask(box(2) ** n * Laurent([g, 2 - 2 * g, g], 0) * F(1, 2**n), 2)
+
+
+# -- Alshammari et al. (2025) --------------------------------------------------------
+def _psi(psi0) -> Fraction:
+    return parse_rational(psi0, what="psi0")
+
+
+def alshammari_rules(psi0) -> Mask:
+    """``R_A(psi_0)`` read off the three refinement rules (4), support ``[-5, 5]``.
+
+    Examples
+    --------
+    >>> alshammari_rules(0).coefficient_strings()[:3]
+    ['-4/81', '-5/81', '0']
+    """
+    p = _psi(psi0)
+    rules = {
+        0: {-1: 21 * p / 81, 0: (81 - 42 * p) / 81, 1: 21 * p / 81},
+        1: {-1: (-5 + 14 * p) / 81, 0: (60 - 21 * p) / 81, 1: F(30, 81), 2: (-4 + 7 * p) / 81},
+        2: {-1: (-4 + 7 * p) / 81, 0: F(30, 81), 1: (60 - 21 * p) / 81, 2: (-5 + 14 * p) / 81},
+    }
+    mask = mask_from_rules(rules, 3)
+    # keep the support [-5, 5] even where end entries vanish, so indices match Table 1
+    return mask
+
+
+def alshammari_symbol(psi0) -> Mask:
+    """``R_A(psi_0)`` read off the symbol (8):
+    ``L(a) = (1+a+a^2)^4/3^4 ((7psi-4) a^-3 + (11-14psi) a^-4 + (7psi-4) a^-5)``."""
+    p = _psi(psi0)
+    return Mask(box(3) ** 4 * Laurent([7 * p - 4, 11 - 14 * p, 7 * p - 4], -5) * F(1, 81), 3)
+
+
+def alshammari_b_mask_sect5() -> Mask:
+    """The ``B`` mask printed in Alshammari Sect. 5 (eq. (15)), called there the cubic B-spline,
+    centred on 0 (11 entries, support ``[-5, 5]``)."""
+    return Mask.from_coefficients("1/27 3/27 7/27 10/27 13/27 13/27 13/27 10/27 7/27 3/27 1/27", offset=-5)
+
+
+def deslauriers_dubuc(points: int = 4, arity: int = 3) -> Mask:
+    """``points``-point Deslauriers--Dubuc interpolatory scheme of arity ``m`` [Alshammari ref. 6].
+
+    New value ``lam_(m alpha + r) = p(alpha + r/m)`` where ``p`` interpolates
+    ``lam_(alpha - n + 1 .. alpha + n)`` (``points = 2n``), computed exactly from Lagrange
+    weights -- independently of (4), so that ``R_A(0) = R_D`` is a real check.
+
+    Examples
+    --------
+    >>> deslauriers_dubuc(4, 2).coefficient_strings()    # the binary 4-point DD scheme
+    ['-1/16', '0', '9/16', '1', '9/16', '0', '-1/16']
+    """
+    points = _nonneg_int(points, "points", 2)
+    if points % 2:
+        raise SubdivError(f"points={points} is invalid: Deslauriers-Dubuc needs an even number")
+    n = points // 2
+    nodes = list(range(-n + 1, n + 1))
+    rules: dict[int, dict[int, Fraction]] = {}
+    for r in range(arity):
+        t = F(r, arity)
+        rule = {}
+        for j in nodes:
+            w = F(1)
+            for i in nodes:
+                if i != j:
+                    w *= (t - i) / F(j - i)
+            rule[j] = w
+        rules[r] = rule
+    return mask_from_rules(rules, arity)
+
+
+# -- registry ------------------------------------------------------------------------
+class Family:
+    """A named mask family: ``build(**params) -> Mask`` and its parameter names/source."""
+
+    def __init__(self, name: str, build: Callable[..., Mask], params: tuple[str, ...], source: str,
+                 integer_params: tuple[str, ...] = (), defaults: dict | None = None):
+        self.name = name
+        self.defaults = dict(defaults or {})
+        self.build = build
+        self.params = params
+        self.integer_params = integer_params
+        self.source = source
+
+    def __call__(self, **params) -> Mask:
+        params = {**self.defaults, **params}
+        missing = [p for p in self.params if p not in params]
+        unknown = [p for p in params if p not in self.params]
+        if missing or unknown:
+            raise SubdivError(
+                f"family {self.name!r} takes parameters {list(self.params)}; "
+                f"missing {missing}, unknown {unknown}"
+            )
+        values = {}
+        for key, value in params.items():
+            if key in self.integer_params:
+                values[key] = value
+            else:
+                values[key] = parse_rational(value, what=f"{self.name} parameter {key}")
+        return self.build(**values)
+
+
+FAMILIES: dict[str, Family] = {
+    f.name: f
+    for f in [
+        Family("bspline", lambda N, arity=3: bspline(N, arity), ("N", "arity"), "Pitolli eq. (2.16)", ("N", "arity"), {"arity": 3}),
+        Family("bspline_explicit_as_printed", lambda N: bspline_explicit_as_printed(N), ("N",), "Pitolli eq. (2.17) as printed", ("N",)),
+        Family("pitolli_abc", pitolli_abc, ("gamma", "zeta", "eta"), "Pitolli Sect. 3"),
+        Family("a_tilde", lambda: a_tilde(), (), "Pitolli Sect. 3"),
+        Family("a_tilde_2", lambda: a_tilde_2(), (), "Pitolli eq. (5.1)"),
+        Family("a_tilde_4", lambda: a_tilde_4(), (), "Pitolli eq. (5.2)"),
+        Family("a_gamma_n", lambda gamma, N: a_gamma_n_symbol(gamma, N), ("gamma", "N"), "Pitolli eq. (5.4)", ("N",)),
+        Family("a_gamma_n_coefficients", lambda gamma, N: a_gamma_n_coefficients(gamma, N), ("gamma", "N"), "Pitolli eq. (5.3)", ("N",)),
+        Family("four_point_ternary", four_point_ternary, ("mu",), "Pitolli eq. (5.5)"),
+        Family("binary_analogue_a_gamma", lambda gamma, N: binary_analogue_a_gamma(gamma, N), ("gamma", "N"), "Pitolli Fig. 6 (binary analogue of (5.3))", ("N",), {"N": 3}),
+        Family("alshammari", alshammari_rules, ("psi0",), "Alshammari eq. (4)"),
+        Family("alshammari_symbol", alshammari_symbol, ("psi0",), "Alshammari eq. (8)"),
+        Family("alshammari_b_mask_sect5", lambda: alshammari_b_mask_sect5(), (), "Alshammari Sect. 5, eq. (15)"),
+        Family("deslauriers_dubuc", lambda points, arity: deslauriers_dubuc(points, arity), ("points", "arity"), "Alshammari ref. [6]", ("points", "arity"), {"points": 4, "arity": 3}),
+    ]
+}
+
+
+def make_mask(family: str, **params) -> Mask:
+    """Build a mask of the named family, e.g. ``make_mask("a_gamma_n", gamma="1/4", N=3)``.
+
+    Examples
+    --------
+    >>> make_mask("alshammari", psi0="5/7") == bspline(4).shifted(-5)
+    True
+    """
+    if family not in FAMILIES:
+        raise SubdivError(f"unknown family {family!r}; known: {', '.join(sorted(FAMILIES))}")
+    return FAMILIES[family](**params)

@@ -1,0 +1,202 @@
+"""Exact Laurent polynomials with rational coefficients.
+
+- :class:`Laurent` -- ``sum_k c_k z^(low+k)``, coefficients low to high as
+  :class:`fractions.Fraction`, with an explicit lowest power ``low``.
+- :func:`box` -- the "box" factor ``1 + z + ... + z^(m-1)`` whose powers carry the sum rules.
+
+Arithmetic (``+ - *``, scalar multiplication, :meth:`Laurent.divmod_exact`,
+:meth:`Laurent.dilate`) is exact.  Leading and trailing zeros are stripped, so two equal
+polynomials compare equal whatever their construction.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Iterable
+
+from .errors import NotDivisibleError
+
+__all__ = ["Laurent", "box"]
+
+
+def _strip(coeffs: list[Fraction], low: int) -> tuple[tuple[Fraction, ...], int]:
+    start = 0
+    while start < len(coeffs) and coeffs[start] == 0:
+        start += 1
+    end = len(coeffs)
+    while end > start and coeffs[end - 1] == 0:
+        end -= 1
+    if start == end:
+        return (), 0
+    return tuple(coeffs[start:end]), low + start
+
+
+@dataclass(frozen=True)
+class Laurent:
+    """An exact Laurent polynomial ``sum_k coeffs[k] * z**(low + k)``.
+
+    Parameters
+    ----------
+    coeffs : iterable of Fraction-compatible numbers, low to high
+    low : int
+        Exponent of ``coeffs[0]``.
+
+    Examples
+    --------
+    >>> p = Laurent([1, 2, 1], low=-1)          # z^-1 + 2 + z
+    >>> p.high, p(1)
+    (1, Fraction(4, 1))
+    >>> (p * p).coeffs == Laurent([1, 4, 6, 4, 1], -2).coeffs
+    True
+    """
+
+    coeffs: tuple[Fraction, ...]
+    low: int = 0
+
+    def __init__(self, coeffs: Iterable = (), low: int = 0):
+        stripped, new_low = _strip([Fraction(c) for c in coeffs], int(low))
+        object.__setattr__(self, "coeffs", stripped)
+        object.__setattr__(self, "low", new_low)
+
+    # -- basic queries -------------------------------------------------------------
+    @property
+    def is_zero(self) -> bool:
+        """True for the zero polynomial."""
+        return not self.coeffs
+
+    @property
+    def high(self) -> int:
+        """Exponent of the highest nonzero coefficient."""
+        return self.low + len(self.coeffs) - 1
+
+    def __len__(self) -> int:
+        return len(self.coeffs)
+
+    def coefficient(self, power: int) -> Fraction:
+        """Coefficient of ``z**power`` (zero outside the support)."""
+        k = power - self.low
+        return self.coeffs[k] if 0 <= k < len(self.coeffs) else Fraction(0)
+
+    def items(self):
+        """Pairs ``(power, coefficient)`` for the whole support, low to high."""
+        return [(self.low + k, c) for k, c in enumerate(self.coeffs)]
+
+    def __call__(self, z):
+        """Evaluate the symbol at ``z`` (exact for rational ``z``)."""
+        total = 0
+        for power, c in self.items():
+            total += c * (Fraction(z) ** power if isinstance(z, (int, Fraction)) else z**power)
+        return total
+
+    def derivative_at_one(self) -> Fraction:
+        """``p'(1) = sum_k k c_k``, exactly."""
+        return sum((power * c for power, c in self.items()), Fraction(0))
+
+    # -- arithmetic ----------------------------------------------------------------
+    def __add__(self, other: "Laurent") -> "Laurent":
+        if self.is_zero:
+            return other
+        if other.is_zero:
+            return self
+        low = min(self.low, other.low)
+        high = max(self.high, other.high)
+        return Laurent([self.coefficient(p) + other.coefficient(p) for p in range(low, high + 1)], low)
+
+    def __neg__(self) -> "Laurent":
+        return Laurent([-c for c in self.coeffs], self.low)
+
+    def __sub__(self, other: "Laurent") -> "Laurent":
+        return self + (-other)
+
+    def __mul__(self, other) -> "Laurent":
+        if not isinstance(other, Laurent):
+            return Laurent([c * Fraction(other) for c in self.coeffs], self.low)
+        if self.is_zero or other.is_zero:
+            return Laurent()
+        out = [Fraction(0)] * (len(self.coeffs) + len(other.coeffs) - 1)
+        for i, a in enumerate(self.coeffs):
+            if a:
+                for j, b in enumerate(other.coeffs):
+                    out[i + j] += a * b
+        return Laurent(out, self.low + other.low)
+
+    __rmul__ = __mul__
+
+    def __pow__(self, k: int) -> "Laurent":
+        result = Laurent([1])
+        for _ in range(int(k)):
+            result = result * self
+        return result
+
+    def shift(self, k: int) -> "Laurent":
+        """Multiply by ``z**k``."""
+        return Laurent(self.coeffs, self.low + k)
+
+    def dilate(self, m: int) -> "Laurent":
+        """The polynomial ``p(z**m)``.
+
+        Examples
+        --------
+        >>> Laurent([1, 1]).dilate(3).coeffs
+        (Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(1, 1))
+        """
+        out = [Fraction(0)] * ((len(self.coeffs) - 1) * m + 1) if self.coeffs else []
+        for k, c in enumerate(self.coeffs):
+            out[k * m] = c
+        return Laurent(out, self.low * m)
+
+    def divmod_exact(self, divisor: "Laurent") -> tuple["Laurent", "Laurent"]:
+        """Polynomial long division ``self = q * divisor + r`` with ``0 <= deg r < deg divisor``.
+
+        Both are treated as ``z^low`` times an ordinary polynomial; the quotient keeps
+        ``self.low - divisor.low`` as its lowest power, so that ``q * divisor + r == self``.
+
+        Examples
+        --------
+        >>> q, r = Laurent([1, 2, 1]).divmod_exact(Laurent([1, 1]))
+        >>> q.coeffs, r.is_zero
+        ((Fraction(1, 1), Fraction(1, 1)), True)
+        """
+        if divisor.is_zero:
+            raise ZeroDivisionError("division by the zero polynomial")
+        if self.is_zero:
+            return Laurent(), Laurent()
+        num = list(self.coeffs)
+        den = divisor.coeffs
+        n_q = len(num) - len(den) + 1
+        if n_q <= 0:
+            return Laurent(), self
+        quot = [Fraction(0)] * n_q
+        lead = den[-1]
+        for i in range(n_q - 1, -1, -1):
+            c = num[i + len(den) - 1] / lead
+            quot[i] = c
+            if c:
+                for j, d in enumerate(den):
+                    num[i + j] -= c * d
+        q = Laurent(quot, self.low - divisor.low)
+        r = Laurent(num[: len(den) - 1], self.low)
+        return q, r
+
+    def divide_exact(self, divisor: "Laurent") -> "Laurent":
+        """Exact quotient; raises :class:`NotDivisibleError` if the remainder is nonzero."""
+        q, r = self.divmod_exact(divisor)
+        if not r.is_zero:
+            raise NotDivisibleError("symbol is not divisible by the given factor")
+        return q
+
+    def is_palindromic(self) -> bool:
+        """True if the coefficient list reads the same backwards (symmetric mask)."""
+        return self.coeffs == self.coeffs[::-1]
+
+
+def box(m: int) -> Laurent:
+    """The factor ``1 + z + ... + z^(m-1)`` (``1+z+z^2`` for ternary schemes).
+
+    Examples
+    --------
+    >>> box(3).coeffs
+    (Fraction(1, 1), Fraction(1, 1), Fraction(1, 1))
+    """
+    return Laurent([1] * m, 0)

@@ -1,0 +1,246 @@
+"""Refinement masks of stationary univariate subdivision schemes of arity ``m >= 2``.
+
+- :class:`Mask` -- an exact mask: a :class:`~subdiv.laurent.Laurent` symbol and an arity.
+  Its methods implement the algebra of Pitolli (2014), Section 2:
+  residue sums and the basic sum rules (2.8), symmetry, positivity, the bell shape (2.15),
+  interpolation, the factor power of ``1+z+...+z^(m-1)``, difference masks (3.3) and
+  divided-difference masks (2.14).
+- :func:`parse_mask` -- a mask from config/CLI text such as ``"1/27 4/27 10/27 ..."``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+from .errors import MaskSyntaxError, NotDivisibleError, SubdivError, SumRuleError
+from .laurent import Laurent, box
+from .rational import format_rational, parse_rational_list
+
+__all__ = ["Mask", "parse_mask"]
+
+
+@dataclass(frozen=True)
+class Mask:
+    """An exact refinement mask ``a = {a_alpha}`` with symbol ``a(z) = sum a_alpha z^alpha``.
+
+    The subdivision operator is ``(S_a lam)_alpha = sum_beta a_(alpha - m beta) lam_beta``
+    (Pitolli eq. (2.2); Alshammari Sect. 1 for ``m = 3``).
+
+    Parameters
+    ----------
+    symbol : Laurent
+        The symbol; ``symbol.low`` is the index of the first mask entry.
+    arity : int
+        The dilation ``m >= 2``.
+
+    Examples
+    --------
+    >>> b3 = Mask.from_coefficients("1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27")
+    >>> b3.satisfies_sum_rules(), b3.is_bell_shaped(), b3.factor_power()
+    (True, True, 4)
+    >>> [str(c) for c in b3.divided_difference_mask(1).coefficients]
+    ['1/9', '1/3', '2/3', '7/9', '2/3', '1/3', '1/9']
+    """
+
+    symbol: Laurent
+    arity: int = 3
+
+    def __post_init__(self):
+        if not isinstance(self.arity, int) or isinstance(self.arity, bool) or self.arity < 2:
+            raise SubdivError(f"arity {self.arity!r} is invalid: it must be an integer >= 2")
+        if self.symbol.is_zero:
+            raise MaskSyntaxError("mask is empty (all coefficients are zero)")
+
+    # -- construction ----------------------------------------------------------------
+    @classmethod
+    def from_coefficients(cls, coefficients, offset: int = 0, arity: int = 3) -> "Mask":
+        """Mask from exact coefficients (text, ints or Fractions), ``offset`` = first index."""
+        return cls(Laurent(parse_rational_list(coefficients), offset), arity)
+
+    # -- views -----------------------------------------------------------------------
+    @property
+    def coefficients(self) -> tuple[Fraction, ...]:
+        """Mask entries, low to high index."""
+        return self.symbol.coeffs
+
+    @property
+    def offset(self) -> int:
+        """Index of the first (nonzero) entry."""
+        return self.symbol.low
+
+    @property
+    def support(self) -> tuple[int, int]:
+        """First and last index of the mask."""
+        return self.symbol.low, self.symbol.high
+
+    def __len__(self) -> int:
+        return len(self.symbol)
+
+    def coefficient_strings(self) -> list[str]:
+        """Entries as exact text (``"p/q"``)."""
+        return [format_rational(c) for c in self.coefficients]
+
+    def __str__(self) -> str:
+        return f"Mask(m={self.arity}, offset={self.offset}, [{', '.join(self.coefficient_strings())}])"
+
+    def shifted(self, k: int) -> "Mask":
+        """The same mask with indices moved by ``k`` (symbol times ``z**k``)."""
+        return Mask(self.symbol.shift(k), self.arity)
+
+    def centered(self) -> "Mask":
+        """Shift so the support is as symmetric about 0 as possible (offset ``-(len-1)//2``)."""
+        return self.shifted(-(len(self) - 1) // 2 - self.offset)
+
+    # -- sum rules and symmetry ------------------------------------------------------
+    def residue_sums(self) -> list[Fraction]:
+        """``sum_alpha a_(m alpha + r)`` for ``r = 0..m-1`` (left side of Pitolli (2.8)).
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1 1 1").residue_sums()
+        [Fraction(1, 1), Fraction(1, 1), Fraction(1, 1)]
+        """
+        sums = [Fraction(0)] * self.arity
+        for power, c in self.symbol.items():
+            sums[power % self.arity] += c
+        return sums
+
+    def satisfies_sum_rules(self) -> bool:
+        """Basic sum rules: every residue sum equals 1 (Pitolli (2.8))."""
+        return all(s == 1 for s in self.residue_sums())
+
+    def require_sum_rules(self) -> None:
+        """Raise :class:`SumRuleError` unless the sum rules (2.8) hold."""
+        if not self.satisfies_sum_rules():
+            sums = ", ".join(format_rational(s) for s in self.residue_sums())
+            raise SumRuleError(
+                f"mask breaks the basic sum rules (2.8): residue sums are [{sums}], "
+                f"all must be 1, so the scheme cannot converge"
+            )
+
+    def is_symmetric(self) -> bool:
+        """Coefficients are palindromic (``a_alpha = a_(2c - alpha)`` about the support centre)."""
+        return self.symbol.is_palindromic()
+
+    def is_positive(self) -> bool:
+        """All entries on the support are strictly positive."""
+        return all(c > 0 for c in self.coefficients)
+
+    def is_nonnegative(self) -> bool:
+        """No entry is negative."""
+        return all(c >= 0 for c in self.coefficients)
+
+    def is_bell_shaped(self) -> bool:
+        """Bell shape in the sense of Pitolli (2.15), wherever the support starts.
+
+        The support has ``2(N+1)+1`` entries (``N >= 0``), all positive, symmetric, and
+        strictly increasing up to the centre: ``a_0 < a_1 < ... < a_(N+1)``.
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1 1 1").is_bell_shaped()    # b_0 is not (Pitolli Sect. 2)
+        False
+        >>> Mask.from_coefficients("1/3 2/3 1 2/3 1/3", offset=-2).is_bell_shaped()
+        True
+        """
+        c = self.coefficients
+        n = len(c)
+        if n < 3 or n % 2 == 0:
+            return False
+        if not (self.is_positive() and self.is_symmetric()):
+            return False
+        centre = n // 2
+        return all(c[i] < c[i + 1] for i in range(centre))
+
+    def is_interpolatory(self) -> bool:
+        """One residue class holds a single nonzero entry, equal to 1.
+
+        Then, with the data placed on that class, ``(S_a lam)_(m alpha + r) = lam_(alpha + s)``:
+        old points are kept (e.g. the 4-point scheme (5.5), ``R_A`` at ``psi_0 = 0``).
+        """
+        classes: dict[int, list[Fraction]] = {}
+        for power, c in self.symbol.items():
+            if c != 0:
+                classes.setdefault(power % self.arity, []).append(c)
+        return any(v == [1] for v in classes.values())
+
+    # -- factorisation ---------------------------------------------------------------
+    def factor_power(self) -> int:
+        """Largest ``k`` with ``(1+z+...+z^(m-1))^k`` dividing the symbol exactly.
+
+        The sum rules (2.8) hold iff this is ``>= 1`` and ``a(1) = m``.
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1/8 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8").factor_power()
+        1
+        """
+        k = 0
+        sym = self.symbol
+        factor = box(self.arity)
+        while len(sym) > len(factor) - 1:
+            q, r = sym.divmod_exact(factor)
+            if not r.is_zero:
+                break
+            sym = q
+            k += 1
+        return k
+
+    def quotient_by_box(self, k: int) -> Laurent:
+        """``a(z) / (1+z+...+z^(m-1))^k`` exactly; :class:`NotDivisibleError` if impossible."""
+        if k < 0:
+            raise SubdivError(f"power {k} must be >= 0")
+        sym = self.symbol
+        factor = box(self.arity)
+        for step in range(k):
+            q, r = sym.divmod_exact(factor)
+            if not r.is_zero or q.is_zero:
+                raise NotDivisibleError(
+                    f"symbol is divisible by (1+z+...+z^{self.arity - 1})^{step} but not ^{step + 1} "
+                    f"(factor power {self.factor_power()}); cannot form order-{k} difference mask"
+                )
+            sym = q
+        return sym
+
+    def difference_mask(self, order: int = 1) -> "Mask":
+        """``a(z)/(1+z+z^2)^order`` -- the scheme acting on ``Delta^order lam`` (Pitolli (3.3), (4.3)).
+
+        With this indexing ``Delta^l (S_a lam) = S_d (Delta^l lam)`` holds index by index, for
+        the backward difference ``(Delta lam)_alpha = lam_alpha - lam_(alpha-1)`` (2.12).
+        """
+        return Mask(self.quotient_by_box(order), self.arity)
+
+    def divided_difference_mask(self, order: int = 1) -> "Mask":
+        """``m^order a(z)/(1+z+z^2)^order`` -- Pitolli (2.14); Alshammari's ``m^[order]``."""
+        return Mask(self.quotient_by_box(order) * Fraction(self.arity) ** order, self.arity)
+
+    def scheme_norm(self) -> Fraction:
+        """``||S_a||_inf = max_r sum_alpha |a_(m alpha + r)|`` (Alshammari Sect. 2), exact."""
+        sums = [Fraction(0)] * self.arity
+        for power, c in self.symbol.items():
+            sums[power % self.arity] += abs(c)
+        return max(sums)
+
+    def moment_centre(self) -> Fraction:
+        """``a'(1) / (m (m-1))``: centre of mass of the basic limit function (exact).
+
+        For a symmetric mask this is the centre of the support of ``phi_a``; it is the
+        parametrisation shift used to test polynomial reproduction.
+        """
+        total = sum(self.coefficients, Fraction(0))
+        if total == 0:
+            raise SumRuleError("mask sums to zero; the basic limit function has no centre")
+        # a'(1) / a(1) / (m-1) with a(1) = m under the sum rules
+        return self.symbol.derivative_at_one() / total / (self.arity - 1)
+
+
+def parse_mask(text, *, offset: int = 0, arity: int = 3) -> Mask:
+    """Parse a mask given as exact text, e.g. ``"1/27 4/27 10/27"`` or ``["1/3", "2/3"]``.
+
+    Examples
+    --------
+    >>> parse_mask("-4/81 -5/81 0 30/81 60/81 1 60/81 30/81 0 -5/81 -4/81", offset=-5).is_interpolatory()
+    True
+    """
+    return Mask.from_coefficients(coefficients=text, offset=offset, arity=arity)

@@ -1,0 +1,291 @@
+"""Refinement of sequences and control polygons: ``lam^(k+1) = S_a lam^k`` (Pitolli (2.1)-(2.2)).
+
+- :class:`Sequence` -- values with the integer index of the first one (``start``); values
+  are a numpy array of shape ``(n,)`` or ``(n, d)`` (``d`` coordinates of a polygon).
+- :func:`refine` -- ``k`` steps of ``S_a`` on a :class:`Sequence`.  One code path serves all
+  number types: float64 arrays (vectorised polyphase: one multiply-add over the whole array
+  per mask tap, no per-point Python loop) and object arrays of :class:`fractions.Fraction`
+  or :class:`mpmath.mpf` (exact / high precision), so indexing is identical by construction.
+- :func:`refine_polygon` -- open or closed (periodic) 2-D control polygons.
+- :func:`convolve` -- the valid or full discrete convolution of two indexed sequences.
+- :func:`as_exact`, :func:`as_mpf` -- convert data to Fractions or to mpmath numbers.
+
+Boundary handling (``boundary=``):
+
+``"determined"`` (default)
+    keep only the points of ``S_a lam`` whose whole stencil lies inside the data, so every
+    value returned is exactly what the bi-infinite scheme would give for *any* extension.
+``"full"``
+    the full convolution, i.e. the data extended by zeros (right for finitely supported
+    data such as the delta sequence).
+``"periodic"``
+    the data are one period of a periodic sequence (closed polygons); ``m n`` values, start 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from .errors import ResourceError, SubdivError
+from .mask import Mask
+
+__all__ = ["Sequence", "refine", "refine_polygon", "convolve", "as_exact", "as_mpf", "DEFAULT_MAX_POINTS"]
+
+#: Largest number of output values (times coordinates) that :func:`refine` will allocate.
+DEFAULT_MAX_POINTS = 200_000_000
+
+BOUNDARIES = ("determined", "full", "periodic")
+
+
+@dataclass(frozen=True)
+class Sequence:
+    """A finite piece ``lam_start, ..., lam_(start+n-1)`` of a sequence on ``Z``.
+
+    Examples
+    --------
+    >>> s = Sequence.from_values([0, 1, 0], start=-1)
+    >>> s.indices().tolist()
+    [-1, 0, 1]
+    """
+
+    values: np.ndarray
+    start: int = 0
+
+    @classmethod
+    def from_values(cls, values, start: int = 0, *, exact: bool | None = None) -> "Sequence":
+        """Build from a list/array. ``exact=True`` converts to Fractions, ``False`` to float64,
+        ``None`` keeps Fractions/ints as exact objects and floats as float64."""
+        arr = np.asarray(values, dtype=object if _is_exact_input(values) else None)
+        if exact is True:
+            arr = as_exact(arr)
+        elif exact is False:
+            arr = np.asarray(arr, dtype=np.float64)
+        elif arr.dtype.kind in "iub":
+            arr = as_exact(arr)
+        if arr.ndim not in (1, 2) or arr.shape[0] == 0:
+            raise SubdivError(f"data must be a non-empty 1-D sequence or an (n, d) polygon, got shape {arr.shape}")
+        return cls(arr, int(start))
+
+    def __len__(self) -> int:
+        return self.values.shape[0]
+
+    @property
+    def stop(self) -> int:
+        """One past the last index."""
+        return self.start + len(self)
+
+    def indices(self) -> np.ndarray:
+        """Integer indices of the values."""
+        return np.arange(self.start, self.stop)
+
+    def points(self, level: int, arity: int = 3) -> list[Fraction]:
+        """Exact abscissae ``index / m^level`` of the values."""
+        scale = arity**level
+        return [Fraction(int(i), scale) for i in self.indices()]
+
+
+def _is_exact_input(values) -> bool:
+    if isinstance(values, np.ndarray):
+        return values.dtype == object
+    flat = values
+    while isinstance(flat, (list, tuple)) and flat:
+        if any(isinstance(v, Fraction) for v in flat):
+            return True
+        if any(type(v).__name__ in ("mpf", "mpc") for v in flat):
+            return True
+        flat = flat[0]
+    return False
+
+
+def as_exact(values) -> np.ndarray:
+    """Object array of Fractions (ints and Fractions only; floats are refused)."""
+    arr = np.asarray(values, dtype=object)
+    out = np.empty(arr.shape, dtype=object)
+    for idx, v in np.ndenumerate(arr):
+        if isinstance(v, float) or isinstance(v, np.floating):
+            raise SubdivError(f"value {v!r} is a float; exact refinement needs ints or Fractions")
+        out[idx] = Fraction(int(v)) if isinstance(v, (int, np.integer)) else Fraction(v)
+    return out
+
+
+def as_mpf(values) -> np.ndarray:
+    """Object array of :class:`mpmath.mpf` at the current ``mpmath.mp`` precision (Fractions
+    are divided in mpmath, never through float)."""
+    import mpmath
+
+    arr = np.asarray(values, dtype=object)
+    out = np.empty(arr.shape, dtype=object)
+    for idx, v in np.ndenumerate(arr):
+        if isinstance(v, Fraction):
+            out[idx] = mpmath.mpf(v.numerator) / v.denominator
+        else:
+            out[idx] = mpmath.mpf(v)
+    return out
+
+
+def _coefficients_for(values: np.ndarray, mask: Mask) -> list:
+    if values.dtype == object:
+        sample = next((v for v in values.flat), None)
+        if type(sample).__name__ == "mpf":
+            return list(as_mpf(list(mask.coefficients)))
+        return list(mask.coefficients)
+    return [float(c) for c in mask.coefficients]
+
+
+def _full_step(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
+    """Full convolution ``sum_i a[t - m i] x[i]`` by polyphase: one axpy per tap."""
+    n = values.shape[0]
+    length = len(coeffs)
+    out_len = arity * (n - 1) + length
+    out = np.zeros((out_len,) + values.shape[1:], dtype=values.dtype)
+    if values.dtype == object:
+        out[...] = 0
+    for r in range(arity):
+        phase = coeffs[r::arity]
+        if not phase:
+            continue
+        acc = out[r::arity]  # view; length n - 1 + len(phase)
+        for j, c in enumerate(phase):
+            if c == 0:
+                continue
+            if values.dtype == object:
+                acc[j : j + n] = acc[j : j + n] + values * c
+            else:
+                acc[j : j + n] += c * values
+    return out
+
+
+def _check_budget(n_out: int, width: int, max_points: int) -> None:
+    if n_out * width > max_points:
+        raise ResourceError(
+            f"refinement would produce {n_out * width:,} values, over the budget of {max_points:,} "
+            f"(max_points); use fewer levels or less data"
+        )
+
+
+def refine(mask: Mask, data, steps: int = 1, *, start: int = 0, boundary: str = "determined",
+           max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+    """Apply ``S_a`` ``steps`` times (Pitolli (2.1)-(2.2)).
+
+    Parameters
+    ----------
+    mask : Mask
+    data : Sequence or array-like
+        ``(n,)`` values or an ``(n, d)`` polygon; Fractions/ints give exact results, floats
+        float64, mpmath numbers high precision.
+    steps : int
+        Number of refinement steps ``k >= 0``.
+    start : int
+        Index of the first value when ``data`` is not a :class:`Sequence`.
+    boundary : {"determined", "full", "periodic"}
+        See the module docstring.
+    max_points : int
+        Refuse (before allocating) outputs with more values than this.
+
+    Returns
+    -------
+    Sequence
+        ``lam^k`` with the index of its first value.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> s = refine(bspline(1), [0, 3, 6], steps=1)     # linear data are reproduced
+    >>> [str(v) for v in s.values], s.start
+    (['0', '1', '2', '3', '4', '5', '6'], 2)
+    >>> refine(bspline(1), [1], boundary="full").values.tolist()
+    [Fraction(1, 3), Fraction(2, 3), Fraction(1, 1), Fraction(2, 3), Fraction(1, 3)]
+    """
+    if boundary not in BOUNDARIES:
+        raise SubdivError(f"boundary={boundary!r} is invalid: use one of {', '.join(BOUNDARIES)}")
+    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
+        raise SubdivError(f"steps={steps!r} is invalid: it must be an integer >= 0")
+    seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
+    m = mask.arity
+    width = int(np.prod(seq.values.shape[1:])) if seq.values.ndim > 1 else 1
+    _check_budget(len(seq) * m ** int(steps), width, max_points)
+    coeffs = _coefficients_for(seq.values, mask)
+    o, length = mask.offset, len(mask)
+    values, s = seq.values, seq.start
+    for _ in range(int(steps)):
+        n = values.shape[0]
+        if boundary == "periodic":
+            low_need = max(o + length - m, -o, 0)
+            pad = -(-low_need // m) + 1
+            idx = np.arange(-pad, n + pad) % n
+            full = _full_step(values[idx], coeffs, m)
+            first = m * (-pad) + o
+            values, s = full[-first : -first + m * n], 0
+            continue
+        full = _full_step(values, coeffs, m)
+        first = m * s + o
+        if boundary == "full":
+            values, s = full, first
+            continue
+        lo = max(length - m, 0)
+        hi = m * n  # exclusive, relative to `first`
+        if hi <= lo:
+            raise SubdivError(
+                f"{n} data points are too few for a mask of {length} entries: no refined value is "
+                f"fully determined (need at least {-(-(length - m + 1) // m)} points, or boundary='full')"
+            )
+        values, s = full[lo:hi], first + lo
+    return Sequence(values, s)
+
+
+def refine_polygon(mask: Mask, points, steps: int = 1, *, closed: bool = False,
+                   max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+    """Refine a control polygon given as an ``(n, d)`` array of vertices.
+
+    Open polygons keep only the determined points; closed polygons are treated as periodic.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> square = np.array([[0., 0.], [1., 0.], [1., 1.], [0., 1.]])
+    >>> refine_polygon(bspline(2), square, 2, closed=True).values.shape
+    (36, 2)
+    """
+    arr = np.asarray(points)
+    if arr.ndim != 2:
+        raise SubdivError(f"a polygon must be an (n, d) array of vertices, got shape {arr.shape}")
+    return refine(mask, Sequence.from_values(arr), steps, boundary="periodic" if closed else "determined",
+                  max_points=max_points)
+
+
+def convolve(data: Sequence, kernel: Sequence, *, mode: str = "valid") -> Sequence:
+    """``(data * kernel)_i = sum_j data_j kernel_(i-j)`` on ``Z``, with indices tracked.
+
+    ``mode="valid"`` keeps only indices whose whole stencil lies inside ``data``;
+    ``mode="full"`` treats ``data`` as zero outside.  Works for float and object arrays.
+
+    Examples
+    --------
+    >>> c = convolve(Sequence.from_values([1, 2, 3]), Sequence.from_values([1, 1], start=-1))
+    >>> [int(v) for v in c.values], c.start
+    ([3, 5], 0)
+    """
+    kvals = list(kernel.values)
+    n = len(data)
+    full = np.zeros((n + len(kvals) - 1,) + data.values.shape[1:], dtype=data.values.dtype)
+    if full.dtype == object:
+        full[...] = 0
+    for j, c in enumerate(kvals):
+        if c == 0:
+            continue
+        if full.dtype == object:
+            full[j : j + n] = full[j : j + n] + data.values * c
+        else:
+            full[j : j + n] += c * data.values
+    first = data.start + kernel.start
+    if mode == "full":
+        return Sequence(full, first)
+    if mode != "valid":
+        raise SubdivError(f"mode={mode!r} is invalid: use 'valid' or 'full'")
+    k = len(kvals)
+    if n < k:
+        raise SubdivError(f"{n} data values are too few for a kernel of {k}: no value is fully determined")
+    return Sequence(full[k - 1 : n], first + k - 1)
