@@ -1,0 +1,20 @@
+# Conda environment with the same dependencies as pyproject.toml (tests/test_packaging.py checks).
+name: ternary-repro
+channels:
+  - conda-forge
+  - bioconda
+dependencies:
+  - python=3.11
+  - numpy>=1.26
+  - pandas>=2.1
+  - matplotlib>=3.8
+  - mpmath>=1.3
+  - pyyaml>=6
+  - jsonschema>=4
+  - snakemake>=9,<10
+  - snakemake-executor-plugin-slurm>=1
+  - pytest>=8
+  - hypothesis>=6
+  - pip
+  - pip:
+      - -e .

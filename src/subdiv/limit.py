@@ -1,0 +1,229 @@
+"""Exact values of limit functions, not just iterates.
+
+- :func:`basic_limit_at_integers` -- ``phi_a`` at the integers: the eigenvector for eigenvalue 1
+  of the subdivision matrix ``(a_(m i - j))_(i,j)`` on the support, normalised to sum 1
+  (refinement equation, Pitolli (2.6)); exact in Fractions.
+- :func:`basic_limit_function` -- ``phi_a`` at all points ``i / m^k`` of level ``k``.
+- :func:`limit_values` -- ``f_lam = S_a^inf lam`` (Pitolli (2.7)) at the level-``k`` points:
+  the level-``k`` iterate convolved with ``phi_a`` at the integers, exact for exact data.
+- :func:`limit_derivative` -- ``f_lam^(l)`` at level-``k`` points through the divided-difference
+  scheme ``d^l`` (Pitolli (2.13)-(2.14)): ``f^(l) = sum_j (Delta^l lam)_j phi_(d^l)(. - j)``.
+- :func:`differences` -- backward differences ``Delta^l`` (Pitolli (2.12), (4.2)).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from .errors import SubdivError, SumRuleError
+from .mask import Mask
+from .refine import DEFAULT_MAX_POINTS, Sequence, convolve, refine
+
+__all__ = [
+    "basic_limit_at_integers",
+    "basic_limit_function",
+    "limit_values",
+    "limit_derivative",
+    "differences",
+    "support_of_basic_limit_function",
+]
+
+
+def support_of_basic_limit_function(mask: Mask) -> tuple[Fraction, Fraction]:
+    """``supp phi_a = [low/(m-1), high/(m-1)]`` for a mask supported on ``[low, high]``.
+
+    Examples
+    --------
+    >>> from subdiv.families import alshammari_rules
+    >>> support_of_basic_limit_function(alshammari_rules(0))
+    (Fraction(-5, 2), Fraction(5, 2))
+    """
+    low, high = mask.support
+    return Fraction(low, mask.arity - 1), Fraction(high, mask.arity - 1)
+
+
+def _solve_exact(matrix: list[list[Fraction]], rhs: list[Fraction]) -> list[Fraction]:
+    """Exact least-squares-free solve of an overdetermined consistent system (Gauss-Jordan)."""
+    rows = [list(r) + [b] for r, b in zip(matrix, rhs)]
+    n_cols = len(matrix[0])
+    pivot_row = 0
+    pivots = []
+    for col in range(n_cols):
+        pr = next((r for r in range(pivot_row, len(rows)) if rows[r][col] != 0), None)
+        if pr is None:
+            continue
+        rows[pivot_row], rows[pr] = rows[pr], rows[pivot_row]
+        pv = rows[pivot_row][col]
+        rows[pivot_row] = [v / pv for v in rows[pivot_row]]
+        for r in range(len(rows)):
+            if r != pivot_row and rows[r][col] != 0:
+                f = rows[r][col]
+                rows[r] = [a - f * b for a, b in zip(rows[r], rows[pivot_row])]
+        pivots.append(col)
+        pivot_row += 1
+    for r in range(pivot_row, len(rows)):
+        if rows[r][-1] != 0:
+            raise SubdivError("inconsistent system")
+    if len(pivots) < n_cols:
+        raise SubdivError("eigenvalue 1 of the subdivision matrix is not simple")
+    solution = [Fraction(0)] * n_cols
+    for r, col in enumerate(pivots):
+        solution[col] = rows[r][-1]
+    return solution
+
+
+def basic_limit_at_integers(mask: Mask) -> Sequence:
+    """Values ``phi_a(i)`` at the integers of the support, exactly.
+
+    Solves ``phi(i) = sum_j a_(m i - j) phi(j)`` with ``sum_j phi(j) = 1``.  The mask must
+    satisfy the sum rules (2.8); the answer is the limit only if the scheme converges
+    (check with :func:`subdiv.smoothness.certify_smoothness`).
+
+    Returns
+    -------
+    Sequence
+        Exact Fractions, ``start`` = first integer of the support.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> phi = basic_limit_at_integers(bspline(3))     # cubic B-spline: 1/6, 2/3, 1/6 at 1, 2, 3
+    >>> [str(v) for v in phi.values], phi.start
+    (['1/6', '2/3', '1/6'], 1)
+    """
+    mask.require_sum_rules()
+    lo, hi = support_of_basic_limit_function(mask)
+    first = -((-lo.numerator) // lo.denominator)  # ceil
+    last = hi.numerator // hi.denominator  # floor
+    ints = list(range(first, last + 1))
+    m = mask.arity
+    matrix = []
+    for i in ints:
+        row = []
+        for j in ints:
+            row.append(mask.symbol.coefficient(m * i - j) - (1 if i == j else 0))
+        matrix.append(row)
+    matrix.append([Fraction(1)] * len(ints))
+    rhs = [Fraction(0)] * len(ints) + [Fraction(1)]
+    try:
+        values = _solve_exact(matrix, rhs)
+    except SubdivError as err:
+        raise SubdivError(f"basic limit function at the integers is not unique: {err}") from None
+    # strip exact zeros at both ends (endpoints of the support of a continuous phi)
+    k0, k1 = 0, len(values)
+    while k0 < k1 and values[k0] == 0:
+        k0 += 1
+    while k1 > k0 and values[k1 - 1] == 0:
+        k1 -= 1
+    return Sequence(np.array(values[k0:k1], dtype=object), first + k0)
+
+
+def _phi_like(phi: Sequence, data: Sequence) -> Sequence:
+    if data.values.dtype == object:
+        sample = next(iter(data.values.flat))
+        if type(sample).__name__ == "mpf":
+            from .refine import as_mpf
+
+            return Sequence(as_mpf(phi.values), phi.start)
+        return phi
+    return Sequence(np.array([float(v) for v in phi.values]), phi.start)
+
+
+def limit_values(mask: Mask, data, level: int = 0, *, start: int = 0, boundary: str = "determined",
+                 phi: Sequence | None = None, max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+    """Values of the limit ``f = S_a^inf lam`` at the points ``i / m^level``.
+
+    ``f(i/m^k) = sum_j (S_a^k lam)_j phi_a(i - j)`` (from (2.6)-(2.7)).  With
+    ``boundary="determined"`` only points whose value the finite data fully determine are
+    returned; with ``"full"`` the data are extended by zeros (finitely supported data).
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> f = limit_values(bspline(3), [0, 1, 8, 27, 64, 125], level=0)
+    >>> [str(v) for v in f.values], f.start     # samples of j^3 give f(x) = (x-2)^3 + (x-2)
+    (['2', '10', '30', '68'], 3)
+    """
+    seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
+    if phi is None:
+        phi = basic_limit_at_integers(mask)
+    iterate = refine(mask, seq, level, boundary=boundary, max_points=max_points)
+    return convolve(iterate, _phi_like(phi, iterate), mode="full" if boundary == "full" else "valid")
+
+
+def basic_limit_function(mask: Mask, level: int = 4) -> Sequence:
+    """``phi_a`` at every point ``i / m^level`` of its support (exact Fractions).
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> phi = basic_limit_function(bspline(1), level=1)      # hat function on [0, 2]
+    >>> [str(v) for v in phi.values], phi.start
+    (['1/3', '2/3', '1', '2/3', '1/3'], 1)
+    """
+    return limit_values(mask, Sequence.from_values([1]), level, boundary="full")
+
+
+def differences(seq: Sequence, order: int = 1) -> Sequence:
+    """``Delta^l lam`` with ``(Delta lam)_alpha = lam_alpha - lam_(alpha-1)`` (Pitolli (2.12)).
+
+    Examples
+    --------
+    >>> d = differences(Sequence.from_values([0, 1, 4, 9]), 2)
+    >>> [int(v) for v in d.values], d.start
+    ([2, 2], 2)
+    """
+    values, start = seq.values, seq.start
+    for _ in range(order):
+        if values.shape[0] < 2:
+            raise SubdivError("too few values to take differences")
+        values, start = values[1:] - values[:-1], start + 1
+    return Sequence(values, start)
+
+
+def limit_derivative(mask: Mask, data, order: int = 1, level: int = 0, *, start: int = 0,
+                     boundary: str = "determined", max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+    """Values of ``f_lam^(l)`` at the points ``i / m^level``.
+
+    Uses Pitolli (2.13)-(2.14): ``f^(l) = sum_j (Delta^l lam)_j phi_(d^l)(. - j)`` with the
+    divided-difference mask ``d^l = m^l a / (1+z+...)^l``.  Requires ``d^l`` to satisfy the sum
+    rules (factor power ``>= l + 1``) and the ``d^l`` scheme to converge (``f`` is ``C^l``).
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> d1 = limit_derivative(bspline(3), [0, 1, 8, 27, 64, 125], order=1)
+    >>> [str(v) for v in d1.values], d1.start        # f(x) = (x-2)^3 + (x-2): f' = 3(x-2)^2 + 1
+    (['4', '13', '28', '49'], 3)
+    """
+    seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
+    if order < 0:
+        raise SubdivError(f"derivative order {order} must be >= 0")
+    if order == 0:
+        return limit_values(mask, seq, level, boundary=boundary, max_points=max_points)
+    dmask = mask.divided_difference_mask(order)
+    if not dmask.satisfies_sum_rules():
+        raise SumRuleError(
+            f"the order-{order} divided-difference mask breaks the sum rules (factor power "
+            f"{mask.factor_power()} < {order + 1}): the limit is not C^{order}"
+        )
+    from .smoothness import certify_smoothness
+
+    if certify_smoothness(dmask, max_L=6).certified_k < 0:
+        raise SubdivError(
+            f"the order-{order} divided-difference scheme is not certified convergent: "
+            f"the limit is not certified C^{order}, so its derivative is not evaluated"
+        )
+    diff = differences(seq, order) if boundary != "full" else _full_differences(seq, order)
+    return limit_values(dmask, diff, level, boundary=boundary, max_points=max_points)
+
+
+def _full_differences(seq: Sequence, order: int) -> Sequence:
+    values = seq.values
+    pad = np.zeros((order,) + values.shape[1:], dtype=values.dtype)
+    if values.dtype == object:
+        pad[...] = 0
+    extended = np.concatenate([pad, values, pad])
+    return differences(Sequence(extended, seq.start - order), order)

@@ -1,0 +1,133 @@
+"""Polynomial generation, reproduction and approximation order (exact).
+
+- :func:`generation_degree` -- ``factor_power - 1`` (Strang--Fix; Alshammari Sect. 3.2).
+- :func:`limit_of_polynomial` -- exact coefficients of ``S_a^inf q^0`` for samples ``q(j)``
+  (Alshammari Theorem 1 is tested with it).
+- :func:`reproduces` -- does the limit of ``q(j)`` equal ``q(x - tau)`` for ``q = x^d``, with
+  ``tau`` the centre of :meth:`~subdiv.mask.Mask.moment_centre` (``tau = 0`` for masks centred on 0)?
+- :func:`reproduction_degree`, :func:`approximation_order` (``reproduction degree + 1``).
+
+Polynomials are coefficient lists, low to high, as in :mod:`numpy.polynomial`.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .errors import SubdivError
+from .limit import basic_limit_at_integers, limit_values
+from .mask import Mask
+from .refine import Sequence
+
+__all__ = ["generation_degree", "limit_of_polynomial", "reproduces", "reproduction_degree",
+           "approximation_order", "poly_eval"]
+
+
+def poly_eval(coeffs, x):
+    """Horner evaluation of ``sum_k coeffs[k] x^k``.
+
+    Examples
+    --------
+    >>> poly_eval([1, 0, 2], Fraction(1, 2))
+    Fraction(3, 2)
+    """
+    total = Fraction(0)
+    for c in reversed(list(coeffs)):
+        total = total * x + Fraction(c)
+    return total
+
+
+def generation_degree(mask: Mask) -> int:
+    """Degree of polynomials the scheme generates: ``factor_power - 1`` (``-1`` if (2.8) fails)."""
+    if not mask.satisfies_sum_rules():
+        return -1
+    return mask.factor_power() - 1
+
+
+def _interpolate(xs: list[Fraction], ys: list[Fraction]) -> list[Fraction]:
+    """Exact Newton interpolation, returned as monomial coefficients low to high."""
+    n = len(xs)
+    coef = list(ys)
+    for j in range(1, n):
+        for i in range(n - 1, j - 1, -1):
+            coef[i] = (coef[i] - coef[i - 1]) / (xs[i] - xs[i - j])
+    poly = [Fraction(0)] * n
+    for k in range(n - 1, -1, -1):
+        # poly = poly * (x - xs[k]) + coef[k]
+        new = [Fraction(0)] * n
+        for i, p in enumerate(poly[:-1]):
+            new[i + 1] += p
+            new[i] -= p * xs[k]
+        new[0] += coef[k]
+        poly = new
+    return poly
+
+
+def limit_of_polynomial(mask: Mask, q) -> list[Fraction]:
+    """Exact coefficients (low to high) of the limit ``f`` of the samples ``lam_j = q(j)``.
+
+    ``f`` is found from its values at the integers and checked at the level-1 points; a
+    :class:`SubdivError` says so if ``f`` is not a polynomial of degree ``deg q`` there.
+
+    Examples
+    --------
+    >>> from subdiv.families import alshammari_rules
+    >>> [str(c) for c in limit_of_polynomial(alshammari_rules("3/4"), [0, 0, 1])]   # x^2 + (7 psi0/24) * 2
+    ['7/16', '0', '1']
+    """
+    q = [Fraction(c) for c in q]
+    deg = len(q) - 1
+    mask.require_sum_rules()
+    phi = basic_limit_at_integers(mask)
+    radius = len(mask) + 2 * deg + 6
+    data = Sequence.from_values([poly_eval(q, Fraction(j)) for j in range(-radius, radius + 1)], -radius)
+    f0 = limit_values(mask, data, 0, phi=phi)
+    f1 = limit_values(mask, data, 1, phi=phi)
+    pts0 = f0.points(0, mask.arity)
+    if len(pts0) < deg + 2:
+        raise SubdivError("too few determined points to identify the limit polynomial")
+    coeffs = _interpolate(pts0[: deg + 1], list(f0.values[: deg + 1]))
+    for x, y in list(zip(pts0, f0.values)) + list(zip(f1.points(1, mask.arity), f1.values)):
+        if poly_eval(coeffs, x) != y:
+            raise SubdivError(f"limit of degree-{deg} samples is not a polynomial of degree {deg}")
+    return coeffs
+
+
+def _shifted_monomial(d: int, tau: Fraction) -> list[Fraction]:
+    from math import comb
+
+    return [Fraction(comb(d, k)) * (-tau) ** (d - k) for k in range(d + 1)]
+
+
+def reproduces(mask: Mask, degree: int) -> bool:
+    """True if samples of ``x^degree`` at the integers have limit ``(x - tau)^degree`` exactly.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline, deslauriers_dubuc
+    >>> reproduces(bspline(3), 1), reproduces(bspline(3), 2)
+    (True, False)
+    >>> reproduces(deslauriers_dubuc(4, 3), 3)
+    True
+    """
+    if degree > generation_degree(mask):
+        return False
+    q = [Fraction(0)] * degree + [Fraction(1)]
+    try:
+        f = limit_of_polynomial(mask, q)
+    except SubdivError:
+        return False
+    return f == _shifted_monomial(degree, mask.moment_centre())
+
+
+def reproduction_degree(mask: Mask) -> int:
+    """Largest ``d`` such that all of ``1, x, ..., x^d`` are reproduced (``-1`` if none)."""
+    d = -1
+    while d + 1 <= generation_degree(mask) and reproduces(mask, d + 1):
+        d += 1
+    return d
+
+
+def approximation_order(mask: Mask) -> int:
+    """``reproduction_degree + 1``: the order of a stationary scheme (Alshammari Sect. 2)."""
+    return reproduction_degree(mask) + 1

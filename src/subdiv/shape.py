@@ -1,0 +1,92 @@
+"""Shape preservation: signs of differences under refinement (exact).
+
+- :func:`sign_pattern` -- ``'+'``, ``'0'``, ``'-'`` per entry.
+- :func:`difference_mask_nonnegative` -- sufficient condition: ``a/(1+z+...)^l >= 0`` means
+  ``S_a`` keeps the sign of ``Delta^l lam`` (Pitolli (3.2)-(3.3), (4.3)-(4.4)).
+- :func:`shape_preservation_order` -- largest ``l`` with that condition for ``1..l``.
+- :func:`differences_keep_sign` -- refine given data exactly ``k`` steps and check that
+  ``Delta^l lam^k`` keeps the sign of ``Delta^l lam^0`` (Pitolli Definitions 1 and 2).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .limit import differences
+from .mask import Mask
+from .refine import Sequence, refine
+
+__all__ = ["sign_pattern", "difference_mask_nonnegative", "shape_preservation_order", "differences_keep_sign"]
+
+
+def sign_pattern(values) -> str:
+    """Signs as a string.
+
+    Examples
+    --------
+    >>> sign_pattern([1, 0, -Fraction(1, 2)])
+    '+0-'
+    """
+    return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
+
+
+def difference_mask_nonnegative(mask: Mask, order: int) -> bool:
+    """True if the order-``l`` difference mask ``a/(1+z+...)^l`` exists and has no negative entry."""
+    if mask.factor_power() < order:
+        return False
+    return mask.difference_mask(order).is_nonnegative()
+
+
+def shape_preservation_order(mask: Mask) -> int:
+    """Largest ``l`` such that the difference masks of orders ``1..l`` are all nonnegative.
+
+    ``0`` when the first difference mask has a negative entry (or does not exist).  This is the
+    sufficient, data-independent condition; a scheme may still preserve shape on special data.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline, a_tilde
+    >>> shape_preservation_order(bspline(3)), shape_preservation_order(a_tilde())
+    (4, 1)
+    """
+    order = 0
+    while order + 1 <= mask.factor_power() and difference_mask_nonnegative(mask, order + 1):
+        order += 1
+    return order
+
+
+def differences_keep_sign(mask: Mask, data, order: int, steps: int, *, start: int = 0) -> dict:
+    """Refine exact ``data`` ``steps`` times and compare signs of ``Delta^order``.
+
+    Returns ``{"initial_sign": +1|-1|0, "kept": bool, "first_violation": (level, index) | None,
+    "patterns": [sign pattern of Delta^order lam^k for k = 0..steps]}``.  ``initial_sign`` is
+    ``+1`` if ``Delta^order lam^0 >= 0`` (not all zero), ``-1`` if ``<= 0``, ``0`` otherwise.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline, a_tilde
+    >>> lam = [0, 5, 8, 9, 8, 5, 0]                       # Pitolli Fig. 1 (concave)
+    >>> differences_keep_sign(bspline(3), lam, 2, 3)["kept"], differences_keep_sign(a_tilde(), lam, 2, 3)["kept"]
+    (True, False)
+    """
+    seq = data if isinstance(data, Sequence) else Sequence.from_values([Fraction(v) for v in data], start)
+    d0 = differences(seq, order).values
+    if all(v >= 0 for v in d0) and any(v > 0 for v in d0):
+        sign = 1
+    elif all(v <= 0 for v in d0) and any(v < 0 for v in d0):
+        sign = -1
+    else:
+        sign = 0
+    patterns = [sign_pattern(d0)]
+    first = None
+    current = seq
+    for level in range(1, steps + 1):
+        current = refine(mask, current, 1)
+        diff = differences(current, order)
+        patterns.append(sign_pattern(diff.values))
+        if sign and first is None:
+            for idx, v in zip(diff.indices(), diff.values):
+                if v * sign < 0:
+                    first = (level, int(idx))
+                    break
+    return {"initial_sign": sign, "kept": sign != 0 and first is None, "first_violation": first, "patterns": patterns}

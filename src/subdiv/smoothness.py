@@ -1,0 +1,343 @@
+"""Smoothness of subdivision limits, bracketed from both sides.
+
+Sufficient side (exact, rational arithmetic):
+
+- :func:`iterated_symbol` -- ``c(z) c(z^m) ... c(z^(m^(L-1)))``, the symbol of ``S_c^L``.
+- :func:`power_norm` -- ``||S_c^L||_inf`` exactly.
+- :func:`certify_smoothness` -- the largest ``k`` for which ``||(1/m^L) S_(d^(k+1))^L||_inf < 1``
+  for some ``L <= max_L`` (``d^(k+1)`` the divided-difference mask, Pitolli (2.14);
+  Alshammari Theorems 2-4), i.e. ``S_(d^k)`` converges and the limit is ``C^k``.
+- :func:`contractivity_interval_l1` -- for a family affine in one parameter, the exact
+  rational open interval of parameters where the ``L = 1`` test certifies ``C^k``.
+- :func:`certified_interval` -- the (numerical, bisected) interval where the test with
+  ``L <= max_L`` certifies ``C^k``.
+
+Necessary side (floating point):
+
+- :func:`subdivision_matrices` -- ``T_eps = (c_(m i + eps - j))_(i,j)`` on the invariant window.
+- :func:`spectral_lower_bound` -- ``max rho(T_(e_1)...T_(e_p))^(1/p)`` over products of length
+  ``p <= max_length``, a lower bound for the joint spectral radius.
+- :func:`smoothness_upper_bound` -- the largest ``k`` not excluded: ``C^k`` is impossible when
+  the factor power is ``<= k`` or when the spectral bound for ``m^k a/(1+z+...)^(k+1)`` is
+  ``>= 1`` (then ``S_(d^k)`` cannot converge).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Callable
+
+import numpy as np
+
+from .errors import SubdivError
+from .laurent import Laurent
+from .mask import Mask
+
+__all__ = [
+    "iterated_symbol",
+    "power_norm",
+    "SmoothnessCertificate",
+    "certify_smoothness",
+    "difference_scheme_for_smoothness",
+    "contractivity_interval_l1",
+    "certified_interval",
+    "subdivision_matrices",
+    "spectral_lower_bound",
+    "smoothness_upper_bound",
+]
+
+
+def _integer_form(mask: Mask) -> tuple[list[int], int]:
+    den = 1
+    for c in mask.coefficients:
+        den = den * c.denominator // math.gcd(den, c.denominator)
+    return [int(c * den) for c in mask.coefficients], den
+
+
+def iterated_symbol(mask: Mask, steps: int) -> Mask:
+    """Mask of ``S_c^L`` (arity ``m^L``): symbol ``c(z) c(z^m) ... c(z^(m^(L-1)))``.
+
+    Examples
+    --------
+    >>> c = Mask.from_coefficients("1/2 1/2", arity=2)
+    >>> iterated_symbol(c, 2).coefficient_strings(), iterated_symbol(c, 2).arity
+    (['1/4', '1/4', '1/4', '1/4'], 4)
+    """
+    sym = mask.symbol
+    result = sym
+    for level in range(1, steps):
+        result = result * sym.dilate(mask.arity**level)
+    return Mask(result, mask.arity**steps)
+
+
+def _power_norm_scaled(ints: list[int], low: int, arity: int, steps: int):
+    """Yield ``(L, max residue abs sum of the integer L-th power)`` for ``L = 1..steps``."""
+    prev = np.array(ints, dtype=object)
+    cur_low = low
+    for level in range(1, steps + 1):
+        if level > 1:
+            spacing = arity ** (level - 1)
+            out = np.zeros(prev.shape[0] + (len(ints) - 1) * spacing, dtype=object)
+            out[...] = 0
+            for j, cj in enumerate(ints):
+                if cj:
+                    out[j * spacing : j * spacing + prev.shape[0]] += prev * cj
+            prev = out
+            cur_low = cur_low + low * spacing
+        period = arity**level
+        shift = cur_low % period
+        padded_len = -(-(shift + prev.shape[0]) // period) * period
+        buf = np.zeros(padded_len, dtype=object)
+        buf[...] = 0
+        buf[shift : shift + prev.shape[0]] = np.abs(prev)
+        yield level, max(buf.reshape(-1, period).sum(axis=0))
+
+
+def power_norm(mask: Mask, steps: int = 1) -> Fraction:
+    """``||S_c^L||_inf = max_r sum |(c^[L])_(m^L j + r)|`` exactly (Alshammari Sect. 2 norm).
+
+    Examples
+    --------
+    >>> power_norm(Mask.from_coefficients("1/3 1/3 1/3"), 1)
+    Fraction(1, 3)
+    """
+    ints, den = _integer_form(mask)
+    for level, value in _power_norm_scaled(ints, mask.offset, mask.arity, steps):
+        if level == steps:
+            return Fraction(value, den**steps)
+    raise SubdivError(f"steps={steps} must be >= 1")
+
+
+def difference_scheme_for_smoothness(mask: Mask, k: int) -> Mask:
+    """``c = (1/m) d^(k+1) = m^k a / (1+z+...+z^(m-1))^(k+1)``: contractive iff the limit is ``C^k``."""
+    return Mask(mask.quotient_by_box(k + 1) * Fraction(mask.arity) ** k, mask.arity)
+
+
+@dataclass(frozen=True)
+class SmoothnessCertificate:
+    """Result of :func:`certify_smoothness`: ``certified_k = -1`` when not even ``C^0``."""
+
+    certified_k: int
+    L: int | None
+    norm: Fraction | None
+
+    def as_dict(self) -> dict:
+        """JSON-ready form ``{"certified_k", "L", "norm"}`` (norm as exact text)."""
+        return {"certified_k": self.certified_k, "L": self.L,
+                "norm": None if self.norm is None else f"{self.norm.numerator}/{self.norm.denominator}"}
+
+
+def _first_contractive_level(c: Mask, max_L: int) -> tuple[int, Fraction] | None:
+    ints, den = _integer_form(c)
+    for level, value in _power_norm_scaled(ints, c.offset, c.arity, max_L):
+        if value < den**level:
+            return level, Fraction(value, den**level)
+    return None
+
+
+def certify_smoothness(mask: Mask, max_L: int = 8) -> SmoothnessCertificate:
+    """Largest certified ``C^k`` with the ``L`` that certifies it.
+
+    Tests ``||(1/m^L) S_(d^(k+1))^L||_inf < 1`` for ``k = factor_power-1, ..., 0`` and
+    ``L = 1..max_L`` (Alshammari Theorem 2 with Pitolli (2.13)).  Sufficient, not necessary.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline, alshammari_rules
+    >>> certify_smoothness(bspline(3)).certified_k
+    2
+    >>> cert = certify_smoothness(alshammari_rules("3/4"))
+    >>> cert.certified_k, cert.L
+    (3, 1)
+    """
+    if isinstance(max_L, bool) or not isinstance(max_L, int) or not 1 <= max_L <= 16:
+        raise SubdivError(f"max_L={max_L!r} is invalid: use an integer in 1..16")
+    if not mask.satisfies_sum_rules():
+        return SmoothnessCertificate(-1, None, None)
+    for k in range(mask.factor_power() - 1, -1, -1):
+        found = _first_contractive_level(difference_scheme_for_smoothness(mask, k), max_L)
+        if found is not None:
+            return SmoothnessCertificate(k, found[0], found[1])
+    return SmoothnessCertificate(-1, None, None)
+
+
+def _affine_parts(family: Callable[[Fraction], Mask], k: int):
+    c0 = difference_scheme_for_smoothness(family(Fraction(0)), k)
+    c1 = difference_scheme_for_smoothness(family(Fraction(1)), k)
+    c2 = difference_scheme_for_smoothness(family(Fraction(2)), k)
+    low = min(c0.offset, c1.offset, c2.offset)
+    high = max(c0.support[1], c1.support[1], c2.support[1])
+    u = [c0.symbol.coefficient(p) for p in range(low, high + 1)]
+    v = [c1.symbol.coefficient(p) - c0.symbol.coefficient(p) for p in range(low, high + 1)]
+    if any(u_ + 2 * v_ != c2.symbol.coefficient(p) for u_, v_, p in zip(u, v, range(low, high + 1))):
+        raise SubdivError("family is not affine in its parameter")
+    return low, u, v, c0.arity
+
+
+def contractivity_interval_l1(family: Callable[[Fraction], Mask], k: int):
+    """Exact open interval of ``t`` where ``||(1/m) S_(d^(k+1))(t)||_inf < 1`` (``L = 1``).
+
+    ``family(t)`` must be affine in ``t`` (checked) and divisible by ``(1+z+...)^(k+1)`` for
+    every ``t``.  Returns ``(lo, hi)`` with ``None`` for an infinite end, or ``None`` if empty.
+
+    Examples
+    --------
+    >>> from subdiv.families import alshammari_rules
+    >>> contractivity_interval_l1(alshammari_rules, 3)      # Alshammari Theorem 4: 4/7 < psi0 < 1
+    (Fraction(4, 7), Fraction(1, 1))
+    """
+    low, u, v, m = _affine_parts(family, k)
+    classes = [[j for j in range(len(u)) if (low + j) % m == r] for r in range(m)]
+    breaks = sorted({-u[j] / v[j] for j in range(len(u)) if v[j] != 0})
+    edges = [None] + breaks + [None]
+    pieces = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        if a is None and b is None:
+            mid = Fraction(0)
+        elif a is None:
+            mid = b - 1
+        elif b is None:
+            mid = a + 1
+        else:
+            mid = (a + b) / 2
+        lo, hi = a, b
+        ok = True
+        for cls in classes:
+            # sum_j s_j (u_j + v_j t) < 1 on this piece
+            su = sum((u[j] if u[j] + v[j] * mid >= 0 else -u[j]) for j in cls)
+            sv = sum((v[j] if u[j] + v[j] * mid >= 0 else -v[j]) for j in cls)
+            if sv == 0:
+                if not su < 1:
+                    ok = False
+                continue
+            root = (1 - su) / sv
+            if sv > 0:
+                hi = root if hi is None else min(hi, root)
+            else:
+                lo = root if lo is None else max(lo, root)
+        if ok and (lo is None or hi is None or lo < hi):
+            pieces.append((lo, hi))
+    if not pieces:
+        return None
+    lo = None if any(p[0] is None for p in pieces) else min(p[0] for p in pieces)
+    hi = None if any(p[1] is None for p in pieces) else max(p[1] for p in pieces)
+    return lo, hi
+
+
+def _certifies(family, t: Fraction, k: int, max_L: int) -> bool:
+    mask = family(t)
+    if mask.factor_power() < k + 1 or not mask.satisfies_sum_rules():
+        return False
+    return _first_contractive_level(difference_scheme_for_smoothness(mask, k), max_L) is not None
+
+
+def certified_interval(family: Callable[[Fraction], Mask], k: int, lo, hi, *, max_L: int = 4,
+                       grid: int = 24, tol=Fraction(1, 1000)):
+    """Numerical interval of parameters in ``[lo, hi]`` where ``C^k`` is certified with ``L <= max_L``.
+
+    Scans ``grid + 1`` equispaced rational points, then bisects each end of the certified run
+    down to ``tol``.  Each tested point is certified exactly; only the ends are approximate.
+    Returns ``(inner_lo, inner_hi, outer_lo, outer_hi)``: certified at the inner ends, not at the
+    outer ends (``None`` where the run reaches the scan boundary), or ``None`` if no point certifies.
+
+    Examples
+    --------
+    >>> from subdiv.families import alshammari_rules
+    >>> r = certified_interval(alshammari_rules, 3, 0, 2, max_L=1, grid=8, tol=Fraction(1, 64))
+    >>> float(r[0]) > 4/7 > float(r[2]), float(r[1]) < 1 <= float(r[3])
+    (True, True)
+    """
+    lo, hi, tol = Fraction(lo), Fraction(hi), Fraction(tol)
+    pts = [lo + (hi - lo) * i / grid for i in range(grid + 1)]
+    flags = [_certifies(family, t, k, max_L) for t in pts]
+    if not any(flags):
+        return None
+    first = flags.index(True)
+    last = len(flags) - 1 - flags[::-1].index(True)
+
+    def bisect(good: Fraction, bad: Fraction) -> tuple[Fraction, Fraction]:
+        while abs(bad - good) > tol:
+            mid = (good + bad) / 2
+            if _certifies(family, mid, k, max_L):
+                good = mid
+            else:
+                bad = mid
+        return good, bad
+
+    if first > 0:
+        inner_lo, outer_lo = bisect(pts[first], pts[first - 1])
+    else:
+        inner_lo, outer_lo = pts[0], None
+    if last < grid:
+        inner_hi, outer_hi = bisect(pts[last], pts[last + 1])
+    else:
+        inner_hi, outer_hi = pts[-1], None
+    return inner_lo, inner_hi, outer_lo, outer_hi
+
+
+def subdivision_matrices(c: Mask) -> list[np.ndarray]:
+    """``T_eps = (c_(m i + eps - j))_(i,j=0..W-1)``, ``eps = 0..m-1`` (support shifted to ``[0, N]``,
+    ``W = max(1, ceil(N/(m-1)))``): level-``k+1`` values on a window from level-``k`` values."""
+    m = c.arity
+    coeffs = [float(x) for x in c.coefficients]
+    n = len(coeffs) - 1
+    width = max(1, -(-n // (m - 1)))
+    mats = []
+    for eps in range(m):
+        t = np.zeros((width, width))
+        for i in range(width):
+            for j in range(width):
+                idx = m * i + eps - j
+                if 0 <= idx <= n:
+                    t[i, j] = coeffs[idx]
+        mats.append(t)
+    return mats
+
+
+def spectral_lower_bound(c: Mask, max_length: int = 4) -> float:
+    """``max_(p <= max_length) max rho(T_(e_1) ... T_(e_p))^(1/p)`` -- a lower bound for the joint
+    spectral radius of :func:`subdivision_matrices` (numerical).
+
+    Examples
+    --------
+    >>> round(spectral_lower_bound(Mask.from_coefficients("1/3 1/3 1/3"), 2), 12)
+    0.333333333333
+    """
+    mats = subdivision_matrices(c)
+    best = 0.0
+    for p in range(1, max_length + 1):
+        for word in itertools.product(range(len(mats)), repeat=p):
+            prod = mats[word[0]]
+            for e in word[1:]:
+                prod = prod @ mats[e]
+            rho = float(np.max(np.abs(np.linalg.eigvals(prod)))) if prod.size else 0.0
+            best = max(best, rho ** (1.0 / p))
+    return best
+
+
+def smoothness_upper_bound(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> dict:
+    """Largest ``k`` that necessary conditions do not exclude, and why the next one is excluded.
+
+    Returns ``{"upper_k", "excluded_k", "reason", "spectral_bound"}``; ``upper_k = -1`` if
+    even continuity is excluded.  The spectral test is floating point (tolerance ``tol``).
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> smoothness_upper_bound(bspline(3))["upper_k"]    # cubic B-spline: C^2, not C^3
+    2
+    """
+    if not mask.satisfies_sum_rules():
+        return {"upper_k": -1, "excluded_k": 0, "reason": "sum rules (2.8) fail", "spectral_bound": None}
+    fp = mask.factor_power()
+    for k in range(0, fp):
+        rho = spectral_lower_bound(difference_scheme_for_smoothness(mask, k), max_length)
+        if rho >= 1 - tol:
+            return {"upper_k": k - 1, "excluded_k": k,
+                    "reason": f"spectral radius bound {rho:.6g} >= 1 for m^{k} a/(1+z+...)^{k + 1}",
+                    "spectral_bound": rho}
+    return {"upper_k": fp - 1, "excluded_k": fp,
+            "reason": f"symbol has only {fp} factors (1+z+...+z^{mask.arity - 1})", "spectral_bound": None}
