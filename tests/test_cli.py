@@ -73,6 +73,6 @@ def test_plot_is_deterministic(tmp_path, capsys):
 
 
 def test_console_script_runs_as_module():
-    res = subprocess.run([sys.executable, "-m", "subdiv.cli", "analyse", "--mask", "1 1 1"],
+    res = subprocess.run([sys.executable, "-m", "subdiv.cli", "analyse", "--mask", "1 1 1"],  # b_0
                          capture_output=True, text=True, check=False)
     assert res.returncode == 0 and "factor power" in res.stdout

@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+from .errors import SubdivError
 from .limit import basic_limit_at_integers, support_of_basic_limit_function
 from .mask import Mask
 from .polynomials import generation_degree, reproduction_degree
@@ -64,11 +65,15 @@ def analyse(mask: Mask, *, max_L: int = 8) -> dict:
         report["smoothness_upper_bound"] = {"upper_k": upper["upper_k"], "reason": upper["reason"]}
         lo, hi = support_of_basic_limit_function(mask)
         report["basic_limit_function_support"] = [format_rational(lo), format_rational(hi)]
-        phi = basic_limit_at_integers(mask)
-        report["basic_limit_function_at_integers"] = {
-            "x": [int(i) for i in phi.indices()],
-            "values": [format_rational(v) for v in phi.values],
-        }
+        try:
+            phi = basic_limit_at_integers(mask)
+        except SubdivError as err:  # e.g. b_0: phi is a step function, eigenvalue 1 not simple
+            report["basic_limit_function_at_integers"] = {"x": [], "values": [], "note": str(err)}
+        else:
+            report["basic_limit_function_at_integers"] = {
+                "x": [int(i) for i in phi.indices()],
+                "values": [format_rational(v) for v in phi.values],
+            }
     return report
 
 
@@ -101,7 +106,7 @@ def format_report(report: dict) -> str:
         f"polynomial reproduction: degree {report['polynomial_reproduction_degree']}",
         f"shape-preservation order: {report['shape_preservation_order']}",
     ]
-    if report["basic_limit_function_at_integers"]:
+    if report["basic_limit_function_at_integers"] and report["basic_limit_function_at_integers"]["x"]:
         phi = report["basic_limit_function_at_integers"]
         lines.append(f"phi at integers       : " + ", ".join(f"phi({x}) = {v}" for x, v in zip(phi["x"], phi["values"])))
     if not report["satisfies_sum_rules"]:
