@@ -156,3 +156,12 @@ def test_derivative_requires_smoothness():
 def test_differences():
     d = differences(Sequence.from_values([F(1), F(4), F(9), F(16)]), 1)
     assert list(d.values) == [3, 5, 7] and d.start == 1
+
+
+def test_periodic_limit_equals_long_open_limit():
+    pts = [F(v) for v in [0, 3, 1, 4, 1, 5, 9]]
+    mask = alshammari_rules(F(5, 7))
+    closed = limit_values(mask, Sequence.from_values(pts), 2, boundary="periodic")
+    wide = limit_values(mask, Sequence.from_values(pts * 5, -14), 2)
+    got = [wide.values[i - wide.start] for i in range(0, 63)]
+    assert closed.start == 0 and list(closed.values) == got

@@ -137,7 +137,8 @@ def limit_values(mask: Mask, data, level: int = 0, *, start: int = 0, boundary: 
 
     ``f(i/m^k) = sum_j (S_a^k lam)_j phi_a(i - j)`` (from (2.6)-(2.7)).  With
     ``boundary="determined"`` only points whose value the finite data fully determine are
-    returned; with ``"full"`` the data are extended by zeros (finitely supported data).
+    returned; with ``"full"`` the data are extended by zeros (finitely supported data); with
+    ``"periodic"`` the data are one period (closed curves) and ``m^level n`` values are returned.
 
     Examples
     --------
@@ -150,7 +151,14 @@ def limit_values(mask: Mask, data, level: int = 0, *, start: int = 0, boundary: 
     if phi is None:
         phi = basic_limit_at_integers(mask)
     iterate = refine(mask, seq, level, boundary=boundary, max_points=max_points)
-    return convolve(iterate, _phi_like(phi, iterate), mode="full" if boundary == "full" else "valid")
+    kernel = _phi_like(phi, iterate)
+    if boundary == "periodic":
+        n = len(iterate)
+        reps = -(-len(kernel) // n) + 1
+        tiled = np.concatenate([iterate.values] * (2 * reps + 1))
+        wide = convolve(Sequence(tiled, -reps * n), kernel, mode="full")
+        return Sequence(wide.values[-wide.start : -wide.start + n], 0)
+    return convolve(iterate, kernel, mode="full" if boundary == "full" else "valid")
 
 
 def basic_limit_function(mask: Mask, level: int = 4) -> Sequence:

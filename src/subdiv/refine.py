@@ -32,7 +32,7 @@ import numpy as np
 from .errors import ResourceError, SubdivError
 from .mask import Mask
 
-__all__ = ["Sequence", "refine", "refine_polygon", "convolve", "as_exact", "as_mpf", "DEFAULT_MAX_POINTS"]
+__all__ = ["Sequence", "refine", "refine_integer", "refine_polygon", "convolve", "as_exact", "as_mpf", "DEFAULT_MAX_POINTS"]
 
 #: Largest number of output values (times coordinates) that :func:`refine` will allocate.
 DEFAULT_MAX_POINTS = 200_000_000
@@ -204,13 +204,15 @@ def refine(mask: Mask, data, steps: int = 1, *, start: int = 0, boundary: str = 
     if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
         raise SubdivError(f"steps={steps!r} is invalid: it must be an integer >= 0")
     seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
-    m = mask.arity
     width = int(np.prod(seq.values.shape[1:])) if seq.values.ndim > 1 else 1
-    _check_budget(len(seq) * m ** int(steps), width, max_points)
-    coeffs = _coefficients_for(seq.values, mask)
-    o, length = mask.offset, len(mask)
+    _check_budget(len(seq) * mask.arity ** int(steps), width, max_points)
+    return _refine_with(_coefficients_for(seq.values, mask), mask.arity, mask.offset, seq, int(steps), boundary)
+
+
+def _refine_with(coeffs: list, m: int, o: int, seq: Sequence, steps: int, boundary: str) -> Sequence:
+    length = len(coeffs)
     values, s = seq.values, seq.start
-    for _ in range(int(steps)):
+    for _ in range(steps):
         n = values.shape[0]
         if boundary == "periodic":
             low_need = max(o + length - m, -o, 0)
@@ -234,6 +236,33 @@ def refine(mask: Mask, data, steps: int = 1, *, start: int = 0, boundary: str = 
             )
         values, s = full[lo:hi], first + lo
     return Sequence(values, s)
+
+
+def refine_integer(mask: Mask, data: Sequence, steps: int = 1, *, boundary: str = "determined",
+                   max_points: int = DEFAULT_MAX_POINTS) -> tuple[Sequence, int]:
+    """Exact refinement of integer data with the integer mask ``D a`` (``D`` = common denominator).
+
+    Returns ``(S, D)`` where the true ``lam^k`` is ``S.values / D**steps``: the same result as
+    :func:`refine` on Fractions, with Python-int arithmetic only (several times faster).  Used
+    for big-integer fixed-point evaluation (data scaled by ``2**bits`` and rounded once).
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> s, d = refine_integer(bspline(1), Sequence(np.array([0, 3, 6], dtype=object)), 1)
+    >>> [v / d for v in s.values] == [int(v) for v in refine(bspline(1), [0, 3, 6]).values]
+    True
+    """
+    import math
+
+    if boundary not in BOUNDARIES:
+        raise SubdivError(f"boundary={boundary!r} is invalid: use one of {', '.join(BOUNDARIES)}")
+    den = 1
+    for c in mask.coefficients:
+        den = den * c.denominator // math.gcd(den, c.denominator)
+    coeffs = [int(c * den) for c in mask.coefficients]
+    _check_budget(len(data) * mask.arity ** int(steps), 1, max_points)
+    return _refine_with(coeffs, mask.arity, mask.offset, data, int(steps), boundary), den
 
 
 def refine_polygon(mask: Mask, points, steps: int = 1, *, closed: bool = False,

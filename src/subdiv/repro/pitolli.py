@@ -1,0 +1,226 @@
+"""Every figure and table of Pitolli (2014), computed with :mod:`subdiv`.
+
+Figures (each writes PDF + PNG and a JSON of the numbers it shows):
+
+- :func:`fig1` -- ``lam^4`` of ``S_b3`` and ``S_a~`` from ``{0,5,8,9,8,5,0}`` (Fig. 1).
+- :func:`fig_gamma_curves` -- limit curves of ``S_{a_{gamma,2}}`` and ``S_{a_{gamma,3}}`` with the
+  B-spline curves (Figs. 2, 3, and, with a zoom window, Fig. 4).
+- :func:`fig5` -- ``a_{0.25,3}``, ``a_{0.25,2}`` and the 4-point scheme (5.5), with a detail.
+- :func:`fig6` -- ``lam^2`` of the ternary ``a_{0.25,3}`` beside the binary analogue.
+
+Tables (CSV + MD + TEX):
+
+- :func:`table1` -- first divided-difference masks of ``b3`` and ``a~`` beside the printed rows.
+- :func:`table_fig1_signs` -- sign pattern of ``Delta^2 lam^k``, ``k = 0..4``.
+- :func:`table_bspline_formulas` -- ``b_N`` by (2.16) and by (2.17) as printed, ``N = 1..8``.
+- :func:`table_a_tilde_4_vs_a_gamma_6` -- (5.2) against ``a_{3/2^7,6}`` in several norms.
+- :func:`table_properties` -- every mask of the paper: sum rules, bell shape, smoothness, ...
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from ..families import bspline, bspline_explicit_as_printed
+from ..plotting import new_figure
+from ..rational import format_rational
+from ..refine import Sequence, refine
+from ..shape import differences_keep_sign, shape_preservation_order
+from ..smoothness import certify_smoothness, smoothness_upper_bound
+from ..polynomials import generation_degree, reproduction_degree
+from .common import GAMMA_STYLES, distance_to_polygon, fractions_of, limit_curve, plot_polygon, polygon_of, save_all
+from .io import write_json, write_table
+
+__all__ = ["fig1", "fig_gamma_curves", "fig5", "fig6", "table1", "table_fig1_signs", "table_bspline_formulas",
+           "table_a_tilde_4_vs_a_gamma_6", "properties_rows", "table_properties", "PROPERTY_COLUMNS"]
+
+
+def fig1(spec, masks, figures, summary_path):
+    """Pitolli Fig. 1: ``lam^k`` after ``steps`` iterations of ``S_b3`` (left) and ``S_a~`` (right)."""
+    data = fractions_of(spec["data"], "fig1.data")
+    steps = spec["steps"]
+    fig, axes = new_figure(2, 1, width=8, height=3.2)
+    summary = {"data": [format_rational(v) for v in data], "steps": steps, "schemes": {}}
+    for ax, name in zip(axes[0], spec["masks"]):
+        mask = masks[name]
+        seq = refine(mask, Sequence.from_values(data), steps, boundary="full")
+        xs = [float(p) for p in seq.points(steps)]
+        ys = [float(v) for v in seq.values]
+        ax.plot(xs, ys, ".", color="black", markersize=2)
+        ax.plot(range(len(data)), [float(v) for v in data], "o-", color="red", linewidth=0.6, markersize=3.5,
+                markerfacecolor="none")
+        keep = differences_keep_sign(mask, data + [Fraction(0)] * 0, 2, steps)
+        ax.set_title(f"{name}: lambda^{steps} ({'convexity kept' if keep['kept'] else 'convexity NOT kept'})")
+        summary["schemes"][name] = {"convexity_kept": keep["kept"], "first_violation": keep["first_violation"],
+                                    "points": len(ys)}
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def table_fig1_signs(spec, masks, stem):
+    """Sign pattern of ``Delta^2 lam^k`` for ``k = 0..steps`` (determined points only)."""
+    data = fractions_of(spec["data"], "fig1.data")
+    rows = []
+    for name in spec["masks"]:
+        res = differences_keep_sign(masks[name], data, 2, spec["steps"])
+        for k, pattern in enumerate(res["patterns"]):
+            neg, zero, pos = pattern.count("-"), pattern.count("0"), pattern.count("+")
+            rows.append([name, k, len(pattern), neg, zero, pos, "yes" if "+" not in pattern else "no",
+                         pattern if len(pattern) <= 80 else pattern[:77] + "..."])
+    write_table(stem, ["scheme", "k", "n", "negative", "zero", "positive", "Delta^2 <= 0 (concave kept)", "pattern"], rows,
+                "Sign pattern of Delta^2 lambda^k (Pitolli Fig. 1 data; determined points only)")
+
+
+def fig_gamma_curves(spec, masks, figures, summary_path):
+    """Pitolli Figs. 2-4: ``S_{a_{gamma,2}}`` (left), ``S_{a_{gamma,3}}`` (right), B-splines, polygon."""
+    polygon = polygon_of(spec["polygon"], "polygon")
+    closed = bool(spec.get("closed", False))
+    level = spec["level"]
+    fig, axes = new_figure(2, 1, width=9, height=4)
+    summary = {"panels": {}, "polygon_is_a_choice": True}
+    for ax, panel in zip(axes[0], spec["panels"]):
+        plot_polygon(ax, polygon, closed)
+        out = {}
+        for curve in panel["curves"]:
+            pts = limit_curve(masks[curve["mask"]], polygon, level, closed)
+            style = GAMMA_STYLES.get(curve.get("gamma", ""), {"color": "black", "linewidth": 0.6})
+            ax.plot(pts[:, 0], pts[:, 1], label=curve["label"], **style)
+            dmax, dmean = distance_to_polygon(pts, polygon, closed)
+            out[curve["label"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
+        if "zoom" in spec:
+            (x0, x1), (y0, y1) = spec["zoom"]["x"], spec["zoom"]["y"]
+            ax.set_xlim(float(Fraction(x0)), float(Fraction(x1)))
+            ax.set_ylim(float(Fraction(y0)), float(Fraction(y1)))
+        ax.set_title(panel["title"])
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.legend(fontsize=6, loc="best")
+        summary["panels"][panel["title"]] = out
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def fig5(spec, masks, figures, summary_path):
+    """Pitolli Fig. 5: ``a_{0.25,3}``, ``a_{0.25,2}`` and (5.5) with ``mu = 7/81``; detail on the right."""
+    polygon = polygon_of(spec["polygon"], "polygon")
+    closed = bool(spec.get("closed", False))
+    fig, axes = new_figure(2, 1, width=9, height=4)
+    summary = {"distances": {}, "polygon_is_a_choice": True}
+    for idx, ax in enumerate(axes[0]):
+        plot_polygon(ax, polygon, closed)
+        for curve in spec["curves"]:
+            pts = limit_curve(masks[curve["mask"]], polygon, spec["level"], closed)
+            ax.plot(pts[:, 0], pts[:, 1], label=curve["label"], color=curve["color"], linestyle=curve["linestyle"])
+            if idx == 0:
+                dmax, dmean = distance_to_polygon(pts, polygon, closed)
+                summary["distances"][curve["mask"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
+        if idx == 1:
+            (x0, x1), (y0, y1) = spec["zoom"]["x"], spec["zoom"]["y"]
+            ax.set_xlim(float(Fraction(x0)), float(Fraction(x1)))
+            ax.set_ylim(float(Fraction(y0)), float(Fraction(y1)))
+            ax.set_title("detail")
+        else:
+            ax.set_title("limit curves")
+            ax.legend(fontsize=6)
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def fig6(spec, masks, figures, summary_path):
+    """Pitolli Fig. 6: ``lam^2`` of ternary ``a_{0.25,3}`` (left) and of the binary analogue (right)."""
+    polygon = polygon_of(spec["polygon"], "polygon")
+    steps = spec["steps"]
+    fig, axes = new_figure(2, 1, width=9, height=4)
+    summary = {"points": {}, "polygon_is_a_choice": True}
+    for ax, name in zip(axes[0], spec["masks"]):
+        seq = refine(masks[name], Sequence(polygon, 0), steps)
+        pts = np.array([[float(v) for v in row] for row in seq.values])
+        plot_polygon(ax, polygon)
+        ax.plot(pts[:, 0], pts[:, 1], ".", color="black", markersize=3)
+        ax.set_title(f"{name} (arity {masks[name].arity}): lambda^{steps}, {len(pts)} points")
+        ax.set_aspect("equal", adjustable="datalim")
+        summary["points"][name] = len(pts)
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def table1(spec, masks, published, stem):
+    """Pitolli Table 1: first divided-difference masks of ``b3`` and ``a~``, computed vs printed."""
+    rows = []
+    for row_spec in published:
+        computed = masks[row_spec["mask"]].divided_difference_mask(1).coefficient_strings()
+        printed = [str(v) for v in row_spec["printed"]]
+        for alpha in range(max(len(computed), len(printed))):
+            c = computed[alpha] if alpha < len(computed) else ""
+            p = printed[alpha] if alpha < len(printed) else ""
+            same = Fraction(c) == Fraction(p) if c and p else False
+            rows.append([row_spec["mask"], alpha, p, c, "match" if same else "MISMATCH"])
+    write_table(stem, ["mask", "alpha", "published", "computed", "verdict"], rows,
+                "Pitolli Table 1: d^1 = 3 a / (1+z+z^2), published vs computed")
+
+
+def table_bspline_formulas(spec, stem):
+    """``b_N`` by (2.16) and by (2.17) as printed, ``N = 1..max``, with the first differing index."""
+    rows = []
+    for n in range(1, spec["max_N"] + 1):
+        by_symbol = bspline(n)
+        printed = bspline_explicit_as_printed(n)
+        diff = [a for a in range(0, 2 * (n + 1) + 1) if by_symbol.symbol.coefficient(a) != printed.symbol.coefficient(a)]
+        rows.append([n, " ".join(format_rational(by_symbol.symbol.coefficient(a)) for a in range(2 * n + 3)),
+                     " ".join(format_rational(printed.symbol.coefficient(a)) for a in range(2 * n + 3)),
+                     "yes" if not diff else "no", " ".join(map(str, diff))])
+    write_table(stem, ["N", "b_N by (2.16)", "b_N by (2.17) as printed", "equal", "differing alpha"], rows,
+                "Pitolli (2.16) vs (2.17): the printed lower limit ceil((alpha+1)/2) drops the beta = alpha/2 term")
+
+
+def table_a_tilde_4_vs_a_gamma_6(spec, masks, stem):
+    """(5.2) against ``a_{3/2^7,6}``: entrywise and in several norms (which reading gives 3%?)."""
+    a4, a6 = masks[spec["a_tilde_4"]], masks[spec["a_gamma_6"]]
+    rows = []
+    diffs, rels = [], []
+    for alpha in range(len(a4)):
+        x, y = a4.symbol.coefficient(alpha), a6.symbol.coefficient(alpha)
+        rel = (y - x) / x
+        diffs.append(y - x)
+        rels.append(rel)
+        rows.append([alpha, format_rational(x), format_rational(y), format_rational(y - x), f"{float(rel) * 100:.3f}%"])
+    max_abs = max(abs(d) for d in diffs)
+    norms = {
+        "max |a6 - a4| / max |a4|": max_abs / max(a4.coefficients),
+        "sum |a6 - a4| / sum |a4|": sum(abs(d) for d in diffs) / sum(a4.coefficients),
+        "max_alpha |a6 - a4| / a4 (entrywise relative)": max(abs(r) for r in rels),
+        "l2 relative": Fraction(0),
+    }
+    l2 = float(sum(d * d for d in diffs)) ** 0.5 / float(sum(c * c for c in a4.coefficients)) ** 0.5
+    for name, value in norms.items():
+        shown = l2 if name == "l2 relative" else float(value)
+        rows.append([name, "", "", "", f"{shown * 100:.3f}%"])
+    write_table(stem, ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"], rows,
+                "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7")
+
+
+PROPERTY_COLUMNS = ["mask", "source", "arity", "support", "sum rules", "symmetric", "bell-shaped", "interpolatory",
+                    "factor power", "certified C^k", "L", "not C^(k+1) proof", "upper k",
+                    "shape-preservation order", "generation degree", "reproduction degree"]
+
+
+def properties_rows(names, masks, sources, max_L):
+    """One row of :data:`PROPERTY_COLUMNS` per mask."""
+    rows = []
+    for name in names:
+        mask = masks[name]
+        cert = certify_smoothness(mask, max_L)
+        upper = smoothness_upper_bound(mask) if mask.satisfies_sum_rules() else {"upper_k": -1, "reason": "sum rules fail"}
+        rows.append([name, sources.get(name, ""), mask.arity, f"[{mask.support[0]}, {mask.support[1]}]",
+                     mask.satisfies_sum_rules(), mask.is_symmetric(), mask.is_bell_shaped(), mask.is_interpolatory(),
+                     mask.factor_power(), cert.certified_k, cert.L if cert.L is not None else "", upper["reason"],
+                     upper["upper_k"], shape_preservation_order(mask), generation_degree(mask),
+                     reproduction_degree(mask) if mask.satisfies_sum_rules() else -1])
+    return rows
+
+
+def table_properties(spec, masks, sources, stem, max_L):
+    """Properties table of every mask of the paper."""
+    write_table(stem, PROPERTY_COLUMNS, properties_rows(spec["masks"], masks, sources, max_L),
+                "Properties of every mask (computed exactly; 'upper k' from necessary conditions)")
