@@ -12,6 +12,11 @@ masks:
     offset: 0
     arity: 3
     source: "Pitolli Sect. 3, a(1/8, 3/16, 3/8)"
+  b4:        {family: bspline, params: {N: 4}, source: "Pitolli eq. (2.16), N = 4 (for the R_A relation)"}
+  abc_b3:    {family: pitolli_abc, params: {gamma: "1/27", zeta: "4/27", eta: "10/27"}, source: "Pitolli Sect. 3, a(1/27, 4/27, 10/27)"}
+  abc_a_tilde: {family: pitolli_abc, params: {gamma: "1/8", zeta: "3/16", eta: "3/8"}, source: "Pitolli Sect. 3, a(1/8, 3/16, 3/8)"}
+  a_g1_n3:   {family: a_gamma_n, params: {gamma: "1", N: 3}, source: "Pitolli eq. (5.4), gamma = 1"}
+  a_g3o8_n3: {family: a_gamma_n, params: {gamma: "3/8", N: 3}, source: "Pitolli Sect. 5, a_{gamma,3} at gamma = 3/2^3"}
   a_tilde_2:  {family: a_tilde_2, params: {}, source: "Pitolli eq. (5.1)"}
   a_tilde_4:  {family: a_tilde_4, params: {}, source: "Pitolli eq. (5.2)"}
   a_g075_n2:  {family: a_gamma_n, params: {gamma: "3/4", N: 2}, source: "Pitolli eq. (5.4), Figs. 2-4"}
@@ -32,6 +37,7 @@ masks:
   ra_4o7:    {family: alshammari, params: {psi0: "4/7"}, source: "Alshammari Figs. 1, 5, 6"}
   ra_5o7:    {family: alshammari, params: {psi0: "5/7"}, source: "Alshammari Figs. 1, 3-6"}
   ra_6o7:    {family: alshammari, params: {psi0: "6/7"}, source: "Alshammari Figs. 1, 3, 5, 6"}
+  ra_symbol_3o7: {family: alshammari_symbol, params: {psi0: "3/7"}, source: "Alshammari eq. (8), psi0 = 3/7"}
   rd_4pt:    {family: deslauriers_dubuc, params: {points: 4, arity: 3}, source: "Alshammari R_D (ref. [6]), from Lagrange interpolation"}
   rb_sect5:  {family: alshammari_b_mask_sect5, params: {}, source: "Alshammari Sect. 5, mask B of eq. (15)"}
   rb_remark1:

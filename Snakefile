@@ -1,0 +1,26 @@
+# ternary-repro: regenerate every figure and table of Pitolli (2014) and Alshammari et al. (2025).
+#   snakemake all            (cores come from workflow/profiles/default)
+#   snakemake --cores all
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+validate(config, "config/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/masks.smk"
+include: "workflow/rules/pitolli.smk"
+include: "workflow/rules/alshammari.smk"
+include: "workflow/rules/ledger.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        all_targets(),

@@ -1,0 +1,285 @@
+"""Every figure and table of Alshammari et al. (2025), computed with :mod:`subdiv`.
+
+Figures (PDF + PNG + JSON of the numbers shown):
+
+- :func:`fig1` -- basic limit functions of ``R_A(psi0)``.
+- :func:`fig2` -- ``R_A`` against ``R_B`` (``psi0 = 1``) and against ``R_D`` (``psi0 = 0``).
+- :func:`fig3` -- the discontinuous data of Example 3, for the text's and the caption's ``psi0``.
+- :func:`fig4` -- curves for ``psi0 = -1/5, 0, 1, 5/7`` and a zoomed area.
+- :func:`fig_shape` -- Figs. 5 and 6: limit curves of Table 3 / Table 5 data with their first /
+  second derivatives and a monotonicity / convexity verdict from exact limit values.
+
+Tables (CSV + MD + TEX):
+
+- :func:`table1` -- the masks: affine coefficient vectors from rules (4) and symbol (8) vs printed.
+- :func:`table2` -- assemble the high-precision readings of :mod:`subdiv.repro.table2`.
+- :func:`table_theorem4` -- smoothness ranges: printed, exact ``L = 1``, larger ``L``, upper bound.
+- :func:`table_examples` -- Examples 5 and 6: printed differences vs recomputed, sampled functions,
+  Condition-M / Condition-A.
+"""
+
+from __future__ import annotations
+
+import json
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+
+from ..families import alshammari_rules, alshammari_symbol
+from ..limit import basic_limit_function, limit_derivative, limit_values
+from ..plotting import new_figure
+from ..rational import format_rational, parse_rational
+from ..refine import Sequence
+from ..smoothness import certified_interval, contractivity_interval_l1, smoothness_upper_bound
+from .common import fractions_of, limit_curve, plot_polygon, polygon_of, save_all
+from .io import write_json, write_table
+from .table2 import orders
+
+__all__ = ["fig1", "fig2", "fig3", "fig4", "fig_shape", "table1", "table2", "table_theorem4", "table_examples",
+           "affine_vectors"]
+
+COLORS = ["tab:blue", "tab:red", "tab:green", "tab:gray", "tab:purple", "tab:orange"]
+
+
+def _psi_label(mask_name, masks):
+    return mask_name
+
+
+def fig1(spec, masks, figures, summary_path):
+    """Alshammari Fig. 1: ``xi = R_A^inf delta`` for several ``psi0``, exact at level ``level``."""
+    fig, axes = new_figure(1, 1, width=6.4, height=3.8)
+    ax = axes[0][0]
+    summary = {"curves": {}}
+    for color, (label, name) in zip(COLORS, spec["curves"].items()):
+        phi = basic_limit_function(masks[name], spec["level"])
+        xs = [float(x) for x in phi.points(spec["level"])]
+        ys = [float(v) for v in phi.values]
+        ax.plot(xs, ys, color=color, label=f"psi0 = {label}")
+        summary["curves"][label] = {"max": format_rational(max(phi.values)), "min": format_rational(min(phi.values)),
+                                    "support_points": [format_rational(Fraction(phi.start, 3 ** spec["level"])),
+                                                       format_rational(Fraction(phi.stop - 1, 3 ** spec["level"]))]}
+    ax.set_xlim(-2.5, 2.5)
+    ax.legend(fontsize=7)
+    ax.set_title("basic limit functions of R_A")
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def _curves_panel(ax, polygon, closed, curves, masks, level):
+    plot_polygon(ax, polygon, closed)
+    for color, (label, name) in zip(COLORS, curves.items()):
+        pts = limit_curve(masks[name], polygon, level, closed)
+        ax.plot(pts[:, 0], pts[:, 1], color=color, label=label)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend(fontsize=6)
+
+
+def fig2(spec, masks, figures, summary_path):
+    """Alshammari Fig. 2: (a) ``R_A`` vs ``R_B``, (b) ``R_A`` vs ``R_D`` on one polygon."""
+    polygon = polygon_of(spec["polygon"], "polygon")
+    closed = bool(spec.get("closed", False))
+    fig, axes = new_figure(2, 1, width=9, height=4)
+    for ax, panel in zip(axes[0], spec["panels"]):
+        _curves_panel(ax, polygon, closed, panel["curves"], masks, spec["level"])
+        ax.set_title(panel["title"])
+    save_all(fig, figures)
+    write_json(summary_path, {"level": spec["level"], "polygon_is_a_choice": True})
+
+
+def fig3(spec, masks, figures, summary_path):
+    """Alshammari Fig. 3: Example 3 step data, nine samples on ``[0, 2]``, for both ``psi0``."""
+    xs = [Fraction(2 * i, spec["samples"] - 1) for i in range(spec["samples"])]
+    ys = [x if x < 1 else x + 1 for x in xs]
+    h = xs[1] - xs[0]
+    fig, axes = new_figure(1, 1)
+    ax = axes[0][0]
+    ax.plot([float(x) for x in xs], [float(y) for y in ys], "s:", color="black", markersize=4, markerfacecolor="none",
+            label="data")
+    summary = {"data": [format_rational(y) for y in ys], "curves": {}}
+    for color, (label, name) in zip(COLORS, spec["curves"].items()):
+        f = limit_values(masks[name], Sequence.from_values(ys), spec["level"])
+        px = [float(p * h) for p in f.points(spec["level"])]
+        py = [float(v) for v in f.values]
+        ax.plot(px, py, color=color, label=label)
+        diffs = [b - a for a, b in zip(f.values[:-1], f.values[1:])]
+        summary["curves"][label] = {"monotone": all(d >= 0 for d in diffs),
+                                    "overshoot_above_max": format_rational(max(f.values) - max(ys))}
+    ax.legend(fontsize=7)
+    ax.set_title("Example 3: discontinuous data")
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def fig4(spec, masks, figures, summary_path):
+    """Alshammari Fig. 4: one panel per ``psi0`` (labelled C^0..C^3), comparison, zoomed area."""
+    polygon = polygon_of(spec["polygon"], "polygon")
+    closed = bool(spec.get("closed", False))
+    fig, axes = new_figure(3, 2, width=10, height=6.4)
+    flat = [ax for row in axes for ax in row]
+    items = list(spec["curves"].items())
+    for ax, (color, (label, name)) in zip(flat, zip(COLORS, items)):
+        _curves_panel(ax, polygon, closed, {label: name}, masks, spec["level"])
+        ax.set_title(label)
+    _curves_panel(flat[4], polygon, closed, dict(items), masks, spec["level"])
+    flat[4].set_title("(e) comparison")
+    _curves_panel(flat[5], polygon, closed, dict(items), masks, spec["level"])
+    (x0, x1), (y0, y1) = spec["zoom"]["x"], spec["zoom"]["y"]
+    flat[5].set_xlim(float(Fraction(x0)), float(Fraction(x1)))
+    flat[5].set_ylim(float(Fraction(y0)), float(Fraction(y1)))
+    flat[5].set_title("(f) zoom")
+    save_all(fig, figures)
+    write_json(summary_path, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})
+
+
+def fig_shape(spec, masks, figures, summary_path):
+    """Figs. 5/6: limit curves and their ``order``-th derivative for tabulated data, with verdicts."""
+    xs = fractions_of(spec["x"], "x")
+    ys = fractions_of(spec["y"], "y")
+    order = spec["derivative"]
+    h = xs[1] - xs[0]
+    fig, axes = new_figure(2, 1, width=9, height=3.8)
+    axes[0][0].plot([float(x) for x in xs], [float(y) for y in ys], "s:", color="black", markersize=4,
+                    markerfacecolor="none", label="data")
+    summary = {"verdicts": {}, "derivative": order, "note": "limit values on the determined part of the data only"}
+    for color, (label, name) in zip(COLORS, spec["curves"].items()):
+        seq = Sequence.from_values(ys, 0)
+        f = limit_values(masks[name], seq, spec["level"])
+        d = limit_derivative(masks[name], seq, order, spec["level"])
+        scale = h**order
+        fx = [float(xs[0] + p * h) for p in f.points(spec["level"])]
+        dx = [float(xs[0] + p * h) for p in d.points(spec["level"])]
+        axes[0][0].plot(fx, [float(v) for v in f.values], color=color, label=label)
+        axes[0][1].plot(dx, [float(v / scale) for v in d.values], color=color, label=label)
+        if order == 1:
+            kept = all(b >= a for a, b in zip(f.values[:-1], f.values[1:])) and all(v >= 0 for v in d.values)
+        else:
+            kept = all(v >= 0 for v in d.values)
+        summary["verdicts"][label] = {"kept": kept, "min_derivative": format_rational(min(d.values) / scale)}
+    axes[0][0].legend(fontsize=6)
+    axes[0][0].set_title("limit curves")
+    axes[0][1].set_title(f"derivative of order {order}")
+    save_all(fig, figures)
+    write_json(summary_path, summary)
+
+
+def affine_vectors(build):
+    """``(constant, psi-coefficient)`` vectors of a mask affine in ``psi0`` (indices -5..5)."""
+    m0, m1 = build(Fraction(0)), build(Fraction(1))
+    const = [m0.symbol.coefficient(i) for i in range(-5, 6)]
+    slope = [m1.symbol.coefficient(i) - c for i, c in zip(range(-5, 6), const)]
+    return const, slope
+
+
+def table1(spec, masks, published, stem):
+    """Table 1: entries of ``R_A(psi0)`` as ``(c + s psi0)``, from rules (4) and symbol (8), vs printed."""
+    rc, rs = affine_vectors(alshammari_rules)
+    sc, ss = affine_vectors(alshammari_symbol)
+    pc = fractions_of(published["general_constant"], "table1.general_constant")
+    ps = fractions_of(published["general_psi"], "table1.general_psi")
+    rows = []
+    for i in range(11):
+        same = rc[i] == sc[i] == pc[i] and rs[i] == ss[i] == ps[i]
+        rows.append([i - 5, format_rational(pc[i]), format_rational(ps[i]), format_rational(rc[i]), format_rational(rs[i]),
+                     format_rational(sc[i]), format_rational(ss[i]), "match" if same else "MISMATCH"])
+    for key, psi in (("psi0", "0"), ("psi1", "1")):
+        printed = fractions_of(published[key], f"table1.{key}")
+        computed = list(alshammari_rules(psi).coefficients)
+        ok = printed == computed
+        note = "" if ok else f" ({len(printed)} entries printed, {len(computed)} computed)"
+        rows.append([f"psi0={psi}", " ".join(format_rational(v) for v in printed), "", " ".join(format_rational(v) for v in computed),
+                     "", "", "", ("match" if ok else "MISMATCH") + note])
+    write_table(stem, ["index", "printed const", "printed psi-coef", "rules (4) const", "rules (4) psi-coef",
+                       "symbol (8) const", "symbol (8) psi-coef", "verdict"], rows,
+                "Alshammari Table 1: mask entries c + s psi0 (index -5..5)")
+
+
+def table2(spec, variant_files, published, stem, fit_path):
+    """Table 2: every reading beside the published columns; orders; fit of the published column."""
+    variants = [json.loads(open(p, encoding="utf-8").read()) for p in variant_files]
+    pub_g1, pub_g2 = published["g1"], published["g2"]
+    pub_o1, pub_o2 = orders(pub_g1), orders(pub_g2)
+    rows = []
+    fits = {}
+    with mpmath.workdps(30):
+        for func, pub in (("g1", pub_g1), ("g2", pub_g2)):
+            logs = [mpmath.log10(mpmath.mpf(v) * mpmath.mpf(81) ** (i + 1)) for i, v in enumerate(pub)]
+            c = mpmath.mpf(10) ** (sum(logs) / len(logs))
+            fits[func] = {"C": mpmath.nstr(c, 4), "max_ratio_deviation": mpmath.nstr(
+                max(abs(mpmath.mpf(v) / (c * mpmath.mpf(81) ** -(i + 1)) - 1) for i, v in enumerate(pub)), 3)}
+        for var in variants:
+            o1 = orders([r["g1"] for r in var["rows"]])
+            o2 = orders([r["g2"] for r in var["rows"]])
+            for idx, r in enumerate(var["rows"]):
+                ratio1 = mpmath.nstr(mpmath.mpf(r["g1"]) / mpmath.mpf(pub_g1[idx]), 4)
+                ratio2 = mpmath.nstr(mpmath.mpf(r["g2"]) / mpmath.mpf(pub_g2[idx]), 4)
+                rows.append([var["name"], r["i0"], r["h"], r["psi0"], pub_g1[idx], r["g1"], ratio1, pub_o1[idx], o1[idx],
+                             pub_g2[idx], r["g2"], r["g2_digits"], ratio2, pub_o2[idx], o2[idx]])
+    write_table(stem, ["reading", "i0", "h", "psi0", "published g1", "computed g1", "ratio g1", "published order g1",
+                       "computed order g1", "published g2", "computed g2", "certified digits g2", "ratio g2",
+                       "published order g2", "computed order g2"], rows,
+                "Alshammari Table 2: max error on [0, 1/10] of the exact limit, every reading vs published")
+    write_json(fit_path, {"fit_published_to_C_81^-i0": fits,
+                          "readings": {v["name"]: {"orders_g1": orders([r["g1"] for r in v["rows"]]),
+                                                    "orders_g2": orders([r["g2"] for r in v["rows"]]),
+                                                    "variant": v["variant"]} for v in variants}})
+
+
+def table_theorem4(spec, published, stem, summary_path):
+    """Theorem 4 ranges: printed, exact ``L = 1``, ``L <= max_L`` (bisected), and the upper-bound side."""
+    rows = []
+    summary = {}
+    lo_scan, hi_scan = (parse_rational(v) for v in spec["scan"])
+    grid = spec["grid"]
+    pts = [lo_scan + (hi_scan - lo_scan) * i / grid for i in range(grid + 1)]
+    uppers = [smoothness_upper_bound(alshammari_rules(t), spec["product_length"])["upper_k"] for t in pts]
+    for item in published:
+        k = item["k"]
+        printed = [parse_rational(v) for v in item["printed"]]
+        l1 = contractivity_interval_l1(alshammari_rules, k)
+        wide = certified_interval(alshammari_rules, k, lo_scan, hi_scan, max_L=spec["max_L"], grid=grid,
+                                  tol=parse_rational(spec["tol"]))
+        allowed = [t for t, u in zip(pts, uppers) if u >= k]
+        outer = (min(allowed), max(allowed)) if allowed else None
+        rows.append([f"C^{k}", f"({format_rational(printed[0])}, {format_rational(printed[1])})",
+                     f"({format_rational(l1[0])}, {format_rational(l1[1])})" if l1 else "empty",
+                     "match" if l1 and list(l1) == printed else "MISMATCH",
+                     f"[{float(wide[0]):.4f}, {float(wide[1]):.4f}]" if wide else "none",
+                     f"[{float(outer[0]):.4f}, {float(outer[1]):.4f}]" if outer else "none"])
+        summary[str(k)] = {"l1": [format_rational(v) for v in l1] if l1 else None,
+                           "larger_L_inner": [format_rational(wide[0]), format_rational(wide[1])] if wide else None,
+                           "not_excluded_grid_range": [format_rational(outer[0]), format_rational(outer[1])] if outer else None}
+    write_table(stem, ["smoothness", "printed range", "exact L=1 range", "verdict",
+                       f"certified with L<={spec['max_L']} (grid+bisection)", "not excluded by spectral bound (grid)"],
+                rows, "Alshammari Theorem 4: ranges of psi0 for C^k")
+    write_json(summary_path, summary)
+
+
+def table_examples(spec, published, stem, summary_path):
+    """Examples 5 and 6: printed vs recomputed differences; what the data sample; Conditions M / A."""
+    rows = []
+    summary = {}
+    for ex in published:
+        ys = fractions_of(ex["y"], f"{ex['name']}.y")
+        xs = fractions_of(ex["x"], f"{ex['name']}.x")
+        order = ex["order"]
+        diff = ys
+        for _ in range(order):
+            diff = [b - a for a, b in zip(diff[:-1], diff[1:])]
+        printed = [str(v) for v in ex["printed_differences"]]
+        n = max(len(printed), len(diff))
+        for i in range(n):
+            p = printed[i] if i < len(printed) else "(none)"
+            c = f"{float(diff[i]):.4g}" if i < len(diff) else "(none)"
+            ok = i < len(diff) and i < len(printed) and abs(float(diff[i]) - float(Fraction(p))) <= 0.5 * 10 ** (
+                -len(p.split(".")[1]) if "." in p else 0) + 1e-12
+            rows.append([ex["name"], i, p, c, "match" if ok else "MISMATCH"])
+        with mpmath.workdps(30):
+            f = {"logistic": lambda x: 1 / (1 + mpmath.exp(-x)), "exp_sq": lambda x: mpmath.exp((x - 2) ** 2)}[ex["candidate"]]
+            dev = [abs(float(y) - float(f(mpmath.mpf(x.numerator) / x.denominator))) for x, y in zip(xs, ys)]
+        summary[ex["name"]] = {"candidate": ex["candidate"], "max_abs_deviation": round(max(dev), 6),
+                               "deviations": [round(d, 4) for d in dev],
+                               "printed_count": len(printed), "recomputed_count": len(diff)}
+    write_table(stem, ["example", "index", "printed difference", "recomputed from printed data", "verdict"], rows,
+                "Alshammari Examples 5 and 6: differences of the printed data")
+    write_json(summary_path, summary)

@@ -1,0 +1,265 @@
+"""The claims ledger: every checkable published number or statement, recomputed.
+
+Each entry of ``config/claims.yaml`` has ``id`` (``<paper>:<location>:<item>``), ``location``
+(where in the paper), ``quantity``, ``published`` (as printed), ``kind`` (how to compute) and the
+kind's arguments.  :func:`evaluate_claims` returns rows with columns
+:data:`LEDGER_COLUMNS`; ``computed`` is always filled, ``verdict`` is ``match``,
+``mismatch`` or ``unverifiable``.  A mismatch is a finding, not a failure.
+
+Kinds (see :data:`KINDS`): ``coefficients``, ``property``, ``masks_equal``, ``smoothness``,
+``interval_l1``, ``bell_difference_masks``, ``theorem1_constant``, ``formulas_equal``,
+``support``, ``reproduction_degree``, ``result_value``, ``random_theorem``,
+``table2_orders``, ``table2_values``, ``shape_kept``.
+"""
+
+from __future__ import annotations
+
+import json
+from fractions import Fraction
+from pathlib import Path
+
+from ..errors import SubdivError
+from ..families import alshammari_rules, bspline, bspline_explicit_as_printed
+from ..limit import support_of_basic_limit_function
+from ..polynomials import limit_of_polynomial, reproduction_degree
+from ..rational import format_rational, parse_rational
+from ..shape import differences_keep_sign
+from ..smoothness import certify_smoothness, contractivity_interval_l1, smoothness_upper_bound
+from .config import ConfigError
+
+__all__ = ["LEDGER_COLUMNS", "KINDS", "evaluate_claims", "check_claim_ids"]
+
+LEDGER_COLUMNS = ["id", "paper", "location", "quantity", "published", "computed", "verdict", "note"]
+
+
+def _fmt_list(values) -> str:
+    return "[" + ", ".join(format_rational(v) if isinstance(v, Fraction) else str(v) for v in values) + "]"
+
+
+def _verdict(ok: bool | None) -> str:
+    return "unverifiable" if ok is None else ("match" if ok else "mismatch")
+
+
+def _mask(ctx, name, claim):
+    if name not in ctx["masks"]:
+        raise ConfigError(f"config/claims.yaml: {claim['id']}: mask {name!r} is not defined in config/masks.yaml")
+    return ctx["masks"][name]
+
+
+def k_coefficients(claim, ctx):
+    mask = _mask(ctx, claim["mask"], claim)
+    if claim.get("divided_difference"):
+        mask = mask.divided_difference_mask(claim["divided_difference"])
+    computed = list(mask.coefficients)
+    printed = [parse_rational(v, what=f"{claim['id']} published") for v in claim["published"]]
+    diff = [i for i in range(max(len(printed), len(computed)))
+            if i >= len(printed) or i >= len(computed) or printed[i] != computed[i]]
+    note = "" if not diff else f"differs at positions {diff}"
+    return _fmt_list(computed), printed == computed, note
+
+
+PROPERTIES = {
+    "satisfies_sum_rules": lambda m: m.satisfies_sum_rules(),
+    "bell_shaped": lambda m: m.is_bell_shaped(),
+    "symmetric": lambda m: m.is_symmetric(),
+    "positive": lambda m: m.is_positive(),
+    "interpolatory": lambda m: m.is_interpolatory(),
+    "difference_mask_nonnegative": lambda m: m.factor_power() >= 1 and m.difference_mask(1).is_nonnegative(),
+    "d1_bell_shaped": lambda m: m.factor_power() >= 1 and m.divided_difference_mask(1).is_bell_shaped(),
+    "d1_satisfies_sum_rules": lambda m: m.factor_power() >= 1 and m.divided_difference_mask(1).satisfies_sum_rules(),
+}
+
+
+def k_property(claim, ctx):
+    prop = claim["property"]
+    if prop not in PROPERTIES:
+        raise ConfigError(f"config/claims.yaml: {claim['id']}: property {prop!r} unknown; known: {', '.join(PROPERTIES)}")
+    values = [PROPERTIES[prop](_mask(ctx, name, claim)) for name in claim["masks"]]
+    computed = all(values) if len(values) > 1 else values[0]
+    return str(computed).lower(), computed == bool(claim["published"]), (
+        "" if len(values) == 1 else "per mask: " + ", ".join(f"{n}={str(v).lower()}" for n, v in zip(claim["masks"], values)))
+
+
+def k_masks_equal(claim, ctx):
+    a, b = _mask(ctx, claim["a"], claim), _mask(ctx, claim["b"], claim)
+    if claim.get("up_to_shift"):
+        same = a.coefficients == b.coefficients and a.arity == b.arity
+    else:
+        same = a == b
+    note = "" if same else f"{claim['a']} = {_fmt_list(a.coefficients)}; {claim['b']} = {_fmt_list(b.coefficients)}"
+    return str(same).lower(), same == bool(claim["published"]), note
+
+
+def k_smoothness(claim, ctx):
+    mask = _mask(ctx, claim["mask"], claim)
+    cert = certify_smoothness(mask, ctx["max_L"])
+    upper = smoothness_upper_bound(mask)
+    k = int(claim["published"])
+    computed = f"certified C^{cert.certified_k} (L={cert.L}); not C^{upper['upper_k'] + 1}"
+    if cert.certified_k >= k:
+        ok = True
+    elif upper["upper_k"] < k:
+        ok = False
+    else:
+        ok = None
+    return computed, ok, upper["reason"]
+
+
+def k_interval_l1(claim, ctx):
+    family = {"alshammari": alshammari_rules}[claim["family"]]
+    interval = contractivity_interval_l1(family, int(claim["k"]))
+    printed = [parse_rational(v) for v in claim["published"]]
+    computed = "empty" if interval is None else f"({format_rational(interval[0])}, {format_rational(interval[1])})"
+    return computed, interval is not None and list(interval) == printed, "exact L = 1 contractivity interval"
+
+
+def k_bell_difference_masks(claim, ctx):
+    mask = _mask(ctx, claim["mask"], claim)
+    orders = claim["orders"]
+    flags = []
+    for order in orders:
+        flags.append(mask.factor_power() >= order and mask.divided_difference_mask(order).is_bell_shaped())
+    computed = ", ".join(f"d^{o}: {'bell' if f else 'not bell'}" for o, f in zip(orders, flags))
+    return computed, all(flags) == bool(claim["published"]), ""
+
+
+def k_theorem1_constant(claim, ctx):
+    values = []
+    for psi_text in claim["psi_values"]:
+        psi = parse_rational(psi_text)
+        f2 = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])
+        values.append((psi, f2[0] / 2))
+    printed_ok = all(c == psi / 81 for psi, c in values)
+    slope = {c / psi for psi, c in values if psi != 0}
+    computed = "; ".join(f"psi0={format_rational(p)}: C={format_rational(c)}" for p, c in values)
+    note = f"C/psi0 = {', '.join(format_rational(s) for s in sorted(slope))} for every psi0 (paper: 1/81)"
+    return computed, printed_ok, note
+
+
+def k_formulas_equal(claim, ctx):
+    diffs = [n for n in range(1, int(claim["max_N"]) + 1) if bspline(n) != bspline_explicit_as_printed(n)]
+    computed = "equal for all N" if not diffs else f"differ for N in {diffs}"
+    return computed, (not diffs) == bool(claim["published"]), "(2.17) lower limit should be ceil(alpha/2)" if diffs else ""
+
+
+def k_support(claim, ctx):
+    lo, hi = support_of_basic_limit_function(_mask(ctx, claim["mask"], claim))
+    printed = [parse_rational(v) for v in claim["published"]]
+    return f"[{format_rational(lo)}, {format_rational(hi)}]", [lo, hi] == printed, ""
+
+
+def k_reproduction_degree(claim, ctx):
+    degs = [reproduction_degree(_mask(ctx, n, claim)) for n in claim["masks"]]
+    ok = all(d == int(claim["published"]) for d in degs)
+    return ", ".join(f"{n}: {d}" for n, d in zip(claim["masks"], degs)), ok, ""
+
+
+def _dig(obj, path):
+    for key in path:
+        obj = obj[key]
+    return obj
+
+
+def k_result_value(claim, ctx):
+    """Compare values read from a results JSON written by a figure/table job in this run."""
+    data = json.loads(Path(ctx["results"][claim["result"]]).read_text(encoding="utf-8"))
+    if claim["compare"] == "less":
+        a, b = _dig(data, claim["left"]), _dig(data, claim["right"])
+        ok = a < b
+        return f"{a} < {b}: {str(ok).lower()}", ok == bool(claim["published"]), claim.get("note", "")
+    value = _dig(data, claim["path"])
+    return json.dumps(value, sort_keys=True), value == claim["published"], claim.get("note", "")
+
+
+def k_random_theorem(claim, ctx):
+    from .theorems import test_theorem
+
+    res = test_theorem(int(claim["theorem"]), masks=int(claim.get("masks", 40)), seed=int(claim.get("seed", 2014)))
+    holds = res["counterexamples"] == 0
+    computed = f"{res['counterexamples']} counterexamples in {res['cases']} cases over {res['masks_tested']} masks"
+    note = "" if holds else f"counterexample: mask {res['first']['mask']}, data {res['first']['data']}, violation at {res['first']['violation']}"
+    return computed, holds == bool(claim["published"]), note
+
+
+def k_table2_orders(claim, ctx):
+    data = json.loads(Path(ctx["results"]["alshammari2025_table2_fit"]).read_text(encoding="utf-8"))
+    func = claim["function"]
+    printed = [str(v) for v in claim["published"]]
+    matches = []
+    summary = []
+    for name, reading in sorted(data["readings"].items()):
+        got = reading[f"orders_{func}"][1:]
+        rounded = [f"{float(v):.1f}" if v not in ("inf", "nan") else v for v in got]
+        summary.append(f"{name}: {' '.join(rounded)}")
+        if rounded == printed:
+            matches.append(name)
+    note = ("readings reproducing the printed orders: " + ", ".join(matches)) if matches else "no reading reproduces the printed orders"
+    return "; ".join(summary), bool(matches), note
+
+
+def k_table2_values(claim, ctx):
+    data = json.loads(Path(ctx["results"]["alshammari2025_table2_fit"]).read_text(encoding="utf-8"))
+    fit = data["fit_published_to_C_81^-i0"][claim["function"]]
+    return (f"no reading matches at the printed digits (see table2); published column = C 81^-i0 with C = {fit['C']} "
+            f"(max deviation {fit['max_ratio_deviation']})"), False, "values depend on the reading; orders are the robust claim"
+
+
+def k_shape_kept(claim, ctx):
+    mask = _mask(ctx, claim["mask"], claim)
+    data = [parse_rational(v) for v in claim["data"]]
+    res = differences_keep_sign(mask, data, int(claim["order"]), int(claim["steps"]))
+    return f"kept={str(res['kept']).lower()}; first violation {res['first_violation']}", res["kept"] == bool(claim["published"]), ""
+
+
+KINDS = {
+    "coefficients": k_coefficients,
+    "property": k_property,
+    "masks_equal": k_masks_equal,
+    "smoothness": k_smoothness,
+    "interval_l1": k_interval_l1,
+    "bell_difference_masks": k_bell_difference_masks,
+    "theorem1_constant": k_theorem1_constant,
+    "formulas_equal": k_formulas_equal,
+    "support": k_support,
+    "reproduction_degree": k_reproduction_degree,
+    "result_value": k_result_value,
+    "random_theorem": k_random_theorem,
+    "table2_orders": k_table2_orders,
+    "table2_values": k_table2_values,
+    "shape_kept": k_shape_kept,
+}
+
+
+def check_claim_ids(claims: list[dict], source="config/claims.yaml") -> None:
+    """Refuse duplicate ids, malformed ids and unknown kinds before any computation."""
+    seen = set()
+    for i, claim in enumerate(claims):
+        cid = claim.get("id")
+        if not isinstance(cid, str) or cid.count(":") != 2 or cid.split(":")[0] not in ("pitolli2014", "alshammari2025"):
+            raise ConfigError(f"{source}: claims[{i}].id: {cid!r}: must be '<paper>:<location>:<item>' with paper pitolli2014 or alshammari2025")
+        if cid in seen:
+            raise ConfigError(f"{source}: claims[{i}].id: {cid!r}: duplicate claim id")
+        seen.add(cid)
+        if claim.get("kind") not in KINDS:
+            raise ConfigError(f"{source}: claims[{i}].kind: {claim.get('kind')!r}: unknown; known: {', '.join(sorted(KINDS))}")
+
+
+def evaluate_claims(claims: list[dict], ctx: dict, progress=None) -> list[list]:
+    """Compute every claim; rows in :data:`LEDGER_COLUMNS` order, sorted by id."""
+    check_claim_ids(claims)
+    rows = []
+    for i, claim in enumerate(claims):
+        if progress:
+            progress(i, len(claims), claim["id"])
+        try:
+            computed, ok, note = KINDS[claim["kind"]](claim, ctx)
+        except ConfigError:
+            raise
+        except SubdivError as err:
+            computed, ok, note = f"not computable: {err}", None, ""
+        note = "; ".join(x for x in (note, claim.get("note", "")) if x)
+        published = claim["published"]
+        pub = _fmt_list(published) if isinstance(published, list) else str(published).lower() if isinstance(published, bool) else str(published)
+        rows.append([claim["id"], claim["id"].split(":")[0], claim["location"], claim["quantity"], pub, computed,
+                     _verdict(ok), note])
+    return sorted(rows, key=lambda r: r[0])

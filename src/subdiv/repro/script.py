@@ -1,0 +1,50 @@
+"""Glue for ``workflow/scripts/*.py``: logging, progress, one-line errors, no partial outputs.
+
+- :func:`run_job` -- call ``body(log)`` inside a Snakemake ``script:`` job; ``log(msg)`` writes a
+  timestamp-free progress line to the rule's log file and to stderr.  A user error
+  (:class:`~subdiv.errors.SubdivError`) becomes one line ``error: ...`` and exit status 1, and
+  every output already written by the job is removed.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from ..errors import SubdivError
+
+__all__ = ["run_job"]
+
+
+def run_job(snakemake, body) -> None:
+    """Run a workflow job body with logging and clean failure."""
+    log_path = Path(snakemake.log[0]) if snakemake.log else None
+    if log_path:
+        log_path.parent.mkdir(parents=True, exist_ok=True)
+    fh = open(log_path, "w", encoding="utf-8") if log_path else None
+    start = time.monotonic()
+    rule = getattr(snakemake, "rule", "job")
+
+    def log(msg: str) -> None:
+        line = f"[{rule}] {msg}"
+        if fh:
+            fh.write(line + "\n")
+            fh.flush()
+        if time.monotonic() - start > 2:
+            print(line, file=sys.stderr, flush=True)
+
+    try:
+        body(log)
+        log(f"done in {time.monotonic() - start:.1f} s")
+    except SubdivError as err:
+        message = f"error: {err}"
+        if fh:
+            fh.write(message + "\n")
+        print(message, file=sys.stderr)
+        for out in snakemake.output:
+            Path(out).unlink(missing_ok=True)
+        sys.exit(1)
+    finally:
+        if fh:
+            fh.close()

@@ -1,0 +1,170 @@
+"""Alshammari et al. (2025) Table 2 in certified high precision.
+
+- :func:`table2_errors` -- errors ``max |R_A^inf g^0 - g|`` on ``[0, 1/10]`` for ``g1 = x^4`` and
+  ``g2 = x^4 cos x`` sampled at spacing ``h``, for one reading (variant) of the paper and
+  ``i0 = 1..7``.  The limit is evaluated *exactly* at the level-``i0 + k`` points of the
+  interval: ``f(x_j) = sum_n (R_A^k g^0)_n phi(j - n)`` with ``phi`` at the integers exact.
+  The data extend 5 coarse points beyond the interval, so no boundary effect enters it.
+- :func:`certified_digits` -- how many significant digits two evaluations share.
+
+Arithmetic: ``g1`` data are integers times ``h^4`` and the whole computation is exact
+(Python integers, :func:`subdiv.refine.refine_integer`).  ``g2`` data are computed in mpmath,
+rounded once to big-integer fixed point with ``bits`` fractional bits, and refined exactly;
+the run is repeated with ``extra_dps`` more digits and only the digits that agree are kept.
+
+Readings (``variant``):
+
+``psi_rule``  ``"example1"``: ``psi0 = tau 3^-i0`` (Example 1 text); ``"eq5"``: ``psi0 = tau 3^(-2 i0)``
+              (eq. (5)); ``"fixed"``: ``psi0 = value``.
+``grid``      ``"absolute"``: ``h = 3^-i0``; ``"relative"``: ``h = 3^-i0 / 10`` (the interval
+              ``[0, 1/10]`` cut into ``3^i0`` pieces).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+
+from ..errors import SubdivError
+from ..families import alshammari_rules
+from ..limit import basic_limit_at_integers
+from ..rational import parse_rational
+from ..refine import Sequence, convolve, refine_integer
+
+__all__ = ["variant_psi", "variant_h", "table2_errors", "certified_digits", "orders"]
+
+MARGIN = 5
+INTERVAL = Fraction(1, 10)
+
+
+def variant_psi(variant: dict, i0: int) -> Fraction:
+    """``psi0`` of a reading at density ``3^-i0``."""
+    rule = variant["psi_rule"]
+    tau = parse_rational(variant.get("tau", "1"), what="tau")
+    if rule == "example1":
+        return tau / 3**i0
+    if rule == "eq5":
+        return tau / 9**i0
+    if rule == "fixed":
+        return parse_rational(variant["value"], what="value")
+    raise SubdivError(f"table2 variant {variant.get('name')!r}: psi_rule {rule!r} is not example1, eq5 or fixed")
+
+
+def variant_h(variant: dict, i0: int) -> Fraction:
+    """Grid spacing of a reading."""
+    grid = variant["grid"]
+    if grid == "absolute":
+        return Fraction(1, 3**i0)
+    if grid == "relative":
+        return Fraction(1, 10 * 3**i0)
+    raise SubdivError(f"table2 variant {variant.get('name')!r}: grid {grid!r} is not absolute or relative")
+
+
+def _phi_integers(mask):
+    phi = basic_limit_at_integers(mask)
+    den = 1
+    for v in phi.values:
+        den = den * v.denominator // math.gcd(den, v.denominator)
+    return Sequence(np.array([int(v * den) for v in phi.values], dtype=object), phi.start), den
+
+
+def _window(h: Fraction, k: int):
+    n_hi = math.ceil(INTERVAL / h)
+    j_hi = math.floor(INTERVAL * 3**k / h)
+    return -MARGIN, n_hi + MARGIN, 0, j_hi
+
+
+def _limit_ints(mask, ints: list[int], n_lo: int, k: int, j_lo: int, j_hi: int):
+    refined, den = refine_integer(mask, Sequence(np.array(ints, dtype=object), n_lo), k)
+    phi, phi_den = _phi_integers(mask)
+    f = convolve(refined, phi, mode="valid")
+    if f.start > j_lo or f.stop - 1 < j_hi:
+        raise SubdivError("table2: evaluation window leaves the determined region (increase MARGIN)")
+    vals = f.values[j_lo - f.start : j_hi - f.start + 1]
+    return vals, den**k * phi_den
+
+
+def error_g1(mask, h: Fraction, k: int) -> Fraction:
+    """Exact ``max_j |f(x_j) - x_j^4|`` over the level-``k`` points of ``[0, 1/10]``."""
+    n_lo, n_hi, j_lo, j_hi = _window(h, k)
+    vals, scale = _limit_ints(mask, [n**4 for n in range(n_lo, n_hi + 1)], n_lo, k, j_lo, j_hi)
+    p = 3 ** (4 * k)
+    worst = max(abs(int(F) * p - j**4 * scale) for j, F in zip(range(j_lo, j_hi + 1), vals))
+    return Fraction(worst, scale * p) * h**4
+
+
+def error_g2(mask, h: Fraction, k: int, dps: int):
+    """``max_j |f(x_j) - x_j^4 cos x_j|`` at ``dps`` digits (big-integer fixed point)."""
+    n_lo, n_hi, j_lo, j_hi = _window(h, k)
+    bits = int(dps * 3.33) + 40
+    with mpmath.workdps(dps + 10):
+        hm = mpmath.mpf(h.numerator) / h.denominator
+        two = mpmath.mpf(2) ** bits
+        ints = [int(mpmath.nint((n * hm) ** 4 * mpmath.cos(n * hm) * two)) for n in range(n_lo, n_hi + 1)]
+        vals, scale = _limit_ints(mask, ints, n_lo, k, j_lo, j_hi)
+        denom = two * scale
+        step = hm / 3**k
+        worst = mpmath.mpf(0)
+        for j, F in zip(range(j_lo, j_hi + 1), vals):
+            x = j * step
+            err = abs(mpmath.mpf(int(F)) / denom - x**4 * mpmath.cos(x))
+            if err > worst:
+                worst = err
+        return +worst
+
+
+def certified_digits(a, b, max_digits: int) -> int:
+    """Number of leading significant digits on which ``a`` and ``b`` agree (``<= max_digits``).
+
+    Examples
+    --------
+    >>> certified_digits(mpmath.mpf("1.23456"), mpmath.mpf("1.23457"), 10)
+    5
+    """
+    for n in range(max_digits, 0, -1):
+        if mpmath.nstr(a, n, min_fixed=1, max_fixed=0) == mpmath.nstr(b, n, min_fixed=1, max_fixed=0):
+            return n
+    return 0
+
+
+def table2_errors(variant: dict, *, i0_values, k: int, dps: int, extra_dps: int, min_digits: int, report_digits: int):
+    """Rows ``{i0, h, psi0, g1, g2, g1_digits, g2_digits}`` of one reading (values as digit strings).
+
+    Raises :class:`SubdivError` if fewer than ``min_digits`` digits of a ``g2`` value survive the
+    comparison with the ``dps + extra_dps`` recomputation.
+    """
+    rows = []
+    for i0 in i0_values:
+        h = variant_h(variant, i0)
+        psi = variant_psi(variant, i0)
+        mask = alshammari_rules(psi)
+        e1 = error_g1(mask, h, k)
+        with mpmath.workdps(dps + extra_dps + 10):
+            e1_mp = mpmath.mpf(e1.numerator) / e1.denominator
+            e1_str = mpmath.nstr(e1_mp, report_digits, min_fixed=1, max_fixed=0)
+        lo = error_g2(mask, h, k, dps)
+        hi = error_g2(mask, h, k, dps + extra_dps)
+        digits = certified_digits(lo, hi, dps)
+        if digits < min_digits:
+            raise SubdivError(
+                f"table2 variant {variant['name']!r}, i0={i0}: only {digits} digits of the g2 error are certified "
+                f"(need {min_digits}); raise precision.dps"
+            )
+        with mpmath.workdps(dps + extra_dps):
+            e2_str = mpmath.nstr(hi, min(report_digits, digits), min_fixed=1, max_fixed=0)
+        rows.append({"i0": i0, "h": str(h), "psi0": str(psi), "g1": e1_str, "g1_exact": f"{e1.numerator}/{e1.denominator}",
+                     "g2": e2_str, "g2_digits": digits})
+    return rows
+
+
+def orders(values: list[str]) -> list[str]:
+    """``log_3(e_i / e_(i+1))`` of consecutive digit strings (``"-"`` for the first)."""
+    out = ["-"]
+    with mpmath.workdps(30):
+        for a, b in zip(values[:-1], values[1:]):
+            ea, eb = mpmath.mpf(a), mpmath.mpf(b)
+            out.append("inf" if eb == 0 else mpmath.nstr(mpmath.log(ea / eb, 3), 4, min_fixed=-1, max_fixed=3) if ea > 0 else "nan")
+    return out

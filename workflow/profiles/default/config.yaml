@@ -1,0 +1,4 @@
+# Local defaults, picked up automatically by `snakemake all`.
+cores: all
+show-failed-logs: true
+printshellcmds: true

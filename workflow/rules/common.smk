@@ -1,0 +1,79 @@
+# Helpers shared by all rules: configuration files, mask lists, target lists.
+import sys
+
+from subdiv.repro.artifacts import FIGURES, PUBLISHED, TABLES, TABLES_WITH_JSON, masks_used, spec_for
+from subdiv.repro.config import ConfigError, load_yaml, validate_schema
+
+
+def _load_or_exit(path, schema):
+    try:
+        data = load_yaml(path)
+        validate_schema(data, schema, path)
+        return data
+    except ConfigError as err:
+        sys.exit(f"error: {err}")
+
+
+MASKS_CONFIG = _load_or_exit("config/masks.yaml", "config/schemas/masks.schema.yaml")
+CLAIMS_CONFIG = _load_or_exit("config/claims.yaml", "config/schemas/claims.schema.yaml")
+MASK_NAMES = sorted(MASKS_CONFIG["masks"])
+PAPERS = list(config["papers"])
+FORMATS = list(config["formats"])
+
+
+def _check_references():
+    from subdiv.repro.claims import check_claim_ids
+
+    try:
+        check_claim_ids(CLAIMS_CONFIG["claims"])
+    except ConfigError as err:
+        sys.exit(f"error: {err}")
+    known = set(MASK_NAMES)
+    for paper in PAPERS:
+        for artifact in FIGURES[paper] + TABLES[paper]:
+            spec = spec_for(config, paper, artifact)
+            for key in ("masks",):
+                for name in spec.get(key, []) if isinstance(spec.get(key), list) else []:
+                    if name not in known:
+                        sys.exit(f"error: config/config.yaml: {paper}.{artifact}.{key}: {name!r}: no such mask in config/masks.yaml")
+            for curve in spec.get("curves", []) if isinstance(spec.get("curves"), list) else []:
+                if curve.get("mask") not in known:
+                    sys.exit(f"error: config/config.yaml: {paper}.{artifact}.curves: {curve.get('mask')!r}: no such mask in config/masks.yaml")
+            if isinstance(spec.get("curves"), dict):
+                for label, name in spec["curves"].items():
+                    if name not in known:
+                        sys.exit(f"error: config/config.yaml: {paper}.{artifact}.curves.{label}: {name!r}: no such mask in config/masks.yaml")
+
+
+_check_references()
+
+
+def mask_json(name):
+    return f"results/masks/{name}.json"
+
+
+def artifact_masks(paper, artifact):
+    spec = spec_for(config, paper, artifact)
+    published = CLAIMS_CONFIG["tables"].get(PUBLISHED.get((paper, artifact), ""), None)
+    return [mask_json(n) for n in masks_used(spec, set(MASK_NAMES), published)]
+
+
+def figure_targets(paper):
+    return [f"results/{paper}/{fig}.{ext}" for fig in FIGURES[paper] for ext in FORMATS + ["json"]]
+
+
+def table_targets(paper):
+    out = [f"results/{paper}/{t}.{ext}" for t in TABLES[paper] for ext in ("csv", "md", "tex")]
+    out += [f"results/{paper}/{t}.json" for (p, t) in sorted(TABLES_WITH_JSON) if p == paper]
+    if paper == "alshammari2025":
+        out += [f"results/alshammari2025/table2.{ext}" for ext in ("csv", "md", "tex")]
+        out += ["results/alshammari2025/table2_fit.json"]
+    return out
+
+
+def all_targets():
+    out = []
+    for paper in PAPERS:
+        out += figure_targets(paper) + table_targets(paper)
+    out += ["results/claims.csv", "results/errata.md", "results/provenance.json", "results/report.html"]
+    return out

@@ -1,0 +1,40 @@
+# Pitolli (2014): figures 1-6 and tables (see subdiv.repro.pitolli).
+
+
+rule pitolli_figure:
+    input:
+        masks=lambda wildcards: artifact_masks("pitolli2014", wildcards.fig),
+    output:
+        pdf=report("results/pitolli2014/{fig}.pdf", category="Pitolli 2014", caption="../report/figure.rst"),
+        png="results/pitolli2014/{fig}.png",
+        json="results/pitolli2014/{fig}.json",
+    params:
+        paper="pitolli2014",
+        spec=lambda wildcards: spec_for(config, "pitolli2014", wildcards.fig),
+        max_L=config["max_L"],
+    wildcard_constraints:
+        fig="fig[1-6]",
+    log:
+        "logs/pitolli2014/{fig}.log",
+    script:
+        "../scripts/run_artifact.py"
+
+
+rule pitolli_table:
+    input:
+        masks=lambda wildcards: artifact_masks("pitolli2014", wildcards.table),
+    output:
+        csv=report("results/pitolli2014/{table}.csv", category="Pitolli 2014", caption="../report/table.rst"),
+        md="results/pitolli2014/{table}.md",
+        tex="results/pitolli2014/{table}.tex",
+    params:
+        paper="pitolli2014",
+        spec=lambda wildcards: spec_for(config, "pitolli2014", wildcards.table),
+        published=lambda wildcards: CLAIMS_CONFIG["tables"].get(PUBLISHED.get(("pitolli2014", wildcards.table), ""), None),
+        max_L=config["max_L"],
+    wildcard_constraints:
+        table="table[A-Za-z0-9_]*",
+    log:
+        "logs/pitolli2014/{table}.log",
+    script:
+        "../scripts/run_artifact.py"
