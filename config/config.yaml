@@ -117,7 +117,7 @@ alshammari2025:
       - {name: example1_relative, psi_rule: example1, tau: "1", grid: relative}
       - {name: eq5_absolute, psi_rule: eq5, tau: "1", grid: absolute}
       - {name: eq5_relative, psi_rule: eq5, tau: "1", grid: relative}
-      - {name: rd_psi0_zero_relative, psi_rule: fixed, value: "0", grid: relative}
+      - {name: rd_psi0_zero_relative, psi_rule: fixed, value: "0", grid: relative, reference: true}
   table_theorem4: {scan: ["-3", "5"], grid: 64, max_L: 4, tol: "1/256", product_length: 3}
   table_properties:
     masks: [ra_0, ra_1, ra_m1o5, ra_2o7, ra_3o7, ra_4o7, ra_5o7, ra_6o7, rd_4pt, rb_sect5, rb_remark1]

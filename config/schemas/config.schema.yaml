@@ -76,3 +76,4 @@ properties:
                 tau: {type: string}
                 value: {type: string}
                 grid: {enum: [absolute, relative]}
+                reference: {type: boolean}

@@ -239,20 +239,31 @@ def table_theorem4(spec, published, stem, summary_path):
         l1 = contractivity_interval_l1(alshammari_rules, k)
         wide = certified_interval(alshammari_rules, k, lo_scan, hi_scan, max_L=spec["max_L"], grid=grid,
                                   tol=parse_rational(spec["tol"]))
-        allowed = [t for t, u in zip(pts, uppers) if u >= k]
-        outer = (min(allowed), max(allowed)) if allowed else None
+        allowed_idx = [i for i, u in enumerate(uppers) if u >= k]
+        outer = None
+        if allowed_idx:
+            i_lo, i_hi = allowed_idx[0], allowed_idx[-1]
+            outer = (pts[i_lo - 1] if i_lo > 0 else None, pts[i_hi + 1] if i_hi < grid else None)
         rows.append([f"C^{k}", f"({format_rational(printed[0])}, {format_rational(printed[1])})",
                      f"({format_rational(l1[0])}, {format_rational(l1[1])})" if l1 else "empty",
                      "match" if l1 and list(l1) == printed else "MISMATCH",
                      f"[{float(wide[0]):.4f}, {float(wide[1]):.4f}]" if wide else "none",
-                     f"[{float(outer[0]):.4f}, {float(outer[1]):.4f}]" if outer else "none"])
+                     _open_bracket(outer)])
         summary[str(k)] = {"l1": [format_rational(v) for v in l1] if l1 else None,
                            "larger_L_inner": [format_rational(wide[0]), format_rational(wide[1])] if wide else None,
-                           "not_excluded_grid_range": [format_rational(outer[0]), format_rational(outer[1])] if outer else None}
+                           "not_excluded_within": [None if v is None else format_rational(v) for v in outer] if outer else None}
     write_table(stem, ["smoothness", "printed range", "exact L=1 range", "verdict",
-                       f"certified with L<={spec['max_L']} (grid+bisection)", "not excluded by spectral bound (grid)"],
+                       f"certified with L<={spec['max_L']} (grid+bisection)", "true range lies (spectral bound, grid)"],
                 rows, "Alshammari Theorem 4: ranges of psi0 for C^k")
     write_json(summary_path, summary)
+
+
+def _open_bracket(outer) -> str:
+    if outer is None:
+        return "excluded everywhere on the grid"
+    lo = "-inf" if outer[0] is None else f"{float(outer[0]):.4f}"
+    hi = "+inf" if outer[1] is None else f"{float(outer[1]):.4f}"
+    return f"within ({lo}, {hi}): excluded at both ends"
 
 
 def table_examples(spec, published, stem, summary_path):

@@ -166,9 +166,9 @@ def k_result_value(claim, ctx):
     if claim["compare"] == "less":
         a, b = _dig(data, claim["left"]), _dig(data, claim["right"])
         ok = a < b
-        return f"{a} < {b}: {str(ok).lower()}", ok == bool(claim["published"]), claim.get("note", "")
+        return f"{a} < {b}: {str(ok).lower()}", ok == bool(claim["published"]), ""
     value = _dig(data, claim["path"])
-    return json.dumps(value, sort_keys=True), value == claim["published"], claim.get("note", "")
+    return json.dumps(value, sort_keys=True), value == claim["published"], ""
 
 
 def k_random_theorem(claim, ctx):
@@ -190,8 +190,9 @@ def k_table2_orders(claim, ctx):
     for name, reading in sorted(data["readings"].items()):
         got = reading[f"orders_{func}"][1:]
         rounded = [f"{float(v):.1f}" if v not in ("inf", "nan") else v for v in got]
-        summary.append(f"{name}: {' '.join(rounded)}")
-        if rounded == printed:
+        reference = reading["variant"].get("reference", False)
+        summary.append(f"{name}{' (reference, not a reading)' if reference else ''}: {' '.join(rounded)}")
+        if rounded == printed and not reference:
             matches.append(name)
     note = ("readings reproducing the printed orders: " + ", ".join(matches)) if matches else "no reading reproduces the printed orders"
     return "; ".join(summary), bool(matches), note

@@ -45,13 +45,14 @@ def fig1(spec, masks, figures, summary_path):
     summary = {"data": [format_rational(v) for v in data], "steps": steps, "schemes": {}}
     for ax, name in zip(axes[0], spec["masks"]):
         mask = masks[name]
-        seq = refine(mask, Sequence.from_values(data), steps, boundary="full")
-        xs = [float(p) for p in seq.points(steps)]
+        seq = refine(mask, Sequence.from_values(data), steps)
+        tau = mask.moment_centre()  # lam^k_alpha sits at alpha/3^k - tau (centre of phi)
+        xs = [float(p - tau) for p in seq.points(steps)]
         ys = [float(v) for v in seq.values]
         ax.plot(xs, ys, ".", color="black", markersize=2)
         ax.plot(range(len(data)), [float(v) for v in data], "o-", color="red", linewidth=0.6, markersize=3.5,
                 markerfacecolor="none")
-        keep = differences_keep_sign(mask, data + [Fraction(0)] * 0, 2, steps)
+        keep = differences_keep_sign(mask, data, 2, steps)
         ax.set_title(f"{name}: lambda^{steps} ({'convexity kept' if keep['kept'] else 'convexity NOT kept'})")
         summary["schemes"][name] = {"convexity_kept": keep["kept"], "first_violation": keep["first_violation"],
                                     "points": len(ys)}
