@@ -5,6 +5,16 @@ from snakemake.utils import min_version, validate
 
 min_version("9.0")
 
+import sys
+
+from subdiv.repro.config import ConfigError, load_yaml, validate_schema
+
+# Read config/config.yaml ourselves first, so a broken file gets one line naming file, key and value.
+try:
+    validate_schema(load_yaml("config/config.yaml"), "config/schemas/config.schema.yaml", "config/config.yaml")
+except ConfigError as err:
+    sys.exit(f"error: {err}")
+
 
 configfile: "config/config.yaml"
 

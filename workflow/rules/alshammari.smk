@@ -16,6 +16,8 @@ rule alshammari_figure:
         fig="fig[1-6]",
     log:
         "logs/alshammari2025/{fig}.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"
 
@@ -37,6 +39,8 @@ rule alshammari_table_with_json:
         table="table_theorem4|table_examples",
     log:
         "logs/alshammari2025/{table}.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"
 
@@ -57,6 +61,8 @@ rule alshammari_table:
         table="table1|table_properties",
     log:
         "logs/alshammari2025/{table}.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"
 
@@ -73,6 +79,8 @@ rule alshammari_table2_reading:
         mem_mb=2000,
     log:
         "logs/alshammari2025/table2_{variant}.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/table2_reading.py"
 
@@ -92,5 +100,7 @@ rule alshammari_table2:
         published=CLAIMS_CONFIG["tables"]["alshammari2025_table2"],
     log:
         "logs/alshammari2025/table2.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/table2.py"

@@ -23,9 +23,12 @@ FORMATS = list(config["formats"])
 
 def _check_references():
     from subdiv.repro.claims import check_claim_ids
+    from subdiv.repro.config import build_mask
 
     try:
         check_claim_ids(CLAIMS_CONFIG["claims"])
+        for name, spec in MASKS_CONFIG["masks"].items():
+            build_mask(name, spec)
     except ConfigError as err:
         sys.exit(f"error: {err}")
     known = set(MASK_NAMES)

@@ -16,5 +16,7 @@ rule claims:
         max_L=config["max_L"],
     log:
         "logs/claims.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/claims.py"

@@ -9,6 +9,8 @@ rule export_mask:
         spec=lambda wildcards: MASKS_CONFIG["masks"][wildcards.mask],
     log:
         "logs/masks/{mask}.log",
+    conda:
+        "../envs/subdiv.yaml"
     wildcard_constraints:
         mask="[A-Za-z0-9_]+",
     localrule: True

@@ -16,6 +16,8 @@ rule pitolli_figure:
         fig="fig[1-6]",
     log:
         "logs/pitolli2014/{fig}.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"
 
@@ -36,5 +38,7 @@ rule pitolli_table:
         table="table[A-Za-z0-9_]*",
     log:
         "logs/pitolli2014/{table}.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"

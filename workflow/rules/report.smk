@@ -12,6 +12,8 @@ rule provenance:
         precision=config["precision"],
     log:
         "logs/provenance.log",
+    conda:
+        "../envs/subdiv.yaml"
     localrule: True
     script:
         "../scripts/provenance.py"
@@ -27,5 +29,7 @@ rule report_html:
         tables=CLAIMS_CONFIG["tables"],
     log:
         "logs/report.log",
+    conda:
+        "../envs/subdiv.yaml"
     script:
         "../scripts/report.py"

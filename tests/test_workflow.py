@@ -1,0 +1,149 @@
+"""The Snakemake workflow: lint, dry run, schema errors, and a full end-to-end run in a copy."""
+
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import subprocess
+import sys
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+IGNORE = shutil.ignore_patterns("results", ".snakemake", "logs", ".venv", "venv", "__pycache__", ".git",
+                                ".pytest_cache", ".hypothesis", "*.egg-info", "benchmarks")
+
+
+def copy_repo(dest: Path) -> Path:
+    shutil.copytree(ROOT, dest, ignore=IGNORE, symlinks=True)
+    return dest
+
+
+def smk(cwd: Path, *args, timeout=900):
+    env = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000"}
+    return subprocess.run(SNAKEMAKE + list(args), cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """One full run of `snakemake --cores 2` in a fresh copy (shared by the tests below)."""
+    repo = copy_repo(tmp_path_factory.mktemp("wf") / "repo")
+    res = smk(repo, "--cores", "2")
+    assert res.returncode == 0, res.stderr[-3000:]
+    return repo
+
+
+def test_lint_is_clean(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    res = smk(repo, "--lint")
+    assert res.returncode == 0 and "Congratulations" in res.stdout + res.stderr
+
+
+def test_dry_run_lists_every_target(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    res = smk(repo, "-n")
+    assert res.returncode == 0, res.stderr
+    assert "report_html" in res.stdout and "alshammari_table2_reading" in res.stdout
+
+
+def test_default_profile_sets_cores(tmp_path):
+    """`snakemake all` with no flags must work: the default workflow profile sets the cores."""
+    repo = copy_repo(tmp_path / "repo")
+    res = smk(repo, "all", "-n")
+    assert res.returncode == 0, res.stderr
+    assert "profiles/default" in res.stdout + res.stderr
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (("config/config.yaml", "max_L: 8", "max_L: zero"), "max_L"),
+        (("config/config.yaml", "papers: [pitolli2014, alshammari2025]", "papers: [nobody2099]"), "papers"),
+        (("config/config.yaml", "  dps: 50 ", "  dps: 5 "), "dps"),
+        (("config/config.yaml", "max_L: 8", "max_L: 8\nunknown_key: 1"), "unknown_key"),
+        (("config/masks.yaml", 'a_tilde_2:  {family: a_tilde_2, params: {}, source: "Pitolli eq. (5.1)"}',
+          'a_tilde_2:  {family: nosuchfamily, params: {}, source: "x"}'), "nosuchfamily"),
+        (("config/claims.yaml", "  - id: pitolli2014:table1:d1_b3", "  - id: pitolli2014:table1:d1_a_tilde"), "duplicate"),
+        (("config/config.yaml", "masks: [b3, a_tilde], data", "masks: [b3, missing_mask], data"), "missing_mask"),
+        (("config/config.yaml", "formats: [pdf, png]", "formats: [pdf, png"), "malformed YAML"),
+    ],
+)
+def test_broken_config_is_refused_with_one_clear_line(tmp_path, edit, message):
+    repo = copy_repo(tmp_path / "repo")
+    path, old, new = edit
+    text = (repo / path).read_text()
+    assert old in text
+    (repo / path).write_text(text.replace(old, new, 1))
+    res = smk(repo, "-n")
+    assert res.returncode != 0
+    assert message in res.stdout + res.stderr
+    assert not (repo / "results").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_end_to_end_every_target_exists(built):
+    res = smk(built, "--cores", "2", "--list-target-rules")
+    assert res.returncode == 0
+    dry = smk(built, "-n")
+    assert "Nothing to be done" in dry.stdout + dry.stderr
+    for paper in ("pitolli2014", "alshammari2025"):
+        for n in range(1, 7):
+            for ext in ("pdf", "png", "json"):
+                assert (built / "results" / paper / f"fig{n}.{ext}").stat().st_size > 0
+    for name in ("claims.csv", "errata.md", "provenance.json", "report.html"):
+        assert (built / "results" / name).stat().st_size > 0
+    html = (built / "results" / "report.html").read_text()
+    assert html.count("data:image/png;base64,") == 12
+
+
+def _same(published: str, computed: str) -> bool | None:
+    def norm(s):
+        return s.strip().strip("[]()").replace(" ", "").split(",")
+
+    try:
+        return [Fraction(x) for x in norm(published)] == [Fraction(x) for x in norm(computed)]
+    except (ValueError, ZeroDivisionError):
+        return None
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_ledger_parses_and_every_match_matches(built):
+    with open(built / "results" / "claims.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert rows and set(rows[0]) == {"id", "paper", "location", "quantity", "published", "computed", "verdict", "note"}
+    assert {r["verdict"] for r in rows} <= {"match", "mismatch", "unverifiable"}
+    assert all(r["computed"] for r in rows)
+    ids = [r["id"] for r in rows]
+    assert len(ids) == len(set(ids))
+    for r in rows:
+        exact = _same(r["published"], r["computed"])
+        if r["published"] in ("true", "false") and r["computed"] in ("true", "false"):
+            assert (r["published"] == r["computed"]) == (r["verdict"] == "match"), r["id"]
+        elif exact is not None:
+            assert exact == (r["verdict"] == "match"), r["id"]
+    errata = (built / "results" / "errata.md").read_text()
+    for r in rows:
+        if r["verdict"] == "mismatch":
+            assert r["id"] in errata
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    shutil.copytree(built / "results", repo / "results")
+    shutil.copytree(built / ".snakemake", repo / ".snakemake", ignore=shutil.ignore_patterns("log", "locks"))
+    masks = repo / "config" / "masks.yaml"
+    masks.write_text(masks.read_text().replace('source: "Alshammari Remark 1, R_B mask as printed (10 entries)"',
+                                               'source: "Alshammari Remark 1 (edited)"'))
+    res = smk(repo, "-n", "--quiet", "rules")
+    assert res.returncode == 0, res.stderr
+    out = res.stdout
+    assert "export_mask" in out and "claims" in out
+    assert "pitolli_figure" not in out and "alshammari_figure" not in out and "alshammari_table2_reading" not in out
