@@ -16,6 +16,9 @@ properties:
     items: {enum: [pdf, png]}
     contains: {const: png}
   max_L: {type: integer, minimum: 1, maximum: 16}
+  sweep_scale: {enum: [small, large]}
+  sweeps_enabled: {type: array, items: {type: string}}
+  sweep_chunk_size: {type: integer, minimum: 1}
   precision:
     type: object
     additionalProperties: false

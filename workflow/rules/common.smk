@@ -78,5 +78,6 @@ def all_targets():
     out = []
     for paper in PAPERS:
         out += figure_targets(paper) + table_targets(paper)
+    out += sweep_targets()
     out += ["results/claims.csv", "results/errata.md", "results/provenance.json", "results/report.html"]
     return out

@@ -104,6 +104,13 @@ def build_report(results_dir, config: dict, tables: dict) -> str:
             parts.append(f"<p class='cap'>Paper: {html.escape(cap.get('caption', ''))}</p>")
             parts.append(f"<p>Computed: {html.escape(cap.get('computed', ''))}</p>")
             parts.append(_table_html(results / paper / f"{table}.csv"))
+    sweep_dir = results / "sweeps"
+    if sweep_dir.is_dir():
+        parts.append("<h2>Parameter sweeps</h2><p>Certified smoothness (exact contractivity test) and the "
+                     "spectral upper bound against the parameter; red bars are the papers' claimed ranges.</p>")
+        for png in sorted(sweep_dir.glob("*.png")):
+            parts.append(f"<h3>{html.escape(png.stem)}</h3>")
+            parts.append(_img(png))
     parts.append("<h2>Claims ledger</h2>")
     parts.append(_table_html(results / "claims.csv"))
     parts.append("<h2>Errata</h2>")

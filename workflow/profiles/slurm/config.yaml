@@ -1,0 +1,23 @@
+# Slurm profile: snakemake --workflow-profile workflow/profiles/slurm [targets]
+# Needs snakemake-executor-plugin-slurm (installed with the project).  Adjust to your cluster:
+#   slurm_partition / slurm_account in default-resources, the per-rule runtime/mem_mb
+#   (set-resources), and the group size (group-components) that bundles sweep chunks.
+executor: slurm
+jobs: 50
+latency-wait: 30
+rerun-incomplete: true
+retries: 1
+default-resources:
+  runtime: 15          # minutes
+  mem_mb: 1000
+  cpus_per_task: 1
+set-resources:
+  alshammari_table2_reading:
+    runtime: 30
+    mem_mb: 2000
+group-components:
+  - sweeps=2           # sweep chunks per cluster job; a group sums its jobs' CPUs, so keep it <= CPUs per node
+# Without slurmdbd (accounting), sacct cannot see jobs finish; squeue works everywhere.
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 5
+slurm-no-account: true
