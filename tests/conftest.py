@@ -49,3 +49,14 @@ def mp_precision():
 
     yield set_dps
     mpmath.mp.dps = saved
+
+
+@pytest.fixture(scope="session")
+def built(tmp_path_factory):
+    """One full run of `snakemake --cores 2` in a fresh copy, shared by the workflow tests."""
+    from .test_workflow import copy_repo, smk
+
+    repo = copy_repo(tmp_path_factory.mktemp("wf") / "repo")
+    res = smk(repo, "--cores", "2")
+    assert res.returncode == 0, res.stderr[-3000:]
+    return repo

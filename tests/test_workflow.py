@@ -28,15 +28,6 @@ def smk(cwd: Path, *args, timeout=900):
     return subprocess.run(SNAKEMAKE + list(args), cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
 
 
-@pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    """One full run of `snakemake --cores 2` in a fresh copy (shared by the tests below)."""
-    repo = copy_repo(tmp_path_factory.mktemp("wf") / "repo")
-    res = smk(repo, "--cores", "2")
-    assert res.returncode == 0, res.stderr[-3000:]
-    return repo
-
-
 def test_lint_is_clean(tmp_path):
     repo = copy_repo(tmp_path / "repo")
     res = smk(repo, "--lint")
@@ -98,7 +89,9 @@ def test_end_to_end_every_target_exists(built):
     for name in ("claims.csv", "errata.md", "provenance.json", "report.html"):
         assert (built / "results" / name).stat().st_size > 0
     html = (built / "results" / "report.html").read_text()
-    assert html.count("data:image/png;base64,") == 12
+    n_sweeps = len(list((built / "results" / "sweeps").glob("*.png")))
+    assert n_sweeps == 4
+    assert html.count("data:image/png;base64,") == 12 + n_sweeps
 
 
 def _same(published: str, computed: str) -> bool | None:

@@ -112,6 +112,9 @@ def main(argv=None) -> int:
     except SubdivError as err:
         print(f"subdiv: error: {err}", file=sys.stderr)
         return 2
+    except OSError as err:
+        print(f"subdiv: error: cannot write {err.filename or ''}: {err.strerror}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -19,7 +19,7 @@ import numpy as np
 
 from .errors import SubdivError, SumRuleError
 from .mask import Mask
-from .refine import DEFAULT_MAX_POINTS, Sequence, convolve, refine
+from .refine import Sequence, convolve, refine
 
 __all__ = [
     "basic_limit_at_integers",
@@ -132,7 +132,7 @@ def _phi_like(phi: Sequence, data: Sequence) -> Sequence:
 
 
 def limit_values(mask: Mask, data, level: int = 0, *, start: int = 0, boundary: str = "determined",
-                 phi: Sequence | None = None, max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+                 phi: Sequence | None = None, max_points: int | None = None) -> Sequence:
     """Values of the limit ``f = S_a^inf lam`` at the points ``i / m^level``.
 
     ``f(i/m^k) = sum_j (S_a^k lam)_j phi_a(i - j)`` (from (2.6)-(2.7)).  With
@@ -192,7 +192,7 @@ def differences(seq: Sequence, order: int = 1) -> Sequence:
 
 
 def limit_derivative(mask: Mask, data, order: int = 1, level: int = 0, *, start: int = 0,
-                     boundary: str = "determined", max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+                     boundary: str = "determined", max_points: int | None = None) -> Sequence:
     """Values of ``f_lam^(l)`` at the points ``i / m^level``.
 
     Uses Pitolli (2.13)-(2.14): ``f^(l) = sum_j (Delta^l lam)_j phi_(d^l)(. - j)`` with the

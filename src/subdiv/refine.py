@@ -32,7 +32,7 @@ import numpy as np
 from .errors import ResourceError, SubdivError
 from .mask import Mask
 
-__all__ = ["Sequence", "refine", "refine_integer", "refine_polygon", "convolve", "as_exact", "as_mpf", "DEFAULT_MAX_POINTS"]
+__all__ = ["Sequence", "refine", "refine_integer", "refine_polygon", "set_memory_budget", "convolve", "as_exact", "as_mpf", "DEFAULT_MAX_POINTS"]
 
 #: Largest number of output values (times coordinates) that :func:`refine` will allocate.
 DEFAULT_MAX_POINTS = 200_000_000
@@ -158,7 +158,18 @@ def _full_step(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
     return out
 
 
-def _check_budget(n_out: int, width: int, max_points: int) -> None:
+_BUDGET = {"max_points": DEFAULT_MAX_POINTS}
+
+
+def set_memory_budget(max_points: int) -> None:
+    """Set the default output budget (config key ``memory.max_points``) for this process."""
+    if not isinstance(max_points, int) or max_points < 1:
+        raise SubdivError(f"max_points={max_points!r} is invalid: it must be a positive integer")
+    _BUDGET["max_points"] = max_points
+
+
+def _check_budget(n_out: int, width: int, max_points: int | None) -> None:
+    max_points = _BUDGET["max_points"] if max_points is None else max_points
     if n_out * width > max_points:
         raise ResourceError(
             f"refinement would produce {n_out * width:,} values, over the budget of {max_points:,} "
@@ -167,7 +178,7 @@ def _check_budget(n_out: int, width: int, max_points: int) -> None:
 
 
 def refine(mask: Mask, data, steps: int = 1, *, start: int = 0, boundary: str = "determined",
-           max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+           max_points: int | None = None) -> Sequence:
     """Apply ``S_a`` ``steps`` times (Pitolli (2.1)-(2.2)).
 
     Parameters
@@ -239,7 +250,7 @@ def _refine_with(coeffs: list, m: int, o: int, seq: Sequence, steps: int, bounda
 
 
 def refine_integer(mask: Mask, data: Sequence, steps: int = 1, *, boundary: str = "determined",
-                   max_points: int = DEFAULT_MAX_POINTS) -> tuple[Sequence, int]:
+                   max_points: int | None = None) -> tuple[Sequence, int]:
     """Exact refinement of integer data with the integer mask ``D a`` (``D`` = common denominator).
 
     Returns ``(S, D)`` where the true ``lam^k`` is ``S.values / D**steps``: the same result as
@@ -266,7 +277,7 @@ def refine_integer(mask: Mask, data: Sequence, steps: int = 1, *, boundary: str 
 
 
 def refine_polygon(mask: Mask, points, steps: int = 1, *, closed: bool = False,
-                   max_points: int = DEFAULT_MAX_POINTS) -> Sequence:
+                   max_points: int | None = None) -> Sequence:
     """Refine a control polygon given as an ``(n, d)`` array of vertices.
 
     Open polygons keep only the determined points; closed polygons are treated as periodic.

@@ -12,6 +12,7 @@ rule alshammari_figure:
         paper="alshammari2025",
         spec=lambda wildcards: spec_for(config, "alshammari2025", wildcards.fig),
         max_L=config["max_L"],
+        max_points=config["memory"]["max_points"],
     wildcard_constraints:
         fig="fig[1-6]",
     log:
@@ -35,6 +36,7 @@ rule alshammari_table_with_json:
         spec=lambda wildcards: spec_for(config, "alshammari2025", wildcards.table),
         published=lambda wildcards: CLAIMS_CONFIG["tables"].get(PUBLISHED.get(("alshammari2025", wildcards.table), ""), None),
         max_L=config["max_L"],
+        max_points=config["memory"]["max_points"],
     wildcard_constraints:
         table="table_theorem4|table_examples",
     log:
@@ -57,6 +59,7 @@ rule alshammari_table:
         spec=lambda wildcards: spec_for(config, "alshammari2025", wildcards.table),
         published=lambda wildcards: CLAIMS_CONFIG["tables"].get(PUBLISHED.get(("alshammari2025", wildcards.table), ""), None),
         max_L=config["max_L"],
+        max_points=config["memory"]["max_points"],
     wildcard_constraints:
         table="table1|table_properties",
     log:

@@ -2,7 +2,9 @@
 import sys
 
 from subdiv.repro.artifacts import FIGURES, PUBLISHED, TABLES, TABLES_WITH_JSON, masks_used, spec_for
+from subdiv.errors import SubdivError
 from subdiv.repro.config import ConfigError, load_yaml, validate_schema
+from subdiv.repro.sweeps import n_chunks, sweep_points
 
 
 def _load_or_exit(path, schema):
@@ -32,6 +34,19 @@ def _check_references():
     except ConfigError as err:
         sys.exit(f"error: {err}")
     known = set(MASK_NAMES)
+    prec = config["precision"]
+    if prec["min_certified_digits"] > prec["dps"]:
+        sys.exit(f"error: config/config.yaml: precision.min_certified_digits: {prec['min_certified_digits']}: "
+                 f"cannot exceed precision.dps ({prec['dps']})")
+    if prec["report_digits"] > prec["min_certified_digits"]:
+        sys.exit(f"error: config/config.yaml: precision.report_digits: {prec['report_digits']}: "
+                 f"must not exceed precision.min_certified_digits ({prec['min_certified_digits']}): "
+                 f"only certified digits are reported")
+    for i, claim in enumerate(CLAIMS_CONFIG["claims"]):
+        names = [claim[k] for k in ("mask", "a", "b") if k in claim] + list(claim.get("masks", []))
+        for name in names:
+            if name not in known:
+                sys.exit(f"error: config/claims.yaml: claims[{i}] ({claim['id']}): mask {name!r}: no such mask in config/masks.yaml")
     for paper in PAPERS:
         for artifact in FIGURES[paper] + TABLES[paper]:
             spec = spec_for(config, paper, artifact)
@@ -49,6 +64,26 @@ def _check_references():
 
 
 _check_references()
+
+
+def _load_sweeps():
+    try:
+        data = load_yaml("config/sweeps.yaml")
+        validate_schema(data, "config/schemas/sweeps.schema.yaml", "config/sweeps.yaml")
+        scale = data["large_factor"] if config.get("sweep_scale", data["sweep_scale"]) == "large" else 1
+        data["chunk_size"] = int(config.get("sweep_chunk_size", data["chunk_size"]))
+        counts = {name: n_chunks(sweep_points(name, spec, scale), data["chunk_size"]) for name, spec in data["sweeps"].items()}
+    except (ConfigError, SubdivError) as err:
+        sys.exit(f"error: {err}")
+    return data, scale, counts
+
+
+SWEEPS, SWEEP_SCALE, SWEEP_CHUNKS = _load_sweeps()
+SWEEP_NAMES = [n for n in SWEEPS["sweeps"] if n in config.get("sweeps_enabled", list(SWEEPS["sweeps"]))]
+
+
+def sweep_targets():
+    return [f"results/sweeps/{n}.{ext}" for n in SWEEP_NAMES for ext in ["csv"] + FORMATS]
 
 
 def mask_json(name):

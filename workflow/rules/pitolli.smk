@@ -12,6 +12,7 @@ rule pitolli_figure:
         paper="pitolli2014",
         spec=lambda wildcards: spec_for(config, "pitolli2014", wildcards.fig),
         max_L=config["max_L"],
+        max_points=config["memory"]["max_points"],
     wildcard_constraints:
         fig="fig[1-6]",
     log:
@@ -34,6 +35,7 @@ rule pitolli_table:
         spec=lambda wildcards: spec_for(config, "pitolli2014", wildcards.table),
         published=lambda wildcards: CLAIMS_CONFIG["tables"].get(PUBLISHED.get(("pitolli2014", wildcards.table), ""), None),
         max_L=config["max_L"],
+        max_points=config["memory"]["max_points"],
     wildcard_constraints:
         table="table[A-Za-z0-9_]*",
     log:

@@ -1,30 +1,5 @@
 # Parameter sweeps of config/sweeps.yaml: each sweep fans out into chunk jobs (paths use chunk
 # numbers, never parameter text), grouped so thousands of tiny points are few cluster jobs.
-from subdiv.repro.sweeps import n_chunks, sweep_points
-
-
-def _load_sweeps():
-    try:
-        data = load_yaml("config/sweeps.yaml")
-        validate_schema(data, "config/schemas/sweeps.schema.yaml", "config/sweeps.yaml")
-        scale = data["large_factor"] if config.get("sweep_scale", data["sweep_scale"]) == "large" else 1
-        data["chunk_size"] = int(config.get("sweep_chunk_size", data["chunk_size"]))
-        counts = {name: n_chunks(sweep_points(name, spec, scale), data["chunk_size"]) for name, spec in data["sweeps"].items()}
-    except (ConfigError, SubdivError) as err:
-        sys.exit(f"error: {err}")
-    return data, scale, counts
-
-
-from subdiv.errors import SubdivError
-
-SWEEPS, SWEEP_SCALE, SWEEP_CHUNKS = _load_sweeps()
-SWEEP_NAMES = [n for n in SWEEPS["sweeps"] if n in config.get("sweeps_enabled", list(SWEEPS["sweeps"]))]
-
-
-def sweep_targets():
-    return [f"results/sweeps/{n}.{ext}" for n in SWEEP_NAMES for ext in ["csv"] + FORMATS]
-
-
 rule sweep_chunk:
     output:
         "results/sweeps/{sweep}/chunk_{chunk}.csv",

@@ -8,6 +8,7 @@
 from __future__ import annotations
 
 from . import alshammari, pitolli
+from ..errors import SumRuleError
 from .config import load_mask_file
 
 __all__ = ["ARTIFACTS", "FIGURES", "TABLES", "masks_used", "run_artifact"]
@@ -71,6 +72,12 @@ def run_artifact(paper: str, artifact: str, spec: dict, mask_files: list[str], o
         name, mask, record = load_mask_file(path)
         masks[name] = mask
         srcs[name] = record.get("source", "")
+    if ARTIFACTS.get((paper, artifact)) == "figure":
+        for name, mask in sorted(masks.items()):  # every figure draws limits: convergence is needed
+            try:
+                mask.require_sum_rules()
+            except SumRuleError as err:
+                raise SumRuleError(f"mask {name!r} (config/masks.yaml): {err}") from None
     figs = [outputs[k] for k in ("pdf", "png") if k in outputs]
     stem = outputs["csv"][: -len(".csv")] if "csv" in outputs else None
     module = pitolli if paper == "pitolli2014" else alshammari

@@ -57,6 +57,10 @@ def sweep_points(name: str, spec: dict, scale: int = 1) -> list[dict]:
     axes = spec.get("grid") or {}
     names = list(axes)
     values = [_axis(n, axes[n], scale if axes[n].get("scale", True) else 1, f"{where}.grid") for n in names]
+    for n, vals in zip(names, values):
+        if len(set(vals)) != len(vals):
+            dup = next(v for v in vals if vals.count(v) > 1)
+            raise SubdivError(f"{where}.grid.{n}: {_text(dup)!r}: duplicate value, so two sweep points would share it")
     fixed = spec.get("fixed", {})
     points = []
     for combo in itertools.product(*values):
@@ -71,6 +75,10 @@ def sweep_points(name: str, spec: dict, scale: int = 1) -> list[dict]:
     if not points:
         raise SubdivError(f"{where}: the grid has no point (check ranges and region)")
     return points
+
+
+def _text(v) -> str:
+    return format_rational(v) if isinstance(v, Fraction) else str(v)
 
 
 def n_chunks(points: list, chunk_size: int) -> int:
