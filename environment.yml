@@ -15,6 +15,8 @@ dependencies:
   - snakemake-executor-plugin-slurm>=1
   - pytest>=8
   - hypothesis>=6
+  - numba>=0.60
+  - scipy>=1.11
   - pip
   - pip:
       - -e .

@@ -165,3 +165,26 @@ def test_periodic_limit_equals_long_open_limit():
     wide = limit_values(mask, Sequence.from_values(pts * 5, -14), 2)
     got = [wide.values[i - wide.start] for i in range(0, 63)]
     assert closed.start == 0 and list(closed.values) == got
+
+
+@given(sum_rule_masks(), st.integers(0, 2**32 - 1))
+def test_compiled_kernel_matches_numpy_path_on_large_data(mask, seed):
+    """The single-pass kernel (numba, when installed) agrees with the numpy polyphase path."""
+    from subdiv import _kernels
+    from subdiv.refine import _full_step, _full_step_numpy
+
+    x = np.random.default_rng(seed).standard_normal(_kernels.MIN_POINTS + 17)
+    coeffs = [float(c) for c in mask.coefficients]
+    fast, ref = _full_step(x, coeffs, 3), _full_step_numpy(x, coeffs, 3)
+    assert fast.shape == ref.shape
+    scale = sum(abs(c) for c in coeffs) * np.max(np.abs(x))
+    assert np.max(np.abs(fast - ref)) <= 1e-14 * scale
+
+
+def test_large_float_refinement_matches_exact():
+    mask = alshammari_rules(F(5, 7))
+    ints = [(7 * i * i) % 13 - 6 for i in range(5000)]
+    exact = refine(mask, Sequence.from_values([F(v) for v in ints]), 1)
+    flt = refine(mask, Sequence.from_values(np.array(ints, dtype=np.float64)), 1)
+    assert flt.start == exact.start
+    assert np.max(np.abs(flt.values - np.array([float(v) for v in exact.values]))) < 1e-12

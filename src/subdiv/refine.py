@@ -136,13 +136,28 @@ def _coefficients_for(values: np.ndarray, mask: Mask) -> list:
 
 
 def _full_step(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
-    """Full convolution ``sum_i a[t - m i] x[i]`` by polyphase: one axpy per tap."""
+    """Full convolution ``sum_i a[t - m i] x[i]``: compiled single pass for large float64 data,
+    else polyphase with one multiply-add over the whole array per tap."""
+    from . import _kernels
+
+    if (_kernels.full_step_float is not None and values.dtype == np.float64 and values.shape[0] >= _kernels.MIN_POINTS):
+        if values.ndim == 1:
+            return _kernels.full_step_float(values, coeffs, arity)
+        cols = [_kernels.full_step_float(values[:, j], coeffs, arity) for j in range(values.shape[1])]
+        return np.stack(cols, axis=1)
+    return _full_step_numpy(values, coeffs, arity)
+
+
+def _full_step_numpy(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
+    """Pure-numpy polyphase full convolution (the fallback, and the path for exact objects)."""
     n = values.shape[0]
     length = len(coeffs)
     out_len = arity * (n - 1) + length
     out = np.zeros((out_len,) + values.shape[1:], dtype=values.dtype)
     if values.dtype == object:
         out[...] = 0
+    else:
+        tmp = np.empty_like(values)
     for r in range(arity):
         phase = coeffs[r::arity]
         if not phase:
@@ -154,7 +169,8 @@ def _full_step(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
             if values.dtype == object:
                 acc[j : j + n] = acc[j : j + n] + values * c
             else:
-                acc[j : j + n] += c * values
+                np.multiply(values, c, out=tmp)
+                acc[j : j + n] += tmp
     return out
 
 
@@ -310,16 +326,7 @@ def convolve(data: Sequence, kernel: Sequence, *, mode: str = "valid") -> Sequen
     """
     kvals = list(kernel.values)
     n = len(data)
-    full = np.zeros((n + len(kvals) - 1,) + data.values.shape[1:], dtype=data.values.dtype)
-    if full.dtype == object:
-        full[...] = 0
-    for j, c in enumerate(kvals):
-        if c == 0:
-            continue
-        if full.dtype == object:
-            full[j : j + n] = full[j : j + n] + data.values * c
-        else:
-            full[j : j + n] += c * data.values
+    full = _full_step(data.values, kvals, 1)  # a convolution is a refinement of arity 1
     first = data.start + kernel.start
     if mode == "full":
         return Sequence(full, first)

@@ -96,24 +96,45 @@ def error_g1(mask, h: Fraction, k: int) -> Fraction:
     return Fraction(worst, scale * p) * h**4
 
 
+def _cos_table(step, count: int, bits: int) -> list[int]:
+    """``round(cos(j step) 2^bits)`` for ``j = 0..count`` by exact-rounded complex rotation in
+    big-integer fixed point (error grows by at most one unit per step; 40 guard bits)."""
+    guard = bits + 40
+    one = 1 << guard
+    c = int(mpmath.nint(mpmath.cos(step) * one))
+    s = int(mpmath.nint(mpmath.sin(step) * one))
+    re, im = one, 0
+    out = []
+    for _ in range(count + 1):
+        out.append(re >> 40)
+        re, im = (re * c - im * s) >> guard, (re * s + im * c) >> guard
+    return out
+
+
 def error_g2(mask, h: Fraction, k: int, dps: int):
-    """``max_j |f(x_j) - x_j^4 cos x_j|`` at ``dps`` digits (big-integer fixed point)."""
+    """``max_j |f(x_j) - x_j^4 cos x_j|`` at ``dps`` digits, in big-integer fixed point.
+
+    Data ``g(n h)`` come from mpmath, rounded once to ``bits`` fractional bits; refinement and
+    the convolution with ``phi`` are exact integer arithmetic; ``cos x_j`` on the fine grid comes
+    from :func:`_cos_table`.  Returns an ``mpf``.
+    """
     n_lo, n_hi, j_lo, j_hi = _window(h, k)
     bits = int(dps * 3.33) + 40
-    with mpmath.workdps(dps + 10):
+    with mpmath.workdps(dps + 30):
         hm = mpmath.mpf(h.numerator) / h.denominator
         two = mpmath.mpf(2) ** bits
         ints = [int(mpmath.nint((n * hm) ** 4 * mpmath.cos(n * hm) * two)) for n in range(n_lo, n_hi + 1)]
         vals, scale = _limit_ints(mask, ints, n_lo, k, j_lo, j_hi)
-        denom = two * scale
-        step = hm / 3**k
-        worst = mpmath.mpf(0)
+        step = h / 3**k  # rational: x_j = j * step
+        cos_j = _cos_table(hm / 3**k, j_hi, bits)
+        # |F_j / (2^bits scale) - j^4 step^4 cos_j / 2^bits| * 2^bits * scale * den4
+        num4, den4 = step.numerator**4, step.denominator**4
+        worst = 0
         for j, F in zip(range(j_lo, j_hi + 1), vals):
-            x = j * step
-            err = abs(mpmath.mpf(int(F)) / denom - x**4 * mpmath.cos(x))
+            err = abs(int(F) * den4 - j**4 * num4 * cos_j[j - j_lo] * scale)
             if err > worst:
                 worst = err
-        return +worst
+        return mpmath.mpf(worst) / (two * scale * den4)
 
 
 def certified_digits(a, b, max_digits: int) -> int:
