@@ -53,6 +53,7 @@ claims:
     location: "Table 1, second row"
     quantity: "first divided-difference mask 3 a~/(1+z+z^2)"
     published: ["1/81", "3/16", "9/16", "3/4", "9/16", "3/16", "3/8"]
+    explain: "The first entry of 3 a~/(1+z+z^2) is 3 a~_0 = 3/8; the printed 1/81 is a typo (the rest of the row is right)."
     kind: coefficients
     mask: a_tilde
     divided_difference: 1
@@ -60,6 +61,7 @@ claims:
     location: "eq. (2.17) vs (2.16)"
     quantity: "explicit B-spline coefficients (2.17), as printed, equal (2.16) for N = 1..8"
     published: true
+    explain: "As printed, the sum starts at ceil((alpha+1)/2) and drops the beta = alpha/2 term for even alpha (b_(0,N) comes out 0); with ceil(alpha/2) it equals (2.16)."
     kind: formulas_equal
     max_N: 8
   - id: pitolli2014:sect2:b0_sum_rules_not_bell
@@ -100,6 +102,7 @@ claims:
     location: "Theorem 2"
     quantity: "bell-shaped + factor (1+z+z^2)^2 => convexity preserving (random exact test)"
     published: true
+    explain: "Bell shape and the factor (1+z+z^2)^2 do not make a/(1+z+z^2)^2 positive; the proof needs d^1 bell-shaped, which the counterexample lacks."
     kind: random_theorem
     theorem: 2
   - id: pitolli2014:fig1:b3_convexity
@@ -237,6 +240,7 @@ claims:
     location: "Table 1 / Remark 1 / Sect. 5"
     quantity: "psi0 = 1 gives the cubic B-spline R_B"
     published: true
+    explain: "R_A(1) = (1+z+z^2)^3 (1+z^2+z^4)/27 (shifted), an 11-entry mask; the cubic B-spline b3 has 9 entries."
     kind: masks_equal
     a: ra_1
     b: b3
@@ -245,6 +249,7 @@ claims:
     location: "Remark 1"
     quantity: "R_B mask printed in Remark 1 (10 entries) satisfies the sum rules"
     published: true
+    explain: "The R_B mask of Remark 1 and Table 1 lists 10 entries (one 13/27 is missing) and sums to 68/27 instead of 3."
     kind: property
     property: satisfies_sum_rules
     masks: [rb_remark1]
@@ -332,6 +337,7 @@ claims:
     location: "Theorem 1"
     quantity: "R_A^inf q^0 = q + (psi0/81) q'' for cubic q"
     published: "psi0/81"
+    explain: "Exact limits of sampled quadratics and cubics give R_A^inf q^0 = q + (7 psi0/24) q''; the induction (10) drops the psi-terms created at every level."
     kind: theorem1_constant
     psi_values: ["1/3", "5/7", "1"]
   - id: alshammari2025:sect3:reproduces_linear
@@ -362,12 +368,14 @@ claims:
     location: "Table 2, max error g1"
     quantity: "maximum errors for g1, i0 = 1..7"
     published: "9.5e-5 ... 3.36e-16"
+    explain: "No reading of psi0 and of the grid reproduces the printed errors; the printed column is almost exactly C 81^-i0."
     kind: table2_values
     function: g1
   - id: alshammari2025:table2:values_g2
     location: "Table 2, max error g2"
     quantity: "maximum errors for g2, i0 = 1..7"
     published: "9.4e-5 ... 3.34e-16"
+    explain: "As for g1."
     kind: table2_values
     function: g2
   - id: alshammari2025:ex5:monotone_psi_3o7
@@ -390,6 +398,7 @@ claims:
     location: "Example 6 / Fig. 6"
     quantity: "limit of Table 5 data is convex for psi0 = 2/7"
     published: true
+    explain: "For psi0 = 2/7 the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16))."
     kind: result_value
     result: alshammari2025_fig6
     compare: equal
@@ -411,3 +420,76 @@ claims:
     b: b4
     up_to_shift: true
     note: "a finding, not a published claim: the relation is proved for all psi0 in tests/test_families.py"
+  - id: alshammari2025:eq17:rb_difference_rules
+    location: "eq. (17)"
+    quantity: "first divided-difference rules of R_B (as a mask, index -4..4)"
+    published: ["1/9", "2/9", "4/9", "4/9", "5/9", "4/9", "4/9", "2/9", "1/9"]
+    kind: coefficients
+    mask: ra_1
+    divided_difference: 1
+    note: "mask assembled from the three rules of (17); R_B = R_A(1), the mask B of Sect. 5"
+  - id: alshammari2025:eq22:rb_second_difference_rules
+    location: "Lemma 3, eq. (22)"
+    quantity: "second divided-difference rules of R_B (as a mask, index -3..3)"
+    published: ["1/3", "1/3", "2/3", "1/3", "2/3", "1/3", "1/3"]
+    kind: coefficients
+    mask: ra_1
+    divided_difference: 2
+    note: "mask assembled from the three rules of (22)"
+  - id: alshammari2025:lemma4:second_difference_psi
+    location: "Lemma 4, eq. (23)"
+    quantity: "second divided-difference mask of R_A(5/7) (rules 3n+1, 3n+2 free of psi0)"
+    published: ["1/9", "1/3", "2/3", "7/9", "2/3", "1/3", "1/9"]
+    kind: coefficients
+    mask: ra_5o7
+    divided_difference: 2
+    note: "(23) evaluated at psi0 = 5/7 with D^3 g_n = 3^i (D^2 g_n - D^2 g_(n-1)); consistent with m^[2]"
+  - id: alshammari2025:lemma5:zeros
+    location: "Lemma 5, eq. (24)"
+    quantity: "nabla(D^3 g^(i+1)) vanishes at positions 3n+1 and 3n+2 (psi0 = 5/7)"
+    published: true
+    kind: lemma5_zeros
+    mask: ra_5o7
+    explain: "Lemma 5 is false: one step of R_A multiplies the fourth differences of each residue class by a nonzero tap of m^[4]."
+  - id: alshammari2025:ex5:table3_is_logistic
+    location: "Example 5, Tables 3 and 4"
+    quantity: "Table 3 samples the monotone function whose derivative is Table 4 (the logistic function)"
+    published: true
+    kind: samples_function
+    candidate: logistic
+    x: [-5, -4, -3, -2, -1, 0, 1, 2, 3, 4, 5]
+    y: ["0.0067", "0.018", "0.048", "0.12", "0.27", "0.50", "0.71", "0.91", "1.0", "1.0", "1.0"]
+    explain: "Table 4 is the derivative of the logistic function 1/(1+e^-x), but Table 3 departs from the logistic function for x >= -3 (0.71 instead of 0.73 at x = 1, 0.91 instead of 0.88 at x = 2)."
+  - id: alshammari2025:ex5:table4_is_logistic_derivative
+    location: "Example 5, Table 4"
+    quantity: "Table 4 samples the derivative of the logistic function"
+    published: true
+    kind: samples_function
+    candidate: logistic_derivative
+    x: [-5, -4, -3, -2, -1, 0, 1, 2, 3, 4, 5]
+    y: ["0.007", "0.018", "0.045", "0.105", "0.197", "0.250", "0.197", "0.105", "0.045", "0.018", "0.007"]
+  - id: alshammari2025:ex6:table5_is_exp_sq
+    location: "Example 6, Table 5"
+    quantity: "Table 5 samples exp((x-2)^2)"
+    published: true
+    kind: samples_function
+    candidate: exp_sq
+    x: [0, "1/2", 1, "3/2", 2, "5/2", 3, "7/2", 4]
+    y: ["54.60", "9.49", "2.72", "1.28", "1", "1.28", "2.72", "9.49", "54.60"]
+    note: "the paper does not name the function; the match is found here"
+  - id: alshammari2025:ex5:condition_m
+    location: "Example 5"
+    quantity: "Table 3 data fulfil Condition-M (psi0 = 5/7)"
+    published: true
+    kind: condition_m
+    psi0: "5/7"
+    y: ["0.0067", "0.018", "0.048", "0.12", "0.27", "0.50", "0.71", "0.91", "1.0", "1.0", "1.0"]
+    explain: "Condition-M needs Dg_n >= (1-psi0)/c |D^3 g_n|; at the flat end Dg_n = 0 while D^3 g_n != 0, so no c > 0 works."
+  - id: alshammari2025:ex6:condition_a
+    location: "Example 6"
+    quantity: "Table 5 data fulfil Condition-A (psi0 = 5/7)"
+    published: true
+    kind: condition_a
+    psi0: "5/7"
+    h: "1/2"
+    y: ["54.60", "9.49", "2.72", "1.28", "1", "1.28", "2.72", "9.49", "54.60"]

@@ -212,6 +212,107 @@ def k_shape_kept(claim, ctx):
     return f"kept={str(res['kept']).lower()}; first violation {res['first_violation']}", res["kept"] == bool(claim["published"]), ""
 
 
+def _decimal_half_unit(text: str) -> Fraction:
+    text = str(text)
+    return Fraction(1, 2 * 10 ** len(text.split(".")[1])) if "." in text else Fraction(1, 2)
+
+
+CANDIDATES = {
+    "logistic": lambda x: 1 / (1 + __import__("mpmath").exp(-x)),
+    "logistic_derivative": lambda x: (lambda e: e / (1 + e) ** 2)(__import__("mpmath").exp(-x)),
+    "exp_sq": lambda x: __import__("mpmath").exp((x - 2) ** 2),
+}
+
+
+def k_samples_function(claim, ctx):
+    """Do printed data equal samples of a candidate function to their printed digits?"""
+    import mpmath
+
+    f = CANDIDATES[claim["candidate"]]
+    bad = []
+    with mpmath.workdps(30):
+        for x, y in zip(claim["x"], claim["y"]):
+            xv = parse_rational(x)
+            value = f(mpmath.mpf(xv.numerator) / xv.denominator)
+            if abs(value - mpmath.mpf(str(y))) > mpmath.mpf(_decimal_half_unit(y).numerator) / _decimal_half_unit(y).denominator + mpmath.mpf(10) ** -20:
+                bad.append(f"x={x}: printed {y}, {claim['candidate']} = {mpmath.nstr(value, 4)}")
+    ok = not bad
+    return ("all printed values agree to their digits" if ok else "; ".join(bad)), ok == bool(claim["published"]), ""
+
+
+def _diffs(values, order):
+    for _ in range(order):
+        values = [b - a for a, b in zip(values[:-1], values[1:])]
+    return values
+
+
+def k_condition_m(claim, ctx):
+    """Condition-M (Alshammari (19)) at i0 = 0: Dg_n >= (1-psi)/c |D^3 g_n| for some c > 0."""
+    y = [parse_rational(v) for v in claim["y"]]
+    psi = parse_rational(claim["psi0"])
+    d1 = _diffs(y, 1)   # (Dg)_n = g_n - g_(n-1), n = 1..len-1
+    d3 = _diffs(y, 3)   # backward third difference at n = 3..len-1
+    worst = Fraction(0)
+    impossible = []
+    for n in range(3, len(y)):
+        a, b = d1[n - 1], abs(d3[n - 3]) * (1 - psi)
+        if b == 0:
+            continue
+        if a <= 0:
+            impossible.append(n)
+        else:
+            worst = max(worst, b / a)
+    if impossible:
+        return (f"fails for every c > 0: Dg_n = {format_rational(d1[impossible[0] - 1])} but D^3 g_n != 0 at "
+                f"n = {impossible}"), bool(claim["published"]) is False, ""
+    return f"holds for c >= {format_rational(worst)}", bool(claim["published"]) is True, ""
+
+
+def k_condition_a(claim, ctx):
+    """Condition-A (Alshammari (25)) at i0 = 0: D^2 g_n >= (1-psi)/c |nabla D^3 g_(n+1)|."""
+    y = [parse_rational(v) for v in claim["y"]]
+    psi = parse_rational(claim["psi0"])
+    h = parse_rational(claim.get("h", "1"))
+    d2 = _diffs(y, 2)  # centred: index n-1..n+1  -> d2[n-1]
+    d4 = _diffs(y, 4)  # nabla D^3 at n+1: differences g_(n-2..n+2) -> d4[n-2]
+    worst = Fraction(0)
+    impossible = []
+    for n in range(2, len(y) - 2):
+        a = d2[n - 1] / h**2
+        b = abs(d4[n - 2]) / h**4 * (1 - psi)
+        if b == 0:
+            continue
+        if a <= 0:
+            impossible.append(n)
+        else:
+            worst = max(worst, b / a)
+    if impossible:
+        return f"fails for every c > 0 at n = {impossible}", bool(claim["published"]) is False, ""
+    return f"holds for c >= {float(worst):.6g}", bool(claim["published"]) is True, "on the interior points, D^2 scaled by 1/h^2"
+
+
+def k_lemma5_zeros(claim, ctx):
+    """Lemma 5 (24): after one step of R_A, nabla(D^3 g) vanishes at positions 3n+1 and 3n+2.
+
+    Scale-free check: exact fourth differences of one refinement step of random exact data,
+    grouped by residue mod 3; reports which residues vanish identically."""
+    import random
+
+    from ..refine import Sequence, refine
+
+    mask = _mask(ctx, claim["mask"], claim)
+    rng = random.Random(5)
+    data = [Fraction(rng.randint(-9, 9), rng.randint(1, 5)) for _ in range(24)]
+    ref = refine(mask, Sequence.from_values(data), 1)
+    d4 = _diffs(list(ref.values), 4)
+    start = ref.start + 4  # index of d4[0] (backward difference)
+    zero = {r: all(v == 0 for i, v in enumerate(d4) if (start + i) % 3 == r) for r in range(3)}
+    vanishing = [r for r in range(3) if zero[r]]
+    ok = len(vanishing) == 2
+    return (f"residues mod 3 where the 4th difference vanishes identically: {vanishing or 'none'}"), ok == bool(claim["published"]), (
+        "the 4th divided-difference scheme has one tap per residue: (7psi0-4, 11-14psi0, 7psi0-4), so no residue vanishes unless psi0 = 4/7 or 11/14")
+
+
 KINDS = {
     "coefficients": k_coefficients,
     "property": k_property,
@@ -228,6 +329,10 @@ KINDS = {
     "table2_orders": k_table2_orders,
     "table2_values": k_table2_values,
     "shape_kept": k_shape_kept,
+    "samples_function": k_samples_function,
+    "condition_m": k_condition_m,
+    "condition_a": k_condition_a,
+    "lemma5_zeros": k_lemma5_zeros,
 }
 
 
@@ -259,6 +364,8 @@ def evaluate_claims(claims: list[dict], ctx: dict, progress=None) -> list[list]:
         except SubdivError as err:
             computed, ok, note = f"not computable: {err}", None, ""
         note = "; ".join(x for x in (note, claim.get("note", "")) if x)
+        if ok is False and claim.get("explain"):
+            note = f"{claim['explain']} ({note})" if note else claim["explain"]
         published = claim["published"]
         pub = _fmt_list(published) if isinstance(published, list) else str(published).lower() if isinstance(published, bool) else str(published)
         rows.append([claim["id"], claim["id"].split(":")[0], claim["location"], claim["quantity"], pub, computed,
