@@ -165,6 +165,7 @@ def test_sigkill_mid_run_then_rerun_gives_identical_results(built, tmp_path):
     res = smk(repo, "--cores", "2", "--rerun-incomplete")
     assert res.returncode == 0, res.stderr[-3000:]
     assert _files(repo) == _files(built)
+    assert not list((repo / "results").rglob(".*.tmp*")), "stale temporary files left behind"
 
 
 @pytest.mark.slow

@@ -3,7 +3,8 @@
 - :func:`run_job` -- call ``body(log)`` inside a Snakemake ``script:`` job; ``log(msg)`` writes a
   timestamp-free progress line to the rule's log file and to stderr.  A user error
   (:class:`~subdiv.errors.SubdivError`) becomes one line ``error: ...`` and exit status 1, and
-  every output already written by the job is removed.
+  every output already written by the job is removed.  Temporary files left by an earlier
+  attempt that was killed (``.<name>.tmp*`` beside each output) are removed before the job runs.
 """
 
 from __future__ import annotations
@@ -34,6 +35,10 @@ def run_job(snakemake, body) -> None:
         if time.monotonic() - start > 2:
             print(line, file=sys.stderr, flush=True)
 
+    for out in snakemake.output:  # temporary files of an earlier, killed attempt of this job
+        target = Path(out)
+        for stale in target.parent.glob(f".{target.name}.tmp*"):
+            stale.unlink(missing_ok=True)
     try:
         body(log)
         log(f"done in {time.monotonic() - start:.1f} s")
