@@ -174,6 +174,13 @@ def section3():
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-c", "import subdiv.refine"], cwd=repo, capture_output=True)
     t_import = time.perf_counter() - t0
+    trivial = tmp / "trivial"
+    trivial.mkdir()
+    (trivial / "Snakefile").write_text('rule all:\n    output: "a"\n    shell: "touch a"\n')
+    subprocess.run([sys.executable, "-m", "snakemake", "-c1", "-q"], cwd=trivial, capture_output=True)
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "snakemake", "-c1", "-q"], cwd=trivial, capture_output=True)
+    t_trivial = time.perf_counter() - t0
     jobs = []
     for log in (repo / "logs").rglob("*.log"):
         m = re.search(r"done in ([0-9.]+) s", log.read_text())
@@ -181,7 +188,12 @@ def section3():
             jobs.append((float(m.group(1)), str(log.relative_to(repo / "logs"))))
     jobs.sort(reverse=True)
     print(f"clean run: {t_clean:.1f} s (target <= 60 s); no-op rerun: {t_noop:.1f} s (target <= 3 s); "
-          f"{len(jobs)} jobs; 'import subdiv.refine' incl. numba: {t_import:.2f} s")
+          f"{len(jobs)} jobs; 'import subdiv.refine': {t_import:.2f} s")
+    print(f"no-op of a one-rule Snakefile in the same environment: {t_trivial:.1f} s, so this workflow adds "
+          f"{t_noop - t_trivial:.1f} s to Snakemake's own start-up")
+    if shutil.which("sinfo") and subprocess.run(["sinfo", "-h"], capture_output=True, timeout=30).returncode != 0:
+        print("note: Slurm client tools are installed but no controller answers; the Slurm executor plugin probes "
+              "'scontrol show config' at every Snakemake start and waits ~10 s for it (not our code)")
     table(["job (log)", "seconds in job body"], [[name, f"{sec:.2f}"] for sec, name in jobs[:5]])
     shutil.rmtree(tmp, ignore_errors=True)
 

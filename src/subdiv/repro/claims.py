@@ -246,22 +246,26 @@ def _diffs(values, order):
     return values
 
 
-def k_condition_m(claim, ctx):
-    """Condition-M (Alshammari (19)) at i0 = 0: Dg_n >= (1-psi)/c |D^3 g_n| for some c > 0."""
-    y = [parse_rational(v) for v in claim["y"]]
-    psi = parse_rational(claim["psi0"])
-    d1 = _diffs(y, 1)   # (Dg)_n = g_n - g_(n-1), n = 1..len-1
-    d3 = _diffs(y, 3)   # backward third difference at n = 3..len-1
-    worst = Fraction(0)
-    impossible = []
-    for n in range(3, len(y)):
-        a, b = d1[n - 1], abs(d3[n - 3]) * (1 - psi)
+def _smallest_c(pairs):
+    """Smallest ``c`` with ``a >= b / c`` for all ``(n, a, b)``; indices where no ``c > 0`` works."""
+    worst, impossible = Fraction(0), []
+    for n, a, b in pairs:
         if b == 0:
             continue
         if a <= 0:
             impossible.append(n)
         else:
             worst = max(worst, b / a)
+    return worst, impossible
+
+
+def k_condition_m(claim, ctx):
+    """Condition-M (Alshammari (19)) at i0 = 0: Dg_n >= (1-psi)/c |D^3 g_n| for some c > 0."""
+    y = [parse_rational(v) for v in claim["y"]]
+    psi = parse_rational(claim["psi0"])
+    d1 = _diffs(y, 1)   # (Dg)_n = g_n - g_(n-1), n = 1..len-1
+    d3 = _diffs(y, 3)   # backward third difference at n = 3..len-1
+    worst, impossible = _smallest_c((n, d1[n - 1], abs(d3[n - 3]) * (1 - psi)) for n in range(3, len(y)))
     if impossible:
         return (f"fails for every c > 0: Dg_n = {format_rational(d1[impossible[0] - 1])} but D^3 g_n != 0 at "
                 f"n = {impossible}"), bool(claim["published"]) is False, ""
@@ -275,17 +279,8 @@ def k_condition_a(claim, ctx):
     h = parse_rational(claim.get("h", "1"))
     d2 = _diffs(y, 2)  # centred: index n-1..n+1  -> d2[n-1]
     d4 = _diffs(y, 4)  # nabla D^3 at n+1: differences g_(n-2..n+2) -> d4[n-2]
-    worst = Fraction(0)
-    impossible = []
-    for n in range(2, len(y) - 2):
-        a = d2[n - 1] / h**2
-        b = abs(d4[n - 2]) / h**4 * (1 - psi)
-        if b == 0:
-            continue
-        if a <= 0:
-            impossible.append(n)
-        else:
-            worst = max(worst, b / a)
+    worst, impossible = _smallest_c((n, d2[n - 1] / h**2, abs(d4[n - 2]) / h**4 * (1 - psi))
+                                    for n in range(2, len(y) - 2))
     if impossible:
         return f"fails for every c > 0 at n = {impossible}", bool(claim["published"]) is False, ""
     return f"holds for c >= {float(worst):.6g}", bool(claim["published"]) is True, "on the interior points, D^2 scaled by 1/h^2"
