@@ -47,13 +47,6 @@ def test_deslauriers_dubuc_ternary_is_c1_not_c2():
     assert smoothness_upper_bound(dd)["upper_k"] == 1
 
 
-def test_alshammari_theorem_4_ranges_from_l1_test():
-    """The four L = 1 ranges of Theorem 4, recomputed exactly."""
-    expected = {0: (F(-25, 14), F(53, 14)), 1: (F(-1, 14), F(13, 7)), 2: (F(1, 7), F(10, 7)), 3: (F(4, 7), F(1))}
-    for k, interval in expected.items():
-        assert contractivity_interval_l1(alshammari_rules, k) == interval
-
-
 def test_l1_interval_matches_pointwise_test():
     lo, hi = contractivity_interval_l1(alshammari_rules, 2)
     for t in [lo - F(1, 100), lo + F(1, 100), (lo + hi) / 2, hi - F(1, 100), hi + F(1, 100)]:

@@ -27,12 +27,12 @@ import mpmath
 import numpy as np
 
 from ..families import alshammari_rules, alshammari_symbol
-from ..limit import basic_limit_function, limit_derivative, limit_values
+from ..limit import basic_limit_function, limit_derivative, limit_values, support_of_basic_limit_function
 from ..plotting import new_figure
 from ..rational import format_rational, parse_rational
 from ..refine import Sequence
 from ..smoothness import certified_interval, contractivity_interval_l1, smoothness_upper_bound
-from .common import fractions_of, limit_curve, plot_polygon, polygon_of, save_all
+from .common import apply_zoom, fractions_of, limit_curve, plot_polygon, polygon_of, save_all
 from .io import write_json, write_table
 from .table2 import orders
 
@@ -59,7 +59,8 @@ def fig1(spec, masks, figures, summary_path):
         summary["curves"][label] = {"max": format_rational(max(phi.values)), "min": format_rational(min(phi.values)),
                                     "support_points": [format_rational(Fraction(phi.start, 3 ** spec["level"])),
                                                        format_rational(Fraction(phi.stop - 1, 3 ** spec["level"]))]}
-    ax.set_xlim(-2.5, 2.5)
+    lows, highs = zip(*(support_of_basic_limit_function(masks[n]) for n in spec["curves"].values()))
+    ax.set_xlim(float(min(lows)), float(max(highs)))
     ax.legend(fontsize=7)
     ax.set_title("basic limit functions of R_A")
     save_all(fig, figures)
@@ -124,9 +125,7 @@ def fig4(spec, masks, figures, summary_path):
     _curves_panel(flat[4], polygon, closed, dict(items), masks, spec["level"])
     flat[4].set_title("(e) comparison")
     _curves_panel(flat[5], polygon, closed, dict(items), masks, spec["level"])
-    (x0, x1), (y0, y1) = spec["zoom"]["x"], spec["zoom"]["y"]
-    flat[5].set_xlim(float(Fraction(x0)), float(Fraction(x1)))
-    flat[5].set_ylim(float(Fraction(y0)), float(Fraction(y1)))
+    apply_zoom(flat[5], spec["zoom"])
     flat[5].set_title("(f) zoom")
     save_all(fig, figures)
     write_json(summary_path, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})

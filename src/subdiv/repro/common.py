@@ -5,6 +5,7 @@
 - :func:`limit_curve` -- exact limit points of an open or closed polygon at a level, as floats.
 - :func:`distance_to_polygon` -- max and mean Euclidean distance from curve points to a polygon.
 - :func:`plot_polygon` -- control polygon (red thin line) and control points (red circles).
+- :func:`apply_zoom` -- the zoom window of a figure config.
 - :func:`save_all` -- save one figure to every requested output (PDF and PNG).
 - :data:`GAMMA_STYLES` -- the line styles of Pitolli's captions.
 """
@@ -21,7 +22,7 @@ from ..plotting import save_figure
 from ..rational import parse_rational
 from ..refine import Sequence
 
-__all__ = ["fractions_of", "polygon_of", "limit_curve", "distance_to_polygon", "plot_polygon", "save_all",
+__all__ = ["fractions_of", "polygon_of", "limit_curve", "distance_to_polygon", "plot_polygon", "save_all", "apply_zoom",
            "GAMMA_STYLES"]
 
 GAMMA_STYLES = {
@@ -80,6 +81,13 @@ def plot_polygon(ax, polygon, closed: bool = False, label: str = "control polygo
     line = np.vstack([poly, poly[:1]]) if closed else poly
     ax.plot(line[:, 0], line[:, 1], color="red", linewidth=0.6, label=label)
     ax.plot(poly[:, 0], poly[:, 1], "o", color="red", markersize=3.5, markerfacecolor="none")
+
+
+def apply_zoom(ax, zoom: dict) -> None:
+    """Limit an axis to ``zoom = {"x": [lo, hi], "y": [lo, hi]}`` (exact text or numbers)."""
+    (x0, x1), (y0, y1) = zoom["x"], zoom["y"]
+    ax.set_xlim(float(Fraction(str(x0))), float(Fraction(str(x1))))
+    ax.set_ylim(float(Fraction(str(y0))), float(Fraction(str(y1))))
 
 
 def save_all(fig, outputs) -> None:

@@ -30,7 +30,7 @@ from ..refine import Sequence, refine
 from ..shape import differences_keep_sign, shape_preservation_order
 from ..smoothness import certify_smoothness, smoothness_upper_bound
 from ..polynomials import generation_degree, reproduction_degree
-from .common import GAMMA_STYLES, distance_to_polygon, fractions_of, limit_curve, plot_polygon, polygon_of, save_all
+from .common import apply_zoom, GAMMA_STYLES, distance_to_polygon, fractions_of, limit_curve, plot_polygon, polygon_of, save_all
 from .io import write_json, write_table
 
 __all__ = ["fig1", "fig_gamma_curves", "fig5", "fig6", "table1", "table_fig1_signs", "table_bspline_formulas",
@@ -91,9 +91,7 @@ def fig_gamma_curves(spec, masks, figures, summary_path):
             dmax, dmean = distance_to_polygon(pts, polygon, closed)
             out[curve["label"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
         if "zoom" in spec:
-            (x0, x1), (y0, y1) = spec["zoom"]["x"], spec["zoom"]["y"]
-            ax.set_xlim(float(Fraction(x0)), float(Fraction(x1)))
-            ax.set_ylim(float(Fraction(y0)), float(Fraction(y1)))
+            apply_zoom(ax, spec["zoom"])
         ax.set_title(panel["title"])
         ax.set_aspect("equal", adjustable="datalim")
         ax.legend(fontsize=6, loc="best")
@@ -117,9 +115,7 @@ def fig5(spec, masks, figures, summary_path):
                 dmax, dmean = distance_to_polygon(pts, polygon, closed)
                 summary["distances"][curve["mask"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
         if idx == 1:
-            (x0, x1), (y0, y1) = spec["zoom"]["x"], spec["zoom"]["y"]
-            ax.set_xlim(float(Fraction(x0)), float(Fraction(x1)))
-            ax.set_ylim(float(Fraction(y0)), float(Fraction(y1)))
+            apply_zoom(ax, spec["zoom"])
             ax.set_title("detail")
         else:
             ax.set_title("limit curves")
