@@ -493,3 +493,17 @@ claims:
     psi0: "5/7"
     h: "1/2"
     y: ["54.60", "9.49", "2.72", "1.28", "1", "1.28", "2.72", "9.49", "54.60"]
+  - id: alshammari2025:fig3:psi0_text_vs_caption
+    location: "Example 3 text vs Figure 3 caption"
+    quantity: "psi0 used for Figure 3"
+    published: true
+    kind: printed_consistency
+    values: {example3_text: "5/7", figure3_caption: "6/7"}
+    explain: "Example 3 says psi0 = 5/7, the caption of Figure 3 says 6/7; fig3 draws both."
+  - id: alshammari2025:ex1:psi0_rule
+    location: "Example 1 vs eq. (5)"
+    quantity: "the choice of psi0 for data at density 3^-i0"
+    published: true
+    kind: printed_consistency
+    values: {example1: "psi0 = 3^-i0 (tau = 1)", eq5: "psi0 = tau 3^-2i0"}
+    explain: "Example 1 says psi0 = 3^-i0 'which corresponds to tau = 1 in (5)', but (5) is psi0 = tau 3^-2i0; Table 2 is computed for both readings and only (5) gives the printed orders."

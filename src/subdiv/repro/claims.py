@@ -308,6 +308,14 @@ def k_lemma5_zeros(claim, ctx):
         "the 4th divided-difference scheme has one tap per residue: (7psi0-4, 11-14psi0, 7psi0-4), so no residue vanishes unless psi0 = 4/7 or 11/14")
 
 
+def k_printed_consistency(claim, ctx):
+    """Two places of the paper that should state the same value: are the printed values equal?"""
+    items = list(claim["values"].items())
+    same = len({str(v) for _, v in items}) == 1
+    computed = " vs ".join(f"{where}: {value}" for where, value in items)
+    return computed + (" (equal)" if same else " (different)"), same == bool(claim["published"]), ""
+
+
 KINDS = {
     "coefficients": k_coefficients,
     "property": k_property,
@@ -328,6 +336,7 @@ KINDS = {
     "condition_m": k_condition_m,
     "condition_a": k_condition_a,
     "lemma5_zeros": k_lemma5_zeros,
+    "printed_consistency": k_printed_consistency,
 }
 
 

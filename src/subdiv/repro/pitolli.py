@@ -135,7 +135,7 @@ def fig6(spec, masks, figures, summary_path):
         pts = np.array([[float(v) for v in row] for row in seq.values])
         plot_polygon(ax, polygon)
         ax.plot(pts[:, 0], pts[:, 1], ".", color="black", markersize=3)
-        ax.set_title(f"{name} (arity {masks[name].arity}): lambda^{steps}, {len(pts)} points")
+        ax.set_title(f"{name} (arity {masks[name].arity})\nlambda^{steps}: {len(pts)} points")
         ax.set_aspect("equal", adjustable="datalim")
         summary["points"][name] = len(pts)
     save_all(fig, figures)
