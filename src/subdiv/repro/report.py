@@ -97,13 +97,19 @@ def build_report(results_dir, config: dict, tables: dict) -> str:
             parts.append(_img(results / paper / f"{fig}.png"))
             summary = json.loads((results / paper / f"{fig}.json").read_text(encoding="utf-8"))
             parts.append(f"<details><summary>numbers shown</summary><pre>{html.escape(json.dumps(summary, indent=1, sort_keys=True))}</pre></details>")
-        table_names = TABLES[paper] + (["table2"] if paper == "alshammari2025" else [])
+        table_names = (["table2"] if paper == "alshammari2025" else []) + TABLES[paper]
         for table in table_names:
             cap = caps.get(table, {})
             parts.append(f"<h3>{paper} {table}</h3>")
             parts.append(f"<p class='cap'>Paper: {html.escape(cap.get('caption', ''))}</p>")
             parts.append(f"<p>Computed: {html.escape(cap.get('computed', ''))}</p>")
             parts.append(_table_html(results / paper / f"{table}.csv"))
+            if table == "table2":
+                fit = json.loads((results / paper / "table2_fit.json").read_text(encoding="utf-8"))
+                cfit = fit["fit_published_to_C_81^-i0"]
+                parts.append("<p>Fit of the published columns to C&middot;81<sup>-i0</sup>: " + "; ".join(
+                    f"{html.escape(k)}: C = {html.escape(v['C'])} (max relative deviation {html.escape(v['max_ratio_deviation'])})"
+                    for k, v in sorted(cfit.items())) + ".</p>")
     sweep_dir = results / "sweeps"
     if sweep_dir.is_dir():
         parts.append("<h2>Parameter sweeps</h2><p>Certified smoothness (exact contractivity test) and the "
