@@ -86,6 +86,21 @@ def sweep_targets():
     return [f"results/sweeps/{n}.{ext}" for n in SWEEP_NAMES for ext in ["csv"] + FORMATS]
 
 
+LEDGER_RESULTS = {
+    "pitolli2014_fig5": ("pitolli2014", "results/pitolli2014/fig5.json"),
+    "alshammari2025_fig5": ("alshammari2025", "results/alshammari2025/fig5.json"),
+    "alshammari2025_fig6": ("alshammari2025", "results/alshammari2025/fig6.json"),
+    "alshammari2025_table2_fit": ("alshammari2025", "results/alshammari2025/table2_fit.json"),
+}
+
+
+def ledger_inputs(wildcards):
+    """Mask files and the results files that the claims of the selected papers read."""
+    inputs = {"masks": [mask_json(n) for n in MASK_NAMES]}
+    inputs.update({key: path for key, (paper, path) in LEDGER_RESULTS.items() if paper in PAPERS})
+    return inputs
+
+
 def mask_json(name):
     return f"results/masks/{name}.json"
 

@@ -3,16 +3,12 @@
 
 rule claims:
     input:
-        masks=[mask_json(n) for n in MASK_NAMES],
-        pitolli2014_fig5="results/pitolli2014/fig5.json",
-        alshammari2025_fig5="results/alshammari2025/fig5.json",
-        alshammari2025_fig6="results/alshammari2025/fig6.json",
-        alshammari2025_table2_fit="results/alshammari2025/table2_fit.json",
+        unpack(ledger_inputs),
     output:
         ledger=report("results/claims.csv", category="Ledger", caption="../report/ledger.rst"),
         errata="results/errata.md",
     params:
-        claims=CLAIMS_CONFIG["claims"],
+        claims=[c for c in CLAIMS_CONFIG["claims"] if c["id"].split(":")[0] in PAPERS],
         max_L=config["max_L"],
     log:
         "logs/claims.log",
