@@ -3,7 +3,7 @@
 pitolli2014:
   fig1:
     caption: "Fig. 1. On the left, the sequence lambda^k after 4 iterations of S_b3. On the right, after 4 iterations of S_a~. The starting sequence is {0, 5, 8, 9, 8, 5, 0}."
-    computed: "Exact iterates lambda^4 (full convolution of the finite data), and whether Delta^2 keeps its sign."
+    computed: "Exact iterates lambda^4 (the points the seven data values determine, plotted at alpha/3^4 minus the centre of phi), and whether Delta^2 keeps its sign."
   fig2:
     caption: "Fig. 2. The C^1 limit curves obtained by S_{a_{gamma,2}} (left) and the C^2 limit curves obtained by S_{a_{gamma,3}} (right) for gamma = 0.75 (blue dashed), 0.5 (cyan dash-dotted), 0.25 (black solid). B-spline curves of S_b2 and S_b3 (black thin), control polygon (red)."
     computed: "Exact limit points at level 5 (not iterates) of an open polygon."
