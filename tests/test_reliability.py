@@ -108,6 +108,14 @@ def test_broken_input_found_by_a_job_leaves_no_output(tmp_path, case):
     assert not list((repo / "results").rglob(".*tmp*"))
 
 
+def test_unusable_output_directory_is_refused(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    (repo / "results").write_text("not a directory\n")
+    res = smk(repo, "-n")
+    _check_one_line(res, ["results", "not a directory"])
+    assert (repo / "results").read_text() == "not a directory\n"
+
+
 @pytest.mark.parametrize("args, substring", [
     (["analyse", "--mask", "1/0"], "1/0"),
     (["analyse", "--mask", "1 1 1", "--max-L", "0"], "max_L=0"),

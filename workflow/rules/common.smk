@@ -66,6 +66,21 @@ def _check_references():
 _check_references()
 
 
+def _check_output_directory(path="results"):
+    import os
+
+    if os.path.exists(path) and not os.path.isdir(path):
+        sys.exit(f"error: {path}: exists but is not a directory; move it away so results can be written")
+    if os.path.isdir(path) and not os.access(path, os.W_OK):
+        sys.exit(f"error: {path}: the output directory is not writable")
+    parent = os.path.dirname(os.path.abspath(path))
+    if not os.path.exists(path) and not os.access(parent, os.W_OK):
+        sys.exit(f"error: {parent}: cannot create the output directory {path}/ here (not writable)")
+
+
+_check_output_directory()
+
+
 def _load_sweeps():
     try:
         data = load_yaml("config/sweeps.yaml")
