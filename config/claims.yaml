@@ -367,14 +367,14 @@ claims:
   - id: alshammari2025:table2:values_g1
     location: "Table 2, max error g1"
     quantity: "maximum errors for g1, i0 = 1..7"
-    published: "9.5e-5 ... 3.36e-16"
+    published: ["9.5e-5", "1.17e-6", "1.4e-8", "1.79e-10", "2.21e-12", "2.72e-14", "3.36e-16"]
     explain: "No reading of psi0 and of the grid reproduces the printed errors; the printed column is almost exactly C 81^-i0."
     kind: table2_values
     function: g1
   - id: alshammari2025:table2:values_g2
     location: "Table 2, max error g2"
     quantity: "maximum errors for g2, i0 = 1..7"
-    published: "9.4e-5 ... 3.34e-16"
+    published: ["9.4e-5", "1.2e-6", "1.4e-8", "1.8e-10", "2.2e-12", "2.7e-14", "3.34e-16"]
     explain: "As for g1."
     kind: table2_values
     function: g2

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from subdiv import Laurent, Mask, box, parse_mask, parse_rational
+from subdiv import Mask, box, parse_mask, parse_rational
 from subdiv.errors import MaskSyntaxError, NotDivisibleError, SubdivError, SumRuleError
 from subdiv.families import bspline
 

@@ -91,8 +91,14 @@ def test_alshammari_theorem4_l1_ranges_match(item):
     assert list(contractivity_interval_l1(alshammari_rules, item["k"])) == fr(item["printed"])
 
 
-def test_alshammari_theorem1_constant_is_7psi_over_24():
+def test_alshammari_theorem1_constant_is_7psi_over_24_not_the_printed_psi_over_81():
+    from subdiv.polynomials import limit_of_polynomial
+
     assert published("alshammari2025:thm1:constant") == "psi0/81"
+    for psi in fr(BY_ID["alshammari2025:thm1:constant"]["psi_values"]):
+        constant = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0] / 2   # (x^2)'' = 2
+        assert constant == 7 * psi / 24          # corrected value
+        assert constant != psi / 81              # the printed value is wrong
 
 
 def test_table2_orders_eq5_relative_reading_gives_four(mp_precision):
@@ -104,7 +110,6 @@ def test_table2_orders_eq5_relative_reading_gives_four(mp_precision):
 
 
 def test_table2_example1_reading_gives_order_three_not_four():
-    variant = {"name": "example1_relative", "psi_rule": "example1", "tau": "1", "grid": "relative"}
     e = [error_g1(alshammari_rules(F(1, 3**i)), F(1, 10 * 3**i), 1) for i in (3, 4, 5)]
     ratios = [float(mpmath.log(mpmath.mpf(a.numerator) / a.denominator / (mpmath.mpf(b.numerator) / b.denominator), 3))
               for a, b in zip(e[:-1], e[1:])]

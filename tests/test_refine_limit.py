@@ -14,7 +14,6 @@ from subdiv.limit import (
     basic_limit_at_integers, basic_limit_function, differences, limit_derivative, limit_values,
     support_of_basic_limit_function,
 )
-from subdiv.mask import parse_mask
 from subdiv.refine import Sequence, as_mpf, refine, refine_polygon
 
 from .conftest import sum_rule_masks

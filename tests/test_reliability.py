@@ -7,19 +7,16 @@ exit, no Python traceback, and no result file.
 from __future__ import annotations
 
 import os
-import shutil
 import signal
 import subprocess
 import sys
 import time
-from fractions import Fraction
 from pathlib import Path
 
 import pytest
 
 from subdiv.cli import main as cli_main
 from subdiv.errors import SubdivError
-from subdiv.families import alshammari_rules
 from subdiv.refine import as_exact
 from subdiv.repro.table2 import table2_errors
 

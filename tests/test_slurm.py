@@ -8,7 +8,6 @@ killed with SIGKILL (a stuck Snakemake ignores SIGTERM).
 from __future__ import annotations
 
 import os
-import shutil
 import signal
 import subprocess
 import sys

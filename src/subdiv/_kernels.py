@@ -20,7 +20,7 @@ __all__ = ["HAVE_NUMBA", "full_step_float", "MIN_POINTS"]
 #: below this many input points the numpy path is used (no dispatch overhead to amortise)
 MIN_POINTS = 4096
 
-full_step_float = None
+full_step_float = None  # replaced below by the compiled kernel when numba is available
 HAVE_NUMBA = False
 
 if not os.environ.get("SUBDIV_NO_NUMBA"):

@@ -108,7 +108,7 @@ def format_report(report: dict) -> str:
     ]
     if report["basic_limit_function_at_integers"] and report["basic_limit_function_at_integers"]["x"]:
         phi = report["basic_limit_function_at_integers"]
-        lines.append(f"phi at integers       : " + ", ".join(f"phi({x}) = {v}" for x, v in zip(phi["x"], phi["values"])))
+        lines.append("phi at integers       : " + ", ".join(f"phi({x}) = {v}" for x, v in zip(phi["x"], phi["values"])))
     if not report["satisfies_sum_rules"]:
         lines.append("WARNING: the mask breaks the sum rules (2.8); the scheme cannot converge.")
     return "\n".join(lines)

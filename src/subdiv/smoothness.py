@@ -33,7 +33,6 @@ from typing import Callable
 import numpy as np
 
 from .errors import SubdivError
-from .laurent import Laurent
 from .mask import Mask
 
 __all__ = [

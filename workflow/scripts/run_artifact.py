@@ -14,8 +14,8 @@ def body(log):
     try:
         run_artifact(paper, artifact, snakemake.params.spec, list(snakemake.input.masks), outputs,
                      published=snakemake.params.get("published"), max_L=snakemake.params.max_L)
-    except (SubdivError, KeyError, TypeError) as err:
-        detail = str(err) if isinstance(err, SubdivError) else f"missing or malformed entry {err}"
+    except (SubdivError, KeyError) as err:
+        detail = str(err) if isinstance(err, SubdivError) else f"missing key {err}"
         raise SubdivError(f"config/config.yaml: {paper}.{artifact}: {detail}") from None
 
 

@@ -24,7 +24,6 @@ import json
 from fractions import Fraction
 
 import mpmath
-import numpy as np
 
 from ..families import alshammari_rules, alshammari_symbol
 from ..limit import basic_limit_function, limit_derivative, limit_values, support_of_basic_limit_function
@@ -32,7 +31,7 @@ from ..plotting import new_figure
 from ..rational import format_rational, parse_rational
 from ..refine import Sequence
 from ..smoothness import certified_interval, contractivity_interval_l1, smoothness_upper_bound
-from .common import apply_zoom, fractions_of, limit_curve, plot_polygon, polygon_of, save_all
+from .common import apply_zoom, fractions_of, limit_curve, plot_polygon, polygon_spec, save_all
 from .io import write_json, write_table
 from .table2 import orders
 
@@ -40,10 +39,6 @@ __all__ = ["fig1", "fig2", "fig3", "fig4", "fig_shape", "table1", "table2", "tab
            "affine_vectors"]
 
 COLORS = ["tab:blue", "tab:red", "tab:green", "tab:gray", "tab:purple", "tab:orange"]
-
-
-def _psi_label(mask_name, masks):
-    return mask_name
 
 
 def fig1(spec, masks, figures, summary_path):
@@ -78,8 +73,7 @@ def _curves_panel(ax, polygon, closed, curves, masks, level):
 
 def fig2(spec, masks, figures, summary_path):
     """Alshammari Fig. 2: (a) ``R_A`` vs ``R_B``, (b) ``R_A`` vs ``R_D`` on one polygon."""
-    polygon = polygon_of(spec["polygon"], "polygon")
-    closed = bool(spec.get("closed", False))
+    polygon, closed = polygon_spec(spec)
     fig, axes = new_figure(2, 1, width=9, height=4)
     for ax, panel in zip(axes[0], spec["panels"]):
         _curves_panel(ax, polygon, closed, panel["curves"], masks, spec["level"])
@@ -114,8 +108,7 @@ def fig3(spec, masks, figures, summary_path):
 
 def fig4(spec, masks, figures, summary_path):
     """Alshammari Fig. 4: one panel per ``psi0`` (labelled C^0..C^3), comparison, zoomed area."""
-    polygon = polygon_of(spec["polygon"], "polygon")
-    closed = bool(spec.get("closed", False))
+    polygon, closed = polygon_spec(spec)
     fig, axes = new_figure(3, 2, width=10, height=6.4)
     flat = [ax for row in axes for ax in row]
     items = list(spec["curves"].items())
@@ -221,6 +214,8 @@ def table2(spec, variant_files, published, stem, fit_path):
     write_json(fit_path, {"fit_published_to_C_81^-i0": fits,
                           "readings": {v["name"]: {"orders_g1": orders([r["g1"] for r in v["rows"]]),
                                                     "orders_g2": orders([r["g2"] for r in v["rows"]]),
+                                                    "values_g1": [r["g1"] for r in v["rows"]],
+                                                    "values_g2": [r["g2"] for r in v["rows"]],
                                                     "variant": v["variant"]} for v in variants}})
 
 

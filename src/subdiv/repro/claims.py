@@ -198,11 +198,36 @@ def k_table2_orders(claim, ctx):
     return "; ".join(summary), bool(matches), note
 
 
+def _significant_digits(printed: str) -> int:
+    mantissa = printed.lower().split("e")[0].replace("-", "").replace(".", "").lstrip("0")
+    return max(1, len(mantissa))
+
+
 def k_table2_values(claim, ctx):
+    """Does any reading of the paper give the printed errors at their printed number of digits?"""
+    import mpmath
+
     data = json.loads(Path(ctx["results"]["alshammari2025_table2_fit"]).read_text(encoding="utf-8"))
-    fit = data["fit_published_to_C_81^-i0"][claim["function"]]
-    return (f"no reading matches at the printed digits (see table2); published column = C 81^-i0 with C = {fit['C']} "
-            f"(max deviation {fit['max_ratio_deviation']})"), False, "values depend on the reading; orders are the robust claim"
+    func = claim["function"]
+    printed = [str(v) for v in claim["published"]]
+    matches, ratios = [], []
+    with mpmath.workdps(30):
+        for name, reading in sorted(data["readings"].items()):
+            if reading["variant"].get("reference", False):
+                continue
+            got = reading[f"values_{func}"]
+            same = all(mpmath.nstr(mpmath.mpf(g), _significant_digits(p), min_fixed=1, max_fixed=0)
+                       == mpmath.nstr(mpmath.mpf(p), _significant_digits(p), min_fixed=1, max_fixed=0)
+                       for g, p in zip(got, printed))
+            if same and len(got) == len(printed):
+                matches.append(name)
+            r = [mpmath.mpf(g) / mpmath.mpf(p) for g, p in zip(got, printed)]
+            ratios.append(f"{name}: computed/published {mpmath.nstr(min(r), 3)}..{mpmath.nstr(max(r), 3)}")
+    fit = data["fit_published_to_C_81^-i0"][func]
+    computed = ("readings matching at the printed digits: " + (", ".join(matches) if matches else "none") + "; "
+                + "; ".join(ratios))
+    note = f"the printed column is C 81^-i0 with C = {fit['C']} (max relative deviation {fit['max_ratio_deviation']})"
+    return computed, bool(matches), note
 
 
 def k_shape_kept(claim, ctx):

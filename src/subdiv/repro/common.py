@@ -2,6 +2,7 @@
 
 - :func:`fractions_of` -- config numbers (text, ints) to exact Fractions, with key names in errors.
 - :func:`polygon_of` -- an ``(n, 2)`` object array of Fractions from config.
+- :func:`polygon_spec` -- ``(polygon, closed)`` of a figure config.
 - :func:`limit_curve` -- exact limit points of an open or closed polygon at a level, as floats.
 - :func:`distance_to_polygon` -- max and mean Euclidean distance from curve points to a polygon.
 - :func:`plot_polygon` -- control polygon (red thin line) and control points (red circles).
@@ -22,7 +23,7 @@ from ..plotting import save_figure
 from ..rational import parse_rational
 from ..refine import Sequence
 
-__all__ = ["fractions_of", "polygon_of", "limit_curve", "distance_to_polygon", "plot_polygon", "save_all", "apply_zoom",
+__all__ = ["fractions_of", "polygon_of", "polygon_spec", "limit_curve", "distance_to_polygon", "plot_polygon", "save_all", "apply_zoom",
            "GAMMA_STYLES"]
 
 GAMMA_STYLES = {
@@ -49,6 +50,11 @@ def polygon_of(points, what: str) -> np.ndarray:
             raise SubdivError(f"{what}[{i}]: {pt!r}: each point must be [x, y]")
         arr[i, 0], arr[i, 1] = (parse_rational(v, what=f"{what}[{i}]") for v in pt)
     return arr
+
+
+def polygon_spec(spec: dict) -> tuple[np.ndarray, bool]:
+    """``(polygon, closed)`` of a figure config (``polygon``: exact points; ``closed``: bool)."""
+    return polygon_of(spec["polygon"], "polygon"), bool(spec.get("closed", False))
 
 
 def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False) -> np.ndarray:

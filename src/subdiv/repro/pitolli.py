@@ -30,7 +30,8 @@ from ..refine import Sequence, refine
 from ..shape import differences_keep_sign, shape_preservation_order
 from ..smoothness import certify_smoothness, smoothness_upper_bound
 from ..polynomials import generation_degree, reproduction_degree
-from .common import apply_zoom, GAMMA_STYLES, distance_to_polygon, fractions_of, limit_curve, plot_polygon, polygon_of, save_all
+from .common import (GAMMA_STYLES, apply_zoom, distance_to_polygon, fractions_of, limit_curve, plot_polygon,
+                     polygon_of, polygon_spec, save_all)
 from .io import write_json, write_table
 
 __all__ = ["fig1", "fig_gamma_curves", "fig5", "fig6", "table1", "table_fig1_signs", "table_bspline_formulas",
@@ -76,8 +77,7 @@ def table_fig1_signs(spec, masks, stem):
 
 def fig_gamma_curves(spec, masks, figures, summary_path):
     """Pitolli Figs. 2-4: ``S_{a_{gamma,2}}`` (left), ``S_{a_{gamma,3}}`` (right), B-splines, polygon."""
-    polygon = polygon_of(spec["polygon"], "polygon")
-    closed = bool(spec.get("closed", False))
+    polygon, closed = polygon_spec(spec)
     level = spec["level"]
     fig, axes = new_figure(2, 1, width=9, height=4)
     summary = {"panels": {}, "polygon_is_a_choice": True}
@@ -102,8 +102,7 @@ def fig_gamma_curves(spec, masks, figures, summary_path):
 
 def fig5(spec, masks, figures, summary_path):
     """Pitolli Fig. 5: ``a_{0.25,3}``, ``a_{0.25,2}`` and (5.5) with ``mu = 7/81``; detail on the right."""
-    polygon = polygon_of(spec["polygon"], "polygon")
-    closed = bool(spec.get("closed", False))
+    polygon, closed = polygon_spec(spec)
     fig, axes = new_figure(2, 1, width=9, height=4)
     summary = {"distances": {}, "polygon_is_a_choice": True}
     for idx, ax in enumerate(axes[0]):
@@ -183,16 +182,15 @@ def table_a_tilde_4_vs_a_gamma_6(spec, masks, stem):
         rels.append(rel)
         rows.append([alpha, format_rational(x), format_rational(y), format_rational(y - x), f"{float(rel) * 100:.3f}%"])
     max_abs = max(abs(d) for d in diffs)
+    l2 = (float(sum(d * d for d in diffs)) / float(sum(c * c for c in a4.coefficients))) ** 0.5
     norms = {
-        "max |a6 - a4| / max |a4|": max_abs / max(a4.coefficients),
-        "sum |a6 - a4| / sum |a4|": sum(abs(d) for d in diffs) / sum(a4.coefficients),
-        "max_alpha |a6 - a4| / a4 (entrywise relative)": max(abs(r) for r in rels),
-        "l2 relative": Fraction(0),
+        "max |a6 - a4| / max |a4|": float(max_abs / max(a4.coefficients)),
+        "sum |a6 - a4| / sum |a4|": float(sum(abs(d) for d in diffs) / sum(a4.coefficients)),
+        "max_alpha |a6 - a4| / a4 (entrywise relative)": float(max(abs(r) for r in rels)),
+        "l2 relative": l2,
     }
-    l2 = float(sum(d * d for d in diffs)) ** 0.5 / float(sum(c * c for c in a4.coefficients)) ** 0.5
     for name, value in norms.items():
-        shown = l2 if name == "l2 relative" else float(value)
-        rows.append([name, "", "", "", f"{shown * 100:.3f}%"])
+        rows.append([name, "", "", "", f"{value * 100:.3f}%"])
     write_table(stem, ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"], rows,
                 "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7")
 
