@@ -1,25 +1,23 @@
 # ternary-repro: regenerate every figure and table of Pitolli (2014) and Alshammari et al. (2025).
 #   snakemake all            (cores come from workflow/profiles/default)
 #   snakemake --cores all
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
 import sys
 
-from subdiv.repro.config import ConfigError, load_yaml, validate_schema
+from subdiv.repro.config import ConfigError, load_yaml
 
-# Read config/config.yaml ourselves first, so a broken file gets one line naming file, key and value.
+# Parse config/config.yaml ourselves first, so broken YAML gets one line naming file and line (the
+# schema check of every config file, once, is in workflow/rules/common.smk).
 try:
-    validate_schema(load_yaml("config/config.yaml"), "config/schemas/config.schema.yaml", "config/config.yaml")
+    load_yaml("config/config.yaml")
 except ConfigError as err:
     sys.exit(f"error: {err}")
 
 
 configfile: "config/config.yaml"
-
-
-validate(config, "config/schemas/config.schema.yaml")
 
 # workflow description of `snakemake --report report.zip`
 report: "workflow/report/workflow.rst"
@@ -27,8 +25,8 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/masks.smk"
-include: "workflow/rules/pitolli.smk"
-include: "workflow/rules/alshammari.smk"
+include: "workflow/rules/artifacts.smk"
+include: "workflow/rules/table2.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/regularity.smk"
 include: "workflow/rules/ledger.smk"

@@ -30,13 +30,13 @@ def test_tutorial_script_runs(tmp_path, monkeypatch, capsys):
 
 
 def test_paper_pages_are_up_to_date_and_complete():
-    from subdiv.repro.artifacts import ARTIFACTS
+    from subdiv.repro.artifacts import REGISTRY
 
     generator = _generator()
     for paper in generator.TITLES:
         text = (DOCS / "papers" / f"{paper}.rst").read_text(encoding="utf-8")
         assert text == generator.page(paper), f"run 'python docs/papers/generate.py' ({paper}.rst is stale)"
-        for (p, artifact) in ARTIFACTS:
+        for (p, artifact) in REGISTRY:
             if p == paper:
                 assert f'"{generator._escape(artifact)}"' in text, f"{paper} page misses {artifact}"
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from subdiv.repro.artifacts import FIGURES, TABLES
+from subdiv.repro.artifacts import REGISTRY, artifacts_of
 from subdiv.repro.browser import check_report, find_browser, screenshot
 from subdiv.repro.report import build_report, markdown_html
 
@@ -65,12 +65,12 @@ CLAIMS = [
 def make_results(root: Path, columns, findings=True) -> Path:
     """A small but complete results/ tree: every figure, every table, two sweeps, ledger, errata."""
     results = root / "results"
-    for paper in FIGURES:
-        for fig in FIGURES[paper]:
+    for paper in sorted({p for p, _ in REGISTRY}):
+        for fig in (a.name for a in artifacts_of(paper, "figure")):
             (results / paper).mkdir(parents=True, exist_ok=True)
             (results / paper / f"{fig}.png").write_bytes(_png())
             (results / paper / f"{fig}.json").write_text(json.dumps({"figure": fig, "values": [1, 2]}), encoding="utf-8")
-        for table in TABLES[paper]:
+        for table in (a.name for a in artifacts_of(paper, "table", "table_with_summary")):
             _csv(results / paper / f"{table}.csv", ["mask", "published", "computed", "verdict"],
                  [{"mask": "b3", "published": "1/9", "computed": "1/9", "verdict": "match"},
                   {"mask": "a_tilde", "published": "1/81", "computed": "3/8", "verdict": "mismatch"}])

@@ -12,7 +12,7 @@ import yaml
 from docutils.core import publish_parts
 from docutils.writers.html4css1 import Writer
 
-from subdiv.repro.artifacts import FIGURES, TABLES
+from subdiv.repro.artifacts import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
 REPORT = ROOT / "workflow" / "report"
@@ -30,20 +30,20 @@ def render(rst: str, params=None, wildcards=None) -> str:
     return publish_parts(text, writer=Writer(), settings_overrides={"report_level": 5, "halt_level": 2})["body"]
 
 
-ARTIFACTS = ([("figure.rst", p, {"fig": f}) for p in FIGURES for f in FIGURES[p]]
-             + [("table.rst", p, {"table": t}) for p in TABLES for t in TABLES[p]])
+ARTIFACTS = [("figure.rst" if a.kind == "figure" else "table.rst", p, {"paper": p, "name": n})
+             for (p, n), a in REGISTRY.items() if a.kind != "table2"]
 
 
-@pytest.mark.parametrize("rst, paper, wildcards", ARTIFACTS, ids=[f"{p}-{list(w.values())[0]}" for _, p, w in ARTIFACTS])
+@pytest.mark.parametrize("rst, paper, wildcards", ARTIFACTS, ids=[f"{p}-{w['name']}" for _, p, w in ARTIFACTS])
 def test_artifact_caption_renders(rst, paper, wildcards):
-    html = render(rst, {"paper": paper}, wildcards)
-    name = list(wildcards.values())[0]
+    html = render(rst, {}, wildcards)
+    name = wildcards["name"]
     assert f"{paper} {name}" in html and "Paper's caption" in html
     assert CAPTIONS[paper][name]["caption"][:12].replace("_", "").replace("*", "") in html.replace("_", "").replace("*", "")
 
 
 def test_table2_caption_without_wildcards():
-    html = render("table.rst")  # rule alshammari_table2 has neither a paper param nor wildcards
+    html = render("table.rst", {"artifact": "alshammari2025/table2"})  # rule alshammari_table2 has no wildcards
     assert "alshammari2025 table2" in html and "Table 2." in html
 
 

@@ -144,4 +144,5 @@ def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     assert res.returncode == 0, res.stderr
     out = res.stdout
     assert "export_mask" in out and "claims" in out
-    assert "pitolli_figure" not in out and "alshammari_figure" not in out and "alshammari_table2_reading" not in out
+    rules = {line.split()[0] for line in out.splitlines() if line.strip()}   # the job-stats table
+    assert "figure" not in rules and "alshammari_table2_reading" not in rules, out

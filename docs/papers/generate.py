@@ -13,18 +13,12 @@ from pathlib import Path
 
 import yaml
 
+from subdiv.repro.artifacts import REGISTRY
+
 ROOT = Path(__file__).resolve().parents[2]
 TITLES = {
     "pitolli2014": "Pitolli (2014): Ternary shape-preserving subdivision schemes",
     "alshammari2025": "Alshammari et al. (2025): a ternary shape-preserving refinement algorithm of fourth order",
-}
-MODULE = {"pitolli2014": "subdiv.repro.pitolli", "alshammari2025": "subdiv.repro.alshammari"}
-#: artifact -> function of MODULE that builds it (as dispatched by subdiv.repro.artifacts.run_artifact)
-CODE = {
-    ("pitolli2014", "fig2"): "fig_gamma_curves", ("pitolli2014", "fig3"): "fig_gamma_curves",
-    ("pitolli2014", "fig4"): "fig_gamma_curves",
-    ("alshammari2025", "fig5"): "fig_shape", ("alshammari2025", "fig6"): "fig_shape",
-    ("alshammari2025", "table_properties"): "subdiv.repro.pitolli.table_properties",
 }
 
 
@@ -36,12 +30,12 @@ def _escape(text: str) -> str:
     return text.replace('"', '""')
 
 
-def _outputs(paper: str, artifact: str) -> str:
-    if artifact.startswith("fig"):
-        return f"results/{paper}/{artifact}.pdf, .png, .json"
-    if artifact == "table2":
-        return f"results/{paper}/table2.csv, .md, .tex, .png, .pdf, results/{paper}/table2_fit.json, results/{paper}/table2/<reading>.json"
-    return f"results/{paper}/{artifact}.csv, .md, .tex"
+def _outputs(artifact) -> str:
+    """The files an artifact writes (subdiv.repro.artifacts.Artifact.outputs)."""
+    paths = artifact.outputs()
+    text = ", ".join([paths[0]] + ["." + p.rsplit(".", 1)[1] if p.startswith(f"results/{artifact.key}.") else p
+                                   for p in paths[1:]])
+    return text + (f", results/{artifact.key}/<reading>.json" if artifact.kind == "table2" else "")
 
 
 def page(paper: str) -> str:
@@ -57,10 +51,10 @@ def page(paper: str) -> str:
              ".. csv-table::", '   :header: "artifact", "paper", "computed", "our choice", "code", "output"',
              "   :widths: 8, 28, 28, 14, 12, 10", ""]
     for artifact, entry in captions.items():
-        func = CODE.get((paper, artifact), artifact)
-        code = func if "." in func else f"{MODULE[paper]}.{func}"
+        record = REGISTRY[paper, artifact]
+        code = record.build.replace(":", ".")
         cells = [artifact, entry.get("caption", ""), entry.get("computed", ""), entry.get("choice", ""), code,
-                 _outputs(paper, artifact)]
+                 _outputs(record)]
         lines.append("   " + ", ".join(f'"{_escape(c)}"' for c in cells))
     lines += ["", "Claims", "------", "",
               f"The {len(claims)} quoted claims of this paper in ``config/claims.yaml``; each one's verdict "

@@ -1,13 +1,13 @@
-# Helpers shared by all rules: configuration files, mask lists, target lists, code hashes.
+# Helpers shared by all rules: the checked configuration, target lists, input functions, code
+# hashes.  Every check lives in subdiv.repro.config (one-line ConfigError); the artifact catalogue
+# in subdiv.repro.artifacts.REGISTRY.
 import glob
 import os
 import sys
 
-from subdiv.repro.artifacts import FIGURES, PUBLISHED, TABLES, TABLES_WITH_JSON, masks_used, spec_for
-from subdiv.errors import SubdivError
+from subdiv.repro.artifacts import REGISTRY, artifacts_of, masks_used, names_of_kind
 from subdiv.repro.codehash import source_hash
-from subdiv.repro.config import ConfigError
-from subdiv.repro.sweeps import n_chunks
+from subdiv.repro.config import ConfigError, load_workflow_config
 
 
 # The subdiv sources of this checkout (src/subdiv), else those of the installed package.
@@ -20,73 +20,95 @@ def code_hash(script):
     return source_hash(os.path.join(workflow.basedir, "workflow", "scripts", script), SUBDIV_SRC)
 
 
-def _load_all():
-    """Every config file, schema-checked (closed: a typo is an error naming the nearest key), every
-    cross-reference resolved and every size bounded, here at parse time (subdiv.repro.config)."""
-    from subdiv.repro.config import load_workflow_config
+# Every config file, schema-checked once (closed: a typo is an error naming the nearest key), every
+# cross-reference resolved and every size bounded, here at parse time.
+try:
+    CONFIGS = load_workflow_config(".", config)
+except ConfigError as err:
+    sys.exit(f"error: {err}")
 
-    try:
-        return load_workflow_config(".", config)
-    except ConfigError as err:
-        sys.exit(f"error: {err}")
-
-
-_CONFIGS = _load_all()
-MASKS_CONFIG = _CONFIGS["masks"]
-CLAIMS_CONFIG = _CONFIGS["claims"]
-FINDINGS_CONFIG = _CONFIGS["findings"]
+MASKS_CONFIG = CONFIGS["masks"]
+CLAIMS_CONFIG = CONFIGS["claims"]
+FINDINGS_CONFIG = CONFIGS["findings"]
+SWEEPS = CONFIGS["sweeps"]
+SWEEP_SCALE = CONFIGS["sweep_scale"]
+SWEEP_CHUNKS = CONFIGS["sweep_chunks"]
+SWEEP_NAMES = CONFIGS["sweep_names"]
+REGULARITY = CONFIGS["regularity"]
+REGULARITY_CURVES = CONFIGS["regularity_curves"]
 MASK_NAMES = sorted(MASKS_CONFIG["masks"])
 PAPERS = list(config["papers"])
 FORMATS = list(config["formats"])
 
-
-def _check_output_directory(path="results"):
-    import os
-
-    if os.path.exists(path) and not os.path.isdir(path):
-        sys.exit(f"error: {path}: exists but is not a directory; move it away so results can be written")
-    if os.path.isdir(path) and not os.access(path, os.W_OK):
-        sys.exit(f"error: {path}: the output directory is not writable")
-    parent = os.path.dirname(os.path.abspath(path))
-    if not os.path.exists(path) and not os.access(parent, os.W_OK):
-        sys.exit(f"error: {parent}: cannot create the output directory {path}/ here (not writable)")
-
-
-_check_output_directory()
-
-
-def _load_sweeps():
-    data = _CONFIGS["sweeps"]
-    scale = _CONFIGS["sweep_scale"]
-    data["chunk_size"] = int(config.get("sweep_chunk_size", data["chunk_size"]))
-    counts = {name: n_chunks(size, data["chunk_size"]) for name, size in _CONFIGS["sweep_sizes"].items()}
-    return data, scale, counts
-
-
-SWEEPS, SWEEP_SCALE, SWEEP_CHUNKS = _load_sweeps()
-SWEEP_NAMES = [n for n in SWEEPS["sweeps"] if n in config.get("sweeps_enabled", list(SWEEPS["sweeps"]))]
-
 # The papers' captions and what was computed (config/captions.yaml), for results/report.html and
 # the captions of `snakemake --report` (workflow/report/*.rst read them from snakemake.config).
 # Added after validation, identically in every process (parse time), so no job reruns for it.
-CAPTIONS = _CONFIGS["captions"]
-config["_captions"] = CAPTIONS
+config["_captions"] = CONFIGS["captions"]
 config["_sweeps"] = {n: SWEEPS["sweeps"][n] for n in SWEEP_NAMES}
 
-
-def _load_regularity():
-    from subdiv.repro.regularity_curves import CURVES
-
-    spec = {"points": 500, "chunk_size": 250, **config.get("regularity", {})}
-    return spec, list(CURVES)
-
-
-REGULARITY, REGULARITY_CURVES = _load_regularity()
+PAPER_PATTERN = "|".join(sorted(p for p, _ in REGISTRY))
 REGULARITY_PATTERN = "|".join(REGULARITY_CURVES)
 
 
-def regularity_chunks():
-    return -(-REGULARITY["points"] // REGULARITY["chunk_size"])
+def artifact_pattern(kind):
+    """Wildcard constraint of `name` in the rule that builds artifacts of `kind`."""
+    return "|".join(names_of_kind(kind))
+
+
+def mask_json(name):
+    return f"results/masks/{name}.json"
+
+
+def _artifact(wildcards):
+    return REGISTRY[wildcards.paper, wildcards.name]
+
+
+def artifact_code(wildcards, paper=None, name=None):
+    """Code hash of an artifact job: run_artifact.py and the module of its build function (the
+    registry names it by text, so the import is not visible to code_hash)."""
+    artifact = REGISTRY[paper, name] if paper else _artifact(wildcards)
+    return code_hash("run_artifact.py") + source_hash(artifact.build.partition(":")[0], SUBDIV_SRC)
+
+
+def artifact_spec(wildcards):
+    """The config section an artifact reads."""
+    return _artifact(wildcards).spec(config)
+
+
+def artifact_published(wildcards):
+    """The published table of config/claims.yaml an artifact prints beside its results."""
+    key = _artifact(wildcards).published
+    return CLAIMS_CONFIG["tables"][key] if key else None
+
+
+def artifact_masks(wildcards):
+    """The exported masks an artifact uses (its config section and published table name them)."""
+    artifact = _artifact(wildcards)
+    return [mask_json(n) for n in masks_used(artifact.spec(config), set(MASK_NAMES), artifact_published(wildcards))]
+
+
+def regularity_chunk_files(wildcards):
+    """The chunk files of one regularity curve."""
+    chunks = -(-REGULARITY["points"] // REGULARITY["chunk_size"])
+    return [f"results/regularity/{wildcards.curve}/chunk_{i}.csv" for i in range(chunks)]
+
+
+def sweep_spec(wildcards):
+    """One sweep of config/sweeps.yaml."""
+    return SWEEPS["sweeps"][wildcards.sweep]
+
+
+def sweep_chunk_files(wildcards):
+    """The chunk files of one sweep."""
+    return [f"results/sweeps/{wildcards.sweep}/chunk_{i}.csv" for i in range(SWEEP_CHUNKS[wildcards.sweep])]
+
+
+TABLE2_READINGS = [v["name"] for v in config["alshammari2025"]["table2"]["variants"]]
+
+
+def table2_variant(wildcards):
+    """One reading of Alshammari Table 2 (config.yaml: alshammari2025.table2.variants)."""
+    return next(v for v in config["alshammari2025"]["table2"]["variants"] if v["name"] == wildcards.variant)
 
 
 def regularity_targets():
@@ -115,33 +137,15 @@ def ledger_inputs(wildcards):
     return inputs
 
 
-def mask_json(name):
-    return f"results/masks/{name}.json"
-
-
-def artifact_masks(paper, artifact):
-    spec = spec_for(config, paper, artifact)
-    published = CLAIMS_CONFIG["tables"].get(PUBLISHED.get((paper, artifact), ""), None)
-    return [mask_json(n) for n in masks_used(spec, set(MASK_NAMES), published)]
-
-
-def figure_targets(paper):
-    return [f"results/{paper}/{fig}.{ext}" for fig in FIGURES[paper] for ext in FORMATS + ["json"]]
-
-
-def table_targets(paper):
-    out = [f"results/{paper}/{t}.{ext}" for t in TABLES[paper] for ext in ("csv", "md", "tex")]
-    out += [f"results/{paper}/{t}.json" for (p, t) in sorted(TABLES_WITH_JSON) if p == paper]
-    if paper == "alshammari2025":
-        out += [f"results/alshammari2025/table2.{ext}" for ext in ("csv", "md", "tex", "pdf", "png")]
-        out += ["results/alshammari2025/table2_fit.json"]
-    return out
+def paper_targets(paper):
+    """Every output of every artifact of one paper (registry order)."""
+    return [path for artifact in artifacts_of(paper) for path in artifact.outputs(FORMATS)]
 
 
 def all_targets():
     out = []
     for paper in PAPERS:
-        out += figure_targets(paper) + table_targets(paper)
+        out += paper_targets(paper)
     out += sweep_targets()
     out += regularity_targets()
     out += ["results/claims.csv", "results/findings.csv", "results/errata.md", "results/provenance.json", "results/report.html"]

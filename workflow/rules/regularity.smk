@@ -26,11 +26,7 @@ rule regularity_chunk:
 
 rule regularity_curve:
     input:
-        lambda wildcards: expand(
-            "results/regularity/{curve}/chunk_{chunk}.csv",
-            curve=wildcards.curve,
-            chunk=range(regularity_chunks()),
-        ),
+        regularity_chunk_files,
     output:
         csv=report("results/regularity/{curve}.csv", category="Regularity", caption="../report/regularity.rst"),
         pdf="results/regularity/{curve}.pdf",

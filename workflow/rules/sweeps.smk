@@ -5,7 +5,7 @@ rule sweep_chunk:
         "results/sweeps/{sweep}/chunk_{chunk}.csv",
     params:
         code=code_hash("sweep_chunk.py"),
-        spec=lambda wildcards: SWEEPS["sweeps"][wildcards.sweep],
+        spec=sweep_spec,
         chunk_size=SWEEPS["chunk_size"],
         scale=SWEEP_SCALE,
         test_data=SWEEPS["test_data"],
@@ -27,16 +27,14 @@ rule sweep_chunk:
 
 rule sweep_aggregate:
     input:
-        lambda wildcards: expand(
-            "results/sweeps/{sweep}/chunk_{chunk}.csv", sweep=wildcards.sweep, chunk=range(SWEEP_CHUNKS[wildcards.sweep])
-        ),
+        sweep_chunk_files,
     output:
         csv=report("results/sweeps/{sweep}.csv", category="Sweeps", caption="../report/sweep.rst"),
         pdf="results/sweeps/{sweep}.pdf",
         png=report("results/sweeps/{sweep}.png", category="Sweeps", caption="../report/sweep.rst"),
     params:
         code=code_hash("sweep_aggregate.py"),
-        spec=lambda wildcards: SWEEPS["sweeps"][wildcards.sweep],
+        spec=sweep_spec,
     wildcard_constraints:
         sweep="[A-Za-z0-9_]+",
     resources:

@@ -1,4 +1,4 @@
-"""One figure or table of one paper (subdiv.repro.artifacts.run_artifact)."""
+"""One figure or table of one paper (subdiv.repro.artifacts.run_artifact over the registry)."""
 from subdiv.errors import SubdivError
 from subdiv.refine import set_memory_budget
 from subdiv.repro.artifacts import run_artifact
@@ -6,17 +6,17 @@ from subdiv.repro.script import run_job
 
 
 def body(log):
-    paper = snakemake.params.paper
-    artifact = snakemake.wildcards.get("fig") or snakemake.wildcards.get("table")
-    outputs = {k: v for k, v in snakemake.output.items()}
+    artifact = snakemake.params.get("artifact") or f"{snakemake.wildcards.paper}/{snakemake.wildcards.name}"
+    paper, name = artifact.split("/")
     set_memory_budget(snakemake.params.max_points)
-    log(f"building {paper} {artifact}")
+    log(f"building {paper} {name}")
     try:
-        run_artifact(paper, artifact, snakemake.params.spec, list(snakemake.input.masks), outputs,
-                     published=snakemake.params.get("published"), max_L=snakemake.params.max_L)
+        run_artifact(paper, name, snakemake.params.spec, list(snakemake.input.get("masks", [])),
+                     dict(snakemake.output.items()), published=snakemake.params.get("published"),
+                     max_L=snakemake.params.max_L, inputs=tuple(snakemake.input.get("readings", [])))
     except (SubdivError, KeyError) as err:
         detail = str(err) if isinstance(err, SubdivError) else f"missing key {err}"
-        raise SubdivError(f"config/config.yaml: {paper}.{artifact}: {detail}") from None
+        raise SubdivError(f"config/config.yaml: {paper}.{name}: {detail}") from None
 
 
 run_job(snakemake, body)

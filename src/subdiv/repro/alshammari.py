@@ -20,6 +20,8 @@ Tables (CSV + MD + TEX):
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import json
 from fractions import Fraction
 
@@ -35,31 +37,34 @@ from .common import apply_zoom, fractions_of, limit_curve, plot_polygon, polygon
 from .io import write_json, write_table
 from .table2 import orders
 
+if TYPE_CHECKING:
+    from .artifacts import Job
+
 __all__ = ["fig1", "fig2", "fig3", "fig4", "fig_shape", "table1", "table2", "table_theorem4", "table_examples",
            "affine_vectors"]
 
 COLORS = ["tab:blue", "tab:red", "tab:green", "tab:gray", "tab:purple", "tab:orange"]
 
 
-def fig1(spec, masks, figures, summary_path):
+def fig1(job: Job) -> None:
     """Alshammari Fig. 1: ``xi = R_A^inf delta`` for several ``psi0``, exact at level ``level``."""
     fig, axes = new_figure(1, 1, width=6.4, height=3.8)
     ax = axes[0][0]
     summary = {"curves": {}}
-    for color, (label, name) in zip(COLORS, spec["curves"].items()):
-        phi = basic_limit_function(masks[name], spec["level"])
-        xs = [float(x) for x in phi.points(spec["level"])]
+    for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
+        phi = basic_limit_function(job.masks[name], job.spec["level"])
+        xs = [float(x) for x in phi.points(job.spec["level"])]
         ys = [float(v) for v in phi.values]
         ax.plot(xs, ys, color=color, label=f"psi0 = {label}")
         summary["curves"][label] = {"max": format_rational(max(phi.values)), "min": format_rational(min(phi.values)),
-                                    "support_points": [format_rational(Fraction(phi.start, 3 ** spec["level"])),
-                                                       format_rational(Fraction(phi.stop - 1, 3 ** spec["level"]))]}
-    lows, highs = zip(*(support_of_basic_limit_function(masks[n]) for n in spec["curves"].values()))
+                                    "support_points": [format_rational(Fraction(phi.start, 3 ** job.spec["level"])),
+                                                       format_rational(Fraction(phi.stop - 1, 3 ** job.spec["level"]))]}
+    lows, highs = zip(*(support_of_basic_limit_function(job.masks[n]) for n in job.spec["curves"].values()))
     ax.set_xlim(float(min(lows)), float(max(highs)))
     ax.legend(fontsize=7)
     ax.set_title("basic limit functions of R_A")
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
 def _curves_panel(ax, polygon, closed, curves, masks, level):
@@ -71,20 +76,20 @@ def _curves_panel(ax, polygon, closed, curves, masks, level):
     ax.legend(fontsize=6)
 
 
-def fig2(spec, masks, figures, summary_path):
+def fig2(job: Job) -> None:
     """Alshammari Fig. 2: (a) ``R_A`` vs ``R_B``, (b) ``R_A`` vs ``R_D`` on one polygon."""
-    polygon, closed = polygon_spec(spec)
+    polygon, closed = polygon_spec(job.spec)
     fig, axes = new_figure(2, 1, width=9, height=4)
-    for ax, panel in zip(axes[0], spec["panels"]):
-        _curves_panel(ax, polygon, closed, panel["curves"], masks, spec["level"])
+    for ax, panel in zip(axes[0], job.spec["panels"]):
+        _curves_panel(ax, polygon, closed, panel["curves"], job.masks, job.spec["level"])
         ax.set_title(panel["title"])
-    save_all(fig, figures)
-    write_json(summary_path, {"level": spec["level"], "polygon_is_a_choice": True})
+    save_all(fig, job.figures)
+    write_json(job.summary, {"level": job.spec["level"], "polygon_is_a_choice": True})
 
 
-def fig3(spec, masks, figures, summary_path):
+def fig3(job: Job) -> None:
     """Alshammari Fig. 3: Example 3 step data, nine samples on ``[0, 2]``, for both ``psi0``."""
-    xs = [Fraction(2 * i, spec["samples"] - 1) for i in range(spec["samples"])]
+    xs = [Fraction(2 * i, job.spec["samples"] - 1) for i in range(job.spec["samples"])]
     ys = [x if x < 1 else x + 1 for x in xs]
     h = xs[1] - xs[0]
     fig, axes = new_figure(1, 1)
@@ -92,9 +97,9 @@ def fig3(spec, masks, figures, summary_path):
     ax.plot([float(x) for x in xs], [float(y) for y in ys], "s:", color="black", markersize=4, markerfacecolor="none",
             label="data")
     summary = {"data": [format_rational(y) for y in ys], "curves": {}}
-    for color, (label, name) in zip(COLORS, spec["curves"].items()):
-        f = limit_values(masks[name], Sequence.from_values(ys), spec["level"])
-        px = [float(p * h) for p in f.points(spec["level"])]
+    for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
+        f = limit_values(job.masks[name], Sequence.from_values(ys), job.spec["level"])
+        px = [float(p * h) for p in f.points(job.spec["level"])]
         py = [float(v) for v in f.values]
         ax.plot(px, py, color=color, label=label)
         diffs = [b - a for a, b in zip(f.values[:-1], f.values[1:])]
@@ -102,45 +107,45 @@ def fig3(spec, masks, figures, summary_path):
                                     "overshoot_above_max": format_rational(max(f.values) - max(ys))}
     ax.legend(fontsize=7)
     ax.set_title("Example 3: discontinuous data")
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
-def fig4(spec, masks, figures, summary_path):
+def fig4(job: Job) -> None:
     """Alshammari Fig. 4: one panel per ``psi0`` (labelled C^0..C^3), comparison, zoomed area."""
-    polygon, closed = polygon_spec(spec)
+    polygon, closed = polygon_spec(job.spec)
     fig, axes = new_figure(3, 2, width=10, height=6.4)
     flat = [ax for row in axes for ax in row]
-    items = list(spec["curves"].items())
+    items = list(job.spec["curves"].items())
     for ax, (color, (label, name)) in zip(flat, zip(COLORS, items)):
-        _curves_panel(ax, polygon, closed, {label: name}, masks, spec["level"])
+        _curves_panel(ax, polygon, closed, {label: name}, job.masks, job.spec["level"])
         ax.set_title(label)
-    _curves_panel(flat[4], polygon, closed, dict(items), masks, spec["level"])
+    _curves_panel(flat[4], polygon, closed, dict(items), job.masks, job.spec["level"])
     flat[4].set_title("(e) comparison")
-    _curves_panel(flat[5], polygon, closed, dict(items), masks, spec["level"])
-    apply_zoom(flat[5], spec["zoom"])
+    _curves_panel(flat[5], polygon, closed, dict(items), job.masks, job.spec["level"])
+    apply_zoom(flat[5], job.spec["zoom"])
     flat[5].set_title("(f) zoom")
-    save_all(fig, figures)
-    write_json(summary_path, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})
+    save_all(fig, job.figures)
+    write_json(job.summary, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})
 
 
-def fig_shape(spec, masks, figures, summary_path):
+def fig_shape(job: Job) -> None:
     """Figs. 5/6: limit curves and their ``order``-th derivative for tabulated data, with verdicts."""
-    xs = fractions_of(spec["x"], "x")
-    ys = fractions_of(spec["y"], "y")
-    order = spec["derivative"]
+    xs = fractions_of(job.spec["x"], "x")
+    ys = fractions_of(job.spec["y"], "y")
+    order = job.spec["derivative"]
     h = xs[1] - xs[0]
     fig, axes = new_figure(2, 1, width=9, height=3.8)
     axes[0][0].plot([float(x) for x in xs], [float(y) for y in ys], "s:", color="black", markersize=4,
                     markerfacecolor="none", label="data")
     summary = {"verdicts": {}, "derivative": order, "note": "limit values on the determined part of the data only"}
-    for color, (label, name) in zip(COLORS, spec["curves"].items()):
+    for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
         seq = Sequence.from_values(ys, 0)
-        f = limit_values(masks[name], seq, spec["level"])
-        d = limit_derivative(masks[name], seq, order, spec["level"])
+        f = limit_values(job.masks[name], seq, job.spec["level"])
+        d = limit_derivative(job.masks[name], seq, order, job.spec["level"])
         scale = h**order
-        fx = [float(xs[0] + p * h) for p in f.points(spec["level"])]
-        dx = [float(xs[0] + p * h) for p in d.points(spec["level"])]
+        fx = [float(xs[0] + p * h) for p in f.points(job.spec["level"])]
+        dx = [float(xs[0] + p * h) for p in d.points(job.spec["level"])]
         axes[0][0].plot(fx, [float(v) for v in f.values], color=color, label=label)
         axes[0][1].plot(dx, [float(v / scale) for v in d.values], color=color, label=label)
         if order == 1:
@@ -151,8 +156,8 @@ def fig_shape(spec, masks, figures, summary_path):
     axes[0][0].legend(fontsize=6)
     axes[0][0].set_title("limit curves")
     axes[0][1].set_title(f"derivative of order {order}")
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
 def affine_vectors(build):
@@ -163,37 +168,37 @@ def affine_vectors(build):
     return const, slope
 
 
-def table1(spec, masks, published, stem):
+def table1(job: Job) -> None:
     """Table 1: entries of ``R_A(psi0)`` as ``(c + s psi0)``, from rules (4) and symbol (8), vs printed."""
     rc, rs = affine_vectors(alshammari_rules)
     sc, ss = affine_vectors(alshammari_symbol)
-    pc = fractions_of(published["general_constant"], "table1.general_constant")
-    ps = fractions_of(published["general_psi"], "table1.general_psi")
+    pc = fractions_of(job.published["general_constant"], "table1.general_constant")
+    ps = fractions_of(job.published["general_psi"], "table1.general_psi")
     rows = []
     for i in range(11):
         same = rc[i] == sc[i] == pc[i] and rs[i] == ss[i] == ps[i]
         rows.append([i - 5, format_rational(pc[i]), format_rational(ps[i]), format_rational(rc[i]), format_rational(rs[i]),
                      format_rational(sc[i]), format_rational(ss[i]), "match" if same else "MISMATCH"])
     for key, psi in (("psi0", "0"), ("psi1", "1")):
-        printed = fractions_of(published[key], f"table1.{key}")
+        printed = fractions_of(job.published[key], f"table1.{key}")
         computed = list(alshammari_rules(psi).coefficients)
         ok = printed == computed
         note = "" if ok else f" ({len(printed)} entries printed, {len(computed)} computed)"
         rows.append([f"psi0={psi}", " ".join(format_rational(v) for v in printed), "", " ".join(format_rational(v) for v in computed),
                      "", "", "", ("match" if ok else "MISMATCH") + note])
-    write_table(stem, ["index", "printed const", "printed psi-coef", "rules (4) const", "rules (4) psi-coef",
+    write_table(job.stem, ["index", "printed const", "printed psi-coef", "rules (4) const", "rules (4) psi-coef",
                        "symbol (8) const", "symbol (8) psi-coef", "verdict"], rows,
                 "Alshammari Table 1: mask entries c + s psi0 (index -5..5)")
 
 
-def table2(spec, variant_files, published, stem, fit_path, figures=()):
+def table2(job: Job) -> None:
     """Table 2: every reading beside the published columns; orders; fit of the published column.
 
-    ``figures`` (PDF/PNG paths): the errors against ``i0`` on a log scale, every reading's proven
+    ``job.figures`` (PDF/PNG paths): the errors against ``i0`` on a log scale, every reading's proven
     bracket beside the published column, for ``g1`` and ``g2``.
     """
-    variants = [json.loads(open(p, encoding="utf-8").read()) for p in variant_files]
-    pub_g1, pub_g2 = published["g1"], published["g2"]
+    variants = [json.loads(open(p, encoding="utf-8").read()) for p in job.inputs]
+    pub_g1, pub_g2 = job.published["g1"], job.published["g2"]
     pub_o1, pub_o2 = orders(pub_g1), orders(pub_g2)
     rows = []
     fits = {}
@@ -221,13 +226,13 @@ def table2(spec, variant_files, published, stem, fit_path, figures=()):
         columns += [f"published {func}", f"computed {func}", f"lower {func} (proven)", f"upper {func} (proven)",
                     f"status {func}", f"argmax x {func}", f"ratio {func}", f"published order {func}",
                     f"computed order {func}"]
-    write_table(stem, columns, rows,
+    write_table(job.stem, columns, rows,
                 "Alshammari Table 2: sup over [0, 1/10] of |limit - g| (adaptive search, proven lower end; "
                 "proven upper end where the cells close, else converged over the levels shown), every reading "
                 "vs published")
-    if figures:
-        _table2_figure(variants, pub_g1, pub_g2, figures)
-    write_json(fit_path, {"fit_published_to_C_81^-i0": fits,
+    if job.figures:
+        _table2_figure(variants, pub_g1, pub_g2, job.figures)
+    write_json(job.outputs["fit"], {"fit_published_to_C_81^-i0": fits,
                           "readings": {v["name"]: {"orders_g1": orders([r["g1"] for r in v["rows"]]),
                                                     "orders_g2": orders([r["g2"] for r in v["rows"]]),
                                                     "values_g1": [r["g1"] for r in v["rows"]],
@@ -258,20 +263,20 @@ def _table2_figure(variants, pub_g1, pub_g2, figures):
     save_all(fig, figures)
 
 
-def table_theorem4(spec, published, stem, summary_path):
+def table_theorem4(job: Job) -> None:
     """Theorem 4 ranges: printed, exact ``L = 1``, ``L <= max_L`` (bisected), and the upper-bound side."""
     rows = []
     summary = {}
-    lo_scan, hi_scan = (parse_rational(v) for v in spec["scan"])
-    grid = spec["grid"]
+    lo_scan, hi_scan = (parse_rational(v) for v in job.spec["scan"])
+    grid = job.spec["grid"]
     pts = [lo_scan + (hi_scan - lo_scan) * i / grid for i in range(grid + 1)]
-    uppers = [smoothness_upper_bound(alshammari_rules(t), spec["product_length"])["upper_k"] for t in pts]
-    for item in published:
+    uppers = [smoothness_upper_bound(alshammari_rules(t), job.spec["product_length"])["upper_k"] for t in pts]
+    for item in job.published["ranges"]:
         k = item["k"]
         printed = [parse_rational(v) for v in item["printed"]]
         l1 = contractivity_interval_l1(alshammari_rules, k)
-        wide = certified_interval(alshammari_rules, k, lo_scan, hi_scan, max_L=spec["max_L"], grid=grid,
-                                  tol=parse_rational(spec["tol"]))
+        wide = certified_interval(alshammari_rules, k, lo_scan, hi_scan, max_L=job.spec["max_L"], grid=grid,
+                                  tol=parse_rational(job.spec["tol"]))
         allowed_idx = [i for i, u in enumerate(uppers) if u >= k]
         outer = None
         if allowed_idx:
@@ -285,10 +290,10 @@ def table_theorem4(spec, published, stem, summary_path):
         summary[str(k)] = {"l1": [format_rational(v) for v in l1] if l1 else None,
                            "larger_L_inner": [format_rational(wide[0]), format_rational(wide[1])] if wide else None,
                            "not_excluded_within": [None if v is None else format_rational(v) for v in outer] if outer else None}
-    write_table(stem, ["smoothness", "printed range", "exact L=1 range", "verdict",
-                       f"certified with L<={spec['max_L']} (grid+bisection)", "true range lies (spectral bound, grid)"],
+    write_table(job.stem, ["smoothness", "printed range", "exact L=1 range", "verdict",
+                       f"certified with L<={job.spec['max_L']} (grid+bisection)", "true range lies (spectral bound, grid)"],
                 rows, "Alshammari Theorem 4: ranges of psi0 for C^k")
-    write_json(summary_path, summary)
+    write_json(job.summary, summary)
 
 
 def _open_bracket(outer) -> str:
@@ -299,11 +304,11 @@ def _open_bracket(outer) -> str:
     return f"within ({lo}, {hi}): excluded at both ends"
 
 
-def table_examples(spec, published, stem, summary_path):
+def table_examples(job: Job) -> None:
     """Examples 5 and 6: printed vs recomputed differences; what the data sample; Conditions M / A."""
     rows = []
     summary = {}
-    for ex in published:
+    for ex in job.published["examples"]:
         ys = fractions_of(ex["y"], f"{ex['name']}.y")
         xs = fractions_of(ex["x"], f"{ex['name']}.x")
         order = ex["order"]
@@ -324,6 +329,6 @@ def table_examples(spec, published, stem, summary_path):
         summary[ex["name"]] = {"candidate": ex["candidate"], "max_abs_deviation": round(max(dev), 6),
                                "deviations": [round(d, 4) for d in dev],
                                "printed_count": len(printed), "recomputed_count": len(diff)}
-    write_table(stem, ["example", "index", "printed difference", "recomputed from printed data", "verdict"], rows,
+    write_table(job.stem, ["example", "index", "printed difference", "recomputed from printed data", "verdict"], rows,
                 "Alshammari Examples 5 and 6: differences of the printed data")
-    write_json(summary_path, summary)
+    write_json(job.summary, summary)

@@ -245,7 +245,7 @@ FINDING_COMMON_KEYS = ("id", "topic", "statement", "kind", "expected", "evidence
 # sweeps, claims and regularity modules, which no job that reads a config file should depend on:
 # subdiv.repro.codehash follows imports); reached from here without an import statement
 _WORKFLOW_CHECKS = ("KIND_ARGS", "MASKS_OF_KINDS", "PUBLISHED_KEYS", "check_claim_args", "check_workflow",
-                    "load_workflow_config", "MAX_SWEEP_POINTS", "MAX_CHUNK_JOBS", "MAX_CLAIM_GRID_POINTS")
+                    "load_workflow_config", "check_output_directory", "MAX_SWEEP_POINTS", "MAX_CHUNK_JOBS", "MAX_CLAIM_GRID_POINTS")
 
 
 def __getattr__(name):

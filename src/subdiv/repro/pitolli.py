@@ -19,6 +19,8 @@ Tables (CSV + MD + TEX):
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from fractions import Fraction
 
 import numpy as np
@@ -34,18 +36,21 @@ from .common import (GAMMA_STYLES, apply_zoom, distance_to_polygon, fractions_of
                      polygon_of, polygon_spec, save_all)
 from .io import write_json, write_table
 
+if TYPE_CHECKING:
+    from .artifacts import Job
+
 __all__ = ["fig1", "fig_gamma_curves", "fig5", "fig6", "table1", "table_fig1_signs", "table_bspline_formulas",
            "table_a_tilde_4_vs_a_gamma_6", "properties_rows", "table_properties", "PROPERTY_COLUMNS"]
 
 
-def fig1(spec, masks, figures, summary_path):
+def fig1(job: Job) -> None:
     """Pitolli Fig. 1: ``lam^k`` after ``steps`` iterations of ``S_b3`` (left) and ``S_a~`` (right)."""
-    data = fractions_of(spec["data"], "fig1.data")
-    steps = spec["steps"]
+    data = fractions_of(job.spec["data"], "fig1.data")
+    steps = job.spec["steps"]
     fig, axes = new_figure(2, 1, width=8, height=3.2)
     summary = {"data": [format_rational(v) for v in data], "steps": steps, "schemes": {}}
-    for ax, name in zip(axes[0], spec["masks"]):
-        mask = masks[name]
+    for ax, name in zip(axes[0], job.spec["masks"]):
+        mask = job.masks[name]
         seq = refine(mask, Sequence.from_values(data), steps)
         tau = mask.moment_centre()  # lam^k_alpha sits at alpha/3^k - tau (centre of phi)
         xs = [float(p - tau) for p in seq.points(steps)]
@@ -57,122 +62,122 @@ def fig1(spec, masks, figures, summary_path):
         ax.set_title(f"{name}: lambda^{steps} ({'convexity kept' if keep['kept'] else 'convexity NOT kept'})")
         summary["schemes"][name] = {"convexity_kept": keep["kept"], "first_violation": keep["first_violation"],
                                     "points": len(ys)}
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
-def table_fig1_signs(spec, masks, stem):
+def table_fig1_signs(job: Job) -> None:
     """Sign pattern of ``Delta^2 lam^k`` for ``k = 0..steps`` (determined points only)."""
-    data = fractions_of(spec["data"], "fig1.data")
+    data = fractions_of(job.spec["data"], "fig1.data")
     rows = []
-    for name in spec["masks"]:
-        res = differences_keep_sign(masks[name], data, 2, spec["steps"])
+    for name in job.spec["masks"]:
+        res = differences_keep_sign(job.masks[name], data, 2, job.spec["steps"])
         for k, pattern in enumerate(res["patterns"]):
             neg, zero, pos = pattern.count("-"), pattern.count("0"), pattern.count("+")
             rows.append([name, k, len(pattern), neg, zero, pos, "yes" if "+" not in pattern else "no",
                          pattern if len(pattern) <= 80 else pattern[:77] + "..."])
-    write_table(stem, ["scheme", "k", "n", "negative", "zero", "positive", "Delta^2 <= 0 (concave kept)", "pattern"], rows,
+    write_table(job.stem, ["scheme", "k", "n", "negative", "zero", "positive", "Delta^2 <= 0 (concave kept)", "pattern"], rows,
                 "Sign pattern of Delta^2 lambda^k (Pitolli Fig. 1 data; determined points only)")
 
 
-def fig_gamma_curves(spec, masks, figures, summary_path):
+def fig_gamma_curves(job: Job) -> None:
     """Pitolli Figs. 2-4: ``S_{a_{gamma,2}}`` (left), ``S_{a_{gamma,3}}`` (right), B-splines, polygon."""
-    polygon, closed = polygon_spec(spec)
-    level = spec["level"]
+    polygon, closed = polygon_spec(job.spec)
+    level = job.spec["level"]
     fig, axes = new_figure(2, 1, width=9, height=4)
     summary = {"panels": {}, "polygon_is_a_choice": True}
-    for ax, panel in zip(axes[0], spec["panels"]):
+    for ax, panel in zip(axes[0], job.spec["panels"]):
         plot_polygon(ax, polygon, closed)
         out = {}
         for curve in panel["curves"]:
-            pts = limit_curve(masks[curve["mask"]], polygon, level, closed)
+            pts = limit_curve(job.masks[curve["mask"]], polygon, level, closed)
             style = GAMMA_STYLES.get(curve.get("gamma", ""), {"color": "black", "linewidth": 0.6})
             ax.plot(pts[:, 0], pts[:, 1], label=curve["label"], **style)
             dmax, dmean = distance_to_polygon(pts, polygon, closed)
             out[curve["label"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
-        if "zoom" in spec:
-            apply_zoom(ax, spec["zoom"])
+        if "zoom" in job.spec:
+            apply_zoom(ax, job.spec["zoom"])
         ax.set_title(panel["title"])
         ax.set_aspect("equal", adjustable="datalim")
         ax.legend(fontsize=6, loc="best")
         summary["panels"][panel["title"]] = out
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
-def fig5(spec, masks, figures, summary_path):
+def fig5(job: Job) -> None:
     """Pitolli Fig. 5: ``a_{0.25,3}``, ``a_{0.25,2}`` and (5.5) with ``mu = 7/81``; detail on the right."""
-    polygon, closed = polygon_spec(spec)
+    polygon, closed = polygon_spec(job.spec)
     fig, axes = new_figure(2, 1, width=9, height=4)
     summary = {"distances": {}, "polygon_is_a_choice": True}
     for idx, ax in enumerate(axes[0]):
         plot_polygon(ax, polygon, closed)
-        for curve in spec["curves"]:
-            pts = limit_curve(masks[curve["mask"]], polygon, spec["level"], closed)
+        for curve in job.spec["curves"]:
+            pts = limit_curve(job.masks[curve["mask"]], polygon, job.spec["level"], closed)
             ax.plot(pts[:, 0], pts[:, 1], label=curve["label"], color=curve["color"], linestyle=curve["linestyle"])
             if idx == 0:
                 dmax, dmean = distance_to_polygon(pts, polygon, closed)
                 summary["distances"][curve["mask"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
         if idx == 1:
-            apply_zoom(ax, spec["zoom"])
+            apply_zoom(ax, job.spec["zoom"])
             ax.set_title("detail")
         else:
             ax.set_title("limit curves")
             ax.legend(fontsize=6)
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
-def fig6(spec, masks, figures, summary_path):
+def fig6(job: Job) -> None:
     """Pitolli Fig. 6: ``lam^2`` of ternary ``a_{0.25,3}`` (left) and of the binary analogue (right)."""
-    polygon = polygon_of(spec["polygon"], "polygon")
-    steps = spec["steps"]
+    polygon = polygon_of(job.spec["polygon"], "polygon")
+    steps = job.spec["steps"]
     fig, axes = new_figure(2, 1, width=9, height=4)
     summary = {"points": {}, "polygon_is_a_choice": True}
-    for ax, name in zip(axes[0], spec["masks"]):
-        seq = refine(masks[name], Sequence(polygon, 0), steps)
+    for ax, name in zip(axes[0], job.spec["masks"]):
+        seq = refine(job.masks[name], Sequence(polygon, 0), steps)
         pts = np.array([[float(v) for v in row] for row in seq.values])
         plot_polygon(ax, polygon)
         ax.plot(pts[:, 0], pts[:, 1], ".", color="black", markersize=3)
-        ax.set_title(f"{name} (arity {masks[name].arity})\nlambda^{steps}: {len(pts)} points")
+        ax.set_title(f"{name} (arity {job.masks[name].arity})\nlambda^{steps}: {len(pts)} points")
         ax.set_aspect("equal", adjustable="datalim")
         summary["points"][name] = len(pts)
-    save_all(fig, figures)
-    write_json(summary_path, summary)
+    save_all(fig, job.figures)
+    write_json(job.summary, summary)
 
 
-def table1(spec, masks, published, stem):
+def table1(job: Job) -> None:
     """Pitolli Table 1: first divided-difference masks of ``b3`` and ``a~``, computed vs printed."""
     rows = []
-    for row_spec in published:
-        computed = masks[row_spec["mask"]].divided_difference_mask(1).coefficient_strings()
+    for row_spec in job.published["rows"]:
+        computed = job.masks[row_spec["mask"]].divided_difference_mask(1).coefficient_strings()
         printed = [str(v) for v in row_spec["printed"]]
         for alpha in range(max(len(computed), len(printed))):
             c = computed[alpha] if alpha < len(computed) else ""
             p = printed[alpha] if alpha < len(printed) else ""
             same = Fraction(c) == Fraction(p) if c and p else False
             rows.append([row_spec["mask"], alpha, p, c, "match" if same else "MISMATCH"])
-    write_table(stem, ["mask", "alpha", "published", "computed", "verdict"], rows,
+    write_table(job.stem, ["mask", "alpha", "published", "computed", "verdict"], rows,
                 "Pitolli Table 1: d^1 = 3 a / (1+z+z^2), published vs computed")
 
 
-def table_bspline_formulas(spec, stem):
+def table_bspline_formulas(job: Job) -> None:
     """``b_N`` by (2.16) and by (2.17) as printed, ``N = 1..max``, with the first differing index."""
     rows = []
-    for n in range(1, spec["max_N"] + 1):
+    for n in range(1, job.spec["max_N"] + 1):
         by_symbol = bspline(n)
         printed = bspline_explicit_as_printed(n)
         diff = [a for a in range(0, 2 * (n + 1) + 1) if by_symbol.symbol.coefficient(a) != printed.symbol.coefficient(a)]
         rows.append([n, " ".join(format_rational(by_symbol.symbol.coefficient(a)) for a in range(2 * n + 3)),
                      " ".join(format_rational(printed.symbol.coefficient(a)) for a in range(2 * n + 3)),
                      "yes" if not diff else "no", " ".join(map(str, diff))])
-    write_table(stem, ["N", "b_N by (2.16)", "b_N by (2.17) as printed", "equal", "differing alpha"], rows,
+    write_table(job.stem, ["N", "b_N by (2.16)", "b_N by (2.17) as printed", "equal", "differing alpha"], rows,
                 "Pitolli (2.16) vs (2.17): the printed lower limit ceil((alpha+1)/2) drops the beta = alpha/2 term")
 
 
-def table_a_tilde_4_vs_a_gamma_6(spec, masks, stem):
+def table_a_tilde_4_vs_a_gamma_6(job: Job) -> None:
     """(5.2) against ``a_{3/2^7,6}``: entrywise and in several norms (which reading gives 3%?)."""
-    a4, a6 = masks[spec["a_tilde_4"]], masks[spec["a_gamma_6"]]
+    a4, a6 = job.masks[job.spec["a_tilde_4"]], job.masks[job.spec["a_gamma_6"]]
     rows = []
     diffs, rels = [], []
     for alpha in range(len(a4)):
@@ -191,7 +196,7 @@ def table_a_tilde_4_vs_a_gamma_6(spec, masks, stem):
     }
     for name, value in norms.items():
         rows.append([name, "", "", "", f"{value * 100:.3f}%"])
-    write_table(stem, ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"], rows,
+    write_table(job.stem, ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"], rows,
                 "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7")
 
 
@@ -215,7 +220,7 @@ def properties_rows(names, masks, sources, max_L):
     return rows
 
 
-def table_properties(spec, masks, sources, stem, max_L):
+def table_properties(job: Job) -> None:
     """Properties table of every mask of the paper."""
-    write_table(stem, PROPERTY_COLUMNS, properties_rows(spec["masks"], masks, sources, max_L),
+    write_table(job.stem, PROPERTY_COLUMNS, properties_rows(job.spec["masks"], job.masks, job.sources, job.max_L),
                 "Properties of every mask (computed exactly; 'upper k' from necessary conditions)")

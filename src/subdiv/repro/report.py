@@ -27,7 +27,7 @@ from fractions import Fraction
 from importlib import resources
 from pathlib import Path
 
-from .artifacts import FIGURES, TABLES
+from .artifacts import REGISTRY, artifacts_of
 
 from .errata import errata_markdown  # noqa: F401  (re-exported: results/errata.md is built by the ledger job)
 
@@ -321,7 +321,7 @@ def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
     sweep_specs = config.get("_sweeps", {}) or {}
     claim_specs = config.get("_claims", {}) or {}
     properties: dict[str, tuple] = {}
-    papers = [p for p in config.get("papers", []) if p in FIGURES]
+    papers = [p for p in config.get("papers", []) if any(paper == p for paper, _ in REGISTRY)]
 
     # ----- artifacts (figures, tables, sweeps, extra JSON) and their anchors
     artifacts: dict[str, str] = {}
@@ -329,7 +329,7 @@ def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
     for paper in papers:
         caps = captions.get(paper, {}) or {}
         figs, tabs = [], []
-        for fig in FIGURES[paper]:
+        for fig in (a.name for a in artifacts_of(paper, "figure")):
             png = results / paper / f"{fig}.png"
             js = results / paper / f"{fig}.json"
             aid = anchor("fig", paper, fig)
@@ -339,17 +339,15 @@ def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
                          "png": _b64(png) if png.is_file() else "", "png_name": f"{paper}/{fig}.png",
                          "json": json.dumps(json.loads(js.read_text(encoding="utf-8")), indent=1, sort_keys=True)
                          if js.is_file() else ""})
-        names = (["table2"] if paper == "alshammari2025" else []) + TABLES[paper]
-        for table in names:
+        tables = artifacts_of(paper, "table", "table_with_summary", "table2")   # Table 2 first: registry order
+        for artifact in tables:
+            table = artifact.name
             path = results / paper / f"{table}.csv"
             if not path.is_file():
                 continue
             aid = anchor("table", paper, table)
-            for ext in ("", ".csv", ".md", ".tex", ".json"):
-                artifacts[f"{paper}/{table}{ext}"] = aid
-            if table == "table2":
-                artifacts[f"{paper}/table2_fit.json"] = aid
-                artifacts[f"{paper}/table2"] = aid
+            for out in [f"results/{artifact.key}", *artifact.outputs(), f"results/{artifact.key}.json"]:
+                artifacts[out[len("results/"):]] = aid
             columns, rows = read_csv(path)
             if table == "table_properties":
                 properties[paper] = (columns, {r.get("mask", "") for r in rows}, aid)
@@ -365,9 +363,6 @@ def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
                     if isinstance(v, dict):
                         fit.append(f"{k}: C = {v.get('C')} (max relative deviation {v.get('max_ratio_deviation')})")
             plot = results / paper / f"{table}.png"
-            if plot.is_file():
-                artifacts[f"{paper}/{table}.png"] = aid
-                artifacts[f"{paper}/{table}.pdf"] = aid
             tabs.append({"id": aid, "key": f"{paper}/{table}", "name": table, "paper": paper,
                          "cap": _cap(caps, table), "view": table_view(columns, rows), "fit": fit,
                          "csv_name": f"{paper}/{table}.csv", "jsons": jsons,

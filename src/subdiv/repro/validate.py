@@ -15,7 +15,7 @@ from pathlib import Path
 from .config import (CLAIM_COMMON_KEYS, CONFIG_FILES, FINDING_COMMON_KEYS, ConfigError, build_mask, did_you_mean,
                      load_yaml, unknown_key, validate_schema)
 
-__all__ = ["KIND_ARGS", "check_claim_args", "check_workflow", "load_workflow_config"]
+__all__ = ["KIND_ARGS", "check_claim_args", "check_output_directory", "check_workflow", "load_workflow_config"]
 
 # kind -> (required arguments, optional arguments): what each checker of subdiv.repro.claims /
 # subdiv.repro.checks reads (``claim[...]`` required, ``claim.get(...)`` optional)
@@ -228,7 +228,7 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     Returns ``{sweep name: number of grid points}``."""
     from ..errors import SubdivError
     from ..limits import BYTES_PER_VALUE
-    from .artifacts import FIGURES, SPEC_SECTION, TABLES
+    from .artifacts import artifacts_of
     from .claims import KINDS, RESULT_FILES, check_claim_ids
     from .sweeps import COMPUTE_KEYS, Grid, n_chunks
 
@@ -272,37 +272,37 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     max_points = config["memory"]["max_points"]
     max_bytes = config["memory"].get("max_bytes", DEFAULT_MAX_BYTES)
     for paper in config["papers"]:
-        for artifact in FIGURES[paper] + TABLES[paper]:
-            section = SPEC_SECTION.get((paper, artifact), artifact)
-            if section is None:
+        for artifact in artifacts_of(paper):
+            if artifact.section is None:
                 continue
-            spec = config[paper].get(section, {})
-            for path, name in _mask_names_in(spec, f"{paper}.{section}"):
+            spec = artifact.spec(config)
+            for path, name in _mask_names_in(spec, f"{paper}.{artifact.section}"):
                 _known(cfg_src, path, name, known, "mask in config/masks.yaml")
-            if artifact in FIGURES[paper]:
+            if artifact.kind == "figure":
                 for _, name in _mask_names_in(spec, ""):   # every figure draws limits: convergence is needed
                     try:
                         built[name].require_sum_rules()
                     except SubdivError as err:
-                        raise ConfigError(f"{cfg_src}: {paper}.{artifact}: mask {name!r} (config/masks.yaml): {err}") from None
+                        raise ConfigError(f"{cfg_src}: {artifact.key.replace('/', '.')}: mask {name!r} "
+                                          f"(config/masks.yaml): {err}") from None
                 values = _figure_values(spec)
                 what = "level" if "level" in spec else "steps"
                 if values > max_points:
-                    raise ConfigError(f"{cfg_src}: {paper}.{artifact}.{what}: {spec.get(what)}: would produce about "
+                    raise ConfigError(f"{cfg_src}: {paper}.{artifact.name}.{what}: {spec.get(what)}: would produce about "
                                       f"{values:,} values, over the budget of {max_points:,} (memory.max_points)")
                 if values * BYTES_PER_VALUE > max_bytes:
-                    raise ConfigError(f"{cfg_src}: {paper}.{artifact}.{what}: {spec.get(what)}: would need about "
+                    raise ConfigError(f"{cfg_src}: {paper}.{artifact.name}.{what}: {spec.get(what)}: would need about "
                                       f"{values * BYTES_PER_VALUE:,} bytes, over the limit of {max_bytes:,} (memory.max_bytes)")
     for paper in ("pitolli2014", "alshammari2025"):
+        used = {a.section for a in artifacts_of(paper) if a.section}
         for section in config[paper]:
-            used = {SPEC_SECTION.get((paper, a), a) for a in FIGURES[paper] + TABLES[paper]} | {"table2"}
             if section not in used:
                 raise ConfigError(f"{cfg_src}: {paper}.{section}: no artifact reads this section"
-                                  f"{did_you_mean(section, sorted(s for s in used if s))}")
+                                  f"{did_you_mean(section, sorted(used))}")
 
     # captions: one per artifact, none for an artifact that does not exist
     for paper in ("pitolli2014", "alshammari2025"):
-        names = FIGURES[paper] + TABLES[paper] + (["table2"] if paper == "alshammari2025" else [])
+        names = [a.name for a in artifacts_of(paper)]
         have = captions.get(paper) or {}
         for name in names:
             if name not in have:
@@ -368,11 +368,36 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     return sizes
 
 
-def load_workflow_config(root=".", config: dict | None = None) -> dict:
-    """Load and check every config file under ``root`` (the workflow's parse-time entry point).
+def load_workflow_config(root=".", config: dict | None = None, results: str = "results") -> dict:
+    """Load and check every config file under ``root`` once (the workflow's parse-time entry point).
 
-    Returns ``{"config", "masks", "claims", "findings", "sweeps", "captions", "sweep_sizes"}``;
-    ``config`` may be Snakemake's merged config (``--config`` overrides), else config.yaml."""
+    Parameters
+    ----------
+    root : path
+        The checkout (``config/`` and ``config/schemas/`` below it).
+    config : dict, optional
+        Snakemake's merged config (``config.yaml`` with ``--config`` overrides); default: read
+        ``config/config.yaml``.
+    results : str
+        The output directory, relative to ``root``: it must be a writable directory or creatable.
+
+    Returns
+    -------
+    dict
+        ``config``, ``masks``, ``claims``, ``findings``, ``sweeps``, ``captions`` (the files, each
+        schema-checked once; ``sweeps["chunk_size"]`` with its ``--config sweep_chunk_size``
+        override), ``sweep_scale`` (grid factor), ``sweep_sizes`` and ``sweep_chunks`` (points and
+        chunk jobs per sweep), ``sweep_names`` (the enabled sweeps, in file order),
+        ``regularity`` (``points``, ``chunk_size``) and ``regularity_curves`` (names).
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file, key path and value of the first problem found.
+    """
+    from .regularity_curves import CURVES
+    from .sweeps import n_chunks
+
     root = Path(root)
     data = {}
     for name, schema in CONFIG_FILES.items():
@@ -382,10 +407,42 @@ def load_workflow_config(root=".", config: dict | None = None) -> dict:
             loaded = {k: v for k, v in config.items() if not str(k).startswith("_")}
         validate_schema(loaded, root / schema, rel)
         data[name] = loaded
-    sweeps = data["sweeps"]
-    scale = sweeps["large_factor"] if data["config"].get("sweep_scale", sweeps["sweep_scale"]) == "large" else 1
-    chunk = int(data["config"].get("sweep_chunk_size", sweeps["chunk_size"]))
-    data["sweep_sizes"] = check_workflow(data["config"], data["masks"], data["claims"], data["findings"], sweeps,
+    cfg, sweeps = data["config"], data["sweeps"]
+    scale = sweeps["large_factor"] if cfg.get("sweep_scale", sweeps["sweep_scale"]) == "large" else 1
+    chunk = int(cfg.get("sweep_chunk_size", sweeps["chunk_size"]))
+    data["sweep_sizes"] = check_workflow(cfg, data["masks"], data["claims"], data["findings"], sweeps,
                                          data["captions"], scale=scale, chunk_size=chunk)
     data["sweep_scale"] = scale
+    sweeps["chunk_size"] = chunk
+    data["sweep_chunks"] = {name: n_chunks(size, chunk) for name, size in data["sweep_sizes"].items()}
+    enabled = cfg.get("sweeps_enabled", list(sweeps["sweeps"]))
+    data["sweep_names"] = [name for name in sweeps["sweeps"] if name in enabled]
+    data["regularity"] = {"points": 500, "chunk_size": 250, **cfg.get("regularity", {})}
+    data["regularity_curves"] = list(CURVES)
+    check_output_directory(root / results, results)
     return data
+
+
+def check_output_directory(path, shown: str = "results") -> None:
+    """Refuse an output directory that is a file, is not writable, or cannot be created.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``shown`` (the path as the user wrote it).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> check_output_directory(pathlib.Path(tempfile.mkdtemp()) / "results")   # creatable: fine
+    """
+    import os
+
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise ConfigError(f"{shown}: exists but is not a directory; move it away so results can be written")
+    if path.is_dir() and not os.access(path, os.W_OK):
+        raise ConfigError(f"{shown}: the output directory is not writable")
+    parent = path.absolute().parent
+    if not path.exists() and not os.access(parent, os.W_OK):
+        raise ConfigError(f"{parent}: cannot create the output directory {shown}/ here (not writable)")
