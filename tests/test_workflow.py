@@ -146,3 +146,63 @@ def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     assert "export_mask" in out and "claims" in out
     rules = {line.split()[0] for line in out.splitlines() if line.strip()}   # the job-stats table
     assert "figure" not in rules and "alshammari_table2_reading" not in rules, out
+
+
+def _readme_steps(text: str):
+    """The worked example of config/README.md ("Adding a figure or table"): one
+    ``(action, path, anchor line, code)`` per step, exactly as a reader would apply them."""
+    import re
+
+    section = text.split("## Adding a figure or table", 1)[1].split("\n## ", 1)[0]
+    pattern = re.compile(r"\*\*Step \d+\.\*\*(?P<say>.*?)```\w*\n(?P<code>.*?)```", re.S)
+    for match in pattern.finditer(section):
+        say = match["say"]   # anchors keep their indentation: not whitespace-collapsed
+        path = re.search(r"`((?:src|config)/[^`]+)`", say)[1]
+        anchor = re.search(r"(after|before) the line `([^`\n]+)`", say)
+        if anchor:
+            yield anchor[1], path, anchor[2], match["code"]
+        else:
+            assert "append to" in say, say
+            yield "append", path, None, match["code"]
+
+
+def _apply(repo: Path, action: str, path: str, anchor: str | None, code: str) -> None:
+    target = repo / path
+    lines = target.read_text(encoding="utf-8").splitlines(keepends=True)
+    if action == "append":
+        lines.append("\n\n" + code)
+    else:
+        where = [i for i, line in enumerate(lines) if line.rstrip("\n") == anchor]
+        assert len(where) == 1, f"{path}: the line {anchor!r} is not unique (or missing): {len(where)} matches"
+        lines.insert(where[0] + (1 if action == "after" else 0), code)
+    target.write_text("".join(lines), encoding="utf-8")
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_newcomer_adds_a_figure_from_the_readme(tmp_path):
+    """Issue 15: a figure is added by following config/README.md alone (function, registry line,
+    config, schema, caption) -- no rule is written -- and the workflow builds it and lists it in
+    `all`."""
+    repo = copy_repo(tmp_path / "repo")
+    steps = list(_readme_steps((repo / "config" / "README.md").read_text(encoding="utf-8")))
+    assert len(steps) == 5
+    for step in steps:
+        _apply(repo, *step)
+    env_path = {"PYTHONPATH": str(repo / "src")}   # the copy's subdiv, with the new function
+    res = subprocess.run(SNAKEMAKE + ["results/pitolli2014/fig7.png", "results/pitolli2014/fig7.json", "--cores", "1"],
+                         cwd=repo, capture_output=True, text=True, timeout=600,
+                         env={**os.environ, **env_path, "SOURCE_DATE_EPOCH": "1700000000"})
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert (repo / "results" / "pitolli2014" / "fig7.png").stat().st_size > 1000
+    summary = (repo / "results" / "pitolli2014" / "fig7.json").read_text()
+    assert '"b2"' in summary and '"b3"' in summary
+    res = subprocess.run(SNAKEMAKE + ["-n", "all", "--quiet", "host"], cwd=repo, capture_output=True, text=True, timeout=600,
+                         env={**os.environ, **env_path})
+    assert res.returncode == 0 and "results/pitolli2014/fig7.pdf" in res.stdout, res.stderr[-2000:]
+    # and a mistake the README names is one line at parse time: drop the caption again
+    captions = repo / "config" / "captions.yaml"
+    captions.write_text(captions.read_text().replace("  fig7:\n    caption:", "  fig77:\n    caption:"))
+    res = subprocess.run(SNAKEMAKE + ["-n"], cwd=repo, capture_output=True, text=True, timeout=600,
+                         env={**os.environ, **env_path})
+    assert res.returncode != 0 and "config/captions.yaml: pitolli2014.fig7: missing" in res.stderr, res.stderr[-2000:]
