@@ -63,8 +63,7 @@ def fig1(job: Job) -> None:
     ax.set_xlim(float(min(lows)), float(max(highs)))
     ax.legend(fontsize=7)
     ax.set_title("basic limit functions of R_A")
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def _curves_panel(ax, polygon, closed, curves, masks, level):
@@ -83,8 +82,7 @@ def fig2(job: Job) -> None:
     for ax, panel in zip(axes[0], job.spec["panels"]):
         _curves_panel(ax, polygon, closed, panel["curves"], job.masks, job.spec["level"])
         ax.set_title(panel["title"])
-    save_all(fig, job.figures)
-    write_json(job.summary, {"level": job.spec["level"], "polygon_is_a_choice": True})
+    job.write_figure(fig, {"level": job.spec["level"], "polygon_is_a_choice": True})
 
 
 def fig3(job: Job) -> None:
@@ -107,8 +105,7 @@ def fig3(job: Job) -> None:
                                     "overshoot_above_max": format_rational(max(f.values) - max(ys))}
     ax.legend(fontsize=7)
     ax.set_title("Example 3: discontinuous data")
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def fig4(job: Job) -> None:
@@ -125,8 +122,7 @@ def fig4(job: Job) -> None:
     _curves_panel(flat[5], polygon, closed, dict(items), job.masks, job.spec["level"])
     apply_zoom(flat[5], job.spec["zoom"])
     flat[5].set_title("(f) zoom")
-    save_all(fig, job.figures)
-    write_json(job.summary, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})
+    job.write_figure(fig, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})
 
 
 def fig_shape(job: Job) -> None:
@@ -156,8 +152,7 @@ def fig_shape(job: Job) -> None:
     axes[0][0].legend(fontsize=6)
     axes[0][0].set_title("limit curves")
     axes[0][1].set_title(f"derivative of order {order}")
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def affine_vectors(build):

@@ -78,6 +78,14 @@ class Job:
         """The JSON file of the numbers a figure (or table) shows."""
         return self.outputs["json"]
 
+    def write_figure(self, fig: Any, summary: object) -> None:
+        """Save ``fig`` to every figure file (then close it) and ``summary`` to the JSON file."""
+        from .common import save_all
+        from .io import write_json
+
+        save_all(fig, self.figures)
+        write_json(self.summary, summary)
+
     @property
     def stem(self) -> str:
         """A table's path without extension (``write_table`` adds ``.csv``, ``.md``, ``.tex``)."""

@@ -50,6 +50,13 @@ def _bool(claim) -> bool:
     return pub
 
 
+def _search_verdict(claim, bad, holds_text: str, fails_text, note: str = "") -> tuple[str, bool, str]:
+    """Verdict of a "for all" claim checked by a search: ``bad`` is the first counterexample found
+    (``None``: none) or the list of failures (empty: none); ``fails_text(bad)`` describes them."""
+    holds = bad is None or (isinstance(bad, list) and not bad)
+    return (holds_text if holds else fails_text(bad)), holds == _bool(claim), note
+
+
 def _int(claim) -> int:
     pub = claim["published"]
     if isinstance(pub, bool) or not isinstance(pub, int):
@@ -326,10 +333,9 @@ def k_random_bell(claim, ctx):
         if not value:
             bad = m
             break
-    holds = bad is None
-    computed = (f"holds for all {len(pool)} random bell-shaped masks" if holds else
-                f"fails for the mask {{{', '.join(bad.coefficient_strings())}}} (factor power {bad.factor_power()})")
-    return computed, holds == _bool(claim), ""
+    return _search_verdict(claim, bad, f"holds for all {len(pool)} random bell-shaped masks",
+                           lambda m: f"fails for the mask {{{', '.join(m.coefficient_strings())}}} "
+                                     f"(factor power {m.factor_power()})")
 
 
 def k_random_family(claim, ctx):
@@ -349,9 +355,8 @@ def k_random_family(claim, ctx):
         if not value:
             bad = (g, z, e)
             break
-    holds = bad is None
-    computed = f"holds for {tested} random parameter triples" if holds else f"fails at (gamma, zeta, eta) = {tuple(map(_fmt, bad))}"
-    return computed, holds == _bool(claim), ""
+    return _search_verdict(claim, bad, f"holds for {tested} random parameter triples",
+                           lambda b: f"fails at (gamma, zeta, eta) = {tuple(map(_fmt, b))}")
 
 
 def _random_exact(rng, n, lo=-6, hi=6):
@@ -455,9 +460,9 @@ def k_alshammari_identity(claim, ctx):
             raise _err(claim, "equation", which, "use eq6, eq7, eq9 or eq15")
         if not (ra.symbol - other.symbol).is_zero:
             bad.append(p)
-    holds = not bad
-    computed = f"holds for psi0 in {claim['grid']['psi0']}" if holds else f"fails for psi0 = {', '.join(map(str, bad))}"
-    return computed, holds == _bool(claim), "D_2 assembled from (7) with D^2 of (2); R_D as printed before (6)"
+    return _search_verdict(claim, bad, f"holds for psi0 in {claim['grid']['psi0']}",
+                           lambda b: f"fails for psi0 = {', '.join(map(str, b))}",
+                           "D_2 assembled from (7) with D^2 of (2); R_D as printed before (6)")
 
 
 def k_eq10(claim, ctx):
@@ -691,10 +696,10 @@ def k_random_alshammari(claim, ctx):
                 break
         if bad:
             break
-    holds = bad is None
-    computed = (f"no counterexample in {cases} random cases" if holds else
-                f"counterexample: psi0 = {format_rational(bad[0])}, data {[format_rational(x) for x in bad[1]]}, fails at level {bad[2]}")
-    return computed, holds == _bool(claim), "i0 = 0; c = the smallest constant for which the condition holds"
+    return _search_verdict(claim, bad, f"no counterexample in {cases} random cases",
+                           lambda b: f"counterexample: psi0 = {format_rational(b[0])}, data "
+                                     f"{[format_rational(x) for x in b[1]]}, fails at level {b[2]}",
+                           "i0 = 0; c = the smallest constant for which the condition holds")
 
 
 def k_shape_unconditional(claim, ctx):
@@ -702,8 +707,8 @@ def k_shape_unconditional(claim, ctx):
     for every psi0 of the grid (then S preserves the sign of Delta^l for all data)."""
     order = int(claim["order"])
     bad = [label for label, m in _masks_of(claim, ctx) if shape_preservation_order(m) < order]
-    holds = not bad
-    return ("nonnegative difference masks for all grid points" if holds else f"fails at {', '.join(bad)}"), holds == _bool(claim), ""
+    return _search_verdict(claim, bad, "nonnegative difference masks for all grid points",
+                           lambda b: f"fails at {', '.join(b)}")
 
 
 def k_data_property(claim, ctx):
@@ -770,9 +775,8 @@ def k_convexity_needs_d1_bell(claim, ctx):
     counter = [label for label, m in _masks_of(claim, ctx)
                if m.is_bell_shaped() and shape_preservation_order(m) >= 2
                and not (m.factor_power() >= 1 and m.divided_difference_mask(1).is_bell_shaped())]
-    holds = not counter
-    return ("no counterexample among the masks" if holds else
-            f"{', '.join(counter)}: bell-shaped, convexity preserving (c >= 0), d^1 not bell-shaped"), holds == _bool(claim), ""
+    return _search_verdict(claim, counter, "no counterexample among the masks",
+                           lambda c: f"{', '.join(c)}: bell-shaped, convexity preserving (c >= 0), d^1 not bell-shaped")
 
 
 def k_same_smoothness_as_bspline(claim, ctx):
@@ -783,8 +787,8 @@ def k_same_smoothness_as_bspline(claim, ctx):
         bc, bu = _smooth(bspline(int(params["N"])), ctx["max_L"])
         if cert != bc or upper != bu:
             bad.append(f"{label} (C^{cert}, B-spline C^{bc})")
-    holds = not bad
-    return ("same certified and excluded orders at every grid point" if holds else "differs at " + ", ".join(bad)), holds == _bool(claim), ""
+    return _search_verdict(claim, bad, "same certified and excluded orders at every grid point",
+                           lambda b: "differs at " + ", ".join(b))
 
 
 def k_vertex_deviation(claim, ctx):
@@ -811,8 +815,8 @@ def k_optimal_shape_order(claim, ctx):
         order = shape_preservation_order(m)
         if order < best:
             short.append(f"{label} (order {order} of {best})")
-    optimal = not short
-    return ("every mask reaches the largest order" if optimal else "below the largest order: " + ", ".join(short)), optimal == _bool(claim), ""
+    return _search_verdict(claim, short, "every mask reaches the largest order",
+                           lambda s: "below the largest order: " + ", ".join(s))
 
 
 def k_basic_limit_positive(claim, ctx):
@@ -827,8 +831,8 @@ def k_basic_limit_positive(claim, ctx):
         inner = list(phi.values)
         if not all(v > 0 for v in inner[1:-1]):
             bad.append(label)
-    holds = not bad
-    return (f"positive at all level-{level} points inside the support" if holds else f"not positive for {', '.join(bad)}"), holds == _bool(claim), "sampled at i/3^level (exact values)"
+    return _search_verdict(claim, bad, f"positive at all level-{level} points inside the support",
+                           lambda b: f"not positive for {', '.join(b)}", "sampled at i/3^level (exact values)")
 
 
 def k_unverifiable(claim, ctx):

@@ -6,15 +6,20 @@
 - :func:`write_table` -- one table as ``.csv``, ``.md`` and ``.tex`` (same rows, same order).
 - :func:`markdown_table`, :func:`latex_table` -- the text forms.
 - :func:`merge_csv_chunks` -- the rows of chunked CSV outputs (sweeps, regularity curves), in order.
+- :func:`format_cell` -- the text of one table cell (booleans, exact rationals, lists).
 """
 
 from __future__ import annotations
 
 import json
 import os
+from fractions import Fraction
 from pathlib import Path
 
-__all__ = ["atomic_write", "write_json", "write_table", "markdown_table", "latex_table", "csv_table"]
+from ..rational import format_rational
+
+__all__ = ["atomic_write", "write_json", "write_table", "markdown_table", "latex_table", "csv_table", "format_cell",
+           "merge_csv_chunks"]
 
 
 def atomic_write(path, data) -> Path:
@@ -34,14 +39,25 @@ def write_json(path, obj) -> Path:
     return atomic_write(path, json.dumps(obj, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
 
 
-def _cell(value) -> str:
+def format_cell(value: object, booleans: tuple[str, str] = ("yes", "no")) -> str:
+    """Text of one table cell: ``""`` for None, ``booleans[0]``/``[1]`` for True/False, exact
+    ``p/q`` for a Fraction, items joined by spaces for a list.
+
+    Examples
+    --------
+    >>> format_cell([True, None, Fraction(6, 81)]), format_cell(False, ("true", "false"))
+    ('yes  2/27', 'false')
+    """
     if value is None:
         return ""
     if isinstance(value, bool):
-        return "yes" if value else "no"
+        return booleans[0] if value else booleans[1]
+    if isinstance(value, Fraction):
+        return format_rational(value)
     if isinstance(value, (list, tuple)):
-        return " ".join(_cell(v) for v in value)
+        return " ".join(format_cell(v, booleans) for v in value)
     return str(value)
+
 
 
 def csv_table(columns: list[str], rows: list[list]) -> str:
@@ -53,7 +69,7 @@ def csv_table(columns: list[str], rows: list[list]) -> str:
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(columns)
     for row in rows:
-        writer.writerow([_cell(v) for v in row])
+        writer.writerow([format_cell(v) for v in row])
     return buf.getvalue()
 
 
@@ -97,7 +113,7 @@ def markdown_table(columns: list[str], rows: list[list]) -> str:
     |---|---|
     | 1 | x\\|y |
     """
-    esc = lambda s: _cell(s).replace("|", "\\|")  # noqa: E731
+    esc = lambda s: format_cell(s).replace("|", "\\|")  # noqa: E731
     lines = ["| " + " | ".join(columns) + " |", "|" + "|".join("---" for _ in columns) + "|"]
     lines += ["| " + " | ".join(esc(v) for v in row) + " |" for row in rows]
     return "\n".join(lines)
@@ -108,7 +124,7 @@ _TEX = {"&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_", "{": r"\{", 
 
 
 def _tex(value) -> str:
-    return "".join(_TEX.get(ch, ch) for ch in _cell(value))
+    return "".join(_TEX.get(ch, ch) for ch in format_cell(value))
 
 
 def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:

@@ -33,8 +33,8 @@ from ..shape import differences_keep_sign, shape_preservation_order
 from ..smoothness import certify_smoothness, smoothness_upper_bound
 from ..polynomials import generation_degree, reproduction_degree
 from .common import (GAMMA_STYLES, apply_zoom, distance_to_polygon, fractions_of, limit_curve, plot_polygon,
-                     polygon_of, polygon_spec, save_all)
-from .io import write_json, write_table
+                     polygon_of, polygon_spec)
+from .io import write_table
 
 if TYPE_CHECKING:
     from .artifacts import Job
@@ -62,8 +62,7 @@ def fig1(job: Job) -> None:
         ax.set_title(f"{name}: lambda^{steps} ({'convexity kept' if keep['kept'] else 'convexity NOT kept'})")
         summary["schemes"][name] = {"convexity_kept": keep["kept"], "first_violation": keep["first_violation"],
                                     "points": len(ys)}
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def table_fig1_signs(job: Job) -> None:
@@ -101,8 +100,7 @@ def fig_gamma_curves(job: Job) -> None:
         ax.set_aspect("equal", adjustable="datalim")
         ax.legend(fontsize=6, loc="best")
         summary["panels"][panel["title"]] = out
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def fig5(job: Job) -> None:
@@ -124,8 +122,7 @@ def fig5(job: Job) -> None:
         else:
             ax.set_title("limit curves")
             ax.legend(fontsize=6)
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def fig6(job: Job) -> None:
@@ -142,8 +139,7 @@ def fig6(job: Job) -> None:
         ax.set_title(f"{name} (arity {job.masks[name].arity})\nlambda^{steps}: {len(pts)} points")
         ax.set_aspect("equal", adjustable="datalim")
         summary["points"][name] = len(pts)
-    save_all(fig, job.figures)
-    write_json(job.summary, summary)
+    job.write_figure(fig, summary)
 
 
 def table1(job: Job) -> None:

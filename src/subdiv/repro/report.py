@@ -305,6 +305,13 @@ def _sweep_caption(spec: dict) -> str:
 
 # ---------------------------------------------------------------------------------------- report
 
+def _link(artifacts: dict[str, str], aid: str, stem: str, exts=("", ".csv", ".png", ".pdf")) -> str:
+    """Point ``stem`` and its files (``results/`` paths) at the anchor ``aid``; returns ``aid``."""
+    for ext in exts:
+        artifacts[f"{stem}{ext}"] = aid
+    return aid
+
+
 def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
     """HTML text of the report (deterministic: sorted inputs, no timestamps).
 
@@ -374,9 +381,7 @@ def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
     if sweep_dir.is_dir():
         for csv_path in sorted(sweep_dir.glob("*.csv")):
             name = csv_path.stem
-            aid = anchor("sweep", name)
-            for ext in ("", ".csv", ".png", ".pdf"):
-                artifacts[f"sweeps/{name}{ext}"] = aid
+            aid = _link(artifacts, anchor("sweep", name), f"sweeps/{name}")
             png = sweep_dir / f"{name}.png"
             columns, rows = read_csv(csv_path)
             spec = sweep_specs.get(name, {}) or {}
@@ -389,9 +394,7 @@ def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
     reg_dir = results / "regularity"
     if reg_dir.is_dir():
         for png in sorted(reg_dir.glob("*.png")):
-            aid = anchor("regularity", png.stem)
-            for ext in ("", ".csv", ".png", ".pdf"):
-                artifacts[f"regularity/{png.stem}{ext}"] = aid
+            aid = _link(artifacts, anchor("regularity", png.stem), f"regularity/{png.stem}")
             regularity.append({"id": aid, "name": png.stem, "png": _b64(png), "png_name": f"regularity/{png.name}"})
     regularity_ranges = None
     if (reg_dir / "exact_ranges.csv").is_file():

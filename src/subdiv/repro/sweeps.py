@@ -26,7 +26,7 @@ from fractions import Fraction
 from ..errors import SubdivError
 from ..families import FAMILIES
 from ..rational import format_rational, parse_rational
-from .io import merge_csv_chunks
+from .io import format_cell, merge_csv_chunks
 
 __all__ = ["Grid", "grid_size", "sweep_points", "n_chunks", "analyse_point", "run_chunk", "aggregate", "plot_sweep", "COMPUTE_KEYS"]
 
@@ -199,14 +199,6 @@ def _columns(spec: dict) -> list[str]:
     return cols
 
 
-def _cell(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, Fraction):
-        return format_rational(v)
-    return str(v)
-
-
 def run_chunk(name: str, spec: dict, chunk: int, chunk_size: int, scale: int, test_data: dict, progress=None) -> str:
     """CSV text (with header) of one chunk: the points of its slice of the unfiltered grid that
     pass the region filter, each with its grid index (column ``grid_index``); :func:`aggregate`
@@ -225,7 +217,7 @@ def run_chunk(name: str, spec: dict, chunk: int, chunk_size: int, scale: int, te
         if grid.in_region(params):
             row = analyse_point(spec["family"], params, compute, test_data, max_L)
             row.update({k: params[k] for k in spec["grid"]})
-            writer.writerow([index] + [_cell(row[c]) for c in cols[1:]])
+            writer.writerow([index] + [format_cell(row[c], ("true", "false")) for c in cols[1:]])
         if progress and (i + 1) % 100 == 0:
             progress(f"{name} chunk {chunk}: {i + 1}/{len(todo)} grid points")
     return buf.getvalue()
