@@ -6,7 +6,6 @@ channels:
 dependencies:
   - python=3.11
   - numpy>=1.26
-  - pandas>=2.1
   - matplotlib>=3.8
   - mpmath>=1.3
   - pyyaml>=6

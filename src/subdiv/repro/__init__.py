@@ -1,12 +1,30 @@
 """Reproduction layer of ternary-repro: what the Snakemake workflow calls.
 
+The core (:mod:`subdiv` without ``repro``) never imports this package.  Every figure and table is
+one entry of :data:`subdiv.repro.artifacts.REGISTRY`; ``workflow/scripts/*.py`` are thin calls into
+these modules.
+
 Modules
 -------
-io          atomic, deterministic writers (CSV/Markdown/LaTeX tables, JSON, text)
-config      loading and checking ``config/*.yaml`` with one-line errors
-pitolli     every figure and table of Pitolli (2014)
-alshammari  every figure and table of Alshammari et al. (2025), Table 2 in high precision
-claims      the claims ledger: computes each claim of ``config/claims.yaml`` and compares
-report      the self-contained HTML report
-provenance  commit, versions, config hash, precision, date
+artifacts          the artifact registry (paper, name, kind, outputs, config section, build function)
+                   and :func:`~subdiv.repro.artifacts.run_artifact`
+pitolli            every figure and table of Pitolli (2014)
+alshammari         every figure and table of Alshammari et al. (2025)
+table2             Alshammari Table 2: the maximum error on ``[0, 1/10]`` by the adaptive supremum
+common             helpers shared by the two reproductions (polygons, limit curves, figure saving)
+claims             the claims ledger: every checkable published statement, recomputed
+checks             the checker kinds of the ledger added for the complete checklist
+theorems           randomised exact tests of Pitolli's Theorems 1 and 2 as literally stated
+errata             ``results/errata.md`` and the README "Findings" section from the ledger
+readme             regenerate or check the README "Findings" section
+sweeps             parameter sweeps over mask families, chunked for Snakemake (local or Slurm)
+regularity_curves  Hölder-regularity curves of one-parameter families and their exact ``C^k`` ranges
+config             reading ``config/*.yaml`` with one-line errors (:class:`~subdiv.repro.config.ConfigError`)
+validate           the parse-time checks of the whole configuration (reached through ``config``)
+io                 atomic, deterministic writers (CSV/Markdown/LaTeX tables, JSON, table cells)
+report             the self-contained HTML report
+browser            checking the report in headless Chromium
+provenance         commit, versions, compiled kernel, platform, lock-file and config hashes
+codehash           which ``subdiv`` sources a workflow script runs, hashed (rule ``code`` params)
+script             glue for ``workflow/scripts``: logging, one-line errors, no partial outputs
 """

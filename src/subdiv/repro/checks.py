@@ -29,7 +29,6 @@ from .theorems import random_bell_masks
 
 __all__ = ["CHECKS"]
 
-F = Fraction
 
 
 def _err(claim, key, value, what):
@@ -259,7 +258,7 @@ def k_b0_unique(claim, ctx):
     A mask on [0, 2] has one entry per residue class mod 3, so (2.8) fixes each entry to 1."""
     classes = {r: [a for a in range(3) if a % 3 == r] for r in range(3)}
     unique = all(len(v) == 1 for v in classes.values())
-    mask = Mask(Laurent([F(1)] * 3, 0), 3)
+    mask = Mask(Laurent([Fraction(1)] * 3, 0), 3)
     none_bell = unique and not mask.is_bell_shaped()
     computed = (f"solutions of (2.8) on [0, 2]: {'unique, {1, 1, 1}' if unique else 'not unique'}; "
                 f"bell-shaped: {str(mask.is_bell_shaped()).lower()}")
@@ -291,7 +290,7 @@ def _prefix_identity(a, d):
     ok = True
     for j in range(d.offset, d.support[1] + 1):
         r = (j - lo) % 3
-        total = sum((a0.get(lo + 3 * b + r, 0) - a0.get(lo + 3 * b + r - 1, 0) for b in range((j - lo) // 3 + 1)), F(0))
+        total = sum((a0.get(lo + 3 * b + r, 0) - a0.get(lo + 3 * b + r - 1, 0) for b in range((j - lo) // 3 + 1)), Fraction(0))
         ok = ok and total == d.symbol.coefficient(j)
     return ok
 
@@ -301,7 +300,7 @@ RANDOM_PROPS = {
     "d_support_0_2N": lambda a: _d_mask(a).support == (a.offset, a.support[1] - 2),
     "d_symmetric": lambda a: _d_mask(a).is_symmetric(),
     "d_positive": lambda a: _d_mask(a).is_positive(),
-    "eq3_4": lambda a: all(a.symbol.coefficient(j) == sum((_d_mask(a).symbol.coefficient(j - s) for s in range(3)), F(0))
+    "eq3_4": lambda a: all(a.symbol.coefficient(j) == sum((_d_mask(a).symbol.coefficient(j - s) for s in range(3)), Fraction(0))
                            for j in range(a.offset, a.support[1] + 1)),
     "eq3_5": lambda a: _prefix_identity(a, _d_mask(a)),
     # Sect. 4, masks with a factor (1+z+z^2)^2
@@ -309,7 +308,7 @@ RANDOM_PROPS = {
     "d1_sum_rules": lambda a: a.divided_difference_mask(1).satisfies_sum_rules(),
     "c_degree_2N_minus_2": lambda a: (lambda c: c.support[1] - c.offset == (a.support[1] - a.offset) - 4)(_d_mask(a, 2)),
     "eq4_7": lambda a: _prefix_identity(a.divided_difference_mask(1), Mask(a.divided_difference_mask(1).quotient_by_box(1), 3)),
-    "d_at_1_is_1": lambda a: sum(_d_mask(a).coefficients, F(0)) == 1,
+    "d_at_1_is_1": lambda a: sum(_d_mask(a).coefficients, Fraction(0)) == 1,
     "eq4_6": lambda a: (Mask(a.divided_difference_mask(1).quotient_by_box(1), 3).symbol * box(3)
                         - a.divided_difference_mask(1).symbol).is_zero,
     "c_positive_if_d1_bell": lambda a: (not a.divided_difference_mask(1).is_bell_shaped()) or _d_mask(a, 2).is_positive(),
@@ -345,7 +344,7 @@ def k_random_family(claim, ctx):
     prop = claim["property"]
     tested, bad = 0, None
     while tested < int(claim.get("count", 60)):
-        g, z, e = (F(rng.randint(1, 60), 120) for _ in range(3))
+        g, z, e = (Fraction(rng.randint(1, 60), 120) for _ in range(3))
         inside = 0 < g < z < e < 1 - g - e < 1 - 2 * z
         if prop == "bell_if_inequalities" and not inside:
             continue
@@ -360,7 +359,7 @@ def k_random_family(claim, ctx):
 
 
 def _random_exact(rng, n, lo=-6, hi=6):
-    return [F(rng.randint(lo, hi), rng.randint(1, 4)) for _ in range(n)]
+    return [Fraction(rng.randint(lo, hi), rng.randint(1, 4)) for _ in range(n)]
 
 
 def _diff(values, order=1):
@@ -384,14 +383,14 @@ def k_difference_factor(claim, ctx):
         if claim.get("divided"):   # divided differences: D^l lam^(k+1) = 3^l Delta^l lam^(k+1) relative to level k
             lhs_d = [v * 3 ** order for v in lhs_d]
         lhs_start = lhs.start + order
-        reference = F(3) ** order if claim.get("divided") else F(1)
+        reference = Fraction(3) ** order if claim.get("divided") else Fraction(1)
         for test_kappa in (kappa, reference):
             c = Mask(m.quotient_by_box(order) * test_kappa, 3)
             rhs = refine(c, Sequence.from_values(_diff(lam, order), order), 1)
             common = [i for i in range(len(rhs.values)) if 0 <= rhs.start + i - lhs_start < len(lhs_d)]
             results[(label, test_kappa)] = bool(common) and all(
                 rhs.values[i] == lhs_d[rhs.start + i - lhs_start] for i in common)
-    reference = F(3) ** order if claim.get("divided") else F(1)
+    reference = Fraction(3) ** order if claim.get("divided") else Fraction(1)
     holds = all(v for (label, k), v in results.items() if k == kappa)
     ref_ok = all(v for (label, k), v in results.items() if k == reference)
     computed = (f"factor {format_rational(kappa)}: {'holds' if holds else 'fails'}; "
@@ -405,7 +404,7 @@ def k_derivative_identity(claim, ctx):
     order = int(claim["order"])
     parts, literal, corrected = [], True, True
     for label, m in _masks_of(claim, ctx):
-        deriv = limit_derivative(m, Sequence.from_values([F(1)]), order, 0, boundary="full")
+        deriv = limit_derivative(m, Sequence.from_values([Fraction(1)]), order, 0, boundary="full")
         dphi = basic_limit_at_integers(m.divided_difference_mask(order))
         dv = {deriv.start + i: v for i, v in enumerate(deriv.values)}
         pv = {dphi.start + i: v for i, v in enumerate(dphi.values)}
@@ -415,8 +414,8 @@ def k_derivative_identity(claim, ctx):
         keys = sorted(set(dv) | set(pv) | set(nab))
         literal = literal and all(dv.get(j, 0) == pv.get(j, 0) for j in keys)
         corrected = corrected and all(dv.get(j, 0) == nab.get(j, 0) for j in keys)
-        parts.append(f"{label}: phi^({order}) at integers = [{', '.join(format_rational(dv.get(j, F(0))) for j in keys)}], "
-                     f"phi_(d^{order}) = [{', '.join(format_rational(pv.get(j, F(0))) for j in keys)}]")
+        parts.append(f"{label}: phi^({order}) at integers = [{', '.join(format_rational(dv.get(j, Fraction(0))) for j in keys)}], "
+                     f"phi_(d^{order}) = [{', '.join(format_rational(pv.get(j, Fraction(0))) for j in keys)}]")
     computed = "; ".join(parts) + f"; phi^(l) = nabla^l phi_(d^l): {str(corrected).lower()}"
     return computed, literal == _bool(claim), ""
 
@@ -424,12 +423,12 @@ def k_derivative_identity(claim, ctx):
 # ------------------------------------------------------------------ Alshammari (2025)
 def _d2_operator() -> Mask:
     """The operator D_2 of Alshammari (7) at level 0 as a mask (D^2 g_n = g_(n-1) - 2 g_n + g_(n+1))."""
-    second = {-1: F(1), 0: F(-2), 1: F(1)}
+    second = {-1: Fraction(1), 0: Fraction(-2), 1: Fraction(1)}
     rules = {0: {}, 1: {}, 2: {}}
     for r, weights in ((0, {0: 21}), (1, {0: 14, 1: 7}), (2, {0: 7, 1: 14})):
         for shift, w in weights.items():
             for j, c in second.items():
-                rules[r][shift + j] = rules[r].get(shift + j, F(0)) + w * c
+                rules[r][shift + j] = rules[r].get(shift + j, Fraction(0)) + w * c
     return mask_from_rules(rules, 3)
 
 
@@ -475,19 +474,19 @@ def k_eq10(claim, ctx):
         psi = _q(p, claim, "psi0")
         ra = alshammari_rules(psi)
         for qc in claim["q"]:
-            q = [F(c) for c in qc]
+            q = [Fraction(c) for c in qc]
             radius = 40
-            data = Sequence.from_values([poly_eval(q, F(j)) for j in range(-radius, radius + 1)], -radius)
+            data = Sequence.from_values([poly_eval(q, Fraction(j)) for j in range(-radius, radius + 1)], -radius)
             cur = data
             for i in range(3):
                 cur = refine(ra, cur, 1)
-                h = F(1, 3 ** (i + 1))
+                h = Fraction(1, 3 ** (i + 1))
                 # psi0/81 * 21 * q'' * sum 3^-2n : D_2(q^i)_m = 21 q''(m 3^-(i+1)) * 3^-2i * 3^2i (scaled D^2)
-                total = sum((F(1, 9 ** n) for n in range(i + 1)), F(0))
+                total = sum((Fraction(1, 9 ** n) for n in range(i + 1)), Fraction(0))
                 ok = True
                 for j, v in zip(range(cur.start, cur.start + len(cur.values)), cur.values):
                     x = j * h
-                    dd = sum((k * (k - 1) * c * x ** (k - 2) for k, c in enumerate(q) if k >= 2), F(0))
+                    dd = sum((k * (k - 1) * c * x ** (k - 2) for k, c in enumerate(q) if k >= 2), Fraction(0))
                     if v != poly_eval(q, x) + psi / 81 * 21 * dd * total:
                         ok = False
                         break
@@ -505,7 +504,7 @@ def k_theorem1_psi(claim, ctx):
     m = re.fullmatch(r"(\d*)\*?psi0/(\d+)", text)
     if not m:
         raise _err(claim, "published", claim["published"], "expected the form 'psi0/81' or '7psi0/24'")
-    coef = F(int(m.group(1) or 1), int(m.group(2)))
+    coef = Fraction(int(m.group(1) or 1), int(m.group(2)))
     psi = _q(claim["psi0"], claim, "psi0")
     c = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0] / 2
     return f"C = {format_rational(c)} (= {format_rational(c / psi) if psi else '-'} psi0)", c == coef * psi, ""
@@ -517,8 +516,8 @@ def k_divided_symbol(claim, ctx):
     beta = int(claim["beta"])
     p, e = (int(v) for v in claim["published"])
     mask = _mask(ctx, claim, claim["mask"])
-    bracket = mask.quotient_by_box(4) * F(3) ** 4
-    printed = box(3) ** p * bracket * F(1, 3 ** e)
+    bracket = mask.quotient_by_box(4) * Fraction(3) ** 4
+    printed = box(3) ** p * bracket * Fraction(1, 3 ** e)
     true = mask.divided_difference_mask(beta)
     same = tuple(printed.coeffs) == true.coefficients
     return (f"m^[{beta}] = (1+a+a^2)^{4 - beta}/3^{4 - beta} (...), i.e. [{4 - beta}, {4 - beta}]", same,
@@ -532,12 +531,12 @@ def k_one_step_error(claim, ctx):
     rule = claim["psi_rule"]
     ratios = []
     for i0 in claim["i0"]:
-        psi = tau * F(1, 3 ** i0) if rule == "lemma1" else tau * F(1, 9 ** i0)
-        h = F(1, 3 ** i0)
+        psi = tau * Fraction(1, 3 ** i0) if rule == "lemma1" else tau * Fraction(1, 9 ** i0)
+        h = Fraction(1, 3 ** i0)
         data = [(n * h) ** 2 for n in range(-6, 7)]
         out = refine(alshammari_rules(psi), Sequence.from_values(data, -6), 1)
         err = max(abs(v - ((out.start + k) * h / 3) ** 2) for k, v in enumerate(out.values))
-        ratios.append(err / F(1, 3 ** (4 * i0)))
+        ratios.append(err / Fraction(1, 3 ** (4 * i0)))
     bounded = all(b <= a for a, b in zip(ratios[:-1], ratios[1:]))
     computed = "ratios " + ", ".join(format_rational(r) for r in ratios) + f" for i0 = {claim['i0']}"
     return computed, bounded == _bool(claim), "exact for g = x^2"
@@ -549,7 +548,7 @@ def k_limit_error(claim, ctx):
     tau = _q(claim.get("tau", "1"), claim, "tau")
     ratios = []
     for i0 in claim["i0"]:
-        h = F(1, 3 ** i0)
+        h = Fraction(1, 3 ** i0)
         psi = tau * h if claim["psi_rule"] == "theorem5" else tau * h * h
         c = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0]   # limit of n^2 samples minus n^2
         err = c * h * h
@@ -561,7 +560,7 @@ def k_limit_error(claim, ctx):
 
 def k_eq5_tau(claim, ctx):
     """Alshammari Example 1: "psi0 = 3^-i0 which correspond to tau = 1 in (5)"; (5) is psi0 = tau 3^-2i0."""
-    taus = [F(1, 3 ** i) * 9 ** i for i in claim["i0"]]
+    taus = [Fraction(1, 3 ** i) * 9 ** i for i in claim["i0"]]
     text = str(claim["published"]).replace(" ", "")
     if text.endswith("^i0"):
         base = _q(text[:-3], claim)
@@ -629,14 +628,14 @@ def k_eq18(claim, ctx):
 
 def _condition_c(values, psi):
     """Smallest c > 0 with lhs >= (1-psi)/c |rhs| (None if none exists)."""
-    worst = F(0)
+    worst = Fraction(0)
     for lhs, rhs in zip(values[0], values[1]):
         if rhs == 0 or psi == 1:
             continue
         if lhs <= 0:
             return None
         worst = max(worst, (1 - psi) * abs(rhs) / lhs)
-    return worst if worst > 0 else F(1)
+    return worst if worst > 0 else Fraction(1)
 
 
 def _d3(g):
@@ -653,8 +652,8 @@ def k_random_alshammari(claim, ctx):
     steps = int(claim.get("steps", 3))
     cases, bad = 0, None
     for _ in range(int(claim.get("count", 40))):
-        psi = lo + (hi - lo) * F(rng.randint(1, 99), 100)
-        incr = [F(rng.randint(1, 12), rng.randint(1, 3)) for _ in range(14)]
+        psi = lo + (hi - lo) * Fraction(rng.randint(1, 99), 100)
+        incr = [Fraction(rng.randint(1, 12), rng.randint(1, 3)) for _ in range(14)]
         if which in ("theorem7", "eq26"):
             incr = list(itertools.accumulate(incr))   # increasing first differences: strictly convex
         g = list(itertools.accumulate(incr))
@@ -689,7 +688,7 @@ def k_random_alshammari(claim, ctx):
             else:  # (20): 3^i Delta g >= 3^-2i (1-psi)/c 3^3i |nabla Delta^2 g|
                 d1 = {n: v[n] - v[n - 1] for n in range(1, len(v))}
                 d3 = _d3(v)
-                fail = any(3 ** level * d1[n] < F(1, 9 ** level) * (1 - psi) / c * 27 ** level * abs(d3[n])
+                fail = any(3 ** level * d1[n] < Fraction(1, 9 ** level) * (1 - psi) / c * 27 ** level * abs(d3[n])
                            for n in set(d1) & set(d3))
             if fail:
                 bad = (psi, g, level)
@@ -732,7 +731,7 @@ def k_printed_difference(claim, ctx):
     d = _diff(y, int(claim["order"]))
     i = int(claim["index"])
     text = str(claim["published"])
-    half = F(1, 2 * 10 ** len(text.split(".")[1])) if "." in text else F(1, 2)
+    half = Fraction(1, 2 * 10 ** len(text.split(".")[1])) if "." in text else Fraction(1, 2)
     if i >= len(d):
         return f"(no such difference: {len(y)} data give {len(d)} differences)", False, ""
     return format_rational(d[i]), abs(d[i] - _q(text, claim)) <= half, f"difference {i + 1} of {len(d)}"
@@ -747,7 +746,7 @@ def k_random_shape(claim, ctx):
     for label, m in _masks_of(claim, ctx):
         bad = 0
         for _ in range(int(claim.get("count", 30))):
-            v = [F(rng.randint(1, 9), rng.randint(1, 3)) for _ in range(12)]
+            v = [Fraction(rng.randint(1, 9), rng.randint(1, 3)) for _ in range(12)]
             for _ in range(order):
                 v = list(itertools.accumulate(v))
             cur = refine(m, Sequence.from_values(v), int(claim.get("steps", 3)))
@@ -762,7 +761,7 @@ def k_eq11(claim, ctx):
     """Alshammari (11) as printed, ``L_beta(a) = sum_n m_n^[beta]`` (no ``a^n``): a number, not the symbol."""
     beta = int(claim["beta"])
     m = _mask(ctx, claim, claim["mask"]).divided_difference_mask(beta)
-    total = sum(m.coefficients, F(0))
+    total = sum(m.coefficients, Fraction(0))
     equal = len(m.coefficients) == 1 and m.coefficients[0] == total
     return (f"sum_n m_n^[{beta}] = {format_rational(total)}; L_{beta} has {len(m.coefficients)} coefficients",
             equal == _bool(claim), "with a^n the definition is the symbol of m^[beta]")

@@ -240,11 +240,27 @@ def _decimal_half_unit(text: str) -> Fraction:
     return Fraction(1, 2 * 10 ** len(text.split(".")[1])) if "." in text else Fraction(1, 2)
 
 
-CANDIDATES = {
-    "logistic": lambda x: 1 / (1 + __import__("mpmath").exp(-x)),
-    "logistic_derivative": lambda x: (lambda e: e / (1 + e) ** 2)(__import__("mpmath").exp(-x)),
-    "exp_sq": lambda x: __import__("mpmath").exp((x - 2) ** 2),
-}
+def _logistic(x):
+    import mpmath
+
+    return 1 / (1 + mpmath.exp(-x))
+
+
+def _logistic_derivative(x):
+    import mpmath
+
+    e = mpmath.exp(-x)
+    return e / (1 + e) ** 2
+
+
+def _exp_sq(x):
+    import mpmath
+
+    return mpmath.exp((x - 2) ** 2)
+
+
+#: functions the printed data of Alshammari Examples 5 and 6 may sample (mpmath, imported on use)
+CANDIDATES = {"logistic": _logistic, "logistic_derivative": _logistic_derivative, "exp_sq": _exp_sq}
 
 
 def k_samples_function(claim, ctx):

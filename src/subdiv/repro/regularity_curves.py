@@ -48,15 +48,14 @@ from .io import merge_csv_chunks
 __all__ = ["CURVES", "claimed_ranges", "curve_points", "n_chunks", "evaluate", "run_chunk", "aggregate", "exact_ranges",
            "ranges_csv", "plot_curve", "COLUMNS"]
 
-F = Fraction
 
 CURVES: dict[str, dict] = {
     "alshammari": {
-        "family": "alshammari", "param": "psi0", "fixed": {}, "scan": (F(-2), F(4)), "ks": [0, 1, 2, 3],
+        "family": "alshammari", "param": "psi0", "fixed": {}, "scan": (Fraction(-2), Fraction(4)), "ks": [0, 1, 2, 3],
         "claimed": "alshammari2025_theorem4",
     },
     **{f"a_gamma_n_N{n}": {
-        "family": "a_gamma_n", "param": "gamma", "fixed": {"N": n}, "scan": (F(0), F(3, 2)), "ks": list(range(n)),
+        "family": "a_gamma_n", "param": "gamma", "fixed": {"N": n}, "scan": (Fraction(0), Fraction(3, 2)), "ks": list(range(n)),
         "claimed": "pitolli2014_a_gamma_range",
     } for n in (2, 3, 4)},
 }
@@ -172,7 +171,7 @@ def _decide_row(row: dict, k: int, arity: int):
     return smoothness_decision(reg, k, int(row["factor_power"]))
 
 
-def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = None, tol: Fraction = F(1, 10**6),
+def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = None, tol: Fraction = Fraction(1, 10**6),
                  progress=None) -> list[dict]:
     """Entries of ``exact_ranges.json`` for one curve (format in the module docstring).
 
