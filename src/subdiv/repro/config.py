@@ -3,9 +3,15 @@
 - :class:`ConfigError` -- ``"<file>: <key path>: <value>: <what is wrong>"``.
 - :func:`load_yaml` -- YAML with duplicate keys refused and syntax errors reported by line.
 - :func:`validate_schema` -- JSON-schema check (the Snakefile also runs ``snakemake.utils.validate``).
+- :func:`require_keys`, :func:`did_you_mean`, :func:`unknown_key` -- small helpers of the one-line errors.
 - :func:`build_mask` -- a :class:`~subdiv.mask.Mask` from one ``config/masks.yaml`` entry.
 - :func:`load_masks` -- every mask of ``config/masks.yaml``.
 - :func:`mask_to_record`, :func:`mask_from_record` -- the exact JSON form used between rules.
+- :func:`load_mask_file` -- one such record read back from ``results/masks/<name>.json``.
+- :data:`CONFIG_FILES` -- every config file of the workflow and its schema.
+- :func:`check_claim_args`, :func:`check_workflow`, :func:`load_workflow_config`, :data:`KIND_ARGS` --
+  the parse-time checks of the whole workflow, defined in :mod:`subdiv.repro.validate` and
+  reached from here by attribute access.
 """
 
 from __future__ import annotations
@@ -26,7 +32,10 @@ __all__ = ["ConfigError", "load_yaml", "validate_schema", "build_mask", "load_ma
 
 
 class ConfigError(SubdivError):
-    """A user error in a configuration file; the message names file, key and value."""
+    """A user error in a configuration file; the message names file, key and value.
+
+    A :class:`~subdiv.errors.SubdivError`, so the workflow and the CLI report it as one line.
+    """
 
 
 # libyaml's parser when PyYAML was built with it (several times faster at every workflow parse);
@@ -87,9 +96,29 @@ for _loader in (_UniqueKeyLoader, _SchemaLoader):
     _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
-def load_yaml(path, *, allow_aliases: bool = False) -> object:
-    """Parse a YAML file; malformed YAML, duplicate keys, aliases, non-UTF-8 bytes and files over
-    :data:`MAX_CONFIG_BYTES` raise :class:`ConfigError` (one line naming the file)."""
+def load_yaml(path: str | Path, *, allow_aliases: bool = False) -> object:
+    """Parse a YAML configuration file with the workflow's safety rules.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    allow_aliases : bool, optional
+        Allow YAML anchors, aliases and merge keys (used for the schema files only);
+        default ``False``.
+
+    Returns
+    -------
+    object
+        The parsed document (usually a dict).
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is over :data:`MAX_CONFIG_BYTES`, is not UTF-8, is malformed
+        YAML, has a duplicate key, an alias or merge key (unless allowed), more than
+        :data:`MAX_CONFIG_NODES` values, or nests too deeply; the message is one line naming the file.
+    """
     path = Path(path)
     try:
         size = path.stat().st_size
@@ -116,8 +145,29 @@ def load_yaml(path, *, allow_aliases: bool = False) -> object:
         raise ConfigError(f"{path}: malformed YAML: {where}{problem}") from None
 
 
-def did_you_mean(word, choices) -> str:
-    """``"; did you mean `zoom`?"`` for the valid key nearest to ``word`` (difflib), else ``""``."""
+def did_you_mean(word: object, choices) -> str:
+    """A hint naming the valid key nearest to ``word``.
+
+    Parameters
+    ----------
+    word : object
+        The unknown key (compared as text).
+    choices : iterable
+        The valid keys.
+
+    Returns
+    -------
+    str
+        ``"; did you mean `zoom`?"`` for the nearest choice (same letters ignoring case first,
+        else :func:`difflib.get_close_matches`), or ``""`` if none is close.
+
+    Examples
+    --------
+    >>> did_you_mean("zom", ["zoom", "grid"])
+    '; did you mean `zoom`?'
+    >>> did_you_mean("colour", ["zoom", "grid"])
+    ''
+    """
     import difflib
 
     choices = [str(c) for c in choices]
@@ -129,8 +179,30 @@ def did_you_mean(word, choices) -> str:
     return f"; did you mean `{lower[close[0]]}`?" if close else ""
 
 
-def unknown_key(source, where: str, key, allowed) -> ConfigError:
-    """The one-line error of a key that is not allowed at ``where``."""
+def unknown_key(source: str | Path, where: str, key: object, allowed) -> ConfigError:
+    """The one-line error of a key that is not allowed at ``where``.
+
+    Parameters
+    ----------
+    source : str or Path
+        The config file, first in the message.
+    where : str
+        Dotted key path of the enclosing mapping (``""`` at top level).
+    key : object
+        The unknown key.
+    allowed : iterable
+        The keys allowed there (listed in the message, nearest one suggested).
+
+    Returns
+    -------
+    ConfigError
+        The error, to be raised by the caller.
+
+    Examples
+    --------
+    >>> print(unknown_key("config.yaml", "figures", "zom", ["zoom", "grid"]))
+    config.yaml: figures.zom: unknown key; did you mean `zoom`? (allowed: grid, zoom)
+    """
     path = f"{where}.{key}" if where else str(key)
     return ConfigError(f"{source}: {path}: unknown key{did_you_mean(key, allowed)} (allowed: {', '.join(sorted(map(str, allowed)))})")
 
@@ -149,9 +221,24 @@ def _path_text(parts) -> str:
     return out
 
 
-def validate_schema(data, schema_path, source) -> None:
-    """Check ``data`` against a JSON schema (YAML file); first error as one line, an unknown key
-    with the nearest valid key (``did you mean `zoom`?``)."""
+def validate_schema(data: object, schema_path: str | Path, source: str | Path) -> None:
+    """Check ``data`` against a JSON schema, reporting the first error as one line.
+
+    Parameters
+    ----------
+    data : object
+        The parsed config document.
+    schema_path : str or Path
+        The schema, a YAML file (JSON Schema draft 2020-12; compiled once and cached).
+    source : str or Path
+        The config file, named in the message.
+
+    Raises
+    ------
+    ConfigError
+        On the first (shallowest) schema error; an unknown key is reported with the nearest
+        valid key (``did you mean `zoom`?``).
+    """
     validator = _validator(str(schema_path))
     errors = sorted(validator.iter_errors(data), key=lambda e: (len(list(e.absolute_path)), list(map(str, e.absolute_path))))
     if not errors:
@@ -171,14 +258,63 @@ def validate_schema(data, schema_path, source) -> None:
 
 
 def require_keys(mapping: dict, keys, where: str) -> None:
-    """Raise if any of ``keys`` is missing from ``mapping``."""
+    """Check that every one of ``keys`` is in ``mapping``.
+
+    Parameters
+    ----------
+    mapping : dict
+        The mapping to check.
+    keys : iterable
+        The required keys.
+    where : str
+        Start of the error message (file and key path).
+
+    Raises
+    ------
+    ConfigError
+        For the first missing key.
+
+    Examples
+    --------
+    >>> require_keys({"a": 1}, ["a", "b"], "config.yaml: x")
+    Traceback (most recent call last):
+    ...
+    subdiv.repro.config.ConfigError: config.yaml: x: missing required key 'b'
+    """
     for key in keys:
         if key not in mapping:
             raise ConfigError(f"{where}: missing required key {key!r}")
 
 
-def build_mask(name: str, spec: dict, source="config/masks.yaml") -> Mask:
-    """A mask from one entry: ``{family, params}`` or ``{coefficients, offset, arity}``."""
+def build_mask(name: str, spec: dict, source: str | Path = "config/masks.yaml") -> Mask:
+    """A mask from one ``config/masks.yaml`` entry.
+
+    Parameters
+    ----------
+    name : str
+        The entry's name (for messages).
+    spec : dict
+        ``{family, params}`` (a family of :data:`subdiv.families.FAMILIES`, exact parameters as
+        quoted text) or ``{coefficients, offset, arity}``.
+    source : str or Path, optional
+        The file, for messages; default ``"config/masks.yaml"``.
+
+    Returns
+    -------
+    Mask
+        The exact mask.
+
+    Raises
+    ------
+    ConfigError
+        If the entry is not a mapping, names an unknown family, gives a float parameter, has
+        neither ``family`` nor ``coefficients``, or the core rejects the mask.
+
+    Examples
+    --------
+    >>> build_mask("b1", {"coefficients": "1/3 2/3 1 2/3 1/3", "offset": -2}).factor_power()
+    2
+    """
     where = f"{source}: masks.{name}"
     if not isinstance(spec, dict):
         raise ConfigError(f"{where}: {spec!r}: must be a mapping")
@@ -201,8 +337,26 @@ def build_mask(name: str, spec: dict, source="config/masks.yaml") -> Mask:
     raise ConfigError(f"{where}: needs either 'family' (with 'params') or 'coefficients'")
 
 
-def load_masks(path, schema_path=None) -> dict[str, Mask]:
-    """All masks of ``config/masks.yaml`` (name -> Mask), each built and checked."""
+def load_masks(path: str | Path, schema_path: str | Path | None = None) -> dict[str, Mask]:
+    """Every mask of ``config/masks.yaml``, each built and checked.
+
+    Parameters
+    ----------
+    path : str or Path
+        The masks file.
+    schema_path : str or Path, optional
+        Its schema; if given the document is checked against it first.
+
+    Returns
+    -------
+    dict of str to Mask
+        Mask name -> mask, in file order.
+
+    Raises
+    ------
+    ConfigError
+        If the file, the schema check or any entry (see :func:`build_mask`) fails.
+    """
     data = load_yaml(path)
     if schema_path is not None:
         validate_schema(data, schema_path, path)
@@ -212,18 +366,64 @@ def load_masks(path, schema_path=None) -> dict[str, Mask]:
 
 
 def mask_to_record(name: str, mask: Mask, spec: dict) -> dict:
-    """Exact JSON record of a mask (coefficients as strings)."""
+    """The exact JSON record of a mask, as written to ``results/masks/<name>.json``.
+
+    Parameters
+    ----------
+    name : str
+        The mask's name.
+    mask : Mask
+        The mask.
+    spec : dict
+        Its ``config/masks.yaml`` entry (kept in the record; its ``source`` is copied out).
+
+    Returns
+    -------
+    dict
+        ``name``, ``arity``, ``offset``, ``coefficients`` (exact strings), ``source`` and ``spec``.
+
+    Examples
+    --------
+    >>> b1 = build_mask("b1", {"coefficients": "1/3 2/3 1 2/3 1/3", "offset": -2})
+    >>> record = mask_to_record("b1", b1, {})
+    >>> record["coefficients"], record["offset"]
+    (['1/3', '2/3', '1', '2/3', '1/3'], -2)
+    >>> mask_from_record(record) == b1
+    True
+    """
     return {"name": name, "arity": mask.arity, "offset": mask.offset, "coefficients": mask.coefficient_strings(),
             "source": spec.get("source", ""), "spec": spec}
 
 
 def mask_from_record(record: dict) -> Mask:
-    """Inverse of :func:`mask_to_record`."""
+    """The mask of a record written by :func:`mask_to_record` (its inverse).
+
+    Parameters
+    ----------
+    record : dict
+        A record with ``coefficients``, ``offset`` and ``arity``.
+
+    Returns
+    -------
+    Mask
+        The exact mask.
+    """
     return parse_mask(record["coefficients"], offset=record["offset"], arity=record["arity"])
 
 
-def load_mask_file(path) -> tuple[str, Mask, dict]:
-    """Read ``results/masks/<name>.json``: ``(name, mask, record)``."""
+def load_mask_file(path: str | Path) -> tuple[str, Mask, dict]:
+    """Read a mask record file ``results/masks/<name>.json``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The JSON file written from :func:`mask_to_record`.
+
+    Returns
+    -------
+    tuple of (str, Mask, dict)
+        ``(name, mask, record)``.
+    """
     record = json.loads(Path(path).read_text(encoding="utf-8"))
     return record["name"], mask_from_record(record), record
 
