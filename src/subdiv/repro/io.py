@@ -4,7 +4,7 @@
   (an interrupted job never leaves a partial file under the final name).
 - :func:`write_json` -- sorted keys, fixed indentation, trailing newline.
 - :func:`write_table` -- one table as ``.csv``, ``.md`` and ``.tex`` (same rows, same order).
-- :func:`markdown_table`, :func:`latex_table` -- the text forms.
+- :func:`csv_table`, :func:`markdown_table`, :func:`latex_table` -- the text forms.
 - :func:`merge_csv_chunks` -- the rows of chunked CSV outputs (sweeps, regularity curves), in order.
 - :func:`format_cell` -- the text of one table cell (booleans, exact rationals, lists).
 """
@@ -22,8 +22,21 @@ __all__ = ["atomic_write", "write_json", "write_table", "markdown_table", "latex
            "merge_csv_chunks"]
 
 
-def atomic_write(path, data) -> Path:
-    """Write ``data`` (str or bytes) to ``path`` atomically."""
+def atomic_write(path: str | Path, data: str | bytes) -> Path:
+    """Write ``data`` to ``path`` atomically (temporary file in the same folder, then rename).
+
+    Parameters
+    ----------
+    path : str or Path
+        The target file; missing parent folders are created.
+    data : str or bytes
+        The content; text is written as UTF-8 with ``\\n`` line ends.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
@@ -34,14 +47,40 @@ def atomic_write(path, data) -> Path:
     return path
 
 
-def write_json(path, obj) -> Path:
-    """Deterministic JSON (sorted keys, 2-space indent)."""
+def write_json(path: str | Path, obj: object) -> Path:
+    """Write ``obj`` as deterministic JSON (sorted keys, 2-space indent, trailing newline), atomically.
+
+    Parameters
+    ----------
+    path : str or Path
+        The target file.
+    obj : object
+        Anything :func:`json.dumps` accepts.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     return atomic_write(path, json.dumps(obj, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
 
 
 def format_cell(value: object, booleans: tuple[str, str] = ("yes", "no")) -> str:
-    """Text of one table cell: ``""`` for None, ``booleans[0]``/``[1]`` for True/False, exact
-    ``p/q`` for a Fraction, items joined by spaces for a list.
+    """The text of one table cell.
+
+    Parameters
+    ----------
+    value : object
+        ``None``, a bool, a :class:`~fractions.Fraction`, a list/tuple of such, or anything with ``str``.
+    booleans : tuple of (str, str), optional
+        The texts of True and False; default ``("yes", "no")`` (tables; the sweeps use
+        ``("true", "false")``).
+
+    Returns
+    -------
+    str
+        ``""`` for None, ``booleans[0]``/``[1]`` for True/False, exact ``p/q`` for a Fraction,
+        the items' texts joined by spaces for a list, else ``str(value)``.
 
     Examples
     --------
@@ -61,7 +100,25 @@ def format_cell(value: object, booleans: tuple[str, str] = ("yes", "no")) -> str
 
 
 def csv_table(columns: list[str], rows: list[list]) -> str:
-    """RFC-4180 CSV text with ``\\n`` line ends."""
+    """RFC-4180 CSV text of a table, with ``\\n`` line ends.
+
+    Parameters
+    ----------
+    columns : list of str
+        The header.
+    rows : list of list
+        The rows; each cell through :func:`format_cell`.
+
+    Returns
+    -------
+    str
+        The CSV text, header first.
+
+    Examples
+    --------
+    >>> csv_table(["a", "b"], [[True, "x,y"]])
+    'a,b\\nyes,"x,y"\\n'
+    """
     import csv
     import io as _io
 
@@ -77,8 +134,24 @@ def merge_csv_chunks(chunk_texts: list[str], what: str = "chunks", first: str | 
                      ) -> tuple[list[str], list[list[str]]]:
     """Header and rows of CSV chunks (one header each), sorted by the integer first column.
 
-    Raises :class:`~subdiv.errors.SubdivError` when the chunks' headers differ, or when ``first``
-    is given and the first column is not named so (chunks of an older format).
+    Parameters
+    ----------
+    chunk_texts : list of str
+        The CSV text of each chunk (empty chunks are skipped).
+    what : str, optional
+        What the chunks are, for the error message; default ``"chunks"``.
+    first : str, optional
+        The expected name of the first column (refuses chunks of an older format).
+
+    Returns
+    -------
+    tuple of (list of str, list of list of str)
+        The common header (``[]`` if there are no rows at all) and all rows, as text.
+
+    Raises
+    ------
+    SubdivError
+        When the chunks' headers differ, or ``first`` is given and the first column is not named so.
 
     Examples
     --------
@@ -104,7 +177,19 @@ def merge_csv_chunks(chunk_texts: list[str], what: str = "chunks", first: str | 
 
 
 def markdown_table(columns: list[str], rows: list[list]) -> str:
-    """GitHub-flavoured Markdown table.
+    """A GitHub-flavoured Markdown table.
+
+    Parameters
+    ----------
+    columns : list of str
+        The header.
+    rows : list of list
+        The rows; each cell through :func:`format_cell`, ``|`` escaped.
+
+    Returns
+    -------
+    str
+        The table, without a trailing newline.
 
     Examples
     --------
@@ -128,7 +213,22 @@ def _tex(value) -> str:
 
 
 def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
-    """A ``tabular`` (booktabs) with an optional caption comment."""
+    """A booktabs ``tabular`` of a table, with the caption as a leading comment.
+
+    Parameters
+    ----------
+    columns : list of str
+        The header.
+    rows : list of list
+        The rows; each cell through :func:`format_cell`, TeX specials escaped.
+    caption : str, optional
+        Written as the first line ``% caption`` (``% table`` if empty).
+
+    Returns
+    -------
+    str
+        The LaTeX text, without a trailing newline.
+    """
     lines = [f"% {caption}" if caption else "% table", r"\begin{tabular}{" + "l" * len(columns) + "}", r"\toprule",
              " & ".join(_tex(c) for c in columns) + r" \\", r"\midrule"]
     lines += [" & ".join(_tex(v) for v in row) + r" \\" for row in rows]
@@ -136,8 +236,25 @@ def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
     return "\n".join(lines)
 
 
-def write_table(stem, columns: list[str], rows: list[list], caption: str = "") -> list[Path]:
-    """Write ``stem.csv``, ``stem.md`` and ``stem.tex``; returns the paths."""
+def write_table(stem: str | Path, columns: list[str], rows: list[list], caption: str = "") -> list[Path]:
+    """Write one table as ``stem.csv``, ``stem.md`` and ``stem.tex`` (same rows, same order), atomically.
+
+    Parameters
+    ----------
+    stem : str or Path
+        The path without suffix.
+    columns : list of str
+        The header.
+    rows : list of list
+        The rows.
+    caption : str, optional
+        Above the Markdown table and as the LaTeX comment.
+
+    Returns
+    -------
+    list of Path
+        The three paths, in the order csv, md, tex.
+    """
     stem = Path(stem)
     md = (f"{caption}\n\n" if caption else "") + markdown_table(columns, rows) + "\n"
     return [
