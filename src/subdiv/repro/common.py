@@ -33,15 +33,61 @@ GAMMA_STYLES = {
 }
 
 
-def fractions_of(values, what: str) -> list[Fraction]:
-    """Exact rationals from a config list."""
+def fractions_of(values: list, what: str) -> list[Fraction]:
+    """Exact rationals from a config list, with the key path in errors.
+
+    Parameters
+    ----------
+    values : list
+        Exact numbers as text (``"1/3"``) or ints.
+    what : str
+        The config key, named in errors (``what[i]`` for an entry).
+
+    Returns
+    -------
+    list of Fraction
+        The values, in order.
+
+    Raises
+    ------
+    SubdivError
+        If ``values`` is not a non-empty list or an entry is not an exact number.
+
+    Examples
+    --------
+    >>> fractions_of(["1/3", 2], "gammas")
+    [Fraction(1, 3), Fraction(2, 1)]
+    """
     if not isinstance(values, list) or not values:
         raise SubdivError(f"{what}: {values!r}: must be a non-empty list of exact numbers")
     return [parse_rational(v if not isinstance(v, float) else v, what=f"{what}[{i}]") for i, v in enumerate(values)]
 
 
-def polygon_of(points, what: str) -> np.ndarray:
-    """``(n, 2)`` object array of Fractions."""
+def polygon_of(points: list, what: str) -> np.ndarray:
+    """A control polygon from config: a list of ``[x, y]`` exact points.
+
+    Parameters
+    ----------
+    points : list of list
+        At least two ``[x, y]`` points, coordinates as exact text or ints.
+    what : str
+        The config key, named in errors.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(n, 2)`` object array of Fractions.
+
+    Raises
+    ------
+    SubdivError
+        If there are fewer than two points, a point is not a pair, or a coordinate is not exact.
+
+    Examples
+    --------
+    >>> polygon_of([[0, 0], ["1/2", 1]], "polygon")[1].tolist()
+    [Fraction(1, 2), Fraction(1, 1)]
+    """
     if not isinstance(points, list) or len(points) < 2:
         raise SubdivError(f"{what}: {points!r}: needs a list of at least 2 [x, y] points")
     arr = np.empty((len(points), 2), dtype=object)
@@ -53,12 +99,42 @@ def polygon_of(points, what: str) -> np.ndarray:
 
 
 def polygon_spec(spec: dict) -> tuple[np.ndarray, bool]:
-    """``(polygon, closed)`` of a figure config (``polygon``: exact points; ``closed``: bool)."""
+    """The control polygon of a figure config and whether it is closed.
+
+    Parameters
+    ----------
+    spec : dict
+        A figure's config section: ``polygon`` (exact points, see :func:`polygon_of`) and
+        optional ``closed`` (default False).
+
+    Returns
+    -------
+    tuple of (numpy.ndarray, bool)
+        ``(polygon, closed)``.
+    """
     return polygon_of(spec["polygon"], "polygon"), bool(spec.get("closed", False))
 
 
 def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False) -> np.ndarray:
-    """Exact limit points of the polygon at the level-``level`` parameters, returned as float64."""
+    """Exact limit points of an open or closed control polygon, returned as floats.
+
+    Parameters
+    ----------
+    mask : Mask
+        The subdivision mask.
+    polygon : numpy.ndarray
+        ``(n, 2)`` object array of exact control points.
+    level : int
+        The limit is evaluated at the level-``level`` parameters (:func:`subdiv.limit.limit_values`).
+    closed : bool, optional
+        Periodic boundary (and the first point repeated at the end) if True; else only the
+        points the open polygon determines.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(k, 2)`` float64 array of curve points.
+    """
     seq = Sequence(polygon, 0)
     out = limit_values(mask, seq, level, boundary="periodic" if closed else "determined")
     pts = np.array([[float(v) for v in row] for row in out.values])
@@ -68,7 +144,27 @@ def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False) -> 
 
 
 def distance_to_polygon(curve: np.ndarray, polygon: np.ndarray, closed: bool = False) -> tuple[float, float]:
-    """``(max, mean)`` over curve points of the distance to the polygon's edges."""
+    """Maximum and mean, over curve points, of the Euclidean distance to a polygon's edges.
+
+    Parameters
+    ----------
+    curve : numpy.ndarray
+        ``(k, 2)`` float array of points.
+    polygon : numpy.ndarray
+        ``(n, 2)`` array of vertices (any numbers ``float`` accepts).
+    closed : bool, optional
+        Include the edge from the last vertex back to the first.
+
+    Returns
+    -------
+    tuple of (float, float)
+        ``(max, mean)`` distance.
+
+    Examples
+    --------
+    >>> distance_to_polygon(np.array([[0.5, 1.0], [0.0, 0.0]]), np.array([[0, 0], [1, 0]]))
+    (1.0, 0.5)
+    """
     poly = np.asarray(polygon, dtype=float)
     if closed:
         poly = np.vstack([poly, poly[:1]])
@@ -82,7 +178,19 @@ def distance_to_polygon(curve: np.ndarray, polygon: np.ndarray, closed: bool = F
 
 
 def plot_polygon(ax, polygon, closed: bool = False, label: str = "control polygon") -> None:
-    """Red thin polygon and red circles (the papers' convention)."""
+    """Draw a control polygon as the papers do: a thin red line and red open circles.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    polygon : array_like
+        ``(n, 2)`` vertices.
+    closed : bool, optional
+        Draw the closing edge too.
+    label : str, optional
+        Legend label of the line; default ``"control polygon"``.
+    """
     poly = np.asarray(polygon, dtype=float)
     line = np.vstack([poly, poly[:1]]) if closed else poly
     ax.plot(line[:, 0], line[:, 1], color="red", linewidth=0.6, label=label)
@@ -90,14 +198,30 @@ def plot_polygon(ax, polygon, closed: bool = False, label: str = "control polygo
 
 
 def apply_zoom(ax, zoom: dict) -> None:
-    """Limit an axis to ``zoom = {"x": [lo, hi], "y": [lo, hi]}`` (exact text or numbers)."""
+    """Limit an axes to the zoom window of a figure config.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes.
+    zoom : dict
+        ``{"x": [lo, hi], "y": [lo, hi]}``, bounds as exact text or numbers.
+    """
     (x0, x1), (y0, y1) = zoom["x"], zoom["y"]
     ax.set_xlim(float(Fraction(str(x0))), float(Fraction(str(x1))))
     ax.set_ylim(float(Fraction(str(y0))), float(Fraction(str(y1))))
 
 
 def save_all(fig, outputs) -> None:
-    """Save ``fig`` to every path (PDF, PNG); closes it after the last."""
+    """Save one figure to every requested output, closing it after the last.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    outputs : iterable of str or Path
+        The files (PDF, PNG, ...; the format follows the suffix, see :func:`subdiv.plotting.save_figure`).
+    """
     outputs = list(outputs)
     for i, path in enumerate(outputs):
         save_figure(fig, path, close=i == len(outputs) - 1)
