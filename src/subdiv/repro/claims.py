@@ -15,6 +15,18 @@ computes our own discoveries (``config/findings.yaml``) with the same checkers.
 
 Kinds: :data:`KINDS` (the basic ones here, the rest in :mod:`subdiv.repro.checks`).
 ``python -m subdiv.repro.claims <id>`` recomputes single rows.
+
+Public names:
+
+- :func:`evaluate_claims`, :func:`evaluate_findings` -- the ledger and findings rows.
+- :func:`check_claim_ids` -- the structural checks of ``config/claims.yaml``.
+- :func:`run_checker` -- ``(computed, ok, note)`` of one claim.
+- :func:`perturb` -- a published value the checker must reject.
+- :func:`evidence_of`, :func:`sort_key` -- a claim's evidence file; the ledger order.
+- :func:`main` -- the ``python -m subdiv.repro.claims`` entry point.
+- ``k_*`` -- the checkers of the basic kinds, each ``(claim, ctx) -> (computed, ok, note)``.
+- :data:`LEDGER_COLUMNS`, :data:`FINDING_COLUMNS`, :data:`MISMATCH_CLASSES`, :data:`KINDS`,
+  :data:`PROPERTIES`, :data:`CANDIDATES`, :data:`RESULT_FILES` -- the tables behind them.
 """
 
 from __future__ import annotations
@@ -58,6 +70,11 @@ def _mask(ctx, name, claim):
 
 
 def k_coefficients(claim, ctx):
+    """Check a printed mask (or its ``divided_difference``-th divided-difference mask) entry by entry.
+
+    Returns ``(computed, ok, note)``: the computed coefficients as an exact list, whether they
+    equal the printed ``published`` list, and the differing positions (``""`` when equal).
+    """
     mask = _mask(ctx, claim["mask"], claim)
     if claim.get("divided_difference"):
         mask = mask.divided_difference_mask(claim["divided_difference"])
@@ -82,6 +99,11 @@ PROPERTIES = {
 
 
 def k_property(claim, ctx):
+    """Check a boolean mask property (one of :data:`PROPERTIES`) of one mask, or of all of ``masks``.
+
+    Returns ``(computed, ok, note)``: ``"true"``/``"false"`` (all masks), whether it equals
+    ``published``, and the value per mask when there are several.
+    """
     prop = claim["property"]
     if prop not in PROPERTIES:
         raise ConfigError(f"config/claims.yaml: {claim['id']}: property {prop!r} unknown; known: {', '.join(PROPERTIES)}")
@@ -92,6 +114,11 @@ def k_property(claim, ctx):
 
 
 def k_masks_equal(claim, ctx):
+    """Check whether masks ``a`` and ``b`` are equal (optionally ``up_to_shift``).
+
+    Returns ``(computed, ok, note)``: ``"true"``/``"false"``, whether it equals ``published``, and
+    both coefficient lists when they differ.
+    """
     a, b = _mask(ctx, claim["a"], claim), _mask(ctx, claim["b"], claim)
     if claim.get("up_to_shift"):
         same = a.coefficients == b.coefficients and a.arity == b.arity
@@ -102,6 +129,12 @@ def k_masks_equal(claim, ctx):
 
 
 def k_smoothness(claim, ctx):
+    """Check the claim that a mask's limit functions are ``C^k`` with ``k = published``.
+
+    Returns ``(computed, ok, note)``: the certified order (with the product length ``L``) and the
+    upper bound, True if certified ``>= k``, False if the upper bound is below ``k``, None
+    (unverifiable) in between, and the reason of the upper bound.
+    """
     mask = _mask(ctx, claim["mask"], claim)
     cert = certify_smoothness(mask, ctx["max_L"])
     upper = smoothness_upper_bound(mask)
@@ -117,6 +150,12 @@ def k_smoothness(claim, ctx):
 
 
 def k_interval_l1(claim, ctx):
+    """Check a printed parameter interval of a family on which the ``k``-th difference scheme is
+    contractive with ``L = 1`` (:func:`~subdiv.smoothness.contractivity_interval_l1`).
+
+    Returns ``(computed, ok, note)``: the exact interval (or ``"empty"``), whether it equals the
+    printed end points, and a fixed note.
+    """
     family = {"alshammari": alshammari_rules}[claim["family"]]
     interval = contractivity_interval_l1(family, int(claim["k"]))
     printed = [parse_rational(v) for v in claim["published"]]
@@ -125,6 +164,11 @@ def k_interval_l1(claim, ctx):
 
 
 def k_bell_difference_masks(claim, ctx):
+    """Check that the divided-difference masks of the given ``orders`` are all bell-shaped.
+
+    Returns ``(computed, ok, note)``: ``bell``/``not bell`` per order, whether "all bell" equals
+    ``published``, and ``""``.
+    """
     mask = _mask(ctx, claim["mask"], claim)
     orders = claim["orders"]
     flags = []
@@ -135,18 +179,33 @@ def k_bell_difference_masks(claim, ctx):
 
 
 def k_formulas_equal(claim, ctx):
+    """Check whether the explicit B-spline formula (2.17) as printed equals the B-spline masks for
+    ``N = 1 .. max_N``.
+
+    Returns ``(computed, ok, note)``: the ``N`` where they differ (if any), whether "equal" matches
+    ``published``, and the correction of (2.17) when they differ.
+    """
     diffs = [n for n in range(1, int(claim["max_N"]) + 1) if bspline(n) != bspline_explicit_as_printed(n)]
     computed = "equal for all N" if not diffs else f"differ for N in {diffs}"
     return computed, (not diffs) == bool(claim["published"]), "(2.17) lower limit should be ceil(alpha/2)" if diffs else ""
 
 
 def k_support(claim, ctx):
+    """Check the printed support ``[lo, hi]`` of a mask's basic limit function.
+
+    Returns ``(computed, ok, note)``: the exact support, whether it equals the printed end points,
+    and ``""``.
+    """
     lo, hi = support_of_basic_limit_function(_mask(ctx, claim["mask"], claim))
     printed = [parse_rational(v) for v in claim["published"]]
     return f"[{format_rational(lo)}, {format_rational(hi)}]", [lo, hi] == printed, ""
 
 
 def k_reproduction_degree(claim, ctx):
+    """Check the printed polynomial reproduction degree of each of ``masks``.
+
+    Returns ``(computed, ok, note)``: the degree per mask, whether all equal ``published``, and ``""``.
+    """
     degs = [reproduction_degree(_mask(ctx, n, claim)) for n in claim["masks"]]
     ok = all(d == int(claim["published"]) for d in degs)
     return ", ".join(f"{n}: {d}" for n, d in zip(claim["masks"], degs)), ok, ""
@@ -170,6 +229,12 @@ def k_result_value(claim, ctx):
 
 
 def k_random_theorem(claim, ctx):
+    """Test Pitolli's Theorem 1 or 2 (``theorem``) as literally stated, on random bell-shaped masks and
+    data (:func:`subdiv.repro.theorems.test_theorem`, fixed ``seed``).
+
+    Returns ``(computed, ok, note)``: the number of counterexamples among the cases, whether
+    "holds" equals ``published``, and the first counterexample if any.
+    """
     from .theorems import test_theorem
 
     res = test_theorem(int(claim["theorem"]), masks=int(claim.get("masks", 40)), seed=int(claim.get("seed", 2014)))
@@ -180,6 +245,12 @@ def k_random_theorem(claim, ctx):
 
 
 def k_table2_orders(claim, ctx):
+    """Check Alshammari's printed Table 2 convergence orders of ``function`` against every reading
+    of the paper in the Table 2 fit (``results/alshammari2025/table2_fit.json``).
+
+    Returns ``(computed, ok, note)``: the orders of each reading (to one decimal), True if any
+    reading that is not a reference reproduces the printed orders, and which readings do.
+    """
     data = json.loads(Path(ctx["results"]["alshammari2025_table2_fit"]).read_text(encoding="utf-8"))
     func = claim["function"]
     printed = [str(v) for v in claim["published"]]
@@ -229,6 +300,12 @@ def k_table2_values(claim, ctx):
 
 
 def k_shape_kept(claim, ctx):
+    """Check whether ``steps`` refinements of the exact ``data`` keep the sign of its ``order``-th
+    differences (:func:`~subdiv.shape.differences_keep_sign`).
+
+    Returns ``(computed, ok, note)``: kept or not with the first violation, whether "kept" equals
+    ``published``, and ``""``.
+    """
     mask = _mask(ctx, claim["mask"], claim)
     data = [parse_rational(v) for v in claim["data"]]
     res = differences_keep_sign(mask, data, int(claim["order"]), int(claim["steps"]))
@@ -383,7 +460,26 @@ RESULT_FILES = {
 
 
 def evidence_of(claim: dict) -> str:
-    """Results path (relative to ``results/``) of the file that shows the computation, or ``""``."""
+    """The results file that shows a claim's computation.
+
+    Parameters
+    ----------
+    claim : dict
+        One entry of ``config/claims.yaml`` (or a finding).
+
+    Returns
+    -------
+    str
+        Its ``evidence``, else the results file its kind reads (:data:`RESULT_FILES`), else ``""``;
+        relative to ``results/``.
+
+    Examples
+    --------
+    >>> evidence_of({"kind": "result_value", "result": "pitolli2014_fig5"})
+    'pitolli2014/fig5.json'
+    >>> evidence_of({"kind": "support"})
+    ''
+    """
     if "evidence" in claim:
         return claim["evidence"]
     if claim["kind"] == "result_value":
@@ -393,8 +489,22 @@ def evidence_of(claim: dict) -> str:
     return ""
 
 
-def check_claim_ids(claims: list[dict], source="config/claims.yaml") -> None:
-    """Refuse duplicate ids, malformed ids, unknown kinds, missing quotes and bad classes."""
+def check_claim_ids(claims: list[dict], source: str = "config/claims.yaml") -> None:
+    """Check the structure of the claims list before anything is computed.
+
+    Parameters
+    ----------
+    claims : list of dict
+        The entries of ``config/claims.yaml``.
+    source : str, optional
+        The file, named in errors.
+
+    Raises
+    ------
+    ConfigError
+        On a malformed or duplicate id, an unknown kind, a missing quote, or a ``mismatch_class``
+        not in :data:`MISMATCH_CLASSES`.
+    """
     seen = set()
     for i, claim in enumerate(claims):
         cid = claim.get("id")
@@ -412,8 +522,28 @@ def check_claim_ids(claims: list[dict], source="config/claims.yaml") -> None:
             raise ConfigError(f"{source}: claims[{i}] ({cid}).mismatch_class: {cls!r}: use one of {', '.join(MISMATCH_CLASSES)}")
 
 
-def run_checker(claim: dict, ctx: dict):
-    """``(computed, ok, note)`` of one claim; ``ok`` is None (unverifiable) when subdiv cannot decide."""
+def run_checker(claim: dict, ctx: dict) -> tuple[str, bool | None, str]:
+    """Run the checker of one claim's kind.
+
+    Parameters
+    ----------
+    claim : dict
+        The claim (its ``kind`` selects the checker of :data:`KINDS`).
+    ctx : dict
+        ``masks`` (name -> Mask), ``results`` (name -> path of a results file) and ``max_L``.
+
+    Returns
+    -------
+    tuple of (str, bool or None, str)
+        ``(computed, ok, note)``; ``ok`` is None (unverifiable) when subdiv cannot decide, and a
+        :class:`~subdiv.errors.SubdivError` of the computation becomes
+        ``("not computable: ...", None, "")``.
+
+    Raises
+    ------
+    ConfigError
+        If the claim refers to something the configuration does not define.
+    """
     try:
         return KINDS[claim["kind"]](claim, ctx)
     except ConfigError:
@@ -433,16 +563,45 @@ def _format_published(published) -> str:
 
 
 def sort_key(row: list) -> tuple:
-    """Ledger order: mismatches first (grouped by paper, then class), then unverifiable, then matches."""
+    """The ledger order of a row: mismatches first (by paper, then class), then unverifiable, then matches.
+
+    Parameters
+    ----------
+    row : list
+        A ledger row in :data:`LEDGER_COLUMNS` order.
+
+    Returns
+    -------
+    tuple
+        The sort key (ties broken by the claim id).
+    """
     verdict, cls = row[LEDGER_COLUMNS.index("verdict")], row[LEDGER_COLUMNS.index("class")]
     return (VERDICT_ORDER[verdict], row[1] if verdict == "mismatch" else "", CLASS_ORDER.get(cls, 9), row[0])
 
 
 def evaluate_claims(claims: list[dict], ctx: dict, progress=None) -> list[list]:
-    """Compute every claim; rows in :data:`LEDGER_COLUMNS` order, sorted by :func:`sort_key`.
+    """Compute every claim of the ledger.
 
     The verdict is computed; the class of a mismatch comes from ``mismatch_class`` in the config.
-    A computed mismatch without a configured class is a :class:`ConfigError`.
+
+    Parameters
+    ----------
+    claims : list of dict
+        The entries of ``config/claims.yaml``.
+    ctx : dict
+        The checkers' context (see :func:`run_checker`).
+    progress : callable, optional
+        Called as ``progress(i, n, claim_id)`` before each claim.
+
+    Returns
+    -------
+    list of list
+        Rows in :data:`LEDGER_COLUMNS` order, sorted by :func:`sort_key`.
+
+    Raises
+    ------
+    ConfigError
+        From :func:`check_claim_ids`, or for a computed mismatch without a configured class.
     """
     check_claim_ids(claims)
     rows = []
@@ -465,11 +624,30 @@ def evaluate_claims(claims: list[dict], ctx: dict, progress=None) -> list[list]:
     return sorted(rows, key=sort_key)
 
 
-def evaluate_findings(findings: list[dict], ctx: dict, source="config/findings.yaml") -> list[list]:
+def evaluate_findings(findings: list[dict], ctx: dict, source: str = "config/findings.yaml") -> list[list]:
     """Our own discoveries (not claims of the papers), computed with the same checkers.
 
     Each finding states ``expected`` (what we found); the checker must confirm it, otherwise the
-    finding is wrong and a :class:`ConfigError` stops the build.  Rows in :data:`FINDING_COLUMNS`.
+    finding is wrong and the build stops.
+
+    Parameters
+    ----------
+    findings : list of dict
+        The entries of ``config/findings.yaml``.
+    ctx : dict
+        The checkers' context (see :func:`run_checker`).
+    source : str, optional
+        The file, named in errors.
+
+    Returns
+    -------
+    list of list
+        Rows in :data:`FINDING_COLUMNS` order, sorted by id.
+
+    Raises
+    ------
+    ConfigError
+        On a missing key, a duplicate id, an unknown kind, or a finding the computation does not confirm.
     """
     rows, seen = [], set()
     for i, f in enumerate(findings):
@@ -490,13 +668,35 @@ def evaluate_findings(findings: list[dict], ctx: dict, source="config/findings.y
     return sorted(rows, key=lambda r: r[0])
 
 
-def perturb(claim: dict):
+def perturb(claim: dict) -> object:
     """A published value that differs from the printed one: the checker must change its verdict.
 
     Generic: a boolean is negated, an integer shifted by one, a rational changed by 1/7 (the
     first entry of a list, or the upper end of a range); kinds override through ``perturbed``
     in the config.  For a mismatch the config gives ``corrected`` instead (the value the
     checker must accept), so the flip is tested from both sides.
+
+    Parameters
+    ----------
+    claim : dict
+        The claim.
+
+    Returns
+    -------
+    object
+        The perturbed ``published`` value (same type as the printed one).
+
+    Raises
+    ------
+    ConfigError
+        If the value has no generic perturbation and the claim gives no ``perturbed``.
+
+    Examples
+    --------
+    >>> perturb({"kind": "support", "published": ["-3/2", "3/2"]})
+    ['-3/2', '23/14']
+    >>> perturb({"kind": "property", "published": True})
+    False
     """
     if "perturbed" in claim:
         return claim["perturbed"]
@@ -530,8 +730,22 @@ def _shift_text(text):
     return format_rational(value + Fraction(1, 7))
 
 
-def main(argv=None) -> int:
-    """``python -m subdiv.repro.claims <id> [...]``: recompute claims (results files from ``results/``)."""
+def main(argv: list[str] | None = None) -> int:
+    """Recompute claims by id: ``python -m subdiv.repro.claims <id> [...]``.
+
+    Reads ``config/`` and the results files under ``results/`` of the current directory and
+    prints each ledger row, one column a line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The claim ids (all claims if empty); default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status: 0, or 2 for an unknown id.
+    """
     import sys
 
     from .config import load_masks, load_yaml
