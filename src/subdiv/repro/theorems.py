@@ -19,8 +19,34 @@ from ..shape import differences_keep_sign
 __all__ = ["random_bell_masks", "test_theorem"]
 
 
-def random_bell_masks(factor: int, count: int, seed: int, max_tries: int = 200000):
-    """``count`` random bell-shaped masks with ``(1+z+z^2)^factor`` dividing the symbol."""
+def random_bell_masks(factor: int, count: int, seed: int, max_tries: int = 200000) -> list[Mask]:
+    """Random exact bell-shaped ternary masks with ``(1+z+z^2)^factor`` dividing the symbol.
+
+    Each candidate is ``a = (1+z+z^2)^factor q`` with ``q`` a random symmetric exact polynomial,
+    scaled so that the sum rules hold; it is kept when ``a`` is bell-shaped (2.15).
+
+    Parameters
+    ----------
+    factor : int
+        The power of ``1+z+z^2``.
+    count : int
+        How many masks to return at most.
+    seed : int
+        Seed of the private :class:`random.Random` (the result is reproducible).
+    max_tries : int, optional
+        Candidates drawn at most.
+
+    Returns
+    -------
+    list of Mask
+        Up to ``count`` masks (fewer if ``max_tries`` runs out).
+
+    Examples
+    --------
+    >>> masks = random_bell_masks(1, 2, seed=1)
+    >>> len(masks), all(m.is_bell_shaped() and m.factor_power() >= 1 for m in masks)
+    (2, True)
+    """
     rng = random.Random(seed)
     found = []
     tries = 0
@@ -52,10 +78,32 @@ def _random_data(rng, order: int, n: int):
     return seq
 
 
-def test_theorem(theorem: int, *, masks: int = 40, data_per_mask: int = 6, steps: int = 3, seed: int = 2014):
-    """Check Pitolli Theorem 1 (``theorem=1``) or 2 (``theorem=2``) on random exact cases.
+def test_theorem(theorem: int, *, masks: int = 40, data_per_mask: int = 6, steps: int = 3, seed: int = 2014) -> dict:
+    """Check Pitolli's Theorem 1 (monotonicity) or 2 (convexity), as literally stated, on random exact cases.
 
-    Returns ``{"masks_tested", "cases", "counterexamples": [...], "first": {...} | None}``.
+    For each random bell-shaped mask with factor power ``theorem`` (:func:`random_bell_masks`),
+    refine random exact data with ``Delta^theorem lam >= 0`` and record the first case per mask
+    where the sign of the differences is not kept.
+
+    Parameters
+    ----------
+    theorem : int
+        1 or 2 (also the order of the differences and the factor power).
+    masks : int, optional
+        How many random masks.
+    data_per_mask : int, optional
+        Random data sets per mask (stops at a mask's first counterexample).
+    steps : int, optional
+        Refinement steps of each case.
+    seed : int, optional
+        Base seed (masks and data are reproducible).
+
+    Returns
+    -------
+    dict
+        ``masks_tested`` (int), ``cases`` (int), ``counterexamples`` (int, masks with one) and
+        ``first`` (the first counterexample: ``mask``, ``data``, ``violation``,
+        ``difference_mask_nonnegative``, ``d1_bell_shaped``; or None).
     """
     order = theorem  # Theorem 1: monotonicity (first differences); Theorem 2: convexity
     rng = random.Random(seed + theorem)
