@@ -5,6 +5,12 @@ Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``; ``ok``
 *published* value of the claim with a computation, so a different published value changes the
 verdict (``tests/test_ledger.py`` feeds each claim a perturbed value).  The docstrings name the
 equation each checker tests.  ``grid`` arguments are cartesian products of exact parameters.
+
+Public names:
+
+- :data:`CHECKS` -- kind name -> checker; merged into :data:`subdiv.repro.claims.KINDS`.
+- ``k_*`` -- the checkers themselves, one per kind (``k_eq18`` checks kind ``eq18``).
+- :data:`PROPS`, :data:`RANDOM_PROPS` -- the mask properties the family and random kinds can test.
 """
 
 from __future__ import annotations
