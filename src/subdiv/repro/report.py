@@ -1,13 +1,19 @@
 """The reviewer's report: one self-contained HTML file, and the errata.
 
 - :func:`errata_markdown` -- ``results/errata.md`` from the ledger rows: every mismatch with the
-  computed (corrected) value and how it was found.
+  computed (corrected) value and how it was found (defined in :mod:`subdiv.repro.errata`).
 - :func:`build_report` -- ``results/report.html`` from the jinja2 template
   ``subdiv/repro/templates/report.html.j2``: verdict counts, a table of contents, the mismatches
   first, the whole ledger with a filter, every figure (PNG embedded) and table with the paper's
   caption, what was computed and links back to the claims it supports, the sweeps, the errata
   (rendered from ``errata.md``), the findings and the provenance.
 - :func:`markdown_html` -- the small Markdown subset ``errata.md`` uses, as HTML.
+- :func:`anchor` -- the stable HTML ``id`` of a claim, figure, table, sweep, erratum or finding.
+- :func:`evidence_anchor` -- the anchor of what shows a claim.
+- :func:`read_csv` -- columns and rows of a results CSV (missing file: empty).
+- :func:`table_view` -- the cells of a results table with their highlight classes.
+- :data:`PAPER_NAMES`, :data:`VERDICTS`, :data:`CLASSES`, :data:`LOCATION_ARTIFACT`,
+  :data:`PROPERTY_COLUMNS` -- the fixed texts and maps the report uses.
 
 Every result file is read by column *name*: optional ledger columns (``quote``, ``class``,
 ``evidence``) and ``results/findings.csv`` may be missing.  Every claim, figure, table, sweep,
@@ -53,9 +59,24 @@ LOCATION_ARTIFACT = {
 
 
 def anchor(kind: str, *parts: str) -> str:
-    """Stable HTML id: ``anchor("claim", "alshammari2025:table2:values_g1")`` ->
-    ``claim-alshammari2025-table2-values_g1``.
+    """A stable HTML id from a kind and name parts.
 
+    Parameters
+    ----------
+    kind : str
+        ``claim``, ``fig``, ``table``, ``sweep``, ``erratum``, ``finding``, ...
+    *parts : str
+        The names (a claim id, paper and artifact, ...).
+
+    Returns
+    -------
+    str
+        Lower case, every run of characters other than ``[a-z0-9_]`` replaced by ``-``:
+        ``anchor("claim", "alshammari2025:table2:values_g1")`` is
+        ``claim-alshammari2025-table2-values_g1``.
+
+    Examples
+    --------
     >>> anchor("fig", "pitolli2014", "fig1")
     'fig-pitolli2014-fig1'
     >>> anchor("erratum", "pitolli2014:eq5.1:c2")
@@ -65,8 +86,20 @@ def anchor(kind: str, *parts: str) -> str:
     return re.sub(r"[^a-z0-9_]+", "-", text.lower()).strip("-")
 
 
-def read_csv(path) -> tuple[list[str], list[dict]]:
-    """Columns and rows (dicts) of a CSV file; ``([], [])`` if it does not exist."""
+def read_csv(path: str | Path) -> tuple[list[str], list[dict]]:
+    """Columns and rows of a CSV file with a header.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    tuple of (list of str, list of dict)
+        The column names and the rows as dicts (missing cells ``""``); ``([], [])`` if the file
+        does not exist.
+    """
     path = Path(path)
     if not path.is_file():
         return [], []
@@ -97,10 +130,27 @@ def _inline(text: str) -> str:
 
 
 def markdown_html(text: str, heading_id=None, shift: int = 0) -> str:
-    """The Markdown subset of ``errata.md`` as HTML: ``#`` headings, ``-``/``*`` lists,
-    paragraphs, ```` `code` ````, ``**bold**``, ``*em*`` and ``[text](#anchor)`` links.  Text
-    is escaped; ``heading_id(text)`` gives a heading its ``id``; ``shift`` lowers heading levels.
+    """The Markdown subset of ``errata.md`` as HTML.
 
+    Handles ``#`` headings, ``-``/``*`` lists, paragraphs, ```` `code` ````, ``**bold**``,
+    ``*em*`` and ``[text](#anchor)`` links; all text is escaped.
+
+    Parameters
+    ----------
+    text : str
+        The Markdown.
+    heading_id : callable, optional
+        ``heading_id(text)`` gives each heading its ``id`` attribute; no ids if None.
+    shift : int, optional
+        How many levels to lower every heading (``#`` becomes ``<h{1+shift}>``, at most ``<h6>``).
+
+    Returns
+    -------
+    str
+        The HTML, blocks separated by newlines.
+
+    Examples
+    --------
     >>> markdown_html("## a:b:c\\n\\n- **Where**: `x<1`", heading_id=lambda t: "e-" + t[:1])
     '<h2 id="e-a">a:b:c</h2>\\n<ul>\\n<li><strong>Where</strong>: <code>x&lt;1</code></li>\\n</ul>'
     """
@@ -198,9 +248,32 @@ def _pairs(columns: list[str]) -> dict[str, str]:
 
 
 def table_view(columns: list[str], rows: list[dict]) -> dict:
-    """Cells of a results table with the classes that highlight it: a cell of a computed column
-    that disagrees with its published column (``bad``, with the ratio computed/published), every
-    ``ratio*`` column (``ratio``, ``bad`` when not 1 to 2 %), rows whose verdict is a mismatch."""
+    """The cells of a results table with the classes that highlight them in the report.
+
+    A cell of a computed column that disagrees with the published column printed beside it gets
+    ``bad`` (and a note with the printed value and the ratio computed/published); every
+    ``ratio*`` column gets ``ratio``, and ``bad`` when the ratio is not within 2 % of 1; a row
+    whose verdict is a mismatch gets ``bad``, an unverifiable one ``unk``.
+
+    Parameters
+    ----------
+    columns : list of str
+        The table's columns.
+    rows : list of dict
+        Its rows (as from :func:`read_csv`).
+
+    Returns
+    -------
+    dict
+        ``columns``, ``rows`` (each ``{"cells": [{"value", "cls", "note"}], "cls"}``) and
+        ``n_bad`` (the number of disagreeing cells).
+
+    Examples
+    --------
+    >>> view = table_view(["published x", "computed x"], [{"published x": "1", "computed x": "2"}])
+    >>> view["n_bad"], view["rows"][0]["cells"][1]
+    (1, {'value': '2', 'cls': 'bad', 'note': 'printed 1; ratio 2'})
+    """
     pairs = _pairs(columns)
     out_rows = []
     n_bad = 0
@@ -234,8 +307,27 @@ def _b64(path: Path) -> str:
 
 
 def evidence_anchor(claim: dict, artifacts: dict[str, str]) -> tuple[str, str]:
-    """``(anchor, label)`` of the figure/table/JSON that shows a claim, or ``("", "")``.
-    ``artifacts`` maps result paths (relative to results/) and artifact keys to anchors."""
+    """The anchor and label of the figure, table or JSON file that shows a claim.
+
+    Parameters
+    ----------
+    claim : dict
+        A ledger row (``id`` and optional ``evidence``).
+    artifacts : dict of str to str
+        Result paths (relative to ``results/``, with or without suffix) and artifact keys
+        (``<paper>/<name>``) -> their anchors.
+
+    Returns
+    -------
+    tuple of (str, str)
+        ``(anchor, label)``: from the ``evidence`` file if given (anchor ``""`` if nothing shows
+        it), else from the claim id's location (:data:`LOCATION_ARTIFACT`); ``("", "")`` if none.
+
+    Examples
+    --------
+    >>> evidence_anchor({"id": "pitolli2014:fig1:x"}, {"pitolli2014/fig1": "fig-pitolli2014-fig1"})
+    ('fig-pitolli2014-fig1', 'pitolli2014/fig1')
+    """
     evidence = (claim.get("evidence") or "").strip()
     if evidence:
         key = evidence.split("#")[0]
@@ -312,15 +404,29 @@ def _link(artifacts: dict[str, str], aid: str, stem: str, exts=("", ".csv", ".pn
     return aid
 
 
-def build_report(results_dir, config: dict, tables: dict | None = None) -> str:
-    """HTML text of the report (deterministic: sorted inputs, no timestamps).
+def build_report(results_dir: str | Path, config: dict, tables: dict | None = None) -> str:
+    """The HTML text of the reviewer's report (deterministic: sorted inputs, no timestamps).
 
-    ``config`` is the workflow config; ``config["_captions"]`` the contents of
-    ``config/captions.yaml`` and ``config["_sweeps"]`` the enabled sweeps of ``config/sweeps.yaml``
-    and ``config["_claims"]`` maps claim ids to their entries of ``config/claims.yaml`` (``kind``,
-    ``property``, ``mask``/``masks``, ``result``), used to link a claim without an ``evidence``
-    column to what shows it (all optional).  ``tables`` (the published tables of ``config/claims.yaml``) is accepted for
-    compatibility and not needed: every table CSV carries its published columns."""
+    Parameters
+    ----------
+    results_dir : str or Path
+        The ``results/`` tree the workflow wrote (ledger, findings, figures, tables, sweeps,
+        errata, provenance; optional files may be missing).
+    config : dict
+        The workflow config; ``config["_captions"]`` the contents of ``config/captions.yaml``,
+        ``config["_sweeps"]`` the enabled sweeps of ``config/sweeps.yaml`` and
+        ``config["_claims"]`` maps claim ids to their entries of ``config/claims.yaml`` (``kind``,
+        ``property``, ``mask``/``masks``, ``result``), used to link a claim without an
+        ``evidence`` column to what shows it (all optional).
+    tables : dict, optional
+        The published tables of ``config/claims.yaml``; accepted for compatibility and not
+        needed: every table CSV carries its published columns.
+
+    Returns
+    -------
+    str
+        The self-contained HTML (figures embedded as PNG data).
+    """
     import jinja2
 
     results = Path(results_dir)
