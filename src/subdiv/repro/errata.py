@@ -3,6 +3,7 @@
 - :func:`errata_markdown` -- every mismatch of the ledger grouped by paper and class (quote,
   published, computed, how found, the command that recomputes the row), then our findings.
 - :func:`readme_findings` -- the README section between :data:`README_START` and :data:`README_END`.
+- :data:`PAPER_NAMES`, :data:`CLASS_TEXT` -- the short paper names and what each mismatch class means.
 
 Kept apart from :mod:`subdiv.repro.report` so that editing the HTML report does not rerun the ledger.
 """
@@ -27,6 +28,23 @@ def errata_markdown(rows: list[list], findings: list[list] | None = None) -> str
 
     Each entry gives the quote, what was printed, the computed (corrected) value and how it was
     found (the ledger note, the output file, and the command that recomputes the row).
+
+    Parameters
+    ----------
+    rows : list of list
+        Ledger rows in :data:`subdiv.repro.claims.LEDGER_COLUMNS` order.
+    findings : list of list, optional
+        Findings rows in :data:`subdiv.repro.claims.FINDING_COLUMNS` order.
+
+    Returns
+    -------
+    str
+        The text of ``results/errata.md`` (ends with one newline).
+
+    Examples
+    --------
+    >>> errata_markdown([]).splitlines()[-1]
+    'No mismatch.'
     """
     from .claims import FINDING_COLUMNS, LEDGER_COLUMNS, MISMATCH_CLASSES
 
@@ -74,7 +92,20 @@ def _short(text: str, n: int = 160) -> str:
 
 
 def readme_findings(rows: list[list], findings: list[list]) -> str:
-    """The README "Findings" section: counts and every mismatch, from the ledger and findings rows."""
+    """The README "Findings" section: counts and every mismatch, from the ledger and findings rows.
+
+    Parameters
+    ----------
+    rows : list of list
+        Ledger rows in :data:`subdiv.repro.claims.LEDGER_COLUMNS` order.
+    findings : list of list
+        Findings rows in :data:`subdiv.repro.claims.FINDING_COLUMNS` order.
+
+    Returns
+    -------
+    str
+        The section from :data:`README_START` to :data:`README_END` (inclusive, with a final newline).
+    """
     from .claims import FINDING_COLUMNS, LEDGER_COLUMNS, MISMATCH_CLASSES
 
     ledger = _dicts(rows, LEDGER_COLUMNS)
