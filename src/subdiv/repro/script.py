@@ -1,10 +1,11 @@
 """Glue for ``workflow/scripts/*.py``: logging, progress, one-line errors, no partial outputs.
 
 - :func:`run_job` -- call ``body(log)`` inside a Snakemake ``script:`` job; ``log(msg)`` writes a
-  timestamp-free progress line to the rule's log file and to stderr.  A user error
-  (:class:`~subdiv.errors.SubdivError`) becomes one line ``error: ...`` and exit status 1, and
-  every output already written by the job is removed.  Temporary files left by an earlier
-  attempt that was killed (``.<name>.tmp*`` beside each output) are removed before the job runs.
+  timestamp-free progress line to the rule's log file (and to stderr once the job has run for
+  more than 2 s).  A user error (:class:`~subdiv.errors.SubdivError`) becomes one line
+  ``error: ...`` and exit status 1, and every output already written by the job is removed.
+  Temporary files left by an earlier attempt that was killed (``.<name>.tmp*`` beside each
+  output) are removed before the job runs.
 """
 
 from __future__ import annotations
@@ -19,7 +20,23 @@ __all__ = ["run_job"]
 
 
 def run_job(snakemake, body) -> None:
-    """Run a workflow job body with logging and clean failure."""
+    """Run a workflow job body with logging and clean failure.
+
+    Parameters
+    ----------
+    snakemake : snakemake.script.Snakemake
+        The ``snakemake`` object of a ``script:`` job (``log``, ``output``, ``rule`` are used).
+    body : callable
+        ``body(log)``, where ``log(msg)`` writes ``[<rule>] msg`` to the log file (if the rule has
+        one) and, after the first 2 s, to stderr.
+
+    Raises
+    ------
+    SystemExit
+        With status 1 after a :class:`~subdiv.errors.SubdivError` in ``body``: the message is
+        written as ``error: ...`` to the log and stderr, and the job's outputs are removed.
+        Other exceptions propagate unchanged.
+    """
     log_path = Path(snakemake.log[0]) if snakemake.log else None
     if log_path:
         log_path.parent.mkdir(parents=True, exist_ok=True)
