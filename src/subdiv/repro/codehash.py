@@ -6,6 +6,7 @@
 - :func:`source_hash` -- sha256 over those files (path and bytes), for a rule's ``params:`` so
   that Snakemake (``--rerun-triggers params``, on by default) reruns exactly the jobs whose code
   changed.
+- :data:`PACKAGE_DATA` -- module -> glob patterns (beside the module) of the data files it reads.
 
 Cheap enough for parse time: a few dozen small files, cached per process.
 """
@@ -86,17 +87,51 @@ def _closure(start: str, root: str) -> tuple[str, ...]:
     return tuple(sorted(str(p) for p in files))
 
 
-def module_files(script, root=None) -> list[Path]:
-    """Sorted source files of ``subdiv`` that ``script`` (a path to a ``.py`` file, or a dotted
-    module name) runs when it is executed."""
+def module_files(script: str | Path, root: str | Path | None = None) -> list[Path]:
+    """The ``subdiv`` source files that ``script`` runs when it is executed.
+
+    Parameters
+    ----------
+    script : str or Path
+        A path to a ``.py`` file, or a dotted module name (``"subdiv.rational"``).
+    root : str or Path, optional
+        The folder holding the ``subdiv`` package; default this checkout's ``src``.
+
+    Returns
+    -------
+    list of Path
+        Sorted: every module imported transitively (every ``import`` statement counts, also
+        conditional ones), the package ``__init__`` files on the way, and the
+        :data:`PACKAGE_DATA` files of those modules.
+
+    Examples
+    --------
+    >>> files = module_files("subdiv.errors")
+    >>> "errors.py" in [p.name for p in files], files == sorted(files)
+    (True, True)
+    """
     root = Path(root) if root else _src_root()
     start = str(Path(script).resolve()) if Path(script).suffix == ".py" else str(script)
     return [Path(p) for p in _closure(start, str(root.resolve()))]
 
 
-def source_hash(script, root=None) -> str:
-    """sha256 (hex, first 16 digits) of the ``subdiv`` sources a script runs.
+def source_hash(script: str | Path, root: str | Path | None = None) -> str:
+    """A short sha256 of the ``subdiv`` sources a script runs.
 
+    Parameters
+    ----------
+    script : str or Path
+        As for :func:`module_files`.
+    root : str or Path, optional
+        As for :func:`module_files`.
+
+    Returns
+    -------
+    str
+        The first 16 hex digits of the sha256 over each file's path (relative to ``root``) and bytes.
+
+    Examples
+    --------
     >>> len(source_hash("subdiv.rational"))
     16
     """

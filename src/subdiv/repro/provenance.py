@@ -6,7 +6,9 @@ config hashes, precision, date.
   ``platform``, ``packages`` (installed versions), ``numba`` (version and whether the compiled
   refinement kernel ran here and agreed with the numpy path), ``lock_file`` and its ``sha256``,
   ``config_sha256`` over every config file plus one sha256 per file, ``precision``, ``date``.  The date is taken from ``SOURCE_DATE_EPOCH`` when
-  set and otherwise left out, so that two runs of the same commit and config are byte-identical.
+  set and otherwise recorded as "not recorded", so that two runs of the same commit and config are byte-identical.
+- :func:`compiled_kernel` -- the ``numba`` entry: version and whether the compiled kernel ran.
+- :data:`PACKAGES` -- the distributions whose versions are recorded.
 """
 
 from __future__ import annotations
@@ -43,8 +45,17 @@ def _sha256(path) -> str:
 
 
 def compiled_kernel() -> dict:
-    """numba version and whether the compiled kernel of :mod:`subdiv._kernels` runs here (and gives
-    the same numbers as the numpy path)."""
+    """The numba version and whether the compiled kernel of :mod:`subdiv._kernels` runs here.
+
+    The kernel is run once on a small fixed input and compared with the numpy path; a failure is
+    recorded, not raised.
+
+    Returns
+    -------
+    dict
+        ``version`` (or ``"not installed"``) and ``compiled_kernel``: ``"ran (agrees with numpy)"``,
+        ``"ran (DISAGREES with numpy)"``, ``"not used (...)"`` or ``"failed: ..."``.
+    """
     import numpy as np
 
     from .. import _kernels
@@ -67,11 +78,25 @@ def compiled_kernel() -> dict:
     return {"version": version, "compiled_kernel": "ran" + (" (agrees with numpy)" if ok else " (DISAGREES with numpy)")}
 
 
-def provenance(config_files, precision: dict, lock_file=None) -> dict:
+def provenance(config_files, precision: dict, lock_file: str | Path | None = None) -> dict:
     """Everything needed to say which code, inputs and settings produced the results.
 
-    ``config_files``: every file of ``config/`` that the run reads (hashed one by one and
-    together); ``lock_file``: ``requirements.lock`` (its sha256 is recorded)."""
+    Parameters
+    ----------
+    config_files : iterable of str or Path
+        Every file of ``config/`` that the run reads (hashed one by one and together, in sorted order).
+    precision : dict
+        The precision settings of the run, recorded as given.
+    lock_file : str or Path, optional
+        ``requirements.lock``; its sha256 is recorded (``"not found"`` if missing).
+
+    Returns
+    -------
+    dict
+        JSON-ready: ``git_commit``, ``python``, ``platform``, ``packages``, ``numba``,
+        ``lock_file``, ``config_sha256``, ``config_files``, ``precision`` and ``date`` (from
+        ``SOURCE_DATE_EPOCH``, else a "not recorded" note).
+    """
     digest = hashlib.sha256()
     for path in sorted(config_files):
         digest.update(str(path).encode())
