@@ -5,6 +5,7 @@
   it measured: internal links without a target, images that do not decode, what the filter
   hides, script/console errors.
 - :func:`screenshot` -- a PNG of the report's first screen(s).
+- :data:`CANDIDATES` -- the executable names looked up on ``PATH``, in order.
 
 The checks run inside the page; the result is written as JSON into ``<pre id="report-check">``
 and read back from ``chromium --headless --dump-dom``.
@@ -76,7 +77,14 @@ window.addEventListener('load', function () {
 
 
 def find_browser() -> str | None:
-    """A Chromium or Chrome executable: ``$CHROMIUM``/``$CHROME_BIN`` if set, else the first on PATH."""
+    """A Chromium or Chrome executable.
+
+    Returns
+    -------
+    str or None
+        ``$CHROMIUM`` or ``$CHROME_BIN`` if set and found, else the first of :data:`CANDIDATES`
+        on ``PATH``; None if there is none.
+    """
     for var in ("CHROMIUM", "CHROME_BIN"):
         if os.environ.get(var) and shutil.which(os.environ[var]):
             return shutil.which(os.environ[var])
@@ -103,9 +111,35 @@ def _run(browser: str, args: list[str], timeout: int) -> subprocess.CompletedPro
                               env=env)
 
 
-def check_report(html_path, browser: str | None = None, timeout: int = 60) -> dict:
-    """Load an instrumented copy of ``html_path`` headless and return the measured checks (a dict,
-    see the module docstring) plus ``console``: lines the browser logged as page errors."""
+def check_report(html_path: str | Path, browser: str | None = None, timeout: int = 60) -> dict:
+    """Load an instrumented copy of the report in a headless browser and return what it measured.
+
+    Parameters
+    ----------
+    html_path : str or Path
+        The report (``results/report.html``); it is not modified.
+    browser : str, optional
+        The executable; default :func:`find_browser`.
+    timeout : int, optional
+        Seconds the browser may take.
+
+    Returns
+    -------
+    dict
+        ``links``, ``broken_links``, ``images``, ``broken_images``, ``ids``, ``duplicate_ids``,
+        ``external`` (resources not embedded), ``filter`` (visible claims, mismatches, figures and
+        per-paper sections after each filter button), ``papers``, ``errors`` (script errors seen
+        by the page) and ``console`` (lines the browser logged as page errors).
+
+    Raises
+    ------
+    FileNotFoundError
+        If no browser is found.
+    RuntimeError
+        If the browser did not run the injected checks.
+    subprocess.TimeoutExpired
+        If the browser takes longer than ``timeout``.
+    """
     browser = browser or find_browser()
     if browser is None:
         raise FileNotFoundError("no Chromium/Chrome executable found")
@@ -126,9 +160,37 @@ def check_report(html_path, browser: str | None = None, timeout: int = 60) -> di
     return result
 
 
-def screenshot(html_path, png_path, browser: str | None = None, width: int = 1280, height: int = 1600,
+def screenshot(html_path: str | Path, png_path: str | Path, browser: str | None = None, width: int = 1280, height: int = 1600,
                timeout: int = 60) -> Path:
-    """PNG screenshot of the top ``width`` x ``height`` pixels of the report."""
+    """A PNG screenshot of the top ``width`` x ``height`` pixels of the report.
+
+    Parameters
+    ----------
+    html_path : str or Path
+        The report.
+    png_path : str or Path
+        The PNG to write (parent folders are created).
+    browser : str, optional
+        The executable; default :func:`find_browser`.
+    width, height : int, optional
+        The window size in pixels.
+    timeout : int, optional
+        Seconds the browser may take.
+
+    Returns
+    -------
+    Path
+        The absolute path of the PNG.
+
+    Raises
+    ------
+    FileNotFoundError
+        If no browser is found.
+    RuntimeError
+        If no (or an empty) PNG was written.
+    subprocess.TimeoutExpired
+        If the browser takes longer than ``timeout``.
+    """
     browser = browser or find_browser()
     if browser is None:
         raise FileNotFoundError("no Chromium/Chrome executable found")
