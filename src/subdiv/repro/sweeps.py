@@ -8,10 +8,12 @@
 - :func:`analyse_point` -- the per-point quantities asked for (sum rules, bell shape, factor
   power, certified C^k with L, the spectral upper bound, shape-preservation order,
   polynomial reproduction degree, shape kept on named test data).
+- :func:`compute_keeps` -- the test data sets named by ``keeps`` in a sweep's ``compute`` list.
 - :func:`run_chunk`, :func:`aggregate` -- one chunk's rows (its own grid indices only, the region
   filter applied there); all chunks in grid order, points numbered after the filter.
 - :func:`plot_sweep` -- certified smoothness (and the upper bound) against the parameter,
   with the paper's claimed ranges drawn on top.
+- :data:`COMPUTE_KEYS` -- the quantities a sweep's ``compute`` list may name.
 
 Paths use sweep names and chunk numbers only, never parameter text.
 """
@@ -63,11 +65,42 @@ def _axis(name: str, spec, scale: int, where: str):
 
 
 class Grid:
-    """The unfiltered grid of one sweep: the cartesian product of its axes (the last axis varies
-    fastest, as in :func:`itertools.product`), addressed by index without being listed.
+    """The unfiltered grid of one sweep, addressed by index without being listed.
 
-    Building it costs the same whatever the number of points (parse time of the workflow);
-    the region filter is not applied here but per point, in the chunk that owns the index.
+    The grid is the cartesian product of the sweep's axes (the last axis varies fastest, as in
+    :func:`itertools.product`).  Building it costs the same whatever the number of points (parse
+    time of the workflow); the region filter is not applied here but per point, in the chunk
+    that owns the index.
+
+    Parameters
+    ----------
+    name : str
+        The sweep's name in ``config/sweeps.yaml`` (for messages).
+    spec : dict
+        Its entry: ``family``, ``grid`` (axis -> ``{values: [...]}`` or ``{from, to, step}``,
+        optional ``scale: false``), optional ``fixed`` parameters and ``region``.
+    scale : int, optional
+        Every range step is divided by ``scale`` (``large_factor`` at ``sweep_scale: large``),
+        except on axes with ``scale: false``.
+
+    Attributes
+    ----------
+    size : int
+        The number of grid points.
+    names : list of str
+        The axis names, in config order.
+
+    Raises
+    ------
+    SubdivError
+        For an unknown family, a malformed axis, a step <= 0, ``to < from``, more than a million
+        points on one axis, or a duplicate value.
+
+    Examples
+    --------
+    >>> grid = Grid("demo", {"family": "alshammari", "grid": {"psi0": {"from": "0", "to": "1", "step": "1/4"}}})
+    >>> grid.size, grid.params(1), list(grid.chunk_indices(1, 2))
+    (5, {'psi0': Fraction(1, 4)}, [2, 3])
     """
 
     def __init__(self, name: str, spec: dict, scale: int = 1):
@@ -91,7 +124,18 @@ class Grid:
         self.size = size  # product of no axes: one point, as itertools.product()
 
     def params(self, index: int) -> dict:
-        """Parameters of grid point ``index`` (mixed radix, last axis fastest)."""
+        """The parameters of one grid point (mixed radix, last axis fastest), with the ``fixed`` ones.
+
+        Parameters
+        ----------
+        index : int
+            The grid index, ``0 <= index < size``.
+
+        Returns
+        -------
+        dict
+            Parameter name -> exact value.
+        """
         combo = []
         for vals in reversed(self.axes):
             index, r = divmod(index, len(vals))
@@ -99,7 +143,19 @@ class Grid:
         return {**self.fixed, **dict(zip(self.names, reversed(combo)))}
 
     def in_region(self, params: dict) -> bool:
-        """The exact region filter (``region: bell_shaped``) at one point."""
+        """Whether a point passes the sweep's exact region filter.
+
+        Parameters
+        ----------
+        params : dict
+            The point's parameters (from :meth:`params`).
+
+        Returns
+        -------
+        bool
+            With ``region: bell_shaped``: the family's mask at ``params`` is bell-shaped (False if
+            it cannot be built); without a region: True.
+        """
         if self.region == "bell_shaped":
             try:
                 return FAMILIES[self.family](**params).is_bell_shaped()
@@ -108,19 +164,78 @@ class Grid:
         return True
 
     def chunk_indices(self, chunk: int, chunk_size: int) -> range:
-        """Grid indices of one chunk (chunks partition the unfiltered index space)."""
+        """The grid indices of one chunk (chunks partition the unfiltered index space).
+
+        Parameters
+        ----------
+        chunk : int
+            The chunk number, from 0.
+        chunk_size : int
+            Grid indices per chunk.
+
+        Returns
+        -------
+        range
+            The chunk's indices (empty past the end of the grid).
+        """
         return range(chunk * chunk_size, min((chunk + 1) * chunk_size, self.size))
 
 
 def grid_size(name: str, spec: dict, scale: int = 1) -> int:
-    """Number of points of the unfiltered grid (computed from the axis sizes, never listed)."""
+    """The number of points of the unfiltered grid (computed from the axis sizes, never listed).
+
+    Parameters
+    ----------
+    name : str
+        The sweep's name.
+    spec : dict
+        Its entry of ``config/sweeps.yaml`` (see :class:`Grid`).
+    scale : int, optional
+        The step divisor (see :class:`Grid`).
+
+    Returns
+    -------
+    int
+        The grid's size.
+
+    Examples
+    --------
+    >>> grid_size("demo", {"family": "alshammari", "grid": {"psi0": {"from": "0", "to": "1", "step": "1/4"}}}, 2)
+    9
+    """
     return Grid(name, spec, scale).size
 
 
 def sweep_points(name: str, spec: dict, scale: int = 1) -> list[dict]:
-    """Grid points of a sweep that pass its region filter (cartesian product in the order the
-    axes are listed), each with its sequential id.  Lists the whole grid: for tests and
-    benchmarks; the workflow uses :class:`Grid` chunk by chunk."""
+    """The grid points of a sweep that pass its region filter, each with its sequential id.
+
+    Lists the whole grid (cartesian product in the order the axes are listed): for tests and
+    benchmarks; the workflow uses :class:`Grid` chunk by chunk.
+
+    Parameters
+    ----------
+    name : str
+        The sweep's name.
+    spec : dict
+        Its entry of ``config/sweeps.yaml`` (see :class:`Grid`).
+    scale : int, optional
+        The step divisor (see :class:`Grid`).
+
+    Returns
+    -------
+    list of dict
+        ``{"id": i, "params": {...}}`` for each point, ids 0, 1, ... after the filter.
+
+    Raises
+    ------
+    SubdivError
+        If the grid is malformed or no point passes the filter.
+
+    Examples
+    --------
+    >>> sweep_points("demo", {"family": "alshammari", "grid": {"psi0": {"values": ["0", "1/2"]}}})
+    [{'id': 0, 'params': {'psi0': Fraction(0, 1)}}, {'id': 1, 'params': {'psi0': Fraction(1, 2)}}]
+    """
     grid = Grid(name, spec, scale)
     points = []
     for index in range(grid.size):
@@ -136,8 +251,26 @@ def _text(v) -> str:
     return format_rational(v) if isinstance(v, Fraction) else str(v)
 
 
-def n_chunks(points, chunk_size: int) -> int:
-    """Number of chunk jobs for a grid of ``points`` points (an int, or a list of points)."""
+def n_chunks(points: int | list, chunk_size: int) -> int:
+    """The number of chunk jobs for a grid.
+
+    Parameters
+    ----------
+    points : int or list
+        The number of grid points, or a list of them.
+    chunk_size : int
+        Points per chunk.
+
+    Returns
+    -------
+    int
+        ``ceil(points / chunk_size)``.
+
+    Examples
+    --------
+    >>> n_chunks(5, 2), n_chunks([{}, {}], 2)
+    (3, 1)
+    """
     size = points if isinstance(points, int) else len(points)
     return -(-size // chunk_size)
 
@@ -179,7 +312,23 @@ def _test_values(name: str, values: tuple) -> list:
 
 
 def compute_keeps(compute: list) -> list[str]:
-    """Names of the test data sets in a ``keeps: [...]`` entry of ``compute``."""
+    """The names of the test data sets in the ``keeps: [...]`` entries of a ``compute`` list.
+
+    Parameters
+    ----------
+    compute : list
+        A sweep's ``compute`` list (names of :data:`COMPUTE_KEYS` and ``{keeps: [...]}`` entries).
+
+    Returns
+    -------
+    list of str
+        The test data names, in order.
+
+    Examples
+    --------
+    >>> compute_keeps(["sum_rules", {"keeps": ["monotone", "convex"]}])
+    ['monotone', 'convex']
+    """
     out = []
     for item in compute:
         if isinstance(item, dict) and "keeps" in item:
@@ -200,9 +349,48 @@ def _columns(spec: dict) -> list[str]:
 
 
 def run_chunk(name: str, spec: dict, chunk: int, chunk_size: int, scale: int, test_data: dict, progress=None) -> str:
-    """CSV text (with header) of one chunk: the points of its slice of the unfiltered grid that
-    pass the region filter, each with its grid index (column ``grid_index``); :func:`aggregate`
-    numbers them."""
+    """The CSV text of one chunk of a sweep.
+
+    The chunk's slice of the unfiltered grid is analysed point by point
+    (:func:`analyse_point`) where the region filter passes; each row carries its grid index
+    (column ``grid_index``), and :func:`aggregate` numbers the points.
+
+    Parameters
+    ----------
+    name : str
+        The sweep's name.
+    spec : dict
+        Its entry of ``config/sweeps.yaml`` (``compute``, ``max_L`` default 4, see also :class:`Grid`).
+    chunk : int
+        The chunk number.
+    chunk_size : int
+        Grid indices per chunk.
+    scale : int
+        The step divisor (see :class:`Grid`).
+    test_data : dict
+        The ``test_data`` of ``config/sweeps.yaml`` (name -> ``values``, ``order``, ``steps``).
+    progress : callable, optional
+        Called with a message every 100 grid points.
+
+    Returns
+    -------
+    str
+        CSV with header ``grid_index``, the axes, then the computed columns; booleans as
+        ``true``/``false``.
+
+    Raises
+    ------
+    SubdivError
+        If the chunk is empty (past the end of the grid) or the grid is malformed.
+
+    Examples
+    --------
+    >>> spec = {"family": "alshammari", "grid": {"psi0": {"values": ["0", "1/2"]}}, "compute": ["factor_power"]}
+    >>> print(run_chunk("demo", spec, 0, 40, 1, {}), end="")
+    grid_index,psi0,factor_power
+    0,0,4
+    1,1/2,4
+    """
     grid = Grid(name, spec, scale)
     todo = grid.chunk_indices(chunk, chunk_size)
     if not todo:
@@ -224,8 +412,33 @@ def run_chunk(name: str, spec: dict, chunk: int, chunk_size: int, scale: int, te
 
 
 def aggregate(chunk_texts: list[str], name: str = "") -> str:
-    """Concatenate chunk CSVs (one header) in grid order, numbering the points 0, 1, ... (the
-    ``point`` column: the id among the points that passed the region filter)."""
+    """Concatenate the chunk CSVs of a sweep in grid order, numbering the points 0, 1, ...
+
+    Parameters
+    ----------
+    chunk_texts : list of str
+        The outputs of :func:`run_chunk`, in any order.
+    name : str, optional
+        The sweep's name, for the error message.
+
+    Returns
+    -------
+    str
+        One CSV whose first column ``point`` is the id among the points that passed the region
+        filter (replacing ``grid_index``).
+
+    Raises
+    ------
+    SubdivError
+        If the chunks' columns differ or no chunk has a point.
+
+    Examples
+    --------
+    >>> print(aggregate(["grid_index,k\\n7,b\\n", "grid_index,k\\n3,a\\n"]), end="")
+    point,k
+    0,a
+    1,b
+    """
     header, rows = merge_csv_chunks(chunk_texts, "sweep chunks", first="grid_index")
     if not rows:
         where = f"config/sweeps.yaml: sweeps.{name}" if name else "sweep"
@@ -238,7 +451,23 @@ def aggregate(chunk_texts: list[str], name: str = "") -> str:
 
 
 def plot_sweep(name: str, spec: dict, csv_text: str, figures: list) -> None:
-    """Certified smoothness against the swept parameter (one line per group), claims on top."""
+    """Plot certified smoothness against the swept parameter, with the claimed ranges on top.
+
+    One step line per ``plot.group`` value (and the spectral upper bound, dotted, when it was
+    computed), or with ``plot.kind: scatter2d`` the points of two parameters coloured by the
+    certified order; each of the sweep's ``claims`` is drawn as a red bar at its ``k``.
+
+    Parameters
+    ----------
+    name : str
+        The sweep's name (in the title).
+    spec : dict
+        Its entry of ``config/sweeps.yaml`` (``family``, ``grid``, ``plot``, ``claims``).
+    csv_text : str
+        The aggregated CSV (:func:`aggregate`).
+    figures : list of str or Path
+        The files to write (see :func:`subdiv.repro.common.save_all`).
+    """
     from ..plotting import new_figure
     from .common import save_all
 
