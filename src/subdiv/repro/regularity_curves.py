@@ -11,6 +11,7 @@
 - :func:`exact_ranges` -- every end of ``{param : alpha > k}`` bracketed by bisection.
 - :func:`ranges_csv` -- the same entries as CSV.
 - :func:`plot_curve` -- the band ``alpha_lower..alpha_upper`` with the claimed ranges drawn.
+- :data:`COLUMNS` -- the columns of a curve's CSV (:func:`run_chunk`, :func:`aggregate`).
 
 ``C^k`` is decided from the exact rational JSR bounds of ``T_eps(d_K)``, ``K = p - 1``
 (:func:`subdiv.regularity.smoothness_decision`): proven when ``JSR_upper < m^(K-k)`` (i.e.
@@ -67,9 +68,25 @@ COLUMNS = ["point", "param", "factor_power", "k_used", "alpha_lower", "alpha_upp
 def claimed_ranges(curve: str, tables: dict) -> dict[int, dict]:
     """The paper's claimed ``C^k`` ranges of a curve, from the published tables of ``config/claims.yaml``.
 
-    Returns ``{k: {"range": [lo, hi], "closed": bool, "source": text}}`` (printed text kept):
-    Alshammari's Theorem 4 ranges (open intervals), Pitolli's admissible ``gamma`` range for
-    ``a_{gamma,N}``, claimed ``C^(N-1)`` (closed).
+    Alshammari's Theorem 4 ranges are open intervals; for ``a_{gamma,N}`` Pitolli's admissible
+    ``gamma`` range is claimed ``C^(N-1)`` (closed).
+
+    Parameters
+    ----------
+    curve : str
+        A key of :data:`CURVES`.
+    tables : dict
+        The ``tables`` of ``config/claims.yaml`` (table name -> published table).
+
+    Returns
+    -------
+    dict of int to dict
+        ``{k: {"range": [lo, hi], "closed": bool, "source": text}}``, the printed text kept.
+
+    Raises
+    ------
+    SubdivError
+        For an unknown curve or a missing table.
 
     Examples
     --------
@@ -94,7 +111,24 @@ def _spec(curve: str) -> dict:
 
 
 def curve_points(curve: str, points: int) -> list[Fraction]:
-    """``points`` equispaced exact parameters from the start to the end of the scan (both included).
+    """Equispaced exact parameters from the start to the end of a curve's scan (both included).
+
+    Parameters
+    ----------
+    curve : str
+        A key of :data:`CURVES`.
+    points : int
+        How many, at least 2.
+
+    Returns
+    -------
+    list of Fraction
+        The parameters, increasing.
+
+    Raises
+    ------
+    SubdivError
+        For an unknown curve or ``points`` not an integer >= 2.
 
     Examples
     --------
@@ -108,7 +142,25 @@ def curve_points(curve: str, points: int) -> list[Fraction]:
 
 
 def n_chunks(points: int, chunk_size: int) -> int:
-    """Number of chunk jobs of one curve."""
+    """The number of chunk jobs of one curve.
+
+    Parameters
+    ----------
+    points : int
+        The curve's number of points.
+    chunk_size : int
+        Points per chunk.
+
+    Returns
+    -------
+    int
+        ``ceil(points / chunk_size)``.
+
+    Examples
+    --------
+    >>> n_chunks(500, 40)
+    13
+    """
     return -(-points // chunk_size)
 
 
@@ -117,8 +169,23 @@ def _mask(curve: str, value: Fraction):
     return FAMILIES[spec["family"]](**{**spec["fixed"], spec["param"]: value})
 
 
-def evaluate(curve: str, value: Fraction):
-    """``(row, regularity, factor_power)`` at one parameter value (row: the CSV cells)."""
+def evaluate(curve: str, value: Fraction) -> tuple:
+    """The proven regularity bounds of a curve at one parameter value.
+
+    Parameters
+    ----------
+    curve : str
+        A key of :data:`CURVES`.
+    value : Fraction
+        The parameter.
+
+    Returns
+    -------
+    tuple
+        ``(row, regularity, factor_power)``: the CSV cells of :data:`COLUMNS` except ``point``
+        (a dict of text and ints), the result of :func:`subdiv.regularity.regularity_bounds`, and
+        the mask's factor power.
+    """
     mask = _mask(curve, value)
     reg = regularity_bounds(mask)
     row = {"param": format_rational(value), "factor_power": mask.factor_power(), "k_used": reg.k,
@@ -130,7 +197,31 @@ def evaluate(curve: str, value: Fraction):
 
 
 def run_chunk(curve: str, chunk: int, chunk_size: int, points: int, progress=None) -> str:
-    """CSV text (with header) of one chunk of the curve (deterministic: no timings)."""
+    """The CSV text of one chunk of a curve (deterministic: no timings).
+
+    Parameters
+    ----------
+    curve : str
+        A key of :data:`CURVES`.
+    chunk : int
+        The chunk number, from 0.
+    chunk_size : int
+        Points per chunk.
+    points : int
+        The curve's number of points (see :func:`curve_points`).
+    progress : callable, optional
+        Called with a message every 50 points.
+
+    Returns
+    -------
+    str
+        CSV with header :data:`COLUMNS`, one row per point of the chunk.
+
+    Raises
+    ------
+    SubdivError
+        If the chunk is empty, the curve unknown or ``points`` invalid.
+    """
     values = curve_points(curve, points)
     todo = list(enumerate(values))[chunk * chunk_size:(chunk + 1) * chunk_size]
     if not todo:
@@ -148,7 +239,22 @@ def run_chunk(curve: str, chunk: int, chunk_size: int, points: int, progress=Non
 
 
 def aggregate(chunk_texts: list[str]) -> str:
-    r"""Concatenate chunk CSVs (one header), sorted by point number.
+    r"""Concatenate the chunk CSVs of a curve (one header), sorted by point number.
+
+    Parameters
+    ----------
+    chunk_texts : list of str
+        The outputs of :func:`run_chunk`, in any order.
+
+    Returns
+    -------
+    str
+        One CSV.
+
+    Raises
+    ------
+    SubdivError
+        If the chunks' columns differ.
 
     Examples
     --------
@@ -173,9 +279,33 @@ def _decide_row(row: dict, k: int, arity: int):
 
 def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = None, tol: Fraction = Fraction(1, 10**6),
                  progress=None) -> list[dict]:
-    """Entries of ``exact_ranges.json`` for one curve (format in the module docstring).
+    """The entries of ``exact_ranges.json`` for one curve (format in the module docstring).
 
-    ``claimed``: the paper's ranges from :func:`claimed_ranges` (``None``: no paper column).
+    For every ``k`` of the curve, each maximal run of grid points where ``C^k`` is proven is
+    widened by exact bisection at both ends until the end is bracketed within ``tol``.
+
+    Parameters
+    ----------
+    curve : str
+        A key of :data:`CURVES`.
+    csv_text : str
+        The aggregated CSV of the curve (:func:`aggregate`).
+    claimed : dict of int to dict, optional
+        The paper's ranges from :func:`claimed_ranges`; None: no paper column.
+    tol : Fraction, optional
+        The bracket width; default ``1/10**6``.
+    progress : callable, optional
+        Called with a message after each ``k``.
+
+    Returns
+    -------
+    list of dict
+        The entries, by ``k`` then run.
+
+    Raises
+    ------
+    SubdivError
+        If the CSV has no rows or the curve is unknown.
     """
     spec = _spec(curve)
     claimed = claimed or {}
@@ -237,7 +367,19 @@ def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = No
 
 
 def ranges_csv(entries: list[dict]) -> str:
-    """``exact_ranges.csv``: one line per entry of :func:`exact_ranges`."""
+    """The text of ``exact_ranges.csv``: one line per entry of :func:`exact_ranges`.
+
+    Parameters
+    ----------
+    entries : list of dict
+        The entries.
+
+    Returns
+    -------
+    str
+        CSV with header ``curve, family, param, k``, the inside/outside ends of both brackets,
+        the paper's range, closedness and source, ``all_closed`` and ``undecided``.
+    """
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(["curve", "family", "param", "k", "lower_inside", "lower_outside", "upper_inside", "upper_outside",
@@ -253,7 +395,22 @@ def ranges_csv(entries: list[dict]) -> str:
 
 
 def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list) -> None:
-    """``alpha(param)``: proven band, the integers ``k``, claimed (red) and proven (green) ``C^k`` ranges."""
+    """Plot ``alpha(param)`` of one curve: the proven band, the integers ``k``, claimed and proven ranges.
+
+    The paper's claimed ``C^k`` ranges are drawn in red just below height ``k``, the proven ones
+    (``alpha > k``) in green just above.
+
+    Parameters
+    ----------
+    curve : str
+        A key of :data:`CURVES`.
+    csv_text : str
+        The aggregated CSV (:func:`aggregate`).
+    entries : list of dict
+        The entries of :func:`exact_ranges`.
+    figures : list of str or Path
+        The files to write (see :func:`subdiv.repro.common.save_all`).
+    """
     from ..plotting import new_figure
     from .common import save_all
 
