@@ -6,6 +6,14 @@ cross-reference resolved (masks, result files, compute names, data sets, caption
 their parameters) and every size bounded (sweep points, chunk jobs, figure values and bytes),
 before Snakemake builds a DAG; each problem is one :class:`~subdiv.repro.config.ConfigError`
 line naming file, key path and value.
+
+- :func:`load_workflow_config` -- load and check every config file once (the Snakefile's entry point).
+- :func:`check_workflow` -- the cross-references and budgets of the loaded files.
+- :func:`check_claim_args` -- the arguments of each claim or finding against its kind.
+- :func:`check_output_directory` -- the output directory is a writable (or creatable) directory.
+- :data:`KIND_ARGS`, :data:`MASKS_OF_KINDS`, :data:`PUBLISHED_KEYS` -- what each claim kind takes.
+- :data:`MAX_SWEEP_POINTS`, :data:`MAX_CHUNK_JOBS`, :data:`MAX_CLAIM_GRID_POINTS`,
+  :data:`DEFAULT_MAX_BYTES` -- the parse-time budgets.
 """
 
 from __future__ import annotations
@@ -91,9 +99,40 @@ MAX_CHUNK_JOBS = 5_000         # chunk jobs of sweeps and regularity curves (the
 DEFAULT_MAX_BYTES = 4 << 30    # memory.max_bytes: bytes of exact values one figure may need
 
 
-def check_claim_args(items: list, source: str, list_key: str = "claims", common=CLAIM_COMMON_KEYS) -> None:
-    """Every claim (or finding) has exactly the arguments of its kind: an unknown key (a typo)
-    is an error naming the nearest valid key, a missing one is an error too."""
+def check_claim_args(items: list, source: str, list_key: str = "claims", common: tuple = CLAIM_COMMON_KEYS) -> None:
+    """Check that every claim (or finding) has exactly the arguments of its kind.
+
+    An unknown key (a typo) is an error naming the nearest valid key; a missing required key,
+    kinds of :data:`MASKS_OF_KINDS` without their masks, and published mappings with other keys
+    than :data:`PUBLISHED_KEYS` are errors too.  Unknown kinds are left to
+    :func:`subdiv.repro.claims.check_claim_ids`.
+
+    Parameters
+    ----------
+    items : list
+        The entries of ``claims`` (or ``findings``).
+    source : str
+        The file, named in errors.
+    list_key : str, optional
+        ``"claims"`` or ``"findings"``, for the key path in errors.
+    common : tuple of str, optional
+        The keys every kind takes (:data:`~subdiv.repro.config.CLAIM_COMMON_KEYS` by default,
+        :data:`~subdiv.repro.config.FINDING_COMMON_KEYS` for findings).
+
+    Raises
+    ------
+    ConfigError
+        For the first entry that is not a mapping or has a wrong argument.
+
+    Examples
+    --------
+    >>> check_claim_args([{"id": "x", "kind": "smoothness", "mask": "b3", "published": 2}], "claims.yaml")
+    >>> try:
+    ...     check_claim_args([{"id": "x", "kind": "smoothness", "mask": "b3", "mas": 1}], "claims.yaml")
+    ... except ConfigError as err:
+    ...     print(str(err).split(" (allowed")[0])
+    claims.yaml: claims[0] (x).mas: unknown key; did you mean `mask`?
+    """
     for i, item in enumerate(items):
         if not isinstance(item, dict):
             raise ConfigError(f"{source}: {list_key}[{i}]: {type(item).__name__}: must be a mapping")
@@ -223,9 +262,30 @@ def _check_claim_families(src: str, where: str, claim: dict) -> None:
 
 def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg: dict, sweeps_cfg: dict,
                    captions: dict, *, scale: int = 1, chunk_size: int | None = None) -> dict:
-    """Every cross-reference and budget of the configuration, at parse time (one-line ConfigError).
+    """Check every cross-reference and budget of the configuration, at parse time.
 
-    Returns ``{sweep name: number of grid points}``."""
+    Parameters
+    ----------
+    config : dict
+        ``config/config.yaml`` (with Snakemake's ``--config`` overrides).
+    masks_cfg, claims_cfg, findings_cfg, sweeps_cfg, captions : dict
+        ``config/masks.yaml``, ``claims.yaml``, ``findings.yaml``, ``sweeps.yaml`` and
+        ``captions.yaml``, each already schema-checked.
+    scale : int, optional
+        The sweep step divisor (see :class:`subdiv.repro.sweeps.Grid`).
+    chunk_size : int, optional
+        Sweep points per chunk job; default the ``chunk_size`` of ``sweeps.yaml``.
+
+    Returns
+    -------
+    dict of str to int
+        Sweep name -> number of grid points.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file, key path and value of the first problem found.
+    """
     from ..errors import SubdivError
     from ..limits import BYTES_PER_VALUE
     from .artifacts import artifacts_of
@@ -368,12 +428,12 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     return sizes
 
 
-def load_workflow_config(root=".", config: dict | None = None, results: str = "results") -> dict:
+def load_workflow_config(root: str | Path = ".", config: dict | None = None, results: str = "results") -> dict:
     """Load and check every config file under ``root`` once (the workflow's parse-time entry point).
 
     Parameters
     ----------
-    root : path
+    root : str or Path
         The checkout (``config/`` and ``config/schemas/`` below it).
     config : dict, optional
         Snakemake's merged config (``config.yaml`` with ``--config`` overrides); default: read
@@ -423,8 +483,15 @@ def load_workflow_config(root=".", config: dict | None = None, results: str = "r
     return data
 
 
-def check_output_directory(path, shown: str = "results") -> None:
+def check_output_directory(path: str | Path, shown: str = "results") -> None:
     """Refuse an output directory that is a file, is not writable, or cannot be created.
+
+    Parameters
+    ----------
+    path : str or Path
+        The directory (it is not created here).
+    shown : str, optional
+        The path as the user wrote it, for the message.
 
     Raises
     ------
