@@ -170,12 +170,10 @@ def screenshot(html_path: str | Path, png_path: str | Path, browser: str | None 
         The report.
     png_path : str or Path
         The PNG to write (parent folders are created).
-    browser : str, optional
-        The executable; default :func:`find_browser`.
+    browser, timeout
+        As for :func:`check_report`.
     width, height : int, optional
         The window size in pixels.
-    timeout : int, optional
-        Seconds the browser may take.
 
     Returns
     -------
@@ -184,12 +182,10 @@ def screenshot(html_path: str | Path, png_path: str | Path, browser: str | None 
 
     Raises
     ------
-    FileNotFoundError
-        If no browser is found.
     RuntimeError
         If no (or an empty) PNG was written.
-    subprocess.TimeoutExpired
-        If the browser takes longer than ``timeout``.
+    FileNotFoundError, subprocess.TimeoutExpired
+        As for :func:`check_report`.
     """
     browser = browser or find_browser()
     if browser is None:

@@ -587,9 +587,9 @@ def evaluate_claims(claims: list[dict], ctx: dict, progress=None) -> list[list]:
     Parameters
     ----------
     claims : list of dict
-        The entries of ``config/claims.yaml``.
+        The entries of ``config/claims.yaml`` (first checked by :func:`check_claim_ids`).
     ctx : dict
-        The checkers' context (see :func:`run_checker`).
+        As for :func:`run_checker`.
     progress : callable, optional
         Called as ``progress(i, n, claim_id)`` before each claim.
 
@@ -635,7 +635,7 @@ def evaluate_findings(findings: list[dict], ctx: dict, source: str = "config/fin
     findings : list of dict
         The entries of ``config/findings.yaml``.
     ctx : dict
-        The checkers' context (see :func:`run_checker`).
+        As for :func:`run_checker`.
     source : str, optional
         The file, named in errors.
 

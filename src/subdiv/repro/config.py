@@ -406,7 +406,7 @@ def mask_from_record(record: dict) -> Mask:
     Returns
     -------
     Mask
-        The exact mask.
+        A mask equal to the one the record was made from.
     """
     return parse_mask(record["coefficients"], offset=record["offset"], arity=record["arity"])
 

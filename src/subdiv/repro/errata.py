@@ -96,10 +96,8 @@ def readme_findings(rows: list[list], findings: list[list]) -> str:
 
     Parameters
     ----------
-    rows : list of list
-        Ledger rows in :data:`subdiv.repro.claims.LEDGER_COLUMNS` order.
-    findings : list of list
-        Findings rows in :data:`subdiv.repro.claims.FINDING_COLUMNS` order.
+    rows, findings
+        As for :func:`errata_markdown` (here ``findings`` is required).
 
     Returns
     -------

@@ -60,7 +60,7 @@ def write_json(path: str | Path, obj: object) -> Path:
     Returns
     -------
     Path
-        ``path``.
+        ``path`` (written by :func:`atomic_write`).
     """
     return atomic_write(path, json.dumps(obj, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
 
@@ -181,10 +181,8 @@ def markdown_table(columns: list[str], rows: list[list]) -> str:
 
     Parameters
     ----------
-    columns : list of str
-        The header.
-    rows : list of list
-        The rows; each cell through :func:`format_cell`, ``|`` escaped.
+    columns, rows
+        The table, as for :func:`csv_table`; ``|`` in a cell is escaped.
 
     Returns
     -------
@@ -217,10 +215,8 @@ def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
 
     Parameters
     ----------
-    columns : list of str
-        The header.
-    rows : list of list
-        The rows; each cell through :func:`format_cell`, TeX specials escaped.
+    columns, rows
+        The table, as for :func:`csv_table`; TeX specials in a cell are escaped.
     caption : str, optional
         Written as the first line ``% caption`` (``% table`` if empty).
 
@@ -243,10 +239,8 @@ def write_table(stem: str | Path, columns: list[str], rows: list[list], caption:
     ----------
     stem : str or Path
         The path without suffix.
-    columns : list of str
-        The header.
-    rows : list of list
-        The rows.
+    columns, rows
+        The table, as for :func:`csv_table`.
     caption : str, optional
         Above the Markdown table and as the LaTeX comment.
 

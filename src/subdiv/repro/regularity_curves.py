@@ -74,7 +74,7 @@ def claimed_ranges(curve: str, tables: dict) -> dict[int, dict]:
     Parameters
     ----------
     curve : str
-        A key of :data:`CURVES`.
+        The curve whose claims are wanted (a key of :data:`CURVES`).
     tables : dict
         The ``tables`` of ``config/claims.yaml`` (table name -> published table).
 
@@ -116,7 +116,7 @@ def curve_points(curve: str, points: int) -> list[Fraction]:
     Parameters
     ----------
     curve : str
-        A key of :data:`CURVES`.
+        The curve (a key of :data:`CURVES`) whose scan interval is divided.
     points : int
         How many, at least 2.
 
@@ -147,14 +147,14 @@ def n_chunks(points: int, chunk_size: int) -> int:
     Parameters
     ----------
     points : int
-        The curve's number of points.
+        The curve's number of points (``regularity.points``).
     chunk_size : int
-        Points per chunk.
+        Its ``regularity.chunk_size``.
 
     Returns
     -------
     int
-        ``ceil(points / chunk_size)``.
+        ``ceil(points / chunk_size)``, as :func:`subdiv.repro.sweeps.n_chunks` for a sweep.
 
     Examples
     --------
@@ -175,9 +175,9 @@ def evaluate(curve: str, value: Fraction) -> tuple:
     Parameters
     ----------
     curve : str
-        A key of :data:`CURVES`.
+        The curve (a key of :data:`CURVES`) that fixes the family and its other parameters.
     value : Fraction
-        The parameter.
+        The curve's parameter.
 
     Returns
     -------
@@ -202,9 +202,9 @@ def run_chunk(curve: str, chunk: int, chunk_size: int, points: int, progress=Non
     Parameters
     ----------
     curve : str
-        A key of :data:`CURVES`.
+        The curve (a key of :data:`CURVES`).
     chunk : int
-        The chunk number, from 0.
+        Which chunk, from 0: points ``chunk * chunk_size`` up to the next chunk's first.
     chunk_size : int
         Points per chunk.
     points : int
@@ -244,7 +244,7 @@ def aggregate(chunk_texts: list[str]) -> str:
     Parameters
     ----------
     chunk_texts : list of str
-        The outputs of :func:`run_chunk`, in any order.
+        The CSV texts :func:`run_chunk` wrote for the curve's chunks, in any order.
 
     Returns
     -------
@@ -287,7 +287,7 @@ def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = No
     Parameters
     ----------
     curve : str
-        A key of :data:`CURVES`.
+        The curve (a key of :data:`CURVES`); its ``ks`` are bracketed.
     csv_text : str
         The aggregated CSV of the curve (:func:`aggregate`).
     claimed : dict of int to dict, optional
@@ -403,9 +403,9 @@ def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list) ->
     Parameters
     ----------
     curve : str
-        A key of :data:`CURVES`.
+        The curve (a key of :data:`CURVES`), named in the title.
     csv_text : str
-        The aggregated CSV (:func:`aggregate`).
+        Its aggregated CSV, for the band.
     entries : list of dict
         The entries of :func:`exact_ranges`.
     figures : list of str or Path

@@ -92,7 +92,7 @@ def read_csv(path: str | Path) -> tuple[list[str], list[dict]]:
     Parameters
     ----------
     path : str or Path
-        The file.
+        The CSV file (with a header row).
 
     Returns
     -------

@@ -186,12 +186,8 @@ def grid_size(name: str, spec: dict, scale: int = 1) -> int:
 
     Parameters
     ----------
-    name : str
-        The sweep's name.
-    spec : dict
-        Its entry of ``config/sweeps.yaml`` (see :class:`Grid`).
-    scale : int, optional
-        The step divisor (see :class:`Grid`).
+    name, spec, scale
+        The arguments of :class:`Grid`.
 
     Returns
     -------
@@ -214,12 +210,8 @@ def sweep_points(name: str, spec: dict, scale: int = 1) -> list[dict]:
 
     Parameters
     ----------
-    name : str
-        The sweep's name.
-    spec : dict
-        Its entry of ``config/sweeps.yaml`` (see :class:`Grid`).
-    scale : int, optional
-        The step divisor (see :class:`Grid`).
+    name, spec, scale
+        The sweep, as for :class:`Grid`.
 
     Returns
     -------

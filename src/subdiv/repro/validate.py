@@ -284,7 +284,7 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     Raises
     ------
     ConfigError
-        One line naming the file, key path and value of the first problem found.
+        At the first unresolved reference or exceeded budget (file, key path and value in one line).
     """
     from ..errors import SubdivError
     from ..limits import BYTES_PER_VALUE
