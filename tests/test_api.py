@@ -97,3 +97,16 @@ def test_sequence_knows_where_it_sits():
     assert binary.points() == [Fraction(int(i), 2) for i in binary.indices()]
     plain = Sequence(np.array([1.0, 2.0]), 3)      # old two-argument construction still works
     assert plain.points(1) == [Fraction(1), Fraction(4, 3)] and plain.arity is None
+
+
+@pytest.mark.parametrize("package", ["subdiv", "subdiv.repro"])
+def test_package_docstring_lists_every_module(package):
+    """Issue 15: ``help(subdiv)`` and ``help(subdiv.repro)`` name every module of the package."""
+    import importlib
+    import pkgutil
+
+    pkg = importlib.import_module(package)
+    modules = [m.name for m in pkgutil.iter_modules(pkg.__path__) if not m.name.startswith("_")]
+    missing = [m for m in modules if not any(line.split()[:1] == [m] or f"``{m}``" in line or f":mod:`{m}`" in line
+                                             or f"{package}.{m}" in line for line in pkg.__doc__.splitlines())]
+    assert not missing, f"{package} docstring does not list: {missing}"

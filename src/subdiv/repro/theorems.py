@@ -123,3 +123,6 @@ def test_theorem(theorem: int, *, masks: int = 40, data_per_mask: int = 6, steps
                 break
     return {"masks_tested": len(pool), "cases": cases, "counterexamples": len(counter),
             "first": counter[0] if counter else None}
+
+
+test_theorem.__test__ = False  # a library function, not a pytest test

@@ -501,7 +501,8 @@ def check_output_directory(path: str | Path, shown: str = "results") -> None:
     Examples
     --------
     >>> import tempfile, pathlib
-    >>> check_output_directory(pathlib.Path(tempfile.mkdtemp()) / "results")   # creatable: fine
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     check_output_directory(pathlib.Path(tmp) / "results")   # creatable: fine
     """
     import os
 
