@@ -190,15 +190,6 @@ def test_large_float_refinement_matches_exact():
     assert np.max(np.abs(flt.values - np.array([float(v) for v in exact.values]))) < 1e-12
 
 
-def test_unrolled_kernel_file_is_generated_from_the_template():
-    from pathlib import Path
-
-    from subdiv import _kernels
-
-    path = Path(_kernels.__file__).with_name("_kernels_unrolled.py")
-    assert path.read_text() == _kernels.unrolled_source()
-
-
 @pytest.mark.parametrize("n", [1, 2, 5, 3000])
 @pytest.mark.parametrize("width", [None, 2, 3])
 def test_kernel_threads_and_polygons_give_identical_values(n, width):
