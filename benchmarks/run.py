@@ -6,9 +6,11 @@
     python benchmarks/run.py --markdown # tables as Markdown (for benchmarks/README.md)
 
 Sections: 1 one refinement step (subdiv vs scipy.signal.upfirdn vs the memory-traffic floor,
-also with a busy process that the benchmark starts itself), 2 Table 2 as the adaptive supremum
+also with a busy process that the benchmark starts itself; and a new process's first float
+refinement with fresh vs warm kernel caches), 2 Table 2 as the adaptive supremum
 (every reading, against plain mpmath at every point of the same finest levels), 3 the whole
-workflow (clean run, no-op vs a one-rule Snakefile, dry run at both sweep scales), 4 sweep
+workflow (clean run, no-op vs a one-rule Snakefile, dry run at both sweep scales, the Slurm
+plugin's import-time probe), 4 sweep
 throughput (fast exact path vs the Fraction path), 5 scaling of time and peak memory with the
 level k, 6 exact Hölder regularity (joint spectral radius) against the sufficient norm test.
 Timings are medians of several runs (wall clock, time.perf_counter); every target is printed
@@ -198,12 +200,44 @@ def section1():
     table(["mask", "n", "subdiv ms", "upfirdn ms", "upfirdn/subdiv", "numpy-path ms", "numpy/subdiv", "floor ms",
            "subdiv/floor", "rel. diff"], rows)
     print(f"(busy-process rows measured under: {note})")
+    first_call_cost()
     for label, ratio in ratios:
         if ratio is None:
             print(f"target: upfirdn/subdiv {label}: not measured -- install `.[bench]`")
         else:
             target(f"upfirdn/subdiv {label}", ratio, 2)
     print()
+
+
+_FIRST_CALL = ("import time; t0 = time.perf_counter(); import numpy as np; from subdiv.families import bspline; "
+               "from subdiv.refine import Sequence, refine; t1 = time.perf_counter(); "
+               "refine(bspline(3), Sequence(np.linspace(0, 1, 1000), 0), 1); "
+               "print(f'{t1 - t0:.4f} {time.perf_counter() - t1:.4f}')")
+
+
+def first_call_cost(repeat: int = 3) -> None:
+    """A new process's first float refinement with fresh caches (the unrolled kernels generated
+    into an empty SUBDIV_CACHE_DIR, numba compiling into an empty NUMBA_CACHE_DIR) and with warm
+    ones (the same directories again), interleaved; medians of ``repeat`` pairs."""
+    if not _kernels.HAVE_NUMBA:
+        print("first call: numba kernel not in use (numpy path; nothing is generated or compiled)")
+        return
+    cold, warm, imports = [], [], []
+    for _ in range(repeat):
+        with tempfile.TemporaryDirectory(prefix="subdiv-bench-cache-") as d:
+            env = dict(os.environ, SUBDIV_CACHE_DIR=str(Path(d) / "subdiv"), NUMBA_CACHE_DIR=str(Path(d) / "numba"))
+            env.pop("SUBDIV_NO_NUMBA", None)
+            for bucket in (cold, warm):
+                t0 = time.perf_counter()
+                out = subprocess.run([sys.executable, "-c", _FIRST_CALL], env=env, capture_output=True, text=True,
+                                     check=True, cwd=ROOT)
+                bucket.append(time.perf_counter() - t0)
+                imports.append(float(out.stdout.split()[0]))
+    c, w = statistics.median(cold), statistics.median(warm)
+    print(f"first float refinement in a new process (whole process, imports {statistics.median(imports):.2f} s "
+          f"included): fresh caches {c:.2f} s, warm caches {w:.2f} s (generate the unrolled kernels + numba "
+          f"compile: {c - w:.2f} s, once per user and numba version)")
+    print(load_note())
 
 
 # ---------------------------------------------------------------- section 2
@@ -308,6 +342,37 @@ def _startup_comparison(repo: Path, trivial: Path, repeat: int = 3) -> tuple[flo
     return statistics.median(ours), statistics.median(one)
 
 
+def slurm_probe() -> tuple[float, str]:
+    """What snakemake-executor-plugin-slurm does at import -- at every Snakemake start, whatever
+    the profile, because Snakemake imports every installed executor plugin to build its command
+    line before it reads a profile: if ``sinfo`` is on PATH it runs ``scontrol show config``
+    (timeout 10 s) for the help text of ``--slurm-status-command``.  Returns the seconds that
+    probe takes here (0 when it does not run) and a description."""
+    try:
+        import snakemake_executor_plugin_slurm  # noqa: F401
+    except ModuleNotFoundError:
+        return 0.0, "the Slurm executor plugin is not installed: nothing probes Slurm"
+    if shutil.which("sinfo") is None:
+        return 0.0, "no Slurm client tools on PATH: the Slurm plugin's import-time probe does not run"
+    t0 = time.perf_counter()
+    try:
+        res = subprocess.run(["scontrol", "show", "config"], capture_output=True, text=True, timeout=10)
+        answered = res.returncode == 0
+    except (OSError, subprocess.TimeoutExpired):
+        answered = False
+    secs = min(time.perf_counter() - t0, 10.0)
+    conf = os.environ.get("SLURM_CONF", "/etc/slurm/slurm.conf")
+    if answered:
+        why = "a controller answers"
+    elif os.path.exists(conf):
+        why = (f"no controller answers but {conf} names one, so scontrol retries for MessageTimeout: every "
+               "Snakemake start waits this long (.ci/slurm-down moves the file aside)")
+    else:
+        why = "no client configuration, so scontrol fails at once"
+    return secs, (f"client tools on PATH; the plugin's import-time 'scontrol show config' takes {secs:.2f} s "
+                  f"({why})")
+
+
 def _parse_path_imports(repo: Path) -> str:
     code = ("import sys; import subdiv.repro.artifacts, subdiv.repro.config, subdiv.repro.sweeps, subdiv.repro.claims; "
             "print(', '.join(f'{m}: {m in sys.modules}' for m in ('matplotlib.pyplot', 'numba', 'scipy')))")
@@ -336,10 +401,12 @@ def section3():
     (trivial / "Snakefile").write_text('rule all:\n    output: "a"\n    shell: "touch a"\n')
     subprocess.run([sys.executable, "-m", "snakemake", "-c1", "-q", "all"], cwd=trivial, capture_output=True)
     t_noop, t_trivial = _startup_comparison(repo, trivial)
-    dry = {}
-    for scale in ("small", "large"):
-        dry[scale] = _timed_run([sys.executable, "-m", "snakemake", "-n", "--quiet", "all", "all", "--config",
-                                 f"sweep_scale={scale}"], repo)
+    dry: dict[str, list[float]] = {"small": [], "large": []}
+    for _ in range(3):  # interleaved, medians of 3
+        for scale in dry:
+            dry[scale].append(_timed_run([sys.executable, "-m", "snakemake", "-n", "--quiet", "all", "all", "--config",
+                                          f"sweep_scale={scale}"], repo))
+    dry = {scale: statistics.median(times) for scale, times in dry.items()}
     jobs = []
     for log in (repo / "logs").rglob("*.log"):
         m = re.search(r"done in ([0-9.]+) s", log.read_text())
@@ -349,14 +416,15 @@ def section3():
     print(f"clean run: {t_clean:.1f} s (target <= 60 s); {len(jobs)} jobs; 'import subdiv.refine': {t_import:.2f} s")
     print(f"no-op 'snakemake all': {t_noop:.2f} s; no-op of a one-rule Snakefile, same environment: {t_trivial:.2f} s "
           f"(medians of 3, interleaved); this workflow adds {t_noop - t_trivial:.2f} s to Snakemake's own start-up")
-    print(f"'snakemake -n all': {dry['small']:.2f} s at sweep_scale=small, {dry['large']:.2f} s at sweep_scale=large")
+    print(f"'snakemake -n all' (a no-op dry run at the scale that was built): {dry['small']:.2f} s at sweep_scale=small, "
+          f"{dry['large']:.2f} s at sweep_scale=large (medians of 3, interleaved)")
     print(f"modules loaded by the parse path: {_parse_path_imports(repo)}")
-    if shutil.which("sinfo") and subprocess.run(["sinfo", "-h"], capture_output=True, timeout=60).returncode != 0:
-        print("note: Slurm client tools are installed but no controller answers; the Slurm executor plugin probes "
-              "'scontrol show config' at every Snakemake start and waits ~10 s for it (not our code)")
+    probe, probe_note = slurm_probe()
+    print(f"Slurm: {probe_note}")
     table(["job (log)", "seconds in job body"], [[name, f"{sec:.2f}"] for sec, name in jobs[:5]])
     print(load_note())
     target("clean run / 60 s", t_clean / 60, 1, at_most=True)
+    target("Slurm probe at every Snakemake start, any profile (s)", probe, 1, at_most=True, unit=" s")
     target("no-op 'snakemake all' / no-op one-rule Snakefile", t_noop / t_trivial, 2, at_most=True)
     for scale in ("small", "large"):
         target(f"'snakemake -n' at sweep_scale={scale} / 5 s", dry[scale] / 5, 1, at_most=True)
