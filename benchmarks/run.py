@@ -348,9 +348,9 @@ def slurm_probe() -> tuple[float, str]:
     line before it reads a profile: if ``sinfo`` is on PATH it runs ``scontrol show config``
     (timeout 10 s) for the help text of ``--slurm-status-command``.  Returns the seconds that
     probe takes here (0 when it does not run) and a description."""
-    try:
-        import snakemake_executor_plugin_slurm  # noqa: F401
-    except ModuleNotFoundError:
+    import importlib.util
+
+    if importlib.util.find_spec("snakemake_executor_plugin_slurm") is None:  # (importing it would probe)
         return 0.0, "the Slurm executor plugin is not installed: nothing probes Slurm"
     if shutil.which("sinfo") is None:
         return 0.0, "no Slurm client tools on PATH: the Slurm plugin's import-time probe does not run"

@@ -1,5 +1,10 @@
 # Slurm profile: snakemake --workflow-profile workflow/profiles/slurm [targets]
-# Needs snakemake-executor-plugin-slurm (installed with the project).  Adjust to your cluster:
+# Needs snakemake-executor-plugin-slurm (installed with the project).  Note: Snakemake imports
+# every installed executor plugin at every start, before it reads any profile, and this plugin
+# then runs `scontrol show config` (up to 10 s) if `sinfo` is on PATH -- on a machine with Slurm
+# client tools whose slurm.conf names a controller that is not running, every snakemake call
+# (this profile or not) waits that long; `.ci/slurm-down` moves the CI machine's file aside.
+# Adjust to your cluster:
 #   slurm_partition / slurm_account in default-resources, the per-rule runtime/mem_mb
 #   (set-resources), and the group size (group-components) that bundles sweep chunks.
 executor: slurm
