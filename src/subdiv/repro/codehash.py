@@ -38,8 +38,10 @@ def _module_path(name: str, root: Path) -> Path | None:
     return None
 
 
-def _imports(path: Path, module: str, root: Path) -> set[str]:
-    """Dotted names of ``subdiv`` modules (or candidate modules) imported by one file."""
+@lru_cache(maxsize=None)
+def _imports(path: Path, module: str, root: Path) -> frozenset[str]:
+    """Dotted names of ``subdiv`` modules (or candidate modules) imported by one file (parsed once
+    per process: the closures of every rule share the core modules)."""
     is_pkg = path.name == "__init__.py"
     package = module if is_pkg else module.rpartition(".")[0]
     found = set()
@@ -55,7 +57,7 @@ def _imports(path: Path, module: str, root: Path) -> set[str]:
                 base = node.module or ""
             found.add(base)
             found.update(f"{base}.{a.name}" for a in node.names)  # `from pkg import module`
-    return {n for n in found if n == PACKAGE or n.startswith(PACKAGE + ".")}
+    return frozenset(n for n in found if n == PACKAGE or n.startswith(PACKAGE + "."))
 
 
 def _with_parents(name: str) -> list[str]:
