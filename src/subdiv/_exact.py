@@ -15,8 +15,18 @@ The public functions of :mod:`subdiv.mask`, :mod:`subdiv.smoothness`, :mod:`subd
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Iterator
 from fractions import Fraction
-from math import gcd
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from .errors import SubdivError, SumRuleError
+from .rational import over_common_denominator
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .mask import Mask
 
 try:  # python-flint: fast exact polynomials and matrices (a dependency; pure-Python fallback)
     import flint as _flint
@@ -24,13 +34,18 @@ except ImportError:  # pragma: no cover - depends on the environment
     _flint = None
 
 __all__ = ["int_form", "box_chain", "conv", "first_contractive_level", "spectral_lower_bound_coeffs", "ENABLED",
-           "fraction_arithmetic"]
+           "fraction_arithmetic", "constant_sign", "sign_pattern", "backward_differences", "nonzero_span",
+           "power_residue_sums"]
 
 #: when False, the public functions run their Fraction versions (see :func:`fraction_arithmetic`)
 ENABLED = True
 
+#: a 1-D run of numbers: a list (ints, Fractions, ...) or a numpy array
+Values = TypeVar("Values", list[Any], "npt.NDArray[Any]")
+IntArray = npt.NDArray[np.int64]
 
-def constant_sign(values) -> int:
+
+def constant_sign(values: Iterable[Any]) -> int:
     """``1`` if all values are ``>= 0`` and one is ``> 0``, ``-1`` for the mirror case, else ``0``.
 
     The sign a shape-preserving scheme must keep (Pitolli Definitions 1 and 2).
@@ -40,6 +55,9 @@ def constant_sign(values) -> int:
     >>> constant_sign([0, 1, 2]), constant_sign([0, -1]), constant_sign([1, -1]), constant_sign([0, 0])
     (1, -1, 0, 0)
     """
+    if isinstance(values, np.ndarray) and values.dtype.kind in "iu":
+        lo, hi = (int(values.min()), int(values.max())) if values.size else (0, 0)
+        return 1 if lo >= 0 and hi > 0 else -1 if hi <= 0 and lo < 0 else 0
     values = list(values)
     if all(v >= 0 for v in values) and any(v > 0 for v in values):
         return 1
@@ -48,50 +66,89 @@ def constant_sign(values) -> int:
     return 0
 
 
-def sign_pattern(values) -> str:
+_SIGN_CHARS = np.frombuffer(b"-0+", dtype=np.uint8)
+
+
+def sign_pattern(values: Iterable[Any]) -> str:
     """Signs as a string: ``+``, ``-`` or ``0`` per value.
 
     Examples
     --------
     >>> sign_pattern([1, 0, -Fraction(1, 2)])
     '+0-'
+    >>> sign_pattern(np.array([3, 0, -2]))
+    '+0-'
     """
+    if isinstance(values, np.ndarray) and values.dtype.kind in "iu":
+        return _SIGN_CHARS[np.sign(values) + 1].tobytes().decode("ascii")
     return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
+
+
+def backward_differences(values: Values, order: int = 1) -> Values:
+    """``Delta^order`` of a run of values, ``(Delta lam)_i = lam_i - lam_(i-1)`` (Pitolli (2.12)).
+
+    The result is ``order`` values shorter (its first entry belongs to index ``start + order``);
+    lists stay lists, numpy arrays stay arrays (of any shape: differences along the first axis).
+
+    Raises
+    ------
+    SubdivError
+        When fewer than ``order + 1`` values are given.
+
+    Examples
+    --------
+    >>> backward_differences([0, 1, 4, 9], 2)
+    [2, 2]
+    >>> backward_differences(np.array([0, 1, 4, 9]), 1).tolist()
+    [1, 3, 5]
+    """
+    for _ in range(order):
+        if len(values) < 2:
+            raise SubdivError("too few values to take differences")
+        if isinstance(values, np.ndarray):
+            values = values[1:] - values[:-1]
+        else:
+            values = [b - a for a, b in zip(values[:-1], values[1:])]
+    return values
+
+
+def nonzero_span(values: Iterable[Any]) -> tuple[int, int]:
+    """``(first, stop)``: the slice of ``values`` without its leading and trailing zeros
+    (``(0, 0)`` when all are zero).
+
+    Examples
+    --------
+    >>> nonzero_span([0, 0, 1, 0, 2, 0])
+    (2, 5)
+    >>> nonzero_span([0, 0])
+    (0, 0)
+    """
+    values = list(values)
+    first, stop = 0, len(values)
+    while first < stop and values[first] == 0:
+        first += 1
+    while stop > first and values[stop - 1] == 0:
+        stop -= 1
+    return (first, stop) if first < stop else (0, 0)
 
 
 class fraction_arithmetic:
     """Context manager: inside it every dispatching function takes its Fraction path (the code
     before the integer kernels), e.g. to time the baseline or to compare answers."""
 
-    def __enter__(self):
+    def __enter__(self) -> "fraction_arithmetic":
         global ENABLED
         self._saved, ENABLED = ENABLED, False
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         global ENABLED
         ENABLED = self._saved
 
 
-def int_form(mask) -> tuple[list[int], int]:
-    """``(A, D)``: integer entries and the common denominator (cached on the mask)."""
-    cache = mask.__dict__.get("_fast")
-    if cache is None:
-        cache = {}
-        object.__setattr__(mask, "_fast", cache)
-    got = cache.get("int")
-    if got is None:
-        den = 1
-        for c in mask.coefficients:
-            den = den * c.denominator // gcd(den, c.denominator)
-        got = ([c.numerator * (den // c.denominator) for c in mask.coefficients], den)
-        cache["int"] = got
-    return got
-
-
-def _cache(mask) -> dict:
-    int_form(mask)
-    return mask.__dict__["_fast"]
+def int_form(mask: Mask) -> tuple[list[int], int]:
+    """``(A, D)``: integer entries and the common denominator (:attr:`Mask.integer_form`, cached)."""
+    return mask.integer_form
 
 
 def _divide_box(num: list[int], m: int) -> tuple[list[int], bool]:
@@ -108,12 +165,12 @@ def _divide_box(num: list[int], m: int) -> tuple[list[int], bool]:
     return quot, not any(num[: m - 1])
 
 
-def box_chain(mask) -> list[list[int]]:
+def box_chain(mask: Mask) -> list[list[int]]:
     """``[A, A/box, A/box^2, ..., A/box^p]`` (integer entries over ``D``; ``p`` = factor power).
 
     Every quotient keeps the mask's lowest power (its first entry equals ``A``'s first entry)."""
-    cache = _cache(mask)
-    chain = cache.get("chain")
+    cache = mask._exact_cache
+    chain: list[list[int]] | None = cache.get("chain")
     if chain is None:
         nums, _ = int_form(mask)
         m = mask.arity
@@ -129,10 +186,10 @@ def box_chain(mask) -> list[list[int]]:
     return chain
 
 
-def sum_rules(mask) -> bool:
+def sum_rules(mask: Mask) -> bool:
     """Every residue sum of the entries equals 1 (Pitolli (2.8))."""
-    cache = _cache(mask)
-    got = cache.get("sum_rules")
+    cache = mask._exact_cache
+    got: bool | None = cache.get("sum_rules")
     if got is None:
         nums, den = int_form(mask)
         m, low = mask.arity, mask.offset
@@ -141,7 +198,7 @@ def sum_rules(mask) -> bool:
     return got
 
 
-def is_bell_shaped(mask) -> bool:
+def is_bell_shaped(mask: Mask) -> bool:
     """Pitolli (2.15) on the integer entries (same order relations: ``D > 0``)."""
     c, _ = int_form(mask)
     n = len(c)
@@ -174,20 +231,26 @@ def _upsample(values: list[int], m: int) -> list[int]:
     return out
 
 
-def first_contractive_level(ints: list[int], den: int, low: int, arity: int, max_L: int):
-    """First ``L <= max_L`` with ``||S_c^L||_inf < 1`` and the exact norm, or ``None``
-    (``c = ints / den``; same residue sums as :func:`subdiv.smoothness._power_norm_scaled`)."""
-    prev = list(ints)
+def power_residue_sums(ints: list[int], low: int, arity: int, steps: int) -> Iterator[tuple[int, int]]:
+    """Yield ``(L, max_r sum_j |P_(m^L j + r)|)`` for ``L = 1..steps``, where
+    ``P(z) = C(z) C(z^m) ... C(z^(m^(L-1)))`` and ``C(z) = sum_i ints[i] z^(low + i)``.
+
+    With ``c = C / D`` the ``L``-th value over ``D^L`` is ``||S_c^L||_inf`` (Alshammari Sect. 2).
+
+    Examples
+    --------
+    >>> list(power_residue_sums([1, 1, 1], 0, 3, 2))
+    [(1, 1), (2, 1)]
+    """
+    prev: list[Any] = list(ints)
     cur_low = low
-    base = _flint.fmpz_poly(ints) if _flint is not None else None
-    poly = base
-    for level in range(1, max_L + 1):
+    poly = _flint.fmpz_poly(ints) if _flint is not None else None
+    for level in range(1, steps + 1):
         if level > 1:
             spacing = arity ** (level - 1)
             cur_low = cur_low + low * spacing
-            if _flint is not None:
-                dil = _flint.fmpz_poly(_upsample(ints, spacing))
-                poly = poly * dil
+            if poly is not None:
+                poly = poly * _flint.fmpz_poly(_upsample(ints, spacing))
                 expected = len(prev) + (len(ints) - 1) * spacing
                 prev = poly.coeffs()  # fmpz entries: abs and sums stay in flint
                 if len(prev) < expected:
@@ -197,28 +260,36 @@ def first_contractive_level(ints: list[int], den: int, low: int, arity: int, max
         period = arity**level
         shift = cur_low % period
         # residue r of the power cur_low + i holds prev[i] for i = r - shift (mod period)
-        value = int(max(sum(map(abs, prev[(r - shift) % period :: period])) for r in range(period)))
+        yield level, int(max(sum(map(abs, prev[(r - shift) % period :: period])) for r in range(period)))
+
+
+def first_contractive_level(ints: list[int], den: int, low: int, arity: int,
+                            max_L: int) -> tuple[int, Fraction] | None:
+    """First ``L <= max_L`` with ``||S_c^L||_inf < 1`` and the exact norm, or ``None``
+    (``c = ints / den``; the norms of :func:`power_residue_sums`)."""
+    for level, value in power_residue_sums(ints, low, arity, max_L):
         scale = den**level
         if value < scale:
             return level, Fraction(value, scale)
     return None
 
 
-def _subdivision_stacks(coeffs: list[float], m: int, max_length: int):
-    import numpy as np
+FloatArray = npt.NDArray[np.float64]
 
+
+def _subdivision_stacks(coeffs: list[float], m: int, max_length: int) -> list[FloatArray]:
     n = len(coeffs) - 1
     width = max(1, -(-n // (m - 1)))
     c = np.asarray(coeffs, dtype=float)
     idx = m * np.arange(width)[None, :, None] + np.arange(m)[:, None, None] - np.arange(width)[None, None, :]
-    mats = np.where((idx >= 0) & (idx <= n), c[np.clip(idx, 0, n)], 0.0)  # (m, W, W): T_eps
+    mats: FloatArray = np.where((idx >= 0) & (idx <= n), c[np.clip(idx, 0, n)], 0.0)  # (m, W, W): T_eps
     stacks = [mats]
     for _ in range(2, max_length + 1):
         stacks.append(np.matmul(stacks[-1][:, None], mats[None, :]).reshape(-1, width, width))
     return stacks
 
 
-def _best(stacks, rhos) -> float:
+def _best(stacks: list[FloatArray], rhos: list[float]) -> float:
     best = 0.0
     pos = 0
     for p, stack in enumerate(stacks, start=1):
@@ -228,19 +299,22 @@ def _best(stacks, rhos) -> float:
     return best
 
 
+def _spectral_radii(products: FloatArray) -> FloatArray:
+    radii: FloatArray = np.max(np.abs(np.linalg.eigvals(products)), axis=1)
+    return radii
+
+
 def spectral_lower_bound_coeffs(coeffs: list[float], m: int, max_length: int) -> float:
     """:func:`subdiv.smoothness.spectral_lower_bound` from float coefficients: the same products
     ``T_(e_1) ... T_(e_p)`` (left to right, each extending its prefix, all words of one length
     in one stacked matmul) and the same eigenvalue routine, so the result is bit-for-bit the same
     (``tests/test_exact_fast.py`` compares the bounds exactly)."""
-    import numpy as np
-
     stacks = _subdivision_stacks(coeffs, m, max_length)
-    rhos = np.max(np.abs(np.linalg.eigvals(np.concatenate(stacks))), axis=1).tolist()
+    rhos: list[float] = _spectral_radii(np.concatenate(stacks)).tolist()
     return _best(stacks, rhos)
 
 
-def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, value: bool = True):
+def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, value: bool = True) -> float | None:
     """The spectral bound if it is ``>= 1 - tol`` (the bit-identical value of
     :func:`spectral_lower_bound_coeffs`), else ``None``.
 
@@ -248,8 +322,6 @@ def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, 
     threshold (a computed eigenvalue is an exact one of ``P + E`` with ``||E|| ~ 1e-15 ||P||``), so
     its eigenvalues are computed only when some other word does reach it.  ``value=False``: return
     ``1.0`` instead of the bound when it reaches the threshold (the decision only)."""
-    import numpy as np
-
     stacks = _subdivision_stacks(coeffs, m, max_length)
     threshold = 1 - tol
     allp = np.concatenate(stacks)
@@ -259,7 +331,7 @@ def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, 
     need = bound >= threshold**powers * (1 - 1e-9)
     if not need.any():
         return None
-    rho_need = np.max(np.abs(np.linalg.eigvals(allp[need])), axis=1)
+    rho_need = _spectral_radii(allp[need])
     if not any(r ** (1.0 / p) >= threshold for r, p in zip(rho_need.tolist(), powers[need].tolist())):
         return None
     if not value:  # only the decision is asked for
@@ -267,18 +339,23 @@ def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, 
     rhos = np.empty(allp.shape[0])
     rhos[need] = rho_need
     if not need.all():
-        rhos[~need] = np.max(np.abs(np.linalg.eigvals(allp[~need])), axis=1)
+        rhos[~need] = _spectral_radii(allp[~need])
     return _best(stacks, rhos.tolist())
 
 
 # -- basic limit function at the integers, polynomial reproduction --------------------------
-def basic_limit_ints(mask):
+#: ``(Phi, P, start)``: ``phi_a(start + i) = Phi[i] / P``
+PhiInts = tuple[list[int], int, int]
+
+
+def basic_limit_ints(mask: Mask) -> PhiInts | None:
     """``(Phi, P, start)`` with ``phi_a(start + i) = Phi[i] / P`` (end zeros stripped), or ``None``
     when :func:`subdiv.limit.basic_limit_at_integers` raises (eigenvalue 1 not simple, or an
     inconsistent system).  The mask must satisfy the sum rules."""
-    cache = _cache(mask)
+    cache = mask._exact_cache
     if "phi" in cache:
-        return cache["phi"]
+        cached: PhiInts | None = cache["phi"]
+        return cached
     nums, den = int_form(mask)
     m, low = mask.arity, mask.offset
     high = low + len(nums) - 1
@@ -295,7 +372,6 @@ def basic_limit_ints(mask):
         rows.append(0)
     rows += [1] * n + [1]
     if _flint is None:  # pragma: no cover - fallback without python-flint
-        from .errors import SubdivError
         from .limit import basic_limit_at_integers
 
         try:
@@ -303,7 +379,7 @@ def basic_limit_ints(mask):
         except SubdivError:
             cache["phi"] = None
             return None
-        vals, start = list(phi.values), phi.start
+        vals, start = [Fraction(v) for v in phi.values], phi.start
     else:
         aug = _flint.fmpq_mat(n + 1, n + 1, rows)
         red, rank_aug = aug.rref()
@@ -312,21 +388,15 @@ def basic_limit_ints(mask):
             cache["phi"] = None
             return None
         result = [Fraction(int(red[r, n].p), int(red[r, n].q)) for r in range(n)]
-        k0, k1 = 0, len(result)
-        while k0 < k1 and result[k0] == 0:
-            k0 += 1
-        while k1 > k0 and result[k1 - 1] == 0:
-            k1 -= 1
+        k0, k1 = nonzero_span(result)
         vals, start = result[k0:k1], first + k0
-    p = 1
-    for v in vals:
-        p = p * v.denominator // gcd(p, v.denominator)
-    out = ([v.numerator * (p // v.denominator) for v in vals], p, start)
+    numerators, p = over_common_denominator(vals)
+    out = (numerators, p, start)
     cache["phi"] = out
     return out
 
 
-def reproduces(mask, degree: int) -> bool:
+def reproduces(mask: Mask, degree: int) -> bool:
     """:func:`subdiv.polynomials.reproduces` (for ``degree <= generation degree``) in integers.
 
     The Fraction version interpolates the limit values at the integers, checks all level-0 and
@@ -348,8 +418,6 @@ def reproduces(mask, degree: int) -> bool:
     # tau = a'(1) / a(1) / (m - 1)
     total = sum(nums)
     if total == 0:
-        from .errors import SumRuleError
-
         raise SumRuleError("mask sums to zero; the basic limit function has no centre")
     tau = Fraction(sum((low + i) * c for i, c in enumerate(nums)), total * (m - 1))
     t_num, t_den = tau.numerator, tau.denominator
@@ -374,7 +442,7 @@ def reproduces(mask, degree: int) -> bool:
     if n1 < k:
         return False
 
-    def refined(u):  # entry u of the full refinement sum_beta data_beta A_(u - m beta)
+    def refined(u: int) -> int:  # entry u of the full refinement sum_beta data_beta A_(u - m beta)
         b_lo, b_hi = max(0, -((length - 1 - u) // m)), min(n - 1, u // m)
         return sum(data[b] * nums[u - m * b] for b in range(b_lo, b_hi + 1))
 
@@ -404,18 +472,79 @@ def _enough_points(count: int, m: int, start: int, d: int) -> list[int]:
 
 
 _INT64_LIMIT = 2**62
-_SIGN_CHARS = None
+
+#: one exact refinement step ``(values, start) -> (determined values, start)``, ``None`` when
+#: no value is determined
+_Step = Callable[[Values, int], Union[tuple[Values, int], None]]
+#: :func:`subdiv.shape.differences_keep_sign`'s dict (``{"kept"}`` only for a decision)
+SignReport = dict[str, Any]
 
 
-def _keep_sign_int64(cur, s, nums, m, low, order, steps, decision_only=False):
+def _determined(full: Values, n: int, start: int, m: int, low: int, length: int) -> tuple[Values, int] | None:
+    """The values of one full refinement step of ``n`` values from index ``start`` whose whole
+    stencil lies in the data (``boundary="determined"`` of :func:`subdiv.refine.refine`)."""
+    lo, hi = max(length - m, 0), m * n
+    if hi <= lo:
+        return None
+    return full[lo:hi], m * start + low + lo
+
+
+def _all_steps_determined(n: int, m: int, length: int, order: int, steps: int) -> bool:
+    """Every one of ``steps`` determined steps from ``n`` values leaves ``order + 1`` values or more
+    (so a decision may stop early: the full computation could not fail later)."""
+    for _ in range(steps):
+        lo, hi = max(length - m, 0), m * n
+        if hi <= lo or hi - lo < order + 1:
+            return False
+        n = hi - lo
+    return True
+
+
+def _first_against(diffs: Values, sign: int) -> int | None:
+    """Position of the first difference of the sign opposite to ``sign`` (``None``: none, or ``sign == 0``)."""
+    if not sign:
+        return None
+    if isinstance(diffs, np.ndarray):
+        bad = np.flatnonzero(diffs * sign < 0)
+        return int(bad[0]) if bad.size else None
+    return next((i for i, v in enumerate(diffs) if v * sign < 0), None)
+
+
+def _track_signs(step: _Step[Values], values: Values, start: int, order: int, steps: int,
+                 stop_early: bool) -> SignReport | None:
+    """Sign patterns of ``Delta^order`` over ``steps`` refinement steps (the loop shared by the
+    int64 and the Python-int paths); ``stop_early``: only ``{"kept"}``, at the first violation."""
+    d0 = backward_differences(values, order)
+    sign = constant_sign(d0)
+    if stop_early and sign == 0:
+        return {"kept": False}
+    patterns = [] if stop_early else [sign_pattern(d0)]
+    first_bad = None
+    for level in range(1, steps + 1):
+        got = step(values, start)
+        if got is None:
+            return None
+        values, start = got
+        diffs = backward_differences(values, order)
+        bad = _first_against(diffs, sign)
+        if stop_early:
+            if bad is not None:
+                return {"kept": False}
+            continue
+        patterns.append(sign_pattern(diffs))
+        if first_bad is None and bad is not None:
+            first_bad = (level, start + order + bad)
+    if stop_early:
+        return {"kept": True}
+    return {"initial_sign": sign, "kept": sign != 0 and first_bad is None, "first_violation": first_bad,
+            "patterns": patterns}
+
+
+def _keep_sign_int64(cur: list[int], s: int, nums: list[int], m: int, low: int, order: int, steps: int,
+                     decision_only: bool = False) -> SignReport | None | Literal[False]:
     """:func:`refine_keep_sign` in int64 numpy arrays when every value provably fits (the bound
     ``sum |A| * max |values| * 2^order`` is checked before each step; ``np.convolve`` of int64
     arrays is exact integer arithmetic).  ``False`` if the bound fails."""
-    import numpy as np
-
-    global _SIGN_CHARS
-    if _SIGN_CHARS is None:
-        _SIGN_CHARS = np.frombuffer(b"-0+", dtype=np.uint8)
     weight = sum(abs(v) for v in nums)
     biggest = max(abs(v) for v in cur)
     if biggest * 2**order >= _INT64_LIMIT or weight >= _INT64_LIMIT:
@@ -426,104 +555,32 @@ def _keep_sign_int64(cur, s, nums, m, low, order, steps, decision_only=False):
         if bound * 2**order >= _INT64_LIMIT:
             return False
     taps = np.array(nums, dtype=np.int64)
-    vals = np.array(cur, dtype=np.int64)
-    length = len(nums)
 
-    def diffs(v, st):
-        if v.shape[0] < order + 1:
-            from .errors import SubdivError
-
-            raise SubdivError("too few values to take differences")
-        return (np.diff(v, order) if order else v), st + order
-
-    def pattern(d):
-        return _SIGN_CHARS[np.sign(d) + 1].tobytes().decode("ascii")
-
-    d0, _ = diffs(vals, s)
-    sign = constant_sign(d0.tolist())
-    if decision_only:  # stop early only if the full computation could not raise later
-        size = vals.shape[0]
-        for _ in range(steps):
-            lo, hi = max(length - m, 0), m * size
-            if hi <= lo or hi - lo < order + 1:
-                return None
-            size = hi - lo
-        if sign == 0:
-            return {"kept": False}
-    patterns = [] if decision_only else [pattern(d0)]
-    first_bad = None
-    for level in range(1, steps + 1):
-        n = vals.shape[0]
-        up = np.zeros(m * (n - 1) + 1, dtype=np.int64)
+    def step(vals: IntArray, start: int) -> tuple[IntArray, int] | None:
+        up = np.zeros(m * (vals.shape[0] - 1) + 1, dtype=np.int64)
         up[::m] = vals
-        full = np.convolve(up, taps)
-        first = m * s + low
-        lo, hi = max(length - m, 0), m * n
-        if hi <= lo:
-            return None
-        vals, s = full[lo:hi], first + lo
-        dv, dstart = diffs(vals, s)
-        if decision_only:
-            if ((dv < 0) if sign > 0 else (dv > 0)).any():
-                return {"kept": False}
-            continue
-        patterns.append(pattern(dv))
-        if sign and first_bad is None:
-            bad = np.flatnonzero(dv * sign < 0)
-            if bad.size:
-                first_bad = (level, int(dstart + bad[0]))
-    if decision_only:
-        return {"kept": True}
-    return {"initial_sign": sign, "kept": sign != 0 and first_bad is None, "first_violation": first_bad,
-            "patterns": patterns}
+        return _determined(np.convolve(up, taps), vals.shape[0], start, m, low, len(nums))
+
+    stop_early = decision_only and _all_steps_determined(len(cur), m, len(nums), order, steps)
+    return _track_signs(step, np.array(cur, dtype=np.int64), s, order, steps, stop_early)
 
 
-def refine_keep_sign(mask, values: list[Fraction], start: int, order: int, steps: int, decision_only: bool = False):
+def refine_keep_sign(mask: Mask, values: list[Fraction], start: int, order: int, steps: int,
+                     decision_only: bool = False) -> SignReport | None:
     """:func:`subdiv.shape.differences_keep_sign` on exact data, in integers (data over their
     common denominator, the mask over ``D``: all scales are positive, so signs are unchanged).
 
-    Returns the same dict, or ``None`` if a step has no determined value (the caller then runs
-    the Fraction path, which raises the usual error)."""
-    e = 1
-    for v in values:
-        e = e * v.denominator // gcd(e, v.denominator)
-    cur = [v.numerator * (e // v.denominator) for v in values]
-    s = start
+    Returns the same dict (only ``{"kept"}`` with ``decision_only``), or ``None`` if a step has no
+    determined value (the caller then runs the Fraction path, which raises the usual error)."""
+    cur, _ = over_common_denominator(values)
     nums, _ = int_form(mask)
-    m, low, length = mask.arity, mask.offset, len(nums)
-    fast = _keep_sign_int64(cur, s, nums, m, low, order, steps, decision_only)
+    m, low = mask.arity, mask.offset
+    fast = _keep_sign_int64(cur, start, nums, m, low, order, steps, decision_only)
     if fast is not False:
         return fast
 
-    def diffs(vals, st):
-        for _ in range(order):
-            if len(vals) < 2:
-                from .errors import SubdivError
+    def step(vals: list[int], st: int) -> tuple[list[int], int] | None:
+        return _determined(conv(_upsample(vals, m), nums), len(vals), st, m, low, len(nums))
 
-                raise SubdivError("too few values to take differences")
-            vals = [b - a for a, b in zip(vals[:-1], vals[1:])]
-            st += 1
-        return vals, st
-
-    pattern = sign_pattern
-    d0, _ = diffs(cur, s)
-    sign = constant_sign(d0)
-    patterns = [pattern(d0)]
-    first_bad = None
-    for level in range(1, steps + 1):
-        n = len(cur)
-        full = conv(_upsample(cur, m), nums)
-        first = m * s + low
-        lo, hi = max(length - m, 0), m * n
-        if hi <= lo:
-            return None
-        cur, s = full[lo:hi], first + lo
-        dv, dstart = diffs(cur, s)
-        patterns.append(pattern(dv))
-        if sign and first_bad is None:
-            for i, v in enumerate(dv):
-                if v * sign < 0:
-                    first_bad = (level, dstart + i)
-                    break
-    return {"initial_sign": sign, "kept": sign != 0 and first_bad is None, "first_violation": first_bad,
-            "patterns": patterns}
+    stop_early = decision_only and _all_steps_determined(len(cur), m, len(nums), order, steps)
+    return _track_signs(step, cur, start, order, steps, stop_early)

@@ -11,24 +11,21 @@ polynomials compare equal whatever their construction.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
-from math import gcd
-from typing import Iterable
 from typing import Any
 
+from . import _exact
+from ._exact import nonzero_span
 from .errors import NotDivisibleError
+from .rational import format_rational, over_common_denominator
 
 __all__ = ["Laurent", "box"]
 
 
 def _strip(coeffs: list[Fraction], low: int) -> tuple[tuple[Fraction, ...], int]:
-    start = 0
-    while start < len(coeffs) and coeffs[start] == 0:
-        start += 1
-    end = len(coeffs)
-    while end > start and coeffs[end - 1] == 0:
-        end -= 1
+    start, end = nonzero_span(coeffs)
     if start == end:
         return (), 0
     return tuple(coeffs[start:end]), low + start
@@ -103,8 +100,6 @@ class Laurent:
         >>> Laurent([Fraction(1, 2), 1]).coefficient_strings()
         ['1/2', '1']
         """
-        from .rational import format_rational
-
         return [format_rational(c) for c in self.coeffs]
 
     def __len__(self) -> int:
@@ -128,7 +123,7 @@ class Laurent:
         """
         if self.is_zero:
             return "0"
-        numerators, den = _common_denominator(self.coeffs)
+        numerators, den = over_common_denominator(self.coeffs)
         terms: list[str] = []
         for k, n in enumerate(numerators):
             if n == 0:
@@ -180,18 +175,16 @@ class Laurent:
     def __sub__(self, other: "Laurent") -> "Laurent":
         return self + (-other)
 
-    def __mul__(self, other) -> "Laurent":
+    def __mul__(self, other: "Laurent | Fraction | int | str") -> "Laurent":
         if not isinstance(other, Laurent):
             return Laurent([c * Fraction(other) for c in self.coeffs], self.low)
         if self.is_zero or other.is_zero:
             return Laurent()
         # integer numerators over one common denominator per factor, one integer convolution
-        from . import _exact
-
         if not _exact.ENABLED:
             return self._mul_fraction(other)
-        na, da = _common_denominator(self.coeffs)
-        nb, db = _common_denominator(other.coeffs)
+        na, da = over_common_denominator(self.coeffs)
+        nb, db = over_common_denominator(other.coeffs)
         den = da * db
         return Laurent._from_stripped([Fraction(v, den) for v in _exact.conv(na, nb)], self.low + other.low)
 
@@ -204,7 +197,7 @@ class Laurent:
         return Laurent(out, self.low + other.low)
 
     @classmethod
-    def _from_stripped(cls, coeffs: list, low: int) -> "Laurent":
+    def _from_stripped(cls, coeffs: list[Fraction], low: int) -> "Laurent":
         """From Fractions whose first and last entries are nonzero (no conversion, no strip)."""
         obj = object.__new__(cls)
         object.__setattr__(obj, "coeffs", tuple(coeffs))
@@ -279,13 +272,6 @@ class Laurent:
     def is_palindromic(self) -> bool:
         """True if the coefficient list reads the same backwards (symmetric mask)."""
         return self.coeffs == self.coeffs[::-1]
-
-
-def _common_denominator(coeffs: tuple[Fraction, ...] | list[Fraction]) -> tuple[list[int], int]:
-    den = 1
-    for c in coeffs:
-        den = den * c.denominator // gcd(den, c.denominator)
-    return [c.numerator * (den // c.denominator) for c in coeffs], den
 
 
 def box(m: int) -> Laurent:

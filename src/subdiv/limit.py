@@ -18,9 +18,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._exact import backward_differences, nonzero_span
 from .errors import SubdivError, SumRuleError
 from .mask import Mask
-from .refine import Sequence, convolve, refine
+from .refine import Sequence, as_mpf, convolve, is_high_precision, refine
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
@@ -116,20 +117,13 @@ def basic_limit_at_integers(mask: Mask) -> Sequence:
     except SubdivError as err:
         raise SubdivError(f"basic limit function at the integers is not unique: {err}") from None
     # strip exact zeros at both ends (endpoints of the support of a continuous phi)
-    k0, k1 = 0, len(values)
-    while k0 < k1 and values[k0] == 0:
-        k0 += 1
-    while k1 > k0 and values[k1 - 1] == 0:
-        k1 -= 1
+    k0, k1 = nonzero_span(values)
     return Sequence(np.array(values[k0:k1], dtype=object), first + k0, m, 0)
 
 
 def _phi_like(phi: Sequence, data: Sequence) -> Sequence:
     if data.values.dtype == object:
-        sample = next(iter(data.values.flat))
-        if type(sample).__name__ == "mpf":
-            from .refine import as_mpf
-
+        if is_high_precision(next(iter(data.values.flat))):
             return Sequence(as_mpf(phi.values), phi.start)
         return phi
     return Sequence(np.array([float(v) for v in phi.values]), phi.start)
@@ -188,12 +182,7 @@ def differences(seq: Sequence, order: int = 1) -> Sequence:
     >>> [int(v) for v in d.values], d.start
     ([2, 2], 2)
     """
-    values, start = seq.values, seq.start
-    for _ in range(order):
-        if values.shape[0] < 2:
-            raise SubdivError("too few values to take differences")
-        values, start = values[1:] - values[:-1], start + 1
-    return seq.with_values(values, start)
+    return seq.with_values(backward_differences(seq.values, order), seq.start + order)
 
 
 def limit_derivative(mask: Mask, data: Sequence | DataLike, order: int = 1, level: int = 0, *, start: int = 0,

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import RationalsLike
@@ -20,10 +21,17 @@ if TYPE_CHECKING:  # pragma: no cover
 from . import _exact
 from .errors import MaskSyntaxError, NotDivisibleError, ResourceError, SubdivError, SumRuleError
 from .laurent import Laurent, box
-from .limits import MAX_ARITY, MAX_MASK_DIGITS, MAX_MASK_LENGTH
-from .rational import format_rational, parse_rational_list
+from .limits import MAX_ARITY, MAX_MASK_DIGITS, MAX_MASK_LENGTH, require_int
+from .rational import format_rational, over_common_denominator, parse_rational_list
 
 __all__ = ["Mask", "parse_mask"]
+
+#: largest ``|offset|`` (index of the first entry) of a mask read from text
+MAX_OFFSET = 10**6
+
+
+def _require_arity(arity: object) -> int:
+    return require_int(arity, "arity", minimum=2, limit=MAX_ARITY, sep=" ")
 
 
 @dataclass(frozen=True)
@@ -62,11 +70,8 @@ class Mask:
     symbol: Laurent
     arity: int = 3
 
-    def __post_init__(self):
-        if not isinstance(self.arity, int) or isinstance(self.arity, bool) or self.arity < 2:
-            raise SubdivError(f"arity {self.arity!r} is invalid: it must be an integer >= 2")
-        if self.arity > MAX_ARITY:
-            raise ResourceError(f"arity {self.arity}: over the limit of {MAX_ARITY}")
+    def __post_init__(self) -> None:
+        _require_arity(self.arity)
         if self.symbol.is_zero:
             raise MaskSyntaxError("mask is empty (all coefficients are zero)")
 
@@ -82,12 +87,8 @@ class Mask:
             n = 0
         if n > MAX_MASK_LENGTH:
             raise ResourceError(f"mask of {n:,} coefficients: over the limit of {MAX_MASK_LENGTH} entries")
-        if not isinstance(arity, int) or isinstance(arity, bool) or arity < 2:
-            raise SubdivError(f"arity {arity!r} is invalid: it must be an integer >= 2")
-        if arity > MAX_ARITY:
-            raise ResourceError(f"arity {arity}: over the limit of {MAX_ARITY}")
-        if not isinstance(offset, int) or isinstance(offset, bool) or abs(offset) > 10 ** 6:
-            raise SubdivError(f"offset {offset!r} is invalid: it must be an integer with |offset| <= 1,000,000")
+        _require_arity(arity)
+        require_int(offset, "offset", minimum=-MAX_OFFSET, maximum=MAX_OFFSET, sep=" ")
         values = parse_rational_list(coefficients)
         digits = sum((abs(v.numerator).bit_length() + v.denominator.bit_length()) * 30103 // 100000 + 1 for v in values)
         if digits > MAX_MASK_DIGITS:
@@ -136,6 +137,24 @@ class Mask:
     def centered(self) -> "Mask":
         """Shift so the support is as symmetric about 0 as possible (offset ``-(len-1)//2``)."""
         return self.shifted(-(len(self) - 1) // 2 - self.offset)
+
+    # -- exact invariants (computed once: a Mask is immutable) ------------------------
+    @cached_property
+    def integer_form(self) -> tuple[list[int], int]:
+        """``(A, D)``: the entries as integers ``A`` over their least common denominator ``D``
+        (``a_alpha = A[alpha - offset] / D``), computed once per mask; do not modify ``A``.
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1/6 2/3 1/6").integer_form
+        ([1, 4, 1], 6)
+        """
+        return over_common_denominator(self.coefficients)
+
+    @cached_property
+    def _exact_cache(self) -> dict[str, Any]:
+        """Invariants of :mod:`subdiv._exact` (box chain, sum rules, phi), computed once per mask."""
+        return {}
 
     # -- sum rules and symmetry ------------------------------------------------------
     def residue_sums(self) -> list[Fraction]:

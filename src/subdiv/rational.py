@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 from fractions import Fraction
+from math import gcd
 from numbers import Rational
 from typing import TYPE_CHECKING
 
@@ -118,18 +119,18 @@ def format_rational(value: Fraction) -> str:
     return str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
 
 
-def over_common_denominator(values: "Iterable[Rational | int]") -> tuple[list[int], int]:
-    """``(ints, D)`` with ``values[i] == ints[i] / D`` and ``D`` the least common denominator.
+def over_common_denominator(values: Iterable[Rational | int]) -> tuple[list[int], int]:
+    """``(ints, D)`` with ``values[i] == ints[i] / D`` and ``D > 0`` the least common denominator.
+
+    The one place that puts rationals over a common denominator (masks, symbols, data).
 
     Examples
     --------
     >>> over_common_denominator([Fraction(1, 6), Fraction(2, 3), 1])
     ([1, 4, 6], 6)
     """
-    import math
-
-    fractions = [Fraction(v) for v in values]
+    fractions = [v if isinstance(v, Fraction) else Fraction(v) for v in values]
     den = 1
     for v in fractions:
-        den = den * v.denominator // math.gcd(den, v.denominator)
+        den = den * v.denominator // gcd(den, v.denominator)
     return [v.numerator * (den // v.denominator) for v in fractions], den

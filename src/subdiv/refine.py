@@ -9,7 +9,11 @@
   precision), so indexing is identical by construction.
 - :func:`refine_polygon` -- open or closed (periodic) 2-D control polygons.
 - :func:`convolve` -- the valid or full discrete convolution of two indexed sequences.
-- :func:`as_exact`, :func:`as_mpf` -- convert data to Fractions or to mpmath numbers.
+- :func:`as_exact`, :func:`as_mpf` -- convert data to Fractions or to mpmath numbers;
+  :func:`is_high_precision` -- is a value an mpmath number?
+
+Resource limits are passed explicitly: every function that allocates refined values takes
+``max_points=`` (default :data:`DEFAULT_MAX_POINTS`) and refuses larger outputs before allocating.
 
 Boundary handling (``boundary=``):
 
@@ -25,20 +29,27 @@ Boundary handling (``boundary=``):
 
 from __future__ import annotations
 
+import sys
+import warnings
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import numpy.typing as npt
+
+from .errors import ResourceError, SubdivError
+from .limits import require_int
+from .mask import Mask
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
 
-import numpy as np
+__all__ = ["Sequence", "refine", "refine_integer", "refine_polygon", "convolve", "as_exact", "as_mpf",
+           "is_high_precision", "DEFAULT_MAX_POINTS"]
 
-from .errors import ResourceError, SubdivError
-from .mask import Mask
-
-__all__ = ["Sequence", "refine", "refine_integer", "refine_polygon", "set_memory_budget", "convolve", "as_exact", "as_mpf", "DEFAULT_MAX_POINTS"]
+#: values of a sequence: float64, or objects (Fractions, Python ints, mpmath numbers)
+Array = npt.NDArray[Any]
 
 #: Largest number of output values (times coordinates) that :func:`refine` will allocate.
 DEFAULT_MAX_POINTS = 200_000_000
@@ -76,7 +87,7 @@ class Sequence:
     (3, 1, ['-1', '-2/3', '-1/3'])
     """
 
-    values: np.ndarray
+    values: Array
     start: int = 0
     arity: int | None = None
     level: int = 0
@@ -97,14 +108,14 @@ class Sequence:
         return cls(arr, int(start))
 
     def __len__(self) -> int:
-        return self.values.shape[0]
+        return int(self.values.shape[0])
 
     @property
     def stop(self) -> int:
         """One past the last index."""
         return self.start + len(self)
 
-    def indices(self) -> np.ndarray:
+    def indices(self) -> npt.NDArray[np.int_]:
         """Integer indices of the values."""
         return np.arange(self.start, self.stop)
 
@@ -128,25 +139,37 @@ class Sequence:
         scale = arity**level
         return [Fraction(int(i), scale) for i in self.indices()]
 
-    def with_values(self, values: np.ndarray, start: int | None = None) -> "Sequence":
+    def with_values(self, values: Array, start: int | None = None) -> "Sequence":
         """The same arity and level with new values (and first index ``start``)."""
         return Sequence(values, self.start if start is None else start, self.arity, self.level)
 
 
-def _is_exact_input(values) -> bool:
+def is_high_precision(value: object) -> bool:
+    """True for an :mod:`mpmath` number (``mpf`` or ``mpc``); mpmath is not imported for the test
+    (a value cannot be an mpmath number unless mpmath is loaded).
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> is_high_precision(mpmath.mpf(1)), is_high_precision(Fraction(1)), is_high_precision(1.0)
+    (True, False, False)
+    """
+    mpmath = sys.modules.get("mpmath")
+    return mpmath is not None and isinstance(value, (mpmath.mpf, mpmath.mpc))
+
+
+def _is_exact_input(values: DataLike) -> bool:
     if isinstance(values, np.ndarray):
-        return values.dtype == object
+        return bool(values.dtype == object)
     flat = values
     while isinstance(flat, (list, tuple)) and flat:
-        if any(isinstance(v, Fraction) for v in flat):
-            return True
-        if any(type(v).__name__ in ("mpf", "mpc") for v in flat):
+        if any(isinstance(v, Fraction) or is_high_precision(v) for v in flat):
             return True
         flat = flat[0]
     return False
 
 
-def as_exact(values: DataLike) -> np.ndarray:
+def as_exact(values: DataLike) -> Array:
     """Object array of Fractions (ints and Fractions only; floats are refused)."""
     arr = np.asarray(values, dtype=object)
     out = np.empty(arr.shape, dtype=object)
@@ -157,7 +180,7 @@ def as_exact(values: DataLike) -> np.ndarray:
     return out
 
 
-def as_mpf(values: DataLike) -> np.ndarray:
+def as_mpf(values: DataLike) -> Array:
     """Object array of :class:`mpmath.mpf` at the current ``mpmath.mp`` precision (Fractions
     are divided in mpmath, never through float)."""
     import mpmath
@@ -172,23 +195,26 @@ def as_mpf(values: DataLike) -> np.ndarray:
     return out
 
 
-def _coefficients_for(values: np.ndarray, mask: Mask) -> list:
+def coefficients_like(values: Array, coefficients: "tuple[Fraction, ...] | list[Fraction]") -> list[Any]:
+    """Exact ``coefficients`` in the number type of ``values``: floats for float data, mpmath
+    numbers for high-precision data (:func:`is_high_precision`), the Fractions themselves for
+    exact data."""
     if values.dtype == object:
-        sample = next((v for v in values.flat), None)
-        if type(sample).__name__ == "mpf":
-            return list(as_mpf(list(mask.coefficients)))
-        return list(mask.coefficients)
-    return [float(c) for c in mask.coefficients]
+        if is_high_precision(next((v for v in values.flat), None)):
+            return list(as_mpf(list(coefficients)))
+        return list(coefficients)
+    return [float(c) for c in coefficients]
 
 
-def _full_step(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
+def _full_step(values: Array, coeffs: list[Any], arity: int) -> Array:
     """Full convolution ``sum_i a[t - m i] x[i]``: compiled single pass for float64 data (numba
     is imported here, on the first float refinement, never for exact data), else polyphase."""
     if values.dtype == np.float64 and values.shape[0] >= _KERNEL_MIN_POINTS:
         from . import _kernels
 
         if _kernels.full_step_float is not None:
-            return _kernels.full_step_float(values, coeffs, arity)
+            out: Array = _kernels.full_step_float(values, coeffs, arity)
+            return out
     return _full_step_numpy(values, coeffs, arity)
 
 
@@ -197,7 +223,7 @@ def _full_step(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
 _KERNEL_MIN_POINTS = 512
 
 
-def _full_step_numpy(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray:
+def _full_step_numpy(values: Array, coeffs: list[Any], arity: int) -> Array:
     """Pure-numpy polyphase full convolution (the fallback, and the path for exact objects).
 
     Output ``t = m q + r`` only sees the phase sub-mask ``a[r::m]``, so float data take one
@@ -227,21 +253,20 @@ def _full_step_numpy(values: np.ndarray, coeffs: list, arity: int) -> np.ndarray
     return out
 
 
-_BUDGET = {"max_points": DEFAULT_MAX_POINTS}
-
-
 def set_memory_budget(max_points: int) -> None:
-    """Set the default output budget (config key ``memory.max_points``) for this process."""
-    if not isinstance(max_points, int) or max_points < 1:
-        raise SubdivError(f"max_points={max_points!r} is invalid: it must be a positive integer")
-    _BUDGET["max_points"] = max_points
+    """Deprecated, and without effect: pass ``max_points=`` to :func:`refine` (and to the
+    functions that call it) instead.  There is no process-wide budget any more; the argument is
+    still checked so that a bad configuration fails as before."""
+    require_int(max_points, "max_points", minimum=1)
+    warnings.warn("subdiv.refine.set_memory_budget() has no effect: pass max_points= to refine(), "
+                  "refine_polygon(), limit_values() ... instead", DeprecationWarning, stacklevel=2)
 
 
 def _check_budget(n_out: int, width: int, max_points: int | None) -> None:
-    max_points = _BUDGET["max_points"] if max_points is None else max_points
-    if n_out * width > max_points:
+    limit = DEFAULT_MAX_POINTS if max_points is None else require_int(max_points, "max_points", minimum=1)
+    if n_out * width > limit:
         raise ResourceError(
-            f"refinement would produce {n_out * width:,} values, over the budget of {max_points:,} "
+            f"refinement would produce {n_out * width:,} values, over the budget of {limit:,} "
             f"(max_points); use fewer levels or less data"
         )
 
@@ -262,8 +287,9 @@ def refine(mask: Mask, data: Sequence | DataLike, steps: int = 1, *, start: int 
         Index of the first value when ``data`` is not a :class:`Sequence`.
     boundary : {"determined", "full", "periodic"}
         See the module docstring.
-    max_points : int
-        Refuse (before allocating) outputs with more values than this.
+    max_points : int, optional
+        Refuse (before allocating) outputs with more values than this (times the coordinates
+        of a polygon); default :data:`DEFAULT_MAX_POINTS`.
 
     Returns
     -------
@@ -281,13 +307,12 @@ def refine(mask: Mask, data: Sequence | DataLike, steps: int = 1, *, start: int 
     """
     if boundary not in BOUNDARIES:
         raise SubdivError(f"boundary={boundary!r} is invalid: use one of {', '.join(BOUNDARIES)}")
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
-        raise SubdivError(f"steps={steps!r} is invalid: it must be an integer >= 0")
+    steps = require_int(steps, "steps", minimum=0)
     seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
     width = int(np.prod(seq.values.shape[1:])) if seq.values.ndim > 1 else 1
-    _check_budget(len(seq) * mask.arity ** int(steps), width, max_points)
-    out = _refine_with(_coefficients_for(seq.values, mask), mask.arity, mask.offset, seq, int(steps), boundary)
-    return _placed(out, seq, mask.arity, int(steps))
+    _check_budget(len(seq) * mask.arity**steps, width, max_points)
+    out = _refine_with(coefficients_like(seq.values, mask.coefficients), mask.arity, mask.offset, seq, steps, boundary)
+    return _placed(out, seq, mask.arity, steps)
 
 
 def _placed(out: Sequence, source: Sequence, arity: int, steps: int) -> Sequence:
@@ -296,7 +321,8 @@ def _placed(out: Sequence, source: Sequence, arity: int, steps: int) -> Sequence
     return Sequence(out.values, out.start, arity, level)
 
 
-def _refine_with(coeffs: list, m: int, o: int, seq: Sequence, steps: int, boundary: str) -> Sequence:
+def _refine_with(coeffs: list[Any], arity: int, offset: int, seq: Sequence, steps: int, boundary: str) -> Sequence:
+    m, o = arity, offset
     length = len(coeffs)
     values, s = seq.values, seq.start
     for _ in range(steps):
@@ -340,17 +366,13 @@ def refine_integer(mask: Mask, data: Sequence, steps: int = 1, *, boundary: str 
     >>> [v / d for v in s.values] == [int(v) for v in refine(bspline(1), [0, 3, 6]).values]
     True
     """
-    import math
-
     if boundary not in BOUNDARIES:
         raise SubdivError(f"boundary={boundary!r} is invalid: use one of {', '.join(BOUNDARIES)}")
-    den = 1
-    for c in mask.coefficients:
-        den = den * c.denominator // math.gcd(den, c.denominator)
-    coeffs = [int(c * den) for c in mask.coefficients]
-    _check_budget(len(data) * mask.arity ** int(steps), 1, max_points)
-    out = _refine_with(coeffs, mask.arity, mask.offset, data, int(steps), boundary)
-    return _placed(out, data, mask.arity, int(steps)), den
+    steps = require_int(steps, "steps", minimum=0)
+    coeffs, den = mask.integer_form
+    _check_budget(len(data) * mask.arity**steps, 1, max_points)
+    out = _refine_with(list(coeffs), mask.arity, mask.offset, data, steps, boundary)
+    return _placed(out, data, mask.arity, steps), den
 
 
 def refine_polygon(mask: Mask, points: DataLike, steps: int = 1, *, closed: bool = False,

@@ -25,15 +25,18 @@ Necessary side (floating point):
 from __future__ import annotations
 
 import itertools
-import math
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING, Any, TypedDict
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _exact
 from .errors import SubdivError
+from .laurent import Laurent
+from .limits import require_int
 from .mask import Mask
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -53,11 +56,14 @@ __all__ = [
 ]
 
 
-def _integer_form(mask: Mask) -> tuple[list[int], int]:
-    den = 1
-    for c in mask.coefficients:
-        den = den * c.denominator // math.gcd(den, c.denominator)
-    return [int(c * den) for c in mask.coefficients], den
+def _iterated_symbols(mask: Mask, steps: int) -> Iterator[tuple[int, Laurent]]:
+    """Yield ``(L, c(z) c(z^m) ... c(z^(m^(L-1))))`` for ``L = 1..steps`` (exact Laurent products)."""
+    sym = mask.symbol
+    result = sym
+    for level in range(1, steps + 1):
+        if level > 1:
+            result = result * sym.dilate(mask.arity ** (level - 1))
+        yield level, result
 
 
 def iterated_symbol(mask: Mask, steps: int) -> Mask:
@@ -69,34 +75,11 @@ def iterated_symbol(mask: Mask, steps: int) -> Mask:
     >>> iterated_symbol(c, 2).coefficient_strings(), iterated_symbol(c, 2).arity
     (['1/4', '1/4', '1/4', '1/4'], 4)
     """
-    sym = mask.symbol
-    result = sym
-    for level in range(1, steps):
-        result = result * sym.dilate(mask.arity**level)
-    return Mask(result, mask.arity**steps)
-
-
-def _power_norm_scaled(ints: list[int], low: int, arity: int, steps: int):
-    """Yield ``(L, max residue abs sum of the integer L-th power)`` for ``L = 1..steps``."""
-    prev = np.array(ints, dtype=object)
-    cur_low = low
-    for level in range(1, steps + 1):
-        if level > 1:
-            spacing = arity ** (level - 1)
-            out = np.zeros(prev.shape[0] + (len(ints) - 1) * spacing, dtype=object)
-            out[...] = 0
-            for j, cj in enumerate(ints):
-                if cj:
-                    out[j * spacing : j * spacing + prev.shape[0]] += prev * cj
-            prev = out
-            cur_low = cur_low + low * spacing
-        period = arity**level
-        shift = cur_low % period
-        padded_len = -(-(shift + prev.shape[0]) // period) * period
-        buf = np.zeros(padded_len, dtype=object)
-        buf[...] = 0
-        buf[shift : shift + prev.shape[0]] = np.abs(prev)
-        yield level, max(buf.reshape(-1, period).sum(axis=0))
+    steps = require_int(steps, "steps", minimum=1)
+    symbol = mask.symbol
+    for _, symbol in _iterated_symbols(mask, steps):
+        pass
+    return Mask(symbol, mask.arity**steps)
 
 
 def power_norm(mask: Mask, steps: int = 1) -> Fraction:
@@ -107,11 +90,12 @@ def power_norm(mask: Mask, steps: int = 1) -> Fraction:
     >>> power_norm(Mask.from_coefficients("1/3 1/3 1/3"), 1)
     Fraction(1, 3)
     """
-    ints, den = _integer_form(mask)
-    for level, value in _power_norm_scaled(ints, mask.offset, mask.arity, steps):
-        if level == steps:
-            return Fraction(value, den**steps)
-    raise SubdivError(f"steps={steps} must be >= 1")
+    steps = require_int(steps, "steps", minimum=1)
+    ints, den = mask.integer_form
+    value = 0
+    for _, value in _exact.power_residue_sums(ints, mask.offset, mask.arity, steps):
+        pass
+    return Fraction(value, den**steps)
 
 
 def difference_scheme_for_smoothness(mask: Mask, k: int) -> Mask:
@@ -127,7 +111,7 @@ class SmoothnessCertificate:
     L: int | None
     norm: Fraction | None
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, Any]:
         """JSON-ready form ``{"certified_k", "L", "norm"}`` (norm as exact text)."""
         return {"certified_k": self.certified_k, "L": self.L,
                 "norm": None if self.norm is None else f"{self.norm.numerator}/{self.norm.denominator}"}
@@ -136,15 +120,20 @@ class SmoothnessCertificate:
 def _first_contractive_level(c: Mask, max_L: int) -> tuple[int, Fraction] | None:
     if not _exact.ENABLED:
         return _first_contractive_level_fraction(c, max_L)
-    ints, den = _integer_form(c)
+    ints, den = c.integer_form
     return _exact.first_contractive_level(ints, den, c.offset, c.arity, max_L)
 
 
 def _first_contractive_level_fraction(c: Mask, max_L: int) -> tuple[int, Fraction] | None:
-    ints, den = _integer_form(c)
-    for level, value in _power_norm_scaled(ints, c.offset, c.arity, max_L):
-        if value < den**level:
-            return level, Fraction(value, den**level)
+    """:func:`subdiv._exact.first_contractive_level` from the definition: the residue sums of
+    ``|coefficients|`` of the iterated symbol, in Fractions (reference for the tests)."""
+    for level, symbol in _iterated_symbols(c, max_L):
+        period = c.arity**level
+        sums = [Fraction(0)] * period
+        for power, value in symbol.items():
+            sums[power % period] += abs(value)
+        if max(sums) < 1:
+            return level, max(sums)
     return None
 
 
@@ -163,8 +152,7 @@ def certify_smoothness(mask: Mask, max_L: int = 8) -> SmoothnessCertificate:
     >>> cert.certified_k, cert.L
     (3, 1)
     """
-    if isinstance(max_L, bool) or not isinstance(max_L, int) or not 1 <= max_L <= 16:
-        raise SubdivError(f"max_L={max_L!r} is invalid: use an integer in 1..16")
+    max_L = require_int(max_L, "max_L", minimum=1, maximum=16)
     if not _exact.ENABLED:
         return _certify_smoothness_fraction(mask, max_L)
     if not mask.satisfies_sum_rules():
@@ -348,11 +336,44 @@ def spectral_lower_bound(c: Mask, max_length: int = 4) -> float:
     return best
 
 
-def smoothness_upper_bound(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> dict:
+class UpperBound(TypedDict):
+    """:func:`smoothness_upper_bound`: ``C^upper_k`` is not excluded, ``C^excluded_k`` is, and why."""
+
+    upper_k: int
+    excluded_k: int
+    reason: str
+    spectral_bound: float | None
+
+
+def _first_excluded(mask: Mask, max_length: int, tol: float, value: bool = True) -> tuple[int, float | None]:
+    """``(k, rho)``: the smallest ``k`` whose ``m^k a/(1+z+...)^(k+1)`` has a spectral bound
+    ``rho >= 1 - tol``, or ``(factor power, None)`` when none has (sum rules assumed).
+    ``value=False``: ``rho`` only decides (it is ``1.0``, not the bound)."""
+    m = mask.arity
+    if not _exact.ENABLED:
+        fp = mask._factor_power_fraction()
+        for k in range(fp):
+            c = Mask(mask._quotient_by_box_fraction(k + 1) * Fraction(m) ** k, m)
+            rho = spectral_lower_bound(c, max_length)
+            if rho >= 1 - tol:
+                return k, rho
+        return fp, None
+    chain = _exact.box_chain(mask)
+    _, den = mask.integer_form
+    for k in range(len(chain) - 1):
+        coeffs = [v * m**k / den for v in chain[k + 1]]  # int / int: correctly rounded, as float(Fraction)
+        bound = _exact.spectral_excludes(coeffs, m, max_length, tol, value=value)
+        if bound is not None:
+            return k, bound
+    return len(chain) - 1, None
+
+
+def smoothness_upper_bound(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> UpperBound:
     """Largest ``k`` that necessary conditions do not exclude, and why the next one is excluded.
 
     Returns ``{"upper_k", "excluded_k", "reason", "spectral_bound"}``; ``upper_k = -1`` if
-    even continuity is excluded.  The spectral test is floating point (tolerance ``tol``).
+    even continuity is excluded.  The spectral test is floating point (tolerance ``tol``) over
+    products of length ``<= max_length``.
 
     Examples
     --------
@@ -360,53 +381,26 @@ def smoothness_upper_bound(mask: Mask, max_length: int = 4, tol: float = 1e-9) -
     >>> smoothness_upper_bound(bspline(3))["upper_k"]    # cubic B-spline: C^2, not C^3
     2
     """
-    if not _exact.ENABLED:
-        return _smoothness_upper_bound_fraction(mask, max_length, tol)
     if not mask.satisfies_sum_rules():
         return {"upper_k": -1, "excluded_k": 0, "reason": "sum rules (2.8) fail", "spectral_bound": None}
-    chain = _exact.box_chain(mask)
-    _, den = _exact.int_form(mask)
-    m = mask.arity
-    fp = len(chain) - 1
-    for k in range(0, fp):
-        coeffs = [v * m**k / den for v in chain[k + 1]]  # int / int: correctly rounded, as float(Fraction)
-        rho = _exact.spectral_excludes(coeffs, m, max_length, tol)
-        if rho is not None and rho >= 1 - tol:
-            return {"upper_k": k - 1, "excluded_k": k,
-                    "reason": f"spectral radius bound {rho:.6g} >= 1 for m^{k} a/(1+z+...)^{k + 1}",
-                    "spectral_bound": rho}
-    return {"upper_k": fp - 1, "excluded_k": fp,
-            "reason": f"symbol has only {fp} factors (1+z+...+z^{mask.arity - 1})", "spectral_bound": None}
+    k, rho = _first_excluded(mask, max_length, tol)
+    if rho is not None:
+        return {"upper_k": k - 1, "excluded_k": k,
+                "reason": f"spectral radius bound {rho:.6g} >= 1 for m^{k} a/(1+z+...)^{k + 1}",
+                "spectral_bound": rho}
+    return {"upper_k": k - 1, "excluded_k": k,
+            "reason": f"symbol has only {k} factors (1+z+...+z^{mask.arity - 1})", "spectral_bound": None}
 
 
 def upper_k(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> int:
     """``smoothness_upper_bound(mask, max_length, tol)["upper_k"]`` without forming the bound's value
     for the report (the decision at each ``k`` is the same)."""
-    if not _exact.ENABLED:
-        return _smoothness_upper_bound_fraction(mask, max_length, tol)["upper_k"]
     if not mask.satisfies_sum_rules():
         return -1
-    chain = _exact.box_chain(mask)
-    _, den = _exact.int_form(mask)
-    m = mask.arity
-    for k in range(0, len(chain) - 1):
-        coeffs = [v * m**k / den for v in chain[k + 1]]
-        if _exact.spectral_excludes(coeffs, m, max_length, tol, value=False) is not None:
-            return k - 1
-    return len(chain) - 2
+    return _first_excluded(mask, max_length, tol, value=False)[0] - 1
 
 
-def _smoothness_upper_bound_fraction(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> dict:
+def _smoothness_upper_bound_fraction(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> UpperBound:
     """:func:`smoothness_upper_bound` through Fraction masks (reference for the tests)."""
-    if not mask._satisfies_sum_rules_fraction():
-        return {"upper_k": -1, "excluded_k": 0, "reason": "sum rules (2.8) fail", "spectral_bound": None}
-    fp = mask._factor_power_fraction()
-    for k in range(0, fp):
-        c = Mask(mask._quotient_by_box_fraction(k + 1) * Fraction(mask.arity) ** k, mask.arity)
-        rho = spectral_lower_bound(c, max_length)
-        if rho >= 1 - tol:
-            return {"upper_k": k - 1, "excluded_k": k,
-                    "reason": f"spectral radius bound {rho:.6g} >= 1 for m^{k} a/(1+z+...)^{k + 1}",
-                    "spectral_bound": rho}
-    return {"upper_k": fp - 1, "excluded_k": fp,
-            "reason": f"symbol has only {fp} factors (1+z+...+z^{mask.arity - 1})", "spectral_bound": None}
+    with _exact.fraction_arithmetic():
+        return smoothness_upper_bound(mask, max_length, tol)
