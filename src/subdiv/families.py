@@ -37,7 +37,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 from .errors import ResourceError, SubdivError
 from .laurent import Laurent, box
-from .limits import MAX_FAMILY_INT, MIN_FAMILY_INT
+from .limits import MAX_FAMILY_INT, MIN_FAMILY_INT, require_int
 from .mask import Mask
 from .rational import parse_rational
 
@@ -63,15 +63,6 @@ __all__ = [
     "make_mask",
 ]
 
-F = Fraction
-
-
-def _nonneg_int(value, name: str, minimum: int = 0) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise SubdivError(f"{name}={value!r} is invalid: it must be an integer >= {minimum}")
-    return value
-
-
 def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
     """Mask of the scheme ``lam^(k+1)_(m alpha + r) = sum_j rules[r][j] * lam^k_(alpha + j)``.
 
@@ -79,7 +70,7 @@ def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
 
     Examples
     --------
-    >>> mask_from_rules({0: {0: 1}, 1: {0: F(1, 2), 1: F(1, 2)}}, arity=2).coefficient_strings()
+    >>> mask_from_rules({0: {0: 1}, 1: {0: Fraction(1, 2), 1: Fraction(1, 2)}}, arity=2).coefficient_strings()
     ['1/2', '1', '1/2']
     """
     coeffs: dict[int, Fraction] = {}
@@ -88,9 +79,9 @@ def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
             index = r - arity * j
             if index in coeffs:
                 raise SubdivError(f"rules give mask index {index} twice")
-            coeffs[index] = F(w)
+            coeffs[index] = Fraction(w)
     low, high = min(coeffs), max(coeffs)
-    return Mask(Laurent([coeffs.get(i, F(0)) for i in range(low, high + 1)], low), arity)
+    return Mask(Laurent([coeffs.get(i, Fraction(0)) for i in range(low, high + 1)], low), arity)
 
 
 # -- Pitolli (2014) ------------------------------------------------------------------
@@ -107,16 +98,16 @@ def bspline(degree: int, arity: int = 3) -> Mask:
     >>> bspline(3, arity=2).coefficient_strings()
     ['1/8', '1/2', '3/4', '1/2', '1/8']
     """
-    degree = _nonneg_int(degree, "N")
-    return Mask(box(arity) ** (degree + 1) * F(1, arity**degree), arity)
+    degree = require_int(degree, "N", minimum=0)
+    return Mask(box(arity) ** (degree + 1) * Fraction(1, arity**degree), arity)
 
 
 def _explicit_b(degree: int, lower: Callable[[int], int]) -> Mask:
-    n = _nonneg_int(degree, "N")
+    n = require_int(degree, "N", minimum=0)
     coeffs = []
     for alpha in range(0, 2 * (n + 1) + 1):
         total = sum(math.comb(n + 1, beta) * math.comb(beta, alpha - beta) for beta in range(lower(alpha), alpha + 1))
-        coeffs.append(F(total, 3**n))
+        coeffs.append(Fraction(total, 3**n))
     return Mask(Laurent(coeffs, 0), 3)
 
 
@@ -163,7 +154,7 @@ def pitolli_abc(gamma: RationalLike, zeta: RationalLike, eta: RationalLike) -> M
 
 def a_tilde() -> Mask:
     """``a~ = a(1/8, 3/16, 3/8)`` (Pitolli Sect. 3, Fig. 1, Table 1)."""
-    return pitolli_abc(F(1, 8), F(3, 16), F(3, 8))
+    return pitolli_abc(Fraction(1, 8), Fraction(3, 16), Fraction(3, 8))
 
 
 def a_tilde_2() -> Mask:
@@ -179,11 +170,11 @@ def a_tilde_4() -> Mask:
     )
 
 
-def _gamma(gamma) -> Fraction:
+def _gamma(gamma: RationalLike) -> Fraction:
     return parse_rational(gamma, what="gamma")
 
 
-def a_gamma_n_coefficients(gamma: RationalLike, n: int) -> Mask:
+def a_gamma_n_coefficients(gamma: RationalLike, box_power: int) -> Mask:
     """``a_{gamma,N}`` by the coefficient formula (5.3):
     ``a_alpha = gamma/3 b_(alpha,N-1) + (3-2 gamma)/3 b_(alpha-1,N-1) + gamma/3 b_(alpha-2,N-1)``.
 
@@ -193,18 +184,19 @@ def a_gamma_n_coefficients(gamma: RationalLike, n: int) -> Mask:
     True
     """
     g = _gamma(gamma)
-    n = _nonneg_int(n, "N", 1)
+    n = require_int(box_power, "N", minimum=1)
     b = bspline(n - 1).symbol
     combo = Laurent([g / 3, (3 - 2 * g) / 3, g / 3], 0)
-    coeffs = [sum((combo.coefficient(s) * b.coefficient(alpha - s) for s in range(3)), F(0)) for alpha in range(2 * (n + 1) + 1)]
+    coeffs = [sum((combo.coefficient(s) * b.coefficient(alpha - s) for s in range(3)), Fraction(0)) for alpha in range(2 * (n + 1) + 1)]
     return Mask(Laurent(coeffs, 0), 3)
 
 
-def a_gamma_n_symbol(gamma: RationalLike, n: int) -> Mask:
-    """``a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2 gamma) z + gamma) / 3^N`` (Pitolli (5.4))."""
+def a_gamma_n_symbol(gamma: RationalLike, box_power: int) -> Mask:
+    """``a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2 gamma) z + gamma) / 3^N`` (Pitolli (5.4)),
+    ``N = box_power``."""
     g = _gamma(gamma)
-    n = _nonneg_int(n, "N", 1)
-    return Mask(box(3) ** n * Laurent([g, 3 - 2 * g, g], 0) * F(1, 3**n), 3)
+    n = require_int(box_power, "N", minimum=1)
+    return Mask(box(3) ** n * Laurent([g, 3 - 2 * g, g], 0) * Fraction(1, 3**n), 3)
 
 
 def four_point_ternary(mu: RationalLike) -> Mask:
@@ -216,14 +208,14 @@ def four_point_ternary(mu: RationalLike) -> Mask:
     u = parse_rational(mu, what="mu")
     w = [(-1 - 3 * u) / 18, (13 + 9 * u) / 18, (7 - 9 * u) / 18, (-1 + 3 * u) / 18]
     rules = {
-        0: {0: F(1)},
+        0: {0: Fraction(1)},
         1: {-1: w[0], 0: w[1], 1: w[2], 2: w[3]},
         2: {-1: w[3], 0: w[2], 1: w[1], 2: w[0]},
     }
     return mask_from_rules(rules, 3)
 
 
-def binary_analogue_a_gamma(gamma: RationalLike, n: int = 3) -> Mask:
+def binary_analogue_a_gamma(gamma: RationalLike, box_power: int = 3) -> Mask:
     """Binary analogue of (5.3) used for Pitolli Fig. 6: ``(1+z)^N/2^(N-1) * (gamma + (2-2gamma) z + gamma z^2)/2``.
 
     Pitolli calls it "a binary 3-point approximating scheme generating C^2 limit functions
@@ -240,39 +232,43 @@ def binary_analogue_a_gamma(gamma: RationalLike, n: int = 3) -> Mask:
     True
     """
     g = _gamma(gamma)
-    n = _nonneg_int(n, "N", 1)
-    return Mask(box(2) ** n * Laurent([g, 2 - 2 * g, g], 0) * F(1, 2**n), 2)
+    n = require_int(box_power, "N", minimum=1)
+    return Mask(box(2) ** n * Laurent([g, 2 - 2 * g, g], 0) * Fraction(1, 2**n), 2)
 
 
 # -- Alshammari et al. (2025) --------------------------------------------------------
-def _psi(psi0) -> Fraction:
+def _psi(psi0: RationalLike) -> Fraction:
     return parse_rational(psi0, what="psi0")
 
 
 def alshammari_rules(psi0: RationalLike) -> Mask:
-    """``R_A(psi_0)`` read off the three refinement rules (4), support ``[-5, 5]``.
+    """``R_A(psi_0)`` read off the three refinement rules (4), support ``[-5, 5]``
+    (``[-4, 4]`` at ``psi_0 = 4/7``, where the end entries ``(7 psi_0 - 4)/81`` vanish).
 
     Examples
     --------
     >>> alshammari_rules(0).coefficient_strings()[:3]
     ['-4/81', '-5/81', '0']
+    >>> alshammari_rules("4/7").support, alshammari_rules("4/7") == bspline(3).shifted(-4)
+    ((-4, 4), True)
     """
     p = _psi(psi0)
     rules = {
         0: {-1: 21 * p / 81, 0: (81 - 42 * p) / 81, 1: 21 * p / 81},
-        1: {-1: (-5 + 14 * p) / 81, 0: (60 - 21 * p) / 81, 1: F(30, 81), 2: (-4 + 7 * p) / 81},
-        2: {-1: (-4 + 7 * p) / 81, 0: F(30, 81), 1: (60 - 21 * p) / 81, 2: (-5 + 14 * p) / 81},
+        1: {-1: (-5 + 14 * p) / 81, 0: (60 - 21 * p) / 81, 1: Fraction(30, 81), 2: (-4 + 7 * p) / 81},
+        2: {-1: (-4 + 7 * p) / 81, 0: Fraction(30, 81), 1: (60 - 21 * p) / 81, 2: (-5 + 14 * p) / 81},
     }
-    mask = mask_from_rules(rules, 3)
-    # keep the support [-5, 5] even where end entries vanish, so indices match Table 1
-    return mask
+    # mask_from_rules strips zero end entries (Laurent does): at psi0 = 4/7 the end entries
+    # (7 psi0 - 4)/81 vanish and the support is [-4, 4] (the mask is b_3 shifted by -4);
+    # the indices of the other entries are those of the rules (and of Table 1) in every case
+    return mask_from_rules(rules, 3)
 
 
 def alshammari_symbol(psi0: RationalLike) -> Mask:
     """``R_A(psi_0)`` read off the symbol (8):
     ``L(a) = (1+a+a^2)^4/3^4 ((7psi-4) a^-3 + (11-14psi) a^-4 + (7psi-4) a^-5)``."""
     p = _psi(psi0)
-    return Mask(box(3) ** 4 * Laurent([7 * p - 4, 11 - 14 * p, 7 * p - 4], -5) * F(1, 81), 3)
+    return Mask(box(3) ** 4 * Laurent([7 * p - 4, 11 - 14 * p, 7 * p - 4], -5) * Fraction(1, 81), 3)
 
 
 def alshammari_b_mask_sect5() -> Mask:
@@ -293,20 +289,20 @@ def deslauriers_dubuc(points: int = 4, arity: int = 3) -> Mask:
     >>> deslauriers_dubuc(4, 2).coefficient_strings()    # the binary 4-point DD scheme
     ['-1/16', '0', '9/16', '1', '9/16', '0', '-1/16']
     """
-    points = _nonneg_int(points, "points", 2)
+    points = require_int(points, "points", minimum=2)
     if points % 2:
         raise SubdivError(f"points={points} is invalid: Deslauriers-Dubuc needs an even number")
     n = points // 2
     nodes = list(range(-n + 1, n + 1))
     rules: dict[int, dict[int, Fraction]] = {}
     for r in range(arity):
-        t = F(r, arity)
-        rule = {}
+        t = Fraction(r, arity)
+        rule: dict[int, Fraction] = {}
         for j in nodes:
-            w = F(1)
+            w = Fraction(1)
             for i in nodes:
                 if i != j:
-                    w *= (t - i) / F(j - i)
+                    w *= (t - i) / Fraction(j - i)
             rule[j] = w
         rules[r] = rule
     return mask_from_rules(rules, arity)
@@ -317,7 +313,7 @@ class Family:
     """A named mask family: ``build(**params) -> Mask`` and its parameter names/source."""
 
     def __init__(self, name: str, build: Callable[..., Mask], params: tuple[str, ...], source: str,
-                 integer_params: tuple[str, ...] = (), defaults: dict | None = None):
+                 integer_params: tuple[str, ...] = (), defaults: dict[str, RationalLike] | None = None) -> None:
         self.name = name
         self.defaults = dict(defaults or {})
         self.build = build

@@ -148,12 +148,25 @@ class Laurent:
         """Pairs ``(power, coefficient)`` for the whole support, low to high."""
         return [(self.low + k, c) for k, c in enumerate(self.coeffs)]
 
-    def __call__(self, z: Any) -> Any:
-        """Evaluate the symbol at ``z`` (exact for rational ``z``)."""
+    def __call__(self, point: Any) -> Any:
+        """Evaluate the symbol at ``point`` (exact for a rational point)."""
         total: Any = 0
         for power, c in self.items():
-            total += c * (Fraction(z) ** power if isinstance(z, (int, Fraction)) else z**power)
+            total += c * (Fraction(point) ** power if isinstance(point, (int, Fraction)) else point**power)
         return total
+
+    def residue_sums(self, period: int, *, absolute: bool = False) -> list[Fraction]:
+        """``[sum_(k = r mod period) c_k for r in 0..period-1]`` (of ``|c_k|`` with ``absolute``).
+
+        Examples
+        --------
+        >>> Laurent([1, -2, 3], low=-1).residue_sums(2), Laurent([1, -2, 3], low=-1).residue_sums(2, absolute=True)
+        ([Fraction(-2, 1), Fraction(4, 1)], [Fraction(2, 1), Fraction(4, 1)])
+        """
+        sums = [Fraction(0)] * period
+        for power, c in self.items():
+            sums[power % period] += abs(c) if absolute else c
+        return sums
 
     def derivative_at_one(self) -> Fraction:
         """``p'(1) = sum_k k c_k``, exactly."""
@@ -206,28 +219,28 @@ class Laurent:
 
     __rmul__ = __mul__
 
-    def __pow__(self, k: int) -> "Laurent":
+    def __pow__(self, exponent: int) -> "Laurent":
         result = Laurent([1])
-        for _ in range(int(k)):
+        for _ in range(int(exponent)):
             result = result * self
         return result
 
-    def shift(self, k: int) -> "Laurent":
-        """Multiply by ``z**k``."""
-        return Laurent(self.coeffs, self.low + k)
+    def shift(self, power: int) -> "Laurent":
+        """Multiply by ``z**power``."""
+        return Laurent(self.coeffs, self.low + power)
 
-    def dilate(self, m: int) -> "Laurent":
-        """The polynomial ``p(z**m)``.
+    def dilate(self, factor: int) -> "Laurent":
+        """The polynomial ``p(z**factor)``.
 
         Examples
         --------
         >>> Laurent([1, 1]).dilate(3).coeffs
         (Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(1, 1))
         """
-        out = [Fraction(0)] * ((len(self.coeffs) - 1) * m + 1) if self.coeffs else []
+        out = [Fraction(0)] * ((len(self.coeffs) - 1) * factor + 1) if self.coeffs else []
         for k, c in enumerate(self.coeffs):
-            out[k * m] = c
-        return Laurent(out, self.low * m)
+            out[k * factor] = c
+        return Laurent(out, self.low * factor)
 
     def divmod_exact(self, divisor: "Laurent") -> tuple["Laurent", "Laurent"]:
         """Polynomial long division ``self = q * divisor + r`` with ``0 <= deg r < deg divisor``.
@@ -274,7 +287,7 @@ class Laurent:
         return self.coeffs == self.coeffs[::-1]
 
 
-def box(m: int) -> Laurent:
+def box(arity: int) -> Laurent:
     """The factor ``1 + z + ... + z^(m-1)`` (``1+z+z^2`` for ternary schemes).
 
     Examples
@@ -282,4 +295,4 @@ def box(m: int) -> Laurent:
     >>> box(3).coeffs
     (Fraction(1, 1), Fraction(1, 1), Fraction(1, 1))
     """
-    return Laurent([1] * m, 0)
+    return Laurent([1] * arity, 0)

@@ -130,9 +130,9 @@ class Mask:
         """Alias of :attr:`coefficients` (the name :class:`~subdiv.laurent.Laurent` uses)."""
         return self.symbol.coeffs
 
-    def shifted(self, k: int) -> "Mask":
-        """The same mask with indices moved by ``k`` (symbol times ``z**k``)."""
-        return Mask(self.symbol.shift(k), self.arity)
+    def shifted(self, shift: int) -> "Mask":
+        """The same mask with indices moved by ``shift`` (symbol times ``z**shift``)."""
+        return Mask(self.symbol.shift(shift), self.arity)
 
     def centered(self) -> "Mask":
         """Shift so the support is as symmetric about 0 as possible (offset ``-(len-1)//2``)."""
@@ -165,10 +165,7 @@ class Mask:
         >>> Mask.from_coefficients("1 1 1").residue_sums()
         [Fraction(1, 1), Fraction(1, 1), Fraction(1, 1)]
         """
-        sums = [Fraction(0)] * self.arity
-        for power, c in self.symbol.items():
-            sums[power % self.arity] += c
-        return sums
+        return self.symbol.residue_sums(self.arity)
 
     def satisfies_sum_rules(self) -> bool:
         """Basic sum rules: every residue sum equals 1 (Pitolli (2.8))."""
@@ -266,17 +263,17 @@ class Mask:
             k += 1
         return k
 
-    def quotient_by_box(self, k: int) -> Laurent:
-        """``a(z) / (1+z+...+z^(m-1))^k`` exactly; :class:`NotDivisibleError` if impossible."""
-        if k < 0:
-            raise SubdivError(f"power {k} must be >= 0")
+    def quotient_by_box(self, power: int) -> Laurent:
+        """``a(z) / (1+z+...+z^(m-1))^power`` exactly; :class:`NotDivisibleError` if impossible."""
+        if power < 0:
+            raise SubdivError(f"power {power} must be >= 0")
         if not _exact.ENABLED:
-            return self._quotient_by_box_fraction(k)
+            return self._quotient_by_box_fraction(power)
         chain = _exact.box_chain(self)
-        if k < len(chain):
-            _, den = _exact.int_form(self)
-            return Laurent([Fraction(v, den) for v in chain[k]], self.offset)
-        return self._quotient_by_box_fraction(k)
+        if power < len(chain):
+            _, den = self.integer_form
+            return Laurent([Fraction(v, den) for v in chain[power]], self.offset)
+        return self._quotient_by_box_fraction(power)
 
     def _quotient_by_box_fraction(self, k: int) -> Laurent:
         if k < 0:
@@ -307,10 +304,7 @@ class Mask:
 
     def scheme_norm(self) -> Fraction:
         """``||S_a||_inf = max_r sum_alpha |a_(m alpha + r)|`` (Alshammari Sect. 2), exact."""
-        sums = [Fraction(0)] * self.arity
-        for power, c in self.symbol.items():
-            sums[power % self.arity] += abs(c)
-        return max(sums)
+        return max(self.symbol.residue_sums(self.arity, absolute=True))
 
     def moment_centre(self) -> Fraction:
         """``a'(1) / (m (m-1))``: centre of mass of the basic limit function (exact).

@@ -13,7 +13,8 @@ Polynomials are coefficient lists, low to high, as in :mod:`numpy.polynomial`.
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import TYPE_CHECKING, Iterable
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING
 
 from . import _exact
 from .errors import SubdivError
@@ -28,8 +29,8 @@ __all__ = ["generation_degree", "limit_of_polynomial", "reproduces", "reproducti
            "approximation_order", "poly_eval"]
 
 
-def poly_eval(coeffs: Iterable[RationalLike], x: Fraction | int) -> Fraction:
-    """Horner evaluation of ``sum_k coeffs[k] x^k``.
+def poly_eval(coeffs: Iterable[RationalLike], point: Fraction | int) -> Fraction:
+    """Horner evaluation of ``sum_k coeffs[k] point^k``.
 
     Examples
     --------
@@ -38,7 +39,7 @@ def poly_eval(coeffs: Iterable[RationalLike], x: Fraction | int) -> Fraction:
     """
     total = Fraction(0)
     for c in reversed(list(coeffs)):
-        total = total * x + Fraction(c)
+        total = total * point + Fraction(c)
     return total
 
 
@@ -68,8 +69,9 @@ def _interpolate(xs: list[Fraction], ys: list[Fraction]) -> list[Fraction]:
     return poly
 
 
-def limit_of_polynomial(mask: Mask, q: Iterable[RationalLike]) -> list[Fraction]:
-    """Exact coefficients (low to high) of the limit ``f`` of the samples ``lam_j = q(j)``.
+def limit_of_polynomial(mask: Mask, polynomial: Iterable[RationalLike]) -> list[Fraction]:
+    """Exact coefficients (low to high) of the limit ``f`` of the samples ``lam_j = q(j)``,
+    ``q`` the ``polynomial`` (coefficients low to high).
 
     ``f`` is found from its values at the integers and checked at the level-1 points; a
     :class:`SubdivError` says so if ``f`` is not a polynomial of degree ``deg q`` there.
@@ -80,7 +82,7 @@ def limit_of_polynomial(mask: Mask, q: Iterable[RationalLike]) -> list[Fraction]
     >>> [str(c) for c in limit_of_polynomial(alshammari_rules("3/4"), [0, 0, 1])]   # x^2 + (7 psi0/24) * 2
     ['7/16', '0', '1']
     """
-    q = [Fraction(c) for c in q]
+    q = [Fraction(c) for c in polynomial]
     deg = len(q) - 1
     mask.require_sum_rules()
     phi = basic_limit_at_integers(mask)
@@ -135,16 +137,19 @@ def _reproduces_fraction(mask: Mask, degree: int) -> bool:
 
 
 def reproduction_degree(mask: Mask) -> int:
-    """Largest ``d`` such that all of ``1, x, ..., x^d`` are reproduced (``-1`` if none)."""
-    d = -1
-    while d + 1 <= generation_degree(mask) and reproduces(mask, d + 1):
-        d += 1
-    return d
+    """Largest ``d`` such that all of ``1, x, ..., x^d`` are reproduced (``-1`` if none, e.g.
+    when the sum rules fail)."""
+    return _reproduction_degree(mask, reproduces)
 
 
 def _reproduction_degree_fraction(mask: Mask) -> int:
+    return _reproduction_degree(mask, _reproduces_fraction)
+
+
+def _reproduction_degree(mask: Mask, test: Callable[[Mask, int], bool]) -> int:
+    top = generation_degree(mask)
     d = -1
-    while d + 1 <= generation_degree(mask) and _reproduces_fraction(mask, d + 1):
+    while d + 1 <= top and test(mask, d + 1):
         d += 1
     return d
 

@@ -11,9 +11,10 @@
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
 
 from . import _exact
+from ._exact import sign_pattern
 from .limit import differences
 from .mask import Mask
 from .refine import Sequence, refine
@@ -21,18 +22,8 @@ from .refine import Sequence, refine
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
 
-__all__ = ["sign_pattern", "difference_mask_nonnegative", "shape_preservation_order", "differences_keep_sign"]
-
-
-def sign_pattern(values: Iterable[Any]) -> str:
-    """Signs as a string.
-
-    Examples
-    --------
-    >>> sign_pattern([1, 0, -Fraction(1, 2)])
-    '+0-'
-    """
-    return _exact.sign_pattern(values)
+__all__ = ["sign_pattern", "difference_mask_nonnegative", "shape_preservation_order", "differences_keep_sign",
+           "keeps_sign"]
 
 
 def difference_mask_nonnegative(mask: Mask, order: int) -> bool:
@@ -91,28 +82,37 @@ def differences_keep_sign(mask: Mask, data: Sequence | DataLike, order: int, ste
     >>> differences_keep_sign(bspline(3), lam, 2, 3)["kept"], differences_keep_sign(a_tilde(), lam, 2, 3)["kept"]
     (True, False)
     """
-    seq = data if isinstance(data, Sequence) else Sequence.from_values([Fraction(v) for v in data], start)
-    if _exact.ENABLED and seq.values.ndim == 1 and seq.values.dtype == object and all(isinstance(v, Fraction) for v in seq.values):
-        fast = _exact.refine_keep_sign(mask, list(seq.values), seq.start, order, steps)
-        if fast is not None:
-            return fast
-    return _differences_keep_sign_fraction(mask, seq, order, steps)
+    seq = _exact_data(data, start)
+    fast = _integer_keep_sign(mask, seq, order, steps, decision_only=False)
+    return fast if fast is not None else _differences_keep_sign_fraction(mask, seq, order, steps)
 
 
 def keeps_sign(mask: Mask, data: Sequence | DataLike, order: int, steps: int, *, start: int = 0) -> bool:
     """``differences_keep_sign(...)["kept"]`` without the sign patterns (stops at the first
     violation; the same answer)."""
-    seq = data if isinstance(data, Sequence) else Sequence.from_values([Fraction(v) for v in data], start)
+    seq = _exact_data(data, start)
+    fast = _integer_keep_sign(mask, seq, order, steps, decision_only=True)
+    kept: bool = (fast if fast is not None else differences_keep_sign(mask, seq, order, steps))["kept"]
+    return kept
+
+
+def _exact_data(data: Sequence | DataLike, start: int) -> Sequence:
+    return data if isinstance(data, Sequence) else Sequence.from_values([Fraction(v) for v in data], start)
+
+
+def _integer_keep_sign(mask: Mask, seq: Sequence, order: int, steps: int, *,
+                       decision_only: bool) -> dict[str, Any] | None:
+    """The integer kernel :func:`subdiv._exact.refine_keep_sign` where it applies (1-D Fraction
+    data, kernels enabled), else ``None``."""
     if _exact.ENABLED and seq.values.ndim == 1 and seq.values.dtype == object and all(
             isinstance(v, Fraction) for v in seq.values):
-        fast = _exact.refine_keep_sign(mask, list(seq.values), seq.start, order, steps, decision_only=True)
-        if fast is not None:
-            return fast["kept"]
-    return differences_keep_sign(mask, seq, order, steps)["kept"]
+        return _exact.refine_keep_sign(mask, list(seq.values), seq.start, order, steps, decision_only)
+    return None
 
 
-def _differences_keep_sign_fraction(mask: Mask, data, order: int, steps: int, *, start: int = 0) -> dict:
-    seq = data if isinstance(data, Sequence) else Sequence.from_values([Fraction(v) for v in data], start)
+def _differences_keep_sign_fraction(mask: Mask, data: Sequence | DataLike, order: int, steps: int, *,
+                                    start: int = 0) -> dict[str, Any]:
+    seq = _exact_data(data, start)
     d0 = differences(seq, order).values
     sign = _exact.constant_sign(d0)
     patterns = [sign_pattern(d0)]

@@ -98,8 +98,10 @@ def power_norm(mask: Mask, steps: int = 1) -> Fraction:
     return Fraction(value, den**steps)
 
 
-def difference_scheme_for_smoothness(mask: Mask, k: int) -> Mask:
-    """``c = (1/m) d^(k+1) = m^k a / (1+z+...+z^(m-1))^(k+1)``: contractive iff the limit is ``C^k``."""
+def difference_scheme_for_smoothness(mask: Mask, smoothness: int) -> Mask:
+    """``c = (1/m) d^(k+1) = m^k a / (1+z+...+z^(m-1))^(k+1)`` for ``k = smoothness``: contractive
+    iff the limit is ``C^k``."""
+    k = smoothness
     return Mask(mask.quotient_by_box(k + 1) * Fraction(mask.arity) ** k, mask.arity)
 
 
@@ -128,12 +130,9 @@ def _first_contractive_level_fraction(c: Mask, max_L: int) -> tuple[int, Fractio
     """:func:`subdiv._exact.first_contractive_level` from the definition: the residue sums of
     ``|coefficients|`` of the iterated symbol, in Fractions (reference for the tests)."""
     for level, symbol in _iterated_symbols(c, max_L):
-        period = c.arity**level
-        sums = [Fraction(0)] * period
-        for power, value in symbol.items():
-            sums[power % period] += abs(value)
-        if max(sums) < 1:
-            return level, max(sums)
+        norm = max(symbol.residue_sums(c.arity**level, absolute=True))
+        if norm < 1:
+            return level, norm
     return None
 
 
@@ -180,7 +179,7 @@ def _certify_smoothness_fraction(mask: Mask, max_L: int = 8) -> SmoothnessCertif
     return SmoothnessCertificate(-1, None, None)
 
 
-def _affine_parts(family: Callable[[Fraction], Mask], k: int):
+def _affine_parts(family: Callable[[Fraction], Mask], k: int) -> tuple[int, list[Fraction], list[Fraction], int]:
     c0 = difference_scheme_for_smoothness(family(Fraction(0)), k)
     c1 = difference_scheme_for_smoothness(family(Fraction(1)), k)
     c2 = difference_scheme_for_smoothness(family(Fraction(2)), k)
@@ -193,9 +192,10 @@ def _affine_parts(family: Callable[[Fraction], Mask], k: int):
     return low, u, v, c0.arity
 
 
-def contractivity_interval_l1(family: Callable[[Fraction], Mask], k: int
+def contractivity_interval_l1(family: Callable[[Fraction], Mask], smoothness: int
                               ) -> tuple[Fraction | None, Fraction | None] | None:
-    """Exact open interval of ``t`` where ``||(1/m) S_(d^(k+1))(t)||_inf < 1`` (``L = 1``).
+    """Exact open interval of ``t`` where ``||(1/m) S_(d^(k+1))(t)||_inf < 1`` (``L = 1``), i.e.
+    where ``C^k`` (``k = smoothness``) is certified with ``L = 1``.
 
     ``family(t)`` must be affine in ``t`` (checked) and divisible by ``(1+z+...)^(k+1)`` for
     every ``t``.  Returns ``(lo, hi)`` with ``None`` for an infinite end, or ``None`` if empty.
@@ -206,7 +206,7 @@ def contractivity_interval_l1(family: Callable[[Fraction], Mask], k: int
     >>> contractivity_interval_l1(alshammari_rules, 3)      # Alshammari Theorem 4: 4/7 < psi0 < 1
     (Fraction(4, 7), Fraction(1, 1))
     """
-    low, u, v, m = _affine_parts(family, k)
+    low, u, v, m = _affine_parts(family, smoothness)
     classes = [[j for j in range(len(u)) if (low + j) % m == r] for r in range(m)]
     breaks = sorted({-u[j] / v[j] for j in range(len(u)) if v[j] != 0})
     edges = [None] + breaks + [None]
@@ -244,17 +244,18 @@ def contractivity_interval_l1(family: Callable[[Fraction], Mask], k: int
     return lo, hi
 
 
-def _certifies(family, t: Fraction, k: int, max_L: int) -> bool:
+def _certifies(family: Callable[[Fraction], Mask], t: Fraction, k: int, max_L: int) -> bool:
     mask = family(t)
     if mask.factor_power() < k + 1 or not mask.satisfies_sum_rules():
         return False
     return _first_contractive_level(difference_scheme_for_smoothness(mask, k), max_L) is not None
 
 
-def certified_interval(family: Callable[[Fraction], Mask], k: int, lo: RationalLike, hi: RationalLike, *,
+def certified_interval(family: Callable[[Fraction], Mask], smoothness: int, lo: RationalLike, hi: RationalLike, *,
                        max_L: int = 4, grid: int = 24, tol: RationalLike = Fraction(1, 1000)
                        ) -> tuple[Fraction, Fraction, Fraction | None, Fraction | None] | None:
-    """Numerical interval of parameters in ``[lo, hi]`` where ``C^k`` is certified with ``L <= max_L``.
+    """Numerical interval of parameters in ``[lo, hi]`` where ``C^k`` (``k = smoothness``) is
+    certified with ``L <= max_L``.
 
     Scans ``grid + 1`` equispaced rational points, then bisects each end of the certified run
     down to ``tol``.  Each tested point is certified exactly; only the ends are approximate.
@@ -268,6 +269,7 @@ def certified_interval(family: Callable[[Fraction], Mask], k: int, lo: RationalL
     >>> float(r[0]) > 4/7 > float(r[2]), float(r[1]) < 1 <= float(r[3])
     (True, True)
     """
+    k = smoothness
     lo, hi, tol = Fraction(lo), Fraction(hi), Fraction(tol)
     pts = [lo + (hi - lo) * i / grid for i in range(grid + 1)]
     flags = [_certifies(family, t, k, max_L) for t in pts]
@@ -296,11 +298,11 @@ def certified_interval(family: Callable[[Fraction], Mask], k: int, lo: RationalL
     return inner_lo, inner_hi, outer_lo, outer_hi
 
 
-def subdivision_matrices(c: Mask) -> list[np.ndarray]:
+def subdivision_matrices(mask: Mask) -> list[npt.NDArray[np.float64]]:
     """``T_eps = (c_(m i + eps - j))_(i,j=0..W-1)``, ``eps = 0..m-1`` (support shifted to ``[0, N]``,
     ``W = max(1, ceil(N/(m-1)))``): level-``k+1`` values on a window from level-``k`` values."""
-    m = c.arity
-    coeffs = [float(x) for x in c.coefficients]
+    m = mask.arity
+    coeffs = [float(x) for x in mask.coefficients]
     n = len(coeffs) - 1
     width = max(1, -(-n // (m - 1)))
     mats = []
@@ -315,7 +317,7 @@ def subdivision_matrices(c: Mask) -> list[np.ndarray]:
     return mats
 
 
-def spectral_lower_bound(c: Mask, max_length: int = 4) -> float:
+def spectral_lower_bound(mask: Mask, max_length: int = 4) -> float:
     """``max_(p <= max_length) max rho(T_(e_1) ... T_(e_p))^(1/p)`` -- a lower bound for the joint
     spectral radius of :func:`subdivision_matrices` (numerical).
 
@@ -324,7 +326,7 @@ def spectral_lower_bound(c: Mask, max_length: int = 4) -> float:
     >>> round(spectral_lower_bound(Mask.from_coefficients("1/3 1/3 1/3"), 2), 12)
     0.333333333333
     """
-    mats = subdivision_matrices(c)
+    mats = subdivision_matrices(mask)
     best = 0.0
     for p in range(1, max_length + 1):
         for word in itertools.product(range(len(mats)), repeat=p):
