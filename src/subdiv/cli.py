@@ -30,7 +30,7 @@ from typing import Any, Callable, Sequence
 
 from . import __version__
 from .errors import SubdivError
-from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes
+from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes, require_int
 from .mask import Mask, parse_mask
 
 __all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress"]
@@ -191,15 +191,12 @@ def _check_output(output: str) -> Path:
 
 
 def _check_int(name: str, value: int, lo: int, hi: int) -> None:
-    if value < lo:
-        raise SubdivError(f"{name} {value}: must be >= {lo}")
-    check_size(name, value, hi)
+    require_int(value, name, minimum=lo, limit=hi, sep=" ")
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
     from . import plotting
     from .rational import format_rational
-    from .refine import set_memory_budget
     from .smoothness import certify_smoothness
 
     path = _check_output(args.output)
@@ -227,7 +224,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if need > args.max_bytes:
         raise SubdivError(f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
                           f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level")
-    set_memory_budget(max(1000, args.max_bytes // BYTES_PER_VALUE))
+    max_points = max(1000, args.max_bytes // BYTES_PER_VALUE)
     if not mask.satisfies_sum_rules():
         sums = ", ".join(format_rational(v) for v in mask.residue_sums())
         raise SubdivError(f"mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
@@ -243,15 +240,18 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
     try:
         if points is None:
-            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative)
+            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative,
+                                               max_points=max_points)
         else:
             with Progress(enabled=not args.quiet) as progress:
                 if args.iterates is not None:
                     progress(f"{args.iterates} refinement steps")
-                    plotting.plot_refinement(mask, points, args.iterates, tmp, closed=args.closed)
+                    plotting.plot_refinement(mask, points, args.iterates, tmp, closed=args.closed,
+                                             max_points=max_points)
                 else:
                     progress(f"limit curve at level {args.level}")
-                    plotting.plot_limit_curve(mask, points, tmp, closed=args.closed, level=args.level)
+                    plotting.plot_limit_curve(mask, points, tmp, closed=args.closed, level=args.level,
+                                              max_points=max_points)
         os.replace(tmp, path)
     finally:
         if tmp.exists():

@@ -35,7 +35,7 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import RationalLike
 
-from .errors import ResourceError, SubdivError
+from .errors import SubdivError
 from .laurent import Laurent, box
 from .limits import MAX_FAMILY_INT, MIN_FAMILY_INT, require_int
 from .mask import Mask
@@ -333,14 +333,10 @@ class Family:
         values: dict[str, int | Fraction] = {}
         for key, value in params.items():
             if key in self.integer_params:
-                if not isinstance(value, int) or isinstance(value, bool):
-                    raise SubdivError(f"family {self.name!r}: {key}={value!r} is invalid: it must be an integer")
-                lo, hi = MIN_FAMILY_INT.get(key, 0), MAX_FAMILY_INT.get(key, 40)
-                if value < lo and key != "N":
-                    raise SubdivError(f"family {self.name!r}: {key}={value} is invalid: it must be >= {lo}")
-                if value > hi:
-                    raise ResourceError(f"family {self.name!r}: {key}={value:,} is over the limit of {hi}")
-                values[key] = value
+                # N's lower end depends on the family (b_N: N >= 0, a_{gamma,N}: N >= 1): its builder checks it
+                values[key] = require_int(value, f"family {self.name!r}: {key}",
+                                          minimum=None if key == "N" else MIN_FAMILY_INT.get(key, 0),
+                                          limit=MAX_FAMILY_INT.get(key, 40))
             else:
                 values[key] = parse_rational(value, what=f"{self.name} parameter {key}")
         return self.build(**values)

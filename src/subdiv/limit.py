@@ -160,8 +160,9 @@ def limit_values(mask: Mask, data: Sequence | DataLike, level: int = 0, *, start
     return iterate.with_values(out.values, out.start)
 
 
-def basic_limit_function(mask: Mask, level: int = 4) -> Sequence:
-    """``phi_a`` at every point ``i / m^level`` of its support (exact Fractions).
+def basic_limit_function(mask: Mask, level: int = 4, *, max_points: int | None = None) -> Sequence:
+    """``phi_a`` at every point ``i / m^level`` of its support (exact Fractions); ``max_points``
+    as for :func:`~subdiv.refine.refine`.
 
     Examples
     --------
@@ -170,7 +171,7 @@ def basic_limit_function(mask: Mask, level: int = 4) -> Sequence:
     >>> [str(v) for v in phi.values], phi.start
     (['1/3', '2/3', '1', '2/3', '1/3'], 1)
     """
-    return limit_values(mask, Sequence.from_values([1]), level, boundary="full")
+    return limit_values(mask, Sequence.from_values([1]), level, boundary="full", max_points=max_points)
 
 
 def differences(seq: Sequence, order: int = 1) -> Sequence:

@@ -102,7 +102,7 @@ def _mask_label(mask: "Mask") -> str:
 
 
 def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | None = None, *, level: int = 5,
-                              derivative: int = 0) -> Figure | Path:
+                              derivative: int = 0, max_points: int | None = None) -> Figure | Path:
     """Plot ``phi_a`` (``derivative=0``) or ``phi_a^(l)`` at the level-``level`` points.
 
     Parameters
@@ -114,6 +114,8 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
         Evaluate exactly at the points ``i / m^level``.
     derivative : int
         Order ``l`` of the derivative (the limit must be certified ``C^l``).
+    max_points : int, optional
+        Refuse refinements with more values (:func:`subdiv.refine.refine`).
 
     Examples
     --------
@@ -127,9 +129,10 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
     from .refine import Sequence
 
     if derivative:
-        seq = limit_derivative(mask, Sequence.from_values([1]), derivative, level, boundary="full")
+        seq = limit_derivative(mask, Sequence.from_values([1]), derivative, level, boundary="full",
+                               max_points=max_points)
     else:
-        seq = basic_limit_function(mask, level)
+        seq = basic_limit_function(mask, level, max_points=max_points)
     xs = [float(x) for x in seq.points(level, mask.arity)]
     ys = [float(v) for v in seq.values]
     fig, axes = new_figure()
@@ -154,16 +157,21 @@ def _polygon_array(points: Any) -> Any:
     return np.asarray(arr)
 
 
+def _plane_xy(values: Any, closed: bool) -> tuple[list[float], list[float]]:
+    """x and y of ``(n, 2)`` points as floats, the first point repeated at the end if ``closed``."""
+    xs = [float(v) for v in values[:, 0]]
+    ys = [float(v) for v in values[:, 1]]
+    return (xs + xs[:1], ys + ys[:1]) if closed else (xs, ys)
+
+
 def _draw_polygon(ax: Any, arr: Any, closed: bool) -> None:
-    xs = [float(v) for v in arr[:, 0]]
-    ys = [float(v) for v in arr[:, 1]]
-    if closed:
-        xs, ys = xs + xs[:1], ys + ys[:1]
+    xs, ys = _plane_xy(arr, closed)
     ax.plot(xs, ys, label="control polygon", **POLYGON_STYLE)
 
 
 def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] | None = None, *,
-                     closed: bool = False, level: int = 5, show_polygon: bool = True) -> Figure | Path:
+                     closed: bool = False, level: int = 5, show_polygon: bool = True,
+                     max_points: int | None = None) -> Figure | Path:
     """Plot the limit curve of a plane control polygon (points of the limit, exactly computed).
 
     Parameters
@@ -180,6 +188,8 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
         Limit points at parameters ``i / m^level``.
     show_polygon : bool
         Draw the control polygon.
+    max_points : int, optional
+        Refuse refinements with more values (:func:`subdiv.refine.refine`).
 
     Examples
     --------
@@ -194,11 +204,8 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
     from .limit import limit_values
 
     arr = _polygon_array(points)
-    curve = limit_values(mask, arr, level, boundary="periodic" if closed else "determined")
-    xs = [float(v) for v in curve.values[:, 0]]
-    ys = [float(v) for v in curve.values[:, 1]]
-    if closed:
-        xs, ys = xs + xs[:1], ys + ys[:1]
+    curve = limit_values(mask, arr, level, boundary="periodic" if closed else "determined", max_points=max_points)
+    xs, ys = _plane_xy(curve.values, closed)
     fig, axes = new_figure(width=4.8, height=4.8)
     ax = axes[0][0]
     ax.plot(xs, ys, color=CURVE_COLOR, label="limit curve")
@@ -211,7 +218,7 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
 
 
 def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.PathLike[str] | None = None, *,
-                    closed: bool = False) -> Figure | Path:
+                    closed: bool = False, max_points: int | None = None) -> Figure | Path:
     """Plot the iterates ``lam^0, ..., lam^steps`` of ``S_a`` (as in Pitolli Fig. 1).
 
     1-D data are drawn against their parameters ``alpha / m^k - tau`` (``tau`` the centre of
@@ -241,12 +248,10 @@ def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.Pa
     current = seq
     for k in range(steps + 1):
         if k:
-            current = refine(mask, current, 1, boundary="periodic" if closed else "determined")
+            current = refine(mask, current, 1, boundary="periodic" if closed else "determined",
+                             max_points=max_points)
         if plane:
-            xs = [float(v) for v in current.values[:, 0]]
-            ys = [float(v) for v in current.values[:, 1]]
-            if closed:
-                xs, ys = xs + xs[:1], ys + ys[:1]
+            xs, ys = _plane_xy(current.values, closed)
         else:
             shift = tau * sum(Fraction(1, mask.arity**j) for j in range(1, k + 1))
             xs = [float(p - shift) for p in current.points(k, mask.arity)]
