@@ -201,17 +201,20 @@ PROPERTY_COLUMNS = ["mask", "source", "arity", "support", "sum rules", "symmetri
 
 
 def properties_rows(names, masks, sources, max_L):
-    """One row of :data:`PROPERTY_COLUMNS` per mask."""
+    """One row of :data:`PROPERTY_COLUMNS` per mask (from :func:`subdiv.analysis.mask_properties`,
+    spectral products of length <= 4)."""
+    from ..analysis import mask_properties
+
     rows = []
     for name in names:
         mask = masks[name]
-        cert = certify_smoothness(mask, max_L)
-        upper = smoothness_upper_bound(mask) if mask.satisfies_sum_rules() else {"upper_k": -1, "reason": "sum rules fail"}
+        props = mask_properties(mask, max_L=max_L, spectral_length=4)
+        cert, bound = props.certificate, props.upper_bound
         rows.append([name, sources.get(name, ""), mask.arity, f"[{mask.support[0]}, {mask.support[1]}]",
-                     mask.satisfies_sum_rules(), mask.is_symmetric(), mask.is_bell_shaped(), mask.is_interpolatory(),
-                     mask.factor_power(), cert.certified_k, cert.L if cert.L is not None else "", upper["reason"],
-                     upper["upper_k"], shape_preservation_order(mask), generation_degree(mask),
-                     reproduction_degree(mask) if mask.satisfies_sum_rules() else -1])
+                     props.sum_rules, props.symmetric, props.bell_shaped, props.interpolatory,
+                     props.factor_power, cert.certified_k, cert.L if cert.L is not None else "",
+                     bound["reason"] if bound is not None else "sum rules fail",
+                     props.upper_k, props.shape_order, props.generation_degree, props.reproduction_degree])
     return rows
 
 

@@ -143,29 +143,22 @@ def n_chunks(points, chunk_size: int) -> int:
 
 
 def analyse_point(family: str, params: dict, compute: list, test_data: dict, max_L: int) -> dict:
-    """The requested quantities at one parameter point (exact)."""
-    from ..polynomials import reproduction_degree
-    from ..shape import keeps_sign, shape_preservation_order
-    from ..smoothness import certify_smoothness, upper_k
+    """The requested quantities at one parameter point (exact; from
+    :func:`subdiv.analysis.mask_properties`, spectral products of length <= 3)."""
+    from ..analysis import mask_properties
+    from ..shape import keeps_sign
 
     mask = FAMILIES[family](**params)
+    props = mask_properties(mask, max_L=max_L, spectral_length=3)
     row = {}
-    sum_rules = mask.satisfies_sum_rules()
-    if "sum_rules" in compute:
-        row["sum_rules"] = sum_rules
-    if "bell_shaped" in compute:
-        row["bell_shaped"] = mask.is_bell_shaped()
-    if "factor_power" in compute:
-        row["factor_power"] = mask.factor_power()
+    for key, attribute in (("sum_rules", "sum_rules"), ("bell_shaped", "bell_shaped"),
+                           ("factor_power", "factor_power"), ("upper_bound", "upper_k"),
+                           ("shape_order", "shape_order"), ("reproduction_degree", "reproduction_degree")):
+        if key in compute:
+            row["upper_k" if key == "upper_bound" else key] = getattr(props, attribute)
     if "smoothness" in compute:
-        cert = certify_smoothness(mask, max_L)
+        cert = props.certificate
         row["certified_k"], row["L"] = cert.certified_k, cert.L if cert.L is not None else ""
-    if "upper_bound" in compute:
-        row["upper_k"] = upper_k(mask, 3) if sum_rules else -1
-    if "shape_order" in compute:
-        row["shape_order"] = shape_preservation_order(mask)
-    if "reproduction_degree" in compute:
-        row["reproduction_degree"] = reproduction_degree(mask) if sum_rules else -1
     for data_name in compute_keeps(compute):
         data = test_data[data_name]
         values = _test_values(data_name, tuple(data["values"]))
