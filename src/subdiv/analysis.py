@@ -14,7 +14,7 @@
 from __future__ import annotations
 
 from functools import cached_property
-from typing import Any, Callable
+from typing import Any, Callable, Generic, TypeVar
 
 from .errors import SubdivError
 from .limit import basic_limit_at_integers, support_of_basic_limit_function
@@ -27,12 +27,41 @@ from .smoothness import SmoothnessCertificate, UpperBound, certify_smoothness, s
 __all__ = ["MaskProperties", "mask_properties", "analyse", "format_report"]
 
 
+T = TypeVar("T")
+
+
+class _OfMask(Generic[T]):
+    """A :class:`MaskProperties` attribute computed by ``compute(mask)`` on first read, then kept."""
+
+    def __init__(self, compute: Callable[[Mask], T]) -> None:
+        self.compute = compute
+        self.__doc__ = f":func:`{compute.__module__}.{compute.__qualname__}` of the mask."
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    def __get__(self, props: MaskProperties, owner: type | None = None) -> T:
+        value = self.compute(props.mask)
+        props.__dict__[self.name] = value  # later reads find the instance attribute first
+        return value
+
+
 class MaskProperties:
     """The properties of one mask; each is computed when first read, then kept.
 
     Create with :func:`mask_properties`.  The settings of the two numerical tests are explicit:
     ``max_L`` (largest power ``L`` of the sufficient contractivity test) and
     ``spectral_length`` (longest product of the necessary spectral test).
+
+    Attributes
+    ----------
+    sum_rules, symmetric, positive, bell_shaped, interpolatory : bool
+        The exact predicates of :class:`~subdiv.mask.Mask` (sum rules (2.8), bell shape (2.15), ...).
+    factor_power, shape_order, generation_degree, reproduction_degree : int
+        Exact invariants (``generation_degree`` and ``reproduction_degree`` are ``-1`` when the
+        sum rules fail).
+    certificate, upper_bound, upper_k
+        Smoothness from both sides, see below.
 
     Examples
     --------
@@ -42,41 +71,21 @@ class MaskProperties:
     (4, 2, 2, 1)
     """
 
+    sum_rules = _OfMask(Mask.satisfies_sum_rules)
+    symmetric = _OfMask(Mask.is_symmetric)
+    positive = _OfMask(Mask.is_positive)
+    bell_shaped = _OfMask(Mask.is_bell_shaped)
+    interpolatory = _OfMask(Mask.is_interpolatory)
+    factor_power = _OfMask(Mask.factor_power)
+    shape_order = _OfMask(shape_preservation_order)
+    generation_degree = _OfMask(generation_degree)
+    reproduction_degree = _OfMask(reproduction_degree)
+
     def __init__(self, mask: Mask, *, max_L: int, spectral_length: int) -> None:
         self.mask, self.max_L, self.spectral_length = mask, max_L, spectral_length
 
     def __repr__(self) -> str:
         return f"MaskProperties({self.mask!r}, max_L={self.max_L}, spectral_length={self.spectral_length})"
-
-    @cached_property
-    def sum_rules(self) -> bool:
-        """The basic sum rules (2.8) hold."""
-        return self.mask.satisfies_sum_rules()
-
-    @cached_property
-    def symmetric(self) -> bool:
-        """:meth:`Mask.is_symmetric`."""
-        return self.mask.is_symmetric()
-
-    @cached_property
-    def positive(self) -> bool:
-        """:meth:`Mask.is_positive`."""
-        return self.mask.is_positive()
-
-    @cached_property
-    def bell_shaped(self) -> bool:
-        """:meth:`Mask.is_bell_shaped` (Pitolli (2.15))."""
-        return self.mask.is_bell_shaped()
-
-    @cached_property
-    def interpolatory(self) -> bool:
-        """:meth:`Mask.is_interpolatory`."""
-        return self.mask.is_interpolatory()
-
-    @cached_property
-    def factor_power(self) -> int:
-        """:meth:`Mask.factor_power` (exact, cached on the mask as well)."""
-        return self.mask.factor_power()
 
     @cached_property
     def certificate(self) -> SmoothnessCertificate:
@@ -97,21 +106,6 @@ class MaskProperties:
             bound = self.upper_bound
             return -1 if bound is None else bound["upper_k"]
         return upper_k(self.mask, self.spectral_length)
-
-    @cached_property
-    def shape_order(self) -> int:
-        """:func:`~subdiv.shape.shape_preservation_order`."""
-        return shape_preservation_order(self.mask)
-
-    @cached_property
-    def generation_degree(self) -> int:
-        """:func:`~subdiv.polynomials.generation_degree` (``-1`` when the sum rules fail)."""
-        return generation_degree(self.mask)
-
-    @cached_property
-    def reproduction_degree(self) -> int:
-        """:func:`~subdiv.polynomials.reproduction_degree` (``-1`` when the sum rules fail)."""
-        return reproduction_degree(self.mask)
 
 
 def mask_properties(mask: Mask, *, max_L: int = 8, spectral_length: int = 4) -> MaskProperties:
@@ -143,10 +137,8 @@ def analyse(mask: Mask, *, max_L: int = 8, spectral_length: int = 4,
     Parameters
     ----------
     mask : Mask
-    max_L : int
-        Largest power ``L`` tried by :func:`~subdiv.smoothness.certify_smoothness`.
-    spectral_length : int
-        Longest product in the spectral test of the upper bound.
+    max_L, spectral_length : int
+        The settings of the smoothness tests, as for :func:`mask_properties`.
     progress : callable, optional
         Called with the name of each step before it starts (``subdiv analyse`` shows the
         steps that take more than a second on stderr).

@@ -334,15 +334,18 @@ def build_parser() -> argparse.ArgumentParser:
     def quiet_arg(p: argparse.ArgumentParser) -> None:
         p.add_argument("--quiet", "-q", action="store_true", help="no progress messages on stderr")
 
+    def json_quiet_args(p: argparse.ArgumentParser, command: str) -> None:
+        p.add_argument("--json", action="store_true",
+                       help=f"print one JSON object (schema: subdiv/schemas/{command}.schema.json)")
+        quiet_arg(p)
+
     a = sub.add_parser("analyse", aliases=["analyze"], help="report the properties of a mask",
                        formatter_class=_HelpFormatter, epilog=_epilog("analyse"),
                        description="Sum rules, symmetry, bell shape, factor power, certified smoothness,\n"
                                    "polynomial reproduction, shape preservation and phi at the integers.")
     mask_args(a)
     a.add_argument("--max-L", dest="max_L", type=int, default=8, help="largest power L in the smoothness test")
-    a.add_argument("--json", action="store_true",
-                   help="print one JSON object (schema: subdiv/schemas/analyse.schema.json)")
-    quiet_arg(a)
+    json_quiet_args(a, "analyse")
     a.set_defaults(func=_cmd_analyse)
 
     p = sub.add_parser("plot", help="plot the basic limit function, or the limit curve of a polygon",
@@ -377,9 +380,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="longest product searched for the spectral lower bound")
     r.add_argument("--max-vertices", dest="max_vertices", type=int, default=200,
                    help="vertex budget of the invariant polytope")
-    r.add_argument("--json", action="store_true",
-                   help="print one JSON object (schema: subdiv/schemas/regularity.schema.json)")
-    quiet_arg(r)
+    json_quiet_args(r, "regularity")
     r.set_defaults(func=_cmd_regularity)
 
     f = sub.add_parser("families", help="list the named mask families", formatter_class=_HelpFormatter,

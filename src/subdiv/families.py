@@ -194,9 +194,15 @@ def a_gamma_n_coefficients(gamma: RationalLike, box_power: int) -> Mask:
 def a_gamma_n_symbol(gamma: RationalLike, box_power: int) -> Mask:
     """``a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2 gamma) z + gamma) / 3^N`` (Pitolli (5.4)),
     ``N = box_power``."""
+    return _gamma_symbol(gamma, box_power, 3)
+
+
+def _gamma_symbol(gamma: RationalLike, box_power: int, arity: int) -> Mask:
+    """``(1+...+z^(m-1))^N (gamma z^2 + (m - 2 gamma) z + gamma) / m^N``: (5.4) for ``m = 3``,
+    its binary analogue for ``m = 2``."""
     g = _gamma(gamma)
     n = require_int(box_power, "N", minimum=1)
-    return Mask(box(3) ** n * Laurent([g, 3 - 2 * g, g], 0) * Fraction(1, 3**n), 3)
+    return Mask(box(arity) ** n * Laurent([g, arity - 2 * g, g], 0) * Fraction(1, arity**n), arity)
 
 
 def four_point_ternary(mu: RationalLike) -> Mask:
@@ -231,9 +237,7 @@ def binary_analogue_a_gamma(gamma: RationalLike, box_power: int = 3) -> Mask:
     >>> binary_analogue_a_gamma("1/2") == bspline(4, arity=2)
     True
     """
-    g = _gamma(gamma)
-    n = require_int(box_power, "N", minimum=1)
-    return Mask(box(2) ** n * Laurent([g, 2 - 2 * g, g], 0) * Fraction(1, 2**n), 2)
+    return _gamma_symbol(gamma, box_power, 2)
 
 
 # -- Alshammari et al. (2025) --------------------------------------------------------

@@ -189,7 +189,7 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
     show_polygon : bool
         Draw the control polygon.
     max_points : int, optional
-        Refuse refinements with more values (:func:`subdiv.refine.refine`).
+        As for :func:`plot_basic_limit_function`.
 
     Examples
     --------
