@@ -31,7 +31,7 @@ if TYPE_CHECKING:  # pragma: no cover
 try:  # python-flint: fast exact polynomials and matrices (a dependency; pure-Python fallback)
     import flint as _flint
 except ImportError:  # pragma: no cover - depends on the environment
-    _flint = None
+    _flint = None  # type: ignore[assignment]  # no python-flint: every caller takes its pure-Python path
 
 __all__ = ["int_form", "box_chain", "conv", "first_contractive_level", "spectral_lower_bound_coeffs", "ENABLED",
            "fraction_arithmetic", "constant_sign", "sign_pattern", "backward_differences", "nonzero_span",
@@ -80,7 +80,8 @@ def sign_pattern(values: Iterable[Any]) -> str:
     '+0-'
     """
     if isinstance(values, np.ndarray) and values.dtype.kind in "iu":
-        return _SIGN_CHARS[np.sign(values) + 1].tobytes().decode("ascii")
+        chars: bytes = _SIGN_CHARS[np.sign(values) + 1].tobytes()
+        return chars.decode("ascii")
     return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
 
 
@@ -252,7 +253,7 @@ def power_residue_sums(ints: list[int], low: int, arity: int, steps: int) -> Ite
             if poly is not None:
                 poly = poly * _flint.fmpz_poly(_upsample(ints, spacing))
                 expected = len(prev) + (len(ints) - 1) * spacing
-                prev = poly.coeffs()  # fmpz entries: abs and sums stay in flint
+                prev = list(poly.coeffs())  # fmpz entries: abs and sums stay in flint
                 if len(prev) < expected:
                     prev += [0] * (expected - len(prev))
             else:

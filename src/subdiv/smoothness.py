@@ -209,17 +209,10 @@ def contractivity_interval_l1(family: Callable[[Fraction], Mask], smoothness: in
     low, u, v, m = _affine_parts(family, smoothness)
     classes = [[j for j in range(len(u)) if (low + j) % m == r] for r in range(m)]
     breaks = sorted({-u[j] / v[j] for j in range(len(u)) if v[j] != 0})
-    edges = [None] + breaks + [None]
-    pieces = []
+    edges: list[Fraction | None] = [None, *breaks, None]
+    pieces: list[tuple[Fraction | None, Fraction | None]] = []
     for a, b in zip(edges[:-1], edges[1:]):
-        if a is None and b is None:
-            mid = Fraction(0)
-        elif a is None:
-            mid = b - 1
-        elif b is None:
-            mid = a + 1
-        else:
-            mid = (a + b) / 2
+        mid = _point_inside(a, b)
         lo, hi = a, b
         ok = True
         for cls in classes:
@@ -239,9 +232,17 @@ def contractivity_interval_l1(family: Callable[[Fraction], Mask], smoothness: in
             pieces.append((lo, hi))
     if not pieces:
         return None
-    lo = None if any(p[0] is None for p in pieces) else min(p[0] for p in pieces)
-    hi = None if any(p[1] is None for p in pieces) else max(p[1] for p in pieces)
-    return lo, hi
+    finite_lo = [p[0] for p in pieces if p[0] is not None]
+    finite_hi = [p[1] for p in pieces if p[1] is not None]
+    return (min(finite_lo) if len(finite_lo) == len(pieces) else None,
+            max(finite_hi) if len(finite_hi) == len(pieces) else None)
+
+
+def _point_inside(lo: Fraction | None, hi: Fraction | None) -> Fraction:
+    """A rational point of the open interval ``(lo, hi)`` (``None``: infinite end)."""
+    if lo is None:
+        return Fraction(0) if hi is None else hi - 1
+    return lo + 1 if hi is None else (lo + hi) / 2
 
 
 def _certifies(family: Callable[[Fraction], Mask], t: Fraction, k: int, max_L: int) -> bool:
