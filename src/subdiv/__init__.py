@@ -32,7 +32,8 @@ smoothness and regularity
     :func:`regularity_bounds` (Hölder exponent from the joint spectral radius, proven bounds).
 approximation
     :func:`max_limit_error` (proven maximum error on an interval), :func:`reproduction_degree`,
-    :func:`approximation_order`, :func:`analyse` (the full property report).
+    :func:`approximation_order`, :func:`mask_properties` (every property, computed once),
+    :func:`analyse` (the full property report).
 plotting
     :func:`plot_basic_limit_function`, :func:`plot_limit_curve`, :func:`save_figure`, ...
     (matplotlib is imported only when one of them is first used).
@@ -49,20 +50,27 @@ that needs them.
 
 Modules
 -------
-rational      exact rationals from and to text
-laurent       exact Laurent polynomials (symbols)
-mask          :class:`Mask`: sum rules, symmetry, bell shape, factor power, difference masks
-families      named masks of both papers (b_N, a(gamma,zeta,eta), a_{gamma,N}, (5.5), R_A, ...)
-refine        refinement of sequences and polygons (float64, Fraction, mpmath)
-limit         exact values of limit functions and their derivatives
-smoothness    C^k certification, parameter intervals, spectral lower bounds
-regularity    Hölder exponents from the joint spectral radius (invariant polytopes)
-supremum      proven maximum of the approximation error on an interval
-polynomials   polynomial generation/reproduction, approximation order
-shape         sign preservation of differences (monotonicity, convexity, ...)
-analysis      the full property report used by ``subdiv analyse``
-plotting      deterministic matplotlib figures
-cli           the ``subdiv`` command
+rational           exact rationals from and to text; :func:`over_common_denominator`
+laurent            exact Laurent polynomials (symbols) and the box factor ``1+z+...+z^(m-1)``
+mask               :class:`Mask`: sum rules, symmetry, bell shape, factor power, difference masks
+families           named masks of both papers (b_N, a(gamma,zeta,eta), a_{gamma,N}, (5.5), R_A, ...)
+refine             refinement of sequences and polygons (float64, Fraction, mpmath)
+limit              exact values of limit functions and their derivatives; backward differences
+smoothness         C^k certification, parameter intervals, spectral lower bounds
+regularity         Hölder exponents from the joint spectral radius (invariant polytopes)
+supremum           proven maximum of the approximation error on an interval
+polynomials        polynomial generation/reproduction, approximation order
+shape              sign preservation of differences (monotonicity, convexity, ...)
+analysis           :func:`mask_properties` (computed once for CLI, tables, sweeps) and :func:`analyse`
+plotting           deterministic matplotlib figures
+cli                the ``subdiv`` command
+errors             the exception types (:class:`SubdivError` and its subclasses)
+limits             input and memory budgets, :func:`~subdiv.limits.require_int`
+_typing            type aliases of the public signatures
+_exact             integer kernels over a common denominator (python-flint), small sequence helpers
+_kernels           compiled (numba) single-pass refinement of float64 data
+_kernels_unrolled  generated interior rows of the compiled kernel, unrolled per (arity, taps)
+repro              the reproduction workflow layer (figures, tables, sweeps, report); not imported here
 """
 
 from __future__ import annotations
@@ -105,6 +113,8 @@ _LAZY = {
     "approximation_order": "polynomials",
     "shape_preservation_order": "shape",
     "analyse": "analysis",
+    "mask_properties": "analysis",
+    "MaskProperties": "analysis",
     "format_report": "analysis",
     # families
     "bspline": "families",
