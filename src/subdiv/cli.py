@@ -196,7 +196,6 @@ def _check_int(name: str, value: int, lo: int, hi: int) -> None:
 
 def _cmd_plot(args: argparse.Namespace) -> int:
     from . import plotting
-    from .rational import format_rational
     from .smoothness import certify_smoothness
 
     path = _check_output(args.output)
@@ -225,10 +224,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
         raise SubdivError(f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
                           f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level")
     max_points = max(1000, args.max_bytes // BYTES_PER_VALUE)
-    if not mask.satisfies_sum_rules():
-        sums = ", ".join(format_rational(v) for v in mask.residue_sums())
-        raise SubdivError(f"mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
-                          f"the scheme cannot converge, so there is no limit function to plot")
+    mask.require_sum_rules("the scheme cannot converge and there is no limit function to plot")
     cert = certify_smoothness(mask, max_L=8)
     if cert.certified_k < args.derivative:
         what = "convergent (C^0)" if args.derivative == 0 else f"C^{args.derivative}"

@@ -176,13 +176,23 @@ class Mask:
     def _satisfies_sum_rules_fraction(self) -> bool:
         return all(s == 1 for s in self.residue_sums())
 
-    def require_sum_rules(self) -> None:
-        """Raise :class:`SumRuleError` unless the sum rules (2.8) hold."""
+    def require_sum_rules(self, consequence: str = "the scheme cannot converge") -> None:
+        """Raise :class:`SumRuleError` unless the sum rules (2.8) hold.
+
+        The one-line message names the residue sums and ends with ``consequence``.
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1 1").require_sum_rules("there is no limit to plot")
+        Traceback (most recent call last):
+        ...
+        subdiv.errors.SumRuleError: mask breaks the basic sum rules (2.8): residue sums are [1, 1, 0], all must be 1, so there is no limit to plot
+        """
         if not self.satisfies_sum_rules():
             sums = ", ".join(format_rational(s) for s in self.residue_sums())
             raise SumRuleError(
                 f"mask breaks the basic sum rules (2.8): residue sums are [{sums}], "
-                f"all must be 1, so the scheme cannot converge"
+                f"all must be 1, so {consequence}"
             )
 
     def is_symmetric(self) -> bool:

@@ -96,6 +96,13 @@ def _finish(fig: Figure, output: str | os.PathLike[str] | None) -> Figure | Path
     return fig if output is None else save_figure(fig, output)
 
 
+def _finish_with_legend(fig: Figure, ax: Any, title: str, output: str | os.PathLike[str] | None) -> Figure | Path:
+    """Small title and legend of a curve/iterates plot, then save (or return) the figure."""
+    ax.set_title(title, fontsize=8)
+    ax.legend(loc="best", fontsize=7, frameon=False)
+    return _finish(fig, output)
+
+
 def _mask_label(mask: "Mask") -> str:
     text = str(mask.symbol)
     return text if len(text) <= 60 else text[:57] + "..."
@@ -212,9 +219,7 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
     if show_polygon:
         _draw_polygon(ax, arr, closed)
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_title(f"limit curve of {_mask_label(mask)}", fontsize=8)
-    ax.legend(loc="best", fontsize=7, frameon=False)
-    return _finish(fig, output)
+    return _finish_with_legend(fig, ax, f"limit curve of {_mask_label(mask)}", output)
 
 
 def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.PathLike[str] | None = None, *,
@@ -263,9 +268,7 @@ def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.Pa
                     label=f"k = {k}")
     if plane:
         ax.set_aspect("equal", adjustable="datalim")
-    ax.set_title(f"refinement of {_mask_label(mask)}", fontsize=8)
-    ax.legend(loc="best", fontsize=7, frameon=False)
-    return _finish(fig, output)
+    return _finish_with_legend(fig, ax, f"refinement of {_mask_label(mask)}", output)
 
 
 def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
