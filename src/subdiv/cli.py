@@ -30,7 +30,7 @@ from typing import Any, Callable, Sequence
 
 from . import __version__
 from .errors import SubdivError
-from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes
+from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes, require_int
 from .mask import Mask, parse_mask
 
 __all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress"]
@@ -191,15 +191,11 @@ def _check_output(output: str) -> Path:
 
 
 def _check_int(name: str, value: int, lo: int, hi: int) -> None:
-    if value < lo:
-        raise SubdivError(f"{name} {value}: must be >= {lo}")
-    check_size(name, value, hi)
+    require_int(value, name, minimum=lo, limit=hi, sep=" ")
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
     from . import plotting
-    from .rational import format_rational
-    from .refine import set_memory_budget
     from .smoothness import certify_smoothness
 
     path = _check_output(args.output)
@@ -227,11 +223,8 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if need > args.max_bytes:
         raise SubdivError(f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
                           f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level")
-    set_memory_budget(max(1000, args.max_bytes // BYTES_PER_VALUE))
-    if not mask.satisfies_sum_rules():
-        sums = ", ".join(format_rational(v) for v in mask.residue_sums())
-        raise SubdivError(f"mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
-                          f"the scheme cannot converge, so there is no limit function to plot")
+    max_points = max(1000, args.max_bytes // BYTES_PER_VALUE)
+    mask.require_sum_rules("the scheme cannot converge and there is no limit function to plot")
     cert = certify_smoothness(mask, max_L=8)
     if cert.certified_k < args.derivative:
         what = "convergent (C^0)" if args.derivative == 0 else f"C^{args.derivative}"
@@ -243,15 +236,18 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
     try:
         if points is None:
-            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative)
+            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative,
+                                               max_points=max_points)
         else:
             with Progress(enabled=not args.quiet) as progress:
                 if args.iterates is not None:
                     progress(f"{args.iterates} refinement steps")
-                    plotting.plot_refinement(mask, points, args.iterates, tmp, closed=args.closed)
+                    plotting.plot_refinement(mask, points, args.iterates, tmp, closed=args.closed,
+                                             max_points=max_points)
                 else:
                     progress(f"limit curve at level {args.level}")
-                    plotting.plot_limit_curve(mask, points, tmp, closed=args.closed, level=args.level)
+                    plotting.plot_limit_curve(mask, points, tmp, closed=args.closed, level=args.level,
+                                              max_points=max_points)
         os.replace(tmp, path)
     finally:
         if tmp.exists():
@@ -334,15 +330,18 @@ def build_parser() -> argparse.ArgumentParser:
     def quiet_arg(p: argparse.ArgumentParser) -> None:
         p.add_argument("--quiet", "-q", action="store_true", help="no progress messages on stderr")
 
+    def json_quiet_args(p: argparse.ArgumentParser, command: str) -> None:
+        p.add_argument("--json", action="store_true",
+                       help=f"print one JSON object (schema: subdiv/schemas/{command}.schema.json)")
+        quiet_arg(p)
+
     a = sub.add_parser("analyse", aliases=["analyze"], help="report the properties of a mask",
                        formatter_class=_HelpFormatter, epilog=_epilog("analyse"),
                        description="Sum rules, symmetry, bell shape, factor power, certified smoothness,\n"
                                    "polynomial reproduction, shape preservation and phi at the integers.")
     mask_args(a)
     a.add_argument("--max-L", dest="max_L", type=int, default=8, help="largest power L in the smoothness test")
-    a.add_argument("--json", action="store_true",
-                   help="print one JSON object (schema: subdiv/schemas/analyse.schema.json)")
-    quiet_arg(a)
+    json_quiet_args(a, "analyse")
     a.set_defaults(func=_cmd_analyse)
 
     p = sub.add_parser("plot", help="plot the basic limit function, or the limit curve of a polygon",
@@ -377,9 +376,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="longest product searched for the spectral lower bound")
     r.add_argument("--max-vertices", dest="max_vertices", type=int, default=200,
                    help="vertex budget of the invariant polytope")
-    r.add_argument("--json", action="store_true",
-                   help="print one JSON object (schema: subdiv/schemas/regularity.schema.json)")
-    quiet_arg(r)
+    json_quiet_args(r, "regularity")
     r.set_defaults(func=_cmd_regularity)
 
     f = sub.add_parser("families", help="list the named mask families", formatter_class=_HelpFormatter,

@@ -11,24 +11,21 @@ polynomials compare equal whatever their construction.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
-from math import gcd
-from typing import Iterable
 from typing import Any
 
+from . import _exact
+from ._exact import nonzero_span
 from .errors import NotDivisibleError
+from .rational import format_rational, over_common_denominator
 
 __all__ = ["Laurent", "box"]
 
 
 def _strip(coeffs: list[Fraction], low: int) -> tuple[tuple[Fraction, ...], int]:
-    start = 0
-    while start < len(coeffs) and coeffs[start] == 0:
-        start += 1
-    end = len(coeffs)
-    while end > start and coeffs[end - 1] == 0:
-        end -= 1
+    start, end = nonzero_span(coeffs)
     if start == end:
         return (), 0
     return tuple(coeffs[start:end]), low + start
@@ -103,8 +100,6 @@ class Laurent:
         >>> Laurent([Fraction(1, 2), 1]).coefficient_strings()
         ['1/2', '1']
         """
-        from .rational import format_rational
-
         return [format_rational(c) for c in self.coeffs]
 
     def __len__(self) -> int:
@@ -128,7 +123,7 @@ class Laurent:
         """
         if self.is_zero:
             return "0"
-        numerators, den = _common_denominator(self.coeffs)
+        numerators, den = over_common_denominator(self.coeffs)
         terms: list[str] = []
         for k, n in enumerate(numerators):
             if n == 0:
@@ -153,12 +148,25 @@ class Laurent:
         """Pairs ``(power, coefficient)`` for the whole support, low to high."""
         return [(self.low + k, c) for k, c in enumerate(self.coeffs)]
 
-    def __call__(self, z: Any) -> Any:
-        """Evaluate the symbol at ``z`` (exact for rational ``z``)."""
+    def __call__(self, point: Any) -> Any:
+        """Evaluate the symbol at ``point`` (exact for a rational point)."""
         total: Any = 0
         for power, c in self.items():
-            total += c * (Fraction(z) ** power if isinstance(z, (int, Fraction)) else z**power)
+            total += c * (Fraction(point) ** power if isinstance(point, (int, Fraction)) else point**power)
         return total
+
+    def residue_sums(self, period: int, *, absolute: bool = False) -> list[Fraction]:
+        """``[sum_(k = r mod period) c_k for r in 0..period-1]`` (of ``|c_k|`` with ``absolute``).
+
+        Examples
+        --------
+        >>> Laurent([1, -2, 3], low=-1).residue_sums(2), Laurent([1, -2, 3], low=-1).residue_sums(2, absolute=True)
+        ([Fraction(-2, 1), Fraction(4, 1)], [Fraction(2, 1), Fraction(4, 1)])
+        """
+        sums = [Fraction(0)] * period
+        for power, c in self.items():
+            sums[power % period] += abs(c) if absolute else c
+        return sums
 
     def derivative_at_one(self) -> Fraction:
         """``p'(1) = sum_k k c_k``, exactly."""
@@ -180,18 +188,16 @@ class Laurent:
     def __sub__(self, other: "Laurent") -> "Laurent":
         return self + (-other)
 
-    def __mul__(self, other) -> "Laurent":
+    def __mul__(self, other: "Laurent | Fraction | int | str") -> "Laurent":
         if not isinstance(other, Laurent):
             return Laurent([c * Fraction(other) for c in self.coeffs], self.low)
         if self.is_zero or other.is_zero:
             return Laurent()
         # integer numerators over one common denominator per factor, one integer convolution
-        from . import _exact
-
         if not _exact.ENABLED:
             return self._mul_fraction(other)
-        na, da = _common_denominator(self.coeffs)
-        nb, db = _common_denominator(other.coeffs)
+        na, da = over_common_denominator(self.coeffs)
+        nb, db = over_common_denominator(other.coeffs)
         den = da * db
         return Laurent._from_stripped([Fraction(v, den) for v in _exact.conv(na, nb)], self.low + other.low)
 
@@ -204,7 +210,7 @@ class Laurent:
         return Laurent(out, self.low + other.low)
 
     @classmethod
-    def _from_stripped(cls, coeffs: list, low: int) -> "Laurent":
+    def _from_stripped(cls, coeffs: list[Fraction], low: int) -> "Laurent":
         """From Fractions whose first and last entries are nonzero (no conversion, no strip)."""
         obj = object.__new__(cls)
         object.__setattr__(obj, "coeffs", tuple(coeffs))
@@ -213,28 +219,28 @@ class Laurent:
 
     __rmul__ = __mul__
 
-    def __pow__(self, k: int) -> "Laurent":
+    def __pow__(self, exponent: int) -> "Laurent":
         result = Laurent([1])
-        for _ in range(int(k)):
+        for _ in range(int(exponent)):
             result = result * self
         return result
 
-    def shift(self, k: int) -> "Laurent":
-        """Multiply by ``z**k``."""
-        return Laurent(self.coeffs, self.low + k)
+    def shift(self, power: int) -> "Laurent":
+        """Multiply by ``z**power``."""
+        return Laurent(self.coeffs, self.low + power)
 
-    def dilate(self, m: int) -> "Laurent":
-        """The polynomial ``p(z**m)``.
+    def dilate(self, factor: int) -> "Laurent":
+        """The polynomial ``p(z**factor)``.
 
         Examples
         --------
         >>> Laurent([1, 1]).dilate(3).coeffs
         (Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(1, 1))
         """
-        out = [Fraction(0)] * ((len(self.coeffs) - 1) * m + 1) if self.coeffs else []
+        out = [Fraction(0)] * ((len(self.coeffs) - 1) * factor + 1) if self.coeffs else []
         for k, c in enumerate(self.coeffs):
-            out[k * m] = c
-        return Laurent(out, self.low * m)
+            out[k * factor] = c
+        return Laurent(out, self.low * factor)
 
     def divmod_exact(self, divisor: "Laurent") -> tuple["Laurent", "Laurent"]:
         """Polynomial long division ``self = q * divisor + r`` with ``0 <= deg r < deg divisor``.
@@ -281,14 +287,7 @@ class Laurent:
         return self.coeffs == self.coeffs[::-1]
 
 
-def _common_denominator(coeffs: tuple[Fraction, ...] | list[Fraction]) -> tuple[list[int], int]:
-    den = 1
-    for c in coeffs:
-        den = den * c.denominator // gcd(den, c.denominator)
-    return [c.numerator * (den // c.denominator) for c in coeffs], den
-
-
-def box(m: int) -> Laurent:
+def box(arity: int) -> Laurent:
     """The factor ``1 + z + ... + z^(m-1)`` (``1+z+z^2`` for ternary schemes).
 
     Examples
@@ -296,4 +295,4 @@ def box(m: int) -> Laurent:
     >>> box(3).coeffs
     (Fraction(1, 1), Fraction(1, 1), Fraction(1, 1))
     """
-    return Laurent([1] * m, 0)
+    return Laurent([1] * arity, 0)

@@ -18,9 +18,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._exact import backward_differences, nonzero_span
 from .errors import SubdivError, SumRuleError
 from .mask import Mask
-from .refine import Sequence, convolve, refine
+from .refine import Sequence, as_mpf, convolve, is_high_precision, refine
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
@@ -116,20 +117,13 @@ def basic_limit_at_integers(mask: Mask) -> Sequence:
     except SubdivError as err:
         raise SubdivError(f"basic limit function at the integers is not unique: {err}") from None
     # strip exact zeros at both ends (endpoints of the support of a continuous phi)
-    k0, k1 = 0, len(values)
-    while k0 < k1 and values[k0] == 0:
-        k0 += 1
-    while k1 > k0 and values[k1 - 1] == 0:
-        k1 -= 1
+    k0, k1 = nonzero_span(values)
     return Sequence(np.array(values[k0:k1], dtype=object), first + k0, m, 0)
 
 
 def _phi_like(phi: Sequence, data: Sequence) -> Sequence:
     if data.values.dtype == object:
-        sample = next(iter(data.values.flat))
-        if type(sample).__name__ == "mpf":
-            from .refine import as_mpf
-
+        if is_high_precision(next(iter(data.values.flat))):
             return Sequence(as_mpf(phi.values), phi.start)
         return phi
     return Sequence(np.array([float(v) for v in phi.values]), phi.start)
@@ -166,8 +160,9 @@ def limit_values(mask: Mask, data: Sequence | DataLike, level: int = 0, *, start
     return iterate.with_values(out.values, out.start)
 
 
-def basic_limit_function(mask: Mask, level: int = 4) -> Sequence:
-    """``phi_a`` at every point ``i / m^level`` of its support (exact Fractions).
+def basic_limit_function(mask: Mask, level: int = 4, *, max_points: int | None = None) -> Sequence:
+    """``phi_a`` at every point ``i / m^level`` of its support (exact Fractions); ``max_points``
+    as for :func:`~subdiv.refine.refine`.
 
     Examples
     --------
@@ -176,7 +171,7 @@ def basic_limit_function(mask: Mask, level: int = 4) -> Sequence:
     >>> [str(v) for v in phi.values], phi.start
     (['1/3', '2/3', '1', '2/3', '1/3'], 1)
     """
-    return limit_values(mask, Sequence.from_values([1]), level, boundary="full")
+    return limit_values(mask, Sequence.from_values([1]), level, boundary="full", max_points=max_points)
 
 
 def differences(seq: Sequence, order: int = 1) -> Sequence:
@@ -188,12 +183,7 @@ def differences(seq: Sequence, order: int = 1) -> Sequence:
     >>> [int(v) for v in d.values], d.start
     ([2, 2], 2)
     """
-    values, start = seq.values, seq.start
-    for _ in range(order):
-        if values.shape[0] < 2:
-            raise SubdivError("too few values to take differences")
-        values, start = values[1:] - values[:-1], start + 1
-    return seq.with_values(values, start)
+    return seq.with_values(backward_differences(seq.values, order), seq.start + order)
 
 
 def limit_derivative(mask: Mask, data: Sequence | DataLike, order: int = 1, level: int = 0, *, start: int = 0,

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import RationalsLike
@@ -20,10 +21,17 @@ if TYPE_CHECKING:  # pragma: no cover
 from . import _exact
 from .errors import MaskSyntaxError, NotDivisibleError, ResourceError, SubdivError, SumRuleError
 from .laurent import Laurent, box
-from .limits import MAX_ARITY, MAX_MASK_DIGITS, MAX_MASK_LENGTH
-from .rational import format_rational, parse_rational_list
+from .limits import MAX_ARITY, MAX_MASK_DIGITS, MAX_MASK_LENGTH, require_int
+from .rational import format_rational, over_common_denominator, parse_rational_list
 
 __all__ = ["Mask", "parse_mask"]
+
+#: largest ``|offset|`` (index of the first entry) of a mask read from text
+MAX_OFFSET = 10**6
+
+
+def _require_arity(arity: object) -> int:
+    return require_int(arity, "arity", minimum=2, limit=MAX_ARITY, sep=" ")
 
 
 @dataclass(frozen=True)
@@ -62,11 +70,8 @@ class Mask:
     symbol: Laurent
     arity: int = 3
 
-    def __post_init__(self):
-        if not isinstance(self.arity, int) or isinstance(self.arity, bool) or self.arity < 2:
-            raise SubdivError(f"arity {self.arity!r} is invalid: it must be an integer >= 2")
-        if self.arity > MAX_ARITY:
-            raise ResourceError(f"arity {self.arity}: over the limit of {MAX_ARITY}")
+    def __post_init__(self) -> None:
+        _require_arity(self.arity)
         if self.symbol.is_zero:
             raise MaskSyntaxError("mask is empty (all coefficients are zero)")
 
@@ -82,12 +87,8 @@ class Mask:
             n = 0
         if n > MAX_MASK_LENGTH:
             raise ResourceError(f"mask of {n:,} coefficients: over the limit of {MAX_MASK_LENGTH} entries")
-        if not isinstance(arity, int) or isinstance(arity, bool) or arity < 2:
-            raise SubdivError(f"arity {arity!r} is invalid: it must be an integer >= 2")
-        if arity > MAX_ARITY:
-            raise ResourceError(f"arity {arity}: over the limit of {MAX_ARITY}")
-        if not isinstance(offset, int) or isinstance(offset, bool) or abs(offset) > 10 ** 6:
-            raise SubdivError(f"offset {offset!r} is invalid: it must be an integer with |offset| <= 1,000,000")
+        _require_arity(arity)
+        require_int(offset, "offset", minimum=-MAX_OFFSET, maximum=MAX_OFFSET, sep=" ")
         values = parse_rational_list(coefficients)
         digits = sum((abs(v.numerator).bit_length() + v.denominator.bit_length()) * 30103 // 100000 + 1 for v in values)
         if digits > MAX_MASK_DIGITS:
@@ -129,13 +130,31 @@ class Mask:
         """Alias of :attr:`coefficients` (the name :class:`~subdiv.laurent.Laurent` uses)."""
         return self.symbol.coeffs
 
-    def shifted(self, k: int) -> "Mask":
-        """The same mask with indices moved by ``k`` (symbol times ``z**k``)."""
-        return Mask(self.symbol.shift(k), self.arity)
+    def shifted(self, shift: int) -> "Mask":
+        """The same mask with indices moved by ``shift`` (symbol times ``z**shift``)."""
+        return Mask(self.symbol.shift(shift), self.arity)
 
     def centered(self) -> "Mask":
         """Shift so the support is as symmetric about 0 as possible (offset ``-(len-1)//2``)."""
         return self.shifted(-(len(self) - 1) // 2 - self.offset)
+
+    # -- exact invariants (computed once: a Mask is immutable) ------------------------
+    @cached_property
+    def integer_form(self) -> tuple[list[int], int]:
+        """``(A, D)``: the entries as integers ``A`` over their least common denominator ``D``
+        (``a_alpha = A[alpha - offset] / D``), computed once per mask; do not modify ``A``.
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1/6 2/3 1/6").integer_form
+        ([1, 4, 1], 6)
+        """
+        return over_common_denominator(self.coefficients)
+
+    @cached_property
+    def _exact_cache(self) -> dict[str, Any]:
+        """Invariants of :mod:`subdiv._exact` (box chain, sum rules, phi), computed once per mask."""
+        return {}
 
     # -- sum rules and symmetry ------------------------------------------------------
     def residue_sums(self) -> list[Fraction]:
@@ -146,10 +165,7 @@ class Mask:
         >>> Mask.from_coefficients("1 1 1").residue_sums()
         [Fraction(1, 1), Fraction(1, 1), Fraction(1, 1)]
         """
-        sums = [Fraction(0)] * self.arity
-        for power, c in self.symbol.items():
-            sums[power % self.arity] += c
-        return sums
+        return self.symbol.residue_sums(self.arity)
 
     def satisfies_sum_rules(self) -> bool:
         """Basic sum rules: every residue sum equals 1 (Pitolli (2.8))."""
@@ -160,13 +176,23 @@ class Mask:
     def _satisfies_sum_rules_fraction(self) -> bool:
         return all(s == 1 for s in self.residue_sums())
 
-    def require_sum_rules(self) -> None:
-        """Raise :class:`SumRuleError` unless the sum rules (2.8) hold."""
+    def require_sum_rules(self, consequence: str = "the scheme cannot converge") -> None:
+        """Raise :class:`SumRuleError` unless the sum rules (2.8) hold.
+
+        The one-line message names the residue sums and ends with ``consequence``.
+
+        Examples
+        --------
+        >>> Mask.from_coefficients("1 1").require_sum_rules("there is no limit to plot")
+        Traceback (most recent call last):
+        ...
+        subdiv.errors.SumRuleError: mask breaks the basic sum rules (2.8): residue sums are [1, 1, 0], all must be 1, so there is no limit to plot
+        """
         if not self.satisfies_sum_rules():
             sums = ", ".join(format_rational(s) for s in self.residue_sums())
             raise SumRuleError(
                 f"mask breaks the basic sum rules (2.8): residue sums are [{sums}], "
-                f"all must be 1, so the scheme cannot converge"
+                f"all must be 1, so {consequence}"
             )
 
     def is_symmetric(self) -> bool:
@@ -247,17 +273,17 @@ class Mask:
             k += 1
         return k
 
-    def quotient_by_box(self, k: int) -> Laurent:
-        """``a(z) / (1+z+...+z^(m-1))^k`` exactly; :class:`NotDivisibleError` if impossible."""
-        if k < 0:
-            raise SubdivError(f"power {k} must be >= 0")
+    def quotient_by_box(self, power: int) -> Laurent:
+        """``a(z) / (1+z+...+z^(m-1))^power`` exactly; :class:`NotDivisibleError` if impossible."""
+        if power < 0:
+            raise SubdivError(f"power {power} must be >= 0")
         if not _exact.ENABLED:
-            return self._quotient_by_box_fraction(k)
+            return self._quotient_by_box_fraction(power)
         chain = _exact.box_chain(self)
-        if k < len(chain):
-            _, den = _exact.int_form(self)
-            return Laurent([Fraction(v, den) for v in chain[k]], self.offset)
-        return self._quotient_by_box_fraction(k)
+        if power < len(chain):
+            _, den = self.integer_form
+            return Laurent([Fraction(v, den) for v in chain[power]], self.offset)
+        return self._quotient_by_box_fraction(power)
 
     def _quotient_by_box_fraction(self, k: int) -> Laurent:
         if k < 0:
@@ -288,10 +314,7 @@ class Mask:
 
     def scheme_norm(self) -> Fraction:
         """``||S_a||_inf = max_r sum_alpha |a_(m alpha + r)|`` (Alshammari Sect. 2), exact."""
-        sums = [Fraction(0)] * self.arity
-        for power, c in self.symbol.items():
-            sums[power % self.arity] += abs(c)
-        return max(sums)
+        return max(self.symbol.residue_sums(self.arity, absolute=True))
 
     def moment_centre(self) -> Fraction:
         """``a'(1) / (m (m-1))``: centre of mass of the basic limit function (exact).
