@@ -20,10 +20,9 @@ Tables (CSV + MD + TEX):
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import json
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import mpmath
 
@@ -52,7 +51,7 @@ def fig1(job: Job) -> None:
     ax = axes[0][0]
     summary = {"curves": {}}
     for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
-        phi = basic_limit_function(job.masks[name], job.spec["level"])
+        phi = basic_limit_function(job.masks[name], job.spec["level"], max_points=job.max_points)
         xs = [float(x) for x in phi.points(job.spec["level"])]
         ys = [float(v) for v in phi.values]
         ax.plot(xs, ys, color=color, label=f"psi0 = {label}")
@@ -66,10 +65,10 @@ def fig1(job: Job) -> None:
     job.write_figure(fig, summary)
 
 
-def _curves_panel(ax, polygon, closed, curves, masks, level):
+def _curves_panel(ax, polygon, closed, curves, job):
     plot_polygon(ax, polygon, closed)
     for color, (label, name) in zip(COLORS, curves.items()):
-        pts = limit_curve(masks[name], polygon, level, closed)
+        pts = limit_curve(job.masks[name], polygon, job.spec["level"], closed, max_points=job.max_points)
         ax.plot(pts[:, 0], pts[:, 1], color=color, label=label)
     ax.set_aspect("equal", adjustable="datalim")
     ax.legend(fontsize=6)
@@ -80,7 +79,7 @@ def fig2(job: Job) -> None:
     polygon, closed = polygon_spec(job.spec)
     fig, axes = new_figure(2, 1, width=9, height=4)
     for ax, panel in zip(axes[0], job.spec["panels"]):
-        _curves_panel(ax, polygon, closed, panel["curves"], job.masks, job.spec["level"])
+        _curves_panel(ax, polygon, closed, panel["curves"], job)
         ax.set_title(panel["title"])
     job.write_figure(fig, {"level": job.spec["level"], "polygon_is_a_choice": True})
 
@@ -96,7 +95,7 @@ def fig3(job: Job) -> None:
             label="data")
     summary = {"data": [format_rational(y) for y in ys], "curves": {}}
     for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
-        f = limit_values(job.masks[name], Sequence.from_values(ys), job.spec["level"])
+        f = limit_values(job.masks[name], Sequence.from_values(ys), job.spec["level"], max_points=job.max_points)
         px = [float(p * h) for p in f.points(job.spec["level"])]
         py = [float(v) for v in f.values]
         ax.plot(px, py, color=color, label=label)
@@ -115,11 +114,11 @@ def fig4(job: Job) -> None:
     flat = [ax for row in axes for ax in row]
     items = list(job.spec["curves"].items())
     for ax, (color, (label, name)) in zip(flat, zip(COLORS, items)):
-        _curves_panel(ax, polygon, closed, {label: name}, job.masks, job.spec["level"])
+        _curves_panel(ax, polygon, closed, {label: name}, job)
         ax.set_title(label)
-    _curves_panel(flat[4], polygon, closed, dict(items), job.masks, job.spec["level"])
+    _curves_panel(flat[4], polygon, closed, dict(items), job)
     flat[4].set_title("(e) comparison")
-    _curves_panel(flat[5], polygon, closed, dict(items), job.masks, job.spec["level"])
+    _curves_panel(flat[5], polygon, closed, dict(items), job)
     apply_zoom(flat[5], job.spec["zoom"])
     flat[5].set_title("(f) zoom")
     job.write_figure(fig, {"polygon_is_a_choice": True, "labels": [k for k, _ in items]})
@@ -137,8 +136,8 @@ def fig_shape(job: Job) -> None:
     summary = {"verdicts": {}, "derivative": order, "note": "limit values on the determined part of the data only"}
     for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
         seq = Sequence.from_values(ys, 0)
-        f = limit_values(job.masks[name], seq, job.spec["level"])
-        d = limit_derivative(job.masks[name], seq, order, job.spec["level"])
+        f = limit_values(job.masks[name], seq, job.spec["level"], max_points=job.max_points)
+        d = limit_derivative(job.masks[name], seq, order, job.spec["level"], max_points=job.max_points)
         scale = h**order
         fx = [float(xs[0] + p * h) for p in f.points(job.spec["level"])]
         dx = [float(xs[0] + p * h) for p in d.points(job.spec["level"])]

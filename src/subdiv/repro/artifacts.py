@@ -58,6 +58,9 @@ class Job:
         Other input files (the Table 2 readings).
     max_L : int
         Largest power of the smoothness test (``config.yaml: max_L``).
+    max_points : int or None
+        Refinements producing more values are refused (``config.yaml: memory.max_points``);
+        pass it to every ``refine``/``limit_values`` call (``None``: the library default).
     """
 
     spec: Mapping[str, Any]
@@ -67,6 +70,7 @@ class Job:
     published: Any = None
     inputs: tuple[str, ...] = ()
     max_L: int = 8
+    max_points: int | None = None
 
     @property
     def figures(self) -> list[str]:
@@ -228,7 +232,8 @@ def masks_used(spec: object, known: set[str], published: object = None) -> list[
 
 
 def run_artifact(paper: str, name: str, spec: Mapping[str, Any], mask_files: list[str], outputs: Mapping[str, str],
-                 published: object = None, max_L: int = 8, inputs: tuple[str, ...] = ()) -> None:
+                 published: object = None, max_L: int = 8, inputs: tuple[str, ...] = (),
+                 max_points: int | None = None) -> None:
     """Build one artifact of :data:`REGISTRY`.
 
     Parameters
@@ -247,6 +252,8 @@ def run_artifact(paper: str, name: str, spec: Mapping[str, Any], mask_files: lis
         Largest power of the smoothness test.
     inputs : tuple of str, optional
         Other input files (Table 2: the readings).
+    max_points : int, optional
+        Budget of every refinement (``config.yaml: memory.max_points``).
 
     Raises
     ------
@@ -271,5 +278,5 @@ def run_artifact(paper: str, name: str, spec: Mapping[str, Any], mask_files: lis
             except SumRuleError as err:
                 raise SumRuleError(f"mask {mask_name!r} (config/masks.yaml): {err}") from None
     job = Job(spec=spec, outputs=dict(outputs), masks=masks, sources=sources, published=published,
-              inputs=tuple(inputs), max_L=max_L)
+              inputs=tuple(inputs), max_L=max_L, max_points=max_points)
     artifact.function()(job)

@@ -115,7 +115,8 @@ def polygon_spec(spec: dict) -> tuple[np.ndarray, bool]:
     return polygon_of(spec["polygon"], "polygon"), bool(spec.get("closed", False))
 
 
-def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False) -> np.ndarray:
+def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False, *,
+                max_points: int | None = None) -> np.ndarray:
     """Exact limit points of an open or closed control polygon, returned as floats.
 
     Parameters
@@ -129,6 +130,9 @@ def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False) -> 
     closed : bool, optional
         Periodic boundary (and the first point repeated at the end) if True; else only the
         points the open polygon determines.
+    max_points : int, optional
+        Refuse (:class:`~subdiv.errors.ResourceError`) a refinement producing more values
+        (``config.yaml: memory.max_points``; default :data:`subdiv.refine.DEFAULT_MAX_POINTS`).
 
     Returns
     -------
@@ -136,7 +140,7 @@ def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False) -> 
         ``(k, 2)`` float64 array of curve points.
     """
     seq = Sequence(polygon, 0)
-    out = limit_values(mask, seq, level, boundary="periodic" if closed else "determined")
+    out = limit_values(mask, seq, level, boundary="periodic" if closed else "determined", max_points=max_points)
     pts = np.array([[float(v) for v in row] for row in out.values])
     if closed:
         pts = np.vstack([pts, pts[:1]])

@@ -19,9 +19,8 @@ Tables (CSV + MD + TEX):
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -29,9 +28,7 @@ from ..families import bspline, bspline_explicit_as_printed
 from ..plotting import new_figure
 from ..rational import format_rational
 from ..refine import Sequence, refine
-from ..shape import differences_keep_sign, shape_preservation_order
-from ..smoothness import certify_smoothness, smoothness_upper_bound
-from ..polynomials import generation_degree, reproduction_degree
+from ..shape import differences_keep_sign
 from .common import (GAMMA_STYLES, apply_zoom, distance_to_polygon, fractions_of, limit_curve, plot_polygon,
                      polygon_of, polygon_spec)
 from .io import write_table
@@ -51,7 +48,7 @@ def fig1(job: Job) -> None:
     summary = {"data": [format_rational(v) for v in data], "steps": steps, "schemes": {}}
     for ax, name in zip(axes[0], job.spec["masks"]):
         mask = job.masks[name]
-        seq = refine(mask, Sequence.from_values(data), steps)
+        seq = refine(mask, Sequence.from_values(data), steps, max_points=job.max_points)
         tau = mask.moment_centre()  # lam^k_alpha sits at alpha/3^k - tau (centre of phi)
         xs = [float(p - tau) for p in seq.points(steps)]
         ys = [float(v) for v in seq.values]
@@ -89,7 +86,7 @@ def fig_gamma_curves(job: Job) -> None:
         plot_polygon(ax, polygon, closed)
         out = {}
         for curve in panel["curves"]:
-            pts = limit_curve(job.masks[curve["mask"]], polygon, level, closed)
+            pts = limit_curve(job.masks[curve["mask"]], polygon, level, closed, max_points=job.max_points)
             style = GAMMA_STYLES.get(curve.get("gamma", ""), {"color": "black", "linewidth": 0.6})
             ax.plot(pts[:, 0], pts[:, 1], label=curve["label"], **style)
             dmax, dmean = distance_to_polygon(pts, polygon, closed)
@@ -111,7 +108,7 @@ def fig5(job: Job) -> None:
     for idx, ax in enumerate(axes[0]):
         plot_polygon(ax, polygon, closed)
         for curve in job.spec["curves"]:
-            pts = limit_curve(job.masks[curve["mask"]], polygon, job.spec["level"], closed)
+            pts = limit_curve(job.masks[curve["mask"]], polygon, job.spec["level"], closed, max_points=job.max_points)
             ax.plot(pts[:, 0], pts[:, 1], label=curve["label"], color=curve["color"], linestyle=curve["linestyle"])
             if idx == 0:
                 dmax, dmean = distance_to_polygon(pts, polygon, closed)
@@ -132,7 +129,7 @@ def fig6(job: Job) -> None:
     fig, axes = new_figure(2, 1, width=9, height=4)
     summary = {"points": {}, "polygon_is_a_choice": True}
     for ax, name in zip(axes[0], job.spec["masks"]):
-        seq = refine(job.masks[name], Sequence(polygon, 0), steps)
+        seq = refine(job.masks[name], Sequence(polygon, 0), steps, max_points=job.max_points)
         pts = np.array([[float(v) for v in row] for row in seq.values])
         plot_polygon(ax, polygon)
         ax.plot(pts[:, 0], pts[:, 1], ".", color="black", markersize=3)
