@@ -123,7 +123,7 @@ def test_mask_properties_is_what_the_three_callers_compute(mask):
 
 
 def test_properties_table_and_sweep_rows_come_from_mask_properties():
-    from subdiv.repro.pitolli import PROPERTY_COLUMNS, properties_rows
+    from subdiv.repro.common import PROPERTY_COLUMNS, properties_rows
     from subdiv.repro.sweeps import analyse_point
 
     masks = {"b3": bspline(3), "broken": MASKS[-1]}

@@ -151,7 +151,7 @@ class Artifact:
         return func
 
 
-_P, _A = "subdiv.repro.pitolli", "subdiv.repro.alshammari"
+_P, _A, _C = "subdiv.repro.pitolli", "subdiv.repro.alshammari", "subdiv.repro.common"
 REGISTRY: dict[tuple[str, str], Artifact] = {(a.paper, a.name): a for a in [
     Artifact("pitolli2014", "fig1", "figure", f"{_P}:fig1"),
     Artifact("pitolli2014", "fig2", "figure", f"{_P}:fig_gamma_curves"),
@@ -163,7 +163,7 @@ REGISTRY: dict[tuple[str, str], Artifact] = {(a.paper, a.name): a for a in [
     Artifact("pitolli2014", "table_fig1_signs", "table", f"{_P}:table_fig1_signs", section="fig1"),
     Artifact("pitolli2014", "table_bspline_formulas", "table", f"{_P}:table_bspline_formulas"),
     Artifact("pitolli2014", "table_a_tilde_4_vs_a_gamma_6", "table", f"{_P}:table_a_tilde_4_vs_a_gamma_6"),
-    Artifact("pitolli2014", "table_properties", "table", f"{_P}:table_properties"),
+    Artifact("pitolli2014", "table_properties", "table", f"{_C}:table_properties"),
     Artifact("alshammari2025", "fig1", "figure", f"{_A}:fig1"),
     Artifact("alshammari2025", "fig2", "figure", f"{_A}:fig2"),
     Artifact("alshammari2025", "fig3", "figure", f"{_A}:fig3"),
@@ -176,7 +176,7 @@ REGISTRY: dict[tuple[str, str], Artifact] = {(a.paper, a.name): a for a in [
              published="alshammari2025_theorem4"),
     Artifact("alshammari2025", "table_examples", "table_with_summary", f"{_A}:table_examples", section=None,
              published="alshammari2025_examples"),
-    Artifact("alshammari2025", "table_properties", "table", f"{_P}:table_properties"),
+    Artifact("alshammari2025", "table_properties", "table", f"{_C}:table_properties"),
 ]}
 
 

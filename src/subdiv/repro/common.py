@@ -9,11 +9,15 @@
 - :func:`apply_zoom` -- the zoom window of a figure config.
 - :func:`save_all` -- save one figure to every requested output (PDF and PNG).
 - :data:`GAMMA_STYLES` -- the line styles of Pitolli's captions.
+- :func:`properties_rows`, :func:`table_properties`, :data:`PROPERTY_COLUMNS` -- the properties
+  table of every mask a paper uses (``table_properties`` of both papers), from
+  :func:`subdiv.analysis.mask_properties`.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,8 +27,11 @@ from ..plotting import save_figure
 from ..rational import parse_rational
 from ..refine import Sequence
 
+if TYPE_CHECKING:
+    from .artifacts import Job
+
 __all__ = ["fractions_of", "polygon_of", "polygon_spec", "limit_curve", "distance_to_polygon", "plot_polygon", "save_all", "apply_zoom",
-           "GAMMA_STYLES"]
+           "GAMMA_STYLES", "PROPERTY_COLUMNS", "properties_rows", "table_properties"]
 
 GAMMA_STYLES = {
     "3/4": {"color": "tab:blue", "linestyle": "--"},
@@ -229,3 +236,34 @@ def save_all(fig, outputs) -> None:
     outputs = list(outputs)
     for i, path in enumerate(outputs):
         save_figure(fig, path, close=i == len(outputs) - 1)
+
+
+PROPERTY_COLUMNS = ["mask", "source", "arity", "support", "sum rules", "symmetric", "bell-shaped", "interpolatory",
+                    "factor power", "certified C^k", "L", "not C^(k+1) proof", "upper k",
+                    "shape-preservation order", "generation degree", "reproduction degree"]
+
+
+def properties_rows(names: list[str], masks: dict, sources: dict, max_L: int) -> list[list]:
+    """One row of :data:`PROPERTY_COLUMNS` per mask (from :func:`subdiv.analysis.mask_properties`,
+    spectral products of length <= 4)."""
+    from ..analysis import mask_properties
+
+    rows = []
+    for name in names:
+        mask = masks[name]
+        props = mask_properties(mask, max_L=max_L, spectral_length=4)
+        cert, bound = props.certificate, props.upper_bound
+        rows.append([name, sources.get(name, ""), mask.arity, f"[{mask.support[0]}, {mask.support[1]}]",
+                     props.sum_rules, props.symmetric, props.bell_shaped, props.interpolatory,
+                     props.factor_power, cert.certified_k, cert.L if cert.L is not None else "",
+                     bound["reason"] if bound is not None else "sum rules fail",
+                     props.upper_k, props.shape_order, props.generation_degree, props.reproduction_degree])
+    return rows
+
+
+def table_properties(job: Job) -> None:
+    """The properties table of every mask a paper uses (both papers: ``table_properties``)."""
+    from .io import write_table
+
+    write_table(job.stem, PROPERTY_COLUMNS, properties_rows(job.spec["masks"], job.masks, job.sources, job.max_L),
+                "Properties of every mask (computed exactly; 'upper k' from necessary conditions)")

@@ -14,7 +14,6 @@ Tables (CSV + MD + TEX):
 - :func:`table_fig1_signs` -- sign pattern of ``Delta^2 lam^k``, ``k = 0..4``.
 - :func:`table_bspline_formulas` -- ``b_N`` by (2.16) and by (2.17) as printed, ``N = 1..8``.
 - :func:`table_a_tilde_4_vs_a_gamma_6` -- (5.2) against ``a_{3/2^7,6}`` in several norms.
-- :func:`table_properties` -- every mask of the paper: sum rules, bell shape, smoothness, ...
 """
 
 from __future__ import annotations
@@ -37,7 +36,7 @@ if TYPE_CHECKING:
     from .artifacts import Job
 
 __all__ = ["fig1", "fig_gamma_curves", "fig5", "fig6", "table1", "table_fig1_signs", "table_bspline_formulas",
-           "table_a_tilde_4_vs_a_gamma_6", "properties_rows", "table_properties", "PROPERTY_COLUMNS"]
+           "table_a_tilde_4_vs_a_gamma_6"]
 
 
 def fig1(job: Job) -> None:
@@ -191,32 +190,3 @@ def table_a_tilde_4_vs_a_gamma_6(job: Job) -> None:
         rows.append([name, "", "", "", f"{value * 100:.3f}%"])
     write_table(job.stem, ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"], rows,
                 "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7")
-
-
-PROPERTY_COLUMNS = ["mask", "source", "arity", "support", "sum rules", "symmetric", "bell-shaped", "interpolatory",
-                    "factor power", "certified C^k", "L", "not C^(k+1) proof", "upper k",
-                    "shape-preservation order", "generation degree", "reproduction degree"]
-
-
-def properties_rows(names, masks, sources, max_L):
-    """One row of :data:`PROPERTY_COLUMNS` per mask (from :func:`subdiv.analysis.mask_properties`,
-    spectral products of length <= 4)."""
-    from ..analysis import mask_properties
-
-    rows = []
-    for name in names:
-        mask = masks[name]
-        props = mask_properties(mask, max_L=max_L, spectral_length=4)
-        cert, bound = props.certificate, props.upper_bound
-        rows.append([name, sources.get(name, ""), mask.arity, f"[{mask.support[0]}, {mask.support[1]}]",
-                     props.sum_rules, props.symmetric, props.bell_shaped, props.interpolatory,
-                     props.factor_power, cert.certified_k, cert.L if cert.L is not None else "",
-                     bound["reason"] if bound is not None else "sum rules fail",
-                     props.upper_k, props.shape_order, props.generation_degree, props.reproduction_degree])
-    return rows
-
-
-def table_properties(job: Job) -> None:
-    """Properties table of every mask of the paper."""
-    write_table(job.stem, PROPERTY_COLUMNS, properties_rows(job.spec["masks"], job.masks, job.sources, job.max_L),
-                "Properties of every mask (computed exactly; 'upper k' from necessary conditions)")
