@@ -483,25 +483,20 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
         paper_sections.append({"paper": paper, "id": anchor("paper", paper), "title": PAPER_NAMES.get(paper, paper),
                                "figures": figs, "tables": tabs})
     sweeps = []
-    sweep_dir = results / "sweeps"
-    if sweep_dir.is_dir():
-        for csv_path in sorted(sweep_dir.glob("*.csv")):
-            name = csv_path.stem
-            aid = _link(artifacts, anchor("sweep", name), f"sweeps/{name}")
-            png = sweep_dir / f"{name}.png"
-            columns, rows = read_csv(csv_path)
-            spec = sweep_specs.get(name, {}) or {}
-            sweeps.append({"id": aid, "key": f"sweeps/{name}", "name": name, "png": _b64(png) if png.is_file() else "",
-                           "png_name": f"sweeps/{name}.png", "caption": _sweep_caption(spec) if spec else "",
-                           "claims": [c.get("label", "") for c in spec.get("claims", [])],
-                           "view": table_view(columns, rows)})
+    for csv_path in sorted((results / "sweeps").glob("*.csv")):   # nothing if the folder is absent
+        name = csv_path.stem
+        aid = _link(artifacts, anchor("sweep", name), f"sweeps/{name}")
+        png = csv_path.with_suffix(".png")
+        columns, rows = read_csv(csv_path)
+        spec = sweep_specs.get(name, {}) or {}
+        sweeps.append({"id": aid, "key": f"sweeps/{name}", "name": name, "png": _b64(png) if png.is_file() else "",
+                       "png_name": f"sweeps/{name}.png", "caption": _sweep_caption(spec) if spec else "",
+                       "claims": [c.get("label", "") for c in spec.get("claims", [])],
+                       "view": table_view(columns, rows)})
 
-    regularity = []
     reg_dir = results / "regularity"
-    if reg_dir.is_dir():
-        for png in sorted(reg_dir.glob("*.png")):
-            aid = _link(artifacts, anchor("regularity", png.stem), f"regularity/{png.stem}")
-            regularity.append({"id": aid, "name": png.stem, "png": _b64(png), "png_name": f"regularity/{png.name}"})
+    regularity = [{"id": _link(artifacts, anchor("regularity", png.stem), f"regularity/{png.stem}"), "name": png.stem,
+                   "png": _b64(png), "png_name": f"regularity/{png.name}"} for png in sorted(reg_dir.glob("*.png"))]
     regularity_ranges = None
     if (reg_dir / "exact_ranges.csv").is_file():
         columns, rows = read_csv(reg_dir / "exact_ranges.csv")
