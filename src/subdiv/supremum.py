@@ -10,8 +10,10 @@ sides:
 - :func:`lebesgue_bound` -- a proven upper bound on ``Lambda_a = sup_s sum_n |phi_a(s - n)|``.
 - :func:`max_limit_error` -- the adaptive search; returns a :class:`SupremumResult`.
 - :class:`SampledFunction`, :func:`power_function`, :func:`x4_cos` -- ``g`` with ball
-  enclosures of ``g`` and ``g'`` (python-flint ``arb``), and exact rational values when ``g`` has
-  them.
+  enclosures of ``g`` and its derivatives (python-flint ``arb``), and exact rational values when
+  ``g`` has them.
+- :func:`shared_digits`, :func:`significant_digits` -- the digits two ends share; a value to ``n``
+  significant digits.
 
 **Lower end (always proven).**  Limit values at the level-``K`` points ``t = i/m^K`` are computed
 exactly: ``f(i/m^K) = sum_n (S_a^K lam)_n phi_a(i - n)`` with ``phi_a`` at the integers the exact
@@ -32,12 +34,10 @@ where ``P`` is the least-squares polynomial of degree ``d`` through the window v
 (``n`` with ``phi_a(s - n) != 0`` on ``C``), ``r = max_n |v_n - P(n)|``, ``f~ - Q`` is the limit of
 ``v - P`` and so bounded by ``Lambda_a r``, and ``T`` is the degree-``d`` Taylor polynomial of
 ``Q(s) - g(x(s))`` at the cell centre (``arb`` coefficients; its supremum is bounded on 8 pieces by
-the mean-value form).  ``Lambda_a`` is the proven bound of :func:`lebesgue_bound`.  Without
-polynomial generation (``d < 0``) a Lipschitz bound is used instead:
-``sup_C |e~| <= (|e~(a)| + |e~(a + w)| + Lip_C w) / 2``, with
-``Lip_C <= Lambda_d1 max_(n in W) |(D v)_n - f~'(a)| + |f~'(a) - h g'(x(a))| + h sup_C |g'(x(t)) - g'(x(a))|``
-from ``f~' = sum_n (D v)_n phi_d1(m^K t - n)`` (Pitolli (2.13)-(2.14), ``d1`` the first
-divided-difference mask, ``(D v)_n = m^K (v_n - v_(n-1))``).  Finally ``|f - f~| <= delta Lambda_a``
+the mean-value form).  ``Lambda_a`` is the proven bound of :func:`lebesgue_bound`.  The sum rules give ``d >= 0``, so
+this bound applies to every cell of every convergent mask.  The upper end is *reported* only when
+``f`` is certified ``C^1`` (the divided-difference scheme ``d1`` has a proven Lebesgue bound); the cell
+bounds prune cells in either case.  Finally ``|f - f~| <= delta Lambda_a``
 for rounded data.  The upper end is the maximum of these cell bounds over all leaf cells that meet
 ``[xa, xb]``; a cell whose bound is below the lower end cannot hold the maximum and is dropped.
 
@@ -54,17 +54,25 @@ has maximum ``||S_a^K||_inf``, attained at the nodes), ``kappa = max_i sum |gamm
 refinement step minus linear interpolation as a combination of first differences,
 ``mu = ||S_d^L||_inf < 1`` for the difference mask ``d = a/(1+z+...)`` (contractivity, Pitolli
 Sect. 2), ``sigma = sum_(l<L) ||S_d^l||_inf``, and ``N`` bounds how many ``n`` give non-zero terms.
+
+**Cost.**  Everything that depends on the mask alone (``phi_a`` at the integers, ``Lambda_a``, the
+least-squares and Taylor functionals) is computed once per mask and cached.  At each level the
+exact integer work of all cells (limit values at the nodes, residuals ``r``, Taylor coefficients of
+``Q``) is one ``fmpz_mat`` product of the cells' windows with a fixed integer matrix; ``g`` is
+enclosed once per node (a node of level ``K`` is node ``m i`` of level ``K + 1``, and is reused).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Callable
+from typing import Any, Callable, Protocol, TypeVar
 
 import flint
+from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
 from .errors import SubdivError
 from .limit import basic_limit_at_integers
@@ -80,7 +88,23 @@ __all__ = [
     "SupremumResult",
     "max_limit_error",
     "shared_digits",
+    "significant_digits",
 ]
+
+#: An exact rational: Python's ``Fraction`` or python-flint's ``fmpq`` (the search uses ``fmpq``).
+_Q = TypeVar("_Q", Fraction, fmpq)
+#: A real number whose significant digits can be compared (:func:`shared_digits`).
+Real = arb | float | Fraction
+
+
+class ExactFunction(Protocol):
+    """``g(x)`` exactly at an exact rational ``x``, of the same type (``Fraction`` or ``fmpq``)."""
+
+    def __call__(self, x: _Q, /) -> _Q: ...
+
+
+#: ``derivatives(x, order)``: balls ``[g(x), g'(x), ..., g^(order)(x)]``.
+Derivatives = Callable[[arb, int], list[arb]]
 
 
 # ----------------------------------------------------------------------------------------
@@ -92,35 +116,44 @@ class SampledFunction:
 
     ``derivatives(x, order)`` returns ``[g(x), g'(x), ..., g^(order)(x)]`` as balls (for a ball
     ``x`` they enclose the values on the whole ball); ``exact`` (optional) returns ``g(x)``
-    exactly for rational ``x`` (then data and the error at the points are exact).
+    exactly for rational ``x`` (then data and the error at the points are exact); ``derivative``
+    (optional) returns the single ball ``g^(k)(x)``, equal to ``derivatives(x, k)[k]`` but
+    without computing the lower orders.
     """
 
     name: str
-    derivatives: Callable[[flint.arb, int], list]
-    exact: Callable[[Fraction], Fraction] | None = None
+    derivatives: Derivatives
+    exact: ExactFunction | None = None
+    derivative: Callable[[arb, int], arb] | None = None
 
-    def ball(self, x: flint.arb) -> flint.arb:
+    def ball(self, x: arb) -> arb:
         """Enclosure of ``g`` on the ball ``x``."""
-        return self.derivatives(x, 0)[0]
+        return self.nth_derivative_ball(x, 0)
 
-    def derivative_ball(self, x: flint.arb) -> flint.arb:
+    def derivative_ball(self, x: arb) -> arb:
         """Enclosure of ``g'`` on the ball ``x``."""
-        return self.derivatives(x, 1)[1]
+        return self.nth_derivative_ball(x, 1)
+
+    def nth_derivative_ball(self, x: arb, k: int) -> arb:
+        """Enclosure of ``g^(k)`` on the ball ``x``."""
+        if self.derivative is not None:
+            return self.derivative(x, k)
+        return self.derivatives(x, k)[k]
 
 
-def _ipow(x: flint.arb, p: int) -> flint.arb:
-    # integer powers by multiplication: arb ** int goes through the real power (NaN for x < 0)
-    out = flint.arb(1)
+def _powers(x: arb, p: int) -> list[arb]:
+    """``[1, x, ..., x^p]`` by repeated multiplication (``arb ** int`` goes through the real
+    power: NaN for ``x < 0``)."""
+    out = [arb(1)]
     for _ in range(p):
-        out = out * x
+        out.append(out[-1] * x)
     return out
 
 
-def _power_derivatives(p: int, x: flint.arb, order: int) -> list:
-    out = []
-    for k in range(order + 1):
-        out.append(flint.arb(0) if k > p else math.perm(p, k) * _ipow(x, p - k))
-    return out
+def _power_derivatives(p: int, x: arb, order: int) -> list[arb]:
+    """``[(x^p)^(k) for k = 0..order]``."""
+    pw = _powers(x, p)
+    return [arb(0) if k > p else math.perm(p, k) * pw[p - k] for k in range(order + 1)]
 
 
 def power_function(p: int) -> SampledFunction:
@@ -134,17 +167,38 @@ def power_function(p: int) -> SampledFunction:
     """
     if p < 0:
         raise SubdivError(f"power {p} must be >= 0")
-    return SampledFunction(name=f"x^{p}", derivatives=lambda x, order: _power_derivatives(p, x, order),
-                           exact=lambda x: x**p)
+
+    def exact(x: _Q) -> _Q:
+        return x**p
+
+    def derivatives(x: arb, order: int) -> list[arb]:
+        return _power_derivatives(p, x, order)
+
+    def derivative(x: arb, k: int) -> arb:
+        return arb(0) if k > p else math.perm(p, k) * _powers(x, p - k)[-1]
+
+    return SampledFunction(name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative)
 
 
-def _x4_cos_derivatives(x: flint.arb, order: int) -> list:
-    # Leibniz: (x^4 cos x)^(k) = sum_i C(k, i) (x^4)^(i) cos^(k-i)(x), cos^(l) = cos, -sin, -cos, sin
+def _leibniz_x4_cos(k: int, powers: list[arb], cos_d: list[arb]) -> arb:
+    # (x^4 cos x)^(k) = sum_i C(k, i) (x^4)^(i) cos^(k-i)(x), cos^(l) = cos, -sin, -cos, sin
+    total = arb(0)
+    for i in range(min(k, 4) + 1):
+        total = total + math.comb(k, i) * powers[i] * cos_d[(k - i) % 4]
+    return total
+
+
+def _x4_cos_derivatives(x: arb, order: int) -> list[arb]:
     s, c = x.sin(), x.cos()
     cos_d = [c, -s, -c, s]
     powers = _power_derivatives(4, x, order)
-    return [sum((math.comb(k, i) * powers[i] * cos_d[(k - i) % 4] for i in range(min(k, 4) + 1)), flint.arb(0))
-            for k in range(order + 1)]
+    return [_leibniz_x4_cos(k, powers, cos_d) for k in range(order + 1)]
+
+
+def _x4_cos_derivative(x: arb, k: int) -> arb:
+    c = x.cos()
+    s = x.sin() if k > 0 else c  # g itself needs only cos
+    return _leibniz_x4_cos(k, _power_derivatives(4, x, min(k, 4)), [c, -s, -c, s])
 
 
 def x4_cos() -> SampledFunction:
@@ -156,36 +210,42 @@ def x4_cos() -> SampledFunction:
     >>> g.ball(flint.arb(0)).is_zero(), g.exact is None, float(g.derivatives(flint.arb(0), 4)[4])
     (True, True, 24.0)
     """
-    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives)
+    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives, derivative=_x4_cos_derivative)
 
 
-def _arb(q: Fraction) -> flint.arb:
-    return flint.arb(flint.fmpq(q.numerator, q.denominator))
+def _arb(q: Fraction) -> arb:
+    return arb(_fmpq(q))
 
 
-def _dyadic(point: flint.arb):
+def _fmpq(q: Fraction) -> fmpq:
+    return fmpq(q.numerator, q.denominator)
+
+
+def _fraction(q: fmpq) -> Fraction:
+    return Fraction(int(q.p), int(q.q))
+
+
+def _dyadic(point: arb) -> fmpq:
     """The exact ``fmpq`` value of an ``arb`` of radius 0 (a midpoint or an end)."""
-    man, exp = point.mid().man_exp()
-    return flint.fmpq(int(man) << int(exp)) if exp >= 0 else flint.fmpq(int(man), 1 << int(-exp))
+    man, exp = (int(v) for v in point.mid().man_exp())
+    return fmpq(man << exp) if exp >= 0 else fmpq(man, 1 << -exp)
 
 
-def _to_fraction_upper(x: flint.arb) -> Fraction:
-    """An exact rational ``>= every point of the ball``."""
-    return _fraction(_dyadic(x.upper()))
-
-
-def _fmpq_upper(x: flint.arb):
+def _fmpq_upper(x: arb) -> fmpq:
     """An ``fmpq >= |every point of the ball|``."""
     return _dyadic(x.abs_upper())
 
 
-def _fmpq_lower(x: flint.arb):
+def _fmpq_lower(x: arb) -> fmpq:
     """An ``fmpq <= |every point of the ball|`` (0 if the ball contains 0)."""
     return _dyadic(x.abs_lower())
 
 
-def _fraction(q) -> Fraction:
-    return Fraction(int(q.p), int(q.q))
+def _lcm(values: list[int]) -> int:
+    out = 1
+    for v in values:
+        out = out * v // math.gcd(out, v)
+    return out
 
 
 # ----------------------------------------------------------------------------------------
@@ -236,6 +296,11 @@ def lebesgue_bound(mask: Mask, *, level: int = 4, max_L: int = 8) -> Fraction:
     >>> 1 <= b < Fraction(11, 10)
     True
     """
+    return _lebesgue_bound(mask, level, max_L)
+
+
+@functools.lru_cache(maxsize=64)
+def _lebesgue_bound(mask: Mask, level: int, max_L: int) -> Fraction:
     mask.require_sum_rules()
     m = mask.arity
     d = mask.difference_mask(1)
@@ -253,16 +318,9 @@ def lebesgue_bound(mask: Mask, *, level: int = 4, max_L: int = 8) -> Fraction:
     kappa = _kappa(mask)
     # u = S^level delta, exactly (integers over den**level)
     ints, den = _int_form(mask)
-    lo = mask.offset
-    u, u_lo = [1], 0
+    u: list[int] = [1]
     for _ in range(level):
-        out = [0] * (m * (len(u) - 1) + len(ints))
-        for b, ub in enumerate(u):
-            if ub:
-                base = m * b
-                for j, a in enumerate(ints):
-                    out[base + j] += a * ub
-        u, u_lo = out, m * u_lo + lo
+        u = _upsample_convolve(u, ints, m)
     scale = den**level
     max_diff = max(abs(b - a) for a, b in zip([0] + u, u + [0]))
     delta_norm = Fraction(max_diff, scale)
@@ -271,13 +329,37 @@ def lebesgue_bound(mask: Mask, *, level: int = 4, max_L: int = 8) -> Fraction:
     return power_norm(mask, level) + n_terms * kappa * sigma / (1 - mu) * delta_norm
 
 
+def _upsample_convolve(values: list[int], ints: list[int], m: int) -> list[int]:
+    """``sum_b values[b] z^(m b)`` times ``sum_j ints[j] z^j``: all ``m (len(values) - 1) + len(ints)``
+    coefficients of one refinement step (exact integers, by flint)."""
+    up = [0] * (m * (len(values) - 1) + 1)
+    up[::m] = values
+    out = [int(c) for c in (fmpz_poly(up) * fmpz_poly(ints)).coeffs()]
+    return out + [0] * (len(up) + len(ints) - 1 - len(out))  # coeffs() drops trailing zeros
+
+
 # ----------------------------------------------------------------------------------------
-# the adaptive search
+# significant digits
 # ----------------------------------------------------------------------------------------
-def shared_digits(lower: flint.arb | float | Fraction, upper: flint.arb | float | Fraction, max_digits: int = 30) -> int:
+def significant_digits(value: Fraction, digits: int) -> str:
+    """``value`` rounded to ``digits`` significant digits (mpmath ``nstr`` at 60 digits).
+
+    Examples
+    --------
+    >>> significant_digits(Fraction(2, 3), 4), significant_digits(Fraction(-1, 30000), 2)
+    ('6.667e-1', '-3.3e-5')
+    """
+    import mpmath
+
+    with mpmath.workdps(60):
+        return str(mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0))
+
+
+def shared_digits(lower: Real, upper: Real, max_digits: int = 30) -> int:
     """How many significant digits ``lower`` and ``upper`` round to alike (``0`` if none).
 
-    Rounding is monotone, so every number between them rounds to the same digits.
+    Rounding is monotone, so every number between them rounds to the same digits.  Both are read
+    at mpmath's current working precision.
 
     Examples
     --------
@@ -286,24 +368,43 @@ def shared_digits(lower: flint.arb | float | Fraction, upper: flint.arb | float 
     """
     import mpmath
 
-    a, b = (mpmath.mpf(str(_mid_str(v))) for v in (lower, upper))
-    for n in range(max_digits, 0, -1):
+    a, b = (mpmath.mpf(_mid_str(v)) for v in (lower, upper))
+    return _agreeing_digits(a, b, max_digits)
+
+
+def _agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
+    """The largest ``n <= max_digits`` at which ``nstr(a, n) == nstr(b, n)`` (mpmath numbers), else 0.
+
+    Two numbers that print alike to ``n`` digits differ by at most ``10^(e - n + 1)``, ``e`` the
+    decimal exponent of the larger; lengths whose unit is far (100x) below ``|a - b|`` are
+    skipped without printing.
+    """
+    import mpmath
+
+    start = max_digits
+    diff, top = abs(a - b), max(abs(a), abs(b))
+    if diff and top:
+        start = min(max_digits, int(mpmath.floor(mpmath.log10(top / diff))) + 4)
+    for n in range(start, 0, -1):
         if mpmath.nstr(a, n, min_fixed=1, max_fixed=0) == mpmath.nstr(b, n, min_fixed=1, max_fixed=0):
             return n
     return 0
 
 
-def _mid_str(v) -> str:
-    if isinstance(v, flint.arb):
-        return v.mid().str(40, radius=False)
+def _mid_str(v: Real) -> str:
+    if isinstance(v, arb):
+        return str(v.mid().str(40, radius=False))
     if isinstance(v, Fraction):
         import mpmath
 
         with mpmath.workdps(60):
-            return mpmath.nstr(mpmath.mpf(v.numerator) / v.denominator, 50)
+            return str(mpmath.nstr(mpmath.mpf(v.numerator) / v.denominator, 50))
     return repr(v)
 
 
+# ----------------------------------------------------------------------------------------
+# the adaptive search
+# ----------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class SupremumResult:
     """Result of :func:`max_limit_error`.
@@ -323,23 +424,250 @@ class SupremumResult:
     converged_levels: tuple[int, int] | None
     levels: int
     cells: int
-    history: tuple = field(repr=False)
+    history: tuple[tuple[int, Fraction, Fraction | None, int], ...] = field(repr=False)
     seconds: float = 0.0
 
     def describe(self) -> str:
         """One phrase: ``proven to 4 digits`` or ``converged over levels 6..9``."""
         if self.status == "proven" and self.digits == 0:
-            return f"proven to be at most {float(self.upper):.2g}"
+            return f"proven to be at most {float(self.upper or 0):.2g}"
         if self.status == "proven":
             return f"proven to {self.digits} digits"
         a, b = self.converged_levels or (self.levels, self.levels)
         return f"converged over levels {a}..{b} ({self.digits} digits)"
 
 
-def _phi_ints(mask: Mask):
+@dataclass(frozen=True, eq=False)
+class _Scheme:
+    """What the search needs of a mask, computed once per mask (:func:`_scheme`).
+
+    ``functionals``: integer matrix mapping a cell's window (``2 wr + 2`` refined values from
+    index ``j - wr``) to the columns ``f(j)``, ``f(j + 1)`` (over ``phi_den``), the residuals
+    ``v_o - P(o)`` (over ``res_den``) and ``Q^(k)(1/2)``, ``k = 0..deg`` (over ``q_dens[k]``).
+    """
+
+    arity: int
+    tau: Fraction
+    mask_poly: fmpz_poly
+    den: int
+    support: tuple[int, int]
+    phi_den: int
+    lam_a: Fraction
+    lam_d1: Fraction | None
+    wr: int
+    deg: int
+    n_res: int
+    res_den: int
+    q_dens: tuple[int, ...]
+    functionals: fmpz_mat
+
+
+def _phi_ints(mask: Mask) -> tuple[list[int], int, int]:
     phi = basic_limit_at_integers(mask)
     ints, den = over_common_denominator(phi.values)
     return ints, phi.start, den
+
+
+def _ceil_div(a: int, b: int) -> int:
+    return -(-a // b)
+
+
+@functools.lru_cache(maxsize=16)
+def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
+    m = mask.arity
+    ints, dm = _int_form(mask)
+    a_lo, a_hi = mask.support
+    phi, phi_lo, dphi = _phi_ints(mask)
+    phi_hi = phi_lo + len(phi) - 1
+    lam_a = lebesgue_bound(mask, level=lebesgue_level)
+    lam_d1: Fraction | None
+    try:
+        if mask.factor_power() < 2:
+            raise SubdivError("factor power < 2")
+        d1 = mask.divided_difference_mask(1)
+        lam_d1 = lebesgue_bound(d1, level=lebesgue_level)
+        phi1, phi1_lo, _ = _phi_ints(d1)
+        d1_lo, d1_hi = d1.support
+    except SubdivError:
+        lam_d1 = None
+        phi1, phi1_lo, d1_lo, d1_hi = [0], 0, 0, 0
+    phi1_hi = phi1_lo + len(phi1) - 1
+    # window radius: covers phi, phi_d1 (with the difference), and one refinement step
+    wr = max(_ceil_div(a_hi, 2), _ceil_div(-a_lo, 2), phi_hi + 2, 1 - phi_lo + 1,
+             _ceil_div(d1_hi, 2) + 2, _ceil_div(-d1_lo, 2) + 2, phi1_hi + 2, 1 - phi1_lo + 1) + 1
+    # polynomial-generation bound: the generation degree d (Strang-Fix) gives
+    # sum_n P(n) phi(s - n) = sum_k mu_k P^(k)(s)/k! exactly for deg P <= d; the sum rules give
+    # d >= 0 for every mask that reaches here
+    deg = min(3, mask.factor_power() - 1)
+    offsets = list(range(math.floor(-Fraction(a_hi, m - 1)), math.ceil(1 - Fraction(a_lo, m - 1)) + 1))
+    wr = max(wr, -offsets[0], offsets[-1] - 1)
+    res_rows, res_den, q_rows, q_dens = _generation_functionals(offsets, deg, phi, phi_lo, dphi)
+    width = 2 * wr + 2
+    columns: list[list[int]] = []
+    for node in (0, 1):  # f(j + node) = sum_n values[n - start] phi(j + node - n)
+        columns.append([phi[wr + node - p - phi_lo] if 0 <= wr + node - p - phi_lo < len(phi) else 0
+                        for p in range(width)])
+    for row in res_rows + q_rows:  # window values v_(j + o) sit at position wr + o
+        col = [0] * width
+        for o, c in zip(offsets, row):
+            col[wr + o] = c
+        columns.append(col)
+    functionals = fmpz_mat([[col[p] for col in columns] for p in range(width)])
+    return _Scheme(arity=m, tau=mask.moment_centre(), mask_poly=fmpz_poly(ints), den=dm, support=(a_lo, a_hi),
+                   phi_den=dphi, lam_a=lam_a, lam_d1=lam_d1, wr=wr, deg=deg, n_res=len(res_rows), res_den=res_den,
+                   q_dens=tuple(q_dens), functionals=functionals)
+
+
+def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi: int,
+                  prec: int) -> tuple[list[int], int, Fraction]:
+    """Level-0 data ``g(x0 + n h)``, ``n = n_lo..n_hi``, as integers over ``s0``, and the rounding error.
+
+    Exact rationals over their common denominator (error 0) when ``g`` is exact; otherwise
+    ``prec``-bit fixed point with ``delta >= |data - g|`` (rounding plus the ball radius).
+    """
+    if g.exact is not None:
+        ints, s0 = over_common_denominator([g.exact(x0 + n * h) for n in range(n_lo, n_hi + 1)])
+        return ints, s0, Fraction(0)
+    s0 = 1 << prec
+    two_p = arb(2) ** prec
+    data: list[int] = []
+    delta = Fraction(0)
+    h_arb, x0_arb = _arb(h), _arb(x0)
+    for n in range(n_lo, n_hi + 1):
+        ball = g.ball(x0_arb + n * h_arb) * two_p
+        q = _fraction(_dyadic(ball.mid()))
+        r = round(q)
+        data.append(r)
+        err = abs(q - r) + _fraction(_dyadic(ball.rad().upper()))
+        delta = max(delta, err / s0)
+    return data, s0, delta
+
+
+#: One cell of a level: (j, start of its window, the window's 2 wr + 2 refined values).
+_Cell = tuple[int, int, list[fmpz]]
+#: An evaluated cell: the cell, its proven bound, and the largest lower end of its nodes (or None).
+_Evaluated = tuple[int, int, list[fmpz], fmpq, fmpq | None]
+#: A node: (|e~| ball, x, arb(x), lower end of |e| there if x lies in the interval, else None).
+_Node = tuple[arb, fmpq, arb, fmpq | None]
+
+# the 8 pieces of [-1/2, 1/2] on which _sup_taylor bounds the Taylor polynomial (exact dyadics)
+_PIECES = 8
+_HALF_WIDTH = arb(1) / (2 * _PIECES)
+_MIDS = [arb(2 * i + 1 - _PIECES) / (2 * _PIECES) for i in range(_PIECES)]
+_SPANS = [(mid - _HALF_WIDTH).union(mid + _HALF_WIDTH) for mid in _MIDS]
+
+
+def _sup_taylor(q: list[arb]) -> arb:
+    """An upper bound of ``sup_(|u| <= 1/2) |sum_k q_k u^k / k!|`` (mean-value form on 8 pieces).
+
+    On the piece ``|u - c| <= w``: ``|p(u)| <= |p(c)| + w sup |p'|`` with ``p'`` enclosed by
+    Horner's rule on the ball of the piece.
+    """
+    coeffs = [qk / math.factorial(k) for k, qk in enumerate(q)]
+    dcoeffs = [k * c for k, c in enumerate(coeffs)][1:]
+    best = arb(0)
+    for mid, span in zip(_MIDS, _SPANS):
+        acc = coeffs[-1]
+        for c in coeffs[-2::-1]:  # Horner
+            acc = acc * mid + c
+        value = abs(acc).upper()
+        if dcoeffs:
+            acc = dcoeffs[-1]
+            for c in dcoeffs[-2::-1]:
+                acc = acc * span + c
+            value = value + (abs(acc) * _HALF_WIDTH).upper()
+        best = value if value > best else best
+    return best
+
+
+class _Search:
+    """The state of one :func:`max_limit_error` search: exact values, node cache, cell bounds."""
+
+    def __init__(self, scheme: _Scheme, g: SampledFunction, h: Fraction, x0: Fraction,
+                 interval: tuple[Fraction, Fraction], s0: int, data_err: Fraction) -> None:
+        self.scheme, self.g, self.s0 = scheme, g, s0
+        self.h_q = _fmpq(h)
+        self.c0 = _fmpq(x0) - self.h_q * _fmpq(scheme.tau)   # x(t) = c0 + h t
+        self.xa_q, self.xb_q = _fmpq(interval[0]), _fmpq(interval[1])
+        self.data_err_q = _fmpq(data_err)
+        self.lam_a_arb = _arb(scheme.lam_a)
+        self.tail_factor = 2 ** (scheme.deg + 1) * math.factorial(scheme.deg + 1)
+        self.nodes: dict[int, _Node] = {}      # this level's nodes, by index
+        self.previous: dict[int, _Node] = {}   # the level above: node i there is node m i here
+
+    def xq(self, i: int, den: int) -> fmpq:
+        """``x`` of the level-0 index ``t = i / den``."""
+        return self.c0 + self.h_q * fmpq(i, den)
+
+    def refine(self, start: int, values: list[fmpz]) -> tuple[int, list[fmpz]]:
+        """One refinement step of a window: the refined values that the window determines."""
+        sch = self.scheme
+        m, (a_lo, a_hi) = sch.arity, sch.support
+        up: list[int | fmpz] = [0] * (m * (len(values) - 1) + 1)
+        up[::m] = values
+        full = (fmpz_poly(up) * sch.mask_poly).coeffs()
+        count = m * (len(values) - 1) - (a_hi - a_lo) + 1
+        out = full[a_hi - a_lo: a_hi - a_lo + count]
+        return m * start + a_hi, out + [fmpz(0)] * (count - len(out))  # coeffs() drops trailing zeros
+
+    def next_level(self) -> None:
+        self.previous, self.nodes = self.nodes, {}
+
+    def node(self, level: int, i: int, f_num: fmpz, node_den: int) -> _Node:
+        """The node ``t = i / m^level`` with ``f~ = f_num / node_den`` there (cached, also across levels)."""
+        hit = self.nodes.get(i)
+        if hit is None and i % self.scheme.arity == 0:
+            hit = self.previous.get(i // self.scheme.arity)   # the same point, one level up
+        if hit is not None:
+            self.nodes[i] = hit
+            return hit
+        x = self.xq(i, self.scheme.arity**level)
+        x_arb = arb(x)
+        f_val = arb(fmpq(f_num, node_den))
+        g = self.g
+        err_ball = abs(f_val - arb(g.exact(x))) if g.exact is not None else abs(f_val - g.ball(x_arb))
+        low = _fmpq_lower(err_ball) - self.data_err_q if self.xa_q <= x <= self.xb_q else None
+        out = (err_ball, x, x_arb, low)
+        self.nodes[i] = out
+        return out
+
+    def evaluate(self, level: int, cells: list[_Cell]) -> list[tuple[_Cell, fmpq, list[tuple[fmpq, fmpq]]]]:
+        """Each cell with its proven bound and the lower ends ``(value, x)`` of its nodes in the interval.
+
+        All the exact integer work of the level (node values, residuals, Taylor coefficients)
+        is one product of the windows with :attr:`_Scheme.functionals`.
+        """
+        sch, g = self.scheme, self.g
+        m, deg, n_res = sch.arity, sch.deg, sch.n_res
+        scale = self.s0 * sch.den**level
+        node_den, res_den = scale * sch.phi_den, sch.res_den * scale
+        q_dens = [qd * scale for qd in sch.q_dens]
+        hd = arb(self.h_q / m**level)
+        hd_pows = [arb(1)]
+        for _ in range(deg + 1):
+            hd_pows.append(hd_pows[-1] * hd)
+        half_step = self.h_q / (2 * m**level)
+        centre0 = self.c0 + half_step   # x of the centre of cell j: centre0 + 2 j half_step
+        width = len(cells[0][2])
+        products = (fmpz_mat(len(cells), width, [v for cell in cells for v in cell[2]]) * sch.functionals).entries()
+        n_cols = 2 + n_res + deg + 1
+        lam_a_arb, tail_factor, data_err_q = self.lam_a_arb, self.tail_factor, self.data_err_q
+        out = []
+        for idx, cell in enumerate(cells):
+            j = cell[0]
+            row = products[idx * n_cols: (idx + 1) * n_cols]
+            _, xa, xa_arb, low_a = self.node(level, j, row[0], node_den)
+            _, xb, xb_arb, low_b = self.node(level, j + 1, row[1], node_den)
+            lows = [(low, x) for low, x in ((low_a, xa), (low_b, xb)) if low is not None]
+            # the Taylor-model bound of the module docstring
+            r = max(abs(v) for v in row[2: 2 + n_res])
+            gd = g.derivatives(arb(centre0 + 2 * j * half_step), deg)
+            q = [arb(fmpq(row[2 + n_res + k], q_dens[k])) - hd_pows[k] * gd[k] for k in range(deg + 1)]
+            top = g.nth_derivative_ball(xa_arb.union(xb_arb), deg + 1)
+            remainder = abs(hd_pows[deg + 1] * top) / tail_factor
+            total = _sup_taylor(q) + remainder + lam_a_arb * arb(fmpq(r, res_den))
+            out.append((cell, _fmpq_upper(total) + data_err_q, lows))
+        return out
 
 
 def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
@@ -353,7 +681,7 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
     mask : Mask
         A convergent mask (sum rules (2.8)); an upper end needs ``f`` in ``C^1``.
     g : SampledFunction
-        The sampled function, with ball enclosures of ``g`` and ``g'``.
+        The sampled function, with ball enclosures of ``g`` and its derivatives.
     h : Fraction
         The sampling step.
     interval : (Fraction, Fraction)
@@ -386,203 +714,56 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
         raise SubdivError(f"digits = {digits} must be in 1..30")
     mask.require_sum_rules()
     flint.ctx.prec = prec
-    m = mask.arity
-    tau = mask.moment_centre()
-    ints, dm = _int_form(mask)
-    a_lo, a_hi = mask.support
-    phi, phi_lo, dphi = _phi_ints(mask)
-    phi_hi = phi_lo + len(phi) - 1
-    lam_a = lebesgue_bound(mask, level=lebesgue_level)
-    try:
-        if mask.factor_power() < 2:
-            raise SubdivError("factor power < 2")
-        d1 = mask.divided_difference_mask(1)
-        lam_d1 = lebesgue_bound(d1, level=lebesgue_level)
-        phi1, phi1_lo, dphi1 = _phi_ints(d1)
-        d1_lo, d1_hi = d1.support
-    except SubdivError:
-        lam_d1 = None
-        phi1, phi1_lo, dphi1, d1_lo, d1_hi = [0], 0, 1, 0, 0
-    phi1_hi = phi1_lo + len(phi1) - 1
-    lam_d1_arb = None if lam_d1 is None else _arb(lam_d1)
+    sch = _scheme(mask, lebesgue_level)
+    m, wr = sch.arity, sch.wr
 
-    # window radius: covers phi, phi_d1 (with the difference), and one refinement step
-    wr = max(-(-a_hi // 2), -(-(-a_lo) // 2), phi_hi + 2, 1 - phi_lo + 1,
-             -(-d1_hi // 2) + 2, -(-(-d1_lo) // 2) + 2, phi1_hi + 2, 1 - phi1_lo + 1) + 1
-
-    # polynomial-generation bound: the generation degree d (Strang-Fix) gives
-    # sum_n P(n) phi(s - n) = sum_k mu_k P^(k)(s)/k! exactly for deg P <= d
-    deg = min(3, mask.factor_power() - 1)
-    offsets = list(range(math.floor(-Fraction(a_hi, m - 1)), math.ceil(1 - Fraction(a_lo, m - 1)) + 1))
-    wr = max(wr, -offsets[0], offsets[-1] - 1)
-    gen = _generation_functionals(offsets, deg, phi, phi_lo, dphi) if deg >= 0 else None
-
-    ta, tb = (xa - x0) / h + tau, (xb - x0) / h + tau
+    ta, tb = (xa - x0) / h + sch.tau, (xb - x0) / h + sch.tau
     j_first, j_last = math.floor(ta), math.ceil(tb) - 1
     if j_last < j_first:
         j_last = j_first
     n_lo, n_hi = j_first - wr, j_last + 1 + wr
-
-    # level-0 data: exact rationals (common denominator) or P-bit fixed point with error delta
-    if g.exact is not None:
-        vals = [g.exact(x0 + n * h) for n in range(n_lo, n_hi + 1)]
-        s0 = 1
-        for v in vals:
-            s0 = s0 * v.denominator // math.gcd(s0, v.denominator)
-        data = [int(v * s0) for v in vals]
-        delta = Fraction(0)
-    else:
-        s0 = 1 << prec
-        two_p = flint.arb(2) ** prec
-        data, delta = [], Fraction(0)
-        h_arb, x0_arb = _arb(h), _arb(x0)
-        for n in range(n_lo, n_hi + 1):
-            ball = g.ball(x0_arb + n * h_arb) * two_p
-            mid = ball.mid()
-            man, exp = mid.man_exp()
-            man, exp = int(man), int(exp)
-            q = Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2 ** (-exp))
-            r = round(q)
-            data.append(r)
-            err = abs(q - r) + _to_fraction_upper(ball.rad())
-            delta = max(delta, err / s0)
-    data_err = delta * lam_a  # |f - f~| <= delta Lambda_a everywhere
-
-    def refine_window(start: int, values: list[int]) -> tuple[int, list[int]]:
-        first = m * start + a_hi
-        last = m * (start + len(values) - 1) + a_lo
-        out = []
-        for i in range(first, last + 1):
-            acc = 0
-            b_lo = -((a_hi - i) // m)
-            b_hi = (i - a_lo) // m
-            for b in range(b_lo, b_hi + 1):
-                acc += ints[i - m * b - a_lo] * values[b - start]
-            out.append(acc)
-        return first, out
-
-    node_cache: dict[tuple[int, int], tuple] = {}
-    fq = flint.fmpq
-    x0_q, h_q, tau_q = fq(x0.numerator, x0.denominator), fq(h.numerator, h.denominator), fq(tau.numerator, tau.denominator)
-    xa_q, xb_q = fq(xa.numerator, xa.denominator), fq(xb.numerator, xb.denominator)
-    data_err_q = fq(data_err.numerator, data_err.denominator)
-    lam_a_arb = flint.arb(fq(lam_a.numerator, lam_a.denominator))
-    tail_factor = 2 ** (deg + 1) * math.factorial(deg + 1) if gen is not None else 1
-
-    def xq(num: int, den: int):
-        return x0_q + h_q * (fq(num, den) - tau_q)
-
-    def node(level: int, i: int, start: int, values: list[int]):
-        """(|e~| ball, f~'(node) or None, x) at node i of the level (x and f~' as fmpq)."""
-        key = (level, i)
-        hit = node_cache.get(key)
-        if hit is not None:
-            return hit
-        scale = s0 * dm**level
-        acc = 0
-        for n in range(i - phi_hi, i - phi_lo + 1):
-            acc += values[n - start] * phi[i - n - phi_lo]
-        f_val = flint.arb(fq(acc, scale * dphi))
-        x = xq(i, m**level)
-        if g.exact is not None:
-            err_ball = abs(f_val - flint.arb(g.exact(x)))
-        else:
-            err_ball = abs(f_val - g.ball(flint.arb(x)))
-        deriv = None
-        if gen is None and lam_d1 is not None:
-            acc = 0
-            for n in range(i - phi1_hi, i - phi1_lo + 1):
-                acc += (values[n - start] - values[n - 1 - start]) * phi1[i - n - phi1_lo]
-            deriv = fq(acc * m**level, scale * dphi1)
-        out = (err_ball, deriv, x)
-        node_cache[key] = out
-        return out
-
-    def cell_bounds(level: int, j: int, start: int, values: list[int]):
-        ea, da, xa_ = node(level, j, start, values)
-        eb, _, xb_ = node(level, j + 1, start, values)
-        lower_candidates = []
-        for ball, x in ((ea, xa_), (eb, xb_)):
-            if xa_q <= x <= xb_q:
-                lower_candidates.append((_fmpq_lower(ball) - data_err_q, x))
-        upper = None
-        if gen is not None:
-            upper = _generation_bound(values, j, j - start, level)
-        elif lam_d1 is not None:
-            scale = s0 * dm**level
-            w_lo = math.floor(j - Fraction(d1_hi, m - 1)) - 1
-            w_hi = math.ceil(j + 1 - Fraction(d1_lo, m - 1)) + 1
-            worst = fq(0)
-            for n in range(w_lo, w_hi + 1):
-                dn = fq((values[n - start] - values[n - 1 - start]) * m**level, scale)
-                worst = max(worst, abs(dn - da))
-            width = fq(1, m**level)
-            cell_x = flint.arb(xq(j, m**level)).union(flint.arb(xq(j + 1, m**level)))
-            gp_a = g.derivative_ball(flint.arb(xa_))
-            lip = (lam_d1_arb * flint.arb(worst) + abs(flint.arb(da) - flint.arb(h_q) * gp_a)
-                   + flint.arb(h_q) * abs(g.derivative_ball(cell_x) - gp_a))
-            bound = (ea.abs_upper() + eb.abs_upper() + lip * flint.arb(width)) / 2
-            upper = _fmpq_upper(bound) + data_err_q
-        return lower_candidates, upper
-
-    def _generation_bound(values, j, base, level):
-        rows_res, res_den, rows_q, q_den = gen
-        window = [values[base + o] for o in offsets]
-        scale = s0 * dm**level
-        r = max(abs(sum(c * v for c, v in zip(row, window))) for row in rows_res)
-        hd = flint.arb(h_q / m**level)
-        gd = g.derivatives(flint.arb(xq(2 * j + 1, 2 * m**level)), deg)
-        q = []
-        hd_k = flint.arb(1)
-        for k in range(deg + 1):
-            qk = flint.arb(fq(sum(c * v for c, v in zip(rows_q[k], window)), q_den[k] * scale))
-            q.append(qk - hd_k * gd[k])
-            hd_k = hd_k * hd
-        cell = flint.arb(xq(j, m**level)).union(flint.arb(xq(j + 1, m**level)))
-        top = g.derivatives(cell, deg + 1)[deg + 1]
-        remainder = abs(hd_k * top) / tail_factor
-        total = _sup_taylor(q) + remainder + lam_a_arb * flint.arb(fq(r, res_den * scale))
-        return _fmpq_upper(total) + data_err_q
-
+    data, s0, delta = _initial_data(g, x0, h, n_lo, n_hi, prec)
+    search = _Search(sch, g, h, x0, (xa, xb), s0, delta * sch.lam_a)  # |f - f~| <= delta Lambda_a everywhere
+    zero = fmpq(0)
 
     # level 0 cells
     level = 0
-    cells = []
-    for j in range(j_first, j_last + 1):
-        cells.append((j, j - wr, data[j - wr - n_lo: j + 2 + wr - n_lo]))
-    lower, argmax = fq(-1), xq(j_first, 1)
-    margin_q = fq(margin.numerator, margin.denominator)
-    frozen_upper = fq(0)  # largest bound of cells dropped by the budget (not by proof)
-    history = []
-    stable, last_text, last_gap = 0, None, None
+    cells: list[_Cell] = [(j, j - wr, [fmpz(v) for v in data[j - wr - n_lo: j + 2 + wr - n_lo]])
+                          for j in range(j_first, j_last + 1)]
+    lower, argmax = fmpq(-1), search.xq(j_first, 1)
+    margin_q = _fmpq(margin)
+    frozen_upper = zero  # largest bound of cells dropped by the budget (not by proof)
+    history: list[tuple[int, Fraction, Fraction | None, int]] = []
+    stable, last_text, last_gap = 0, "", None
     total_cells = 0
     status, n_digits, conv = "converged", 0, None
+    upper: fmpq | None = None
+    budget = max_cells // m
     while True:
-        evaluated = []
-        for j, start, values in cells:
-            cands, up = cell_bounds(level, j, start, values)
-            for value, x in cands:
+        evaluated: list[_Evaluated] = []
+        for (j, start, values), up, lows in search.evaluate(level, cells):
+            for value, x in lows:
                 if value > lower:
                     lower, argmax = value, x
-            evaluated.append((j, start, values, up, max((v for v, _ in cands), default=None)))
+            evaluated.append((j, start, values, up, max((v for v, _ in lows), default=None)))
         total_cells += len(evaluated)
-        node_cache.clear()
+        search.next_level()
         # prune cells that provably cannot hold the maximum
-        alive = [c for c in evaluated if c[3] is None or c[3] >= lower]
-        if lam_d1 is not None:
-            upper = max([c[3] for c in alive] + [frozen_upper, max(lower, fq(0))])
-        else:
-            upper = None
-        history.append((level, _fraction(lower), None if upper is None else _fraction(upper), len(evaluated)))
-        text = _digits_text(_fraction(lower), digits)
+        alive = [c for c in evaluated if c[3] >= lower]
+        upper = max([c[3] for c in alive] + [frozen_upper, max(lower, zero)]) if sch.lam_d1 is not None else None
+        lower_f = _fraction(lower)
+        history.append((level, lower_f, None if upper is None else _fraction(upper), len(evaluated)))
+        text = significant_digits(lower_f, digits)
         stable = stable + 1 if text == last_text else 0
         last_text = text
-        if upper is not None and lower <= 0 and upper <= fq(1, 2 ** (prec // 2)):
+        if upper is not None and lower <= 0 and upper <= fmpq(1, 2 ** (prec // 2)):
             status, n_digits, conv = "proven", 0, None   # zero up to the working precision
             break
-        if upper is not None and lower > 0 and shared_digits(_fraction(lower), _fraction(upper), 30) >= digits:
-            status, n_digits, conv = "proven", shared_digits(_fraction(lower), _fraction(upper), 30), None
-            break
+        if upper is not None and lower > 0:
+            shared = shared_digits(lower_f, _fraction(upper), 30)
+            if shared >= digits:
+                status, n_digits, conv = "proven", shared, None
+                break
         gap = None if upper is None else upper - lower
         closing = gap is not None and last_gap is not None and gap * 2 <= last_gap
         last_gap = gap
@@ -591,32 +772,12 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
             n_digits = digits if stable >= stable_levels else _stable_digits(history, stable_levels)
             status, conv = "converged", (level - stable, level)
             break
-        # choose the cells to refine: candidates first (a margin that shrinks with the cell
-        # width), then -- while a proof is still within reach -- the cells with the largest bounds
-        threshold = lower * (1 - margin_q / m**level)
-        is_cand = [c[4] is not None and c[4] > 0 and c[4] >= threshold for c in alive]
-        cand = sorted((c for c, flag in zip(alive, is_cand) if flag), key=lambda c: (-c[4], c[0]))
-        if len(cand) > max_cells // m:  # keep the best candidates; the others keep their bounds
-            is_cand = [flag and c in cand[: max_cells // m] for c, flag in zip(alive, is_cand)]
-            cand = cand[: max_cells // m]
-        target = lower * (1 + fq(1, 10**digits))
-        hopeless = upper is None or frozen_upper > target
-        if hopeless and cand:
-            others = [c for c, flag in zip(alive, is_cand) if not flag]
-            chosen = cand
-        elif hopeless:  # nothing stands out yet (e.g. every value so far is 0): refine the largest
-            ranked = sorted(alive, key=lambda c: (-(c[4] if c[4] is not None else -1), c[0]))
-            chosen, others = ranked[: max_cells // m], ranked[max_cells // m:]
-        else:
-            others = sorted((c for c, flag in zip(alive, is_cand) if not flag),
-                            key=lambda c: (-(c[3] if c[3] is not None else 0), c[0]))
-            room = max(0, max_cells // m - len(cand))
-            chosen = cand + others[:room]
-            others = others[room:]
-        frozen_upper = max([frozen_upper] + [c[3] for c in others if c[3] is not None])
-        nxt = []
+        hopeless = upper is None or frozen_upper > lower * (1 + fmpq(1, 10**digits))
+        chosen, others = _choose(alive, lower, margin_q / m**level, hopeless, budget)
+        frozen_upper = max([frozen_upper] + [c[3] for c in others])
+        nxt: list[_Cell] = []
         for j, start, values, _, _ in chosen:
-            cstart, cvalues = refine_window(start, values)
+            cstart, cvalues = search.refine(start, values)
             for r in range(m):
                 child = m * j + r
                 t_lo, t_hi = Fraction(child, m ** (level + 1)), Fraction(child + 1, m ** (level + 1))
@@ -635,102 +796,71 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
                           history=tuple(history), seconds=time.perf_counter() - started)
 
 
-def _solve_fractions(matrix: list[list[Fraction]], rhs_columns: list[list[Fraction]]) -> list[list[Fraction]]:
-    """Solve ``matrix X = B`` exactly (Gauss-Jordan); ``B`` and ``X`` as lists of columns."""
-    n = len(matrix)
-    aug = [list(matrix[i]) + [col[i] for col in rhs_columns] for i in range(n)]
-    for c in range(n):
-        piv = next(r for r in range(c, n) if aug[r][c] != 0)
-        aug[c], aug[piv] = aug[piv], aug[c]
-        pv = aug[c][c]
-        aug[c] = [v / pv for v in aug[c]]
-        for r in range(n):
-            if r != c and aug[r][c] != 0:
-                f = aug[r][c]
-                aug[r] = [a - f * b for a, b in zip(aug[r], aug[c])]
-    return [[aug[i][n + k] for i in range(n)] for k in range(len(rhs_columns))]
+def _choose(alive: list[_Evaluated], lower: fmpq, margin: fmpq, hopeless: bool,
+            budget: int) -> tuple[list[_Evaluated], list[_Evaluated]]:
+    """The cells to refine, and the others (whose bounds stay as they are).
+
+    Candidates first (point values within the relative ``margin``, which shrinks with the cell
+    width, of the current maximum); then -- while a proof is still within reach (not
+    ``hopeless``) -- the cells with the largest bounds, ``budget`` cells in all.
+    """
+    threshold = lower * (1 - margin)
+    is_cand = [c[4] is not None and c[4] > 0 and c[4] >= threshold for c in alive]
+    cand = sorted((c for c, flag in zip(alive, is_cand) if flag), key=lambda c: (-_low(c), c[0]))
+    if len(cand) > budget:  # keep the best candidates; the others keep their bounds
+        kept = {c[0] for c in cand[:budget]}
+        is_cand = [flag and c[0] in kept for c, flag in zip(alive, is_cand)]
+        cand = cand[:budget]
+    if hopeless and cand:
+        return cand, [c for c, flag in zip(alive, is_cand) if not flag]
+    if hopeless:  # nothing stands out yet (e.g. every value so far is 0): refine the largest
+        ranked = sorted(alive, key=lambda c: (-(c[4] if c[4] is not None else fmpq(-1)), c[0]))
+        return ranked[:budget], ranked[budget:]
+    others = sorted((c for c, flag in zip(alive, is_cand) if not flag), key=lambda c: (-c[3], c[0]))
+    room = max(0, budget - len(cand))
+    return cand + others[:room], others[room:]
 
 
-def _int_rows(rows: list[list[Fraction]]) -> tuple[list[list[int]], list[int]]:
-    pairs = [over_common_denominator(row) for row in rows]
-    return [ints for ints, _ in pairs], [den for _, den in pairs]
+def _low(c: _Evaluated) -> fmpq:
+    return c[4] if c[4] is not None else fmpq(-1)
 
 
-def _generation_functionals(offsets, deg, phi, phi_lo, dphi):
+def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo: int,
+                            dphi: int) -> tuple[list[list[int]], int, list[list[int]], list[int]]:
     """Linear maps of the window values (offsets from the cell start ``j``) for the generation bound.
 
     A least-squares polynomial ``P`` of degree ``deg`` is fitted to the window; returned are the
     residual rows ``v_o - P(o)`` (integers over one denominator) and the rows of
-    ``Q^(k)(1/2)``, ``Q = sum_i mu_i P^(i)/i!`` with ``mu_i = sum_n (-n)^i phi(n)``.
+    ``Q^(k)(1/2)``, ``Q = sum_i mu_i P^(i)/i!`` with ``mu_i = sum_n (-n)^i phi(n)``, each over
+    its own denominator.  Exact rational linear algebra (python-flint ``fmpq_mat``).
     """
-    vander = [[Fraction(o) ** i for i in range(deg + 1)] for o in offsets]
-    gram = [[sum(vander[r][a] * vander[r][b] for r in range(len(offsets))) for b in range(deg + 1)]
-            for a in range(deg + 1)]
-    # coefficient map C = gram^-1 V^T, one column per window value
-    columns = [[vander[r][a] for a in range(deg + 1)] for r in range(len(offsets))]
-    coef_cols = _solve_fractions(gram, columns)          # coef_cols[r][i]: weight of value r in coef_i
-    residual_rows = []
-    for o_idx, o in enumerate(offsets):
-        row = [(1 if r == o_idx else 0) - sum(vander[o_idx][i] * coef_cols[r][i] for i in range(deg + 1))
-               for r in range(len(offsets))]
-        residual_rows.append([Fraction(v) for v in row])
-    half = Fraction(1, 2)
-
-    def p_derivative_row(l):
-        return [sum(coef_cols[r][i] * math.perm(i, l) * half ** (i - l) for i in range(l, deg + 1))
-                for r in range(len(offsets))]
-
-    p_rows = [p_derivative_row(l) for l in range(deg + 1)]
-    mu = [sum(Fraction(-(phi_lo + idx)) ** k * Fraction(phi[idx], dphi) for idx in range(len(phi)))
-          for k in range(deg + 1)]
-    q_rows = []
-    for k in range(deg + 1):
-        q_rows.append([sum(mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k))
-                       for r in range(len(offsets))])
-    res_ints, res_dens = _int_rows(residual_rows)
-    common = 1
-    for d in res_dens:
-        common = common * d // math.gcd(common, d)
-    res_ints = [[v * (common // d) for v in row] for row, d in zip(res_ints, res_dens)]
-    q_ints, q_dens = _int_rows(q_rows)
-    return res_ints, common, q_ints, q_dens
+    n = len(offsets)
+    vander = flint.fmpq_mat([[o**i for i in range(deg + 1)] for o in offsets])      # n x (deg + 1)
+    coef = (vander.transpose() * vander).solve(vander.transpose())                 # P's coefficients
+    residual = flint.fmpq_mat([[int(r == c) for c in range(n)] for r in range(n)]) - vander * coef
+    # P^(l)(1/2) = sum_i coef_i perm(i, l) (1/2)^(i - l)
+    half = fmpq(1, 2)
+    p_rows = [[sum((coef[i, r] * math.perm(i, l) * half ** (i - l) for i in range(l, deg + 1)), fmpq(0))
+               for r in range(n)] for l in range(deg + 1)]
+    mu = [fmpq(sum((-(phi_lo + idx)) ** k * v for idx, v in enumerate(phi)), dphi) for k in range(deg + 1)]
+    q_rows = [[sum((mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k)), fmpq(0))
+               for r in range(n)] for k in range(deg + 1)]
+    residual_rows = [[residual[r, c] for c in range(n)] for r in range(n)]
+    res_den = _lcm([int(v.q) for row in residual_rows for v in row])
+    res_ints = [[int(v.p) * (res_den // int(v.q)) for v in row] for row in residual_rows]
+    q_ints, q_dens = [], []
+    for row in q_rows:
+        den = _lcm([int(v.q) for v in row])
+        q_ints.append([int(v.p) * (den // int(v.q)) for v in row])
+        q_dens.append(den)
+    return res_ints, res_den, q_ints, q_dens
 
 
-def _sup_taylor(q: list, pieces: int = 8) -> flint.arb:
-    """An upper bound of ``sup_(|u| <= 1/2) |sum_k q_k u^k / k!|`` (mean-value form on pieces)."""
-    coeffs = [qk / math.factorial(k) for k, qk in enumerate(q)]
-    dcoeffs = [k * c for k, c in enumerate(coeffs)][1:]
-
-    def horner(cs, u):
-        acc = flint.arb(0)
-        for c in reversed(cs):
-            acc = acc * u + c
-        return acc
-
-    best = flint.arb(0)
-    half_width = flint.arb(1) / (2 * pieces)
-    for i in range(pieces):
-        mid = flint.arb(2 * i + 1 - pieces) / (2 * pieces)
-        piece = (mid - half_width).union(mid + half_width)
-        value = abs(horner(coeffs, mid)).upper()
-        if dcoeffs:
-            value = value + (abs(horner(dcoeffs, piece)) * half_width).upper()
-        best = value if value > best else best
-    return best
-
-
-def _digits_text(value: Fraction, digits: int) -> str:
-    import mpmath
-
-    with mpmath.workdps(60):
-        return mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0)
-
-
-def _stable_digits(history, levels: int) -> int:
+def _stable_digits(history: list[tuple[int, Fraction, Fraction | None, int]], levels: int) -> int:
     if len(history) <= levels:
         return 0
     tail = [h[1] for h in history[-(levels + 1):]]
     for n in range(30, 0, -1):
-        if len({_digits_text(v, n) for v in tail}) == 1:
+        if len({significant_digits(v, n) for v in tail}) == 1:
             return n
     return 0
