@@ -139,3 +139,31 @@ def test_table2_rows_carry_bounds_status_and_argmax():
         assert lo <= up and row[f"{g}_status"] in ("proven", "converged")
         assert 0 <= F(row[f"{g}_argmax"]) <= F(1, 10)
         assert mpmath.nstr(lo, 3) == mpmath.nstr(mpmath.mpf(row[g]), 3)
+
+
+@pytest.mark.parametrize("func", [power_function(4), x4_cos()], ids=["x^4", "x^4 cos x"])
+@pytest.mark.parametrize("psi, h", [(F(1, 9), F(1, 3)), (F(1, 9**3), F(1, 270)), (F(0), F(1, 90))])
+def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
+    # the search decides most cells from enclosures of their bound (cheap >= bound >= floor, and
+    # the float replay >= bound); check them against the full bound on every cell of a run
+    from flint import fmpq
+
+    import subdiv.supremum as sup
+
+    checked = []
+    evaluate = sup._Search.evaluate
+
+    def checking(self, level, cells):
+        leaves = evaluate(self, level, cells)
+        for leaf in leaves:
+            b = leaf.bound
+            exact = sup._Search.full_bound(self, b) - self.data_err_q
+            assert b.floor().lower() <= exact <= b.cheap
+            assert sup._float_bound(b.coeffs, b.lam_r, b.lv.extra) >= float(exact)
+            checked.append(exact)
+        return leaves
+
+    monkeypatch.setattr(sup._Search, "evaluate", checking)
+    res = max_limit_error(alshammari_rules(psi), func, h, (F(0), F(1, 10)), digits=4, prec=230,
+                          margin=F(1, 4))
+    assert res.status == "proven" and len(checked) == res.cells and all(isinstance(v, fmpq) for v in checked)

@@ -118,13 +118,15 @@ class SampledFunction:
     ``x`` they enclose the values on the whole ball); ``exact`` (optional) returns ``g(x)``
     exactly for rational ``x`` (then data and the error at the points are exact); ``derivative``
     (optional) returns the single ball ``g^(k)(x)``, equal to ``derivatives(x, k)[k]`` but
-    without computing the lower orders.
+    without computing the lower orders; ``taylor`` (optional) returns enclosures of the Taylor
+    coefficients ``s^k g^(k)(x) / k!``, ``k = 0..n``, of ``u -> g(x + s u)`` (e.g. by power series).
     """
 
     name: str
     derivatives: Derivatives
     exact: ExactFunction | None = None
     derivative: Callable[[arb, int], arb] | None = None
+    taylor: Callable[[arb, arb, int], list[arb]] | None = None
 
     def ball(self, x: arb) -> arb:
         """Enclosure of ``g`` on the ball ``x``."""
@@ -139,6 +141,13 @@ class SampledFunction:
         if self.derivative is not None:
             return self.derivative(x, k)
         return self.derivatives(x, k)[k]
+
+    def taylor_balls(self, x: arb, step: arb, n: int) -> list[arb]:
+        """Enclosures of ``step^k g^(k)(x) / k!``, ``k = 0..n``."""
+        if self.taylor is not None:
+            return self.taylor(x, step, n)
+        powers = _powers(step, n)
+        return [powers[k] * d / math.factorial(k) for k, d in enumerate(self.derivatives(x, n))]
 
 
 def _powers(x: arb, p: int) -> list[arb]:
@@ -177,7 +186,11 @@ def power_function(p: int) -> SampledFunction:
     def derivative(x: arb, k: int) -> arb:
         return arb(0) if k > p else math.perm(p, k) * _powers(x, p - k)[-1]
 
-    return SampledFunction(name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative)
+    def taylor(x: arb, step: arb, n: int) -> list[arb]:  # (x + step u)^p as a power series
+        return _series_coeffs(_series_power(flint.arb_series([x, step], prec=n + 1), p), n)
+
+    return SampledFunction(name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative,
+                           taylor=taylor)
 
 
 def _leibniz_x4_cos(k: int, powers: list[arb], cos_d: list[arb]) -> arb:
@@ -196,6 +209,12 @@ def _x4_cos_derivatives(x: arb, order: int) -> list[arb]:
 
 
 def _x4_cos_derivative(x: arb, k: int) -> arb:
+    if k == 0:  # what the general case computes for k = 0, without the lists (same balls, bit for bit)
+        p = arb(1) * x
+        p = p * x
+        p = p * x
+        p = p * x
+        return arb(0) + (1 * (1 * p)) * x.cos()
     c = x.cos()
     s = x.sin() if k > 0 else c  # g itself needs only cos
     return _leibniz_x4_cos(k, _power_derivatives(4, x, min(k, 4)), [c, -s, -c, s])
@@ -210,7 +229,31 @@ def x4_cos() -> SampledFunction:
     >>> g.ball(flint.arb(0)).is_zero(), g.exact is None, float(g.derivatives(flint.arb(0), 4)[4])
     (True, True, 24.0)
     """
-    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives, derivative=_x4_cos_derivative)
+    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives, derivative=_x4_cos_derivative,
+                           taylor=_x4_cos_taylor)
+
+
+def _x4_cos_taylor(x: arb, step: arb, n: int) -> list[arb]:
+    s = flint.arb_series([x, step], prec=n + 1)
+    return _series_coeffs(_series_power(s, 4) * s.cos(), n)
+
+
+def _series_power(s: flint.arb_series, p: int) -> flint.arb_series:
+    """``s^p`` by repeated squaring (series products only)."""
+    out: flint.arb_series | None = None
+    base = s
+    while p:
+        if p & 1:
+            out = base if out is None else out * base
+        p >>= 1
+        if p:
+            base = base * base
+    return flint.arb_series([1], prec=s.prec) if out is None else out
+
+
+def _series_coeffs(s: flint.arb_series, n: int) -> list[arb]:
+    coeffs = s.coeffs()[: n + 1]
+    return coeffs + [arb(0)] * (n + 1 - len(coeffs))   # coeffs() drops trailing zeros
 
 
 def _arb(q: Fraction) -> arb:
@@ -227,8 +270,8 @@ def _fraction(q: fmpq) -> Fraction:
 
 def _dyadic(point: arb) -> fmpq:
     """The exact ``fmpq`` value of an ``arb`` of radius 0 (a midpoint or an end)."""
-    man, exp = (int(v) for v in point.mid().man_exp())
-    return fmpq(man << exp) if exp >= 0 else fmpq(man, 1 << -exp)
+    man, exp = point.man_exp()
+    return fmpq(man * (fmpz(1) << int(exp))) if exp >= 0 else fmpq(man, fmpz(1) << int(-exp))
 
 
 def _fmpq_upper(x: arb) -> fmpq:
@@ -444,11 +487,12 @@ class _Scheme:
     ``functionals``: integer matrix mapping a cell's window (``2 wr + 2`` refined values from
     index ``j - wr``) to the columns ``f(j)``, ``f(j + 1)`` (over ``phi_den``), the residuals
     ``v_o - P(o)`` (over ``res_den``) and ``Q^(k)(1/2)``, ``k = 0..deg`` (over ``q_dens[k]``).
+    ``children``: the window of cell ``j`` to the functionals of its children ``m j + r``,
+    ``r = 0..m-1``, then to their windows (one refinement step, exact integers).
     """
 
     arity: int
     tau: Fraction
-    mask_poly: fmpz_poly
     den: int
     support: tuple[int, int]
     phi_den: int
@@ -460,6 +504,8 @@ class _Scheme:
     res_den: int
     q_dens: tuple[int, ...]
     functionals: fmpz_mat
+    children: fmpz_mat
+
 
 
 def _phi_ints(mask: Mask) -> tuple[list[int], int, int]:
@@ -513,9 +559,25 @@ def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
             col[wr + o] = c
         columns.append(col)
     functionals = fmpz_mat([[col[p] for col in columns] for p in range(width)])
-    return _Scheme(arity=m, tau=mask.moment_centre(), mask_poly=fmpz_poly(ints), den=dm, support=(a_lo, a_hi),
+    # child r of cell j is cell m j + r of the next level; its window (from m j + r - wr) is the
+    # parent's window (from j - wr) times step_r: (S v)_i = sum_b a_(i - m b) v_b with
+    # i - m b = r + (m - 1) wr + p_child - m p_parent
+    steps = []
+    for r in range(m):
+        step = [[0] * width for _ in range(width)]
+        for pc in range(width):
+            t = r + (m - 1) * wr + pc - a_lo
+            for pp in range(-((a_hi - a_lo - t) // m), t // m + 1):  # every tap of output pc
+                if not 0 <= pp < width:
+                    raise SubdivError("supremum: a refined window is not determined by its parent (window too small)")
+                step[pp][pc] = ints[t - m * pp]
+        steps.append(fmpz_mat(step))
+    # one product per level gives each child's functionals and window
+    tables = [block.table() for block in [step * functionals for step in steps] + steps]
+    children = fmpz_mat([[v for t in tables for v in t[pp]] for pp in range(width)])
+    return _Scheme(arity=m, tau=mask.moment_centre(), den=dm, support=(a_lo, a_hi),
                    phi_den=dphi, lam_a=lam_a, lam_d1=lam_d1, wr=wr, deg=deg, n_res=len(res_rows), res_den=res_den,
-                   q_dens=tuple(q_dens), functionals=functionals)
+                   q_dens=tuple(q_dens), functionals=functionals, children=children)
 
 
 def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi: int,
@@ -543,18 +605,21 @@ def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi
     return data, s0, delta
 
 
-#: One cell of a level: (j, start of its window, the window's 2 wr + 2 refined values).
-_Cell = tuple[int, int, list[fmpz]]
-#: An evaluated cell: the cell, its proven bound, and the largest lower end of its nodes (or None).
-_Evaluated = tuple[int, int, list[fmpz], fmpq, fmpq | None]
-#: A node: (|e~| ball, x, arb(x), lower end of |e| there if x lies in the interval, else None).
-_Node = tuple[arb, fmpq, arb, fmpq | None]
+#: One cell of a level: (j, its window (the 2 wr + 2 refined values from index j - wr), the
+#: window's functionals (see _Scheme), its rank).
+_Cell = tuple[int, list[fmpz], list[fmpz], "_Rank"]
+#: A node: (x, lower end of |e| there if x lies in the interval, else None).
+_Node = tuple[fmpq, fmpq | None]
 
 # the 8 pieces of [-1/2, 1/2] on which _sup_taylor bounds the Taylor polynomial (exact dyadics)
 _PIECES = 8
 _HALF_WIDTH = arb(1) / (2 * _PIECES)
 _MIDS = [arb(2 * i + 1 - _PIECES) / (2 * _PIECES) for i in range(_PIECES)]
 _SPANS = [(mid - _HALF_WIDTH).union(mid + _HALF_WIDTH) for mid in _MIDS]
+# sup over the pieces of |mid|^k + w k (|mid| + w)^(k-1) (the outer pieces, |mid| = 7/16, w = 1/16)
+_OMEGA = [arb(fmpq(_PIECES - 1, 2 * _PIECES) ** k + (fmpq(k, 2 * _PIECES) * fmpq(1, 2) ** (k - 1) if k else 0))
+          for k in range(8)]
+_OUTER_MIDS = (_MIDS[0], _MIDS[-1])
 
 
 def _sup_taylor(q: list[arb]) -> arb:
@@ -567,24 +632,178 @@ def _sup_taylor(q: list[arb]) -> arb:
     dcoeffs = [k * c for k, c in enumerate(coeffs)][1:]
     best = arb(0)
     for mid, span in zip(_MIDS, _SPANS):
-        acc = coeffs[-1]
-        for c in coeffs[-2::-1]:  # Horner
-            acc = acc * mid + c
-        value = abs(acc).upper()
+        value = abs(_horner(coeffs, mid)).upper()
         if dcoeffs:
-            acc = dcoeffs[-1]
-            for c in dcoeffs[-2::-1]:
-                acc = acc * span + c
-            value = value + (abs(acc) * _HALF_WIDTH).upper()
+            value = value + (abs(_horner(dcoeffs, span)) * _HALF_WIDTH).upper()
         best = value if value > best else best
     return best
+
+
+def _horner(coeffs: list[arb], u: arb) -> arb:
+    acc = coeffs[-1]
+    for c in coeffs[-2::-1]:
+        acc = acc * u + c
+    return acc
+
+
+@dataclass(frozen=True, eq=False)
+class _Level:
+    """Constants of one level of the search (scales of the exact integers, powers of the step)."""
+
+    level: int
+    node_den_arb: arb          # f~(node) = integer / node_den (exact ball)
+    node_step: fmpq            # node i is at x = c0 + i node_step
+    res_den: arb               # r = integer / res_den (exact ball)
+    q_dens: list[int]          # Q^(k)(1/2) = integer / q_dens[k]
+    c_dens: list[arb]          # Q^(k)(1/2) / k! = integer / c_dens[k] (exact balls)
+    hd_pows: list[arb]         # (h m^-K)^k, k = 0..deg+1, as the bound multiplies them
+    centre0: fmpq              # x of the centre of cell 0; cell j: centre0 + j step
+    step: fmpq
+    centre0_arb: arb           # the same as balls (the enclosures need no exact centre)
+    step_arb: arb
+    extra: arb                 # >= remainder + radii of the bound's coefficients, every cell of the level
+
+
+class _Bound:
+    """The proven bound of one cell (the module docstring's inequality), computed only when needed.
+
+    ``cheap >= value() >= floor`` always (see :meth:`_Search.evaluate`), so a cell is pruned when
+    ``cheap < lower`` and kept when ``floor >= lower`` without the bound itself; ``value()`` is the
+    bound, computed as the search defines it.  ``cheap`` and ``floor`` are kept without the data
+    error ``delta Lambda_a`` that every bound adds; comparisons with them are ball comparisons
+    (true only when certain), so an undecided one falls back on ``value()``.
+    """
+
+    __slots__ = ("search", "lv", "j", "row", "xa", "xb", "lam_r", "cheap", "coeffs", "_value")
+
+    def __init__(self, search: _Search, lv: _Level, j: int, row: list[fmpz], xa: fmpq, xb: fmpq,
+                 lam_r: arb, cheap: arb, coeffs: list[arb]) -> None:
+        self.search, self.lv, self.j, self.row = search, lv, j, row
+        self.xa, self.xb, self.lam_r, self.cheap, self.coeffs = xa, xb, lam_r, cheap, coeffs
+        self._value: fmpq | None = None
+
+    def value(self) -> fmpq:
+        if self._value is None:
+            self._value = self.search.full_bound(self)
+        return self._value
+
+    def floor(self) -> arb:
+        """A ball whose lower end is ``<= value() - delta Lambda_a``."""
+        at_ends = max(_horner(self.coeffs, u).abs_lower() for u in _OUTER_MIDS)
+        return (at_ends + self.lam_r.mid()) * _DOWN_SLACK
+
+    def below(self, level: float) -> bool:
+        """Whether ``value() - delta Lambda_a < level`` is certain from :func:`_float_bound`."""
+        return level > 0 and _float_bound(self.coeffs, self.lam_r, self.lv.extra) < level * (1 - 1e-12)
+
+    def at_least(self, lower: fmpq, threshold: arb) -> bool:
+        """``value() >= lower``; ``threshold`` encloses ``lower - delta Lambda_a``."""
+        if self.cheap < threshold:
+            return False
+        if self.floor() >= threshold:
+            return True
+        return not self.below(float(threshold.mid())) and self.value() >= lower
+
+
+_DOWN_SLACK = arb(1 - fmpq(1, 2**60))
+_UP_SLACK = arb(1 + fmpq(1, 2**16))
+_MIDS_F = [float(mid) for mid in _MIDS]
+_OMEGA_F = [float(w) for w in _OMEGA]
+_W_F = float(_HALF_WIDTH)
+
+
+def _float_bound(coeffs: list[arb], lam_r: arb, extra: arb) -> float:
+    """A close upper estimate (double precision) of the full bound minus ``delta Lambda_a``.
+
+    It replays, in floats, the midpoint-radius propagation of the bound's ball arithmetic
+    (``_sup_taylor``: Horner's rule at the piece centres and on the pieces, radii
+    ``|x| r_y + r_x |y| + r_x r_y``) on the coefficient enclosures ``coeffs``, and adds margins
+    far above the errors of that replay: ``1e-12`` of the polynomial's size for float
+    rounding and ``1e-6`` relative for the 30-bit radii of ``arb``; the radii of the bound's own
+    coefficients (``~2^-prec``) are in ``extra``.  Used only to skip cells whose bound cannot
+    matter (:func:`_lazy_max`, :meth:`_Bound.at_least`); the bound itself is never replaced.
+    """
+    a = [float(c.mid()) for c in coeffs]
+    r = [float(c.rad()) for c in coeffs]
+    n, w = len(a), _W_F
+    size = sum((abs(a[k]) + r[k]) * _OMEGA_F[k] for k in range(n))
+    best = 0.0
+    for m in _MIDS_F:
+        am = abs(m)
+        mid, rad = a[-1], r[-1]
+        for k in range(n - 2, -1, -1):
+            mid, rad = mid * m + a[k], rad * am + r[k]
+        value = abs(mid) + rad
+        if n > 1:  # p' on the piece [m - w, m + w]
+            mid, rad = (n - 1) * a[-1], (n - 1) * r[-1]
+            for k in range(n - 2, 0, -1):
+                mid, rad = mid * m + k * a[k], abs(mid) * w + rad * (am + w) + k * r[k]
+            value += (abs(mid) + rad) * w
+        best = max(best, value)
+    return (best + 1e-12 * size + float(lam_r.upper()) + float(extra)) * (1 + 1e-6)
+
+
+def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
+    """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
+    best = start
+    for b in sorted(bounds, key=lambda b: -float(b.cheap)):  # largest first (the order only saves work)
+        if b.cheap <= arb(best - data_err) or b.below(float(best - data_err)):
+            continue  # value() <= best
+        v = b.value()
+        if v > best:
+            best = v
+    return best
+
+
+class _Position:
+    """Where a refined cell stood in the list of cells chosen for refinement.
+
+    The chosen list is: candidates by ``(-point value, j)``, then the other cells by
+    ``(-bound, j)`` (or one list by ``(-point value, j)``); the bounds of the others are computed
+    only if two positions are compared (a tie of the lower end, see :func:`_update_lower`).
+    """
+
+    __slots__ = ("group", "key", "bound")
+
+    def __init__(self, group: int, key: tuple[fmpq | int, int], bound: _Bound | None = None) -> None:
+        self.group, self.key, self.bound = group, key, bound
+
+    def sort_key(self) -> tuple[int, fmpq | int, int]:
+        if self.bound is not None:
+            return (self.group, -self.bound.value(), self.key[1])
+        return (self.group, self.key[0], self.key[1])
+
+    def __lt__(self, other: _Position) -> bool:
+        return self is not other and self.sort_key() < other.sort_key()
+
+    def __eq__(self, other: object) -> bool:
+        return self is other
+
+    def __hash__(self) -> int:
+        return id(self)
+
+
+#: The order of a cell within its level: the position of its parent and which child it is.
+_Rank = tuple[_Position, int]
+
+
+class _Leaf:
+    """An evaluated cell: window, bound, node lower ends ``(value, x)`` and rank."""
+
+    __slots__ = ("j", "window", "row", "bound", "lows", "low", "rank")
+
+    def __init__(self, cell: _Cell, bound: _Bound, lows: list[tuple[fmpq, fmpq]]) -> None:
+        self.j, self.window, self.row, self.rank = cell
+        self.bound, self.lows = bound, lows
+        self.low = max((v for v, _ in lows), default=None)
 
 
 class _Search:
     """The state of one :func:`max_limit_error` search: exact values, node cache, cell bounds."""
 
     def __init__(self, scheme: _Scheme, g: SampledFunction, h: Fraction, x0: Fraction,
-                 interval: tuple[Fraction, Fraction], s0: int, data_err: Fraction) -> None:
+                 interval: tuple[Fraction, Fraction], s0: int, data_err: Fraction, prec: int,
+                 cells_x: tuple[fmpq, fmpq]) -> None:
         self.scheme, self.g, self.s0 = scheme, g, s0
         self.h_q = _fmpq(h)
         self.c0 = _fmpq(x0) - self.h_q * _fmpq(scheme.tau)   # x(t) = c0 + h t
@@ -594,80 +813,150 @@ class _Search:
         self.tail_factor = 2 ** (scheme.deg + 1) * math.factorial(scheme.deg + 1)
         self.nodes: dict[int, _Node] = {}      # this level's nodes, by index
         self.previous: dict[int, _Node] = {}   # the level above: node i there is node m i here
+        # |g^(k)|, k = 0..d+1, on every cell of every level (they all lie in the level-0 cells)
+        everywhere = g.derivatives(arb(cells_x[0]).union(arb(cells_x[1])), scheme.deg + 1)
+        self.sup_g = [abs(v).upper() * arb(1 + fmpq(1, 2**10)) for v in everywhere]
+        self.eps = arb(fmpq(1, 2 ** (prec // 2)))   # relative size of the radii of the full bound's coefficients
 
     def xq(self, i: int, den: int) -> fmpq:
         """``x`` of the level-0 index ``t = i / den``."""
         return self.c0 + self.h_q * fmpq(i, den)
 
-    def refine(self, start: int, values: list[fmpz]) -> tuple[int, list[fmpz]]:
-        """One refinement step of a window: the refined values that the window determines."""
+    def children(self, chosen: list[tuple[_Leaf, _Position]], c_lo: int, c_hi: int) -> list[_Cell]:
+        """The children ``m j + r`` in ``[c_lo, c_hi]`` of the chosen cells, each with its window and
+        functionals (one exact product with :attr:`_Scheme.children`)."""
         sch = self.scheme
-        m, (a_lo, a_hi) = sch.arity, sch.support
-        up: list[int | fmpz] = [0] * (m * (len(values) - 1) + 1)
-        up[::m] = values
-        full = (fmpz_poly(up) * sch.mask_poly).coeffs()
-        count = m * (len(values) - 1) - (a_hi - a_lo) + 1
-        out = full[a_hi - a_lo: a_hi - a_lo + count]
-        return m * start + a_hi, out + [fmpz(0)] * (count - len(out))  # coeffs() drops trailing zeros
+        if not chosen:
+            return []
+        m, width = sch.arity, 2 * sch.wr + 2
+        n_cols = sch.functionals.ncols()
+        per = m * (n_cols + width)
+        ents = (fmpz_mat(len(chosen), width, [v for leaf, _ in chosen for v in leaf.window]) * sch.children).entries()
+        out: list[_Cell] = []
+        for idx, (leaf, position) in enumerate(chosen):
+            base = idx * per
+            wbase = base + m * n_cols
+            for r in range(m):
+                child = m * leaf.j + r
+                if c_lo <= child <= c_hi:
+                    out.append((child, ents[wbase + r * width: wbase + (r + 1) * width],
+                                ents[base + r * n_cols: base + (r + 1) * n_cols], (position, r)))
+        return out
 
     def next_level(self) -> None:
         self.previous, self.nodes = self.nodes, {}
 
-    def node(self, level: int, i: int, f_num: fmpz, node_den: int) -> _Node:
-        """The node ``t = i / m^level`` with ``f~ = f_num / node_den`` there (cached, also across levels)."""
+    def node(self, lv: _Level, i: int, f_num: fmpz) -> _Node:
+        """The node ``t = i / m^K`` with ``f~ = f_num / node_den`` there (cached, also across levels)."""
         hit = self.nodes.get(i)
         if hit is None and i % self.scheme.arity == 0:
             hit = self.previous.get(i // self.scheme.arity)   # the same point, one level up
         if hit is not None:
             self.nodes[i] = hit
             return hit
-        x = self.xq(i, self.scheme.arity**level)
-        x_arb = arb(x)
-        f_val = arb(fmpq(f_num, node_den))
+        x = self.c0 + lv.node_step * i
+        f_val = arb(f_num) / lv.node_den_arb   # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
         g = self.g
-        err_ball = abs(f_val - arb(g.exact(x))) if g.exact is not None else abs(f_val - g.ball(x_arb))
-        low = _fmpq_lower(err_ball) - self.data_err_q if self.xa_q <= x <= self.xb_q else None
-        out = (err_ball, x, x_arb, low)
+        err_ball = abs(f_val - arb(g.exact(x))) if g.exact is not None else abs(f_val - g.ball(arb(x)))
+        out = (x, _fmpq_lower(err_ball) - self.data_err_q if self.xa_q <= x <= self.xb_q else None)
         self.nodes[i] = out
         return out
 
-    def evaluate(self, level: int, cells: list[_Cell]) -> list[tuple[_Cell, fmpq, list[tuple[fmpq, fmpq]]]]:
-        """Each cell with its proven bound and the lower ends ``(value, x)`` of its nodes in the interval.
-
-        All the exact integer work of the level (node values, residuals, Taylor coefficients)
-        is one product of the windows with :attr:`_Scheme.functionals`.
-        """
-        sch, g = self.scheme, self.g
-        m, deg, n_res = sch.arity, sch.deg, sch.n_res
+    def level_constants(self, level: int) -> _Level:
+        sch, deg = self.scheme, self.scheme.deg
+        m = sch.arity
         scale = self.s0 * sch.den**level
-        node_den, res_den = scale * sch.phi_den, sch.res_den * scale
-        q_dens = [qd * scale for qd in sch.q_dens]
         hd = arb(self.h_q / m**level)
         hd_pows = [arb(1)]
         for _ in range(deg + 1):
             hd_pows.append(hd_pows[-1] * hd)
         half_step = self.h_q / (2 * m**level)
-        centre0 = self.c0 + half_step   # x of the centre of cell j: centre0 + 2 j half_step
-        width = len(cells[0][2])
-        products = (fmpz_mat(len(cells), width, [v for cell in cells for v in cell[2]]) * sch.functionals).entries()
-        n_cols = 2 + n_res + deg + 1
-        lam_a_arb, tail_factor, data_err_q = self.lam_a_arb, self.tail_factor, self.data_err_q
+        q_dens = [qd * scale for qd in sch.q_dens]
+        # the remainder term, and 2 eps sum_k omega_k |h_K^k g^(k)| / k! for the radii (see evaluate)
+        hd_abs = [abs(v).upper() for v in hd_pows]
+        extra = hd_abs[deg + 1] * self.sup_g[deg + 1] / self.tail_factor
+        for k in range(deg + 1):
+            extra = extra + 2 * self.eps * _OMEGA[k] * hd_abs[k] * self.sup_g[k] / math.factorial(k)
+        centre0 = self.c0 + half_step
+        return _Level(level=level, node_den_arb=arb(scale * sch.phi_den), node_step=self.h_q / m**level,
+                      res_den=arb(sch.res_den * scale), q_dens=q_dens,
+                      c_dens=[arb(qd * math.factorial(k)) for k, qd in enumerate(q_dens)], hd_pows=hd_pows,
+                      centre0=centre0, step=2 * half_step, centre0_arb=arb(centre0), step_arb=arb(2 * half_step),
+                      extra=extra)
+
+    def evaluate(self, level: int, cells: list[_Cell]) -> list[_Leaf]:
+        """Each cell with the enclosures of its bound and the lower ends of its nodes in the interval.
+
+        All the exact integer work of the level (node values, residuals, Taylor coefficients)
+        is one product of the windows with :attr:`_Scheme.functionals`.  The bound itself is left
+        to :meth:`full_bound`; here only enclosures of it (:class:`_Bound`).  Let
+        ``p(u) = sum_k c_k u^k`` be the Taylor polynomial of ``Q - g`` at the centre, in the cell
+        variable ``|u| <= 1/2``; ``c_k`` is enclosed from a power series of ``g`` at the centre;
+        ``lam_r = Lambda_a r`` is computed as in the bound.  Horner's rule in ball arithmetic
+        gives ``|p(c)| + w |p'(piece)| <= sum_k |c_k| omega_k`` up to rounding, ``omega_k`` the
+        largest ``|c|^k + w k (|c| + w)^(k-1)`` over the 8 pieces, so
+
+        ``bound - delta Lambda_a <= (sum_k |c_k| omega_k + rem + eps_terms + |lam_r|) (1 + 2^-16)``
+
+        with ``rem`` the Taylor remainder bounded by ``|g^(d+1)|`` over all cells, and ``eps_terms``
+        ``2^(-prec/2)`` times the sizes of the terms of the bound's own coefficients (their radii
+        are ``~2^-prec`` of those); and, as the bound is at least its value on the outer pieces,
+        ``bound - delta Lambda_a >= max |p(+-7/16)| + mid(lam_r)``.
+        """
+        sch, g = self.scheme, self.g
+        deg, n_res = sch.deg, sch.n_res
+        lv = self.level_constants(level)
+        qb = 2 + n_res
+        lam_a_arb, omega, ks = self.lam_a_arb, _OMEGA, range(deg + 1)
+        hd, c_dens, res_den, extra = lv.hd_pows[1], lv.c_dens, lv.res_den, lv.extra
+        centre0, step = lv.centre0_arb, lv.step_arb
         out = []
-        for idx, cell in enumerate(cells):
-            j = cell[0]
-            row = products[idx * n_cols: (idx + 1) * n_cols]
-            _, xa, xa_arb, low_a = self.node(level, j, row[0], node_den)
-            _, xb, xb_arb, low_b = self.node(level, j + 1, row[1], node_den)
-            lows = [(low, x) for low, x in ((low_a, xa), (low_b, xb)) if low is not None]
-            # the Taylor-model bound of the module docstring
-            r = max(abs(v) for v in row[2: 2 + n_res])
-            gd = g.derivatives(arb(centre0 + 2 * j * half_step), deg)
-            q = [arb(fmpq(row[2 + n_res + k], q_dens[k])) - hd_pows[k] * gd[k] for k in range(deg + 1)]
-            top = g.nth_derivative_ball(xa_arb.union(xb_arb), deg + 1)
-            remainder = abs(hd_pows[deg + 1] * top) / tail_factor
-            total = _sup_taylor(q) + remainder + lam_a_arb * arb(fmpq(r, res_den))
-            out.append((cell, _fmpq_upper(total) + data_err_q, lows))
+        node, taylor = self.node, g.taylor_balls
+        for cell in cells:
+            j, row = cell[0], cell[2]
+            xa, low_a = node(lv, j, row[0])
+            xb, low_b = node(lv, j + 1, row[1])
+            lows = []
+            if low_a is not None:
+                lows.append((low_a, xa))
+            if low_b is not None:
+                lows.append((low_b, xb))
+            lam_r = lam_a_arb * (arb(max(map(abs, row[2: qb]))) / res_den)
+            series = taylor(centre0 + step * j, hd, deg)
+            total = extra + lam_r.upper()   # lam_r >= 0
+            coeffs = []
+            for k in ks:
+                ck = arb(row[qb + k]) / c_dens[k] - series[k]
+                coeffs.append(ck)
+                total = total + abs(ck).upper() * omega[k]
+            cheap = (total * _UP_SLACK).upper()
+            out.append(_Leaf(cell, _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs), lows))
         return out
+
+    def full_bound(self, b: _Bound) -> fmpq:
+        """The bound of the module docstring for one cell (``arb``; its upper end as ``fmpq``)."""
+        g, lv, deg = self.g, b.lv, self.scheme.deg
+        gd = g.derivatives(arb(lv.centre0 + lv.step * b.j), deg)
+        q = [arb(b.row[k]) / arb(lv.q_dens[k]) - lv.hd_pows[k] * gd[k] for k in range(deg + 1)]
+        top = g.nth_derivative_ball(arb(b.xa).union(arb(b.xb)), deg + 1)
+        remainder = abs(lv.hd_pows[deg + 1] * top) / self.tail_factor
+        total = _sup_taylor(q) + remainder + b.lam_r
+        return _fmpq_upper(total) + self.data_err_q
+
+
+def _update_lower(leaves: list[_Leaf], lower: fmpq, argmax: fmpq) -> tuple[fmpq, fmpq]:
+    """The largest node lower end of the level if it exceeds ``lower``, at the first node (in the
+    order of the chosen cells, each cell's left node first) that attains it."""
+    best_val, best = lower, []
+    for leaf in leaves:
+        for k, (value, x) in enumerate(leaf.lows):
+            if value > best_val:
+                best_val, best = value, [(leaf.rank, k, x)]
+            elif best and value == best_val:
+                best.append((leaf.rank, k, x))
+    if not best:
+        return lower, argmax
+    return best_val, min(best, key=lambda t: (t[0], t[1]))[2]
 
 
 def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
@@ -723,13 +1012,18 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
         j_last = j_first
     n_lo, n_hi = j_first - wr, j_last + 1 + wr
     data, s0, delta = _initial_data(g, x0, h, n_lo, n_hi, prec)
-    search = _Search(sch, g, h, x0, (xa, xb), s0, delta * sch.lam_a)  # |f - f~| <= delta Lambda_a everywhere
+    x_of = _fmpq(x0 - h * sch.tau)
+    search = _Search(sch, g, h, x0, (xa, xb), s0, delta * sch.lam_a,  # |f - f~| <= delta Lambda_a everywhere
+                     prec, (x_of + _fmpq(h) * j_first, x_of + _fmpq(h) * (j_last + 1)))
     zero = fmpq(0)
 
-    # level 0 cells
+    # level 0 cells, in order of j
     level = 0
-    cells: list[_Cell] = [(j, j - wr, [fmpz(v) for v in data[j - wr - n_lo: j + 2 + wr - n_lo]])
-                          for j in range(j_first, j_last + 1)]
+    windows = [data[j - wr - n_lo: j + 2 + wr - n_lo] for j in range(j_first, j_last + 1)]
+    n_cols = sch.functionals.ncols()
+    rows = (fmpz_mat(len(windows), 2 * wr + 2, [v for w in windows for v in w]) * sch.functionals).entries()
+    cells: list[_Cell] = [(j, [fmpz(v) for v in w], rows[idx * n_cols: (idx + 1) * n_cols], (_Position(0, (j, j)), 0))
+                          for idx, (j, w) in enumerate(zip(range(j_first, j_last + 1), windows))]
     lower, argmax = fmpq(-1), search.xq(j_first, 1)
     margin_q = _fmpq(margin)
     frozen_upper = zero  # largest bound of cells dropped by the budget (not by proof)
@@ -740,19 +1034,17 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
     upper: fmpq | None = None
     budget = max_cells // m
     while True:
-        evaluated: list[_Evaluated] = []
-        for (j, start, values), up, lows in search.evaluate(level, cells):
-            for value, x in lows:
-                if value > lower:
-                    lower, argmax = value, x
-            evaluated.append((j, start, values, up, max((v for v, _ in lows), default=None)))
-        total_cells += len(evaluated)
+        leaves = search.evaluate(level, cells)
+        lower, argmax = _update_lower(leaves, lower, argmax)
+        total_cells += len(leaves)
         search.next_level()
         # prune cells that provably cannot hold the maximum
-        alive = [c for c in evaluated if c[3] >= lower]
-        upper = max([c[3] for c in alive] + [frozen_upper, max(lower, zero)]) if sch.lam_d1 is not None else None
+        threshold = arb(lower - search.data_err_q)
+        alive = [leaf for leaf in leaves if leaf.bound.at_least(lower, threshold)]
+        if sch.lam_d1 is not None:
+            upper = _lazy_max([leaf.bound for leaf in alive], max(frozen_upper, max(lower, zero)), search.data_err_q)
         lower_f = _fraction(lower)
-        history.append((level, lower_f, None if upper is None else _fraction(upper), len(evaluated)))
+        history.append((level, lower_f, None if upper is None else _fraction(upper), len(leaves)))
         text = significant_digits(lower_f, digits)
         stable = stable + 1 if text == last_text else 0
         last_text = text
@@ -774,19 +1066,10 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
             break
         hopeless = upper is None or frozen_upper > lower * (1 + fmpq(1, 10**digits))
         chosen, others = _choose(alive, lower, margin_q / m**level, hopeless, budget)
-        frozen_upper = max([frozen_upper] + [c[3] for c in others])
-        nxt: list[_Cell] = []
-        for j, start, values, _, _ in chosen:
-            cstart, cvalues = search.refine(start, values)
-            for r in range(m):
-                child = m * j + r
-                t_lo, t_hi = Fraction(child, m ** (level + 1)), Fraction(child + 1, m ** (level + 1))
-                if t_hi < ta or t_lo > tb:
-                    continue
-                off = child - wr - cstart
-                nxt.append((child, child - wr, cvalues[off: off + len(values)]))
+        frozen_upper = _lazy_max([leaf.bound for leaf in others], frozen_upper, search.data_err_q)
+        # children [c, c + 1] / m^(K+1) that meet [ta, tb]: c + 1 >= ta m^(K+1) and c <= tb m^(K+1)
+        cells = search.children(chosen, math.ceil(ta * m ** (level + 1)) - 1, math.floor(tb * m ** (level + 1)))
         level += 1
-        cells = nxt
         if not cells:
             status, n_digits = "proven" if upper is not None else "converged", digits
             break
@@ -796,33 +1079,36 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
                           history=tuple(history), seconds=time.perf_counter() - started)
 
 
-def _choose(alive: list[_Evaluated], lower: fmpq, margin: fmpq, hopeless: bool,
-            budget: int) -> tuple[list[_Evaluated], list[_Evaluated]]:
-    """The cells to refine, and the others (whose bounds stay as they are).
+def _choose(alive: list[_Leaf], lower: fmpq, margin: fmpq, hopeless: bool,
+            budget: int) -> tuple[list[tuple[_Leaf, _Position]], list[_Leaf]]:
+    """The cells to refine (with their positions in that list), and the others (whose bounds stay).
 
     Candidates first (point values within the relative ``margin``, which shrinks with the cell
     width, of the current maximum); then -- while a proof is still within reach (not
     ``hopeless``) -- the cells with the largest bounds, ``budget`` cells in all.
     """
     threshold = lower * (1 - margin)
-    is_cand = [c[4] is not None and c[4] > 0 and c[4] >= threshold for c in alive]
-    cand = sorted((c for c, flag in zip(alive, is_cand) if flag), key=lambda c: (-_low(c), c[0]))
+    is_cand = [leaf.low is not None and leaf.low > 0 and leaf.low >= threshold for leaf in alive]
+    cand = sorted((leaf for leaf, flag in zip(alive, is_cand) if flag), key=lambda leaf: (-_low(leaf), leaf.j))
     if len(cand) > budget:  # keep the best candidates; the others keep their bounds
-        kept = {c[0] for c in cand[:budget]}
-        is_cand = [flag and c[0] in kept for c, flag in zip(alive, is_cand)]
+        kept = {leaf.j for leaf in cand[:budget]}
+        is_cand = [flag and leaf.j in kept for leaf, flag in zip(alive, is_cand)]
         cand = cand[:budget]
+    chosen = [(leaf, _Position(0, (-_low(leaf), leaf.j))) for leaf in cand]
     if hopeless and cand:
-        return cand, [c for c, flag in zip(alive, is_cand) if not flag]
+        return chosen, [leaf for leaf, flag in zip(alive, is_cand) if not flag]
     if hopeless:  # nothing stands out yet (e.g. every value so far is 0): refine the largest
-        ranked = sorted(alive, key=lambda c: (-(c[4] if c[4] is not None else fmpq(-1)), c[0]))
-        return ranked[:budget], ranked[budget:]
-    others = sorted((c for c, flag in zip(alive, is_cand) if not flag), key=lambda c: (-c[3], c[0]))
+        ranked = sorted(alive, key=lambda leaf: (-_low(leaf), leaf.j))
+        return [(leaf, _Position(2, (-_low(leaf), leaf.j))) for leaf in ranked[:budget]], ranked[budget:]
+    others = [leaf for leaf, flag in zip(alive, is_cand) if not flag]
     room = max(0, budget - len(cand))
-    return cand + others[:room], others[room:]
+    if len(others) > room:  # the budget binds: the largest bounds are refined
+        others.sort(key=lambda leaf: (-leaf.bound.value(), leaf.j))
+    return chosen + [(leaf, _Position(1, (0, leaf.j), leaf.bound)) for leaf in others[:room]], others[room:]
 
 
-def _low(c: _Evaluated) -> fmpq:
-    return c[4] if c[4] is not None else fmpq(-1)
+def _low(leaf: _Leaf) -> fmpq:
+    return leaf.low if leaf.low is not None else fmpq(-1)
 
 
 def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo: int,
