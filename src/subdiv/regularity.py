@@ -51,7 +51,7 @@ import math
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Iterable, Iterator
+from typing import TYPE_CHECKING, Any, Callable, Iterable, Iterator, cast
 
 import numpy as np
 
@@ -61,7 +61,12 @@ from .rational import format_rational
 from .smoothness import difference_scheme_for_smoothness
 
 if TYPE_CHECKING:  # pragma: no cover
+    from flint import acb, arb, fmpq, fmpq_mat
+
     from ._typing import RationalMatrix
+
+#: LP hints of verify_invariant_polytope: (vertex, matrix) -> float coefficients, or ("vertex", index).
+Hints = dict[tuple[int, int], "np.ndarray | tuple[str, int] | None"]
 
 __all__ = [
     "difference_matrices",
@@ -121,17 +126,17 @@ def difference_matrices(mask: Mask, k: int | None = None) -> tuple[list[list[lis
     return mats, k
 
 
-def _floats(mats) -> list[np.ndarray]:
+def _floats(mats: list[RationalMatrix]) -> list[np.ndarray]:
     return [np.array([[float(x) for x in row] for row in t], dtype=float) for t in mats]
 
 
-def _fmpq_mats(mats):
+def _fmpq_mats(mats: list[RationalMatrix]) -> list[fmpq_mat]:
     from flint import fmpq, fmpq_mat
 
     return [fmpq_mat([[fmpq(x.numerator, x.denominator) for x in row] for row in t]) for t in mats]
 
 
-def _to_fraction(q) -> Fraction:
+def _to_fraction(q: fmpq) -> Fraction:
     return Fraction(int(q.p), int(q.q))
 
 
@@ -158,7 +163,7 @@ def lyndon_words(alphabet: int, max_length: int) -> Iterator[tuple[int, ...]]:
             w.pop()
 
 
-def _product(mats, word):
+def _product(mats: list[np.ndarray], word: tuple[int, ...]) -> np.ndarray:
     out = mats[word[0]]
     for e in word[1:]:
         out = out @ mats[e]
@@ -181,16 +186,18 @@ def spectral_lower(mats_float: list[np.ndarray], max_length: int = 8) -> tuple[f
     return best, arg
 
 
-def _spectral_search(mats_float, max_length: int, ties: int = 6):
+def _spectral_search(mats_float: list[np.ndarray], max_length: int,
+                     ties: int = 6) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
     """The search of :func:`spectral_lower`, also returning up to ``ties`` other words within ``1e-10``."""
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]
     m = len(mats_float)
     stack = np.stack(mats_float)                       # (m, W, W)
-    words_by_len: dict[int, list] = {}
+    words_by_len: dict[int, list[tuple[int, ...]]] = {}
     for word in lyndon_words(m, max_length):
         words_by_len.setdefault(len(word), []).append(word)
-    best, arg = -1.0, (0,)
-    found = []
+    best = -1.0
+    arg: tuple[int, ...] = (0,)
+    found: list[tuple[float, tuple[int, ...]]] = []
     level = stack                                       # products of all words of this length
     for length in range(1, max_length + 1):
         if length > 1:
@@ -208,7 +215,7 @@ def _spectral_search(mats_float, max_length: int, ties: int = 6):
     return best, arg, near
 
 
-def _rigorous_rho(mats_fmpq, word) -> tuple[Fraction, Fraction | None, object]:
+def _rigorous_rho(mats_fmpq: list[fmpq_mat], word: tuple[int, ...]) -> tuple[Fraction, Fraction | None, Fraction | None]:
     """``(lower, exact_or_None, leading_eigenvalue)`` of ``rho(T_w)^(1/|w|)``, exact product.
 
     ``lower`` is a rational ``<= rho^(1/n)``; ``exact`` is ``rho^(1/n)`` when it is rational and the
@@ -221,7 +228,8 @@ def _rigorous_rho(mats_fmpq, word) -> tuple[Fraction, Fraction | None, object]:
         prod = prod * mats_fmpq[e]
     n = len(word)
     poly = prod.charpoly()
-    roots = poly.complex_roots()
+    # the python-flint stub says list[acb]; complex_roots returns (root, multiplicity) pairs
+    roots = cast("list[tuple[acb, int]]", poly.complex_roots())
     best = max((abs(r) for r, _ in roots), key=lambda x: float(x.mid()))
     exact = None
     lead = None
@@ -256,7 +264,7 @@ def _int_root(value: int, n: int) -> int | None:
     return None
 
 
-def _arb_floor(x) -> Fraction:
+def _arb_floor(x: arb) -> Fraction:
     """A rational ``<= x`` (lower end of an arb ball, exact dyadic)."""
     lo = x.lower()
     man, exp = lo.mid().man_exp()
@@ -306,7 +314,7 @@ def norm_upper(mats: list[RationalMatrix], max_length: int = 5) -> tuple[Fractio
     return best, best_l
 
 
-def _gauge_lp(vertices: np.ndarray, w: np.ndarray):
+def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | None]:
     """``min sum |lam_j|`` s.t. ``V lam = w`` (HiGHS); ``(inf, None)`` if ``w`` is not in the span."""
     from scipy.optimize import linprog
 
@@ -320,12 +328,12 @@ def _gauge_lp(vertices: np.ndarray, w: np.ndarray):
 
 @dataclass
 class _Polytope:
-    vertices: list          # float vectors
-    exact: list             # Fraction vectors (exact vertices)
+    vertices: list[np.ndarray]      # float vectors
+    exact: list[list[Fraction]]     # Fraction vectors (exact vertices)
     rho: float
     r: Fraction             # the rational scaling used in the exact check
     closed: bool
-    records: dict = field(default_factory=dict)   # (vertex, i) -> float coefficients over vertices[:len]
+    records: Hints = field(default_factory=dict)  # (vertex, i) -> float coefficients over vertices[:len]
 
 
 def _rational_vector(v: np.ndarray, bits: int = 60) -> list[Fraction]:
@@ -377,15 +385,12 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
     rho = rho_n ** (1.0 / n)
     v = np.real(vecs[:, order[0]])
     v = v / np.max(np.abs(v))
-    exact_mode = exact_rho is not None and exact_lead is not None
-    if exact_mode:
-        v_exact = _exact_eigenvector(mats, word, exact_lead)
-        if v_exact is None:
-            exact_mode = False
-        else:
-            v = np.array([float(x) for x in v_exact])
+    v_exact = _exact_eigenvector(mats, word, exact_lead) if exact_rho is not None and exact_lead is not None else None
+    exact_mode = v_exact is not None
+    if v_exact is not None:
+        v = np.array([float(x) for x in v_exact])
     r = exact_rho if exact_mode and exact_rho is not None else Fraction(rho)
-    poly = _Polytope([v], [v_exact if exact_mode else _rational_vector(v)], rho, r, False)
+    poly = _Polytope([v], [v_exact if v_exact is not None else _rational_vector(v)], rho, r, False)
     for other, other_lead in extra_words:
         ovals, ovecs = np.linalg.eig(_product(fl, other))
         top = int(np.argmax(np.abs(ovals)))
@@ -401,7 +406,7 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
         poly.vertices.append(u)
         poly.exact.append(u_exact if u_exact is not None else _rational_vector(u))
 
-    def grow(frontier):
+    def grow(frontier: list[int]) -> bool:
         while frontier:
             new_frontier = []
             for vi in frontier:
@@ -446,7 +451,7 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
     return poly
 
 
-def _exact_eigenvector(mats, word, lead: Fraction):
+def _exact_eigenvector(mats: list[RationalMatrix], word: tuple[int, ...], lead: Fraction) -> list[Fraction] | None:
     from flint import fmpq, fmpq_mat
 
     mq = _fmpq_mats(mats)
@@ -493,7 +498,7 @@ class PolytopeCheck:
         return None if not self.spans or self.factor is None else self.r * max(self.factor, Fraction(0))
 
 
-def _exact_coefficients(columns, w):
+def _exact_coefficients(columns: list[list[Fraction]], w: list[Fraction]) -> list[Fraction] | None:
     """Exact ``mu`` with ``sum mu_j columns[j] = w`` (rref), or ``None`` if ``w`` is not in the span."""
     from flint import fmpq, fmpq_mat
 
@@ -513,11 +518,11 @@ def _exact_coefficients(columns, w):
     return mu
 
 
-def _l1(mu) -> Fraction:
+def _l1(mu: list[Fraction]) -> Fraction:
     return sum((abs(x) for x in mu), Fraction(0))
 
 
-def _support(lam, count: int) -> list[int]:
+def _support(lam: np.ndarray | None, count: int) -> list[int]:
     if lam is None:
         return []
     lam = np.concatenate([lam, np.zeros(count - len(lam))])
@@ -525,7 +530,7 @@ def _support(lam, count: int) -> list[int]:
     return [int(j) for j in np.argsort(-np.abs(lam)) if abs(lam[j]) > 1e-12 * big]
 
 
-def _representation(verts, order, w):
+def _representation(verts: list[list[Fraction]], order: list[int], w: list[Fraction]) -> list[Fraction] | None:
     """Exact coefficients of ``w`` over the vertices ``order`` (completed by others if needed)."""
     chosen = list(order)
     rest = [j for j in range(len(verts)) if j not in set(chosen)]
@@ -627,11 +632,11 @@ def jsr_bounds(mats: list[RationalMatrix], *, max_length: int = 8, max_vertices:
 
     Examples
     --------
-    >>> t0 = [[Fraction(1), Fraction(1)], [Fraction(0), Fraction(1)]]
-    >>> t1 = [[Fraction(1), Fraction(0)], [Fraction(1), Fraction(1)]]
-    >>> b = jsr_bounds([t0, t1], max_length=4)
-    >>> b.product, b.closed, round(b.lower, 9), b.upper - b.lower < 1e-12   # JSR = golden ratio
-    ((0, 1), True, 1.618033989, True)
+    >>> from subdiv.families import alshammari_rules
+    >>> mats, k = difference_matrices(alshammari_rules(0), 1)   # R_D (4-point), first differences
+    >>> b = jsr_bounds(mats, max_length=4)
+    >>> b.method, b.exact, b.product, b.closed          # proven: JSR = 11/27, attained by T_1
+    ('polytope', Fraction(11, 27), (1,), True)
     """
     for name, value, low in (("max_length", max_length, 1), ("max_vertices", max_vertices, 1),
                              ("norm_length", norm_length, 1)):
@@ -675,7 +680,7 @@ def jsr_bounds(mats: list[RationalMatrix], *, max_length: int = 8, max_vertices:
                      time.perf_counter() - start)
 
 
-def _round(q: Fraction, direction) -> Fraction:
+def _round(q: Fraction, direction: Callable[[Fraction], int]) -> Fraction:
     if q.denominator <= 2**64:
         return q
     return Fraction(direction(q * 2**64), 2**64)
@@ -706,7 +711,7 @@ class Regularity:
     alpha_exact: float | None = None
     factor_power: int | None = None
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, Any]:
         """JSON-ready form (exact rationals as text)."""
         return {"alpha_lower": self.alpha_lower, "alpha_upper": self.alpha_upper, "exact": self.exact,
                 "alpha_exact": self.alpha_exact, "jsr_lower": self.lower, "jsr_upper": self.upper,

@@ -12,8 +12,8 @@ sides:
 - :class:`SampledFunction`, :func:`power_function`, :func:`x4_cos` -- ``g`` with ball
   enclosures of ``g`` and its derivatives (python-flint ``arb``), and exact rational values when
   ``g`` has them.
-- :func:`shared_digits`, :func:`significant_digits` -- the digits two ends share; a value to ``n``
-  significant digits.
+- :func:`shared_digits`, :func:`agreeing_digits`, :func:`significant_digits` -- the digits two
+  numbers share; a value to ``n`` significant digits.
 
 **Lower end (always proven).**  Limit values at the level-``K`` points ``t = i/m^K`` are computed
 exactly: ``f(i/m^K) = sum_n (S_a^K lam)_n phi_a(i - n)`` with ``phi_a`` at the integers the exact
@@ -88,6 +88,7 @@ __all__ = [
     "SupremumResult",
     "max_limit_error",
     "shared_digits",
+    "agreeing_digits",
     "significant_digits",
 ]
 
@@ -412,15 +413,22 @@ def shared_digits(lower: Real, upper: Real, max_digits: int = 30) -> int:
     import mpmath
 
     a, b = (mpmath.mpf(_mid_str(v)) for v in (lower, upper))
-    return _agreeing_digits(a, b, max_digits)
+    return agreeing_digits(a, b, max_digits)
 
 
-def _agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
-    """The largest ``n <= max_digits`` at which ``nstr(a, n) == nstr(b, n)`` (mpmath numbers), else 0.
+def agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
+    """The largest ``n <= max_digits`` at which mpmath prints ``a`` and ``b`` alike, else 0.
 
-    Two numbers that print alike to ``n`` digits differ by at most ``10^(e - n + 1)``, ``e`` the
+    ``a``, ``b`` are mpmath numbers; printing is ``nstr(., n, min_fixed=1, max_fixed=0)``.  Two
+    numbers that print alike to ``n`` digits differ by at most ``10^(e - n + 1)``, ``e`` the
     decimal exponent of the larger; lengths whose unit is far (100x) below ``|a - b|`` are
     skipped without printing.
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> agreeing_digits(mpmath.mpf("1.23456"), mpmath.mpf("1.23457"), 10)
+    5
     """
     import mpmath
 

@@ -22,8 +22,10 @@ Readings (``variant``), part of each reading's name:
 
 from __future__ import annotations
 
+import functools
 import math
 from fractions import Fraction
+from typing import Any
 
 import mpmath
 import numpy as np
@@ -33,7 +35,7 @@ from ..families import alshammari_rules
 from ..limit import basic_limit_at_integers
 from ..rational import format_rational, over_common_denominator, parse_rational
 from ..refine import Sequence, convolve, refine_integer
-from ..supremum import max_limit_error, power_function, x4_cos
+from ..supremum import agreeing_digits, max_limit_error, power_function, significant_digits, x4_cos
 
 __all__ = ["variant_psi", "variant_h", "table2_errors", "error_g1", "error_g2", "certified_digits", "orders",
            "SEARCH_DEFAULTS"]
@@ -68,7 +70,8 @@ def variant_h(variant: dict, i0: int) -> Fraction:
     raise SubdivError(f"table2 variant {variant.get('name')!r}: grid {grid!r} is not absolute or relative")
 
 
-def _phi_integers(mask):
+@functools.lru_cache(maxsize=32)
+def _phi_integers(mask):  # once per mask: error_g1 and both precisions of error_g2 use it
     phi = basic_limit_at_integers(mask)
     ints, den = over_common_denominator(phi.values)
     return Sequence(np.array(ints, dtype=object), phi.start), den
@@ -140,7 +143,7 @@ def error_g2(mask, h: Fraction, k: int, dps: int):
         return mpmath.mpf(worst) / (two * scale * den4)
 
 
-def certified_digits(a, b, max_digits: int) -> int:
+def certified_digits(a: Any, b: Any, max_digits: int) -> int:
     """Number of leading significant digits on which ``a`` and ``b`` agree (``<= max_digits``).
 
     Examples
@@ -148,15 +151,7 @@ def certified_digits(a, b, max_digits: int) -> int:
     >>> certified_digits(mpmath.mpf("1.23456"), mpmath.mpf("1.23457"), 10)
     5
     """
-    for n in range(max_digits, 0, -1):
-        if mpmath.nstr(a, n, min_fixed=1, max_fixed=0) == mpmath.nstr(b, n, min_fixed=1, max_fixed=0):
-            return n
-    return 0
-
-
-def _text(value: Fraction, digits: int) -> str:
-    with mpmath.workdps(60):
-        return mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0)
+    return agreeing_digits(a, b, max_digits)
 
 
 def table2_errors(variant: dict, *, i0_values, dps: int, report_digits: int, search: dict | None = None):
@@ -183,16 +178,16 @@ def table2_errors(variant: dict, *, i0_values, dps: int, report_digits: int, sea
                                   max_cells=int(opts["max_cells"]))
             shown = max(1, min(report_digits, res.digits))
             row.update({
-                name: _text(res.lower, shown),
-                f"{name}_lower": _text(res.lower, 12),
-                f"{name}_upper": None if res.upper is None else _text(res.upper, 12),
+                name: significant_digits(res.lower, shown),
+                f"{name}_lower": significant_digits(res.lower, 12),
+                f"{name}_upper": None if res.upper is None else significant_digits(res.upper, 12),
                 f"{name}_status": res.status,
                 f"{name}_describe": res.describe(),
                 f"{name}_digits": res.digits,
                 f"{name}_argmax": format_rational(res.argmax),
                 f"{name}_levels": res.levels,
                 f"{name}_cells": res.cells,
-                f"{name}_history": [[lvl, _text(lo, 12), None if up is None else _text(up, 12), n]
+                f"{name}_history": [[lvl, significant_digits(lo, 12), None if up is None else significant_digits(up, 12), n]
                                     for lvl, lo, up, n in res.history],
             })
         rows.append(row)
