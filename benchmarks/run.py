@@ -39,7 +39,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from subdiv import _kernels  # noqa: E402
+from subdiv import _kernels, supremum  # noqa: E402
 from subdiv.families import alshammari_rules, bspline  # noqa: E402
 from subdiv.limit import basic_limit_at_integers, limit_values  # noqa: E402
 from subdiv.refine import Sequence, _full_step_numpy, refine  # noqa: E402
@@ -267,27 +267,31 @@ def section2(dps=50, extra=20):
     # finds: every point of the finest level the adaptive search reached (i0 = 1..5: the full grids
     # of i0 >= 6 take minutes)
     variant = next(v for v in variants if v["name"] == "eq5_relative")
-    t0 = time.perf_counter()
+    supremum.clear_caches()  # from cold, like the baseline (which computes phi anew)
+    t0, c0 = time.perf_counter(), time.process_time()
     rows = table2_errors(variant, i0_values=range(1, 6), dps=dps, report_digits=4, search=cfg.get("search"))
-    t_adaptive = time.perf_counter() - t0
+    t_adaptive, c_adaptive = time.perf_counter() - t0, time.process_time() - c0
     t0 = time.perf_counter()
     for i0 in range(1, 8):
         mask, h = alshammari_rules(variant_psi(variant, i0)), variant_h(variant, i0)
         error_g1(mask, h, 2)
         certified_digits(error_g2(mask, h, 2, dps), error_g2(mask, h, 2, dps + extra), dps)
     t_fixed = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for row in rows:
         psi, h = variant_psi(variant, row["i0"]), variant_h(variant, row["i0"])
         for func in ("g1", "g2"):
             _plain_error(psi, h, row[f"{func}_levels"], dps, func)
-    t_plain = time.perf_counter() - t0
+    t_plain, c_plain = time.perf_counter() - t0, time.process_time() - c0
     print(load_note())
     print(f"all {len(variants)} readings x 2 functions: {t_all:.2f} s")
     target("Table 2, every reading (s)", t_all, 15, at_most=True, unit=" s")
-    print(f"eq5_relative, i0 = 1..5: adaptive supremum {t_adaptive:.2f} s; plain mpmath at every point of the same "
-          f"finest levels {t_plain:.2f} s")
-    target("Table 2, plain mpmath / adaptive supremum", t_plain / t_adaptive, 30)
+    print(f"eq5_relative, i0 = 1..5: adaptive supremum {t_adaptive:.2f} s ({c_adaptive:.2f} CPU-s); plain mpmath at "
+          f"every point of the same finest levels {t_plain:.2f} s ({c_plain:.2f} CPU-s)")
+    # both run in this process, one after the other: the CPU-time ratio is the one other load does not
+    # distort (wall clock shown beside it)
+    print(f"wall-clock ratio: {t_plain / t_adaptive:.2f}x")
+    target("Table 2, plain mpmath / adaptive supremum (CPU time)", c_plain / c_adaptive, 30)
     print(f"(the former fixed-grid maximum at level i0 + 2, i0 = 1..7, a different and smaller quantity: {t_fixed:.2f} s)")
     print()
 

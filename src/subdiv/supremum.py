@@ -69,16 +69,17 @@ import math
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any, Callable, Protocol, TypeVar
+from typing import Any, Callable, Protocol, TypeVar, cast
 
 import flint
 from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
 from .errors import SubdivError
+from . import _exact
 from .limit import basic_limit_at_integers
 from .mask import Mask
 from .rational import over_common_denominator
-from .smoothness import power_norm
+from .smoothness import _power_norm_scaled, power_norm
 
 __all__ = [
     "SampledFunction",
@@ -350,8 +351,9 @@ def _lebesgue_bound(mask: Mask, level: int, max_L: int) -> Fraction:
     d = mask.difference_mask(1)
     norms = [Fraction(1)]
     mu = None
-    for L in range(1, max_L + 1):
-        nL = power_norm(d, L)
+    d_ints, d_den = _int_form(d)
+    for L, scaled in _power_norm_scaled(d_ints, d.offset, m, max_L):  # ||S_d^L||_inf = scaled / d_den^L
+        nL = Fraction(scaled, d_den**L)
         if nL < 1:
             mu = nL
             break
@@ -422,7 +424,7 @@ def agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
     ``a``, ``b`` are mpmath numbers; printing is ``nstr(., n, min_fixed=1, max_fixed=0)``.  Two
     numbers that print alike to ``n`` digits differ by at most ``10^(e - n + 1)``, ``e`` the
     decimal exponent of the larger; lengths whose unit is far (100x) below ``|a - b|`` are
-    skipped without printing.
+    skipped without printing (n > log10(max / |a - b|) + 1 cannot agree).
 
     Examples
     --------
@@ -435,7 +437,7 @@ def agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
     start = max_digits
     diff, top = abs(a - b), max(abs(a), abs(b))
     if diff and top:
-        start = min(max_digits, int(mpmath.floor(mpmath.log10(top / diff))) + 4)
+        start = min(max_digits, int(mpmath.floor(mpmath.log10(top / diff))) + 2)
     for n in range(start, 0, -1):
         if mpmath.nstr(a, n, min_fixed=1, max_fixed=0) == mpmath.nstr(b, n, min_fixed=1, max_fixed=0):
             return n
@@ -496,7 +498,7 @@ class _Scheme:
     index ``j - wr``) to the columns ``f(j)``, ``f(j + 1)`` (over ``phi_den``), the residuals
     ``v_o - P(o)`` (over ``res_den``) and ``Q^(k)(1/2)``, ``k = 0..deg`` (over ``q_dens[k]``).
     ``children``: the window of cell ``j`` to the functionals of its children ``m j + r``,
-    ``r = 0..m-1``, then to their windows (one refinement step, exact integers).
+    ``r = 0..m-1``; ``steps[r]``: to the window of child ``r`` (one refinement step, exact).
     """
 
     arity: int
@@ -513,13 +515,29 @@ class _Scheme:
     q_dens: tuple[int, ...]
     functionals: fmpz_mat
     children: fmpz_mat
+    steps: tuple[fmpz_mat, ...]
 
+
+
+def clear_caches() -> None:
+    """Forget the per-mask data kept between searches (for timing a search from cold)."""
+    _scheme.cache_clear()
+    _lebesgue_bound.cache_clear()
+
+
+# (Phi, P, start) with phi(start + i) = Phi[i] / P, or None (subdiv._exact is not typed)
+_basic_limit_ints: Callable[[Mask], tuple[list[int], int, int] | None] = _exact.basic_limit_ints
 
 
 def _phi_ints(mask: Mask) -> tuple[list[int], int, int]:
-    phi = basic_limit_at_integers(mask)
-    ints, den = over_common_denominator(phi.values)
-    return ints, phi.start, den
+    """``phi_a`` at the integers as ``(ints, start, den)`` (python-flint's exact solve; the
+    Fraction solve of :func:`~subdiv.limit.basic_limit_at_integers` only to raise its error)."""
+    fast = _basic_limit_ints(mask)
+    if fast is None:
+        basic_limit_at_integers(mask)   # raises the reason
+        raise SubdivError("phi_a at the integers: no unique solution")  # pragma: no cover
+    ints, den, start = fast
+    return list(ints), start, den
 
 
 def _ceil_div(a: int, b: int) -> int:
@@ -581,11 +599,12 @@ def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
                 step[pp][pc] = ints[t - m * pp]
         steps.append(fmpz_mat(step))
     # one product per level gives each child's functionals and window
-    tables = [block.table() for block in [step * functionals for step in steps] + steps]
+    tables = [(step * functionals).table() for step in steps]
     children = fmpz_mat([[v for t in tables for v in t[pp]] for pp in range(width)])
     return _Scheme(arity=m, tau=mask.moment_centre(), den=dm, support=(a_lo, a_hi),
                    phi_den=dphi, lam_a=lam_a, lam_d1=lam_d1, wr=wr, deg=deg, n_res=len(res_rows), res_den=res_den,
-                   q_dens=tuple(q_dens), functionals=functionals, children=children)
+                   q_dens=tuple(q_dens), functionals=functionals, children=children,
+                   steps=tuple(steps))
 
 
 def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi: int,
@@ -595,27 +614,29 @@ def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi
     Exact rationals over their common denominator (error 0) when ``g`` is exact; otherwise
     ``prec``-bit fixed point with ``delta >= |data - g|`` (rounding plus the ball radius).
     """
+    x0_q, h_q = _fmpq(x0), _fmpq(h)
     if g.exact is not None:
-        ints, s0 = over_common_denominator([g.exact(x0 + n * h) for n in range(n_lo, n_hi + 1)])
-        return ints, s0, Fraction(0)
+        vals = [g.exact(x0_q + h_q * n) for n in range(n_lo, n_hi + 1)]
+        s0 = _lcm([int(v.q) for v in vals])
+        return [int(v.p) * (s0 // int(v.q)) for v in vals], s0, Fraction(0)
     s0 = 1 << prec
     two_p = arb(2) ** prec
     data: list[int] = []
-    delta = Fraction(0)
-    h_arb, x0_arb = _arb(h), _arb(x0)
+    worst = fmpq(0)
+    h_arb, x0_arb = arb(h_q), arb(x0_q)
     for n in range(n_lo, n_hi + 1):
         ball = g.ball(x0_arb + n * h_arb) * two_p
-        q = _fraction(_dyadic(ball.mid()))
-        r = round(q)
-        data.append(r)
-        err = abs(q - r) + _fraction(_dyadic(ball.rad().upper()))
-        delta = max(delta, err / s0)
-    return data, s0, delta
+        q = _dyadic(ball.mid())
+        r = round(q)   # half to even, as round(Fraction)
+        data.append(int(r))
+        worst = max(worst, abs(q - r) + _dyadic(ball.rad().upper()))
+    return data, s0, _fraction(worst) / s0
 
 
-#: One cell of a level: (j, its window (the 2 wr + 2 refined values from index j - wr), the
-#: window's functionals (see _Scheme), its rank).
-_Cell = tuple[int, list[fmpz], list[fmpz], "_Rank"]
+#: One cell of a level: (j, its window (the 2 wr + 2 refined values from index j - wr), or the
+#: parent's window and r until it is needed, the window's functionals (see _Scheme), its rank).
+_Window = list[fmpz] | tuple[list[fmpz], int]
+_Cell = tuple[int, _Window, list[fmpz], "_Rank"]
 #: A node: (x, lower end of |e| there if x lies in the interval, else None).
 _Node = tuple[fmpq, fmpq | None]
 
@@ -831,25 +852,38 @@ class _Search:
         return self.c0 + self.h_q * fmpq(i, den)
 
     def children(self, chosen: list[tuple[_Leaf, _Position]], c_lo: int, c_hi: int) -> list[_Cell]:
-        """The children ``m j + r`` in ``[c_lo, c_hi]`` of the chosen cells, each with its window and
-        functionals (one exact product with :attr:`_Scheme.children`)."""
+        """The children ``m j + r`` in ``[c_lo, c_hi]`` of the chosen cells, each with its
+        functionals (one exact product with :attr:`_Scheme.children`); a child's window is made
+        from its parent's (:attr:`_Scheme.steps`) only if the child is chosen in turn."""
         sch = self.scheme
         if not chosen:
             return []
         m, width = sch.arity, 2 * sch.wr + 2
         n_cols = sch.functionals.ncols()
-        per = m * (n_cols + width)
-        ents = (fmpz_mat(len(chosen), width, [v for leaf, _ in chosen for v in leaf.window]) * sch.children).entries()
+        windows = self.windows([leaf.window for leaf, _ in chosen])
+        ents = (fmpz_mat(len(chosen), width, [v for w in windows for v in w]) * sch.children).entries()
         out: list[_Cell] = []
-        for idx, (leaf, position) in enumerate(chosen):
-            base = idx * per
-            wbase = base + m * n_cols
+        for idx, ((leaf, position), window) in enumerate(zip(chosen, windows)):
+            base = idx * m * n_cols
             for r in range(m):
                 child = m * leaf.j + r
                 if c_lo <= child <= c_hi:
-                    out.append((child, ents[wbase + r * width: wbase + (r + 1) * width],
-                                ents[base + r * n_cols: base + (r + 1) * n_cols], (position, r)))
+                    out.append((child, (window, r), ents[base + r * n_cols: base + (r + 1) * n_cols], (position, r)))
         return out
+
+    def windows(self, cells: list[_Window]) -> list[list[fmpz]]:
+        """The windows themselves: from the parents' by one product per child index ``r``."""
+        sch = self.scheme
+        width = 2 * sch.wr + 2
+        out: list[list[fmpz] | None] = [w if isinstance(w, list) else None for w in cells]
+        for r, step in enumerate(sch.steps):
+            todo = [i for i, w in enumerate(cells) if isinstance(w, tuple) and w[1] == r]
+            if todo:
+                parents = [v for i in todo for v in cast(tuple[list[fmpz], int], cells[i])[0]]
+                ents = (fmpz_mat(len(todo), width, parents) * step).entries()
+                for k, i in enumerate(todo):
+                    out[i] = ents[k * width: (k + 1) * width]
+        return [w for w in out if w is not None]
 
     def next_level(self) -> None:
         self.previous, self.nodes = self.nodes, {}
