@@ -161,6 +161,10 @@ def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
             assert b.floor().lower() <= exact <= b.cheap
             assert sup._float_bound(b.coeffs, b.lam_r, b.lv.extra) >= float(exact)
             checked.append(exact)
+        batch = sup._float_bounds([leaf.bound for leaf in leaves])   # the numpy form of the replay
+        assert all(v >= float(e) for v, e in zip(batch, checked[-len(leaves):]))
+        assert batch == pytest.approx([sup._float_bound(lf.bound.coeffs, lf.bound.lam_r, lf.bound.lv.extra)
+                                       for lf in leaves], rel=1e-12)
         return leaves
 
     monkeypatch.setattr(sup._Search, "evaluate", checking)

@@ -72,6 +72,7 @@ from fractions import Fraction
 from typing import Any, Callable, Protocol, TypeVar, cast
 
 import flint
+import numpy as np
 from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
 from .errors import SubdivError
@@ -768,17 +769,47 @@ def _float_bound(coeffs: list[arb], lam_r: arb, extra: arb) -> float:
             for k in range(n - 2, 0, -1):
                 mid, rad = mid * m + k * a[k], abs(mid) * w + rad * (am + w) + k * r[k]
             value += (abs(mid) + rad) * w
-        best = max(best, value)
+        if value > best:
+            best = value
     return (best + 1e-12 * size + float(lam_r.upper()) + float(extra)) * (1 + 1e-6)
+
+
+def _float_bounds(bounds: list[_Bound]) -> np.ndarray:
+    """:func:`_float_bound` of many cells at once (numpy; the same float operations)."""
+    a = np.array([[float(c.mid()) for c in b.coeffs] for b in bounds])
+    r = np.array([[float(c.rad()) for c in b.coeffs] for b in bounds])
+    rest = np.array([float(b.lam_r.upper()) + float(b.lv.extra) for b in bounds])
+    n, w = a.shape[1], _W_F
+    size = (np.abs(a) + r) @ np.array(_OMEGA_F[:n])
+    best = np.zeros(len(bounds))
+    for m in _MIDS_F:
+        am = abs(m)
+        mid, rad = a[:, -1], r[:, -1]
+        for k in range(n - 2, -1, -1):
+            mid, rad = mid * m + a[:, k], rad * am + r[:, k]
+        value = np.abs(mid) + rad
+        if n > 1:
+            mid, rad = (n - 1) * a[:, -1], (n - 1) * r[:, -1]
+            for k in range(n - 2, 0, -1):
+                mid, rad = mid * m + k * a[:, k], np.abs(mid) * w + rad * (am + w) + k * r[:, k]
+            value = value + (np.abs(mid) + rad) * w
+        best = np.maximum(best, value)
+    out: np.ndarray = (best + 1e-12 * size + rest) * (1 + 1e-6)
+    return out
 
 
 def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
     best = start
-    for b in sorted(bounds, key=lambda b: -float(b.cheap)):  # largest first (the order only saves work)
-        if b.cheap <= arb(best - data_err) or b.below(float(best - data_err)):
-            continue  # value() <= best
-        v = b.value()
+    open_ = [b for b in bounds if not b.cheap <= arb(best - data_err)]   # value() <= cheap + data_err
+    if not open_:
+        return best
+    estimates = _float_bounds(open_)   # value() - data_err <= estimate
+    for i in np.argsort(-estimates, kind="stable"):
+        level = float(best - data_err)
+        if level > 0 and estimates[i] < level * (1 - 1e-12):
+            break   # this and every later cell: value() < best
+        v = open_[i].value()
         if v > best:
             best = v
     return best
@@ -821,10 +852,9 @@ class _Leaf:
 
     __slots__ = ("j", "window", "row", "bound", "lows", "low", "rank")
 
-    def __init__(self, cell: _Cell, bound: _Bound, lows: list[tuple[fmpq, fmpq]]) -> None:
+    def __init__(self, cell: _Cell, bound: _Bound, lows: list[tuple[fmpq, fmpq]], low: fmpq | None) -> None:
         self.j, self.window, self.row, self.rank = cell
-        self.bound, self.lows = bound, lows
-        self.low = max((v for v, _ in lows), default=None)
+        self.bound, self.lows, self.low = bound, lows, low   # low: the largest of lows (None if none)
 
 
 class _Search:
@@ -958,11 +988,12 @@ class _Search:
             j, row = cell[0], cell[2]
             xa, low_a = node(lv, j, row[0])
             xb, low_b = node(lv, j + 1, row[1])
-            lows = []
-            if low_a is not None:
-                lows.append((low_a, xa))
-            if low_b is not None:
-                lows.append((low_b, xb))
+            if low_a is None:
+                lows, low = ([] if low_b is None else [(low_b, xb)]), low_b
+            elif low_b is None:
+                lows, low = [(low_a, xa)], low_a
+            else:
+                lows, low = [(low_a, xa), (low_b, xb)], (low_b if low_b > low_a else low_a)
             lam_r = lam_a_arb * (arb(max(map(abs, row[2: qb]))) / res_den)
             series = taylor(centre0 + step * j, hd, deg)
             total = extra + lam_r.upper()   # lam_r >= 0
@@ -972,7 +1003,7 @@ class _Search:
                 coeffs.append(ck)
                 total = total + abs(ck).upper() * omega[k]
             cheap = (total * _UP_SLACK).upper()
-            out.append(_Leaf(cell, _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs), lows))
+            out.append(_Leaf(cell, _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs), lows, low))
         return out
 
     def full_bound(self, b: _Bound) -> fmpq:
