@@ -65,6 +65,7 @@ enclosed once per node (a node of level ``K`` is node ``m i`` of level ``K + 1``
 from __future__ import annotations
 
 import functools
+import gc
 import math
 import time
 from dataclasses import dataclass, field
@@ -1066,6 +1067,22 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
     >>> r.status, float(r.lower), float(r.upper)   # cubic B-spline: f = x^2 + 1/3 exactly
     ('proven', 0.3333333333333333, 0.3333333333333333)
     """
+    # the search allocates many small acyclic objects: the cyclic garbage collector would only
+    # walk them (and everything else alive in the process) again and again
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _max_limit_error(mask, g, h, interval, x0=x0, digits=digits, prec=prec, margin=margin,
+                                stable_levels=stable_levels, max_levels=max_levels, max_cells=max_cells,
+                                lebesgue_level=lebesgue_level)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
+                     x0: Fraction, digits: int, prec: int, margin: Fraction, stable_levels: int, max_levels: int,
+                     max_cells: int, lebesgue_level: int) -> SupremumResult:
     started = time.perf_counter()
     if h <= 0:
         raise SubdivError(f"sampling step h = {h} must be > 0")
