@@ -426,7 +426,7 @@ def agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
     ``a``, ``b`` are mpmath numbers; printing is ``nstr(., n, min_fixed=1, max_fixed=0)``.  Two
     numbers that print alike to ``n`` digits differ by at most ``10^(e - n + 1)``, ``e`` the
     decimal exponent of the larger; lengths whose unit is far (100x) below ``|a - b|`` are
-    skipped without printing (n > log10(max / |a - b|) + 1 cannot agree).
+    skipped without printing (``n > log10(max / |a - b|) + 1`` cannot agree).
 
     Examples
     --------
