@@ -49,7 +49,18 @@ def test_py_typed_is_shipped():
     assert '"py.typed"' in (ROOT / "pyproject.toml").read_text()
 
 
-def test_mypy_is_clean_on_the_core():
+def test_mypy_strict_is_clean_on_the_core():
+    """Issue 16: ``mypy --strict src/subdiv`` (the core; ``subdiv.repro`` is excluded in
+    pyproject.toml) finds nothing."""
     pytest.importorskip("mypy", reason="mypy is in the 'test' extra and requirements.lock")
-    res = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental"], cwd=ROOT, capture_output=True, text=True)
+    res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "src/subdiv"], cwd=ROOT,
+                         capture_output=True, text=True)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-1000:]
+    assert "no issues found" in res.stdout
+
+
+def test_mypy_config_is_strict():
+    """Plain ``mypy`` (what a contributor types) is as strict as the test above."""
+    import tomllib
+
+    assert tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mypy"]["strict"] is True

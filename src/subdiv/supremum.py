@@ -10,8 +10,10 @@ sides:
 - :func:`lebesgue_bound` -- a proven upper bound on ``Lambda_a = sup_s sum_n |phi_a(s - n)|``.
 - :func:`max_limit_error` -- the adaptive search; returns a :class:`SupremumResult`.
 - :class:`SampledFunction`, :func:`power_function`, :func:`x4_cos` -- ``g`` with ball
-  enclosures of ``g`` and ``g'`` (python-flint ``arb``), and exact rational values when ``g`` has
-  them.
+  enclosures of ``g`` and its derivatives (python-flint ``arb``), and exact rational values when
+  ``g`` has them.
+- :func:`shared_digits`, :func:`agreeing_digits`, :func:`significant_digits` -- the digits two
+  numbers share; a value to ``n`` significant digits.
 
 **Lower end (always proven).**  Limit values at the level-``K`` points ``t = i/m^K`` are computed
 exactly: ``f(i/m^K) = sum_n (S_a^K lam)_n phi_a(i - n)`` with ``phi_a`` at the integers the exact
@@ -32,12 +34,10 @@ where ``P`` is the least-squares polynomial of degree ``d`` through the window v
 (``n`` with ``phi_a(s - n) != 0`` on ``C``), ``r = max_n |v_n - P(n)|``, ``f~ - Q`` is the limit of
 ``v - P`` and so bounded by ``Lambda_a r``, and ``T`` is the degree-``d`` Taylor polynomial of
 ``Q(s) - g(x(s))`` at the cell centre (``arb`` coefficients; its supremum is bounded on 8 pieces by
-the mean-value form).  ``Lambda_a`` is the proven bound of :func:`lebesgue_bound`.  Without
-polynomial generation (``d < 0``) a Lipschitz bound is used instead:
-``sup_C |e~| <= (|e~(a)| + |e~(a + w)| + Lip_C w) / 2``, with
-``Lip_C <= Lambda_d1 max_(n in W) |(D v)_n - f~'(a)| + |f~'(a) - h g'(x(a))| + h sup_C |g'(x(t)) - g'(x(a))|``
-from ``f~' = sum_n (D v)_n phi_d1(m^K t - n)`` (Pitolli (2.13)-(2.14), ``d1`` the first
-divided-difference mask, ``(D v)_n = m^K (v_n - v_(n-1))``).  Finally ``|f - f~| <= delta Lambda_a``
+the mean-value form).  ``Lambda_a`` is the proven bound of :func:`lebesgue_bound`.  The sum rules give ``d >= 0``, so
+this bound applies to every cell of every convergent mask.  The upper end is *reported* only when
+``f`` is certified ``C^1`` (the divided-difference scheme ``d1`` has a proven Lebesgue bound); the cell
+bounds prune cells in either case.  Finally ``|f - f~| <= delta Lambda_a``
 for rounded data.  The upper end is the maximum of these cell bounds over all leaf cells that meet
 ``[xa, xb]``; a cell whose bound is below the lower end cannot hold the maximum and is dropped.
 
@@ -54,22 +54,32 @@ has maximum ``||S_a^K||_inf``, attained at the nodes), ``kappa = max_i sum |gamm
 refinement step minus linear interpolation as a combination of first differences,
 ``mu = ||S_d^L||_inf < 1`` for the difference mask ``d = a/(1+z+...)`` (contractivity, Pitolli
 Sect. 2), ``sigma = sum_(l<L) ||S_d^l||_inf``, and ``N`` bounds how many ``n`` give non-zero terms.
+
+**Cost.**  Everything that depends on the mask alone (``phi_a`` at the integers, ``Lambda_a``, the
+least-squares and Taylor functionals) is computed once per mask and cached.  At each level the
+exact integer work of all cells (limit values at the nodes, residuals ``r``, Taylor coefficients of
+``Q``) is one ``fmpz_mat`` product of the cells' windows with a fixed integer matrix; ``g`` is
+enclosed once per node (a node of level ``K`` is node ``m i`` of level ``K + 1``, and is reused).
 """
 
 from __future__ import annotations
 
+import functools
+import gc
 import math
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Callable
+from typing import Any, Callable, Protocol, TypeVar, cast
 
 import flint
+import numpy as np
+from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
 from .errors import SubdivError
+from . import _exact
 from .limit import basic_limit_at_integers
 from .mask import Mask
-from .rational import over_common_denominator
 from .smoothness import power_norm
 
 __all__ = [
@@ -80,7 +90,24 @@ __all__ = [
     "SupremumResult",
     "max_limit_error",
     "shared_digits",
+    "agreeing_digits",
+    "significant_digits",
 ]
+
+#: An exact rational: Python's ``Fraction`` or python-flint's ``fmpq`` (the search uses ``fmpq``).
+_Q = TypeVar("_Q", Fraction, fmpq)
+#: A real number whose significant digits can be compared (:func:`shared_digits`).
+Real = arb | float | Fraction
+
+
+class ExactFunction(Protocol):
+    """``g(x)`` exactly at an exact rational ``x``, of the same type (``Fraction`` or ``fmpq``)."""
+
+    def __call__(self, x: _Q, /) -> _Q: ...
+
+
+#: ``derivatives(x, order)``: balls ``[g(x), g'(x), ..., g^(order)(x)]``.
+Derivatives = Callable[[arb, int], list[arb]]
 
 
 # ----------------------------------------------------------------------------------------
@@ -92,35 +119,53 @@ class SampledFunction:
 
     ``derivatives(x, order)`` returns ``[g(x), g'(x), ..., g^(order)(x)]`` as balls (for a ball
     ``x`` they enclose the values on the whole ball); ``exact`` (optional) returns ``g(x)``
-    exactly for rational ``x`` (then data and the error at the points are exact).
+    exactly for rational ``x`` (then data and the error at the points are exact); ``derivative``
+    (optional) returns the single ball ``g^(k)(x)``, equal to ``derivatives(x, k)[k]`` but
+    without computing the lower orders; ``taylor`` (optional) returns enclosures of the Taylor
+    coefficients ``s^k g^(k)(x) / k!``, ``k = 0..n``, of ``u -> g(x + s u)`` (e.g. by power series).
     """
 
     name: str
-    derivatives: Callable[[flint.arb, int], list]
-    exact: Callable[[Fraction], Fraction] | None = None
+    derivatives: Derivatives
+    exact: ExactFunction | None = None
+    derivative: Callable[[arb, int], arb] | None = None
+    taylor: Callable[[arb, arb, int], list[arb]] | None = None
 
-    def ball(self, x: flint.arb) -> flint.arb:
+    def ball(self, x: arb) -> arb:
         """Enclosure of ``g`` on the ball ``x``."""
-        return self.derivatives(x, 0)[0]
+        return self.nth_derivative_ball(x, 0)
 
-    def derivative_ball(self, x: flint.arb) -> flint.arb:
+    def derivative_ball(self, x: arb) -> arb:
         """Enclosure of ``g'`` on the ball ``x``."""
-        return self.derivatives(x, 1)[1]
+        return self.nth_derivative_ball(x, 1)
+
+    def nth_derivative_ball(self, x: arb, k: int) -> arb:
+        """Enclosure of ``g^(k)`` on the ball ``x``."""
+        if self.derivative is not None:
+            return self.derivative(x, k)
+        return self.derivatives(x, k)[k]
+
+    def taylor_balls(self, x: arb, step: arb, n: int) -> list[arb]:
+        """Enclosures of ``step^k g^(k)(x) / k!``, ``k = 0..n``."""
+        if self.taylor is not None:
+            return self.taylor(x, step, n)
+        powers = _powers(step, n)
+        return [powers[k] * d / math.factorial(k) for k, d in enumerate(self.derivatives(x, n))]
 
 
-def _ipow(x: flint.arb, p: int) -> flint.arb:
-    # integer powers by multiplication: arb ** int goes through the real power (NaN for x < 0)
-    out = flint.arb(1)
+def _powers(x: arb, p: int) -> list[arb]:
+    """``[1, x, ..., x^p]`` by repeated multiplication (``arb ** int`` goes through the real
+    power: NaN for ``x < 0``)."""
+    out = [arb(1)]
     for _ in range(p):
-        out = out * x
+        out.append(out[-1] * x)
     return out
 
 
-def _power_derivatives(p: int, x: flint.arb, order: int) -> list:
-    out = []
-    for k in range(order + 1):
-        out.append(flint.arb(0) if k > p else math.perm(p, k) * _ipow(x, p - k))
-    return out
+def _power_derivatives(p: int, x: arb, order: int) -> list[arb]:
+    """``[(x^p)^(k) for k = 0..order]``."""
+    pw = _powers(x, p)
+    return [arb(0) if k > p else math.perm(p, k) * pw[p - k] for k in range(order + 1)]
 
 
 def power_function(p: int) -> SampledFunction:
@@ -134,17 +179,48 @@ def power_function(p: int) -> SampledFunction:
     """
     if p < 0:
         raise SubdivError(f"power {p} must be >= 0")
-    return SampledFunction(name=f"x^{p}", derivatives=lambda x, order: _power_derivatives(p, x, order),
-                           exact=lambda x: x**p)
+
+    def exact(x: _Q) -> _Q:
+        return x**p
+
+    def derivatives(x: arb, order: int) -> list[arb]:
+        return _power_derivatives(p, x, order)
+
+    def derivative(x: arb, k: int) -> arb:
+        return arb(0) if k > p else math.perm(p, k) * _powers(x, p - k)[-1]
+
+    def taylor(x: arb, step: arb, n: int) -> list[arb]:  # (x + step u)^p as a power series
+        return _series_coeffs(_series_power(flint.arb_series([x, step], prec=n + 1), p), n)
+
+    return SampledFunction(name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative,
+                           taylor=taylor)
 
 
-def _x4_cos_derivatives(x: flint.arb, order: int) -> list:
-    # Leibniz: (x^4 cos x)^(k) = sum_i C(k, i) (x^4)^(i) cos^(k-i)(x), cos^(l) = cos, -sin, -cos, sin
+def _leibniz_x4_cos(k: int, powers: list[arb], cos_d: list[arb]) -> arb:
+    # (x^4 cos x)^(k) = sum_i C(k, i) (x^4)^(i) cos^(k-i)(x), cos^(l) = cos, -sin, -cos, sin
+    total = arb(0)
+    for i in range(min(k, 4) + 1):
+        total = total + math.comb(k, i) * powers[i] * cos_d[(k - i) % 4]
+    return total
+
+
+def _x4_cos_derivatives(x: arb, order: int) -> list[arb]:
     s, c = x.sin(), x.cos()
     cos_d = [c, -s, -c, s]
     powers = _power_derivatives(4, x, order)
-    return [sum((math.comb(k, i) * powers[i] * cos_d[(k - i) % 4] for i in range(min(k, 4) + 1)), flint.arb(0))
-            for k in range(order + 1)]
+    return [_leibniz_x4_cos(k, powers, cos_d) for k in range(order + 1)]
+
+
+def _x4_cos_derivative(x: arb, k: int) -> arb:
+    if k == 0:  # what the general case computes for k = 0, without the lists (same balls, bit for bit)
+        p = arb(1) * x
+        p = p * x
+        p = p * x
+        p = p * x
+        return arb(0) + (1 * (1 * p)) * x.cos()
+    c = x.cos()
+    s = x.sin() if k > 0 else c  # g itself needs only cos
+    return _leibniz_x4_cos(k, _power_derivatives(4, x, min(k, 4)), [c, -s, -c, s])
 
 
 def x4_cos() -> SampledFunction:
@@ -156,43 +232,74 @@ def x4_cos() -> SampledFunction:
     >>> g.ball(flint.arb(0)).is_zero(), g.exact is None, float(g.derivatives(flint.arb(0), 4)[4])
     (True, True, 24.0)
     """
-    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives)
+    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives, derivative=_x4_cos_derivative,
+                           taylor=_x4_cos_taylor)
 
 
-def _arb(q: Fraction) -> flint.arb:
-    return flint.arb(flint.fmpq(q.numerator, q.denominator))
+def _x4_cos_taylor(x: arb, step: arb, n: int) -> list[arb]:
+    s = flint.arb_series([x, step], prec=n + 1)
+    return _series_coeffs(_series_power(s, 4) * s.cos(), n)
 
 
-def _dyadic(point: flint.arb):
+def _series_power(s: flint.arb_series, p: int) -> flint.arb_series:
+    """``s^p`` by repeated squaring (series products only)."""
+    out: flint.arb_series | None = None
+    base = s
+    while p:
+        if p & 1:
+            out = base if out is None else out * base
+        p >>= 1
+        if p:
+            base = base * base
+    return flint.arb_series([1], prec=s.prec) if out is None else out
+
+
+def _series_coeffs(s: flint.arb_series, n: int) -> list[arb]:
+    coeffs = s.coeffs()[: n + 1]
+    return coeffs + [arb(0)] * (n + 1 - len(coeffs))   # coeffs() drops trailing zeros
+
+
+def _arb(q: Fraction) -> arb:
+    return arb(_fmpq(q))
+
+
+def _fmpq(q: Fraction) -> fmpq:
+    return fmpq(q.numerator, q.denominator)
+
+
+def _fraction(q: fmpq) -> Fraction:
+    return Fraction(int(q.p), int(q.q))
+
+
+def _dyadic(point: arb) -> fmpq:
     """The exact ``fmpq`` value of an ``arb`` of radius 0 (a midpoint or an end)."""
-    man, exp = point.mid().man_exp()
-    return flint.fmpq(int(man) << int(exp)) if exp >= 0 else flint.fmpq(int(man), 1 << int(-exp))
+    man, exp = point.man_exp()
+    return fmpq(man * (fmpz(1) << int(exp))) if exp >= 0 else fmpq(man, fmpz(1) << int(-exp))
 
 
-def _to_fraction_upper(x: flint.arb) -> Fraction:
-    """An exact rational ``>= every point of the ball``."""
-    return _fraction(_dyadic(x.upper()))
-
-
-def _fmpq_upper(x: flint.arb):
+def _fmpq_upper(x: arb) -> fmpq:
     """An ``fmpq >= |every point of the ball|``."""
     return _dyadic(x.abs_upper())
 
 
-def _fmpq_lower(x: flint.arb):
+def _fmpq_lower(x: arb) -> fmpq:
     """An ``fmpq <= |every point of the ball|`` (0 if the ball contains 0)."""
     return _dyadic(x.abs_lower())
 
 
-def _fraction(q) -> Fraction:
-    return Fraction(int(q.p), int(q.q))
+def _lcm(values: list[int]) -> int:
+    out = 1
+    for v in values:
+        out = out * v // math.gcd(out, v)
+    return out
 
 
 # ----------------------------------------------------------------------------------------
 # a proven bound on the Lebesgue constant of phi_a
 # ----------------------------------------------------------------------------------------
 def _int_form(mask: Mask) -> tuple[list[int], int]:
-    return over_common_denominator(mask.coefficients)
+    ints, den = mask.integer_form
+    return list(ints), den
 
 
 def _kappa(mask: Mask) -> Fraction:
@@ -236,13 +343,19 @@ def lebesgue_bound(mask: Mask, *, level: int = 4, max_L: int = 8) -> Fraction:
     >>> 1 <= b < Fraction(11, 10)
     True
     """
+    return _lebesgue_bound(mask, level, max_L)
+
+
+@functools.lru_cache(maxsize=64)
+def _lebesgue_bound(mask: Mask, level: int, max_L: int) -> Fraction:
     mask.require_sum_rules()
     m = mask.arity
     d = mask.difference_mask(1)
     norms = [Fraction(1)]
     mu = None
-    for L in range(1, max_L + 1):
-        nL = power_norm(d, L)
+    d_ints, d_den = _int_form(d)
+    for L, scaled in _exact.power_residue_sums(d_ints, d.offset, m, max_L):  # ||S_d^L||_inf = scaled / d_den^L
+        nL = Fraction(int(scaled), d_den**L)
         if nL < 1:
             mu = nL
             break
@@ -253,16 +366,9 @@ def lebesgue_bound(mask: Mask, *, level: int = 4, max_L: int = 8) -> Fraction:
     kappa = _kappa(mask)
     # u = S^level delta, exactly (integers over den**level)
     ints, den = _int_form(mask)
-    lo = mask.offset
-    u, u_lo = [1], 0
+    u: list[int] = [1]
     for _ in range(level):
-        out = [0] * (m * (len(u) - 1) + len(ints))
-        for b, ub in enumerate(u):
-            if ub:
-                base = m * b
-                for j, a in enumerate(ints):
-                    out[base + j] += a * ub
-        u, u_lo = out, m * u_lo + lo
+        u = _upsample_convolve(u, ints, m)
     scale = den**level
     max_diff = max(abs(b - a) for a, b in zip([0] + u, u + [0]))
     delta_norm = Fraction(max_diff, scale)
@@ -271,13 +377,37 @@ def lebesgue_bound(mask: Mask, *, level: int = 4, max_L: int = 8) -> Fraction:
     return power_norm(mask, level) + n_terms * kappa * sigma / (1 - mu) * delta_norm
 
 
+def _upsample_convolve(values: list[int], ints: list[int], m: int) -> list[int]:
+    """``sum_b values[b] z^(m b)`` times ``sum_j ints[j] z^j``: all ``m (len(values) - 1) + len(ints)``
+    coefficients of one refinement step (exact integers, by flint)."""
+    up = [0] * (m * (len(values) - 1) + 1)
+    up[::m] = values
+    out = [int(c) for c in (fmpz_poly(up) * fmpz_poly(ints)).coeffs()]
+    return out + [0] * (len(up) + len(ints) - 1 - len(out))  # coeffs() drops trailing zeros
+
+
 # ----------------------------------------------------------------------------------------
-# the adaptive search
+# significant digits
 # ----------------------------------------------------------------------------------------
-def shared_digits(lower: flint.arb | float | Fraction, upper: flint.arb | float | Fraction, max_digits: int = 30) -> int:
+def significant_digits(value: Fraction, digits: int) -> str:
+    """``value`` rounded to ``digits`` significant digits (mpmath ``nstr`` at 60 digits).
+
+    Examples
+    --------
+    >>> significant_digits(Fraction(2, 3), 4), significant_digits(Fraction(-1, 30000), 2)
+    ('6.667e-1', '-3.3e-5')
+    """
+    import mpmath
+
+    with mpmath.workdps(60):
+        return str(mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0))
+
+
+def shared_digits(lower: Real, upper: Real, max_digits: int = 30) -> int:
     """How many significant digits ``lower`` and ``upper`` round to alike (``0`` if none).
 
-    Rounding is monotone, so every number between them rounds to the same digits.
+    Rounding is monotone, so every number between them rounds to the same digits.  Both are read
+    at mpmath's current working precision.
 
     Examples
     --------
@@ -286,24 +416,50 @@ def shared_digits(lower: flint.arb | float | Fraction, upper: flint.arb | float 
     """
     import mpmath
 
-    a, b = (mpmath.mpf(str(_mid_str(v))) for v in (lower, upper))
-    for n in range(max_digits, 0, -1):
+    a, b = (mpmath.mpf(_mid_str(v)) for v in (lower, upper))
+    return agreeing_digits(a, b, max_digits)
+
+
+def agreeing_digits(a: Any, b: Any, max_digits: int) -> int:
+    """The largest ``n <= max_digits`` at which mpmath prints ``a`` and ``b`` alike, else 0.
+
+    ``a``, ``b`` are mpmath numbers; printing is ``nstr(., n, min_fixed=1, max_fixed=0)``.  Two
+    numbers that print alike to ``n`` digits differ by at most ``10^(e - n + 1)``, ``e`` the
+    decimal exponent of the larger; lengths whose unit is far (100x) below ``|a - b|`` are
+    skipped without printing (``n > log10(max / |a - b|) + 1`` cannot agree).
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> agreeing_digits(mpmath.mpf("1.23456"), mpmath.mpf("1.23457"), 10)
+    5
+    """
+    import mpmath
+
+    start = max_digits
+    diff, top = abs(a - b), max(abs(a), abs(b))
+    if diff and top:
+        start = min(max_digits, int(mpmath.floor(mpmath.log10(top / diff))) + 2)
+    for n in range(start, 0, -1):
         if mpmath.nstr(a, n, min_fixed=1, max_fixed=0) == mpmath.nstr(b, n, min_fixed=1, max_fixed=0):
             return n
     return 0
 
 
-def _mid_str(v) -> str:
-    if isinstance(v, flint.arb):
-        return v.mid().str(40, radius=False)
+def _mid_str(v: Real) -> str:
+    if isinstance(v, arb):
+        return str(v.mid().str(40, radius=False))
     if isinstance(v, Fraction):
         import mpmath
 
         with mpmath.workdps(60):
-            return mpmath.nstr(mpmath.mpf(v.numerator) / v.denominator, 50)
+            return str(mpmath.nstr(mpmath.mpf(v.numerator) / v.denominator, 50))
     return repr(v)
 
 
+# ----------------------------------------------------------------------------------------
+# the adaptive search
+# ----------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class SupremumResult:
     """Result of :func:`max_limit_error`.
@@ -323,23 +479,558 @@ class SupremumResult:
     converged_levels: tuple[int, int] | None
     levels: int
     cells: int
-    history: tuple = field(repr=False)
+    history: tuple[tuple[int, Fraction, Fraction | None, int], ...] = field(repr=False)
     seconds: float = 0.0
 
     def describe(self) -> str:
         """One phrase: ``proven to 4 digits`` or ``converged over levels 6..9``."""
         if self.status == "proven" and self.digits == 0:
-            return f"proven to be at most {float(self.upper):.2g}"
+            return f"proven to be at most {float(self.upper or 0):.2g}"
         if self.status == "proven":
             return f"proven to {self.digits} digits"
         a, b = self.converged_levels or (self.levels, self.levels)
         return f"converged over levels {a}..{b} ({self.digits} digits)"
 
 
-def _phi_ints(mask: Mask):
-    phi = basic_limit_at_integers(mask)
-    ints, den = over_common_denominator(phi.values)
-    return ints, phi.start, den
+@dataclass(frozen=True, eq=False)
+class _Scheme:
+    """What the search needs of a mask, computed once per mask (:func:`_scheme`).
+
+    ``functionals``: integer matrix mapping a cell's window (``2 wr + 2`` refined values from
+    index ``j - wr``) to the columns ``f(j)``, ``f(j + 1)`` (over ``phi_den``), the residuals
+    ``v_o - P(o)`` (over ``res_den``) and ``Q^(k)(1/2)``, ``k = 0..deg`` (over ``q_dens[k]``).
+    ``children``: the window of cell ``j`` to the functionals of its children ``m j + r``,
+    ``r = 0..m-1``; ``steps[r]``: to the window of child ``r`` (one refinement step, exact).
+    """
+
+    arity: int
+    tau: Fraction
+    den: int
+    support: tuple[int, int]
+    phi_den: int
+    lam_a: Fraction
+    lam_d1: Fraction | None
+    wr: int
+    deg: int
+    n_res: int
+    res_den: int
+    q_dens: tuple[int, ...]
+    functionals: fmpz_mat
+    children: fmpz_mat
+    steps: tuple[fmpz_mat, ...]
+
+
+
+def clear_caches() -> None:
+    """Forget the per-mask data kept between searches (for timing a search from cold)."""
+    _scheme.cache_clear()
+    _lebesgue_bound.cache_clear()
+
+
+# (Phi, P, start) with phi(start + i) = Phi[i] / P, or None (subdiv._exact is not typed)
+_basic_limit_ints: Callable[[Mask], tuple[list[int], int, int] | None] = _exact.basic_limit_ints
+
+
+def _phi_ints(mask: Mask) -> tuple[list[int], int, int]:
+    """``phi_a`` at the integers as ``(ints, start, den)`` (python-flint's exact solve; the
+    Fraction solve of :func:`~subdiv.limit.basic_limit_at_integers` only to raise its error)."""
+    fast = _basic_limit_ints(mask)
+    if fast is None:
+        basic_limit_at_integers(mask)   # raises the reason
+        raise SubdivError("phi_a at the integers: no unique solution")  # pragma: no cover
+    ints, den, start = fast
+    return list(ints), start, den
+
+
+def _ceil_div(a: int, b: int) -> int:
+    return -(-a // b)
+
+
+@functools.lru_cache(maxsize=16)
+def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
+    m = mask.arity
+    ints, dm = _int_form(mask)
+    a_lo, a_hi = mask.support
+    phi, phi_lo, dphi = _phi_ints(mask)
+    phi_hi = phi_lo + len(phi) - 1
+    lam_a = lebesgue_bound(mask, level=lebesgue_level)
+    lam_d1: Fraction | None
+    try:
+        if mask.factor_power() < 2:
+            raise SubdivError("factor power < 2")
+        d1 = mask.divided_difference_mask(1)
+        lam_d1 = lebesgue_bound(d1, level=lebesgue_level)
+        phi1, phi1_lo, _ = _phi_ints(d1)
+        d1_lo, d1_hi = d1.support
+    except SubdivError:
+        lam_d1 = None
+        phi1, phi1_lo, d1_lo, d1_hi = [0], 0, 0, 0
+    phi1_hi = phi1_lo + len(phi1) - 1
+    # window radius: covers phi, phi_d1 (with the difference), and one refinement step
+    wr = max(_ceil_div(a_hi, 2), _ceil_div(-a_lo, 2), phi_hi + 2, 1 - phi_lo + 1,
+             _ceil_div(d1_hi, 2) + 2, _ceil_div(-d1_lo, 2) + 2, phi1_hi + 2, 1 - phi1_lo + 1) + 1
+    # polynomial-generation bound: the generation degree d (Strang-Fix) gives
+    # sum_n P(n) phi(s - n) = sum_k mu_k P^(k)(s)/k! exactly for deg P <= d; the sum rules give
+    # d >= 0 for every mask that reaches here
+    deg = min(3, mask.factor_power() - 1)
+    offsets = list(range(math.floor(-Fraction(a_hi, m - 1)), math.ceil(1 - Fraction(a_lo, m - 1)) + 1))
+    wr = max(wr, -offsets[0], offsets[-1] - 1)
+    res_rows, res_den, q_rows, q_dens = _generation_functionals(offsets, deg, phi, phi_lo, dphi)
+    width = 2 * wr + 2
+    columns: list[list[int]] = []
+    for node in (0, 1):  # f(j + node) = sum_n values[n - start] phi(j + node - n)
+        columns.append([phi[wr + node - p - phi_lo] if 0 <= wr + node - p - phi_lo < len(phi) else 0
+                        for p in range(width)])
+    for row in res_rows + q_rows:  # window values v_(j + o) sit at position wr + o
+        col = [0] * width
+        for o, c in zip(offsets, row):
+            col[wr + o] = c
+        columns.append(col)
+    functionals = fmpz_mat([[col[p] for col in columns] for p in range(width)])
+    # child r of cell j is cell m j + r of the next level; its window (from m j + r - wr) is the
+    # parent's window (from j - wr) times step_r: (S v)_i = sum_b a_(i - m b) v_b with
+    # i - m b = r + (m - 1) wr + p_child - m p_parent
+    steps = []
+    for r in range(m):
+        step = [[0] * width for _ in range(width)]
+        for pc in range(width):
+            t = r + (m - 1) * wr + pc - a_lo
+            for pp in range(-((a_hi - a_lo - t) // m), t // m + 1):  # every tap of output pc
+                if not 0 <= pp < width:
+                    raise SubdivError("supremum: a refined window is not determined by its parent (window too small)")
+                step[pp][pc] = ints[t - m * pp]
+        steps.append(fmpz_mat(step))
+    # one product per level gives each child's functionals and window
+    tables = [(step * functionals).table() for step in steps]
+    children = fmpz_mat([[v for t in tables for v in t[pp]] for pp in range(width)])
+    return _Scheme(arity=m, tau=mask.moment_centre(), den=dm, support=(a_lo, a_hi),
+                   phi_den=dphi, lam_a=lam_a, lam_d1=lam_d1, wr=wr, deg=deg, n_res=len(res_rows), res_den=res_den,
+                   q_dens=tuple(q_dens), functionals=functionals, children=children,
+                   steps=tuple(steps))
+
+
+def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi: int,
+                  prec: int) -> tuple[list[int], int, Fraction]:
+    """Level-0 data ``g(x0 + n h)``, ``n = n_lo..n_hi``, as integers over ``s0``, and the rounding error.
+
+    Exact rationals over their common denominator (error 0) when ``g`` is exact; otherwise
+    ``prec``-bit fixed point with ``delta >= |data - g|`` (rounding plus the ball radius).
+    """
+    x0_q, h_q = _fmpq(x0), _fmpq(h)
+    if g.exact is not None:
+        vals = [g.exact(x0_q + h_q * n) for n in range(n_lo, n_hi + 1)]
+        s0 = _lcm([int(v.q) for v in vals])
+        return [int(v.p) * (s0 // int(v.q)) for v in vals], s0, Fraction(0)
+    s0 = 1 << prec
+    two_p = arb(2) ** prec
+    data: list[int] = []
+    worst = fmpq(0)
+    h_arb, x0_arb = arb(h_q), arb(x0_q)
+    for n in range(n_lo, n_hi + 1):
+        ball = g.ball(x0_arb + n * h_arb) * two_p
+        q = _dyadic(ball.mid())
+        r = round(q)   # half to even, as round(Fraction)
+        data.append(int(r))
+        worst = max(worst, abs(q - r) + _dyadic(ball.rad().upper()))
+    return data, s0, _fraction(worst) / s0
+
+
+#: One cell of a level: (j, its window (the 2 wr + 2 refined values from index j - wr), or the
+#: parent's window and r until it is needed, the window's functionals (see _Scheme), its rank).
+_Window = list[fmpz] | tuple[list[fmpz], int]
+_Cell = tuple[int, _Window, list[fmpz], "_Rank"]
+#: A node: (x, lower end of |e| there if x lies in the interval, else None).
+_Node = tuple[fmpq, fmpq | None]
+
+# the 8 pieces of [-1/2, 1/2] on which _sup_taylor bounds the Taylor polynomial (exact dyadics)
+_PIECES = 8
+_HALF_WIDTH = arb(1) / (2 * _PIECES)
+_MIDS = [arb(2 * i + 1 - _PIECES) / (2 * _PIECES) for i in range(_PIECES)]
+_SPANS = [(mid - _HALF_WIDTH).union(mid + _HALF_WIDTH) for mid in _MIDS]
+# sup over the pieces of |mid|^k + w k (|mid| + w)^(k-1) (the outer pieces, |mid| = 7/16, w = 1/16)
+_OMEGA = [arb(fmpq(_PIECES - 1, 2 * _PIECES) ** k + (fmpq(k, 2 * _PIECES) * fmpq(1, 2) ** (k - 1) if k else 0))
+          for k in range(8)]
+_OUTER_MIDS = (_MIDS[0], _MIDS[-1])
+
+
+def _sup_taylor(q: list[arb]) -> arb:
+    """An upper bound of ``sup_(|u| <= 1/2) |sum_k q_k u^k / k!|`` (mean-value form on 8 pieces).
+
+    On the piece ``|u - c| <= w``: ``|p(u)| <= |p(c)| + w sup |p'|`` with ``p'`` enclosed by
+    Horner's rule on the ball of the piece.
+    """
+    coeffs = [qk / math.factorial(k) for k, qk in enumerate(q)]
+    dcoeffs = [k * c for k, c in enumerate(coeffs)][1:]
+    best = arb(0)
+    for mid, span in zip(_MIDS, _SPANS):
+        value = abs(_horner(coeffs, mid)).upper()
+        if dcoeffs:
+            value = value + (abs(_horner(dcoeffs, span)) * _HALF_WIDTH).upper()
+        best = value if value > best else best
+    return best
+
+
+def _horner(coeffs: list[arb], u: arb) -> arb:
+    acc = coeffs[-1]
+    for c in coeffs[-2::-1]:
+        acc = acc * u + c
+    return acc
+
+
+@dataclass(frozen=True, eq=False)
+class _Level:
+    """Constants of one level of the search (scales of the exact integers, powers of the step)."""
+
+    level: int
+    node_den_arb: arb          # f~(node) = integer / node_den (exact ball)
+    node_step: fmpq            # node i is at x = c0 + i node_step
+    res_den: arb               # r = integer / res_den (exact ball)
+    q_dens: list[int]          # Q^(k)(1/2) = integer / q_dens[k]
+    c_dens: list[arb]          # Q^(k)(1/2) / k! = integer / c_dens[k] (exact balls)
+    hd_pows: list[arb]         # (h m^-K)^k, k = 0..deg+1, as the bound multiplies them
+    centre0: fmpq              # x of the centre of cell 0; cell j: centre0 + j step
+    step: fmpq
+    centre0_arb: arb           # the same as balls (the enclosures need no exact centre)
+    step_arb: arb
+    extra: arb                 # >= remainder + radii of the bound's coefficients, every cell of the level
+
+
+class _Bound:
+    """The proven bound of one cell (the module docstring's inequality), computed only when needed.
+
+    ``cheap >= value() >= floor`` always (see :meth:`_Search.evaluate`), so a cell is pruned when
+    ``cheap < lower`` and kept when ``floor >= lower`` without the bound itself; ``value()`` is the
+    bound, computed as the search defines it.  ``cheap`` and ``floor`` are kept without the data
+    error ``delta Lambda_a`` that every bound adds; comparisons with them are ball comparisons
+    (true only when certain), so an undecided one falls back on ``value()``.
+    """
+
+    __slots__ = ("search", "lv", "j", "row", "xa", "xb", "lam_r", "cheap", "coeffs", "_value")
+
+    def __init__(self, search: _Search, lv: _Level, j: int, row: list[fmpz], xa: fmpq, xb: fmpq,
+                 lam_r: arb, cheap: arb, coeffs: list[arb]) -> None:
+        self.search, self.lv, self.j, self.row = search, lv, j, row
+        self.xa, self.xb, self.lam_r, self.cheap, self.coeffs = xa, xb, lam_r, cheap, coeffs
+        self._value: fmpq | None = None
+
+    def value(self) -> fmpq:
+        if self._value is None:
+            self._value = self.search.full_bound(self)
+        return self._value
+
+    def floor(self) -> arb:
+        """A ball whose lower end is ``<= value() - delta Lambda_a``."""
+        at_ends = max(_horner(self.coeffs, u).abs_lower() for u in _OUTER_MIDS)
+        return (at_ends + self.lam_r.mid()) * _DOWN_SLACK
+
+    def below(self, level: float) -> bool:
+        """Whether ``value() - delta Lambda_a < level`` is certain from :func:`_float_bound`."""
+        return level > 0 and _float_bound(self.coeffs, self.lam_r, self.lv.extra) < level * (1 - 1e-12)
+
+    def at_least(self, lower: fmpq, threshold: arb) -> bool:
+        """``value() >= lower``; ``threshold`` encloses ``lower - delta Lambda_a``."""
+        if self.cheap < threshold:
+            return False
+        if self.floor() >= threshold:
+            return True
+        return not self.below(float(threshold.mid())) and self.value() >= lower
+
+
+_DOWN_SLACK = arb(1 - fmpq(1, 2**60))
+_UP_SLACK = arb(1 + fmpq(1, 2**16))
+_MIDS_F = [float(mid) for mid in _MIDS]
+_OMEGA_F = [float(w) for w in _OMEGA]
+_W_F = float(_HALF_WIDTH)
+
+
+def _float_bound(coeffs: list[arb], lam_r: arb, extra: arb) -> float:
+    """A close upper estimate (double precision) of the full bound minus ``delta Lambda_a``.
+
+    It replays, in floats, the midpoint-radius propagation of the bound's ball arithmetic
+    (``_sup_taylor``: Horner's rule at the piece centres and on the pieces, radii
+    ``|x| r_y + r_x |y| + r_x r_y``) on the coefficient enclosures ``coeffs``, and adds margins
+    far above the errors of that replay: ``1e-12`` of the polynomial's size for float
+    rounding and ``1e-6`` relative for the 30-bit radii of ``arb``; the radii of the bound's own
+    coefficients (``~2^-prec``) are in ``extra``.  Used only to skip cells whose bound cannot
+    matter (:func:`_lazy_max`, :meth:`_Bound.at_least`); the bound itself is never replaced.
+    """
+    a = [float(c.mid()) for c in coeffs]
+    r = [float(c.rad()) for c in coeffs]
+    n, w = len(a), _W_F
+    size = sum((abs(a[k]) + r[k]) * _OMEGA_F[k] for k in range(n))
+    best = 0.0
+    for m in _MIDS_F:
+        am = abs(m)
+        mid, rad = a[-1], r[-1]
+        for k in range(n - 2, -1, -1):
+            mid, rad = mid * m + a[k], rad * am + r[k]
+        value = abs(mid) + rad
+        if n > 1:  # p' on the piece [m - w, m + w]
+            mid, rad = (n - 1) * a[-1], (n - 1) * r[-1]
+            for k in range(n - 2, 0, -1):
+                mid, rad = mid * m + k * a[k], abs(mid) * w + rad * (am + w) + k * r[k]
+            value += (abs(mid) + rad) * w
+        if value > best:
+            best = value
+    return (best + 1e-12 * size + float(lam_r.upper()) + float(extra)) * (1 + 1e-6)
+
+
+def _float_bounds(bounds: list[_Bound]) -> np.ndarray:
+    """:func:`_float_bound` of many cells at once (numpy; the same float operations)."""
+    a = np.array([[float(c.mid()) for c in b.coeffs] for b in bounds])
+    r = np.array([[float(c.rad()) for c in b.coeffs] for b in bounds])
+    rest = np.array([float(b.lam_r.upper()) + float(b.lv.extra) for b in bounds])
+    n, w = a.shape[1], _W_F
+    size = (np.abs(a) + r) @ np.array(_OMEGA_F[:n])
+    best = np.zeros(len(bounds))
+    for m in _MIDS_F:
+        am = abs(m)
+        mid, rad = a[:, -1], r[:, -1]
+        for k in range(n - 2, -1, -1):
+            mid, rad = mid * m + a[:, k], rad * am + r[:, k]
+        value = np.abs(mid) + rad
+        if n > 1:
+            mid, rad = (n - 1) * a[:, -1], (n - 1) * r[:, -1]
+            for k in range(n - 2, 0, -1):
+                mid, rad = mid * m + k * a[:, k], np.abs(mid) * w + rad * (am + w) + k * r[:, k]
+            value = value + (np.abs(mid) + rad) * w
+        best = np.maximum(best, value)
+    out: np.ndarray = (best + 1e-12 * size + rest) * (1 + 1e-6)
+    return out
+
+
+def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
+    """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
+    best = start
+    open_ = [b for b in bounds if not b.cheap <= arb(best - data_err)]   # value() <= cheap + data_err
+    if not open_:
+        return best
+    estimates = _float_bounds(open_)   # value() - data_err <= estimate
+    for i in np.argsort(-estimates, kind="stable"):
+        level = float(best - data_err)
+        if level > 0 and estimates[i] < level * (1 - 1e-12):
+            break   # this and every later cell: value() < best
+        v = open_[i].value()
+        if v > best:
+            best = v
+    return best
+
+
+class _Position:
+    """Where a refined cell stood in the list of cells chosen for refinement.
+
+    The chosen list is: candidates by ``(-point value, j)``, then the other cells by
+    ``(-bound, j)`` (or one list by ``(-point value, j)``); the bounds of the others are computed
+    only if two positions are compared (a tie of the lower end, see :func:`_update_lower`).
+    """
+
+    __slots__ = ("group", "key", "bound")
+
+    def __init__(self, group: int, key: tuple[fmpq | int, int], bound: _Bound | None = None) -> None:
+        self.group, self.key, self.bound = group, key, bound
+
+    def sort_key(self) -> tuple[int, fmpq | int, int]:
+        if self.bound is not None:
+            return (self.group, -self.bound.value(), self.key[1])
+        return (self.group, self.key[0], self.key[1])
+
+    def __lt__(self, other: _Position) -> bool:
+        return self is not other and self.sort_key() < other.sort_key()
+
+    def __eq__(self, other: object) -> bool:
+        return self is other
+
+    def __hash__(self) -> int:
+        return id(self)
+
+
+#: The order of a cell within its level: the position of its parent and which child it is.
+_Rank = tuple[_Position, int]
+
+
+class _Leaf:
+    """An evaluated cell: window, bound, node lower ends ``(value, x)`` and rank."""
+
+    __slots__ = ("j", "window", "row", "bound", "lows", "low", "rank")
+
+    def __init__(self, cell: _Cell, bound: _Bound, lows: list[tuple[fmpq, fmpq]], low: fmpq | None) -> None:
+        self.j, self.window, self.row, self.rank = cell
+        self.bound, self.lows, self.low = bound, lows, low   # low: the largest of lows (None if none)
+
+
+class _Search:
+    """The state of one :func:`max_limit_error` search: exact values, node cache, cell bounds."""
+
+    def __init__(self, scheme: _Scheme, g: SampledFunction, h: Fraction, x0: Fraction,
+                 interval: tuple[Fraction, Fraction], s0: int, data_err: Fraction, prec: int,
+                 cells_x: tuple[fmpq, fmpq]) -> None:
+        self.scheme, self.g, self.s0 = scheme, g, s0
+        self.h_q = _fmpq(h)
+        self.c0 = _fmpq(x0) - self.h_q * _fmpq(scheme.tau)   # x(t) = c0 + h t
+        self.xa_q, self.xb_q = _fmpq(interval[0]), _fmpq(interval[1])
+        self.data_err_q = _fmpq(data_err)
+        self.lam_a_arb = _arb(scheme.lam_a)
+        self.tail_factor = 2 ** (scheme.deg + 1) * math.factorial(scheme.deg + 1)
+        self.nodes: dict[int, _Node] = {}      # this level's nodes, by index
+        self.previous: dict[int, _Node] = {}   # the level above: node i there is node m i here
+        # |g^(k)|, k = 0..d+1, on every cell of every level (they all lie in the level-0 cells)
+        everywhere = g.derivatives(arb(cells_x[0]).union(arb(cells_x[1])), scheme.deg + 1)
+        self.sup_g = [abs(v).upper() * arb(1 + fmpq(1, 2**10)) for v in everywhere]
+        self.eps = arb(fmpq(1, 2 ** (prec // 2)))   # relative size of the radii of the full bound's coefficients
+
+    def xq(self, i: int, den: int) -> fmpq:
+        """``x`` of the level-0 index ``t = i / den``."""
+        return self.c0 + self.h_q * fmpq(i, den)
+
+    def children(self, chosen: list[tuple[_Leaf, _Position]], c_lo: int, c_hi: int) -> list[_Cell]:
+        """The children ``m j + r`` in ``[c_lo, c_hi]`` of the chosen cells, each with its
+        functionals (one exact product with :attr:`_Scheme.children`); a child's window is made
+        from its parent's (:attr:`_Scheme.steps`) only if the child is chosen in turn."""
+        sch = self.scheme
+        if not chosen:
+            return []
+        m, width = sch.arity, 2 * sch.wr + 2
+        n_cols = sch.functionals.ncols()
+        windows = self.windows([leaf.window for leaf, _ in chosen])
+        ents = (fmpz_mat(len(chosen), width, [v for w in windows for v in w]) * sch.children).entries()
+        out: list[_Cell] = []
+        for idx, ((leaf, position), window) in enumerate(zip(chosen, windows)):
+            base = idx * m * n_cols
+            for r in range(m):
+                child = m * leaf.j + r
+                if c_lo <= child <= c_hi:
+                    out.append((child, (window, r), ents[base + r * n_cols: base + (r + 1) * n_cols], (position, r)))
+        return out
+
+    def windows(self, cells: list[_Window]) -> list[list[fmpz]]:
+        """The windows themselves: from the parents' by one product per child index ``r``."""
+        sch = self.scheme
+        width = 2 * sch.wr + 2
+        out: list[list[fmpz] | None] = [w if isinstance(w, list) else None for w in cells]
+        for r, step in enumerate(sch.steps):
+            todo = [i for i, w in enumerate(cells) if isinstance(w, tuple) and w[1] == r]
+            if todo:
+                parents = [v for i in todo for v in cast(tuple[list[fmpz], int], cells[i])[0]]
+                ents = (fmpz_mat(len(todo), width, parents) * step).entries()
+                for k, i in enumerate(todo):
+                    out[i] = ents[k * width: (k + 1) * width]
+        return [w for w in out if w is not None]
+
+    def next_level(self) -> None:
+        self.previous, self.nodes = self.nodes, {}
+
+    def node(self, lv: _Level, i: int, f_num: fmpz) -> _Node:
+        """The node ``t = i / m^K`` with ``f~ = f_num / node_den`` there (cached, also across levels)."""
+        hit = self.nodes.get(i)
+        if hit is None and i % self.scheme.arity == 0:
+            hit = self.previous.get(i // self.scheme.arity)   # the same point, one level up
+        if hit is not None:
+            self.nodes[i] = hit
+            return hit
+        x = self.c0 + lv.node_step * i
+        f_val = arb(f_num) / lv.node_den_arb   # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
+        g = self.g
+        err_ball = abs(f_val - arb(g.exact(x))) if g.exact is not None else abs(f_val - g.ball(arb(x)))
+        out = (x, _fmpq_lower(err_ball) - self.data_err_q if self.xa_q <= x <= self.xb_q else None)
+        self.nodes[i] = out
+        return out
+
+    def level_constants(self, level: int) -> _Level:
+        sch, deg = self.scheme, self.scheme.deg
+        m = sch.arity
+        scale = self.s0 * sch.den**level
+        hd = arb(self.h_q / m**level)
+        hd_pows = [arb(1)]
+        for _ in range(deg + 1):
+            hd_pows.append(hd_pows[-1] * hd)
+        half_step = self.h_q / (2 * m**level)
+        q_dens = [qd * scale for qd in sch.q_dens]
+        # the remainder term, and 2 eps sum_k omega_k |h_K^k g^(k)| / k! for the radii (see evaluate)
+        hd_abs = [abs(v).upper() for v in hd_pows]
+        extra = hd_abs[deg + 1] * self.sup_g[deg + 1] / self.tail_factor
+        for k in range(deg + 1):
+            extra = extra + 2 * self.eps * _OMEGA[k] * hd_abs[k] * self.sup_g[k] / math.factorial(k)
+        centre0 = self.c0 + half_step
+        return _Level(level=level, node_den_arb=arb(scale * sch.phi_den), node_step=self.h_q / m**level,
+                      res_den=arb(sch.res_den * scale), q_dens=q_dens,
+                      c_dens=[arb(qd * math.factorial(k)) for k, qd in enumerate(q_dens)], hd_pows=hd_pows,
+                      centre0=centre0, step=2 * half_step, centre0_arb=arb(centre0), step_arb=arb(2 * half_step),
+                      extra=extra)
+
+    def evaluate(self, level: int, cells: list[_Cell]) -> list[_Leaf]:
+        """Each cell with the enclosures of its bound and the lower ends of its nodes in the interval.
+
+        All the exact integer work of the level (node values, residuals, Taylor coefficients)
+        is one product of the windows with :attr:`_Scheme.functionals`.  The bound itself is left
+        to :meth:`full_bound`; here only enclosures of it (:class:`_Bound`).  Let
+        ``p(u) = sum_k c_k u^k`` be the Taylor polynomial of ``Q - g`` at the centre, in the cell
+        variable ``|u| <= 1/2``; ``c_k`` is enclosed from a power series of ``g`` at the centre;
+        ``lam_r = Lambda_a r`` is computed as in the bound.  Horner's rule in ball arithmetic
+        gives ``|p(c)| + w |p'(piece)| <= sum_k |c_k| omega_k`` up to rounding, ``omega_k`` the
+        largest ``|c|^k + w k (|c| + w)^(k-1)`` over the 8 pieces, so
+
+        ``bound - delta Lambda_a <= (sum_k |c_k| omega_k + rem + eps_terms + |lam_r|) (1 + 2^-16)``
+
+        with ``rem`` the Taylor remainder bounded by ``|g^(d+1)|`` over all cells, and ``eps_terms``
+        ``2^(-prec/2)`` times the sizes of the terms of the bound's own coefficients (their radii
+        are ``~2^-prec`` of those); and, as the bound is at least its value on the outer pieces,
+        ``bound - delta Lambda_a >= max |p(+-7/16)| + mid(lam_r)``.
+        """
+        sch, g = self.scheme, self.g
+        deg, n_res = sch.deg, sch.n_res
+        lv = self.level_constants(level)
+        qb = 2 + n_res
+        lam_a_arb, omega, ks = self.lam_a_arb, _OMEGA, range(deg + 1)
+        hd, c_dens, res_den, extra = lv.hd_pows[1], lv.c_dens, lv.res_den, lv.extra
+        centre0, step = lv.centre0_arb, lv.step_arb
+        out = []
+        node, taylor = self.node, g.taylor_balls
+        for cell in cells:
+            j, row = cell[0], cell[2]
+            xa, low_a = node(lv, j, row[0])
+            xb, low_b = node(lv, j + 1, row[1])
+            if low_a is None:
+                lows, low = ([] if low_b is None else [(low_b, xb)]), low_b
+            elif low_b is None:
+                lows, low = [(low_a, xa)], low_a
+            else:
+                lows, low = [(low_a, xa), (low_b, xb)], (low_b if low_b > low_a else low_a)
+            lam_r = lam_a_arb * (arb(max(map(abs, row[2: qb]))) / res_den)
+            series = taylor(centre0 + step * j, hd, deg)
+            total = extra + lam_r.upper()   # lam_r >= 0
+            coeffs = []
+            for k in ks:
+                ck = arb(row[qb + k]) / c_dens[k] - series[k]
+                coeffs.append(ck)
+                total = total + abs(ck).upper() * omega[k]
+            cheap = (total * _UP_SLACK).upper()
+            out.append(_Leaf(cell, _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs), lows, low))
+        return out
+
+    def full_bound(self, b: _Bound) -> fmpq:
+        """The bound of the module docstring for one cell (``arb``; its upper end as ``fmpq``)."""
+        g, lv, deg = self.g, b.lv, self.scheme.deg
+        gd = g.derivatives(arb(lv.centre0 + lv.step * b.j), deg)
+        q = [arb(b.row[k]) / arb(lv.q_dens[k]) - lv.hd_pows[k] * gd[k] for k in range(deg + 1)]
+        top = g.nth_derivative_ball(arb(b.xa).union(arb(b.xb)), deg + 1)
+        remainder = abs(lv.hd_pows[deg + 1] * top) / self.tail_factor
+        total = _sup_taylor(q) + remainder + b.lam_r
+        return _fmpq_upper(total) + self.data_err_q
+
+
+def _update_lower(leaves: list[_Leaf], lower: fmpq, argmax: fmpq) -> tuple[fmpq, fmpq]:
+    """The largest node lower end of the level if it exceeds ``lower``, at the first node (in the
+    order of the chosen cells, each cell's left node first) that attains it."""
+    best_val, best = lower, []
+    for leaf in leaves:
+        for k, (value, x) in enumerate(leaf.lows):
+            if value > best_val:
+                best_val, best = value, [(leaf.rank, k, x)]
+            elif best and value == best_val:
+                best.append((leaf.rank, k, x))
+    if not best:
+        return lower, argmax
+    return best_val, min(best, key=lambda t: (t[0], t[1]))[2]
 
 
 def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
@@ -353,7 +1044,7 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
     mask : Mask
         A convergent mask (sum rules (2.8)); an upper end needs ``f`` in ``C^1``.
     g : SampledFunction
-        The sampled function, with ball enclosures of ``g`` and ``g'``.
+        The sampled function, with ball enclosures of ``g`` and its derivatives.
     h : Fraction
         The sampling step.
     interval : (Fraction, Fraction)
@@ -376,6 +1067,22 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
     >>> r.status, float(r.lower), float(r.upper)   # cubic B-spline: f = x^2 + 1/3 exactly
     ('proven', 0.3333333333333333, 0.3333333333333333)
     """
+    # the search allocates many small acyclic objects: the cyclic garbage collector would only
+    # walk them (and everything else alive in the process) again and again
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _max_limit_error(mask, g, h, interval, x0=x0, digits=digits, prec=prec, margin=margin,
+                                stable_levels=stable_levels, max_levels=max_levels, max_cells=max_cells,
+                                lebesgue_level=lebesgue_level)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
+                     x0: Fraction, digits: int, prec: int, margin: Fraction, stable_levels: int, max_levels: int,
+                     max_cells: int, lebesgue_level: int) -> SupremumResult:
     started = time.perf_counter()
     if h <= 0:
         raise SubdivError(f"sampling step h = {h} must be > 0")
@@ -386,203 +1093,59 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
         raise SubdivError(f"digits = {digits} must be in 1..30")
     mask.require_sum_rules()
     flint.ctx.prec = prec
-    m = mask.arity
-    tau = mask.moment_centre()
-    ints, dm = _int_form(mask)
-    a_lo, a_hi = mask.support
-    phi, phi_lo, dphi = _phi_ints(mask)
-    phi_hi = phi_lo + len(phi) - 1
-    lam_a = lebesgue_bound(mask, level=lebesgue_level)
-    try:
-        if mask.factor_power() < 2:
-            raise SubdivError("factor power < 2")
-        d1 = mask.divided_difference_mask(1)
-        lam_d1 = lebesgue_bound(d1, level=lebesgue_level)
-        phi1, phi1_lo, dphi1 = _phi_ints(d1)
-        d1_lo, d1_hi = d1.support
-    except SubdivError:
-        lam_d1 = None
-        phi1, phi1_lo, dphi1, d1_lo, d1_hi = [0], 0, 1, 0, 0
-    phi1_hi = phi1_lo + len(phi1) - 1
-    lam_d1_arb = None if lam_d1 is None else _arb(lam_d1)
+    sch = _scheme(mask, lebesgue_level)
+    m, wr = sch.arity, sch.wr
 
-    # window radius: covers phi, phi_d1 (with the difference), and one refinement step
-    wr = max(-(-a_hi // 2), -(-(-a_lo) // 2), phi_hi + 2, 1 - phi_lo + 1,
-             -(-d1_hi // 2) + 2, -(-(-d1_lo) // 2) + 2, phi1_hi + 2, 1 - phi1_lo + 1) + 1
-
-    # polynomial-generation bound: the generation degree d (Strang-Fix) gives
-    # sum_n P(n) phi(s - n) = sum_k mu_k P^(k)(s)/k! exactly for deg P <= d
-    deg = min(3, mask.factor_power() - 1)
-    offsets = list(range(math.floor(-Fraction(a_hi, m - 1)), math.ceil(1 - Fraction(a_lo, m - 1)) + 1))
-    wr = max(wr, -offsets[0], offsets[-1] - 1)
-    gen = _generation_functionals(offsets, deg, phi, phi_lo, dphi) if deg >= 0 else None
-
-    ta, tb = (xa - x0) / h + tau, (xb - x0) / h + tau
+    ta, tb = (xa - x0) / h + sch.tau, (xb - x0) / h + sch.tau
     j_first, j_last = math.floor(ta), math.ceil(tb) - 1
     if j_last < j_first:
         j_last = j_first
     n_lo, n_hi = j_first - wr, j_last + 1 + wr
+    data, s0, delta = _initial_data(g, x0, h, n_lo, n_hi, prec)
+    x_of = _fmpq(x0 - h * sch.tau)
+    search = _Search(sch, g, h, x0, (xa, xb), s0, delta * sch.lam_a,  # |f - f~| <= delta Lambda_a everywhere
+                     prec, (x_of + _fmpq(h) * j_first, x_of + _fmpq(h) * (j_last + 1)))
+    zero = fmpq(0)
 
-    # level-0 data: exact rationals (common denominator) or P-bit fixed point with error delta
-    if g.exact is not None:
-        vals = [g.exact(x0 + n * h) for n in range(n_lo, n_hi + 1)]
-        s0 = 1
-        for v in vals:
-            s0 = s0 * v.denominator // math.gcd(s0, v.denominator)
-        data = [int(v * s0) for v in vals]
-        delta = Fraction(0)
-    else:
-        s0 = 1 << prec
-        two_p = flint.arb(2) ** prec
-        data, delta = [], Fraction(0)
-        h_arb, x0_arb = _arb(h), _arb(x0)
-        for n in range(n_lo, n_hi + 1):
-            ball = g.ball(x0_arb + n * h_arb) * two_p
-            mid = ball.mid()
-            man, exp = mid.man_exp()
-            man, exp = int(man), int(exp)
-            q = Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2 ** (-exp))
-            r = round(q)
-            data.append(r)
-            err = abs(q - r) + _to_fraction_upper(ball.rad())
-            delta = max(delta, err / s0)
-    data_err = delta * lam_a  # |f - f~| <= delta Lambda_a everywhere
-
-    def refine_window(start: int, values: list[int]) -> tuple[int, list[int]]:
-        first = m * start + a_hi
-        last = m * (start + len(values) - 1) + a_lo
-        out = []
-        for i in range(first, last + 1):
-            acc = 0
-            b_lo = -((a_hi - i) // m)
-            b_hi = (i - a_lo) // m
-            for b in range(b_lo, b_hi + 1):
-                acc += ints[i - m * b - a_lo] * values[b - start]
-            out.append(acc)
-        return first, out
-
-    node_cache: dict[tuple[int, int], tuple] = {}
-    fq = flint.fmpq
-    x0_q, h_q, tau_q = fq(x0.numerator, x0.denominator), fq(h.numerator, h.denominator), fq(tau.numerator, tau.denominator)
-    xa_q, xb_q = fq(xa.numerator, xa.denominator), fq(xb.numerator, xb.denominator)
-    data_err_q = fq(data_err.numerator, data_err.denominator)
-    lam_a_arb = flint.arb(fq(lam_a.numerator, lam_a.denominator))
-    tail_factor = 2 ** (deg + 1) * math.factorial(deg + 1) if gen is not None else 1
-
-    def xq(num: int, den: int):
-        return x0_q + h_q * (fq(num, den) - tau_q)
-
-    def node(level: int, i: int, start: int, values: list[int]):
-        """(|e~| ball, f~'(node) or None, x) at node i of the level (x and f~' as fmpq)."""
-        key = (level, i)
-        hit = node_cache.get(key)
-        if hit is not None:
-            return hit
-        scale = s0 * dm**level
-        acc = 0
-        for n in range(i - phi_hi, i - phi_lo + 1):
-            acc += values[n - start] * phi[i - n - phi_lo]
-        f_val = flint.arb(fq(acc, scale * dphi))
-        x = xq(i, m**level)
-        if g.exact is not None:
-            err_ball = abs(f_val - flint.arb(g.exact(x)))
-        else:
-            err_ball = abs(f_val - g.ball(flint.arb(x)))
-        deriv = None
-        if gen is None and lam_d1 is not None:
-            acc = 0
-            for n in range(i - phi1_hi, i - phi1_lo + 1):
-                acc += (values[n - start] - values[n - 1 - start]) * phi1[i - n - phi1_lo]
-            deriv = fq(acc * m**level, scale * dphi1)
-        out = (err_ball, deriv, x)
-        node_cache[key] = out
-        return out
-
-    def cell_bounds(level: int, j: int, start: int, values: list[int]):
-        ea, da, xa_ = node(level, j, start, values)
-        eb, _, xb_ = node(level, j + 1, start, values)
-        lower_candidates = []
-        for ball, x in ((ea, xa_), (eb, xb_)):
-            if xa_q <= x <= xb_q:
-                lower_candidates.append((_fmpq_lower(ball) - data_err_q, x))
-        upper = None
-        if gen is not None:
-            upper = _generation_bound(values, j, j - start, level)
-        elif lam_d1 is not None:
-            scale = s0 * dm**level
-            w_lo = math.floor(j - Fraction(d1_hi, m - 1)) - 1
-            w_hi = math.ceil(j + 1 - Fraction(d1_lo, m - 1)) + 1
-            worst = fq(0)
-            for n in range(w_lo, w_hi + 1):
-                dn = fq((values[n - start] - values[n - 1 - start]) * m**level, scale)
-                worst = max(worst, abs(dn - da))
-            width = fq(1, m**level)
-            cell_x = flint.arb(xq(j, m**level)).union(flint.arb(xq(j + 1, m**level)))
-            gp_a = g.derivative_ball(flint.arb(xa_))
-            lip = (lam_d1_arb * flint.arb(worst) + abs(flint.arb(da) - flint.arb(h_q) * gp_a)
-                   + flint.arb(h_q) * abs(g.derivative_ball(cell_x) - gp_a))
-            bound = (ea.abs_upper() + eb.abs_upper() + lip * flint.arb(width)) / 2
-            upper = _fmpq_upper(bound) + data_err_q
-        return lower_candidates, upper
-
-    def _generation_bound(values, j, base, level):
-        rows_res, res_den, rows_q, q_den = gen
-        window = [values[base + o] for o in offsets]
-        scale = s0 * dm**level
-        r = max(abs(sum(c * v for c, v in zip(row, window))) for row in rows_res)
-        hd = flint.arb(h_q / m**level)
-        gd = g.derivatives(flint.arb(xq(2 * j + 1, 2 * m**level)), deg)
-        q = []
-        hd_k = flint.arb(1)
-        for k in range(deg + 1):
-            qk = flint.arb(fq(sum(c * v for c, v in zip(rows_q[k], window)), q_den[k] * scale))
-            q.append(qk - hd_k * gd[k])
-            hd_k = hd_k * hd
-        cell = flint.arb(xq(j, m**level)).union(flint.arb(xq(j + 1, m**level)))
-        top = g.derivatives(cell, deg + 1)[deg + 1]
-        remainder = abs(hd_k * top) / tail_factor
-        total = _sup_taylor(q) + remainder + lam_a_arb * flint.arb(fq(r, res_den * scale))
-        return _fmpq_upper(total) + data_err_q
-
-
-    # level 0 cells
+    # level 0 cells, in order of j
     level = 0
-    cells = []
-    for j in range(j_first, j_last + 1):
-        cells.append((j, j - wr, data[j - wr - n_lo: j + 2 + wr - n_lo]))
-    lower, argmax = fq(-1), xq(j_first, 1)
-    margin_q = fq(margin.numerator, margin.denominator)
-    frozen_upper = fq(0)  # largest bound of cells dropped by the budget (not by proof)
-    history = []
-    stable, last_text, last_gap = 0, None, None
+    windows = [data[j - wr - n_lo: j + 2 + wr - n_lo] for j in range(j_first, j_last + 1)]
+    n_cols = sch.functionals.ncols()
+    rows = (fmpz_mat(len(windows), 2 * wr + 2, [v for w in windows for v in w]) * sch.functionals).entries()
+    cells: list[_Cell] = [(j, [fmpz(v) for v in w], rows[idx * n_cols: (idx + 1) * n_cols], (_Position(0, (j, j)), 0))
+                          for idx, (j, w) in enumerate(zip(range(j_first, j_last + 1), windows))]
+    lower, argmax = fmpq(-1), search.xq(j_first, 1)
+    margin_q = _fmpq(margin)
+    frozen_upper = zero  # largest bound of cells dropped by the budget (not by proof)
+    history: list[tuple[int, Fraction, Fraction | None, int]] = []
+    stable, last_text, last_gap = 0, "", None
     total_cells = 0
     status, n_digits, conv = "converged", 0, None
+    upper: fmpq | None = None
+    budget = max_cells // m
     while True:
-        evaluated = []
-        for j, start, values in cells:
-            cands, up = cell_bounds(level, j, start, values)
-            for value, x in cands:
-                if value > lower:
-                    lower, argmax = value, x
-            evaluated.append((j, start, values, up, max((v for v, _ in cands), default=None)))
-        total_cells += len(evaluated)
-        node_cache.clear()
+        leaves = search.evaluate(level, cells)
+        lower, argmax = _update_lower(leaves, lower, argmax)
+        total_cells += len(leaves)
+        search.next_level()
         # prune cells that provably cannot hold the maximum
-        alive = [c for c in evaluated if c[3] is None or c[3] >= lower]
-        if lam_d1 is not None:
-            upper = max([c[3] for c in alive] + [frozen_upper, max(lower, fq(0))])
-        else:
-            upper = None
-        history.append((level, _fraction(lower), None if upper is None else _fraction(upper), len(evaluated)))
-        text = _digits_text(_fraction(lower), digits)
+        threshold = arb(lower - search.data_err_q)
+        alive = [leaf for leaf in leaves if leaf.bound.at_least(lower, threshold)]
+        if sch.lam_d1 is not None:
+            upper = _lazy_max([leaf.bound for leaf in alive], max(frozen_upper, max(lower, zero)), search.data_err_q)
+        lower_f = _fraction(lower)
+        history.append((level, lower_f, None if upper is None else _fraction(upper), len(leaves)))
+        text = significant_digits(lower_f, digits)
         stable = stable + 1 if text == last_text else 0
         last_text = text
-        if upper is not None and lower <= 0 and upper <= fq(1, 2 ** (prec // 2)):
+        if upper is not None and lower <= 0 and upper <= fmpq(1, 2 ** (prec // 2)):
             status, n_digits, conv = "proven", 0, None   # zero up to the working precision
             break
-        if upper is not None and lower > 0 and shared_digits(_fraction(lower), _fraction(upper), 30) >= digits:
-            status, n_digits, conv = "proven", shared_digits(_fraction(lower), _fraction(upper), 30), None
-            break
+        if upper is not None and lower > 0:
+            shared = shared_digits(lower_f, _fraction(upper), 30)
+            if shared >= digits:
+                status, n_digits, conv = "proven", shared, None
+                break
         gap = None if upper is None else upper - lower
         closing = gap is not None and last_gap is not None and gap * 2 <= last_gap
         last_gap = gap
@@ -591,41 +1154,12 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
             n_digits = digits if stable >= stable_levels else _stable_digits(history, stable_levels)
             status, conv = "converged", (level - stable, level)
             break
-        # choose the cells to refine: candidates first (a margin that shrinks with the cell
-        # width), then -- while a proof is still within reach -- the cells with the largest bounds
-        threshold = lower * (1 - margin_q / m**level)
-        is_cand = [c[4] is not None and c[4] > 0 and c[4] >= threshold for c in alive]
-        cand = sorted((c for c, flag in zip(alive, is_cand) if flag), key=lambda c: (-c[4], c[0]))
-        if len(cand) > max_cells // m:  # keep the best candidates; the others keep their bounds
-            is_cand = [flag and c in cand[: max_cells // m] for c, flag in zip(alive, is_cand)]
-            cand = cand[: max_cells // m]
-        target = lower * (1 + fq(1, 10**digits))
-        hopeless = upper is None or frozen_upper > target
-        if hopeless and cand:
-            others = [c for c, flag in zip(alive, is_cand) if not flag]
-            chosen = cand
-        elif hopeless:  # nothing stands out yet (e.g. every value so far is 0): refine the largest
-            ranked = sorted(alive, key=lambda c: (-(c[4] if c[4] is not None else -1), c[0]))
-            chosen, others = ranked[: max_cells // m], ranked[max_cells // m:]
-        else:
-            others = sorted((c for c, flag in zip(alive, is_cand) if not flag),
-                            key=lambda c: (-(c[3] if c[3] is not None else 0), c[0]))
-            room = max(0, max_cells // m - len(cand))
-            chosen = cand + others[:room]
-            others = others[room:]
-        frozen_upper = max([frozen_upper] + [c[3] for c in others if c[3] is not None])
-        nxt = []
-        for j, start, values, _, _ in chosen:
-            cstart, cvalues = refine_window(start, values)
-            for r in range(m):
-                child = m * j + r
-                t_lo, t_hi = Fraction(child, m ** (level + 1)), Fraction(child + 1, m ** (level + 1))
-                if t_hi < ta or t_lo > tb:
-                    continue
-                off = child - wr - cstart
-                nxt.append((child, child - wr, cvalues[off: off + len(values)]))
+        hopeless = upper is None or frozen_upper > lower * (1 + fmpq(1, 10**digits))
+        chosen, others = _choose(alive, lower, margin_q / m**level, hopeless, budget)
+        frozen_upper = _lazy_max([leaf.bound for leaf in others], frozen_upper, search.data_err_q)
+        # children [c, c + 1] / m^(K+1) that meet [ta, tb]: c + 1 >= ta m^(K+1) and c <= tb m^(K+1)
+        cells = search.children(chosen, math.ceil(ta * m ** (level + 1)) - 1, math.floor(tb * m ** (level + 1)))
         level += 1
-        cells = nxt
         if not cells:
             status, n_digits = "proven" if upper is not None else "converged", digits
             break
@@ -635,102 +1169,74 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
                           history=tuple(history), seconds=time.perf_counter() - started)
 
 
-def _solve_fractions(matrix: list[list[Fraction]], rhs_columns: list[list[Fraction]]) -> list[list[Fraction]]:
-    """Solve ``matrix X = B`` exactly (Gauss-Jordan); ``B`` and ``X`` as lists of columns."""
-    n = len(matrix)
-    aug = [list(matrix[i]) + [col[i] for col in rhs_columns] for i in range(n)]
-    for c in range(n):
-        piv = next(r for r in range(c, n) if aug[r][c] != 0)
-        aug[c], aug[piv] = aug[piv], aug[c]
-        pv = aug[c][c]
-        aug[c] = [v / pv for v in aug[c]]
-        for r in range(n):
-            if r != c and aug[r][c] != 0:
-                f = aug[r][c]
-                aug[r] = [a - f * b for a, b in zip(aug[r], aug[c])]
-    return [[aug[i][n + k] for i in range(n)] for k in range(len(rhs_columns))]
+def _choose(alive: list[_Leaf], lower: fmpq, margin: fmpq, hopeless: bool,
+            budget: int) -> tuple[list[tuple[_Leaf, _Position]], list[_Leaf]]:
+    """The cells to refine (with their positions in that list), and the others (whose bounds stay).
+
+    Candidates first (point values within the relative ``margin``, which shrinks with the cell
+    width, of the current maximum); then -- while a proof is still within reach (not
+    ``hopeless``) -- the cells with the largest bounds, ``budget`` cells in all.
+    """
+    threshold = lower * (1 - margin)
+    is_cand = [leaf.low is not None and leaf.low > 0 and leaf.low >= threshold for leaf in alive]
+    cand = sorted((leaf for leaf, flag in zip(alive, is_cand) if flag), key=lambda leaf: (-_low(leaf), leaf.j))
+    if len(cand) > budget:  # keep the best candidates; the others keep their bounds
+        kept = {leaf.j for leaf in cand[:budget]}
+        is_cand = [flag and leaf.j in kept for leaf, flag in zip(alive, is_cand)]
+        cand = cand[:budget]
+    chosen = [(leaf, _Position(0, (-_low(leaf), leaf.j))) for leaf in cand]
+    if hopeless and cand:
+        return chosen, [leaf for leaf, flag in zip(alive, is_cand) if not flag]
+    if hopeless:  # nothing stands out yet (e.g. every value so far is 0): refine the largest
+        ranked = sorted(alive, key=lambda leaf: (-_low(leaf), leaf.j))
+        return [(leaf, _Position(2, (-_low(leaf), leaf.j))) for leaf in ranked[:budget]], ranked[budget:]
+    others = [leaf for leaf, flag in zip(alive, is_cand) if not flag]
+    room = max(0, budget - len(cand))
+    if len(others) > room:  # the budget binds: the largest bounds are refined
+        others.sort(key=lambda leaf: (-leaf.bound.value(), leaf.j))
+    return chosen + [(leaf, _Position(1, (0, leaf.j), leaf.bound)) for leaf in others[:room]], others[room:]
 
 
-def _int_rows(rows: list[list[Fraction]]) -> tuple[list[list[int]], list[int]]:
-    pairs = [over_common_denominator(row) for row in rows]
-    return [ints for ints, _ in pairs], [den for _, den in pairs]
+def _low(leaf: _Leaf) -> fmpq:
+    return leaf.low if leaf.low is not None else fmpq(-1)
 
 
-def _generation_functionals(offsets, deg, phi, phi_lo, dphi):
+def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo: int,
+                            dphi: int) -> tuple[list[list[int]], int, list[list[int]], list[int]]:
     """Linear maps of the window values (offsets from the cell start ``j``) for the generation bound.
 
     A least-squares polynomial ``P`` of degree ``deg`` is fitted to the window; returned are the
     residual rows ``v_o - P(o)`` (integers over one denominator) and the rows of
-    ``Q^(k)(1/2)``, ``Q = sum_i mu_i P^(i)/i!`` with ``mu_i = sum_n (-n)^i phi(n)``.
+    ``Q^(k)(1/2)``, ``Q = sum_i mu_i P^(i)/i!`` with ``mu_i = sum_n (-n)^i phi(n)``, each over
+    its own denominator.  Exact rational linear algebra (python-flint ``fmpq_mat``).
     """
-    vander = [[Fraction(o) ** i for i in range(deg + 1)] for o in offsets]
-    gram = [[sum(vander[r][a] * vander[r][b] for r in range(len(offsets))) for b in range(deg + 1)]
-            for a in range(deg + 1)]
-    # coefficient map C = gram^-1 V^T, one column per window value
-    columns = [[vander[r][a] for a in range(deg + 1)] for r in range(len(offsets))]
-    coef_cols = _solve_fractions(gram, columns)          # coef_cols[r][i]: weight of value r in coef_i
-    residual_rows = []
-    for o_idx, o in enumerate(offsets):
-        row = [(1 if r == o_idx else 0) - sum(vander[o_idx][i] * coef_cols[r][i] for i in range(deg + 1))
-               for r in range(len(offsets))]
-        residual_rows.append([Fraction(v) for v in row])
-    half = Fraction(1, 2)
-
-    def p_derivative_row(l):
-        return [sum(coef_cols[r][i] * math.perm(i, l) * half ** (i - l) for i in range(l, deg + 1))
-                for r in range(len(offsets))]
-
-    p_rows = [p_derivative_row(l) for l in range(deg + 1)]
-    mu = [sum(Fraction(-(phi_lo + idx)) ** k * Fraction(phi[idx], dphi) for idx in range(len(phi)))
-          for k in range(deg + 1)]
-    q_rows = []
-    for k in range(deg + 1):
-        q_rows.append([sum(mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k))
-                       for r in range(len(offsets))])
-    res_ints, res_dens = _int_rows(residual_rows)
-    common = 1
-    for d in res_dens:
-        common = common * d // math.gcd(common, d)
-    res_ints = [[v * (common // d) for v in row] for row, d in zip(res_ints, res_dens)]
-    q_ints, q_dens = _int_rows(q_rows)
-    return res_ints, common, q_ints, q_dens
+    n = len(offsets)
+    vander = flint.fmpq_mat([[o**i for i in range(deg + 1)] for o in offsets])      # n x (deg + 1)
+    coef = (vander.transpose() * vander).solve(vander.transpose())                 # P's coefficients
+    residual = flint.fmpq_mat([[int(r == c) for c in range(n)] for r in range(n)]) - vander * coef
+    # P^(l)(1/2) = sum_i coef_i perm(i, l) (1/2)^(i - l)
+    half = fmpq(1, 2)
+    p_rows = [[sum((coef[i, r] * math.perm(i, l) * half ** (i - l) for i in range(l, deg + 1)), fmpq(0))
+               for r in range(n)] for l in range(deg + 1)]
+    mu = [fmpq(sum((-(phi_lo + idx)) ** k * v for idx, v in enumerate(phi)), dphi) for k in range(deg + 1)]
+    q_rows = [[sum((mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k)), fmpq(0))
+               for r in range(n)] for k in range(deg + 1)]
+    residual_rows = [[residual[r, c] for c in range(n)] for r in range(n)]
+    res_den = _lcm([int(v.q) for row in residual_rows for v in row])
+    res_ints = [[int(v.p) * (res_den // int(v.q)) for v in row] for row in residual_rows]
+    q_ints, q_dens = [], []
+    for row in q_rows:
+        den = _lcm([int(v.q) for v in row])
+        q_ints.append([int(v.p) * (den // int(v.q)) for v in row])
+        q_dens.append(den)
+    return res_ints, res_den, q_ints, q_dens
 
 
-def _sup_taylor(q: list, pieces: int = 8) -> flint.arb:
-    """An upper bound of ``sup_(|u| <= 1/2) |sum_k q_k u^k / k!|`` (mean-value form on pieces)."""
-    coeffs = [qk / math.factorial(k) for k, qk in enumerate(q)]
-    dcoeffs = [k * c for k, c in enumerate(coeffs)][1:]
-
-    def horner(cs, u):
-        acc = flint.arb(0)
-        for c in reversed(cs):
-            acc = acc * u + c
-        return acc
-
-    best = flint.arb(0)
-    half_width = flint.arb(1) / (2 * pieces)
-    for i in range(pieces):
-        mid = flint.arb(2 * i + 1 - pieces) / (2 * pieces)
-        piece = (mid - half_width).union(mid + half_width)
-        value = abs(horner(coeffs, mid)).upper()
-        if dcoeffs:
-            value = value + (abs(horner(dcoeffs, piece)) * half_width).upper()
-        best = value if value > best else best
-    return best
-
-
-def _digits_text(value: Fraction, digits: int) -> str:
-    import mpmath
-
-    with mpmath.workdps(60):
-        return mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0)
-
-
-def _stable_digits(history, levels: int) -> int:
+def _stable_digits(history: list[tuple[int, Fraction, Fraction | None, int]], levels: int) -> int:
     if len(history) <= levels:
         return 0
     tail = [h[1] for h in history[-(levels + 1):]]
     for n in range(30, 0, -1):
-        if len({_digits_text(v, n) for v in tail}) == 1:
+        if len({significant_digits(v, n) for v in tail}) == 1:
             return n
     return 0
