@@ -58,7 +58,7 @@ import numpy as np
 from .errors import SubdivError
 from .mask import Mask
 from .rational import format_rational
-from .smoothness import difference_scheme_for_smoothness
+from .smoothness import difference_scheme_for_smoothness, subdivision_matrices_exact
 
 if TYPE_CHECKING:  # pragma: no cover
     from flint import acb, arb, fmpq, fmpq_mat
@@ -100,30 +100,13 @@ def difference_matrices(mask: Mask, k: int | None = None) -> tuple[list[list[lis
     >>> k, [[[str(x) for x in row] for row in t] for t in mats]
     (2, [[['1']], [['0']], [['0']]])
     """
-    if not mask.satisfies_sum_rules():
-        sums = ", ".join(format_rational(s) for s in mask.residue_sums())
-        raise SubdivError(f"mask breaks the basic sum rules (2.8): residue sums are [{sums}], all must be 1; "
-                          f"it has no difference scheme, so no Hölder regularity")
+    mask.require_sum_rules("it has no difference scheme, so no Hölder regularity")
     p = mask.factor_power()
     if k is None:
         k = p - 1
     if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k <= p - 1:
         raise SubdivError(f"k={k!r} is invalid: use an integer in 0..{p - 1} (factor power {p})")
-    c = difference_scheme_for_smoothness(mask, k)
-    m = c.arity
-    coeffs = list(c.coefficients)
-    n = len(coeffs) - 1
-    width = max(1, -(-n // (m - 1)))
-    mats = []
-    for eps in range(m):
-        t = [[Fraction(0)] * width for _ in range(width)]
-        for i in range(width):
-            for j in range(width):
-                idx = m * i + eps - j
-                if 0 <= idx <= n:
-                    t[i][j] = coeffs[idx]
-        mats.append(t)
-    return mats, k
+    return subdivision_matrices_exact(difference_scheme_for_smoothness(mask, k)), k
 
 
 def _floats(mats: list[RationalMatrix]) -> list[np.ndarray]:

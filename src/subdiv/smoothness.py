@@ -51,6 +51,7 @@ __all__ = [
     "contractivity_interval_l1",
     "certified_interval",
     "subdivision_matrices",
+    "subdivision_matrices_exact",
     "spectral_lower_bound",
     "smoothness_upper_bound",
 ]
@@ -299,23 +300,34 @@ def certified_interval(family: Callable[[Fraction], Mask], smoothness: int, lo: 
     return inner_lo, inner_hi, outer_lo, outer_hi
 
 
-def subdivision_matrices(mask: Mask) -> list[npt.NDArray[np.float64]]:
+def subdivision_matrices_exact(mask: Mask) -> list[list[list[Fraction]]]:
     """``T_eps = (c_(m i + eps - j))_(i,j=0..W-1)``, ``eps = 0..m-1`` (support shifted to ``[0, N]``,
-    ``W = max(1, ceil(N/(m-1)))``): level-``k+1`` values on a window from level-``k`` values."""
+    ``W = max(1, ceil(N/(m-1)))``), exact: level-``k+1`` values on a window from level-``k`` values.
+
+    Examples
+    --------
+    >>> [[[str(x) for x in row] for row in t] for t in subdivision_matrices_exact(Mask.from_coefficients("1/3 1/3 1/3"))]
+    [[['1/3']], [['1/3']], [['1/3']]]
+    """
     m = mask.arity
-    coeffs = [float(x) for x in mask.coefficients]
+    coeffs = list(mask.coefficients)
     n = len(coeffs) - 1
     width = max(1, -(-n // (m - 1)))
     mats = []
     for eps in range(m):
-        t = np.zeros((width, width))
+        t = [[Fraction(0)] * width for _ in range(width)]
         for i in range(width):
             for j in range(width):
                 idx = m * i + eps - j
                 if 0 <= idx <= n:
-                    t[i, j] = coeffs[idx]
+                    t[i][j] = coeffs[idx]
         mats.append(t)
     return mats
+
+
+def subdivision_matrices(mask: Mask) -> list[npt.NDArray[np.float64]]:
+    """:func:`subdivision_matrices_exact` in float64 (for spectral radii)."""
+    return [np.array([[float(x) for x in row] for row in t], dtype=np.float64) for t in subdivision_matrices_exact(mask)]
 
 
 def spectral_lower_bound(mask: Mask, max_length: int = 4) -> float:

@@ -397,6 +397,16 @@ def _sweep_caption(spec: dict) -> str:
 
 # ---------------------------------------------------------------------------------------- report
 
+def _evidence_file(row: dict, results: Path, evidence_files: dict[str, str]) -> str:
+    """Anchor of the row's ``evidence`` file shown in the report's appendix (JSON/CSV/MD below
+    ``results/``), recorded in ``evidence_files``; ``""`` if there is none."""
+    ev = (row.get("evidence") or "").strip()
+    if not (ev and (results / ev).is_file() and ev.endswith((".json", ".csv", ".md"))):
+        return ""
+    evidence_files[ev] = anchor("file", ev)
+    return evidence_files[ev]
+
+
 def _link(artifacts: dict[str, str], aid: str, stem: str, exts=("", ".csv", ".png", ".pdf")) -> str:
     """Point ``stem`` and its files (``results/`` paths) at the anchor ``aid``; returns ``aid``."""
     for ext in exts:
@@ -533,10 +543,7 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
                 if key in artifacts:
                     target, label = artifacts[key], key
                     break
-        ev = (row.get("evidence") or "").strip()
-        if not target and ev and (results / ev).is_file() and ev.endswith((".json", ".csv", ".md")):
-            target = anchor("file", ev)
-            evidence_files[ev] = target
+        target = target or _evidence_file(row, results, evidence_files)
         claim = {**{k: row.get(k, "") for k in ("id", "location", "quantity", "published", "computed", "note")},
                  "paper": paper, "verdict": verdict, "class": cls, "quote": row.get("quote", "") if has_quote else "",
                  "anchor": anchor("claim", row.get("id", "")), "evidence": target, "evidence_label": label,
@@ -549,9 +556,7 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
     for row in sorted(findings_rows, key=lambda r: r.get("id", "")):
         target, label = evidence_anchor(row, artifacts) if row.get("evidence") else ("", "")
         ev = (row.get("evidence") or "").strip()
-        if not target and ev and (results / ev).is_file() and ev.endswith((".json", ".csv", ".md")):
-            target = anchor("file", ev)
-            evidence_files[ev] = target
+        target = target or _evidence_file(row, results, evidence_files)
         findings.append({**{k: row.get(k, "") for k in ("id", "topic", "statement", "computed", "note")},
                          "anchor": anchor("finding", row.get("id", "")), "evidence": target,
                          "evidence_label": label or ev})
