@@ -583,9 +583,28 @@ def summary():
         table(["target", "ratio", "goal", "verdict"], SUMMARY)
 
 
+SECTION_TITLES = {
+    "1": "one refinement step, float64: subdiv vs scipy.signal.upfirdn, idle and with a busy process",
+    "2": "Table 2: adaptive supremum vs plain mpmath on the same points",
+    "3": "whole workflow: clean run, no-op, dry runs, Slurm start-up probe",
+    "4": "sweep throughput: fast exact path vs the Fraction path",
+    "5": "scaling with the level k",
+    "6": "Hölder regularity from the joint spectral radius",
+}
+
+
 def main(argv):
     global MARKDOWN
     sections = {"1": section1, "2": section2, "3": section3, "4": section4, "5": section5, "6": section6}
+    if "-h" in argv or "--help" in argv:
+        print("usage: python benchmarks/run.py [SECTION ...] [--markdown]\n\nsections (default: all):")
+        for key, title in SECTION_TITLES.items():
+            print(f"  {key}  {title}")
+        print("  --markdown  print tables as Markdown (benchmarks/README.md is made from this output)")
+        return
+    unknown = [a for a in argv if a != "--markdown" and a not in sections]
+    if unknown:
+        sys.exit(f"error: unknown section {unknown[0]!r}: choose from {', '.join(sections)} (or --help)")
     MARKDOWN = "--markdown" in argv
     chosen = [a for a in argv if a != "--markdown"] or list(sections)
     machine()
