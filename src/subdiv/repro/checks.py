@@ -786,7 +786,7 @@ def k_convexity_needs_d1_bell(claim, ctx):
 
 def k_same_smoothness_as_bspline(claim, ctx):
     """Pitolli Sect. 6: S_{a_gamma,N} "have the same smoothness as the B-spline schemes" (b_N is C^(N-1))."""
-    bad, parts = [], []
+    bad = []
     for label, params in _grid_points(claim):
         cert, upper = _smooth(_family_mask(claim, claim["family"], params), ctx["max_L"])
         bc, bu = _smooth(bspline(int(params["N"])), ctx["max_L"])
