@@ -458,12 +458,274 @@ def _cpu_time(fn) -> float:
     return time.process_time() - t0
 
 
+# 10^2..10^5 points of one family: the alshammari_psi sweep of config/sweeps.yaml with the same range
+# (-2..4) and a finer step, 6/(n-1), so the grid has exactly n points (the mix of psi0 values, hence of
+# C^k certificates, is the same at every size; only the denominators grow)
+_LINEAR_SWEEP = "alshammari_psi"
+_BIG_POINTS = 100_000
+_BIG_CHUNK = 5_000  # grid points per chunk job in the 10^5-point run: 20 jobs, 10 per core
+
+
+def _fine_spec(spec: dict, points: int) -> dict:
+    axis = next(iter(spec["grid"]))
+    lo, hi = (spec["grid"][axis][k] for k in ("from", "to"))
+    from subdiv.rational import parse_rational
+
+    width = parse_rational(hi) - parse_rational(lo)
+    step = width / (points - 1)
+    return {**spec, "grid": {axis: {"from": lo, "to": hi, "step": f"{step.numerator}/{step.denominator}"}}}
+
+
+def _run_chunk_cpu(spec: dict, points: int, test_data: dict) -> tuple[float, int]:
+    """CPU seconds of subdiv.repro.sweeps.run_chunk over a whole ``points``-point grid (one chunk),
+    and the number of CSV rows it wrote."""
+    from subdiv.repro.sweeps import Grid, run_chunk
+
+    assert Grid(_LINEAR_SWEEP, spec).size == points
+    out = []
+    secs = _cpu_time(lambda: out.append(run_chunk(_LINEAR_SWEEP, spec, 0, points, 1, test_data)))
+    return secs, out[0].count("\n") - 1
+
+
+def _tree_rss(root_pid: int) -> int:
+    """Bytes resident in ``root_pid`` and all its descendants right now (from /proc)."""
+    parent, rss = {}, {}
+    page = os.sysconf("SC_PAGE_SIZE")
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", encoding="ascii", errors="replace") as fh:
+                fields = fh.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        parent[int(entry)] = int(fields[1])
+        rss[int(entry)] = int(fields[21]) * page
+    total, todo = 0, [root_pid]
+    children: dict[int, list[int]] = {}
+    for pid, ppid in parent.items():
+        children.setdefault(ppid, []).append(pid)
+    while todo:
+        pid = todo.pop()
+        total += rss.get(pid, 0)
+        todo += children.get(pid, [])
+    return total
+
+
+def _measured_run(cmd, cwd, env) -> dict:
+    """Run ``cmd``; wall time, CPU and peak RSS of its whole process tree: ``maxrss`` is the largest
+    single process (os.wait4: the max over the child and every descendant it waited for), ``tree_rss``
+    the largest sum over the live tree, sampled every 0.2 s from /proc."""
+    import threading
+
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    peak, done = [0], threading.Event()
+
+    def sample():
+        while not done.wait(0.2):
+            peak[0] = max(peak[0], _tree_rss(proc.pid))
+
+    sampler = threading.Thread(target=sample, daemon=True)
+    sampler.start()
+    output = proc.stdout.read().decode(errors="replace")
+    _, status, ru = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - t0
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    done.set()
+    sampler.join()
+    return {"wall": wall, "cpu": ru.ru_utime + ru.ru_stime, "maxrss": ru.ru_maxrss * 1024, "tree_rss": peak[0],
+            "rc": proc.returncode, "output": output}
+
+
+def _workflow_sweep(cfg: dict, points: int = _BIG_POINTS, chunk_size: int = _BIG_CHUNK) -> dict:
+    """An exact sweep through the real workflow: a copy of the repository whose config/sweeps.yaml
+    holds only ``alshammari_psi`` with a ``points``-point grid (10^5: the workflow's budget of all
+    sweeps together) and ``chunk_size``, ``snakemake --cores 2 results/sweeps/alshammari_psi.csv``
+    with ``sweeps_enabled`` restricted to it."""
+    import yaml
+
+    tmp = Path(tempfile.mkdtemp(prefix="ternary-bench-sweep-"))
+    repo = tmp / "repo"
+    try:
+        shutil.copytree(ROOT, repo, symlinks=True, ignore=shutil.ignore_patterns(
+            "results", ".snakemake", "logs", ".venv", "venv", ".git", "__pycache__", ".pytest_cache", ".hypothesis"))
+        spec = _fine_spec(cfg["sweeps"][_LINEAR_SWEEP], points)
+        sweeps = {k: v for k, v in cfg.items() if k != "sweeps"}
+        sweeps.update(chunk_size=chunk_size, sweeps={_LINEAR_SWEEP: spec})
+        (repo / "config" / "sweeps.yaml").write_text(yaml.safe_dump(sweeps, sort_keys=False))
+        env = {**os.environ, "PYTHONPATH": str(repo / "src")}
+        target_csv = f"results/sweeps/{_LINEAR_SWEEP}.csv"
+        cmd = [sys.executable, "-m", "snakemake", target_csv, "--cores", "2", "--config",
+               f"sweeps_enabled=[{_LINEAR_SWEEP}]", "--quiet", "all"]
+        run = _measured_run(cmd, repo, env)
+        csv_path = repo / target_csv
+        run["rows"] = csv_path.read_text().count("\n") - 1 if csv_path.exists() else 0
+        bodies = {}
+        for log in (repo / "logs" / "sweeps").rglob("*.log"):
+            m = re.search(r"done in ([0-9.]+) s", log.read_text())
+            if m:
+                bodies[str(log.relative_to(repo / "logs"))] = float(m.group(1))
+        run["chunk_jobs"] = -(-points // chunk_size)
+        run["all_bodies"] = sum(bodies.values())
+        run["jobs"] = len(bodies)
+        run["step"] = spec["grid"]["psi0"]["step"]
+        return run
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _median_wall(cmd, repeat: int) -> float:
+    """Median wall time of ``cmd`` (raises CalledProcessError / TimeoutExpired if a run fails or hangs)."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        subprocess.run(cmd, capture_output=True, cwd=tempfile.gettempdir(), check=True, timeout=60)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def slurm_job_overhead() -> tuple[float | None, float | None, str]:
+    """Seconds one Slurm job adds over running its command locally, on the local Slurm: median of 5
+    ``srun -N1 -n1 true`` and of 3 ``sbatch --wait --wrap true`` (the Snakemake executor submits with
+    sbatch and then polls for the end) minus the median of 5 local ``true``.  Returns (the sbatch
+    overhead, the srun overhead, a description), or (None, None, why) without a working Slurm."""
+    if shutil.which("srun") is None or shutil.which("sbatch") is None:
+        return None, None, "no Slurm client tools on PATH"
+    try:
+        ok = subprocess.run(["sinfo", "-h", "-o", "%a"], capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return None, None, "sinfo does not answer"
+    if ok.returncode != 0 or "up" not in ok.stdout:
+        return None, None, "no Slurm controller answers or no partition is up (bash .ci/slurm-up starts one)"
+    local = _median_wall(["true"], 5)
+    try:
+        srun = _median_wall(["srun", "-N1", "-n1", "true"], 5) - local
+        sbatch = _median_wall(["sbatch", "--wait", "-Q", "-o", "/dev/null", "--wrap", "true"], 3) - local
+    except (OSError, subprocess.SubprocessError) as err:
+        return None, None, f"a test job on the local Slurm failed or hung ({type(err).__name__})"
+    return max(sbatch, 0.0), max(srun, 0.0), (
+        f"local Slurm (single node, idle queue), over a local 'true' ({local * 1e3:.1f} ms): 'srun -N1 -n1 true' "
+        f"adds {srun:.3f} s (median of 5), 'sbatch --wait --wrap true' {sbatch:.3f} s (median of 3; most of it is "
+        "the submit-then-poll cycle, as the Snakemake executor also submits and polls)")
+
+
+def _slurm_grouping() -> tuple[int, int]:
+    """Sweep chunks per Slurm job (group-components sweeps=N) and CPUs per chunk, from the profile."""
+    import yaml
+
+    prof = yaml.safe_load((ROOT / "workflow" / "profiles" / "slurm" / "config.yaml").read_text())
+    group = 1
+    for item in prof.get("group-components", []):
+        name, _, n = str(item).partition("=")
+        if name.strip() == "sweeps":
+            group = int(n)
+    return group, int(prof.get("default-resources", {}).get("cpus_per_task", 1))
+
+
+def _linear_and_cluster(cfg: dict) -> None:
+    """Section 4, second part: seconds per point from 10^2 to 10^5 points, the 10^5-point workflow run,
+    and the projection of 10^6 points on a 100-core Slurm cluster."""
+    from subdiv.repro.validate import MAX_CHUNK_JOBS, MAX_SWEEP_POINTS
+
+    base = cfg["sweeps"][_LINEAR_SWEEP]
+    print()
+    print(f"-- seconds per point, 10^2 to 10^5 points ({_LINEAR_SWEEP}: psi0 from {base['grid']['psi0']['from']} to "
+          f"{base['grid']['psi0']['to']}, step 6/(n-1); every quantity of its compute list) --")
+    print("10^2-10^4: subdiv.repro.sweeps.run_chunk over the whole grid in this process (CPU time, one pass);")
+    print(f"10^5: the real workflow in a copy of the repository, 'snakemake --cores 2 results/sweeps/{_LINEAR_SWEEP}.csv',")
+    print(f"chunk_size {_BIG_CHUNK} ({-(-_BIG_POINTS // _BIG_CHUNK)} chunk jobs + the aggregate and its plot), CPU of the whole "
+          "process tree (Snakemake, every job's start-up, chunks, aggregate), less that of the same DAG on 20 points.")
+    print(load_note())
+    rows, per_point = [], {}
+    _run_chunk_cpu(_fine_spec(base, 100), 100, cfg["test_data"])  # warm-up (imports, caches)
+    for n in (100, 1_000, 10_000):
+        secs, n_rows = _run_chunk_cpu(_fine_spec(base, n), n, cfg["test_data"])
+        per_point[n] = secs / n
+        rows.append([f"{n:,}", "run_chunk, 1 chunk", f"{secs:.2f}", f"{secs / n * 1e6:.0f}", f"{n_rows:,}"])
+    big = _workflow_sweep(cfg)
+    # the same DAG (20 chunk jobs and the aggregate) on a 20-point grid: the workflow's fixed cost
+    fixed = _workflow_sweep(cfg, big["chunk_jobs"], 1)
+    for run in (big, fixed):
+        if run["rc"] != 0:
+            print(f"snakemake failed (exit {run['rc']}):\n{run['output'][-2000:]}")
+    ok_rows = big["rc"] == 0 and big["rows"] == _BIG_POINTS and fixed["rc"] == 0
+    n_fixed = big["chunk_jobs"]
+    # marginal cost per point in the workflow: (CPU of the 10^5-point run - CPU of the same DAG on 20 points)
+    per_point[_BIG_POINTS] = (big["cpu"] - fixed["cpu"]) / (_BIG_POINTS - n_fixed) if ok_rows else float("inf")
+    all_in_pp = big["cpu"] / _BIG_POINTS
+    pure_pp = per_point[10_000]  # run_chunk's own CPU per point, largest in-process size
+    rows.append([f"{n_fixed}", f"workflow, {fixed['chunk_jobs']} chunks, --cores 2 (fixed cost)", f"{fixed['cpu']:.2f}",
+                 f"({fixed['cpu'] / n_fixed * 1e6:.0f})", f"{fixed['rows']:,}"])
+    rows.append([f"{_BIG_POINTS:,}", f"workflow, {big['chunk_jobs']} chunks, --cores 2", f"{big['cpu']:.2f}",
+                 f"{per_point[_BIG_POINTS] * 1e6:.0f} ({all_in_pp * 1e6:.0f} all included)", f"{big['rows']:,}"])
+    table(["points", "how", "CPU s", "µs per point", "CSV rows"], rows)
+    print(f"10^5 row: µs per point = (CPU of the 10^5-point run - CPU of the same {big['chunk_jobs']}-chunk DAG on "
+          f"{n_fixed} points) / {_BIG_POINTS - n_fixed:,}; all included: its CPU / 10^5 (the fixed cost spread over the "
+          f"points: it shrinks with larger chunks and grows with more jobs, whatever the per-point cost)")
+    print(f"10^5-point run: wall {big['wall']:.1f} s, CPU {big['cpu']:.1f} s (whole tree); peak RSS: largest process "
+          f"{big['maxrss'] / 2**20:.0f} MiB, whole tree {big['tree_rss'] / 2**20:.0f} MiB (sum, sampled every 0.2 s); "
+          f"CSV rows {big['rows']:,} (expected {_BIG_POINTS:,}); grid step {big['step']}; the {big['jobs']} job bodies "
+          f"took {big['all_bodies']:.1f} s wall clock in all (job logs: more than the CPU when they waited for a core)")
+    # what the workflow adds to run_chunk's per-point work: Snakemake's parse and scheduling, each job's
+    # process start-up and imports, the aggregate and its plot; spread over the jobs of the run
+    start_cpu = fixed["cpu"] / max(fixed["jobs"], 1) if fixed["rc"] == 0 else 0.0
+    print(f"workflow cost per job, locally: CPU of the {n_fixed}-point run / its {fixed['jobs']} jobs = {start_cpu:.2f} "
+          "CPU s (Snakemake's parse and scheduling, each job's process start-up and imports, the aggregate)")
+    print(load_note())
+    print(f"per-point cost at 10^5 all included / at 10^2 (run_chunk): {all_in_pp / per_point[100]:.2f}x (information: "
+          "includes the fixed cost, see above)")
+    target("per-point cost at 10^5 (workflow, marginal) / at 10^2 (run_chunk) [linear: constant per point]"
+           f"{'' if ok_rows else ' (RUN FAILED OR ROWS MISSING)'}", per_point[_BIG_POINTS] / per_point[100], 1.5,
+           at_most=True)
+    target("per-point cost at 10^4 / at 10^2 (run_chunk, same code)", per_point[10_000] / per_point[100], 1.5,
+           at_most=True)
+    target(f"10^5-point sweep wall time / 120 s{'' if ok_rows else ' (RUN FAILED OR ROWS MISSING)'}",
+           big["wall"] / 120 if ok_rows else float("inf"), 1, at_most=True)
+    target("peak RSS of the whole process tree / 2 GiB", big["tree_rss"] / 2**30, 1, at_most=True)
+
+    print()
+    print("-- projected time of 10^6 points on a 100-core Slurm cluster --")
+    overhead, srun_overhead, note = slurm_job_overhead()
+    print(note)
+    points, cores = 1_000_000, 100
+    chunk = int(cfg["chunk_size"])
+    group, cpus = _slurm_grouping()
+    chunk_jobs = -(-points // chunk)
+    slurm_jobs = -(-chunk_jobs // group)
+    at_once = max(cores // (group * cpus), 1)
+    waves = -(-slurm_jobs // at_once)
+    print(f"chunk_size {chunk} (config/sweeps.yaml), {group} chunks per Slurm job at {cpus} CPU each "
+          f"(workflow/profiles/slurm group-components): {chunk_jobs:,} chunk jobs in {slurm_jobs:,} Slurm jobs, "
+          f"{at_once} at a time on {cores} cores: {waves:,} waves")
+    if overhead is None:
+        print("no Slurm overhead measured (see above): the projection counts 0 s per Slurm job, so it is a lower bound")
+        overhead = srun_overhead = 0.0
+    all_in = all_in_pp if ok_rows else pure_pp
+    t1 = points * all_in / cores + waves * overhead
+    print(f"T = points x per-point cost / cores + waves x per-job overhead = {points:,} x {all_in * 1e6:.0f} µs "
+          f"(10^5 run, all included) / {cores} + {waves:,} x {overhead:.2f} s (sbatch) = "
+          f"{points * all_in / cores:.0f} + {waves * overhead:.0f} = {t1:.0f} s ({t1 / 60:.1f} min); with srun's "
+          f"{srun_overhead:.3f} s: {points * all_in / cores + waves * srun_overhead:.0f} s")
+    t2 = points * pure_pp / cores + chunk_jobs * start_cpu / cores + waves * overhead
+    print(f"with chunk_size {chunk} each chunk job also pays the workflow cost per job measured above: T = "
+          f"{points:,} x {pure_pp * 1e6:.0f} µs / {cores} + {chunk_jobs:,} x {start_cpu:.2f} s / {cores} + {waves:,} x "
+          f"{overhead:.2f} s = {points * pure_pp / cores:.0f} + {chunk_jobs * start_cpu / cores:.0f} + "
+          f"{waves * overhead:.0f} = {t2:.0f} s ({t2 / 60:.1f} min)")
+    print("assumptions: per-point cost constant (linear, above) and the same on the cluster's cores; one Slurm "
+          "overhead per wave (the jobs of a wave start together, no queue of other users); no shared-filesystem "
+          "latency (latency-wait); the Snakemake start inside each Slurm job is not counted separately.  "
+          f"10^6 points at chunk_size {chunk} are over the workflow's parse-time budgets ({MAX_SWEEP_POINTS:,} sweep "
+          f"points, {MAX_CHUNK_JOBS:,} chunk jobs): such a run needs both raised (or a larger chunk_size).")
+
+
 def section4():
     import yaml
 
     from subdiv.repro.sweeps import analyse_point, sweep_points
 
-    print("== 4. Sweep throughput (points per second in one sweep job): fast exact path vs the Fraction path ==")
+    print("== 4. Sweep throughput (points per second in one sweep job): fast exact path vs the Fraction path; seconds "
+          "per point from 10^2 to 10^5 points, a 10^5-point workflow run, 10^6 points on Slurm projected ==")
     print("CPU time of this process (time.process_time): on a shared machine wall-clock time also counts the")
     print("time spent waiting for a core.  Fast path: median of 3 passes after one warm-up pass; Fraction path")
     print("(subdiv._exact.fraction_arithmetic, the code before the integer kernels): one pass.")
@@ -508,6 +770,7 @@ def section4():
     print(load_note())
     for name, ratio, same in ratios:
         target(f"exact analysis, Fraction path / fast path ({name}{'' if same else ', ROWS DIFFER'})", ratio if same else 0.0, 25)
+    _linear_and_cluster(cfg)
     print()
 
 
