@@ -850,7 +850,7 @@ SECTION_TITLES = {
     "1": "one refinement step, float64: subdiv vs scipy.signal.upfirdn, idle and with a busy process",
     "2": "Table 2: adaptive supremum vs plain mpmath on the same points",
     "3": "whole workflow: clean run, no-op, dry runs, Slurm start-up probe",
-    "4": "sweep throughput: fast exact path vs the Fraction path",
+    "4": "sweeps: fast exact path vs the Fraction path; seconds per point 10^2..10^5; a 10^5-point run; 10^6 on Slurm projected",
     "5": "scaling with the level k",
     "6": "Hölder regularity from the joint spectral radius",
 }
