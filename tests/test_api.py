@@ -110,3 +110,9 @@ def test_package_docstring_lists_every_module(package):
     missing = [m for m in modules if not any(line.split()[:1] == [m] or f"``{m}``" in line or f":mod:`{m}`" in line
                                              or f"{package}.{m}" in line for line in pkg.__doc__.splitlines())]
     assert not missing, f"{package} docstring does not list: {missing}"
+    # and every module the docstring's module list names exists (no stale entries)
+    listed = [line.split()[0] for line in pkg.__doc__.split("Modules\n-------\n", 1)[-1].splitlines()
+              if line[:1].isalpha() or line.startswith("_")]
+    every = [m.name for m in pkgutil.iter_modules(pkg.__path__)]
+    stale = [name for name in listed if name not in every]
+    assert not stale, f"{package} docstring lists modules that do not exist: {stale}"

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import inspect
+import re
+from pathlib import Path
 
 import pytest
 
 from subdiv.repro import artifacts
 from subdiv.repro.artifacts import REGISTRY, Artifact, artifacts_of, masks_used, names_of_kind, run_artifact
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_every_build_function_takes_one_job():
@@ -33,7 +37,7 @@ def test_a_name_with_two_kinds_is_refused(monkeypatch):
     clash = dict(REGISTRY)
     clash["alshammari2025", "fig1"] = Artifact("alshammari2025", "fig1", "table", "subdiv.repro.alshammari:table1")
     monkeypatch.setattr(artifacts, "REGISTRY", clash)
-    with pytest.raises(ValueError, match="'fig1' is a figure in one paper and a table in another"):
+    with pytest.raises(artifacts.ConfigError, match="'fig1' is a figure in one paper and a table in another"):
         names_of_kind("figure")
 
 
@@ -53,3 +57,29 @@ def test_section_defaults_to_the_name():
 def test_masks_used_reads_nested_specs_and_published_tables():
     spec = {"panels": [{"curves": [{"mask": "b3"}]}], "title": "b2 is only text here"}
     assert masks_used(spec, {"b2", "b3", "a"}, {"rows": [{"mask": "a"}]}) == ["a", "b3"]
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda reg: reg.__setitem__(("pitolli2014", "fig2"), Artifact("pitolli2014", "fig2", "figure", "subdiv.repro.pitolli:fig_gama")),
+     "subdiv.repro.pitolli defines no function 'fig_gama'"),
+    (lambda reg: reg.__setitem__(("pitolli2014", "fig2"), Artifact("pitolli2014", "fig2", "figure", "subdiv.repro.nosuch:fig2")),
+     "no such module"),
+    (lambda reg: reg.__setitem__(("pitolli2014", "fig9"), Artifact("pitolli2014", "fig9", "figure", "subdiv.repro.pitolli:fig5")),
+     "config/config.yaml: pitolli2014.fig9: missing: the artifact pitolli2014/fig9 reads this section"),
+    (lambda reg: reg.__setitem__(("pitolli2014", "table1"), Artifact("pitolli2014", "table1", "table", "subdiv.repro.pitolli:table1",
+                                                                      section=None, published="pitolli2014_tabel1")),
+     "published 'pitolli2014_tabel1': no such table in config/claims.yaml: tables; did you mean"),
+    (lambda reg: reg.__setitem__(("alshammari2025", "table_properties"),
+                                 Artifact("alshammari2025", "table_properties", "table_with_summary", "subdiv.repro.common:table_properties")),
+     "'table_properties' is a table in one paper and a table_with_summary in another"),
+])
+def test_registry_mistakes_are_one_line_errors_at_parse_time(monkeypatch, edit, message):
+    """A newcomer's slip in the registry is refused when the workflow is parsed (not when a job runs)."""
+    from subdiv.repro.config import ConfigError, load_workflow_config
+
+    load_workflow_config(ROOT)   # the registry as committed passes
+    registry = dict(REGISTRY)
+    edit(registry)
+    monkeypatch.setattr(artifacts, "REGISTRY", registry)
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        load_workflow_config(ROOT)

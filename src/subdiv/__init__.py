@@ -69,7 +69,7 @@ limits             input and memory budgets, :func:`~subdiv.limits.require_int`
 _typing            type aliases of the public signatures
 _exact             integer kernels over a common denominator (python-flint), small sequence helpers
 _kernels           compiled (numba) single-pass refinement of float64 data
-_kernels_unrolled  generated interior rows of the compiled kernel, unrolled per (arity, taps)
+                   (its unrolled interior rows are generated into a per-user cache on first use)
 repro              the reproduction workflow layer (figures, tables, sweeps, report); not imported here
 """
 

@@ -3,6 +3,7 @@
 # in subdiv.repro.artifacts.REGISTRY.
 import glob
 import os
+import re
 import sys
 
 from subdiv.repro.artifacts import REGISTRY, artifacts_of, masks_used, names_of_kind
@@ -46,13 +47,13 @@ FORMATS = list(config["formats"])
 config["_captions"] = CONFIGS["captions"]
 config["_sweeps"] = {n: SWEEPS["sweeps"][n] for n in SWEEP_NAMES}
 
-PAPER_PATTERN = "|".join(sorted(p for p, _ in REGISTRY))
+PAPER_PATTERN = "|".join(re.escape(p) for p in sorted({p for p, _ in REGISTRY}))
 REGULARITY_PATTERN = "|".join(REGULARITY_CURVES)
 
 
 def artifact_pattern(kind):
     """Wildcard constraint of `name` in the rule that builds artifacts of `kind`."""
-    return "|".join(names_of_kind(kind))
+    return "|".join(re.escape(name) for name in names_of_kind(kind))
 
 
 def mask_json(name):
@@ -60,7 +61,12 @@ def mask_json(name):
 
 
 def _artifact(wildcards):
-    return REGISTRY[wildcards.paper, wildcards.name]
+    key = (wildcards.paper, wildcards.name)
+    if key not in REGISTRY:   # the name is an artifact of the other paper
+        known = ", ".join(a.name for a in artifacts_of(wildcards.paper))
+        raise ValueError(f"results/{wildcards.paper}/{wildcards.name}.*: {wildcards.paper} has no artifact "
+                         f"{wildcards.name!r} (subdiv.repro.artifacts.REGISTRY: {known})")
+    return REGISTRY[key]
 
 
 def artifact_code(wildcards, paper=None, name=None):

@@ -7,6 +7,8 @@
 - :data:`REGISTRY` -- ``(paper, name) -> Artifact`` for every artifact of both papers.
 - :func:`artifacts_of` -- the artifacts of one paper (optionally of one kind), in registry order.
 - :func:`masks_used` -- names of the masks an artifact's config section mentions (its inputs).
+- :func:`names_of_kind`, :func:`check_registry` -- the rules' wildcard constraints, and the
+  parse-time check that every entry is usable (build function, config section, published table).
 - :func:`run_artifact` -- build one artifact from its config, its mask files and its outputs.
 
 Adding a figure to a paper is one build function, one :class:`Artifact` line here and its config
@@ -25,9 +27,12 @@ from typing import Any
 
 from ..errors import SumRuleError
 from ..mask import Mask
-from .config import load_mask_file
+from .config import ConfigError, did_you_mean, load_mask_file
 
-__all__ = ["Artifact", "Job", "REGISTRY", "KIND_OUTPUTS", "artifacts_of", "masks_used", "run_artifact"]
+REGISTRY_SOURCE = "src/subdiv/repro/artifacts.py"
+
+__all__ = ["Artifact", "Job", "REGISTRY", "KIND_OUTPUTS", "artifacts_of", "check_registry", "masks_used", "names_of_kind",
+           "run_artifact"]
 
 #: output extensions of each kind (figures add the formats of ``config.yaml: formats``)
 KIND_OUTPUTS: dict[str, tuple[str, ...]] = {
@@ -194,15 +199,47 @@ def artifacts_of(paper: str, *kinds: str) -> list[Artifact]:
 def names_of_kind(*kinds: str) -> list[str]:
     """Sorted names of the artifacts of ``kinds`` in any paper (the rules' wildcard constraints).
 
-    Raises ``ValueError`` if a name has another kind in another paper: the generic rules could not
-    tell which one builds it.
+    Raises :class:`~subdiv.repro.config.ConfigError` if a name has another kind in another paper:
+    the generic rules could not tell which one builds it.
     """
     kind_of: dict[str, str] = {}
     for artifact in REGISTRY.values():
         if kind_of.setdefault(artifact.name, artifact.kind) != artifact.kind:
-            raise ValueError(f"artifact name {artifact.name!r} is a {kind_of[artifact.name]} in one paper and a "
-                             f"{artifact.kind} in another: give one of them another name")
+            raise ConfigError(f"{REGISTRY_SOURCE}: artifact name {artifact.name!r} is a {kind_of[artifact.name]} in "
+                              f"one paper and a {artifact.kind} in another: give one of them another name")
     return sorted(name for name, kind in kind_of.items() if kind in kinds)
+
+
+def check_registry(config: Mapping[str, Any], published_tables: Mapping[str, Any]) -> None:
+    """Every registry entry usable, at parse time: its build function exists (found by reading
+    the module's source, nothing imported), its config section is present, its published table
+    exists, and no name has two kinds.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the entry and what is wrong.
+    """
+    import ast
+    import importlib.util
+
+    names_of_kind()
+    for artifact in REGISTRY.values():
+        where = f"{REGISTRY_SOURCE}: {artifact.key}"
+        module, _, func = artifact.build.partition(":")
+        spec = importlib.util.find_spec(module) if module.startswith("subdiv.") else None
+        if spec is None or not spec.origin or not func:
+            raise ConfigError(f"{where}: build {artifact.build!r}: no such module (write 'subdiv.repro.<module>:<function>')")
+        with open(spec.origin, encoding="utf-8") as fh:
+            defined = {node.name for node in ast.parse(fh.read()).body if isinstance(node, ast.FunctionDef)}
+        if func not in defined:
+            raise ConfigError(f"{where}: build {artifact.build!r}: {module} defines no function {func!r}")
+        if artifact.section and artifact.section not in config.get(artifact.paper, {}):
+            raise ConfigError(f"config/config.yaml: {artifact.paper}.{artifact.section}: missing: the artifact "
+                              f"{artifact.key} reads this section (see config/README.md, 'Adding a figure or table')")
+        if artifact.published and artifact.published not in published_tables:
+            raise ConfigError(f"{where}: published {artifact.published!r}: no such table in config/claims.yaml: tables"
+                              f"{did_you_mean(artifact.published, sorted(published_tables))}")
 
 
 def masks_used(spec: object, known: set[str], published: object = None) -> list[str]:
@@ -265,7 +302,8 @@ def run_artifact(paper: str, name: str, spec: Mapping[str, Any], mask_files: lis
     try:
         artifact = REGISTRY[paper, name]
     except KeyError:
-        raise KeyError(f"unknown artifact {paper}/{name}") from None
+        known = ", ".join(a.name for a in artifacts_of(paper)) or "none"
+        raise KeyError(f"unknown artifact {paper}/{name} (in {REGISTRY_SOURCE}: {known})") from None
     masks, sources = {}, {}
     for path in mask_files:
         mask_name, mask, record = load_mask_file(path)

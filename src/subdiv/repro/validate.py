@@ -288,7 +288,7 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     """
     from ..errors import SubdivError
     from ..limits import BYTES_PER_VALUE
-    from .artifacts import artifacts_of
+    from .artifacts import artifacts_of, check_registry
     from .claims import KINDS, RESULT_FILES, check_claim_ids
     from .sweeps import COMPUTE_KEYS, Grid, n_chunks
 
@@ -331,6 +331,7 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
                           f"only certified digits are reported")
     max_points = config["memory"]["max_points"]
     max_bytes = config["memory"].get("max_bytes", DEFAULT_MAX_BYTES)
+    check_registry(config, claims_cfg["tables"])   # build functions, sections, published tables
     for paper in config["papers"]:
         for artifact in artifacts_of(paper):
             if artifact.section is None:

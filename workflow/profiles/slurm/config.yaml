@@ -1,5 +1,5 @@
 # Slurm profile: snakemake --workflow-profile workflow/profiles/slurm [targets]
-# Needs snakemake-executor-plugin-slurm (installed with the project).  Note: Snakemake imports
+# Needs snakemake-executor-plugin-slurm (in requirements.lock; else pip install -e ".[slurm]").  Note: Snakemake imports
 # every installed executor plugin at every start, before it reads any profile, and this plugin
 # then runs `scontrol show config` (up to 10 s) if `sinfo` is on PATH -- on a machine with Slurm
 # client tools whose slurm.conf names a controller that is not running, every snakemake call
