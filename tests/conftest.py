@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import importlib.util
 from fractions import Fraction
+from pathlib import Path
+from types import ModuleType
 
 import mpmath
 import pytest
@@ -14,6 +17,16 @@ from subdiv.mask import Mask
 
 settings.register_profile("ci", max_examples=60, deadline=None, derandomize=True)
 settings.load_profile("ci")
+
+def load_script(path: Path, name: str) -> ModuleType:
+    """Import a script of the repository that is not part of a package (benchmarks/run.py,
+    docs/papers/generate.py) as module ``name``."""
+    spec = importlib.util.spec_from_file_location(name, path)
+    assert spec is not None and spec.loader is not None, path
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
 
 small_fractions = st.fractions(min_value=-3, max_value=3, max_denominator=12)
 

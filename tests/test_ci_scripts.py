@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 from pathlib import Path
 
 import pytest
+
+from .conftest import load_script
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = sorted((ROOT / ".ci").iterdir())
@@ -30,10 +31,7 @@ def test_slurm_down_stops_only_its_daemons_and_moves_the_client_config_aside():
 
 @pytest.fixture(scope="module")
 def bench():
-    spec = importlib.util.spec_from_file_location("bench_run", ROOT / "benchmarks" / "run.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(ROOT / "benchmarks" / "run.py", "bench_run")
 
 
 def test_slurm_probe_does_not_run_without_client_tools(bench, monkeypatch, tmp_path):

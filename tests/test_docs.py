@@ -3,7 +3,6 @@ script runs, and the per-paper pages are generated from the configs and cover ev
 
 from __future__ import annotations
 
-import importlib.util
 import runpy
 import subprocess
 import sys
@@ -11,15 +10,14 @@ from pathlib import Path
 
 import pytest
 
+from .conftest import load_script
+
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 
 
 def _generator():
-    spec = importlib.util.spec_from_file_location("docs_papers_generate", DOCS / "papers" / "generate.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(DOCS / "papers" / "generate.py", "docs_papers_generate")
 
 
 def test_tutorial_script_runs(tmp_path, monkeypatch, capsys):

@@ -144,8 +144,9 @@ def test_table2_rows_carry_bounds_status_and_argmax():
 @pytest.mark.parametrize("func", [power_function(4), x4_cos()], ids=["x^4", "x^4 cos x"])
 @pytest.mark.parametrize("psi, h", [(F(1, 9), F(1, 3)), (F(1, 9**3), F(1, 270)), (F(0), F(1, 90))])
 def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
-    # the search decides most cells from enclosures of their bound (cheap >= bound >= floor, and
-    # the float replay >= bound); check them against the full bound on every cell of a run
+    # the search decides most cells from enclosures of their bound (cheap >= bound >= floor); the
+    # float replay only orders cells, and is still checked to be >= the bound (a good order);
+    # check them against the full bound on every cell of a run
     from flint import fmpq
 
     import subdiv.supremum as sup
@@ -159,12 +160,9 @@ def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
             b = leaf.bound
             exact = sup._Search.full_bound(self, b) - self.data_err_q
             assert b.floor().lower() <= exact <= b.cheap
-            assert sup._float_bound(b.coeffs, b.lam_r, b.lv.extra) >= float(exact)
             checked.append(exact)
         batch = sup._float_bounds([leaf.bound for leaf in leaves])   # the numpy form of the replay
         assert all(v >= float(e) for v, e in zip(batch, checked[-len(leaves):]))
-        assert batch == pytest.approx([sup._float_bound(lf.bound.coeffs, lf.bound.lam_r, lf.bound.lv.extra)
-                                       for lf in leaves], rel=1e-12)
         return leaves
 
     monkeypatch.setattr(sup._Search, "evaluate", checking)

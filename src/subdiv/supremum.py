@@ -723,17 +723,13 @@ class _Bound:
         at_ends = max(_horner(self.coeffs, u).abs_lower() for u in _OUTER_MIDS)
         return (at_ends + self.lam_r.mid()) * _DOWN_SLACK
 
-    def below(self, level: float) -> bool:
-        """Whether ``value() - delta Lambda_a < level`` is certain from :func:`_float_bound`."""
-        return level > 0 and _float_bound(self.coeffs, self.lam_r, self.lv.extra) < level * (1 - 1e-12)
-
     def at_least(self, lower: fmpq, threshold: arb) -> bool:
         """``value() >= lower``; ``threshold`` encloses ``lower - delta Lambda_a``."""
         if self.cheap < threshold:
             return False
         if self.floor() >= threshold:
             return True
-        return not self.below(float(threshold.mid())) and self.value() >= lower
+        return self.value() >= lower   # decided by the exact bound: a float estimate never prunes a cell
 
 
 _DOWN_SLACK = arb(1 - fmpq(1, 2**60))
@@ -743,40 +739,13 @@ _OMEGA_F = [float(w) for w in _OMEGA]
 _W_F = float(_HALF_WIDTH)
 
 
-def _float_bound(coeffs: list[arb], lam_r: arb, extra: arb) -> float:
-    """A close upper estimate (double precision) of the full bound minus ``delta Lambda_a``.
-
-    It replays, in floats, the midpoint-radius propagation of the bound's ball arithmetic
-    (``_sup_taylor``: Horner's rule at the piece centres and on the pieces, radii
-    ``|x| r_y + r_x |y| + r_x r_y``) on the coefficient enclosures ``coeffs``, and adds margins
-    far above the errors of that replay: ``1e-12`` of the polynomial's size for float
-    rounding and ``1e-6`` relative for the 30-bit radii of ``arb``; the radii of the bound's own
-    coefficients (``~2^-prec``) are in ``extra``.  Used only to skip cells whose bound cannot
-    matter (:func:`_lazy_max`, :meth:`_Bound.at_least`); the bound itself is never replaced.
-    """
-    a = [float(c.mid()) for c in coeffs]
-    r = [float(c.rad()) for c in coeffs]
-    n, w = len(a), _W_F
-    size = sum((abs(a[k]) + r[k]) * _OMEGA_F[k] for k in range(n))
-    best = 0.0
-    for m in _MIDS_F:
-        am = abs(m)
-        mid, rad = a[-1], r[-1]
-        for k in range(n - 2, -1, -1):
-            mid, rad = mid * m + a[k], rad * am + r[k]
-        value = abs(mid) + rad
-        if n > 1:  # p' on the piece [m - w, m + w]
-            mid, rad = (n - 1) * a[-1], (n - 1) * r[-1]
-            for k in range(n - 2, 0, -1):
-                mid, rad = mid * m + k * a[k], abs(mid) * w + rad * (am + w) + k * r[k]
-            value += (abs(mid) + rad) * w
-        if value > best:
-            best = value
-    return (best + 1e-12 * size + float(lam_r.upper()) + float(extra)) * (1 + 1e-6)
-
-
 def _float_bounds(bounds: list[_Bound]) -> np.ndarray:
-    """:func:`_float_bound` of many cells at once (numpy; the same float operations)."""
+    """Close estimates (double precision, numpy, many cells at once) of the full bounds minus
+    ``delta Lambda_a``: the midpoint-radius propagation of the bound's ball arithmetic
+    (``_sup_taylor``: Horner's rule at the piece centres and on the pieces) replayed in floats on
+    the coefficient enclosures, with margins for the replay's rounding.  Used only to *order* the
+    cells in :func:`_lazy_max` (likely largest first); every decision that the proven ends depend
+    on -- skipping a cell, pruning it -- is taken on ``arb`` enclosures or the exact bound."""
     a = np.array([[float(c.mid()) for c in b.coeffs] for b in bounds])
     r = np.array([[float(c.rad()) for c in b.coeffs] for b in bounds])
     rest = np.array([float(b.lam_r.upper()) + float(b.lv.extra) for b in bounds])
@@ -805,12 +774,12 @@ def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     open_ = [b for b in bounds if not b.cheap <= arb(best - data_err)]   # value() <= cheap + data_err
     if not open_:
         return best
-    estimates = _float_bounds(open_)   # value() - data_err <= estimate
+    estimates = _float_bounds(open_)   # only the order: the likely largest first, so that ...
     for i in np.argsort(-estimates, kind="stable"):
-        level = float(best - data_err)
-        if level > 0 and estimates[i] < level * (1 - 1e-12):
-            break   # this and every later cell: value() < best
-        v = open_[i].value()
+        bound = open_[i]
+        if bound.cheap <= arb(best - data_err):   # ... most are then skipped by a proven test
+            continue                              # (value() <= cheap + data_err <= best)
+        v = bound.value()
         if v > best:
             best = v
     return best
