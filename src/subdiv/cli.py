@@ -29,9 +29,10 @@ from importlib import resources
 from typing import Any, Callable, Sequence
 
 from . import __version__
+from . import budget
 from .errors import SubdivError
-from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes, require_int
-from .mask import Mask, parse_mask
+from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, MAX_ARITY, MAX_MASK_LENGTH, check_size, estimate_bytes, require_int
+from .mask import MAX_OFFSET, Mask, parse_mask
 
 __all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress"]
 
@@ -132,22 +133,67 @@ def _mask_from_args(args: argparse.Namespace) -> Mask:
     if args.family:
         from .families import make_mask
 
-        params = {}
+        params: dict[str, Any] = {}
         for item in args.param or []:
             if "=" not in item:
-                raise SubdivError(f"--param {item!r} must look like name=value")
+                raise SubdivError(f"--param {_shown(item)!r} must look like name=value")
             key, value = item.split("=", 1)
-            value = value.strip()
-            if key.strip() in ("N", "arity", "points") and value.lstrip("-").isdigit():
-                check_size(f"--param {key.strip()}", len(value), 12, "digits")
-                value = int(value)
-            params[key.strip()] = value
+            key, value = key.strip(), value.strip()
+            if key in params:
+                raise SubdivError(f"--param {key} given twice ({key}={_shown(str(params[key]))} and "
+                                  f"{key}={_shown(value)}); give each parameter once")
+            if key in ("N", "arity", "points") and value.lstrip("-").isdigit():
+                check_size(f"--param {key}", len(value), 12, "digits")
+                params[key] = int(value)
+            else:
+                params[key] = value
         if args.mask:
             raise SubdivError("give either --mask or --family, not both")
-        return make_mask(args.family, **params)
-    if not args.mask:
-        raise SubdivError("--mask (or --family) is required")
-    return parse_mask(args.mask, offset=args.offset, arity=args.arity)
+        source = f"--family {_shown(args.family)}" + "".join(f" --param {k}={_shown(str(v))}" for k, v in params.items())
+        length = budget.family_mask_length(args.family, params)
+        if length is not None:  # the mask is not built when it would be too long
+            check_size(source, length, MAX_MASK_LENGTH, "mask entries")
+        mask = make_mask(args.family, **params)
+    else:
+        if args.param:
+            raise SubdivError(f"--param {_shown(args.param[0])!r} needs --family")
+        if not args.mask:
+            raise SubdivError("--mask (or --family) is required")
+        source = "--mask"
+        mask = parse_mask(args.mask, offset=args.offset, arity=args.arity)
+    _check_cost(args, mask, source)
+    return mask
+
+
+def _shown(text: str, width: int = 40) -> str:
+    """``text`` cut to ``width`` characters for a one-line message."""
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
+def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
+    """The mask's size and the estimated work of the command on it, before computing (:mod:`subdiv.budget`)."""
+    budget.check_mask(mask, source)
+    m = mask.arity
+    if args.command in ("analyse", "analyze"):
+        cost, option, lowest, highest = (lambda L: budget.analyse_cost(mask, L)), "--max-L", 1, args.max_L
+    elif args.command == "plot":
+        cost, option, lowest, highest = (lambda L: budget.certificate_cost(mask, L)), "the convergence test", 8, 8
+    elif args.command == "regularity":
+        def cost(n: int) -> budget.Cost:
+            return budget.regularity_cost(mask, n, args.max_vertices)
+        option, lowest, highest = "--max-length", 1, args.max_length
+        if not budget.regularity_cost(mask, 1, args.max_vertices).fits():
+            budget.check_cost(budget.regularity_cost(mask, 1, args.max_vertices),
+                              f"--max-vertices {args.max_vertices} (arity {m})", "lower --max-vertices")
+    else:
+        return
+    request = f"{option} {highest} (arity {m}, {len(mask)} mask entries)" if option.startswith("--") else \
+        f"{option} (L <= 8, arity {m}, {len(mask)} mask entries)"
+    estimate = cost(highest)
+    if not estimate.fits():
+        best = budget.affordable(cost, lowest, highest - 1) if highest > lowest else None
+        hint = f"use {option} {best} or lower" if best is not None else "use a lower arity or a shorter mask"
+        budget.check_cost(estimate, request, hint)
 
 
 def _cmd_analyse(args: argparse.Namespace) -> int:
@@ -177,6 +223,8 @@ def _check_output(output: str) -> Path:
     """The output path, checked before any work: suffix, not a directory, a writable directory."""
     if not output or not output.strip():
         raise SubdivError("--output '': give a file name ending in .png or .pdf")
+    if len(output) > 4096 or any(len(part.encode("utf-8", "replace")) > 255 for part in Path(output).parts):
+        raise SubdivError(f"--output {_shown(output)!r}: file name too long")
     path = Path(output)
     if path.is_dir() or output.endswith(("/", os.sep)):
         raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png or .pdf")
@@ -223,6 +271,9 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if need > args.max_bytes:
         raise SubdivError(f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
                           f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level")
+    steps_option = "--level" if points is None or args.iterates is None else "--iterates"
+    budget.check_cost(budget.refinement_cost(n_values, mask, digits), f"{steps_option} {steps}" if points is not None
+                      else f"--level {args.level}", f"use a lower {steps_option}")
     max_points = max(1000, args.max_bytes // BYTES_PER_VALUE)
     mask.require_sum_rules("the scheme cannot converge and there is no limit function to plot")
     cert = certify_smoothness(mask, max_L=8)
@@ -289,6 +340,43 @@ def _cmd_families(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """Errors as one line ``subdiv COMMAND: error: ...`` (exit 2); an option given twice is an error."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.register("action", None, _StoreOnce)
+        self.register("action", "store", _StoreOnce)
+        self.register("action", "store_true", _StoreTrueOnce)
+
+    def error(self, message: str) -> Any:  # noqa: D102 - argparse's hook
+        text = " ".join(message.split())
+        self.exit(2, f"{self.prog}: error: {_shown(text, 300)} (see '{self.prog} --help')\n")
+
+
+def _given_once(parser: argparse.ArgumentParser, namespace: argparse.Namespace, action: argparse.Action,
+                option_string: str | None) -> None:
+    given: set[str] = namespace.__dict__.setdefault("_given", set())
+    if action.dest in given:
+        parser.error(f"{option_string or action.dest} given twice; give it once")
+    given.add(action.dest)
+
+
+class _StoreOnce(argparse._StoreAction):
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
+                 option_string: str | None = None) -> None:
+        if option_string is not None:
+            _given_once(parser, namespace, self, option_string)
+        super().__call__(parser, namespace, values, option_string)
+
+
+class _StoreTrueOnce(argparse._StoreTrueAction):
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
+                 option_string: str | None = None) -> None:
+        _given_once(parser, namespace, self, option_string)
+        super().__call__(parser, namespace, values, option_string)
+
+
 class _HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
     """Epilogs kept as written; every real default (not ``None``/``False``) shown in the help."""
 
@@ -311,7 +399,7 @@ def build_parser() -> argparse.ArgumentParser:
     >>> build_parser().parse_args(["analyse", "--mask", "1 1 1"]).max_L
     8
     """
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="subdiv", description="Exact analysis of stationary subdivision schemes.",
         formatter_class=_HelpFormatter,
         epilog="examples:\n" + "\n".join(f"  {EXAMPLES[c][0]}" for c in EXAMPLES)
@@ -321,8 +409,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     def mask_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("--mask", help='exact coefficients, low to high index, e.g. "1/27 4/27 10/27"')
-        p.add_argument("--offset", type=int, default=0, help="index of the first coefficient")
-        p.add_argument("--arity", type=int, default=3, help="dilation m >= 2")
+        p.add_argument("--offset", type=budget.IntRange(-MAX_OFFSET, MAX_OFFSET), default=0,
+                       help="index of the first coefficient")
+        p.add_argument("--arity", type=budget.IntRange(2, MAX_ARITY), default=3, help="dilation m >= 2")
         p.add_argument("--family", help="a named family instead of --mask (see 'subdiv families')")
         p.add_argument("--param", action="append", metavar="NAME=VALUE",
                        help="family parameter (repeatable)")
@@ -340,7 +429,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Sum rules, symmetry, bell shape, factor power, certified smoothness,\n"
                                    "polynomial reproduction, shape preservation and phi at the integers.")
     mask_args(a)
-    a.add_argument("--max-L", dest="max_L", type=int, default=8, help="largest power L in the smoothness test")
+    a.add_argument("--max-L", dest="max_L", type=budget.IntRange(1, 16), default=8, help="largest power L in the smoothness test")
     json_quiet_args(a, "analyse")
     a.set_defaults(func=_cmd_analyse)
 
@@ -352,12 +441,13 @@ def build_parser() -> argparse.ArgumentParser:
                                    "--polygon the limit curve of a plane control polygon.")
     mask_args(p)
     p.add_argument("--output", "-o", required=True, help="output file (.png or .pdf)")
-    p.add_argument("--level", type=int, default=5, help="evaluate at points i/m^level")
-    p.add_argument("--derivative", type=int, default=0, help="plot this derivative of phi instead")
+    p.add_argument("--level", type=budget.IntRange(0, MAX_LEVEL), default=5, help="evaluate at points i/m^level")
+    p.add_argument("--derivative", type=budget.IntRange(0, 8), default=0, help="plot this derivative of phi instead")
     p.add_argument("--polygon", metavar="CSV", help="control points, one x,y row each: plot their limit curve")
     p.add_argument("--closed", action="store_true", help="the polygon is closed (periodic)")
-    p.add_argument("--iterates", type=int, metavar="K", help="plot the refinement iterates 0..K instead of the limit")
-    p.add_argument("--max-bytes", dest="max_bytes", type=int, default=DEFAULT_MAX_BYTES,
+    p.add_argument("--iterates", type=budget.IntRange(0, MAX_LEVEL), metavar="K", help="plot the refinement iterates 0..K instead of the limit")
+    p.add_argument("--max-bytes", dest="max_bytes", type=budget.IntRange(1, budget.MAX_BYTES_OPTION),
+                   default=DEFAULT_MAX_BYTES,
                    help="refuse levels whose exact values would need more memory")
     p.add_argument("--force", action="store_true",
                    help="draw the level values even when the scheme is not certified convergent")
@@ -372,9 +462,9 @@ def build_parser() -> argparse.ArgumentParser:
                        "k = factor power - 1;\n"
                        "the limit is C^j exactly when alpha > j.  'exact' is printed only when proven."))
     mask_args(r)
-    r.add_argument("--max-length", dest="max_length", type=int, default=8,
+    r.add_argument("--max-length", dest="max_length", type=budget.IntRange(1, 16), default=8,
                    help="longest product searched for the spectral lower bound")
-    r.add_argument("--max-vertices", dest="max_vertices", type=int, default=200,
+    r.add_argument("--max-vertices", dest="max_vertices", type=budget.IntRange(1, 10000), default=200,
                    help="vertex budget of the invariant polytope")
     json_quiet_args(r, "regularity")
     r.set_defaults(func=_cmd_regularity)

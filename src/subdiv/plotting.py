@@ -410,7 +410,10 @@ def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.Pa
 def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
     r"""Control points from a CSV file with one ``x,y`` row per vertex (a header line is allowed).
 
-    Values are read exactly (``1/3``, ``0.25``, ``2``), so limit points are exact.
+    Values are read exactly (``1/3``, ``0.25``, ``2``), so limit points are exact.  The file must
+    be a regular UTF-8 text file of at most :data:`subdiv.budget.MAX_INPUT_BYTES` bytes with at
+    most :data:`subdiv.budget.MAX_POLYGON_POINTS` points (FIFOs, devices and binary files are
+    refused before they are read; :func:`subdiv.budget.read_text_file`).
 
     Examples
     --------
@@ -420,23 +423,33 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
     >>> [[str(v) for v in row] for row in read_polygon(f)]
     [['0', '0'], ['1/2', '1'], ['1', '0']]
     """
-    from .errors import SubdivError
+    from .budget import MAX_POLYGON_POINTS, read_text_file
+    from .errors import ResourceError, SubdivError
     from .rational import parse_rational
 
+    text = read_text_file(os.fspath(path), "--polygon")
     rows: list[list[Fraction]] = []
-    with open(path, newline="") as handle:
-        for number, row in enumerate(csv.reader(handle), start=1):
+    try:
+        for number, row in enumerate(csv.reader(text.splitlines()), start=1):
             cells = [c.strip() for c in row if c.strip()]
             if not cells or cells[0].startswith("#"):
                 continue
             if len(cells) != 2:
                 raise SubdivError(f"{path}: line {number}: expected two values x,y, got {len(cells)}")
+            if len(rows) == MAX_POLYGON_POINTS:
+                raise ResourceError(f"{path}: more than {MAX_POLYGON_POINTS:,} points (the limit)")
             try:
                 rows.append([parse_rational(cells[0], what="x"), parse_rational(cells[1], what="y")])
             except SubdivError:
                 if not rows and number == 1:
                     continue  # header line
-                raise SubdivError(f"{path}: line {number}: {row!r} is not a pair of numbers") from None
+                raise SubdivError(f"{path}: line {number}: {_short(repr(row))} is not a pair of numbers") from None
+    except csv.Error as err:
+        raise SubdivError(f"{path}: not a CSV file of x,y rows ({err})") from None
     if len(rows) < 2:
         raise SubdivError(f"{path}: a polygon needs at least 2 points, found {len(rows)}")
     return rows
+
+
+def _short(text: str, width: int = 60) -> str:
+    return text if len(text) <= width else text[: width - 3] + "..."
