@@ -65,6 +65,7 @@ shape              sign preservation of differences (monotonicity, convexity, ..
 analysis           :func:`mask_properties` (computed once for CLI, tables, sweeps) and :func:`analyse`
 plotting           deterministic matplotlib figures
 cli                the ``subdiv`` command
+budget             the command line's cost model: work and memory estimated before computing
 errors             the exception types (:class:`SubdivError` and its subclasses)
 limits             input and memory budgets, :func:`~subdiv.limits.require_int`
 _typing            type aliases of the public signatures

@@ -70,7 +70,9 @@ _STEPS_PER_LIMB = 2            # one limb of one coefficient of c(z) c(z^m) ... 
 _BYTES_PER_COEFFICIENT = 64    # a coefficient as a Python fmpz in a list, before its limbs
 _FLOPS_PER_STEP = 1000         # numpy matmul/eigvals
 _STEPS_PER_LP = 500            # one HiGHS solve of the invariant polytope (fixed part)
-_STEPS_PER_FRACTION = 3        # one exact rational multiply-add
+_STEPS_PER_FRACTION = 3        # one exact rational multiply-add (fmpq)
+_STEPS_PER_FRACTION_VALUE = 10  # one fractions.Fraction multiply-add in an object array, per limb
+_STEPS_PER_POINT = 30          # one value converted to float and drawn
 
 
 @dataclass(frozen=True)
@@ -368,9 +370,19 @@ def regularity_cost(mask: Mask, max_length: int, max_vertices: int) -> Cost:
 
 
 def refinement_cost(n_values: int, mask: Mask, digits: int) -> Cost:
-    """``subdiv plot``: ``n_values`` exact values, each a sum of about ``len(mask)/m`` products of
-    numbers of about ``digits`` digits."""
-    per_value = max(1, len(mask) // mask.arity) * _limbs(digits * 3.33)
+    """``subdiv plot``: ``n_values`` exact values of about ``digits`` digits, each from about
+    ``1.5 len(mask)/m`` products in the refinement steps and ``(len(mask)-1)/(m-1)`` in the
+    convolution with ``phi_a`` at the integers, then drawn.
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> refinement_cost(118_099, bspline(3), 18).steps       # level 9: 6.6 CPU-s measured under load
+    14171880
+    """
+    m, n = mask.arity, len(mask)
+    products = -(-3 * n // (2 * m)) + _window(n, m)
+    per_value = products * _STEPS_PER_FRACTION_VALUE * _limbs(digits * 3.33) + _STEPS_PER_POINT
     return Cost(n_values * per_value, 0, f"{n_values:,} exact values")
 
 

@@ -173,27 +173,31 @@ def _shown(text: str, width: int = 40) -> str:
 def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
     """The mask's size and the estimated work of the command on it, before computing (:mod:`subdiv.budget`)."""
     budget.check_mask(mask, source)
-    m = mask.arity
+    m, where = mask.arity, f"(arity {mask.arity}, {len(mask)} mask entries)"
+    cost: Callable[[int], budget.Cost]
     if args.command in ("analyse", "analyze"):
-        cost, option, lowest, highest = (lambda L: budget.analyse_cost(mask, L)), "--max-L", 1, args.max_L
-    elif args.command == "plot":
-        cost, option, lowest, highest = (lambda L: budget.certificate_cost(mask, L)), "the convergence test", 8, 8
+        option, lowest, value = "--max-L", 1, args.max_L
+
+        def cost(n: int) -> budget.Cost:
+            return budget.analyse_cost(mask, n)
+    elif args.command == "plot":  # its convergence test: certify_smoothness with L <= 8
+        budget.check_cost(budget.certificate_cost(mask, 8), f"the convergence test (L <= 8) {where}",
+                          "use a lower arity or a shorter mask")
+        return
     elif args.command == "regularity":
+        option, lowest, value = "--max-length", 1, args.max_length
+        budget.check_cost(budget.regularity_cost(mask, 1, args.max_vertices),
+                          f"--max-vertices {args.max_vertices} {where}", "use a lower --max-vertices")
+
         def cost(n: int) -> budget.Cost:
             return budget.regularity_cost(mask, n, args.max_vertices)
-        option, lowest, highest = "--max-length", 1, args.max_length
-        if not budget.regularity_cost(mask, 1, args.max_vertices).fits():
-            budget.check_cost(budget.regularity_cost(mask, 1, args.max_vertices),
-                              f"--max-vertices {args.max_vertices} (arity {m})", "lower --max-vertices")
     else:
         return
-    request = f"{option} {highest} (arity {m}, {len(mask)} mask entries)" if option.startswith("--") else \
-        f"{option} (L <= 8, arity {m}, {len(mask)} mask entries)"
-    estimate = cost(highest)
+    estimate = cost(value)
     if not estimate.fits():
-        best = budget.affordable(cost, lowest, highest - 1) if highest > lowest else None
+        best = budget.affordable(cost, lowest, value - 1) if value > lowest else None
         hint = f"use {option} {best} or lower" if best is not None else "use a lower arity or a shorter mask"
-        budget.check_cost(estimate, request, hint)
+        budget.check_cost(estimate, f"{option} {value} {where}", hint)
 
 
 def _cmd_analyse(args: argparse.Namespace) -> int:
@@ -367,6 +371,8 @@ class _StoreOnce(argparse._StoreAction):
                  option_string: str | None = None) -> None:
         if option_string is not None:
             _given_once(parser, namespace, self, option_string)
+            if isinstance(values, list):  # argparse drops a "--" value ("--level=--") and passes []
+                parser.error(f"argument {option_string}: expected one value")
         super().__call__(parser, namespace, values, option_string)
 
 
