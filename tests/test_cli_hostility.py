@@ -263,6 +263,11 @@ def _cases(root: Path) -> list[tuple[str, list[str], str]]:
                                ("alshammari", ["psi0=1e100"]), ("four_point_ternary", ["mu=-1e100"])):
             argv = [command, "--family", family, *[f"--param={v}" for v in params], *extra]
             cases.append(("bounded", argv, " ".join(argv)))
+    for arity, entry in ((2, "1/64"), (3, "1/42"), (16, "1/8")):  # the longest masks, all sum rules hold
+        mask = " ".join([entry] * (126 if arity == 3 else 128))
+        for command, extra in (("analyse", []), ("plot", ["-o", "x.png"]), ("regularity", [])):
+            cases.append(("bounded", [command, "--arity", str(arity), "--mask", mask, *extra],
+                          f"{command} 128 entries arity {arity}"))
     cases.append(("refused", ["analyse", "--family", "bspline", "--param=N=1", "--param=arity=16"], "issue: arity 16"))
     cases.append(("refused", ["analyse", "--family", "deslauriers_dubuc", "--param=points=8", "--param=arity=16"],
                   "issue: FLINT abort"))

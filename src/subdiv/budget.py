@@ -25,6 +25,7 @@ Contents:
 - :func:`family_mask_length` -- the number of entries of a family's mask, from its parameters.
 - :func:`certificate_cost` -- :func:`~subdiv.smoothness.certify_smoothness` with ``L <= max_L``.
 - :func:`spectral_test_cost` -- :func:`~subdiv.smoothness.smoothness_upper_bound` (``subdiv analyse``).
+- :func:`phi_cost` -- :func:`~subdiv.limit.basic_limit_at_integers` (exact elimination).
 - :func:`analyse_cost`, :func:`regularity_cost`, :func:`refinement_cost` -- one command each.
 - :func:`affordable` -- the largest value of an option whose cost fits (for the hint).
 - :func:`read_text_file` -- a regular UTF-8 text file of bounded size (FIFOs, devices, binary refused).
@@ -46,12 +47,12 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["WORK_BUDGET", "MEMORY_BUDGET", "PROBE_WORK", "MAX_COEFFICIENT", "MAX_INPUT_BYTES",
            "MAX_POLYGON_POINTS", "MAX_BYTES_OPTION", "Cost", "IntRange", "check_cost", "check_mask",
-           "family_mask_length", "certificate_cost", "spectral_test_cost", "analyse_cost", "regularity_cost",
+           "family_mask_length", "certificate_cost", "spectral_test_cost", "phi_cost", "analyse_cost", "regularity_cost",
            "refinement_cost", "affordable", "read_text_file"]
 
-#: steps of one command (about 2e7 microseconds of one idle core: tens of seconds under load);
+#: steps of one command (a step is about a microsecond of one core: 10 CPU-s on the shared machine);
 #: ``subdiv analyse --family alshammari --param psi0=5/7 --max-L 14`` is estimated at 7.2e6
-WORK_BUDGET = 20_000_000
+WORK_BUDGET = 10_000_000
 #: estimated peak bytes of the exact products (the default of ``plot --max-bytes``)
 MEMORY_BUDGET = DEFAULT_MAX_BYTES
 #: the certificate's first pass: ``L`` up to the largest level whose worst case costs this much
@@ -161,7 +162,7 @@ def check_cost(cost: Cost, request: str, hint: str = "", *, work: int = WORK_BUD
     >>> check_cost(Cost(10**9, 10, "3^14 residue sums"), "--max-L 14", "use --max-L 12 or lower")
     Traceback (most recent call last):
     ...
-    subdiv.errors.ResourceError: --max-L 14: about 1e+09 steps (3^14 residue sums), over the work budget of 2e+07; use --max-L 12 or lower
+    subdiv.errors.ResourceError: --max-L 14: about 1e+09 steps (3^14 residue sums), over the work budget of 1e+07; use --max-L 12 or lower
     """
     tail = f"; {hint}" if hint else ""
     what = f" ({cost.what})" if cost.what else ""
@@ -324,10 +325,30 @@ def spectral_test_cost(mask: Mask, length: int = 4) -> Cost:
     return total
 
 
+def phi_cost(mask: Mask) -> Cost:
+    """:func:`~subdiv.limit.basic_limit_at_integers`: exact Gaussian elimination (``fractions.Fraction``)
+    of the ``W x W`` eigenvector system, ``W = (n-1)/(m-1) + 1``: ``2 W^3/3`` multiply-adds whose
+    numbers grow to about four times the bits of the mask's common denominator.
+
+    Examples
+    --------
+    >>> from subdiv.mask import parse_mask
+    >>> phi_cost(parse_mask(" ".join(["1/64"] * 128), arity=2)).what    # 13 CPU-s measured under load
+    'exact elimination of 128 unknowns'
+    """
+    if not mask.satisfies_sum_rules():
+        return Cost(0, 0)
+    unknowns = _window(len(mask), mask.arity) + 1
+    _, den = mask.integer_form
+    limbs = _limbs(4 * den.bit_length())
+    return Cost(2 * unknowns**3 // 3 * _STEPS_PER_FRACTION_VALUE * limbs, unknowns * unknowns * (64 + 8 * limbs),
+                f"exact elimination of {unknowns} unknowns")
+
+
 def analyse_cost(mask: Mask, max_L: int) -> Cost:
-    """``subdiv analyse``: the certificate with ``L <= max_L`` and the spectral test of length 4
-    (the other properties are bounded by the mask's length and digits)."""
-    return certificate_cost(mask, max_L) + spectral_test_cost(mask, 4)
+    """``subdiv analyse``: the certificate with ``L <= max_L``, the spectral test of length 4 and
+    ``phi_a`` at the integers (the other properties are bounded by the mask's length and digits)."""
+    return certificate_cost(mask, max_L) + spectral_test_cost(mask, 4) + phi_cost(mask)
 
 
 def regularity_cost(mask: Mask, max_length: int, max_vertices: int) -> Cost:
@@ -393,7 +414,7 @@ def affordable(cost_of: Callable[[int], Cost], lowest: int, highest: int) -> int
     Examples
     --------
     >>> affordable(lambda L: Cost(3**L, 0), 1, 16)
-    15
+    14
     """
     best = None
     lo, hi = lowest, highest

@@ -181,13 +181,17 @@ def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
         def cost(n: int) -> budget.Cost:
             return budget.analyse_cost(mask, n)
     elif args.command == "plot":  # its convergence test: certify_smoothness with L <= 8
-        budget.check_cost(budget.certificate_cost(mask, 8), f"the convergence test (L <= 8) {where}",
+        budget.check_cost(budget.certificate_cost(mask, 8) + budget.phi_cost(mask),
+                          f"the convergence test (L <= 8) and phi at the integers {where}",
                           "use a lower arity or a shorter mask")
         return
     elif args.command == "regularity":
         option, lowest, value = "--max-length", 1, args.max_length
-        budget.check_cost(budget.regularity_cost(mask, 1, args.max_vertices),
-                          f"--max-vertices {args.max_vertices} {where}", "use a lower --max-vertices")
+        least = budget.regularity_cost(mask, 1, args.max_vertices)
+        if not least.fits():
+            vertices = budget.affordable(lambda v: budget.regularity_cost(mask, 1, v), 1, args.max_vertices - 1)
+            budget.check_cost(least, f"--max-vertices {args.max_vertices} {where}",
+                              f"use --max-vertices {vertices} or lower" if vertices else "use a shorter mask")
 
         def cost(n: int) -> budget.Cost:
             return budget.regularity_cost(mask, n, args.max_vertices)
