@@ -202,6 +202,8 @@ def _polygon_fixtures(root: Path) -> dict[str, str]:
     (files / "many.csv").write_text("0,0\n" * (MAX_POLYGON_POINTS + 1))
     (files / "huge_field.csv").write_text("0" * 200_000 + ",0\n0,1\n")
     (files / "huge_number.csv").write_text("1e999999999,0\n0,1\n")
+    (files / "big_coordinate.csv").write_text("1e400,0\n0,1\n")
+    (files / "long_coordinate.csv").write_text("0,0\n1/" + "7" * 300 + ",1\n")
     (files / "one_point.csv").write_text("0,0\n")
     (files / "three_values.csv").write_text("0,0,0\n1,1,1\n")
     (files / "empty.csv").write_text("")

@@ -14,6 +14,7 @@ Budgets (documented in ``docs/cli.rst``, section "Limits"):
 - :data:`MAX_COEFFICIENT` -- magnitude of a mask entry (the floating-point spectral tests overflow
   for entries near ``1e77``; no scheme of either paper has an entry over 2).
 - :data:`MAX_INPUT_BYTES`, :data:`MAX_POLYGON_POINTS` -- size of a ``--polygon`` file, its points.
+- :data:`MAX_COORDINATE`, :data:`MAX_COORDINATE_DIGITS` -- one polygon coordinate.
 - :data:`MAX_BYTES_OPTION` -- the largest ``--max-bytes`` a user may ask for.
 
 Contents:
@@ -46,7 +47,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from .mask import Mask
 
 __all__ = ["WORK_BUDGET", "MEMORY_BUDGET", "PROBE_WORK", "MAX_COEFFICIENT", "MAX_INPUT_BYTES",
-           "MAX_POLYGON_POINTS", "MAX_BYTES_OPTION", "Cost", "IntRange", "check_cost", "check_mask",
+           "MAX_POLYGON_POINTS", "MAX_COORDINATE", "MAX_COORDINATE_DIGITS", "MAX_BYTES_OPTION", "Cost", "IntRange", "check_cost", "check_mask",
            "family_mask_length", "certificate_cost", "spectral_test_cost", "phi_cost", "analyse_cost", "regularity_cost",
            "refinement_cost", "affordable", "read_text_file"]
 
@@ -63,6 +64,10 @@ MAX_COEFFICIENT = 10**6
 MAX_INPUT_BYTES = 1 << 20
 #: control points of a polygon
 MAX_POLYGON_POINTS = 10_000
+#: magnitude of a polygon coordinate, and digits of its numerator and denominator together (the
+#: refinement's exact values carry them: the cost of ``plot`` counts the mask's digits only)
+MAX_COORDINATE = 10**12
+MAX_COORDINATE_DIGITS = 40
 #: the largest ``--max-bytes`` (64 GiB)
 MAX_BYTES_OPTION = 1 << 36
 

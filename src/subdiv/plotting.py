@@ -413,7 +413,8 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
     Values are read exactly (``1/3``, ``0.25``, ``2``), so limit points are exact.  The file must
     be a regular UTF-8 text file of at most :data:`subdiv.budget.MAX_INPUT_BYTES` bytes with at
     most :data:`subdiv.budget.MAX_POLYGON_POINTS` points (FIFOs, devices and binary files are
-    refused before they are read; :func:`subdiv.budget.read_text_file`).
+    refused before they are read; :func:`subdiv.budget.read_text_file`), each coordinate within
+    :data:`subdiv.budget.MAX_COORDINATE` and :data:`subdiv.budget.MAX_COORDINATE_DIGITS`.
 
     Examples
     --------
@@ -423,7 +424,7 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
     >>> [[str(v) for v in row] for row in read_polygon(f)]
     [['0', '0'], ['1/2', '1'], ['1', '0']]
     """
-    from .budget import MAX_POLYGON_POINTS, read_text_file
+    from .budget import MAX_COORDINATE, MAX_COORDINATE_DIGITS, MAX_POLYGON_POINTS, read_text_file
     from .errors import ResourceError, SubdivError
     from .rational import parse_rational
 
@@ -444,6 +445,11 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
                 if not rows and number == 1:
                     continue  # header line
                 raise SubdivError(f"{path}: line {number}: {_short(repr(row))} is not a pair of numbers") from None
+            for value in rows[-1]:
+                digits = len(str(abs(value.numerator))) + len(str(value.denominator))
+                if abs(value) > MAX_COORDINATE or digits > MAX_COORDINATE_DIGITS:
+                    raise ResourceError(f"{path}: line {number}: coordinate {_short(str(value), 30)} is over the limit "
+                                        f"(|x| <= {MAX_COORDINATE:.0e}, {MAX_COORDINATE_DIGITS} digits)")
     except csv.Error as err:
         raise SubdivError(f"{path}: not a CSV file of x,y rows ({err})") from None
     if len(rows) < 2:
