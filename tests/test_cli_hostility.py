@@ -263,6 +263,8 @@ def _cases(root: Path) -> list[tuple[str, list[str], str]]:
                                ("deslauriers_dubuc", ["points=40", "arity=16"]), ("bspline", ["N=40", "arity=16"]),
                                ("bspline", ["N=40", "arity=2"]), ("a_gamma_n", ["gamma=1/4", "N=40"]),
                                ("alshammari", ["psi0=1e100"]), ("four_point_ternary", ["mu=-1e100"])):
+            if command == "analyse" and "N=40" in params:
+                continue  # the largest N of every family is a parameter case already
             argv = [command, "--family", family, *[f"--param={v}" for v in params], *extra]
             cases.append(("bounded", argv, " ".join(argv)))
     for arity, entry in ((2, "1/64"), (3, "1/42"), (16, "1/8")):  # the longest masks, all sum rules hold
@@ -342,7 +344,8 @@ def test_every_option_refuses_hostile_values_in_one_line(tmp_path):
     assert not failures, f"{len(failures)} of {len(cases)} cases:\n" + "\n".join(failures[:40])
     assert max(r["maxrss_kb"] for r in results) < MEMORY_LIMIT // 1024
     slowest = sorted(zip((r["cpu"] for r in results), (label for _, _, label in cases)))[-5:]
-    print(f"\n{len(cases)} cases, {sum(r['seconds'] for r in results):.1f} s in all; most CPU-s: {slowest}")
+    print(f"\n{len(cases)} cases, {sum(r['seconds'] for r in results):.1f} s, {sum(r['cpu'] for r in results):.1f} "
+          f"CPU-s in all; most CPU-s: {slowest}")
 
 
 def test_issue_cases_name_the_option_and_the_budget(tmp_path, capsys):
