@@ -9,7 +9,9 @@
   from the joint spectral radius (``--mask "..."`` as for ``analyse``).
 - ``subdiv families`` -- list the named families.
 
-User errors print one line ``subdiv: error: ...`` and exit with status 2.  ``--json`` output
+User errors print one line ``subdiv: error: ...`` and exit with status 2.  Every input is bounded
+before computing, by its size and by the estimated cost of the request (:mod:`subdiv.budget`;
+``docs/cli.rst``, "Limits"); an option given twice is an error.  ``--json`` output
 carries ``"schema"`` and ``"schema_version"``; its JSON Schemas ship with the package
 (:func:`json_schema`).  Steps that take more than a second are announced on stderr (never on
 stdout), unless ``--quiet``.  ``subdiv --version`` prints the version.
@@ -357,7 +359,7 @@ class _Parser(argparse.ArgumentParser):
         self.register("action", "store", _StoreOnce)
         self.register("action", "store_true", _StoreTrueOnce)
 
-    def error(self, message: str) -> Any:  # noqa: D102 - argparse's hook
+    def error(self, message: str) -> Any:
         text = " ".join(message.split())
         self.exit(2, f"{self.prog}: error: {_shown(text, 300)} (see '{self.prog} --help')\n")
 
