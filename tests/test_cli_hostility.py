@@ -380,3 +380,35 @@ def test_budgets_admit_the_paper_scale_requests():
         assert budget.analyse_cost(mask, 8).fits(), family
         assert budget.certificate_cost(mask, 8).fits(), family
         assert budget.regularity_cost(mask, 8, 200).fits(), family
+
+
+@pytest.mark.parametrize(("family", "params", "max_L"), [
+    ("bspline", {"N": 3}, 8), ("alshammari", {"psi0": "5/7"}, 10), ("alshammari", {"psi0": "-1/5"}, 8),
+    ("alshammari", {"psi0": "3"}, 7), ("four_point_ternary", {"mu": "7/81"}, 8),
+    ("deslauriers_dubuc", {"points": 4, "arity": 2}, 10), ("a_gamma_n", {"gamma": "1/4", "N": 3}, 8),
+    ("bspline", {"N": 1, "arity": 16}, 4), ("deslauriers_dubuc", {"points": 6, "arity": 5}, 4),
+])
+def test_certificate_estimate_bounds_the_work_done(family, params, max_L, monkeypatch):
+    """The estimate of the smoothness certificate (Alshammari Theorem 2 with Pitolli (2.13)) is an
+    upper bound of the work the certificate does: every level it really computes is counted (its
+    ``m^L`` residue sums and its product's coefficients, at the limbs of the largest residue sum,
+    which bounds every coefficient), against :func:`subdiv.budget.certificate_cost`."""
+    from subdiv import _exact, budget
+    from subdiv.families import make_mask
+    from subdiv.smoothness import certify_smoothness
+
+    mask = make_mask(family, **params)
+    real = _exact.power_residue_sums
+    done = []
+
+    def counted(ints, low, arity, steps):
+        for level, value in real(ints, low, arity, steps):
+            length = (len(ints) - 1) * (arity**level - 1) // (arity - 1) + 1
+            done.append(arity**level + length * max(1, -(-value.bit_length() // 64)) * 2)
+            yield level, value
+
+    monkeypatch.setattr(_exact, "power_residue_sums", counted)
+    estimate = budget.certificate_cost(mask, max_L)  # its first pass runs the real kernel too
+    done.clear()
+    certify_smoothness(mask, max_L)
+    assert done and sum(done) <= estimate.steps, (sum(done), estimate)

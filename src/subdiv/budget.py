@@ -287,8 +287,6 @@ def certificate_cost(mask: Mask, max_L: int, *, probe: int = PROBE_WORK) -> Cost
         probe_levels += 1
     if probe_levels == 0:
         return full(max_L, ks)
-    if probe_levels == max_L:
-        return full(max_L, ks)
     from .smoothness import certify_smoothness
 
     found = certify_smoothness(mask, probe_levels)
