@@ -98,6 +98,30 @@ findings:
     k: 3
     expected: equal
     evidence: regularity/exact_ranges.csv
+  - id: regularity:four_point_c0_range
+    topic: "Pitolli (5.5), exact smoothness"
+    statement: "the ternary 4-point scheme (5.5) is C^0 exactly for -1 < mu < 1 (joint spectral radius of its 2 x 2 difference matrices, ends exact and proven on both sides; alpha = 0 at mu = -1 and 1)"
+    kind: exact_range_ends
+    curve: four_point
+    k: 0
+    expected: "(-1, 1)"
+    evidence: regularity/exact_ranges.csv
+  - id: regularity:four_point_c1_range
+    topic: "Pitolli (5.5), exact smoothness"
+    statement: "the ternary 4-point scheme (5.5) is C^1 exactly for -1/5 < mu < 1/3 (ends exact and proven on both sides by the joint spectral radius)"
+    kind: exact_range_ends
+    curve: four_point
+    k: 1
+    expected: "(-1/5, 1/3)"
+    evidence: regularity/exact_ranges.csv
+  - id: regularity:four_point_c2_range
+    topic: "Pitolli (5.5), exact smoothness"
+    statement: "the 'suitable values of the parameter mu' for which Pitolli states the 4-point scheme (5.5) C^2 (Sect. 5, citing [4]; no range printed) are exactly 1/15 < mu < 1/9 (ends exact and proven on both sides by the joint spectral radius; alpha(mu) = 2 - log_3 max(|3 - 15 mu|/2, 9|mu|) is largest, 2 + log_3(11/9), at mu = 1/11); the mu = 7/81 of Fig. 5 lies inside"
+    kind: exact_range_ends
+    curve: four_point
+    k: 2
+    expected: "(1/15, 1/9)"
+    evidence: regularity/exact_ranges.csv
   - id: table2:closest_reading_g1
     topic: "Alshammari Table 2 (g1 = x^4)"
     statement: "Of the computed readings of Example 1 (psi0 = 3^-i0 or 3^-2i0, spacing 3^-i0 or 3^-i0/10), the closest to the printed errors (smallest worst-row |log10(computed/printed)| over i0 = 1..7) is psi0 = 3^-2i0 with h = 3^-i0/10 -- not the stated density: it reproduces the printed orders 4.0 but its errors are 21-22 times smaller than printed (by the mean instead of the worst row, psi0 = 3^-i0 with h = 3^-i0/10 is closer, but its orders are 3.0). Other error measures, data extents and level counts were not computed"

@@ -371,7 +371,9 @@ def solve_end(build: Callable[[Fraction], Mask], k: int, good: Fraction, bad: Fr
     one nearest ``good`` is the end if the proofs hold: ``C^k`` proven at a rational point inside
     (``step`` away, or the inside end of the isolating interval) and excluded at the root itself when
     it is rational, or at the outside end of its isolating interval otherwise (there ``m^((K-k)L)`` is an
-    eigenvalue of ``T_w`` at the root, so the root itself is excluded too).
+    eigenvalue of ``T_w`` at the root, so the root itself is excluded too).  When the exact check is
+    undecided ``step`` from a rational root (two eigenvalues nearly tied), the inside point moves
+    tenfold farther, up to ``10^6 step``.
 
     Returns
     -------
@@ -421,6 +423,15 @@ def solve_end(build: Callable[[Fraction], Mask], k: int, good: Fraction, bad: Fr
             if (inside - good) * direction <= 0:
                 inside = good
         ok_in, proof_in = decide(build, inside, k)
+        if ok_in is None and root.rational is not None:
+            # a near-tie of two eigenvalues can defeat the exact polytope check so close to the
+            # root: retry farther inside (1e-11 .. 1e-6), keeping the first proven point
+            for tenfold in range(1, 7):
+                farther = root.rational - direction * min(step * 10**tenfold, abs(root.rational - good) / 2)
+                ok_in, proof_in = decide(build, farther, k)
+                if ok_in is not None:
+                    inside = farther
+                    break
         ok_out, proof_out = decide(build, outside, k)
         if ok_in is True and ok_out is False:
             return {"end": num, "word": w, "sign": sign, "inside": inside, "outside": outside,

@@ -120,7 +120,9 @@ def table2_variant(wildcards):
 
 def regularity_targets():
     out = [f"results/regularity/{c}.{ext}" for c in REGULARITY_CURVES for ext in ["csv"] + FORMATS]
-    return out + ["results/regularity/exact_ranges.json", "results/regularity/exact_ranges.csv"]
+    return out + ["results/regularity/exact_ranges.json", "results/regularity/exact_ranges.csv",
+                  "results/regularity/closed_form.json", "results/regularity/closed_form.csv",
+                  "results/regularity/closed_form.md"]
 
 
 def sweep_targets():

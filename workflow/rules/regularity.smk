@@ -65,3 +65,26 @@ rule regularity_ranges:
         "../envs/subdiv.yaml"
     script:
         "../scripts/regularity_ranges.py"
+
+
+# alpha(param) in closed form piece by piece, with the exact C^k ranges beside the paper's
+rule regularity_closed_form:
+    input:
+        curves=expand("results/regularity/{curve}.csv", curve=REGULARITY_CURVES),
+        ranges="results/regularity/exact_ranges.json",
+    output:
+        json="results/regularity/closed_form.json",
+        csv="results/regularity/closed_form.csv",
+        md="results/regularity/closed_form.md",
+    params:
+        code=code_hash("regularity_closed_form.py"),
+        curves=REGULARITY_CURVES,
+    resources:
+        runtime=10,
+        mem_mb=1000,
+    log:
+        "logs/regularity/closed_form.log",
+    conda:
+        "../envs/subdiv.yaml"
+    script:
+        "../scripts/regularity_closed_form.py"

@@ -17,12 +17,14 @@ checks             checker kinds: mask algebra and identities, families, shape, 
 checks_text        checker kinds for printed text: labels, cross-references, counts, parameter names
 checks_accuracy    checker kinds for Alshammari Sects. 3-4 and Table 2 (accuracy, Lemma 1, readings)
 checks_proofs      the ``proof_step`` kind: a displayed relation of a proof over exact refinement data
+checks_regularity  checker kinds of the exact ``C^k`` ranges (a proven range the paper does not print)
 referee            the referee files: distinct errata, referee notes, the coverage of each paper
 theorems           randomised exact tests of Pitolli's Theorems 1 and 2 as literally stated
 errata             ``results/errata.md`` and the README "Errata and findings" section
 readme             regenerate or check the README "Findings" section
 sweeps             parameter sweeps over mask families, chunked for Snakemake (local or Slurm)
 regularity_curves  Hölder-regularity curves of one-parameter families and their exact ``C^k`` ranges
+regularity_table   the closed-form regularity table: ``alpha(p)`` per piece, exact and printed ``C^k`` ranges
 config             reading ``config/*.yaml`` with one-line errors (:class:`~subdiv.repro.config.ConfigError`)
 validate           the parse-time checks of the whole configuration (reached through ``config``)
 io                 atomic, deterministic writers (CSV/Markdown/LaTeX tables, JSON, table cells)

@@ -444,11 +444,13 @@ KINDS = {
 from .checks import CHECKS  # noqa: E402
 from .checks_accuracy import CHECKS as ACCURACY_CHECKS  # noqa: E402
 from .checks_proofs import CHECKS as PROOF_CHECKS  # noqa: E402
+from .checks_regularity import CHECKS as REGULARITY_CHECKS  # noqa: E402
 from .checks_text import CHECKS as TEXT_CHECKS  # noqa: E402
 
 KINDS.update(CHECKS)
 KINDS.update(ACCURACY_CHECKS)
 KINDS.update(PROOF_CHECKS)
+KINDS.update(REGULARITY_CHECKS)
 KINDS.update(TEXT_CHECKS)
 
 # results files (relative to results/) that the kinds reading workflow output take as evidence

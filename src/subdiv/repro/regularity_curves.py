@@ -3,7 +3,10 @@
 - :data:`CURVES` -- the curves: family, parameter, its domain, the start of the scan, the
   smoothness orders ``k`` examined, and which published table of ``config/claims.yaml`` holds the
   paper's claimed ``C^k`` ranges (Alshammari Theorem 4; Pitolli Sect. 5, ``a_{gamma,N}`` is
-  ``C^(N-1)`` on the admissible ``gamma`` range).
+  ``C^(N-1)`` on the admissible ``gamma`` range; none for the 4-point scheme (5.5), whose
+  ``C^2`` Pitolli states "for suitable values of the parameter mu [4]" without a range).  The
+  4-point scan starts at ``mu = -1/3, 1/3``, where an outer weight of (5.5) vanishes; ``unclaimed``
+  quotes what a paper says about a ``k`` without printing a range.
 - :func:`scan_interval` -- the scanned interval, from the family: the domain where it is bounded
   (``0 <= gamma <= 3/2``), otherwise the start extended until ``alpha <= 0`` is proven.
 - :func:`claimed_ranges` -- the paper's claimed ranges, read from the published tables.
@@ -87,6 +90,12 @@ CURVES: dict[str, dict] = {
         "family": "a_gamma_n", "param": "gamma", "fixed": {"N": n}, "domain": (Fraction(0), Fraction(3, 2)),
         "start": (Fraction(0), Fraction(3, 2)), "ks": list(range(n)), "claimed": "pitolli2014_a_gamma_range",
     } for n in (2, 3, 4, 5, 6)},
+    "four_point": {
+        "family": "four_point_ternary", "param": "mu", "fixed": {}, "domain": (None, None),
+        "start": (Fraction(-1, 3), Fraction(1, 3)), "ks": [0, 1, 2], "claimed": None,
+        "unclaimed": {2: "Pitolli Sect. 5, after (5.5): 'The linear 4-point scheme is C^2 and convexity preserving "
+                         "for suitable values of the parameter mu [4]' (no range printed; Fig. 5 uses mu = 7/81)"},
+    },
 }
 
 
@@ -121,8 +130,12 @@ def claimed_ranges(curve: str, tables: dict) -> dict[int, dict]:
     --------
     >>> claimed_ranges("a_gamma_n_N3", {"pitolli2014_a_gamma_range": {"location": "Sect. 5", "gamma": ["0", "3/2"]}})
     {2: {'range': ['0', '3/2'], 'closed': True, 'source': 'Sect. 5'}}
+    >>> claimed_ranges("four_point", {})          # Pitolli (5.5): C^2 "for suitable mu", no range printed
+    {}
     """
     spec = _spec(curve)
+    if spec["claimed"] is None:
+        return {}
     table = tables.get(spec["claimed"])
     if table is None:
         raise SubdivError(f"config/claims.yaml: tables.{spec['claimed']}: missing (the claimed ranges of curve {curve!r})")
@@ -178,6 +191,8 @@ def scan_interval(curve: str) -> tuple[Fraction, Fraction]:
     ['-5', '7']
     >>> [str(v) for v in scan_interval("a_gamma_n_N2")]   # the domain 0 <= gamma <= 3/2 (Pitolli Sect. 5)
     ['0', '3/2']
+    >>> [str(v) for v in scan_interval("four_point")]     # Pitolli (5.5): C^0 excluded at mu = -1 and 1
+    ['-1', '1']
     """
     spec = _spec(curve)
     build = _builder(curve)

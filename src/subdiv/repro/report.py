@@ -548,6 +548,12 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
         regularity_ranges = {"id": anchor("regularity", "exact_ranges"), "view": table_view(columns, rows)}
         for ext in (".csv", ".json"):
             artifacts[f"regularity/exact_ranges{ext}"] = regularity_ranges["id"]
+    regularity_closed_form = None
+    if (reg_dir / "closed_form.json").is_file():
+        regularity_closed_form = {"id": anchor("regularity", "closed_form"),
+                                  "tables": json.loads((reg_dir / "closed_form.json").read_text(encoding="utf-8"))}
+        for ext in (".csv", ".json", ".md"):
+            artifacts[f"regularity/closed_form{ext}"] = regularity_closed_form["id"]
 
     # ----- ledger, findings, errata
     ledger_cols, ledger = read_csv(results / "claims.csv")
@@ -664,7 +670,7 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
     env.filters["short_tex"] = lambda text, n: tex(shorten_tex(str(text or ""), n))
     return env.get_template("report.html.j2").render(
         style=(tpl_dir / "report.css").read_text(encoding="utf-8"), papers=paper_sections, sweeps=sweeps,
-        regularity=regularity, regularity_ranges=regularity_ranges,
+        regularity=regularity, regularity_ranges=regularity_ranges, regularity_closed_form=regularity_closed_form,
         table2_anchor=next((t["id"] for sec in paper_sections for t in sec["tables"] if t["name"] == "table2"), ""),
         ledger_groups=ledger_groups, count_rows=count_rows, totals=totals, has_class=has_class,
         has_quote=has_quote, classes=CLASSES, findings=findings, provenance=provenance,

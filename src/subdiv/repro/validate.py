@@ -46,6 +46,7 @@ KIND_ARGS = {
     'eq5_tau': (('i0',), ()),
     'factor_power': ((), ('at_least', 'family', 'grid')),
     'exact_range': (('curve', 'k'), ()),
+    'exact_range_ends': (('curve', 'k'), ()),
     'families_equal': (('a', 'b', 'grid'), ()),
     'family_property': (('family', 'grid', 'property'), ()),
     'formulas_equal': (('max_N',), ()),
@@ -323,7 +324,7 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
             if "result" in claim:
                 _known(src, f"{where}.result", claim["result"], RESULT_FILES, "result file")
             _check_claim_families(src, where, claim)
-            if claim.get("kind") == "exact_range":
+            if claim.get("kind") in ("exact_range", "exact_range_ends"):
                 from .regularity_curves import CURVES
 
                 _known(src, f"{where}.curve", claim.get("curve"), CURVES, "regularity curve")
