@@ -35,7 +35,8 @@ REFEREE = load_referee(ROOT)
 ERRATUM_OF = {cid: e["id"] for e in REFEREE["errata"] for cid in e["claims"]}
 MASKS = load_masks(ROOT / "config" / "masks.yaml", ROOT / "config" / "schemas" / "masks.schema.yaml")
 CTX = {"masks": MASKS, "results": {}, "max_L": 4}
-RESULT_KINDS = ("result_value", "table2_orders", "table2_values", "table2_stated", "table2_closest", "exact_range")
+RESULT_KINDS = ("result_value", "table2_orders", "table2_values", "table2_stated", "table2_closest", "exact_range",
+                "exact_range_ends")
 PAPER_FILES = {"pitolli2014": "pitolli-2014-*.md", "alshammari2025": "alshammari-2025-*.md"}
 
 

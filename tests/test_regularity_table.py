@@ -206,7 +206,7 @@ def test_outputs_are_deterministic_and_typeset(four_point):
     again, _ = four_point
     assert closed_form_csv([table]) == closed_form_csv([again])
     md = closed_form_md([table])
-    assert r"$\alpha(\mu) = 2 - \log_3 \left|\frac{3 - 15\mu}{2}\right|$" in md
+    assert r"$\alpha(\mu) = 2 - \log_3 \left\|\frac{3 - 15\mu}{2}\right\|$" in md
     assert r"$(\frac{1}{15}, \frac{1}{9})$" in md
     from subdiv.repro.mathml import to_html
 

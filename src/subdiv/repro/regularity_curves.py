@@ -521,7 +521,9 @@ def special_points(curve: str, csv_text: str, entries: list[dict]) -> list[Fract
     """The parameters a curve's figure must contain: every rational range end and the rational
     points on both sides of every end (``inside``/``outside``), and every parameter where the
     dominant matrix changes on a ``1 x 1`` curve (``|t_i(p)| = |t_j(p)|``: the maxima of ``alpha``,
-    e.g. the B-splines ``gamma = 1``, ``psi0 = 5/7`` where ``alpha = N`` resp. ``4``).
+    e.g. the B-splines ``gamma = 1``, ``psi0 = 5/7`` where ``alpha = N`` resp. ``4``), or the rational
+    switches of the closed form for larger matrices whose attaining eigenvalues are polynomials
+    (the 4-point scheme (5.5): ``mu = 1/11``, :mod:`subdiv.repro.regularity_table`).
 
     Parameters
     ----------
@@ -585,6 +587,15 @@ def special_points(curve: str, csv_text: str, entries: list[dict]) -> list[Fract
                 x = (sj * aj - si * ai) / den
                 if p <= x <= q:
                     out.add(x)
+    elif A is not None and samples is not None:
+        # larger matrices: the rational switches of the closed form (subdiv.repro.regularity_table), e.g. the
+        # maximum mu = 1/11 of the 4-point scheme (5.5), where |3 - 15 mu|/2 = 9|mu|
+        from .regularity_table import _candidates, _envelope
+
+        candidates = _candidates(curve, rows, build, build(samples[0]).support, K, A, B, _spec(curve)["param"])
+        if all(c["t_poly"] is not None for c in candidates):
+            _, ends = _envelope(candidates, lo, hi, _spec(curve)["param"])
+            out.update(Fraction(e["exact"]) for e in ends[1:-1] if e["form"] == "rational")
     return sorted(v for v in out if lo <= v <= hi)
 
 

@@ -28,7 +28,7 @@ Contents
 
 Format of one piece (``closed_form.json``: a list of curves, each with ``pieces`` and ``ranges``)::
 
-    {"from": END, "to": END, "product": [1], "product_tex": "$T_{1}$", "factor": "2*x + 15*mu - 3", "t": "3/2 - 15/2*mu" | null,
+    {"from": END, "to": END, "product": [1], "product_tex": "$T_{1}$", "factor": "2*x + 15*mu - 3", "t": "(3 - 15*mu)/2" | null,
      "alpha": "2 - log_3|(15*mu - 3)/2|", "alpha_tex": "$\\alpha(\\mu) = 2 - \\log_3 ...$",
      "grid_points": 63, "exact_points": 63, "status": "JSR exact (lower = upper) at all 63 grid points"}
     END = {"exact": "1/11" | "root of ... in [a, b]" | "in [a, b]", "decimal": ..., "tex": ...,
@@ -578,6 +578,11 @@ def closed_form_csv(tables: list[dict]) -> str:
     return buf.getvalue()
 
 
+def _cell(text: str) -> str:
+    r"""A Markdown table cell: ``|`` escaped (``\left|`` of a formula included)."""
+    return text.replace("|", "\\|")
+
+
 def closed_form_md(tables: list[dict]) -> str:
     """The text of ``closed_form.md``: per curve a table of the pieces of ``alpha`` and one of the ranges.
 
@@ -600,11 +605,11 @@ def closed_form_md(tables: list[dict]) -> str:
         lines += [f"## {t['curve']} (`{t['family']}`, ${var}$ in [{t['scan'][0]}, {t['scan'][1]}], K = {t['K']})", "",
                   "| piece | product | alpha | status |", "|---|---|---|---|"]
         for p in t["pieces"]:
-            lines.append(f"| ${var} \\in [{p['from']['tex']}, {p['to']['tex']}]$ | {p['product_tex']} | {p['alpha_tex']} | "
-                         f"{p['status']} |")
+            lines.append(f"| ${var} \\in [{p['from']['tex']}, {p['to']['tex']}]$ | {p['product_tex']} | "
+                         f"{_cell(p['alpha_tex'])} | {p['status']} |")
         lines += ["", "| k | exact C^k range | paper | status |", "|---|---|---|---|"]
         for g in t["ranges"]:
             paper = g["paper_tex"] + (f" ({g['paper_source']})" if g["paper_source"] else "")
-            lines.append(f"| {g['k']} | {g['range_tex']} | {paper.replace('|', '/')} | {g['status']} |")
+            lines.append(f"| {g['k']} | {g['range_tex']} | {_cell(paper)} | {g['status']} |")
         lines.append("")
     return "\n".join(lines)
