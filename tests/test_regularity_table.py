@@ -242,3 +242,31 @@ def test_regularity_docs_page_is_generated_from_the_built_table(built):
     page = (ROOT / "docs" / "papers" / "regularity.rst").read_text(encoding="utf-8")
     assert page == generator.regularity_page(tables), "run 'python docs/papers/generate.py' after 'snakemake all'"
     assert (built / "results" / "regularity" / "closed_form.csv").stat().st_size > 0
+
+
+def test_a_gamma_n_ranges_pinned_to_the_hand_derived_ends(a_gamma_n3):
+    """Pitolli (5.4): d_K = (gamma, 3 - 2 gamma, gamma)/3, so C^k iff max(gamma, |3 - 2 gamma|) < 3^(1+K-k):
+    on 0 <= gamma <= 3/2 every k < K holds everywhere and C^K = C^(N-1) fails only at gamma = 0."""
+    table, _ = a_gamma_n3
+    assert {g["k"]: g["range"] for g in table["ranges"]} == {0: "[0, 3/2]", 1: "[0, 3/2]", 2: "(0, 3/2]"}
+    assert next(g for g in table["ranges"] if g["k"] == 2)["paper"] == "[0, 3/2]"
+    assert [p["t"] for p in table["pieces"]] == ["(3 - 2*gamma)/3", "gamma/3"]
+
+
+def test_pieces_from_the_grid_when_a_factor_is_not_linear():
+    """The fallback for factors of degree >= 2 in x: pieces from the grid's maximiser, switches bracketed
+    by grid points, alpha typeset through the factor."""
+    from subdiv.repro import regularity_table as rt
+
+    grid = [F(i, 5) for i in range(-5, 6)]
+    text = add_points("four_point", ",".join(COLUMNS) + "\n", grid)
+    rows = list(__import__("csv").DictReader(__import__("io").StringIO(text)))
+    build, K, A, B, support = rt._generic("four_point", rows)
+    candidates = [dict(c, t_poly=None) for c in rt._candidates("four_point", rows, build, support, K, A, B, "mu")]
+    pieces, ends = rt._grid_pieces(candidates, rows, build, support, K, F(-1), F(1), "mu")
+    assert [str(p["factor_obj"]) for p in pieces] == ["2*x + 15*mu - 3", "x - 9*mu"]
+    assert ends[1]["kind"] == "switch (bracket)" and ends[1]["interval"] == ["0", "1/5"]   # 1/11 inside
+    _, tex = rt._alpha_texts(K, (1,), None, pieces[0]["factor_obj"], "mu")
+    assert r"2x + 15\mu - 3" in tex
+    for value in grid:                                  # the radii of the factors agree with |t(p)|
+        assert abs(rt._spectral_radius(pieces[1]["factor_obj"], value) - float(abs(9 * value))) < 1e-12

@@ -3,6 +3,7 @@ from pathlib import Path
 
 from subdiv.repro.io import atomic_write, write_json
 from subdiv.repro.regularity_curves import add_points, aggregate, claimed_ranges, exact_ranges, plot_curve, special_points
+from subdiv.repro.regularity_table import switch_points
 from subdiv.repro.script import run_job
 
 
@@ -10,12 +11,12 @@ def body(log):
     curve = snakemake.wildcards.curve
     text = aggregate([Path(p).read_text(encoding="utf-8") for p in snakemake.input])
     entries = exact_ranges(curve, text, claimed_ranges(curve, snakemake.params.tables), progress=log)
-    extra = special_points(curve, text, entries)
+    extra = sorted(set(special_points(curve, text, entries)) | set(switch_points(curve, text)))
     text = add_points(curve, text, extra)
     log(f"{len(extra)} special parameters (range ends, dominant-matrix changes) on the grid")
     atomic_write(snakemake.output.csv, text)
     write_json(snakemake.output.ranges, entries)
-    plot_curve(curve, text, entries, [snakemake.output.pdf, snakemake.output.png])
+    plot_curve(curve, text, entries, [snakemake.output.pdf, snakemake.output.png], special=extra)
 
 
 run_job(snakemake, body)

@@ -168,7 +168,8 @@ def scan_interval(curve: str) -> tuple[Fraction, Fraction]:
     Sect. 5).  An unbounded side starts at the curve's ``start`` and steps outward by half its width
     until ``C^0`` is excluded -- ``alpha <= 0`` proven by the exact JSR lower bound -- so every ``C^k``
     range ends inside the scan (for ``1 x 1`` difference matrices ``JSR(p) = max |t_eps(p)|`` is convex
-    in ``p``, so ``alpha`` stays ``<= 0`` beyond).
+    in ``p``, so ``alpha`` stays ``<= 0`` beyond; for the 4-point scheme (5.5) ``T_0(d_2)`` is triangular
+    with the eigenvalue ``9 mu``, so ``JSR >= 9|mu| >= 9`` and ``alpha <= 0`` for ``|mu| >= 1``).
 
     Parameters
     ----------
@@ -521,9 +522,9 @@ def special_points(curve: str, csv_text: str, entries: list[dict]) -> list[Fract
     """The parameters a curve's figure must contain: every rational range end and the rational
     points on both sides of every end (``inside``/``outside``), and every parameter where the
     dominant matrix changes on a ``1 x 1`` curve (``|t_i(p)| = |t_j(p)|``: the maxima of ``alpha``,
-    e.g. the B-splines ``gamma = 1``, ``psi0 = 5/7`` where ``alpha = N`` resp. ``4``), or the rational
-    switches of the closed form for larger matrices whose attaining eigenvalues are polynomials
-    (the 4-point scheme (5.5): ``mu = 1/11``, :mod:`subdiv.repro.regularity_table`).
+    e.g. the B-splines ``gamma = 1``, ``psi0 = 5/7`` where ``alpha = N`` resp. ``4``).  For larger
+    matrices :func:`subdiv.repro.regularity_table.switch_points` gives the switches (the 4-point
+    maximum ``mu = 1/11``).
 
     Parameters
     ----------
@@ -587,15 +588,6 @@ def special_points(curve: str, csv_text: str, entries: list[dict]) -> list[Fract
                 x = (sj * aj - si * ai) / den
                 if p <= x <= q:
                     out.add(x)
-    elif A is not None and samples is not None:
-        # larger matrices: the rational switches of the closed form (subdiv.repro.regularity_table), e.g. the
-        # maximum mu = 1/11 of the 4-point scheme (5.5), where |3 - 15 mu|/2 = 9|mu|
-        from .regularity_table import _candidates, _envelope
-
-        candidates = _candidates(curve, rows, build, build(samples[0]).support, K, A, B, _spec(curve)["param"])
-        if all(c["t_poly"] is not None for c in candidates):
-            _, ends = _envelope(candidates, lo, hi, _spec(curve)["param"])
-            out.update(Fraction(e["exact"]) for e in ends[1:-1] if e["form"] == "rational")
     return sorted(v for v in out if lo <= v <= hi)
 
 
@@ -679,7 +671,7 @@ def ranges_csv(entries: list[dict]) -> str:
     return buf.getvalue()
 
 
-def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list) -> None:
+def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list, special: list | None = None) -> None:
     """Plot ``alpha(param)`` of one curve with the integers ``k``, the claimed and the proven ranges.
 
     ``alpha`` is one line labelled "exact: lower = upper" where the proven bounds coincide and a
@@ -699,6 +691,8 @@ def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list) ->
         The entries of :func:`exact_ranges`.
     figures : list of str or Path
         The files to write (see :func:`subdiv.repro.common.save_all`).
+    special : list of Fraction, optional
+        The parameters to mark; default :func:`special_points`.
     """
     import numpy as np
 
@@ -720,7 +714,7 @@ def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list) ->
                         label=r"proven bounds of $\alpha$ (lower < upper)")
         ax.plot(xs, np.where(equal, lo, np.nan), color="tab:blue", linewidth=1.1,
                 label=r"$\alpha$ (exact: lower = upper)")
-    special = set(special_points(curve, csv_text, entries))
+    special = set(special_points(curve, csv_text, entries) if special is None else special)
     marks = [i for i, r in enumerate(rows) if Fraction(r["param"]) in special and Fraction(r["param"]).denominator < 10**6]
     if marks:
         ax.plot(xs[marks], lo[marks], "o", color="tab:blue", markersize=3,

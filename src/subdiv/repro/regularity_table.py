@@ -22,6 +22,7 @@ Contents
 
 - :func:`charpoly_factors` -- the irreducible factors of ``det(x I - T_w(p))`` in ``Q[x, p]``.
 - :func:`closed_form` -- one curve's table: ``{"curve", ..., "pieces": [...], "ranges": [...]}``.
+- :func:`switch_points` -- the rational switches of the attaining eigenvalue (marked on the figures).
 - :func:`closed_form_csv`, :func:`closed_form_md` -- ``results/regularity/closed_form.{csv,md}``.
 - :func:`poly_tex`, :func:`poly_plain`, :func:`end_tex` -- TeX and text of a polynomial in ``p``, TeX of a range end.
 - :data:`CSV_COLUMNS` -- the columns of ``closed_form.csv``.
@@ -55,7 +56,8 @@ from ..exact_ends import affine_matrices, generic_samples, real_roots
 from ..rational import format_rational
 from .regularity_curves import CURVES, scan_interval
 
-__all__ = ["charpoly_factors", "closed_form", "closed_form_csv", "closed_form_md", "poly_tex", "poly_plain", "end_tex",
+__all__ = ["charpoly_factors", "closed_form", "switch_points", "closed_form_csv", "closed_form_md", "poly_tex", "poly_plain",
+           "end_tex",
            "CSV_COLUMNS"]
 
 #: TeX of the curves' parameters.
@@ -444,16 +446,18 @@ def _grid_pieces(candidates: list[dict], rows: list[dict], build: Any, support: 
     tie kept with the current piece; switches solved where both factors are linear, else bracketed."""
     pieces: list[dict] = []
     spans: list[list[Fraction]] = []
-    for r in rows:
-        value = Fraction(r["param"])
-        if int(r["k_used"]) != K or build(value).support != support:
-            continue
-        radii = [_radius(c, value) for c in candidates]
+    values = [Fraction(r["param"]) for r in rows
+              if int(r["k_used"]) == K and build(Fraction(r["param"])).support == support]
+    radii_at = [[_radius(c, value) for c in candidates] for value in values]
+    for i, (value, radii) in enumerate(zip(values, radii_at)):
         top = max(radii)
-        if pieces and radii[candidates.index(pieces[-1])] >= top * (1 - 1e-12):
+        tied = [j for j, r in enumerate(radii) if r >= top * (1 - 1e-12)]
+        if pieces and candidates.index(pieces[-1]) in tied:
             spans[-1][1] = value
             continue
-        pieces.append(candidates[radii.index(top)])
+        # a tie starts the piece that is largest at the next grid point
+        after = radii_at[i + 1] if i + 1 < len(values) else radii
+        pieces.append(candidates[max(tied, key=lambda j: (after[j], -j))])
         spans.append([value, value])
     ends = [_scan_end(lo)] + [_switch(a, b, sa[1], sb[0], param) for a, b, sa, sb
                               in zip(pieces, pieces[1:], spans, spans[1:])] + [_scan_end(hi)]
@@ -526,6 +530,39 @@ def closed_form(curve: str, csv_text: str, entries: list[dict]) -> dict:
     return {"curve": curve, "family": spec["family"], "param": param, "K": K,
             "scan": [format_rational(lo), format_rational(hi)], "pieces": out_pieces, "ranges": ranges,
             "checked": checked}
+
+
+def switch_points(curve: str, csv_text: str) -> list[Fraction]:
+    """The rational parameters where the attaining eigenvalue of the closed form changes (the maxima
+    of ``alpha`` and its kinks), for the figure's grid; empty when a factor is not linear in ``x``.
+
+    Parameters
+    ----------
+    curve : str
+        The curve (a key of :data:`subdiv.repro.regularity_curves.CURVES`).
+    csv_text : str
+        Its grid CSV (:func:`subdiv.repro.regularity_curves.aggregate`).
+
+    Returns
+    -------
+    list of Fraction
+        Sorted, inside the scan.
+
+    Examples
+    --------
+    >>> from subdiv.repro.regularity_curves import COLUMNS, add_points
+    >>> text = add_points("four_point", ",".join(COLUMNS) + "\\n", [Fraction(i, 5) for i in range(-5, 6)])
+    >>> switch_points("four_point", text)          # Pitolli (5.5): |3 - 15 mu|/2 = 9|mu|, alpha largest
+    [Fraction(1, 11)]
+    """
+    param = CURVES[curve]["param"]
+    rows = sorted(csv.DictReader(io.StringIO(csv_text)), key=lambda r: Fraction(r["param"]))
+    build, K, A, B, support = _generic(curve, rows)
+    candidates = _candidates(curve, rows, build, support, K, A, B, param)
+    if not all(c["t_poly"] is not None for c in candidates):
+        return []
+    _, ends = _envelope(candidates, *scan_interval(curve), param)
+    return [Fraction(e["exact"]) for e in ends[1:-1] if e["form"] == "rational"]
 
 
 def _alpha_of(K: int, piece: dict, value: Fraction) -> float:
