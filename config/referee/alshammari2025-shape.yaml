@@ -6,21 +6,24 @@ errata:
 - id: condition-m-not-sufficient
   class: 'false'
   severity: statement
-  title: 'Lemma 2 and Theorem 6: Condition-M neither propagates nor gives monotonicity for the psi0 of (5) below
-    4/7'
+  title: 'Lemma 2 and Theorem 6: with c unrestricted (Definition 4: any c > 0), Condition-M neither propagates nor
+    gives monotonicity for the psi0 of (5) below 4/7'
   locations:
   - Lemma 2, (20)
   - Theorem 6
   - proof of Theorem 6
-  - Definition 4 (psi0 'provided in (5)')
+  - Definition 4 (psi0 'provided in (5)', 'where c > 0')
   statement: If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
     |(D^3g^i)_n|$$ … If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n \geq 0$
-  correction: Lemma 2 and Theorem 6 need psi0 restricted to [4/7, 1] (then R_A preserves monotonicity of every data
-    set, thm6:unconditional_range, and Condition-M is not needed); for psi0 = tau 3^-2i0 with small tau, as (5)
-    allows, both are false.
+  correction: 'Either restrict psi0 to [4/7, 1] (then R_A preserves monotonicity of every data set, thm6:unconditional_range,
+    and Condition-M is not needed) or restrict the constant c of Definition 4, which the paper leaves free: for
+    psi0 = tau 3^-2i0 with small tau, as (5) allows, Lemma 2 and Theorem 6 are false for large c and survive for
+    small c (with D^3 = D(D^2) and (4)''s indices, (20) is invariant under one step for c <= 3.5 at psi0 = 1/20,
+    c <= 4 at psi0 = 3/20, c <= 14 at psi0 = 1/2: referee''s LP, see evidence).'
   evidence: 'Definition 4 takes psi0 from (5) (any tau > 0) and any c > 0. Seeded exact random increasing data meeting
-    Condition-M with their smallest c lose (20) and monotonicity after one step at psi0 = 3/20 (thm6:monotone, lemma2:eq20)
-    and psi0 = 1/20 (lemma2:induction_step: one induction step from (20) at level i, every natural reading of the
+    Condition-M with their smallest c lose (20) and monotonicity after one step at psi0 = 3/20 (thm6:monotone, lemma2:eq20;
+    c = 289/10 with D^3 = D(D^2)) and psi0 = 1/20 (lemma2:induction_step, c = 1729/20: one induction step from (20) at
+    level i, every natural reading of the
     undefined D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both
     labellings of g^(i+1): that of (4) and that of (17)-(18) (one index later)). The threshold 4/7 is sharp for
     ''any c > 0'': below it a spike (Dg = eps except one 1, c = the smallest constant) loses monotonicity after one
@@ -28,14 +31,21 @@ errata:
     i0 = 0); there (19) allows negative Dg (e.g. psi0 = 2, c = 1, one unit downward step) and the conclusion already
     fails at i = i0. The rebuttal ''psi0 <= 3^-2i0'' (Theorem 5''s proof) does not save it: 3/20 and 1/20 obey it.
     On (16) no counterexample (lemma2:induction_step_range16; also a 2,400-case adversarial search in the scratch;
-    for n = 3j of (18) the step is provable).'
+    for n = 3j of (18) the step is provable). Third referee: every counterexample needs a large c, and the failure
+    is one of the unrestricted constant, not of the idea: with D^3 = D(D^2), (20) reads nabla g_n >= (1-psi0)/c
+    |nabla g_(n+1) - 2 nabla g_n + nabla g_(n-1)| at every level (the powers of 3 cancel), a cone of first
+    differences; a linear program over 15 consecutive differences (scipy, maximising the violation of (20) after
+    one step of m^[1]/3) finds none for c <= 3.5 (psi0 = 1/20), 4.0 (3/20), 5.2 (3/10), 14.8 (1/2), and one step
+    keeps Dg >= 0 for every Condition-M sequence for c <= 4.8 even at psi0 = 0. So the authors'' reply ''c is a
+    suitable constant'' names the missing hypothesis but not one the paper states: as printed (c > 0 free, psi0 from
+    (5)) both statements are false.'
   claims:
   - alshammari2025:thm6:monotone
   - alshammari2025:lemma2:eq20
   - alshammari2025:lemma2:induction_step
 - id: eq17-eq18-index-labels
   class: inconsistent
-  severity: statement
+  severity: notation
   title: (17) and (18) are labelled one index off the rules (4) (and off (22)-(23))
   locations:
   - eq. (17)
@@ -398,9 +408,13 @@ notes:
       -algorithm in (4)'''
     rebuttal: Section 5 recommends (16) ('a reasonable range'), so psi0 in (16) was meant; on (16) the statements
       hold
-    outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike
-      Theorem 6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict
-      stands (false, statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16)'
+    outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
+      6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
+      statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
+      referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance -- with D^3 = D(D^2) the counterexamples
+      need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over 15 first differences finds (20) invariant
+      for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
+      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16))'
   alshammari2025:lemma2:eq20:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18)); Condition-M (19) with psi0 of (5) and c > 0'
@@ -408,73 +422,102 @@ notes:
       -algorithm in (4)'''
     rebuttal: Section 5 recommends (16) ('a reasonable range'), so psi0 in (16) was meant; on (16) the statements
       hold
-    outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike
-      Theorem 6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict
-      stands (false, statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16)'
+    outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
+      6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
+      statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
+      referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance -- with D^3 = D(D^2) the counterexamples
+      need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over 15 first differences finds (20) invariant
+      for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
+      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16))'
   alshammari2025:lemma2:induction_step:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: Definition 4''s ''ψ_0 be provided in (5)'' and ''c > 0'' are in the quote'
     rebuttal: the induction step is only needed on (16)
-    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16)
-      it survives (separate match row)'
+    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) it
+      survives (separate match row). Third referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance
+      -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over
+      15 first differences finds (20) invariant for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound
+      on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs
+      (bound c, or psi0 in (16))'
   alshammari2025:eq17:rule_3n:
     definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
     rebuttal: (17) is 'recalled' for the B-spline, whose indexing is a free choice
-    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but
-      (15) and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two
-      conventions in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift
-      is confirmed independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose
-      point 3n is the one at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2);
-      severity raised from proof to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm
-      satisfies the following relations'', ''we can now find the following identities''), outside any proof'
+    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but (15)
+      and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two conventions
+      in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift is confirmed
+      independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point 3n is the one
+      at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
+      to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
+      ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
+      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
+      the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq17:rule_3n1:
     definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
     rebuttal: (17) is 'recalled' for the B-spline, whose indexing is a free choice
-    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but
-      (15) and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two
-      conventions in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift
-      is confirmed independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose
-      point 3n is the one at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2);
-      severity raised from proof to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm
-      satisfies the following relations'', ''we can now find the following identities''), outside any proof'
+    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but (15)
+      and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two conventions
+      in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift is confirmed
+      independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point 3n is the one
+      at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
+      to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
+      ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
+      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
+      the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq17:rule_3n2:
     definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
     rebuttal: (17) is 'recalled' for the B-spline, whose indexing is a free choice
-    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but
-      (15) and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two
-      conventions in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift
-      is confirmed independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose
-      point 3n is the one at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2);
-      severity raised from proof to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm
-      satisfies the following relations'', ''we can now find the following identities''), outside any proof'
+    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but (15)
+      and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two conventions
+      in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift is confirmed
+      independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point 3n is the one
+      at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
+      to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
+      ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
+      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
+      the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq18:rule_3n:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: the rule is quoted with its D^3 term'
     rebuttal: (18) follows (17)'s labelling, and there its D^3 indices n, n, n+1 are right
-    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling:
-      withdrawn); fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with
-      (17) into one inconsistent erratum (severity statement: (18) is asserted in the text, outside any proof)'
+    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
+      fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
+      erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
+      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
+      kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
+      lemma2-eq21-c-scaling)'
   alshammari2025:eq18:rule_3n1:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: the rule is quoted with its D^3 term'
     rebuttal: (18) follows (17)'s labelling, and there its D^3 indices n, n, n+1 are right
-    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling:
-      withdrawn); fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with
-      (17) into one inconsistent erratum (severity statement: (18) is asserted in the text, outside any proof)'
+    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
+      fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
+      erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
+      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
+      kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
+      lemma2-eq21-c-scaling)'
   alshammari2025:eq18:rule_3n2:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: the rule is quoted with its D^3 term'
     rebuttal: (18) follows (17)'s labelling, and there its D^3 indices n, n, n+1 are right
-    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling:
-      withdrawn); fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with
-      (17) into one inconsistent erratum (severity statement: (18) is asserted in the text, outside any proof)'
+    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
+      fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
+      erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
+      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
+      kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
+      lemma2-eq21-c-scaling)'
   alshammari2025:lemma2:proof_3j_identity:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'

@@ -16,11 +16,15 @@ errata:
   correction: 'Add the hypothesis of the preceding paragraph: if a is bell-shaped, a(z) has the factor (1+z+z^2)^2
     AND d^1 = 3a/(1+z+z^2) is bell-shaped, then S_a is convexity preserving. The step ''then d^1(z) is bell-shaped''
     must be deleted (only ''d^1 satisfies the basic sum rules'' follows).'
-  evidence: Bell-shaped a = {11/138, 5/23, 19/46, 35/69, 13/23, 35/69, 19/46, 5/23, 11/138} with the factor (1+z+z^2)^2
-    has d^1 = {11/46, 19/46, 27/46, 12/23, 27/46, 19/46, 11/46}, not bell-shaped (27/46 > 12/23); the random test
-    of Theorem 2 (seed 2014) finds bell-shaped masks with the factor whose schemes lose convexity, e.g. a = {4/111,
-    2/37, 20/111, 35/111, 22/37, 71/111, 22/37, 35/111, 20/111, 2/37, 4/111} on strictly convex data {2, 4, 8, 25/2,
-    18, 57/2, 79/2, 101/2, 123/2, 145/2} (violation at step 1).
+  evidence: 'Bell-shaped a = {11/138, 5/23, 19/46, 35/69, 13/23, 35/69, 19/46, 5/23, 11/138} with the factor (1+z+z^2)^2
+    has d^1 = {11/46, 19/46, 27/46, 12/23, 27/46, 19/46, 11/46}, not bell-shaped (27/46 > 12/23); the random test of
+    Theorem 2 (seed 2014) finds bell-shaped masks with the factor whose schemes lose convexity, e.g. a = {4/111, 2/37,
+    20/111, 35/111, 22/37, 71/111, 22/37, 35/111, 20/111, 2/37, 4/111} on convex data {2, 4, 8, 25/2, 18, 57/2, 79/2,
+    101/2, 123/2, 145/2} (violation at step 1) (these data have Delta^2 = (2, 1/2, 1, 5, 1/2, 0, 0, 0), convex but not
+    strictly). Third referee, for the reading of ''positive'' in Definition 2 as strict: the same mask loses the convexity
+    of the strictly convex data {0, 0, 1/10, 3/10, 3/5, 19/10, 33/10, 24/5, 32/5, 81/10} (Delta^2 = 1 at one node, 1/10
+    elsewhere) at step 1 (Delta^2 = -4/555 at two determined points; exact, fractions), since c = a/(1+z+z^2)^2 = (4,
+    -2, 12, 9, 12, -2, 4)/111 has a negative entry whose residue class sums to 10/111.'
   claims:
   - pitolli2014:thm2:random
   - pitolli2014:sect4:d1_bell_if_factor2
@@ -73,9 +77,9 @@ errata:
   - 'Sect. 5: a_{gamma,6} ''preserves the sign of the differences till order fifth'''
   statement: has shape-preserving properties of order  $N-1$ , i.e.  $S_{a_{\gamma,N}}$  preserves the sign of the  $\ell$
     -order difference  $\Delta^\ell \lambda$  for  $1 \leq \ell \leq N-1$
-  correction: 'S_{a_gamma,N} preserves the sign of Delta^l for 1 <= l <= N (N+1 for gamma = 1): a_{gamma,N}/(1+z+z^2)^N
-    = (gamma z^2 + (3-2gamma) z + gamma)/3^N >= 0 for 0 <= gamma <= 3/2. Hence S_{a~2} = S_{a_{3/8,3}} preserves
-    orders 1-3, S_{a~4} orders 1-5, S_{a_{3/128,6}} orders 1-6.'
+  correction: 'S_{a_gamma,N} preserves the sign of Delta^l for 1 <= l <= N (N+1 for gamma = 1, with the paper''s nonnegative
+    reading of ''positive''): a_{gamma,N}/(1+z+z^2)^N = (gamma z^2 + (3-2gamma) z + gamma)/3^N >= 0 for 0 <= gamma <=
+    3/2. Hence S_{a~2} = S_{a_{3/8,3}} preserves orders 1-3, S_{a~4} orders 1-5, S_{a_{3/128,6}} orders 1-6.'
   evidence: 'Nonnegative difference masks a/(1+z+z^2)^j for j <= N on the whole grid 0..3/2, N = 2..6 (exact); a~2:
     a/(1+z+z^2)^3 = (3/8, 9/4, 3/8)/27; a~4: fifth difference mask nonnegative; a_{3/128,6}: sixth nonnegative.
     The paper''s own step (Sect. 4: bell-shaped d^1 => c >= 0 => Delta^2) applied to d^{N-1} gives order N.'
@@ -96,8 +100,12 @@ errata:
     that it preserves the highest – w.r.t. to the mask support – possible order differences.
   correction: Only gamma = 1 (the B-spline b_N) is optimal w.r.t. the support [0, 2(N+1)] (order N+1); for gamma
     != 1 the scheme preserves orders up to N (not N-1 as printed), one less than the support allows.
-  evidence: 'Exact orders: N = 2: 2 of 3 (gamma = 1/4, 1/2, 3/4, 3/2), 3 for gamma = 1; N = 3: 3 of 4, 4 for gamma
-    = 1. A mask on [0, 2(N+1)] can carry (1+z+z^2)^(N+1) at most, which b_N attains.'
+  evidence: 'Exact orders: N = 2: 2 of 3 (gamma = 1/4, 1/2, 3/4, 3/2), 3 for gamma = 1; N = 3: 3 of 4, 4 for gamma =
+    1. A mask on [0, 2(N+1)] can carry (1+z+z^2)^(N+1) at most, which b_N attains. The verdict reads ''positive'' in
+    Definitions 1-2 as nonnegative, as the paper does for compactly supported sequences (''the mask sequence d = {d_alpha}_{alpha
+    in Z} is positive'', Sect. 3); under a strict reading no mask on [0, 2(N+1)] preserves strict positivity of Delta^{N+1}
+    (the only candidate b_N has the one-entry order-(N+1) mask 3^-N) and order N, which a_{gamma,N}, 0 < gamma < 3/2,
+    reaches, would be optimal: the erratum stands under the paper''s reading only (note of sect5:optimal_order).'
   claims:
   - pitolli2014:sect5:optimal_order
 - id: convexity-necessity
@@ -132,11 +140,15 @@ errata:
     m + 1 = 2 gives C^1 only if S_d, d = 3a/(1+z+z^2)^2, is contractive, which bell shape and the factor do not give:
     b_1 = (1+z+z^2)^2/3 satisfies Theorem 2 (and is convexity preserving) but is only C^0. True statement: the limit
     is at most C^1, and C^1 when S_{d^1} converges (e.g. d^1 bell-shaped, Sect. 2).'
-  evidence: 'A ternary C^k scheme needs (1+z+z^2)^(k+1); the bell-shaped mask {11/138, 5/23, 19/46, 35/69, 13/23,
-    ...} has factor power exactly 2 (exact division), so C^2 is excluded (spectral bound, row thm2:c2). b_1 = (1, 2,
-    3, 2, 1)/3 is bell-shaped ((2.15) with N = 1), has the factor (1+z+z^2)^2, c = 3b_1/(1+z+z^2)^2 = 1 >= 0, and its
-    limit is the hat function: certified C^0, not C^1 (row sect2:bell_masks_converge, b1); its d^1 = b_0 = {1, 1, 1}
-    does not converge (paper, after (2.17)).'
+  evidence: 'A ternary C^k scheme needs (1+z+z^2)^(k+1); the bell-shaped mask {11/138, 5/23, 19/46, 35/69, 13/23, ...}
+    has factor power exactly 2 (exact division), so C^2 is excluded (spectral bound, row thm2:c2). b_1 = (1, 2, 3, 2,
+    1)/3 is bell-shaped ((2.15) with N = 1), has the factor (1+z+z^2)^2, c = 3b_1/(1+z+z^2)^2 = 1 >= 0, and its limit
+    is the hat function: certified C^0, not C^1 (row sect2:bell_masks_converge, b1); its d^1 = b_0 = {1, 1, 1} does not
+    converge (paper, after (2.17)). Third referee, under the authors'' reading ''in this case = d^1 bell-shaped'': a_{1/4,2}
+    of (5.3) is bell-shaped, has the factor (1+z+z^2)^2 exactly and a bell-shaped d^1 = (1, 11, 12, 11, 1)/12 (exact),
+    and the paper itself calls S_{a_gamma,2} C^1 (Figs. 2-5): C^1, not C^2, so the sentence fails under that reading
+    too (as a misprint of C^1 it would hold only under that reading, which ''in this case'' after Theorem 2 does not
+    give).'
   claims:
   - pitolli2014:thm2:c2
 - id: eq5-5-convexity-convention
