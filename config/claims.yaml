@@ -2865,6 +2865,36 @@ claims:
     corrected: {first: "3", second: "3"}
     kind: printed_pair
     explain: "A ternary mask has three residue classes mod 3 (the formula, l = 0, 1, 2); 'even-indexed and odd-indexed' is the binary wording."
+  - id: alshammari2025:sect3:q2_definition_symbol
+    location: "Sect. 3.2, notation before Theorem 1"
+    quote: 'We use the following notation: for $q \in \Pi_3$ and $i \in \mathbb{N}_0$, … $$Q_n^i := q(n3^{-i}) \text{ and } q^{(2), i+1} := \mathbb{D}_2(q^2)$$'
+    quantity: "the sequence D_2 acts on in the definition of q^(2),i+1 (the level-i samples q^i = Q^i of the same display; the proof of Theorem 1 applies (6) to q^i and D_2 to q^(2),i)"
+    published: '\mathbb{D}_2(q^2)'
+    kind: printed_label
+    labels: ['\mathbb{D}_2(q^i)', '\mathbb{D}_2(Q^i)']
+    perturbed: '\mathbb{D}_2(q^i)'
+    corrected: '\mathbb{D}_2(q^i)'
+    explain: "q^2 is not a level (q^i, Q^i are the level-i samples) and read as the square of q it is a polynomial of degree 6, outside Pi_3 where D_2 of it would not vanish as the proof needs; (10) holds exactly with D_2(q^i)."
+  - id: alshammari2025:eq2:operator_subscript
+    location: "Sect. 2, eq. (2) and the sentence after it"
+    quote: '$$\begin{cases} (D_k g^i)_n := 3^i(g_n^i - g_{n-1}^i), \\ (D_k^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i + g_{n+1}^i). \end{cases} \quad (2)$$ … That is, $Dg_n^i := D_i g_n^i$'
+    quantity: "the subscript of the divided-difference operators defined in (2): the level index i of the factor 3^i (the next sentence writes D_i; k is defined nowhere in the paper)"
+    published: 'D_k'
+    kind: printed_label
+    labels: ['D_i']
+    perturbed: 'D_i'
+    corrected: 'D_i'
+    explain: "The factor 3^i of (2) is the level of g^i, and the next sentence abbreviates D_i; the printed subscript k is never defined."
+  - id: alshammari2025:def1:limit_symbol
+    location: "Sect. 2, Definition 1"
+    quote: 'Definition 1 A technique for ternary refinement algorithm when a limit function $R_A^\infty f^0 \in C(\mathbb{R})$ exists and $R_A^\infty g^0$ displays complex behavior for some initial non-zero values'
+    quantity: "the initial data of the limit function in Definition 1 (the definition is about R_A applied to g^0; f^0 is defined nowhere in the paper)"
+    published: 'R_A^\infty f^0'
+    kind: printed_label
+    labels: ['R_A^\infty g^0']
+    perturbed: 'R_A^\infty g^0'
+    corrected: 'R_A^\infty g^0'
+    explain: "Definition 1 defines uniform convergence of R_A applied to g^0 (its (3) and the same sentence use g^0); f^0 occurs nowhere else."
   - id: alshammari2025:thm1:proof_last_display
     location: "Theorem 1 proof, last display"
     quote: 'Here, the mathematical induction is done, so we can easily find that … $$q_{3n+v}^{(2), i+1} = q''''(n3^{-i}) + O(3^{-i}) \text{ for } v = 0, 1, 2.$$'

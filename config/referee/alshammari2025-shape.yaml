@@ -14,7 +14,8 @@ errata:
   - proof of Theorem 6
   - Definition 4 (psi0 'provided in (5)', 'where c > 0')
   statement: If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
-    |(D^3g^i)_n|$$ … If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n \geq 0$
+    |(D^3g^i)_n|, \quad \forall n \in \mathbb{Z}. \quad (20)$$ … If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n
+    \geq 0$
   correction: 'Either restrict psi0 to [4/7, 1] (then R_A preserves monotonicity of every data set, thm6:unconditional_range,
     and Condition-M is not needed) or restrict the constant c of Definition 4, which the paper leaves free: for
     psi0 = tau 3^-2i0 with small tau, as (5) allows, Lemma 2 and Theorem 6 are false for large c and survive for
@@ -219,8 +220,8 @@ errata:
   - Theorem 7
   - Sect. 5.2 ('under a moderate restriction')
   - Definition 5
-  statement: Let R_A be the refinement rule in (4) with ψ_0 in (16). Assume that the initial sequence, denoted by
-    g^{i_0} be attached to $3^{-i_0}\mathbb{Z}$ , and satisfies the given *Condition-A*.
+  statement: Let R_A be the refinement rule in (4) with ψ_0 in (16). Assume that the initial sequence, denoted by g^{i_0}
+    be attached to $3^{-i_0}\mathbb{Z}$, and satisfies the given *Condition-A*.
   correction: For 4/7 <= psi0 <= 1, R_A preserves the convexity of every convex data set (no Condition-A).
   evidence: The second divided-difference mask m^[2]/9 = (7psi0-4, 3, 6, 17-14psi0, 6, 3, 7psi0-4)/81 is nonnegative
     for 4/7 <= psi0 <= 17/14 (thm7:needs_condition_a on a grid of [4/7, 1)); the theorem itself holds (thm7:convex).

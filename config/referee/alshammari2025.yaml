@@ -43,7 +43,8 @@ errata:
   - Theorem 1
   - Theorem 1 proof, last display (q^{(2),i+1}_{3n+v} = q''(n3^{-i}) + O(3^{-i}))
   - Theorem 1 proof, (10) summed to i -> infinity
-  statement: $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''.$$
+  statement: 'For each $q \in \Pi_3$, the algorithm satisfies the following generation property: $$R_A^\infty q^0 = q
+    + \frac{\psi_0}{81} q''''.$$'
   correction: '$R_A^\infty q^0 = q + \frac{7\psi_0}{24} q''''$ (that is $q + \frac{\psi_0}{81} \cdot 21 \cdot \frac{9}{8} q''''$) for $q \in \Pi_3$ sampled on $\mathbb{Z}$ (on $3^{-i_0}\mathbb{Z}$ the term is $\frac{7\psi_0}{24} 3^{-2i_0} q''''$); the last display of the proof reads $q^{(2),i+1}_{3n+v} = 21 q''''(n3^{-i}) + O(3^{-i})$'
   evidence: 'Class typo, not false: the paper''s own (10) (exact, row eq10:induction) with D_2 of (7) gives 7 psi0/24 once
     summed; Theorem 1 is read off from it with two factors lost (21 in the last display, 9/8 of the sum) -- one passage, one
@@ -134,8 +135,9 @@ errata:
   locations:
   - Sect. 3.2, first paragraph
   - vs Sect. 3.1 before (8) and Sect. 2, end
-  statement: This condition ensures that the proposed refinement algorithm is capable of generating all polynomials of degree
-    at most δ
+  statement: The presence of smoothing factor $(1+a+a^2)^\delta$, $\delta \in \mathbb{N}$, in the symbol of a refinement
+    algorithm is equal to ξ of R_A -algorithm satisfying the Strang-Fix condition of order δ . This condition ensures
+    that the proposed refinement algorithm is capable of generating all polynomials of degree at most δ
   correction: '... capable of generating all polynomials of degree at most δ - 1 (Strang-Fix condition of order δ); R_A, with
     δ = 4, generates Π_3, as Sect. 3.1 says'
   evidence: 'ra_3o7, ra_0, b3: δ = 4, generation degree 3. Under the paper''s own Definition 3 (R_A^inf q^0 in Pi_c) the sentence
@@ -221,7 +223,7 @@ errata:
   - Theorem 4 proof, C^3 step ('the third order difference R_{A,4}')
   - Theorem 4 proof, C^3 step ('\|\frac{1}{3}R_{A,3}\|_\infty < 1 for \frac{4}{7} < \psi_0 < 1')
   statement: Let us assume that the third order difference $R_{A,4}$ with the symbol … also $\|\frac{1}{3}R_{A,3}\|_\infty
-    < 1$ for $\frac{4}{7} < \psi_0 < 1$ .
+    < 1$ for $\frac{4}{7} < \psi_0 < 1$.
   correction: 'the fourth order difference $R_{A,4}$ ... also $\|\frac{1}{3}R_{A,4}\|_\infty < 1$ for $\frac{4}{7} < \psi_0 < 1$'
   evidence: '||1/3 R_{A,3}|| < 1 exactly on (1/7, 10/7) (the C^2 step), ||1/3 R_{A,4}|| < 1 exactly on (4/7, 1) (results/alshammari2025/table_theorem4.csv)'
   claims:
@@ -267,15 +269,87 @@ errata:
 - id: sum-rule-classes
   class: typo
   severity: notation
-  title: 'Sect. 2: ''even-indexed and odd-indexed'' coefficients for a ternary mask (three classes, l = 0, 1, 2)'
+  title: 'binary wording for a ternary scheme: ''even-indexed and odd-indexed'' coefficients (Sect. 2; three classes,
+    l = 0, 1, 2) and ''odd rules'' (proof of Lemma 1; rules 3n, 3n+1, 3n+2)'
   locations:
   - Sect. 2, necessary condition for convergence
-  statement: both the even-indexed and odd-indexed coefficients must separately satisfy the partition of unity
-  correction: the three subsequences {m_{3n}}, {m_{3n+1}}, {m_{3n+2}} must each sum to 1
+  - proof of Lemma 1 ('the case of odd rule' for 3n+1, 'similarly done for odd rules')
+  statement: both the even-indexed and odd-indexed coefficients must separately satisfy the partition of unity … Let
+    us first estimate the case of odd rule … similarly done for odd rules
+  correction: 'the three subsequences {m_{3n}}, {m_{3n+1}}, {m_{3n+2}} must each sum to 1; in the proof of Lemma 1: ''the
+    rule 3n+1'' and ''similarly for the rules 3n and 3n+2'''
   evidence: the formula that follows has l = 0, 1, 2; the R_A masks satisfy the three sum rules (row sect2:partition_of_unity)
   claims:
   - alshammari2025:sect2:sum_rule_classes
+- id: q2-definition-symbol
+  class: typo
+  severity: notation
+  title: 'Sect. 3.2: q^{(2),i+1} is defined as D_2(q^2), for D_2(q^i)'
+  locations:
+  - Sect. 3.2, notation before Theorem 1
+  statement: 'We use the following notation: for $q \in \Pi_3$ and $i \in \mathbb{N}_0$, … $$Q_n^i := q(n3^{-i}) \text{
+    and } q^{(2), i+1} := \mathbb{D}_2(q^2)$$'
+  correction: $q^{(2), i+1} := \mathbb{D}_2(q^i)$ with $q^i = Q^i$ the level-$i$ samples $q(n3^{-i})$
+  evidence: 'The display defines the level-i samples Q^i (written q^i in (10)); q^2 is no level, and read as the square
+    of q it leaves Pi_3, so the proof''s step ''(D^2 q^{(2),i})_n = 0 ... since q in Pi_3'' would fail. With D_2(q^i),
+    (10) holds exactly (row eq10:induction, i = 0..2) and the last display of the proof carries the factor 21 (row
+    thm1:proof_last_display). Third referee: listed like lemma3-level-index (a misprinted level in a definition the
+    proof uses), not as a coverage remark.'
+  claims:
+  - alshammari2025:sect3:q2_definition_symbol
+- id: eq2-operator-subscript
+  class: typo
+  severity: notation
+  title: '(2) defines D_k, D_k^2 with an undefined subscript k; the next sentence and the factor 3^i make it D_i'
+  locations:
+  - eq. (2)
+  - 'Sect. 2, after (2): ''That is, $Dg_n^i := D_i g_n^i$'''
+  statement: '$$\begin{cases} (D_k g^i)_n := 3^i(g_n^i - g_{n-1}^i), \\ (D_k^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i +
+    g_{n+1}^i). \end{cases} \quad (2)$$'
+  correction: $(D_i g^i)_n := 3^i(g_n^i - g_{n-1}^i)$, $(D_i^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i + g_{n+1}^i)$
+  evidence: 'k occurs nowhere else in the paper; the factors 3^i, 3^{2i} are those of the level i of g^i, and the next
+    sentence abbreviates D_i (row eq2:operator_subscript). No verdict depends on the subscript: every row uses D, D^2
+    of (2) with the level i. Third referee: a misprinted symbol in a definition is a notation erratum under docs/errata.rst,
+    as eq11-missing-an is.'
+  claims:
+  - alshammari2025:eq2:operator_subscript
+- id: def1-limit-symbol
+  class: typo
+  severity: notation
+  title: 'Definition 1: the limit function is written R_A^inf f^0 (f^0 undefined) for R_A^inf g^0'
+  locations:
+  - Sect. 2, Definition 1
+  statement: Definition 1 A technique for ternary refinement algorithm when a limit function $R_A^\infty f^0 \in C(\mathbb{R})$
+    exists and $R_A^\infty g^0$ displays complex behavior for some initial non-zero values
+  correction: a limit function $R_A^\infty g^0 \in C(\mathbb{R})$ exists
+  evidence: 'f^0 occurs nowhere else in the paper; the same sentence and (3) use R_A^inf g^0 (row def1:limit_symbol).
+    The definition itself (uniform convergence) is the standard one and is what the rows use. The same definition''s
+    ''G^i interpolating g^i at 3^{-i}'' (for the grid 3^{-i}Z) is read as shorthand, not listed (coverage, Sect. 2).'
+  claims:
+  - alshammari2025:def1:limit_symbol
 notes:
+  alshammari2025:sect3:q2_definition_symbol:
+    definition: 'Sect. 3.2: Q_n^i := q(n3^{-i}) (the level-i samples, written q^i in (10)); (6)-(7): D_2 acts on level-i
+      data'
+    hypothesis: 'not needed (a symbol of a definition); the quote carries the display and ''for q in Pi_3 and i in N_0'''
+    rebuttal: q^2 is an obvious slip for q^i that misleads no reader
+    outcome: 'agreed that it is a slip, and that is the erratum: as printed q^2 is no level and, read as the square of q,
+      leaves Pi_3, where the proof''s step D_2(q^{(2),i}) = 0 fails; a misprinted symbol in a definition the proof uses
+      (like lemma3-level-index). Third referee: was a coverage remark (''notation slip''), now a notation erratum so
+      that slips of the same kind are treated alike'
+  alshammari2025:eq2:operator_subscript:
+    definition: '(2) and the sentence after it: ''That is, Dg_n^i := D_i g_n^i'''
+    hypothesis: not needed (a symbol of a definition)
+    rebuttal: k is a slip for i, and every later use writes D or D_i; no verdict depends on it
+    outcome: 'agreed on both, which makes it a notation typo, not a reason for no erratum: the operator is defined with
+      a subscript that is defined nowhere (the same standard as eq11-missing-an, a definition missing a symbol). Third
+      referee: was a coverage remark'
+  alshammari2025:def1:limit_symbol:
+    definition: 'Definition 1, (3): uniform convergence of R_A applied to g^0'
+    hypothesis: not needed (a symbol of a definition)
+    rebuttal: f^0 is a slip for g^0 and the definition is the standard one
+    outcome: 'agreed: a misprinted parameter name in a definition (notation typo), listed as param-name-beta is for Pitolli.
+      Third referee: was a coverage remark'
   alshammari2025:lemma1:one_step_bound:
     definition: '(5): psi0 = tau 3^-2i0 (advised choice); Lemma 1 / Theorem 5 / Example 1 state psi0 = tau 3^-i0 (resp. <=);
       (6): R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7), D^2 of (2)'
@@ -504,7 +578,9 @@ notes:
     definition: the formula sum_n m_(l-3n) = 1, l = 0, 1, 2
     hypothesis: the quote joins the words and the formula
     rebuttal: the words are loose, the formula is right
-    outcome: 'agreed: notation typo (sum-rule-classes)'
+    outcome: 'agreed: notation typo (sum-rule-classes). Third referee: the proof of Lemma 1 carries the same binary wording
+      (''the case of odd rule'' for 3n+1, ''similarly done for odd rules''); it is the same slip and is now a location
+      of this erratum, not a second one'
   alshammari2025:abstract:support_length:
     definition: the paper's R_B = R_A(1) (Remark 1, Table 1, mask B of Sect. 5)
     hypothesis: the quote has no hypothesis; the old row measured the true cubic B-spline b3
@@ -571,13 +647,16 @@ coverage:
   reason: 'informal (shape claims: Sect. 5, other referee)'
 - section: Sect. 2
   statement: '(1) nabla, Delta and (2) D, D^2 (printed with subscript k: ''(D_k g^i)_n := 3^i(...)'' vs ''Dg_n^i := D_i g_n^i'')'
-  reason: definitions; the subscript k in (2) is a notation slip for i (used consistently as D_i afterwards), no verdict depends
-    on it
+  claims:
+  - alshammari2025:eq2:operator_subscript
 - section: Sect. 2
-  statement: 'Definition 1: ''$R_A^\infty f^0 \in C(\mathbb{R})$'' ($f^0$ undefined, for $g^0$); ''$G^i$ interpolating $g^i$
-    at $3^{-i}$'' (for $3^{-i}\mathbb{Z}$)'
-  reason: parameter-name slips in a definition (f^0 for g^0, 3^{-i} for 3^{-i}Z); the intended definition (uniform convergence,
-    (3)) is standard and used so in the rows
+  statement: 'Definition 1: ''$R_A^\infty f^0 \in C(\mathbb{R})$'' ($f^0$ undefined, for $g^0$)'
+  claims:
+  - alshammari2025:def1:limit_symbol
+- section: Sect. 2
+  statement: 'Definition 1: ''$G^i$ interpolating $g^i$ at $3^{-i}$'' (for $3^{-i}\mathbb{Z}$)'
+  reason: 'shorthand, not a misprint: ''at 3^{-i}'' names the grid of the level (as ''connected to grid points 3^{-i}Z''
+    in Sect. 2); the intended definition (uniform convergence, (3)) is standard and used so in the rows'
 - section: Sect. 2
   statement: Definition 2 (C^m-convergent), basic limit function xi = R_A^inf delta, R_A^inf g^0 = sum g_n^0 xi(. - n)
   reason: definitions / linearity (used by the support and limit rows)
@@ -689,11 +768,12 @@ coverage:
   - alshammari2025:sect3:reproduces_linear_psi_1
 - section: Sect. 3.2
   statement: notation Q_n^i := q(n3^{-i}) and 'q^{(2),i+1} := \mathbb{D}_2(q^2)'
-  reason: 'notation slip: D_2(q^2) stands for D_2(q^i) (level-i samples; Q^i for q^i); rows eq10:induction and thm1:proof_last_display
-    use D_2(q^i), the only reading under which (10) is meaningful'
+  claims:
+  - alshammari2025:sect3:q2_definition_symbol
 - section: Sect. 3.2
   statement: 'Theorem 1: ''\mathbb{R}_A be the refinement algorithm'' (blackboard R for R_A)'
-  reason: parameter-name slip (\mathbb{R}_A for R_A), no verdict depends on it
+  reason: 'a font slip only (blackboard R for R_A): the ledger''s own label comparison (printed_label) drops font commands,
+    so it is no misprinted symbol; no verdict depends on it'
 - section: Sect. 3.2
   statement: 'Theorem 1: R_A^inf q^0 = q + psi0/81 q'''''
   claims:
@@ -854,8 +934,9 @@ coverage:
   reason: cross-reference slip ((4) for (12)); no verdict depends on it
 - section: Sect. 4.2, proof of Lemma 1
   statement: '''the case of odd rule'' 3n+1 and ''similarly done for odd rules'' (a ternary scheme has rules 3n, 3n+1, 3n+2)'
-  reason: 'wording slip: the remaining rules 3n and 3n+2 are meant; the one-step rows check the maximum over all three rules
-    (one_step_error takes the max over every new point)'
+  reason: 'the binary wording ''odd'' for a ternary rule: recorded as a location of erratum sum-rule-classes (the same
+    carried-over binary wording, no second erratum); the one-step rows check the maximum over all three rules (one_step_error
+    takes the max over every new point)'
 - section: Sect. 4.2, proof of Lemma 1
   statement: (13) (R_A g)_(3n+1) = (R_D g)_(3n+1) + tau/81 3^-2i0 D_2(g)_(3n+1)
   claims:

@@ -119,7 +119,9 @@ errata:
   - 'Sect. 4: ''Theorem 2 allows us to conclude that ... S_a~ is not'' (a sufficient condition used as necessary;
     the conclusion for a~ itself holds, Fig. 1)'
   - 'Sect. 6: ''to preserve convexity the first order divided difference mask have to be bell-shaped, too'''
-  statement: while to preserve convexity the first order divided difference mask have to be bell-shaped, too
+  statement: We show that to reach convexity preservation the first order divided difference scheme needs to be bell-shaped,
+    too. … We showed that bell-shaped masks always preserve the monotonicity of the starting sequence while to preserve
+    convexity the first order divided difference mask have to be bell-shaped, too.
   correction: '''convexity preservation is ensured if, in addition, the first divided difference mask is bell-shaped''
     (sufficient condition); convexity preservation for all data is equivalent to c = a/(1+z+z^2)^2 >= 0.'
   evidence: 'a_{3/2,3} = (1,3,7,10,12,10,7,3,1)/18 is bell-shaped with c = (1+z+z^2)(1+z^2)/18 >= 0, d^1 = (1,2,4,4,4,2,1)/6
