@@ -931,7 +931,10 @@ coverage:
   - alshammari2025:lemma1:psi_rule_vs_eq13
 - section: Sect. 4.2
   statement: 'Lemma 1: ''as given (4)'' (the sampling is (12), not (4))'
-  reason: cross-reference slip ((4) for (12)); no verdict depends on it
+  reason: 'not listed: the garbled sentence lets ''as given (4)'' name the rules (4) by which the sampled data are refined
+    (the lemma opens with ''R_A ... the proposed refinement algorithm''), a reading the authors can defend; read as the
+    sampling it would be (12). Third referee: was recorded as a cross-reference slip without an erratum, which the rules
+    do not allow for an unrebuttable slip'
 - section: Sect. 4.2, proof of Lemma 1
   statement: '''the case of odd rule'' 3n+1 and ''similarly done for odd rules'' (a ternary scheme has rules 3n, 3n+1, 3n+2)'
   reason: 'the binary wording ''odd'' for a ternary rule: recorded as a location of erratum sum-rule-classes (the same
@@ -956,7 +959,8 @@ coverage:
     ||g^(4)||'
 - section: Sect. 4.2, proof of Lemma 1
   statement: '''Combining this with (6) verifies the claim'''
-  reason: 'cross-reference slip: the claim follows from (14) (with (13)), not from (6); the conclusion is checked by lemma1:one_step_bound'
+  reason: 'not a slip: (6) is the decomposition R_A = R_D + 3^-2i psi0/81 D_2 on which (13)-(14) rest, so the R_D estimate
+    combined with (6) does give the claim; the conclusion is checked by lemma1:one_step_bound'
 - section: Sect. 4.2
   statement: Theorem 5 (0 <= psi0 <= tau 3^-i0; ||R_A^inf g^0 - g|| <= c_g tau 3^-4i0)
   claims:
