@@ -444,8 +444,8 @@ def section3():
 # ---------------------------------------------------------------- section 4
 def _analyse_points_fraction(family, pts, args):
     """The baseline: the same analyse_point with every exact quantity on its Fraction path
-    (subdiv._exact.fraction_arithmetic: the code before the integer kernels)."""
-    from subdiv._exact import fraction_arithmetic
+    (subdiv._arith.fraction_arithmetic: the code before the integer kernels)."""
+    from subdiv._arith import fraction_arithmetic
     from subdiv.repro.sweeps import analyse_point
 
     with fraction_arithmetic():
@@ -728,7 +728,7 @@ def section4():
           "per point from 10^2 to 10^5 points, a 10^5-point workflow run, 10^6 points on Slurm projected ==")
     print("CPU time of this process (time.process_time): on a shared machine wall-clock time also counts the")
     print("time spent waiting for a core.  Fast path: median of 3 passes after one warm-up pass; Fraction path")
-    print("(subdiv._exact.fraction_arithmetic, the code before the integer kernels): one pass.")
+    print("(subdiv._arith.fraction_arithmetic, the code before the integer kernels): one pass.")
     print(load_note())
     cfg = yaml.safe_load((ROOT / "config" / "sweeps.yaml").read_text())
     rows, ratios = [], []

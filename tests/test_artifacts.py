@@ -75,7 +75,8 @@ def test_masks_used_reads_nested_specs_and_published_tables():
 ])
 def test_registry_mistakes_are_one_line_errors_at_parse_time(monkeypatch, edit, message):
     """A newcomer's slip in the registry is refused when the workflow is parsed (not when a job runs)."""
-    from subdiv.repro.config import ConfigError, load_workflow_config
+    from subdiv.repro.config import ConfigError
+    from subdiv.repro.validate import load_workflow_config
 
     load_workflow_config(ROOT)   # the registry as committed passes
     registry = dict(REGISTRY)

@@ -8,7 +8,7 @@ import mpmath
 import numpy as np
 import pytest
 
-from subdiv import _exact
+from subdiv import _arith, _exact
 from subdiv.analysis import analyse, mask_properties
 from subdiv.errors import ResourceError, SubdivError
 from subdiv.families import FAMILIES, a_tilde, alshammari_rules, bspline, four_point_ternary
@@ -72,8 +72,8 @@ def test_backward_differences_one_operator():
 
 
 def test_nonzero_span():
-    assert _exact.nonzero_span([0, 0, 3, 0, 1, 0]) == (2, 5)
-    assert _exact.nonzero_span([]) == (0, 0) == _exact.nonzero_span([0, 0, 0])
+    assert _arith.nonzero_span([0, 0, 3, 0, 1, 0]) == (2, 5)
+    assert _arith.nonzero_span([]) == (0, 0) == _arith.nonzero_span([0, 0, 0])
 
 
 def test_max_points_is_explicit_and_set_memory_budget_is_a_deprecated_no_op():

@@ -84,7 +84,7 @@ def test_sweep_rows_equal_on_the_fraction_path():
     """analyse_point gives the same row with every quantity on its Fraction path."""
     import yaml
 
-    from subdiv._exact import fraction_arithmetic
+    from subdiv._arith import fraction_arithmetic
     from subdiv.repro.sweeps import analyse_point, sweep_points
 
     from pathlib import Path

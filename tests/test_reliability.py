@@ -186,7 +186,7 @@ def test_two_clean_runs_in_different_directories_are_byte_identical(built, tmp_p
 # ---------------------------------------------------------------------------------------------
 # Issue 17: no config typo changes a result silently, nothing unbounded.
 #
-# Config cases run the workflow's parse-time entry point (subdiv.repro.config.load_workflow_config,
+# Config cases run the workflow's parse-time entry point (subdiv.repro.validate.load_workflow_config,
 # what workflow/rules/common.smk calls) in a subprocess under setrlimit (address space, CPU), so
 # each is proven to answer in one line, in bounded time and memory; a few run real `snakemake -n`.
 
@@ -196,6 +196,7 @@ import resource  # noqa: E402
 import shutil  # noqa: E402
 
 from subdiv.repro import config as rc  # noqa: E402
+from subdiv.repro import validate as rv  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CAPTIONS, FINDINGS = "config/captions.yaml", "config/findings.yaml"
@@ -229,7 +230,8 @@ def _config_copy(tmp_path: Path) -> Path:
     return repo
 
 
-_LOAD = "import sys; from subdiv.repro.config import ConfigError, load_workflow_config\n" \
+_LOAD = "import sys; from subdiv.repro.config import ConfigError\n" \
+        "from subdiv.repro.validate import load_workflow_config\n" \
         "try:\n    load_workflow_config('.')\nexcept ConfigError as err:\n    print(f'error: {err}', file=sys.stderr); sys.exit(1)\n"
 
 # (id, file, old text, new text (or callable(text) -> text), substrings of the one error line)
@@ -345,7 +347,7 @@ def test_config_refused_at_parse_time_bounded(tmp_path, case):
 
 
 def test_default_config_passes_parse_time_checks():
-    data = rc.load_workflow_config(ROOT)
+    data = rv.load_workflow_config(ROOT)
     assert set(data["sweep_sizes"]) == set(data["sweeps"]["sweeps"])
 
 
@@ -441,7 +443,7 @@ def test_every_key_typo_is_a_parse_time_error(name):
             schema_data = {"tables": mutated["tables"], "claims": [mutated["claims"][path[1]]]}
         try:
             rc.validate_schema(schema_data, ROOT / rc.CONFIG_FILES[name], f"config/{name}.yaml")
-            rc.check_workflow(check["config"], check["masks"], check["claims"], check["findings"], check["sweeps"],
+            rv.check_workflow(check["config"], check["masks"], check["claims"], check["findings"], check["sweeps"],
                               check["captions"])
         except rc.ConfigError as err:
             msg = str(err)

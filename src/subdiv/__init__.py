@@ -48,6 +48,23 @@ not the module of the same name.  The module stays importable for its other name
 Heavy dependencies (scipy, matplotlib, mpmath) are imported lazily, on first use of a name
 that needs them.
 
+Layers
+------
+Every module imports only from its own layer or the layers before it (``tests/test_layers.py``
+builds the import graph and fails on any cycle)::
+
+    rational, limits, errors, _arith, _typing     exact numbers, budgets, exceptions
+    -> laurent                                    symbols
+    -> mask, families                             masks and the named masks of the papers
+    -> _exact, _kernels                           integer and compiled kernels
+    -> refine, limit                              refinement, limit values
+    -> smoothness, regularity, exact_ends, supremum, shape, polynomials, derivative
+    -> analysis, plotting
+    -> cli
+
+``subdiv.repro`` (the workflow layer) sits above all of them and is never imported by the core,
+nor are the workflow's libraries (snakemake, jinja2, yaml, jsonschema, pandas).
+
 Modules
 -------
 rational           exact rationals from and to text; :func:`over_common_denominator`
@@ -55,7 +72,8 @@ laurent            exact Laurent polynomials (symbols) and the box factor ``1+z+
 mask               :class:`Mask`: sum rules, symmetry, bell shape, factor power, difference masks
 families           named masks of both papers (b_N, a(gamma,zeta,eta), a_{gamma,N}, (5.5), R_A, ...)
 refine             refinement of sequences and polygons (float64, Fraction, mpmath)
-limit              exact values of limit functions and their derivatives; backward differences
+limit              exact values of limit functions; backward differences
+derivative         derivatives of limit functions (through a certified divided-difference scheme)
 smoothness         C^k certification, parameter intervals, spectral lower bounds
 regularity         Hölder exponents from the joint spectral radius (invariant polytopes)
 exact_ends         exact ends of the C^k ranges of one-parameter families, both sides proven
@@ -68,6 +86,7 @@ cli                the ``subdiv`` command
 errors             the exception types (:class:`SubdivError` and its subclasses)
 limits             input and memory budgets, :func:`~subdiv.limits.require_int`
 _typing            type aliases of the public signatures
+_arith             integer convolution, end-zero stripping, the switch of the integer kernels
 _exact             integer kernels over a common denominator (python-flint), small sequence helpers
 _kernels           compiled (numba) refinement of float64 data; unrolled rows generated into a user cache
 repro              the reproduction workflow layer (figures, tables, sweeps, report); not imported here
@@ -93,7 +112,7 @@ __version__ = "0.1.0"
 _LAZY = {
     # limits
     "limit_values": "limit",
-    "limit_derivative": "limit",
+    "limit_derivative": "derivative",
     "basic_limit_function": "limit",
     "basic_limit_at_integers": "limit",
     # smoothness and regularity

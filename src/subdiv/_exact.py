@@ -2,15 +2,24 @@
 
 A mask ``a`` with rational entries is held as integers ``A_alpha = D a_alpha`` over one common
 denominator ``D > 0`` (the lcm of the entries' denominators).  Everything the sweeps ask per point
-is then integer arithmetic: division by the monic integer polynomial ``1+z+...+z^(m-1)`` stays
-integral; powers ``c(z) c(z^m) ...`` are integer polynomial products (``flint.fmpz_poly``);
-refinement of exact data is an integer convolution; the basic limit function at the integers
-is one ``flint.fmpq_mat`` reduction.  Answers are *identical* to the :class:`fractions.Fraction`
-code paths (``tests/test_exact_fast.py`` compares them on random exact masks); only the
-arithmetic is different.
+is then integer arithmetic: powers ``c(z) c(z^m) ...`` are integer polynomial products
+(``flint.fmpz_poly``); refinement of exact data is an integer convolution.  Answers are
+*identical* to the :class:`fractions.Fraction` code paths (``tests/test_exact_fast.py`` compares
+them on random exact masks); only the arithmetic is different.
 
-The public functions of :mod:`subdiv.mask`, :mod:`subdiv.smoothness`, :mod:`subdiv.shape` and
-:mod:`subdiv.polynomials` call these; the Fraction versions are kept there as ``*_fraction``.
+- :func:`int_form` -- the integer entries and their common denominator.
+- :func:`power_residue_sums`, :func:`first_contractive_level` -- norms of ``S_c^L`` in integers.
+- :func:`spectral_lower_bound_coeffs`, :func:`spectral_excludes` -- the spectral lower bound of
+  :mod:`subdiv.smoothness` on stacked float products.
+- :func:`refine_keep_sign` -- signs of differences under exact refinement, in integers.
+- :func:`constant_sign`, :func:`sign_pattern`, :func:`backward_differences` -- small sequence helpers.
+
+The public functions of :mod:`subdiv.smoothness`, :mod:`subdiv.shape` and :mod:`subdiv.supremum`
+call these; the Fraction versions are kept there as ``*_fraction``.  The integer kernels that
+the layers below need live there: the switch :data:`subdiv._arith.ENABLED`, :func:`subdiv._arith.conv`
+and :func:`subdiv._arith.nonzero_span` in :mod:`subdiv._arith`; the box quotients, sum rules and
+bell shape in :mod:`subdiv.mask`; ``phi_a`` at the integers in
+:func:`subdiv.limit.basic_limit_ints`; polynomial reproduction in :mod:`subdiv.polynomials`.
 """
 
 from __future__ import annotations
@@ -22,7 +31,8 @@ from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union
 import numpy as np
 import numpy.typing as npt
 
-from .errors import SubdivError, SumRuleError
+from ._arith import conv
+from .errors import SubdivError
 from .rational import over_common_denominator
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -33,12 +43,8 @@ try:  # python-flint: fast exact polynomials and matrices (a dependency; pure-Py
 except ImportError:  # pragma: no cover - depends on the environment
     _flint = None  # type: ignore[assignment]  # no python-flint: every caller takes its pure-Python path
 
-__all__ = ["int_form", "box_chain", "conv", "first_contractive_level", "spectral_lower_bound_coeffs", "ENABLED",
-           "fraction_arithmetic", "constant_sign", "sign_pattern", "backward_differences", "nonzero_span",
-           "power_residue_sums"]
-
-#: when False, the public functions run their Fraction versions (see :func:`fraction_arithmetic`)
-ENABLED = True
+__all__ = ["int_form", "first_contractive_level", "spectral_lower_bound_coeffs", "spectral_excludes",
+           "constant_sign", "sign_pattern", "backward_differences", "power_residue_sums", "refine_keep_sign"]
 
 #: a 1-D run of numbers: a list (ints, Fractions, ...) or a numpy array
 Values = TypeVar("Values", list[Any], "npt.NDArray[Any]")
@@ -113,117 +119,9 @@ def backward_differences(values: Values, order: int = 1) -> Values:
     return values
 
 
-def nonzero_span(values: Iterable[Any]) -> tuple[int, int]:
-    """``(first, stop)``: the slice of ``values`` without its leading and trailing zeros
-    (``(0, 0)`` when all are zero).
-
-    Examples
-    --------
-    >>> nonzero_span([0, 0, 1, 0, 2, 0])
-    (2, 5)
-    >>> nonzero_span([0, 0])
-    (0, 0)
-    """
-    values = list(values)
-    first, stop = 0, len(values)
-    while first < stop and values[first] == 0:
-        first += 1
-    while stop > first and values[stop - 1] == 0:
-        stop -= 1
-    return (first, stop) if first < stop else (0, 0)
-
-
-class fraction_arithmetic:
-    """Context manager: inside it every dispatching function takes its Fraction path (the code
-    before the integer kernels), e.g. to time the baseline or to compare answers."""
-
-    def __enter__(self) -> "fraction_arithmetic":
-        global ENABLED
-        self._saved, ENABLED = ENABLED, False
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        global ENABLED
-        ENABLED = self._saved
-
-
 def int_form(mask: Mask) -> tuple[list[int], int]:
     """``(A, D)``: integer entries and the common denominator (:attr:`Mask.integer_form`, cached)."""
     return mask.integer_form
-
-
-def _divide_box(num: list[int], m: int) -> tuple[list[int], bool]:
-    """Quotient of ``num`` by ``1+z+...+z^(m-1)`` and whether the remainder is zero."""
-    num = list(num)
-    n_q = len(num) - m + 1
-    quot = [0] * n_q
-    for i in range(n_q - 1, -1, -1):
-        c = num[i + m - 1]
-        quot[i] = c
-        if c:
-            for j in range(i, i + m):
-                num[j] -= c
-    return quot, not any(num[: m - 1])
-
-
-def box_chain(mask: Mask) -> list[list[int]]:
-    """``[A, A/box, A/box^2, ..., A/box^p]`` (integer entries over ``D``; ``p`` = factor power).
-
-    Every quotient keeps the mask's lowest power (its first entry equals ``A``'s first entry)."""
-    cache = mask._exact_cache
-    chain: list[list[int]] | None = cache.get("chain")
-    if chain is None:
-        nums, _ = int_form(mask)
-        m = mask.arity
-        chain = [nums]
-        sym = nums
-        while len(sym) > m - 1:
-            q, exact = _divide_box(sym, m)
-            if not exact:
-                break
-            chain.append(q)
-            sym = q
-        cache["chain"] = chain
-    return chain
-
-
-def sum_rules(mask: Mask) -> bool:
-    """Every residue sum of the entries equals 1 (Pitolli (2.8))."""
-    cache = mask._exact_cache
-    got: bool | None = cache.get("sum_rules")
-    if got is None:
-        nums, den = int_form(mask)
-        m, low = mask.arity, mask.offset
-        got = all(sum(nums[(r - low) % m :: m]) == den for r in range(m))
-        cache["sum_rules"] = got
-    return got
-
-
-def is_bell_shaped(mask: Mask) -> bool:
-    """Pitolli (2.15) on the integer entries (same order relations: ``D > 0``)."""
-    c, _ = int_form(mask)
-    n = len(c)
-    if n < 3 or n % 2 == 0:
-        return False
-    if not (all(v > 0 for v in c) and c == c[::-1]):
-        return False
-    return all(c[i] < c[i + 1] for i in range(n // 2))
-
-
-def conv(a: list[int], b: list[int]) -> list[int]:
-    """Full integer convolution, exactly ``len(a) + len(b) - 1`` entries."""
-    n = len(a) + len(b) - 1
-    if _flint is not None and len(a) * len(b) > 64:
-        out = [int(v) for v in (_flint.fmpz_poly(a) * _flint.fmpz_poly(b)).coeffs()]
-        if len(out) < n:
-            out += [0] * (n - len(out))
-        return out
-    out = [0] * n
-    for i, x in enumerate(a):
-        if x:
-            for j, y in enumerate(b):
-                out[i + j] += x * y
-    return out
 
 
 def _upsample(values: list[int], m: int) -> list[int]:
@@ -342,134 +240,6 @@ def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, 
     if not need.all():
         rhos[~need] = _spectral_radii(allp[~need])
     return _best(stacks, rhos.tolist())
-
-
-# -- basic limit function at the integers, polynomial reproduction --------------------------
-#: ``(Phi, P, start)``: ``phi_a(start + i) = Phi[i] / P``
-PhiInts = tuple[list[int], int, int]
-
-
-def basic_limit_ints(mask: Mask) -> PhiInts | None:
-    """``(Phi, P, start)`` with ``phi_a(start + i) = Phi[i] / P`` (end zeros stripped), or ``None``
-    when :func:`subdiv.limit.basic_limit_at_integers` raises (eigenvalue 1 not simple, or an
-    inconsistent system).  The mask must satisfy the sum rules."""
-    cache = mask._exact_cache
-    if "phi" in cache:
-        cached: PhiInts | None = cache["phi"]
-        return cached
-    nums, den = int_form(mask)
-    m, low = mask.arity, mask.offset
-    high = low + len(nums) - 1
-    first = -((-low) // (m - 1))
-    last = high // (m - 1)
-    ints = list(range(first, last + 1))
-    n = len(ints)
-    rows = []
-    for i in ints:
-        for j in ints:
-            k = m * i - j - low
-            a = nums[k] if 0 <= k < len(nums) else 0
-            rows.append(a - (den if i == j else 0))
-        rows.append(0)
-    rows += [1] * n + [1]
-    if _flint is None:  # pragma: no cover - fallback without python-flint
-        from .limit import basic_limit_at_integers
-
-        try:
-            phi = basic_limit_at_integers(mask)
-        except SubdivError:
-            cache["phi"] = None
-            return None
-        vals, start = [Fraction(v) for v in phi.values], phi.start
-    else:
-        aug = _flint.fmpq_mat(n + 1, n + 1, rows)
-        red, rank_aug = aug.rref()
-        rank_a = _flint.fmpq_mat(n + 1, n, [rows[r * (n + 1) + c] for r in range(n + 1) for c in range(n)]).rank()
-        if rank_a != n or rank_aug != n:
-            cache["phi"] = None
-            return None
-        result = [Fraction(int(red[r, n].p), int(red[r, n].q)) for r in range(n)]
-        k0, k1 = nonzero_span(result)
-        vals, start = result[k0:k1], first + k0
-    numerators, p = over_common_denominator(vals)
-    out = (numerators, p, start)
-    cache["phi"] = out
-    return out
-
-
-def reproduces(mask: Mask, degree: int) -> bool:
-    """:func:`subdiv.polynomials.reproduces` (for ``degree <= generation degree``) in integers.
-
-    The Fraction version interpolates the limit values at the integers, checks all level-0 and
-    level-1 values against the interpolant and compares it with ``(x - tau)^d``; that holds iff
-    every one of those values equals ``(x - tau)^d``, which is checked here directly."""
-    phi = basic_limit_ints(mask)
-    if phi is None:
-        return False
-    phiv, p_den, phi_start = phi
-    nums, den = int_form(mask)
-    m, low = mask.arity, mask.offset
-    d = degree
-    radius = len(nums) + 2 * d + 6
-    data = [j**d for j in range(-radius, radius + 1)]
-    n = len(data)
-    k = len(phiv)
-    if n < k:
-        return False
-    # tau = a'(1) / a(1) / (m - 1)
-    total = sum(nums)
-    if total == 0:
-        raise SumRuleError("mask sums to zero; the basic limit function has no centre")
-    tau = Fraction(sum((low + i) * c for i, c in enumerate(nums)), total * (m - 1))
-    t_num, t_den = tau.numerator, tau.denominator
-    # level 0: f(x) = sum_j data_j phi(x - j), valid part (only the values compared are formed)
-    start0 = -radius + phi_start + k - 1
-    count0 = n - k + 1
-    if count0 < d + 2:
-        return False
-    scale0 = t_den**d
-    for i in _enough_points(count0, 1, start0, d):
-        v = sum(phiv[t] * data[k - 1 + i - t] for t in range(k))
-        if v * scale0 != p_den * ((start0 + i) * t_den - t_num) ** d:
-            return False
-    # level 1: one determined refinement step, then the valid convolution with phi
-    length = len(nums)
-    first = m * (-radius) + low
-    lo, hi = max(length - m, 0), m * n
-    if hi <= lo:
-        return False
-    s1 = first + lo
-    n1 = hi - lo
-    if n1 < k:
-        return False
-
-    def refined(u: int) -> int:  # entry u of the full refinement sum_beta data_beta A_(u - m beta)
-        b_lo, b_hi = max(0, -((length - 1 - u) // m)), min(n - 1, u // m)
-        return sum(data[b] * nums[u - m * b] for b in range(b_lo, b_hi + 1))
-
-    start1 = s1 + phi_start + k - 1
-    scale1 = (m * t_den) ** d
-    rhs = den * p_den
-    for i in _enough_points(n1 - k + 1, m, start1, d):
-        v = sum(phiv[t] * refined(lo + k - 1 + i - t) for t in range(k))
-        if v * scale1 != rhs * ((start1 + i) * t_den - m * t_num) ** d:
-            return False
-    return True
-
-
-def _enough_points(count: int, m: int, start: int, d: int) -> list[int]:
-    """Positions to compare in a window of ``count`` fully determined limit values.
-
-    At level 0 the values ``f(i) = sum_t phi_t (i - t)^d`` are a polynomial of degree ``<= d`` in
-    ``i``; at level 1 they are one such polynomial in ``q`` per residue class ``i = m q + r``
-    (the refined samples are).  So ``f == (x - tau)^d`` on the whole window iff it holds at
-    ``d + 1`` points of each class (all of a class if it has fewer): the same answer as checking
-    every value, as the Fraction version does."""
-    out = []
-    for r in range(m):
-        first = (r - start) % m
-        out += list(range(first, count, m))[: d + 1]
-    return sorted(out)
 
 
 _INT64_LIMIT = 2**62

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from . import _exact
-from ._exact import nonzero_span
+from . import _arith
+from ._arith import nonzero_span
 from .errors import NotDivisibleError
 from .rational import format_rational, over_common_denominator
 
@@ -194,12 +194,12 @@ class Laurent:
         if self.is_zero or other.is_zero:
             return Laurent()
         # integer numerators over one common denominator per factor, one integer convolution
-        if not _exact.ENABLED:
+        if not _arith.ENABLED:
             return self._mul_fraction(other)
         na, da = over_common_denominator(self.coeffs)
         nb, db = over_common_denominator(other.coeffs)
         den = da * db
-        return Laurent._from_stripped([Fraction(v, den) for v in _exact.conv(na, nb)], self.low + other.low)
+        return Laurent._from_stripped([Fraction(v, den) for v in _arith.conv(na, nb)], self.low + other.low)
 
     def _mul_fraction(self, other: "Laurent") -> "Laurent":
         out = [Fraction(0)] * (len(self.coeffs) + len(other.coeffs) - 1)

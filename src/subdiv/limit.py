@@ -6,10 +6,12 @@ r"""Exact values of limit functions, not just iterates.
 - :func:`basic_limit_function` -- :math:`\varphi_a` at all points :math:`i / m^k` of level :math:`k`.
 - :func:`limit_values` -- :math:`f_\lambda = S_a^\infty \lambda` (Pitolli (2.7)) at the level-:math:`k` points:
   the level-:math:`k` iterate convolved with :math:`\varphi_a` at the integers, exact for exact data.
-- :func:`limit_derivative` -- :math:`f_\lambda^{(\ell)}` at level-:math:`k` points through the
-  divided-difference scheme :math:`d^{(\ell)}` (Pitolli (2.13)-(2.14)):
-  :math:`f^{(\ell)} = \sum_j (\Delta^\ell \lambda)_j \, \varphi_{d^{(\ell)}}(\cdot - j)`.
 - :func:`differences` -- backward differences :math:`\Delta^\ell` (Pitolli (2.12), (4.2)).
+- :func:`basic_limit_ints` -- :math:`\varphi_a` at the integers as integers over one denominator
+  (the python-flint kernel behind the integer paths of :mod:`subdiv.polynomials` and
+  :mod:`subdiv.supremum`).
+
+Derivatives of limit functions, which need a smoothness certificate, are in :mod:`subdiv.derivative`.
 """
 
 from __future__ import annotations
@@ -19,19 +21,25 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ._exact import backward_differences, nonzero_span
-from .errors import SubdivError, SumRuleError
+from ._arith import nonzero_span
+from ._exact import backward_differences
+from .errors import SubdivError
 from .mask import Mask
+from .rational import over_common_denominator
 from .refine import Sequence, as_mpf, convolve, is_high_precision, refine
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
 
+try:  # python-flint: the exact solve of basic_limit_ints (a dependency; Fraction fallback)
+    import flint as _flint
+except ImportError:  # pragma: no cover - depends on the environment
+    _flint = None  # type: ignore[assignment]  # no python-flint: basic_limit_ints solves in Fractions
+
 __all__ = [
     "basic_limit_at_integers",
     "basic_limit_function",
     "limit_values",
-    "limit_derivative",
     "differences",
     "support_of_basic_limit_function",
 ]
@@ -187,47 +195,60 @@ def differences(seq: Sequence, order: int = 1) -> Sequence:
     return seq.with_values(backward_differences(seq.values, order), seq.start + order)
 
 
-def limit_derivative(mask: Mask, data: Sequence | DataLike, order: int = 1, level: int = 0, *, start: int = 0,
-                     boundary: str = "determined", max_points: int | None = None) -> Sequence:
-    """Values of ``f_lam^(l)`` at the points ``i / m^level``.
+# -- the integer kernel of basic_limit_at_integers ------------------------------------------
+#: ``(Phi, P, start)``: ``phi_a(start + i) = Phi[i] / P``
+PhiInts = tuple[list[int], int, int]
 
-    Uses Pitolli (2.13)-(2.14): ``f^(l) = sum_j (Delta^l lam)_j phi_(d^l)(. - j)`` with the
-    divided-difference mask ``d^l = m^l a / (1+z+...)^l``.  Requires ``d^l`` to satisfy the sum
-    rules (factor power ``>= l + 1``) and the ``d^l`` scheme to converge (``f`` is ``C^l``).
+
+def basic_limit_ints(mask: Mask) -> PhiInts | None:
+    """``(Phi, P, start)`` with ``phi_a(start + i) = Phi[i] / P`` (end zeros stripped), or ``None``
+    when :func:`basic_limit_at_integers` raises (eigenvalue 1 not simple, or an inconsistent
+    system).  The mask must satisfy the sum rules.  One ``flint.fmpq_mat`` reduction on the
+    integer entries; cached on the mask.
 
     Examples
     --------
     >>> from subdiv.families import bspline
-    >>> d1 = limit_derivative(bspline(3), [0, 1, 8, 27, 64, 125], order=1)
-    >>> [str(v) for v in d1.values], d1.start        # f(x) = (x-2)^3 + (x-2): f' = 3(x-2)^2 + 1
-    (['4', '13', '28', '49'], 3)
+    >>> basic_limit_ints(bspline(1))        # the hat function on [0, 2]: phi(1) = 1
+    ([1], 1, 1)
     """
-    seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
-    if order < 0:
-        raise SubdivError(f"derivative order {order} must be >= 0")
-    if order == 0:
-        return limit_values(mask, seq, level, boundary=boundary, max_points=max_points)
-    dmask = mask.divided_difference_mask(order)
-    if not dmask.satisfies_sum_rules():
-        raise SumRuleError(
-            f"the order-{order} divided-difference mask breaks the sum rules (factor power "
-            f"{mask.factor_power()} < {order + 1}): the limit is not C^{order}"
-        )
-    from .smoothness import certify_smoothness
-
-    if certify_smoothness(dmask, max_L=6).certified_k < 0:
-        raise SubdivError(
-            f"the order-{order} divided-difference scheme is not certified convergent: "
-            f"the limit is not certified C^{order}, so its derivative is not evaluated"
-        )
-    diff = differences(seq, order) if boundary != "full" else _full_differences(seq, order)
-    return limit_values(dmask, diff, level, boundary=boundary, max_points=max_points)
-
-
-def _full_differences(seq: Sequence, order: int) -> Sequence:
-    values = seq.values
-    pad = np.zeros((order,) + values.shape[1:], dtype=values.dtype)
-    if values.dtype == object:
-        pad[...] = 0
-    extended = np.concatenate([pad, values, pad])
-    return differences(seq.with_values(extended, seq.start - order), order)
+    cache = mask._exact_cache
+    if "phi" in cache:
+        cached: PhiInts | None = cache["phi"]
+        return cached
+    nums, den = mask.integer_form
+    m, low = mask.arity, mask.offset
+    high = low + len(nums) - 1
+    first = -((-low) // (m - 1))
+    last = high // (m - 1)
+    ints = list(range(first, last + 1))
+    n = len(ints)
+    rows = []
+    for i in ints:
+        for j in ints:
+            k = m * i - j - low
+            a = nums[k] if 0 <= k < len(nums) else 0
+            rows.append(a - (den if i == j else 0))
+        rows.append(0)
+    rows += [1] * n + [1]
+    if _flint is None:  # pragma: no cover - fallback without python-flint
+        try:
+            phi = basic_limit_at_integers(mask)
+        except SubdivError:
+            cache["phi"] = None
+            return None
+        vals, start = [Fraction(v) for v in phi.values], phi.start
+    else:
+        aug = _flint.fmpq_mat(n + 1, n + 1, rows)
+        red, rank_aug = aug.rref()
+        rank_a = _flint.fmpq_mat(n + 1, n, [rows[r * (n + 1) + c] for r in range(n + 1) for c in range(n)]).rank()
+        if rank_a != n or rank_aug != n:
+            cache["phi"] = None
+            return None
+        result = [Fraction(int(red[r, n].p), int(red[r, n].q)) for r in range(n)]
+        k0, k1 = nonzero_span(result)
+        vals, start = result[k0:k1], first + k0
+    numerators, p = over_common_denominator(vals)
+    out = (numerators, p, start)
+    cache["phi"] = out
+    return out

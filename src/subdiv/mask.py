@@ -6,6 +6,9 @@
   interpolation, the factor power of ``1+z+...+z^(m-1)``, difference masks (3.3) and
   divided-difference masks (2.14).
 - :func:`parse_mask` -- a mask from config/CLI text such as ``"1/27 4/27 10/27 ..."``.
+- :func:`box_chain` -- the integer quotients ``A, A/box, A/box^2, ...`` of the entries over
+  their common denominator (cached on the mask; the integer kernels of the sum rules, the bell
+  shape and the factor power use them and the integer entries).
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import RationalsLike
 
-from . import _exact
+from . import _arith
 from .errors import MaskSyntaxError, NotDivisibleError, ResourceError, SubdivError, SumRuleError
 from .laurent import Laurent, box
 from .limits import MAX_ARITY, MAX_MASK_DIGITS, MAX_MASK_LENGTH, require_int
@@ -169,9 +172,9 @@ class Mask:
 
     def satisfies_sum_rules(self) -> bool:
         """Basic sum rules: every residue sum equals 1 (Pitolli (2.8))."""
-        if not _exact.ENABLED:
+        if not _arith.ENABLED:
             return self._satisfies_sum_rules_fraction()
-        return _exact.sum_rules(self)
+        return _integer_sum_rules(self)
 
     def _satisfies_sum_rules_fraction(self) -> bool:
         return all(s == 1 for s in self.residue_sums())
@@ -220,9 +223,9 @@ class Mask:
         >>> Mask.from_coefficients("1/3 2/3 1 2/3 1/3", offset=-2).is_bell_shaped()
         True
         """
-        if not _exact.ENABLED:
+        if not _arith.ENABLED:
             return self._is_bell_shaped_fraction()
-        return _exact.is_bell_shaped(self)
+        return _integer_bell_shaped(self)
 
     def _is_bell_shaped_fraction(self) -> bool:
         c = self.coefficients
@@ -257,9 +260,9 @@ class Mask:
         >>> Mask.from_coefficients("1/8 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8").factor_power()
         1
         """
-        if not _exact.ENABLED:
+        if not _arith.ENABLED:
             return self._factor_power_fraction()
-        return len(_exact.box_chain(self)) - 1
+        return len(box_chain(self)) - 1
 
     def _factor_power_fraction(self) -> int:
         k = 0
@@ -277,9 +280,9 @@ class Mask:
         """``a(z) / (1+z+...+z^(m-1))^power`` exactly; :class:`NotDivisibleError` if impossible."""
         if power < 0:
             raise SubdivError(f"power {power} must be >= 0")
-        if not _exact.ENABLED:
+        if not _arith.ENABLED:
             return self._quotient_by_box_fraction(power)
-        chain = _exact.box_chain(self)
+        chain = box_chain(self)
         if power < len(chain):
             _, den = self.integer_form
             return Laurent([Fraction(v, den) for v in chain[power]], self.offset)
@@ -338,3 +341,68 @@ def parse_mask(text: RationalsLike, *, offset: int = 0, arity: int = 3) -> Mask:
     True
     """
     return Mask.from_coefficients(coefficients=text, offset=offset, arity=arity)
+
+
+# -- integer forms: the kernels behind satisfies_sum_rules, is_bell_shaped, factor_power --------
+def _divide_box(num: list[int], m: int) -> tuple[list[int], bool]:
+    """Quotient of ``num`` by ``1+z+...+z^(m-1)`` and whether the remainder is zero."""
+    num = list(num)
+    n_q = len(num) - m + 1
+    quot = [0] * n_q
+    for i in range(n_q - 1, -1, -1):
+        c = num[i + m - 1]
+        quot[i] = c
+        if c:
+            for j in range(i, i + m):
+                num[j] -= c
+    return quot, not any(num[: m - 1])
+
+
+def box_chain(mask: Mask) -> list[list[int]]:
+    """``[A, A/box, A/box^2, ..., A/box^p]`` (integer entries over ``D``; ``p`` = factor power).
+
+    Every quotient keeps the mask's lowest power (its first entry equals ``A``'s first entry).
+
+    Examples
+    --------
+    >>> box_chain(Mask.from_coefficients("1 2 3 2 1"))    # (1 + z + z^2)^2
+    [[1, 2, 3, 2, 1], [1, 1, 1], [1]]
+    """
+    cache = mask._exact_cache
+    chain: list[list[int]] | None = cache.get("chain")
+    if chain is None:
+        nums, _ = mask.integer_form
+        m = mask.arity
+        chain = [nums]
+        sym = nums
+        while len(sym) > m - 1:
+            q, exact = _divide_box(sym, m)
+            if not exact:
+                break
+            chain.append(q)
+            sym = q
+        cache["chain"] = chain
+    return chain
+
+
+def _integer_sum_rules(mask: Mask) -> bool:
+    """Every residue sum of the entries equals 1 (Pitolli (2.8))."""
+    cache = mask._exact_cache
+    got: bool | None = cache.get("sum_rules")
+    if got is None:
+        nums, den = mask.integer_form
+        m, low = mask.arity, mask.offset
+        got = all(sum(nums[(r - low) % m :: m]) == den for r in range(m))
+        cache["sum_rules"] = got
+    return got
+
+
+def _integer_bell_shaped(mask: Mask) -> bool:
+    """Pitolli (2.15) on the integer entries (same order relations: ``D > 0``)."""
+    c, _ = mask.integer_form
+    n = len(c)
+    if n < 3 or n % 2 == 0:
+        return False
+    if not (all(v > 0 for v in c) and c == c[::-1]):
+        return False
+    return all(c[i] < c[i + 1] for i in range(n // 2))

@@ -268,7 +268,8 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
     "$\\\\varphi'$ of $\\\\frac{1}{9}(1 + 3z + 6z^{2} + 7z^{3} + 6z^{4} + 3z^{5} + z^{6})$"
     >>> plt.close(fig)
     """
-    from .limit import basic_limit_function, limit_derivative
+    from .derivative import limit_derivative
+    from .limit import basic_limit_function
     from .refine import Sequence
 
     if derivative:

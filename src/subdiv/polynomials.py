@@ -16,9 +16,9 @@ from fractions import Fraction
 from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING
 
-from . import _exact
-from .errors import SubdivError
-from .limit import basic_limit_at_integers, limit_values
+from . import _arith
+from .errors import SubdivError, SumRuleError
+from .limit import basic_limit_at_integers, basic_limit_ints, limit_values
 from .mask import Mask
 from .refine import Sequence
 
@@ -117,11 +117,11 @@ def reproduces(mask: Mask, degree: int) -> bool:
     >>> reproduces(deslauriers_dubuc(4, 3), 3)
     True
     """
-    if not _exact.ENABLED:
+    if not _arith.ENABLED:
         return _reproduces_fraction(mask, degree)
     if degree > generation_degree(mask):
         return False
-    return _exact.reproduces(mask, degree)
+    return _reproduces_integers(mask, degree)
 
 
 def _reproduces_fraction(mask: Mask, degree: int) -> bool:
@@ -134,6 +134,81 @@ def _reproduces_fraction(mask: Mask, degree: int) -> bool:
     except SubdivError:
         return False
     return f == _shifted_monomial(degree, mask.moment_centre())
+
+
+def _reproduces_integers(mask: Mask, degree: int) -> bool:
+    """:func:`reproduces` (for ``degree <= generation degree``) in integers.
+
+    The Fraction version interpolates the limit values at the integers, checks all level-0 and
+    level-1 values against the interpolant and compares it with ``(x - tau)^d``; that holds iff
+    every one of those values equals ``(x - tau)^d``, which is checked here directly."""
+    phi = basic_limit_ints(mask)
+    if phi is None:
+        return False
+    phiv, p_den, phi_start = phi
+    nums, den = mask.integer_form
+    m, low = mask.arity, mask.offset
+    d = degree
+    radius = len(nums) + 2 * d + 6
+    data = [j**d for j in range(-radius, radius + 1)]
+    n = len(data)
+    k = len(phiv)
+    if n < k:
+        return False
+    # tau = a'(1) / a(1) / (m - 1)
+    total = sum(nums)
+    if total == 0:
+        raise SumRuleError("mask sums to zero; the basic limit function has no centre")
+    tau = Fraction(sum((low + i) * c for i, c in enumerate(nums)), total * (m - 1))
+    t_num, t_den = tau.numerator, tau.denominator
+    # level 0: f(x) = sum_j data_j phi(x - j), valid part (only the values compared are formed)
+    start0 = -radius + phi_start + k - 1
+    count0 = n - k + 1
+    if count0 < d + 2:
+        return False
+    scale0 = t_den**d
+    for i in _enough_points(count0, 1, start0, d):
+        v = sum(phiv[t] * data[k - 1 + i - t] for t in range(k))
+        if v * scale0 != p_den * ((start0 + i) * t_den - t_num) ** d:
+            return False
+    # level 1: one determined refinement step, then the valid convolution with phi
+    length = len(nums)
+    first = m * (-radius) + low
+    lo, hi = max(length - m, 0), m * n
+    if hi <= lo:
+        return False
+    s1 = first + lo
+    n1 = hi - lo
+    if n1 < k:
+        return False
+
+    def refined(u: int) -> int:  # entry u of the full refinement sum_beta data_beta A_(u - m beta)
+        b_lo, b_hi = max(0, -((length - 1 - u) // m)), min(n - 1, u // m)
+        return sum(data[b] * nums[u - m * b] for b in range(b_lo, b_hi + 1))
+
+    start1 = s1 + phi_start + k - 1
+    scale1 = (m * t_den) ** d
+    rhs = den * p_den
+    for i in _enough_points(n1 - k + 1, m, start1, d):
+        v = sum(phiv[t] * refined(lo + k - 1 + i - t) for t in range(k))
+        if v * scale1 != rhs * ((start1 + i) * t_den - m * t_num) ** d:
+            return False
+    return True
+
+
+def _enough_points(count: int, m: int, start: int, d: int) -> list[int]:
+    """Positions to compare in a window of ``count`` fully determined limit values.
+
+    At level 0 the values ``f(i) = sum_t phi_t (i - t)^d`` are a polynomial of degree ``<= d`` in
+    ``i``; at level 1 they are one such polynomial in ``q`` per residue class ``i = m q + r``
+    (the refined samples are).  So ``f == (x - tau)^d`` on the whole window iff it holds at
+    ``d + 1`` points of each class (all of a class if it has fewer): the same answer as checking
+    every value, as the Fraction version does."""
+    out = []
+    for r in range(m):
+        first = (r - start) % m
+        out += list(range(first, count, m))[: d + 1]
+    return sorted(out)
 
 
 def reproduction_degree(mask: Mask) -> int:

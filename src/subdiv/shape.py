@@ -13,10 +13,10 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from . import _exact
+from . import _arith, _exact
 from ._exact import sign_pattern
 from .limit import differences
-from .mask import Mask
+from .mask import Mask, box_chain
 from .refine import Sequence, refine
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -45,9 +45,9 @@ def shape_preservation_order(mask: Mask) -> int:
     >>> shape_preservation_order(bspline(3)), shape_preservation_order(a_tilde())
     (4, 1)
     """
-    if not _exact.ENABLED:
+    if not _arith.ENABLED:
         return _shape_preservation_order_fraction(mask)
-    chain = _exact.box_chain(mask)
+    chain = box_chain(mask)
     order = 0
     while order + 1 < len(chain) and all(v >= 0 for v in chain[order + 1]):
         order += 1
@@ -104,7 +104,7 @@ def _integer_keep_sign(mask: Mask, seq: Sequence, order: int, steps: int, *,
                        decision_only: bool) -> dict[str, Any] | None:
     """The integer kernel :func:`subdiv._exact.refine_keep_sign` where it applies (1-D Fraction
     data, kernels enabled), else ``None``."""
-    if _exact.ENABLED and seq.values.ndim == 1 and seq.values.dtype == object and all(
+    if _arith.ENABLED and seq.values.ndim == 1 and seq.values.dtype == object and all(
             isinstance(v, Fraction) for v in seq.values):
         return _exact.refine_keep_sign(mask, list(seq.values), seq.start, order, steps, decision_only)
     return None

@@ -34,11 +34,11 @@ from typing import TYPE_CHECKING, Any, TypedDict
 import numpy as np
 import numpy.typing as npt
 
-from . import _exact
+from . import _arith, _exact
 from .errors import SubdivError
 from .laurent import Laurent
 from .limits import require_int
-from .mask import Mask
+from .mask import Mask, box_chain
 
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import RationalLike
@@ -122,7 +122,7 @@ class SmoothnessCertificate:
 
 
 def _first_contractive_level(c: Mask, max_L: int) -> tuple[int, Fraction] | None:
-    if not _exact.ENABLED:
+    if not _arith.ENABLED:
         return _first_contractive_level_fraction(c, max_L)
     ints, den = c.integer_form
     return _exact.first_contractive_level(ints, den, c.offset, c.arity, max_L)
@@ -154,11 +154,11 @@ def certify_smoothness(mask: Mask, max_L: int = 8) -> SmoothnessCertificate:
     (3, 1)
     """
     max_L = require_int(max_L, "max_L", minimum=1, maximum=16)
-    if not _exact.ENABLED:
+    if not _arith.ENABLED:
         return _certify_smoothness_fraction(mask, max_L)
     if not mask.satisfies_sum_rules():
         return SmoothnessCertificate(-1, None, None)
-    chain = _exact.box_chain(mask)
+    chain = box_chain(mask)
     _, den = _exact.int_form(mask)
     m = mask.arity
     for k in range(len(chain) - 2, -1, -1):
@@ -366,7 +366,7 @@ def _first_excluded(mask: Mask, max_length: int, tol: float, value: bool = True)
     ``rho >= 1 - tol``, or ``(factor power, None)`` when none has (sum rules assumed).
     ``value=False``: ``rho`` only decides (it is ``1.0``, not the bound)."""
     m = mask.arity
-    if not _exact.ENABLED:
+    if not _arith.ENABLED:
         fp = mask._factor_power_fraction()
         for k in range(fp):
             c = Mask(mask._quotient_by_box_fraction(k + 1) * Fraction(m) ** k, m)
@@ -374,7 +374,7 @@ def _first_excluded(mask: Mask, max_length: int, tol: float, value: bool = True)
             if rho >= 1 - tol:
                 return k, rho
         return fp, None
-    chain = _exact.box_chain(mask)
+    chain = box_chain(mask)
     _, den = mask.integer_form
     for k in range(len(chain) - 1):
         coeffs = [v * m**k / den for v in chain[k + 1]]  # int / int: correctly rounded, as float(Fraction)
@@ -418,5 +418,5 @@ def upper_k(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> int:
 
 def _smoothness_upper_bound_fraction(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> UpperBound:
     """:func:`smoothness_upper_bound` through Fraction masks (reference for the tests)."""
-    with _exact.fraction_arithmetic():
+    with _arith.fraction_arithmetic():
         return smoothness_upper_bound(mask, max_length, tol)

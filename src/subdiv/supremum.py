@@ -78,7 +78,7 @@ from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
 from .errors import SubdivError
 from . import _exact
-from .limit import basic_limit_at_integers
+from .limit import basic_limit_at_integers, basic_limit_ints
 from .mask import Mask
 from .smoothness import power_norm
 
@@ -527,8 +527,8 @@ def clear_caches() -> None:
     _lebesgue_bound.cache_clear()
 
 
-# (Phi, P, start) with phi(start + i) = Phi[i] / P, or None (subdiv._exact is not typed)
-_basic_limit_ints: Callable[[Mask], tuple[list[int], int, int] | None] = _exact.basic_limit_ints
+# (Phi, P, start) with phi(start + i) = Phi[i] / P, or None
+_basic_limit_ints: Callable[[Mask], tuple[list[int], int, int] | None] = basic_limit_ints
 
 
 def _phi_ints(mask: Mask) -> tuple[list[int], int, int]:

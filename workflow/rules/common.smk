@@ -8,7 +8,8 @@ import sys
 
 from subdiv.repro.artifacts import REGISTRY, artifacts_of, masks_used, names_of_kind
 from subdiv.repro.codehash import package_hash, source_hash
-from subdiv.repro.config import ConfigError, load_workflow_config
+from subdiv.repro.config import ConfigError
+from subdiv.repro.validate import load_workflow_config
 
 
 # The subdiv sources of this checkout (src/subdiv), else those of the installed package.

@@ -24,7 +24,7 @@ readme             regenerate or check the README "Findings" section
 sweeps             parameter sweeps over mask families, chunked for Snakemake (local or Slurm)
 regularity_curves  Hölder-regularity curves of one-parameter families and their exact ``C^k`` ranges
 config             reading ``config/*.yaml`` with one-line errors (:class:`~subdiv.repro.config.ConfigError`)
-validate           the parse-time checks of the whole configuration (reached through ``config``)
+validate           the parse-time checks of the whole configuration (above ``config``)
 io                 atomic, deterministic writers (CSV/Markdown/LaTeX tables, JSON, table cells)
 report             the self-contained HTML report
 mathml             the papers' TeX as HTML with MathML (latex2mathml, offline), failures listed

@@ -27,7 +27,8 @@ from typing import TYPE_CHECKING
 import mpmath
 
 from ..families import alshammari_rules, alshammari_symbol
-from ..limit import basic_limit_function, limit_derivative, limit_values, support_of_basic_limit_function
+from ..derivative import limit_derivative
+from ..limit import basic_limit_function, limit_values, support_of_basic_limit_function
 from ..plotting import new_figure, tex_label
 from ..rational import format_rational, parse_rational
 from ..refine import Sequence

@@ -23,7 +23,8 @@ from fractions import Fraction
 from ..errors import SubdivError
 from ..families import FAMILIES, alshammari_rules, bspline, make_mask, mask_from_rules
 from ..laurent import Laurent, box
-from ..limit import basic_limit_at_integers, limit_derivative, support_of_basic_limit_function
+from ..derivative import limit_derivative
+from ..limit import basic_limit_at_integers, support_of_basic_limit_function
 from ..mask import Mask
 from ..polynomials import generation_degree, limit_of_polynomial, poly_eval
 from ..rational import format_rational, parse_rational

@@ -9,9 +9,10 @@
 - :func:`mask_to_record`, :func:`mask_from_record` -- the exact JSON form used between rules.
 - :func:`load_mask_file` -- one such record read back from ``results/masks/<name>.json``.
 - :data:`CONFIG_FILES` -- every config file of the workflow and its schema.
-- :func:`check_claim_args`, :func:`check_workflow`, :func:`load_workflow_config`, :data:`KIND_ARGS` --
-  the parse-time checks of the whole workflow, defined in :mod:`subdiv.repro.validate` and
-  reached from here by attribute access.
+
+The parse-time checks of the whole workflow (:func:`~subdiv.repro.validate.load_workflow_config`,
+:func:`~subdiv.repro.validate.check_workflow`, ...) are in :mod:`subdiv.repro.validate`, which
+imports this module (not the other way round).
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from ..mask import Mask, parse_mask
 
 __all__ = ["ConfigError", "load_yaml", "validate_schema", "build_mask", "load_masks",
            "mask_to_record", "mask_from_record", "load_mask_file", "require_keys", "did_you_mean",
-           "check_claim_args", "check_workflow", "load_workflow_config", "KIND_ARGS", "CONFIG_FILES"]
+           "CONFIG_FILES"]
 
 
 class ConfigError(SubdivError):
@@ -440,17 +441,3 @@ CONFIG_FILES = {name: f"config/schemas/{name}.schema.yaml"
 CLAIM_COMMON_KEYS = ("id", "location", "quote", "quantity", "published", "kind", "corrected",
                      "perturbed", "explain", "note", "evidence", "reason")
 FINDING_COMMON_KEYS = ("id", "topic", "statement", "kind", "expected", "evidence", "note")
-
-# the parse-time checks of the whole workflow live in subdiv.repro.validate (they import the
-# sweeps, claims and regularity modules, which no job that reads a config file should depend on:
-# subdiv.repro.codehash follows imports); reached from here without an import statement
-_WORKFLOW_CHECKS = ("KIND_ARGS", "MASKS_OF_KINDS", "PUBLISHED_KEYS", "check_claim_args", "check_workflow",
-                    "load_workflow_config", "check_output_directory", "MAX_SWEEP_POINTS", "MAX_CHUNK_JOBS", "MAX_CLAIM_GRID_POINTS")
-
-
-def __getattr__(name):
-    if name in _WORKFLOW_CHECKS:
-        import importlib
-
-        return getattr(importlib.import_module("subdiv.repro.validate"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

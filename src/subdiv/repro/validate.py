@@ -1,5 +1,5 @@
-"""Parse-time checks of the whole workflow configuration, reached as
-``subdiv.repro.config.check_workflow`` / ``subdiv.repro.config.load_workflow_config``.
+"""Parse-time checks of the whole workflow configuration (the Snakefile calls
+:func:`load_workflow_config`).
 
 Every key closed (JSON schemas in ``config/schemas``, and per claim kind here), every
 cross-reference resolved (masks, result files, compute names, data sets, captions, families and
