@@ -17,7 +17,7 @@ SCRIPTS = ROOT / "workflow" / "scripts"
 def test_module_files_follow_imports_only():
     names = {p.name for p in module_files(SCRIPTS / "sweep_chunk.py")}
     assert {"sweeps.py", "smoothness.py", "script.py", "__init__.py"} <= names
-    assert "report.py" not in names and "provenance.py" not in names and "claims.py" not in names
+    assert "report.py" not in names and "provenance.py" not in names and "ledger.py" not in names and "claims.py" not in names
     report = {p.name for p in module_files(SCRIPTS / "report.py")}
     assert {"report.py", "report.html.j2", "report.css"} <= report and "sweeps.py" not in report
 

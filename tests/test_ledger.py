@@ -22,7 +22,7 @@ from pathlib import Path
 import mpmath
 import pytest
 
-from subdiv.repro.claims import (
+from subdiv.repro.ledger import (
     FINDING_COLUMNS, LEDGER_COLUMNS, MISMATCH_CLASSES, evaluate_claims, evaluate_findings, perturb, run_checker,
 )
 from subdiv.repro.config import ConfigError, load_masks, load_yaml
@@ -205,7 +205,7 @@ def test_findings_are_not_claims():
 
 # ------------------------------------------------- claims that read workflow results
 def _results_ctx(built):
-    from subdiv.repro.claims import RESULT_FILES
+    from subdiv.repro.ledger import RESULT_FILES
 
     return dict(CTX, results={k: str(built / "results" / v) for k, v in RESULT_FILES.items()})
 

@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: config/claims.yaml of ternary-repro (see config/README.md and subdiv.repro.claims / subdiv.repro.checks)
+description: config/claims.yaml of ternary-repro (see config/README.md and subdiv.repro.ledger / subdiv.repro.checks_*)
 type: object
 additionalProperties: false
 required: [tables, claims]
@@ -161,6 +161,6 @@ properties:
         sample: {enum: [random, increasing, convex]}
         var: {type: string}
         labels: {type: array, items: {type: string}, description: "printed_label: the labels the paper defines"}
-        box_power: {type: integer, minimum: 0, description: "quotient_factor (subdiv.repro.checks_text): extra power of (1+z+z^2)"}
-        step: {type: string, description: "random_bell_step (subdiv.repro.checks_text): the proof line"}
+        box_power: {type: integer, minimum: 0, description: "quotient_factor (subdiv.repro.checks_algebra): extra power of (1+z+z^2)"}
+        step: {type: string, description: "random_bell_step (subdiv.repro.checks_theorems): the proof line"}
         y: {type: array}

@@ -12,9 +12,15 @@ pitolli            every figure and table of Pitolli (2014)
 alshammari         every figure and table of Alshammari et al. (2025)
 table2             Alshammari Table 2: the maximum error on ``[0, 1/10]`` by the adaptive supremum
 common             helpers shared by the two reproductions (polygons, limit curves, figure saving)
-claims             the claims ledger engine: evaluate, verdicts, perturbation, ids, the basic checkers
-checks             checker kinds: mask algebra and identities, families, shape, printed data
-checks_text        checker kinds for printed text: labels, cross-references, counts, parameter names
+ledger             the claims ledger engine: registry of checker kinds, evaluate, verdicts, perturbation, ids, CLI
+claims             ``python -m subdiv.repro.claims <id>`` (the command errata.md prints; runs the ledger CLI)
+claim_args         reading a claim's arguments with one-line errors, helpers shared by the checkers
+checks_algebra     checker kinds: mask algebra and identities (entries, properties, factor powers, symbols)
+checks_smoothness  checker kinds: C^k certificates, contractivity intervals, exact C^k ranges
+checks_shape       checker kinds: shape preservation (difference masks, kept signs, Conditions M and A)
+checks_limits      checker kinds: limit values and examples (supports, reproduction, errors, result files)
+checks_printed     checker kinds: printed data, tables and text (Table 2 readings, samples, labels)
+checks_theorems    checker kinds: theorems and proof lines on seeded random exact instances
 checks_accuracy    checker kinds for Alshammari Sects. 3-4 and Table 2 (accuracy, Lemma 1, readings)
 checks_proofs      the ``proof_step`` kind: a displayed relation of a proof over exact refinement data
 referee            the referee files: distinct errata, referee notes, the coverage of each paper

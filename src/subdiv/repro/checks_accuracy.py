@@ -1,13 +1,13 @@
 """Ledger checker kinds of the Alshammari et al. (2025) accuracy referee (Sects. 1-4, Example 1, Table 2).
 
 Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)`` like the kinds of
-:mod:`subdiv.repro.checks`; a different ``published`` value changes the verdict.  Exact rational
+:mod:`subdiv.repro.checks_algebra`; a different ``published`` value changes the verdict.  Exact rational
 arithmetic throughout, except the Table 2 kinds, which read the proven values of the Table 2 jobs
 (``results/alshammari2025/table2_fit.json``).
 
 Public names:
 
-- :data:`CHECKS` -- kind name -> checker; merged into :data:`subdiv.repro.claims.KINDS`.
+- :data:`CHECKS` -- kind name -> checker; registered in :data:`subdiv.repro.ledger.KINDS`.
 - :func:`k_d2_cubic_factor` -- Theorem 1 proof, last display: ``q^(2),i+1_(3n+v) = C q''(n 3^-i) + O(3^-i)``.
 - :func:`k_lemma1_scaling` -- Lemma 1 proof: the level factor of (13) and the order of ``D_2(g^i)``.
 - :func:`k_table2_stated` -- Table 2 under the setup Example 1 states (not the reading that fits).

@@ -1,4 +1,4 @@
-"""Ledger checker kinds for displayed proof steps (see subdiv.repro.claims).
+"""Ledger checker kinds for displayed proof steps (see subdiv.repro.ledger).
 
 ``proof_step`` checks one displayed relation of a proof -- ``lhs == rhs``, ``lhs <= rhs`` or
 ``lhs >= rhs`` -- written in a tiny expression language over exact refinement data, at every

@@ -46,7 +46,7 @@ def errata_headline(errata: list[dict], ledger: list[dict]) -> str:
     errata : list of dict
         Rows of ``results/errata.csv`` (:data:`subdiv.repro.referee.ERRATA_COLUMNS` keys).
     ledger : list of dict
-        Rows of ``results/claims.csv`` (:data:`subdiv.repro.claims.LEDGER_COLUMNS` keys).
+        Rows of ``results/claims.csv`` (:data:`subdiv.repro.ledger.LEDGER_COLUMNS` keys).
 
     Returns
     -------
@@ -75,9 +75,9 @@ def errata_markdown(rows: list[list], findings: list[list] | None = None, errata
     Parameters
     ----------
     rows : list of list
-        Ledger rows in :data:`subdiv.repro.claims.LEDGER_COLUMNS` order.
+        Ledger rows in :data:`subdiv.repro.ledger.LEDGER_COLUMNS` order.
     findings : list of list, optional
-        Findings rows in :data:`subdiv.repro.claims.FINDING_COLUMNS` order.
+        Findings rows in :data:`subdiv.repro.ledger.FINDING_COLUMNS` order.
     errata : list of list, optional
         Errata rows in :data:`subdiv.repro.referee.ERRATA_COLUMNS` order.
     notes : dict, optional
@@ -93,7 +93,7 @@ def errata_markdown(rows: list[list], findings: list[list] | None = None, errata
     >>> errata_markdown([]).splitlines()[-1]
     'No erratum.'
     """
-    from .claims import FINDING_COLUMNS, LEDGER_COLUMNS
+    from .ledger import FINDING_COLUMNS, LEDGER_COLUMNS
     from .referee import ERRATA_COLUMNS, SEVERITIES
 
     ledger = _dicts(rows, LEDGER_COLUMNS)
@@ -164,7 +164,7 @@ def readme_findings(rows: list[list], findings: list[list], errata: list[list]) 
     str
         The section from :data:`README_START` to :data:`README_END` (inclusive, with a final newline).
     """
-    from .claims import LEDGER_COLUMNS
+    from .ledger import LEDGER_COLUMNS
     from .referee import ERRATA_COLUMNS, SEVERITIES
 
     ledger = _dicts(rows, LEDGER_COLUMNS)

@@ -25,8 +25,8 @@ from .config import (CLAIM_COMMON_KEYS, CONFIG_FILES, FINDING_COMMON_KEYS, Confi
 
 __all__ = ["KIND_ARGS", "check_claim_args", "check_output_directory", "check_workflow", "load_workflow_config"]
 
-# kind -> (required arguments, optional arguments): what each checker of subdiv.repro.claims /
-# subdiv.repro.checks reads (``claim[...]`` required, ``claim.get(...)`` optional)
+# kind -> (required arguments, optional arguments): what each checker of the subdiv.repro.checks_*
+# modules reads (``claim[...]`` required, ``claim.get(...)`` optional)
 KIND_ARGS = {
     'alshammari_identity': (('equation', 'grid'), ()),
     'b0_unique': ((), ()),
@@ -115,7 +115,7 @@ def check_claim_args(items: list, source: str, list_key: str = "claims", common:
     An unknown key (a typo) is an error naming the nearest valid key; a missing required key,
     kinds of :data:`MASKS_OF_KINDS` without their masks, and published mappings with other keys
     than :data:`PUBLISHED_KEYS` are errors too.  Unknown kinds are left to
-    :func:`subdiv.repro.claims.check_claim_ids`.
+    :func:`subdiv.repro.ledger.check_claim_ids`.
 
     Parameters
     ----------
@@ -299,7 +299,7 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     from ..errors import SubdivError
     from ..limits import BYTES_PER_VALUE
     from .artifacts import artifacts_of, check_registry
-    from .claims import KINDS, RESULT_FILES, check_claim_ids
+    from .ledger import KINDS, RESULT_FILES, check_claim_ids
     from .sweeps import COMPUTE_KEYS, Grid, n_chunks
 
     masks_src, claims_src, cfg_src = "config/masks.yaml", "config/claims.yaml", "config/config.yaml"
