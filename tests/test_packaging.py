@@ -55,3 +55,53 @@ def test_lock_file_pins_every_direct_dependency_with_hashes():
     assert all("--hash=sha256:" in b for b in blocks if re.match(r"[A-Za-z0-9_.\-]+==", b))
     assert "--find-links" not in text and "--index-url" not in text  # machine-independent
     assert "--require-hashes -r requirements.lock" in (ROOT / ".ci" / "run").read_text()
+
+
+# the library's own dependencies; everything the workflow needs is the 'workflow' extra
+CORE_DEPENDENCIES = {"numpy", "mpmath", "python-flint", "scipy", "matplotlib"}
+WORKFLOW_STACK = ("snakemake", "jinja2", "yaml", "jsonschema", "pandas", "latex2mathml")
+
+
+def test_library_dependencies_are_numerics_only_and_test_includes_workflow():
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    extras = project["optional-dependencies"]
+    assert {_name(r) for r in project["dependencies"]} == CORE_DEPENDENCIES
+    assert {"snakemake", "jinja2", "pyyaml", "jsonschema", "latex2mathml"} <= {_name(r) for r in extras["workflow"]}
+    test = {r.replace(" ", "") for r in extras["test"]}
+    assert {r.replace(" ", "") for r in extras["workflow"]} <= test, "the 'test' extra must include 'workflow'"
+    assert {"ruff", "snakefmt"} <= {_name(r) for r in extras["test"]}
+
+
+_WITHOUT_WORKFLOW = """
+import importlib.abc, sys
+BLOCKED = {blocked!r}
+class Block(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in BLOCKED:
+            raise ImportError(f"{{name}} is not installed (blocked by the test)")
+        return None
+sys.meta_path.insert(0, Block())
+import subdiv
+from subdiv.cli import main
+mask = subdiv.parse_mask("1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27")
+assert subdiv.certify_smoothness(mask).certified_k == 2
+assert subdiv.reproduction_degree(mask) == 1 and subdiv.mask_properties(mask).factor_power == 4
+subdiv.plot_basic_limit_function(mask, sys.argv[1], level=3)
+assert main(["analyse", "--mask", "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"]) == 0
+loaded = sorted(m for m in sys.modules if m.split(".")[0] in BLOCKED or m.startswith("subdiv.repro"))
+assert not loaded, loaded
+print("ok")
+"""
+
+
+def test_library_works_without_the_workflow_extra(tmp_path):
+    """``import subdiv``, a certificate, a plot and the CLI with snakemake, jinja2, yaml,
+    jsonschema, pandas and latex2mathml made unimportable (an import hook, in a subprocess)."""
+    import subprocess
+    import sys
+
+    code = _WITHOUT_WORKFLOW.format(blocked=WORKFLOW_STACK)
+    res = subprocess.run([sys.executable, "-c", code, str(tmp_path / "phi.png")], capture_output=True, text=True,
+                         cwd=tmp_path, timeout=300)
+    assert res.returncode == 0 and res.stdout.strip().endswith("ok"), res.stdout[-2000:] + res.stderr[-2000:]
+    assert (tmp_path / "phi.png").stat().st_size > 0

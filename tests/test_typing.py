@@ -1,4 +1,4 @@
-"""Type information of the library (issue 16): every public callable fully annotated, the
+"""Type information of the library: every public callable fully annotated, the
 ``py.typed`` marker shipped, and ``mypy`` (config in pyproject.toml) clean on the core."""
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ def test_py_typed_is_shipped():
 
 
 def test_mypy_strict_is_clean_on_the_core():
-    """Issue 16: ``mypy --strict src/subdiv`` (the core; ``subdiv.repro`` is excluded in
+    """``mypy --strict src/subdiv`` (the core; ``subdiv.repro`` is excluded in
     pyproject.toml) finds nothing."""
     pytest.importorskip("mypy", reason="mypy is in the 'test' extra and requirements.lock")
     res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "src/subdiv"], cwd=ROOT,
@@ -64,3 +64,46 @@ def test_mypy_config_is_strict():
     import tomllib
 
     assert tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mypy"]["strict"] is True
+
+
+def _stub_exports() -> dict[str, str]:
+    """Name -> defining module of every ``from .module import name as name`` of ``__init__.pyi``."""
+    import ast
+
+    tree = ast.parse((ROOT / "src" / "subdiv" / "__init__.pyi").read_text())
+    out = {}
+    for node in tree.body:
+        if isinstance(node, ast.ImportFrom) and node.level == 1:
+            for alias in node.names:
+                assert alias.asname == alias.name, f"{alias.name}: a re-export must be 'import x as x'"
+                out[alias.name] = node.module
+    return out
+
+
+def test_stub_lists_exactly_the_public_and_lazy_names():
+    """``src/subdiv/__init__.pyi`` re-exports every name of ``subdiv.__all__`` (no more), each
+    lazy one from the module ``subdiv._LAZY`` loads it from."""
+    exports = _stub_exports()
+    assert set(exports) == set(subdiv.__all__) - {"__version__"}
+    assert {name: exports[name] for name in subdiv._LAZY} == subdiv._LAZY
+    for name, module in exports.items():
+        assert getattr(importlib.import_module(f"subdiv.{module}"), name) is getattr(subdiv, name), name
+
+
+def test_lazy_top_level_names_are_typed(tmp_path):
+    """``reveal_type(subdiv.certify_smoothness)`` is the function's signature, not ``Any``."""
+    pytest.importorskip("mypy", reason="mypy is in the 'test' extra and requirements.lock")
+    probe = tmp_path / "probe.py"
+    probe.write_text("import subdiv\n"
+                     "reveal_type(subdiv.certify_smoothness)\n"
+                     "reveal_type(subdiv.max_limit_error)\n"
+                     "reveal_type(subdiv.plot_limit_curve)\n"
+                     "k: int = subdiv.certify_smoothness(subdiv.bspline(2)).certified_k\n")
+    env = {**__import__("os").environ, "MYPYPATH": str(ROOT / "src")}
+    res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "--cache-dir", str(tmp_path / "cache"),
+                          str(probe)], cwd=tmp_path, capture_output=True, text=True, env=env)
+    notes = [line for line in res.stdout.splitlines() if "Revealed type" in line]
+    assert len(notes) == 3, res.stdout[-3000:] + res.stderr[-1000:]
+    assert all(line.split("Revealed type is", 1)[1].strip().startswith('"def (') for line in notes), "\n".join(notes)
+    assert "def (mask: subdiv.mask.Mask" in notes[0] and "SmoothnessCertificate" in notes[0], notes[0]
+    assert res.returncode == 1 and "error" not in res.stdout.replace("Revealed type", ""), res.stdout[-3000:]
