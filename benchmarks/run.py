@@ -276,8 +276,8 @@ def _plain_error(psi, h, k, dps, func):
 
 
 def section2(dps=50, extra=20):
-    print(f"== 2. Table 2: adaptive supremum on [0, 1/10] (subdiv.supremum), every reading, both functions, "
-          f"i0 = 1..7 ==")
+    print("== 2. Table 2: adaptive supremum on [0, 1/10] (subdiv.supremum), every reading, both functions, "
+          "i0 = 1..7 ==")
     import yaml
 
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text(encoding="utf-8"))["alshammari2025"]["table2"]

@@ -1,4 +1,4 @@
-"""The public library surface (issue 16): top-level names, repr/str, aliases, Sequence placement."""
+"""The public library surface: top-level names, repr/str, aliases, Sequence placement."""
 
 from __future__ import annotations
 
@@ -101,7 +101,7 @@ def test_sequence_knows_where_it_sits():
 
 @pytest.mark.parametrize("package", ["subdiv", "subdiv.repro"])
 def test_package_docstring_lists_every_module(package):
-    """Issue 15: ``help(subdiv)`` and ``help(subdiv.repro)`` name every module of the package."""
+    """``help(subdiv)`` and ``help(subdiv.repro)`` name every module of the package."""
     import importlib
     import pkgutil
 

@@ -1,4 +1,4 @@
-"""The artifact registry (issue 15): one record per figure/table, generic rules, one signature."""
+"""The artifact registry: one record per figure/table, generic rules, one signature."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The CI helper scripts and the benchmark's Slurm probe (issue 18: no Slurm stall at start-up)."""
+"""The CI helper scripts and the benchmark's Slurm probe (no Slurm stall at start-up)."""
 
 from __future__ import annotations
 

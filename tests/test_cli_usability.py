@@ -1,4 +1,4 @@
-"""``subdiv`` usability (issue 16): --version, examples in every --help (each one run),
+"""``subdiv`` usability: --version, examples in every --help (each one run),
 defaults shown, --json against the shipped JSON Schemas, progress on stderr only."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The core helpers that exist once (issue 15): integer checks, common denominators, the
+"""The core helpers that exist once: integer checks, common denominators, the
 high-precision check, the difference operator, explicit memory budgets, one mask-properties
 function shared by the CLI, the properties tables and the sweeps."""
 

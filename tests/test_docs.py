@@ -1,4 +1,4 @@
-"""The documentation (issue 16): the Sphinx site builds with warnings as errors, the tutorial
+"""The documentation: the Sphinx site builds with warnings as errors, the tutorial
 script runs, and the per-paper pages are generated from the configs and cover every artifact."""
 
 from __future__ import annotations

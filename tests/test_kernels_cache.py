@@ -1,4 +1,4 @@
-"""The generated unrolled kernels (issue 15): never committed, written on first use into a
+"""The generated unrolled kernels: never committed, written on first use into a
 per-user cache under a name that hashes the generator output and the numba version, reused,
 rewritten when stale, safe for parallel writers, usable from a read-only cache, and the results
 bitwise those of the generic loop."""

@@ -1,4 +1,4 @@
-"""Hölder regularity from the joint spectral radius (subdiv.regularity, issue 13).
+"""Hölder regularity from the joint spectral radius (subdiv.regularity).
 
 Expected values come from closed forms derived independently of the code, from published
 results (source given in each test) or from the older sufficient test of subdiv.smoothness.

@@ -184,14 +184,13 @@ def test_two_clean_runs_in_different_directories_are_byte_identical(built, tmp_p
 
 
 # ---------------------------------------------------------------------------------------------
-# Issue 17: no config typo changes a result silently, nothing unbounded.
+# No config typo changes a result silently, nothing unbounded.
 #
 # Config cases run the workflow's parse-time entry point (subdiv.repro.validate.load_workflow_config,
 # what workflow/rules/common.smk calls) in a subprocess under setrlimit (address space, CPU), so
 # each is proven to answer in one line, in bounded time and memory; a few run real `snakemake -n`.
 
 import copy  # noqa: E402
-import json  # noqa: E402
 import resource  # noqa: E402
 import shutil  # noqa: E402
 
@@ -238,7 +237,7 @@ _LOAD = "import sys; from subdiv.repro.config import ConfigError\n" \
 LARGE_GRID = "    grid:\n      gamma: {from: \"0\", to: \"4000\", step: \"1\"}\n      eta: {from: \"0\", to: \"4000\", step: \"1\"}\n"
 BOMB = "".join(f"x{i}: &x{i} [" + ", ".join([f"*x{i - 1}"] * 9) + "]\n" for i in range(1, 10))
 CONFIG_CASES = [
-    # typos of keys (issue 17, 1)
+    # typos of keys
     ("typo-zoom", CFG, "    zoom: {x: [4, 8], y: [7, 11]}", "    zooom: {x: [4, 8], y: [7, 11]}",
      ["config/config.yaml", "pitolli2014.fig4.zooom", "did you mean `zoom`"]),
     ("typo-closed", CFG, "  fig3:\n    level: 4\n    closed: true", "  fig3:\n    level: 4\n    close: true",
@@ -271,7 +270,7 @@ CONFIG_CASES = [
     ("typo-mask-key", MASKS, "    offset: -5\n", "    ofset: -5\n", ["config/masks.yaml", "masks.rb_remark1.ofset", "offset"]),
     ("typo-caption-key", CAPTIONS, "    computed: \"Exact limit points at level 5 (not iterates) of an open polygon.\"",
      "    computd: \"Exact limit points at level 5 (not iterates) of an open polygon.\"", ["config/captions.yaml", "computd", "computed"]),
-    # late errors now found at parse time (issue 17, 3)
+    # late errors now found at parse time
     ("claim-missing-mask", CLAIMS, "    mask: b3\n    divided_difference: 1", "    divided_difference: 1",
      ["config/claims.yaml", "missing key 'mask'"]),
     ("claim-result-missing-file", CLAIMS, "    result: alshammari2025_fig5", "    result: alshammari2025_fig55",
@@ -290,7 +289,7 @@ CONFIG_CASES = [
      ["config/config.yaml", "alshammari2025.fig3.curves", "ra_6o8", "did you mean `ra_6o7`"]),
     ("claim-unknown-family", CLAIMS, "    a: {family: bspline}", "    a: {family: bsplin}", ["config/claims.yaml", "a.family", "bsplin"]),
     ("claim-unknown-kind", CLAIMS, "    kind: coefficients\n", "    kind: coeficients\n", ["config/claims.yaml", "coeficients"]),
-    # budgets (issue 17, 2)
+    # budgets
     ("bspline-N-100000", MASKS, B3, B3.replace("N: 3", "N: 100000"), ["config/masks.yaml", "b3", "N=100,000", "over the limit of 40"]),
     ("mask-too-long", MASKS, A_TILDE, 'coefficients: "' + " ".join(["1/300"] * 300) + '"', ["config/masks.yaml", "a_tilde", "300 coefficients", "limit"]),
     ("huge-number", MASKS, A_TILDE, 'coefficients: "1e999999999 1 1"', ["config/masks.yaml", "a_tilde", "exponent", "limit"]),
@@ -482,7 +481,7 @@ def test_schemas_close_every_mapping():
         walk(rc.load_yaml(ROOT / schema, allow_aliases=True), schema)
 
 
-# ---- the command line (issue 17, 4) ---------------------------------------------------------
+# ---- the command line ---------------------------------------------------------
 VALID = "1/3 2/3 1 2/3 1/3"
 CLI_CASES = [
     ("exponent-5000", ["analyse", "--mask", "1e5000 1 1"], ["exponent 5000", "limit"]),

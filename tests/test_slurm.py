@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from .test_workflow import ROOT, copy_repo
+from .test_workflow import copy_repo
 
 SWEEP = "four_point_mu"
 TARGET = f"results/sweeps/{SWEEP}.csv"

@@ -183,7 +183,7 @@ def _apply(repo: Path, action: str, path: str, anchor: str | None, code: str) ->
 @pytest.mark.slow
 @pytest.mark.workflow
 def test_newcomer_adds_a_figure_from_the_readme(tmp_path):
-    """Issue 15: a figure is added by following config/README.md alone (function, registry line,
+    """A figure is added by following config/README.md alone (function, registry line,
     config, schema, caption) -- no rule is written -- and the workflow builds it and lists it in
     `all`."""
     repo = copy_repo(tmp_path / "repo")

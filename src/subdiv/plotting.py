@@ -38,7 +38,6 @@ from matplotlib.figure import Figure  # noqa: E402
 
 if TYPE_CHECKING:  # pragma: no cover
     from .mask import Mask
-    from .refine import Sequence
 
 __all__ = ["new_figure", "save_figure", "plot_basic_limit_function", "plot_limit_curve", "plot_refinement",
            "read_polygon", "tex_label", "mask_tex", "STYLE", "CURVE_COLOR", "POLYGON_STYLE"]

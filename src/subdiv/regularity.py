@@ -55,7 +55,6 @@ floats computed from these bounds (rounding ``~1e-15``); decisions use the exact
 
 from __future__ import annotations
 
-import itertools
 import math
 import time
 from dataclasses import dataclass, field
