@@ -81,7 +81,7 @@ def page(paper: str) -> str:
     lines += ["", "Claims", "------", "",
               f"The {len(claims)} quoted claims of this paper in ``config/claims.yaml``; each one's verdict "
               "(``match``/``mismatch``/``unverifiable``), computed value and evidence are in "
-              "``results/claims.csv`` (built by ``subdiv.repro.claims``), the mismatches with corrections in "
+              "``results/claims.csv`` (built by ``subdiv.repro.ledger``), the mismatches with corrections in "
               "``results/errata.md``.", "",
               ".. csv-table::", '   :header: "claim id", "location", "what is checked"', "   :widths: 30, 20, 50", ""]
     for claim in claims:
