@@ -71,6 +71,8 @@ __all__ = ["CHECKS", "k_coefficients", "k_property", "k_masks_equal", "k_bell_di
 def k_coefficients(claim, ctx):
     """Check a printed mask (or its ``divided_difference``-th divided-difference mask) entry by entry.
 
+    The masks as printed in either paper (e.g. Pitolli (5.2)-(5.5)) and their divided-difference masks (Pitolli (2.14)).
+
     Returns ``(computed, ok, note)``: the computed coefficients as an exact list, whether they
     equal the printed ``published`` list, and the differing positions (``""`` when equal).
     """
@@ -142,6 +144,8 @@ PROPERTIES = {
 def k_property(claim, ctx):
     """Check a boolean mask property (one of :data:`PROPERTIES`) of one mask, or of all of ``masks``.
 
+    The properties of Pitolli Sect. 2: sum rules (2.8), bell shape (2.15), symmetry, positivity, interpolation; the difference masks (3.2)-(3.3), (2.14).
+
     Returns ``(computed, ok, note)``: ``"true"``/``"false"`` (all masks), whether it equals
     ``published``, and the value per mask when there are several.
     """
@@ -156,6 +160,8 @@ def k_property(claim, ctx):
 
 def k_masks_equal(claim, ctx):
     """Check whether masks ``a`` and ``b`` are equal (optionally ``up_to_shift``).
+
+    E.g. two masks of Pitolli Sect. 5 printed in two ways.
 
     Returns ``(computed, ok, note)``: ``"true"``/``"false"``, whether it equals ``published``, and
     both coefficient lists when they differ.
@@ -172,6 +178,8 @@ def k_masks_equal(claim, ctx):
 def k_bell_difference_masks(claim, ctx):
     """Check that the divided-difference masks of the given ``orders`` are all bell-shaped.
 
+    Pitolli Sect. 4: bell-shaped divided-difference masks (2.14), (2.15) give convexity preservation.
+
     Returns ``(computed, ok, note)``: ``bell``/``not bell`` per order, whether "all bell" equals
     ``published``, and ``""``.
     """
@@ -187,6 +195,8 @@ def k_bell_difference_masks(claim, ctx):
 def k_formulas_equal(claim, ctx):
     """Check whether the explicit B-spline formula (2.17) as printed equals the B-spline masks for
     ``N = 1 .. max_N``.
+
+    Pitolli (2.17), Sect. 2.
 
     Returns ``(computed, ok, note)``: the ``N`` where they differ (if any), whether "equal" matches
     ``published``, and the correction of (2.17) when they differ.
@@ -243,7 +253,10 @@ PROPS = {
 
 
 def k_family_property(claim, ctx):
-    """A property at every grid point of a family (bell shape (2.15), sum rules (2.8), ...)."""
+    """A property at every grid point of a family (bell shape (2.15), sum rules (2.8), ...).
+
+    Pitolli Sects. 3 and 5: the families a(gamma, zeta, eta) and a_{gamma,N}.
+    """
     prop = claim["property"]
     if prop not in PROPS:
         raise _err(claim, "property", prop, f"unknown; known: {', '.join(PROPS)}")

@@ -47,6 +47,8 @@ __all__ = ["CHECKS", "k_support", "k_reproduction_degree", "k_result_value", "k_
 def k_support(claim, ctx):
     """Check the printed support ``[lo, hi]`` of a mask's basic limit function.
 
+    Pitolli Sect. 2 (after (2.17)); Alshammari Sect. 2.
+
     Returns ``(computed, ok, note)``: the exact support, whether it equals the printed end points,
     and ``""``.
     """
@@ -57,6 +59,8 @@ def k_support(claim, ctx):
 
 def k_reproduction_degree(claim, ctx):
     """Check the printed polynomial reproduction degree of each of ``masks``.
+
+    Alshammari Sect. 3.2 (polynomial generation and reproduction).
 
     Returns ``(computed, ok, note)``: the degree per mask, whether all equal ``published``, and ``""``.
     """
@@ -72,7 +76,10 @@ def _dig(obj, path):
 
 
 def k_result_value(claim, ctx):
-    """Compare values read from a results JSON written by a figure/table job in this run."""
+    """Compare values read from a results JSON written by a figure/table job in this run.
+
+    Values shown in the figures and tables of both papers (Pitolli Fig. 5, Alshammari Figs. 5-6, Table 2).
+    """
     data = json.loads(Path(ctx["results"][claim["result"]]).read_text(encoding="utf-8"))
     if claim["compare"] == "less":
         a, b = _dig(data, claim["left"]), _dig(data, claim["right"])
@@ -83,7 +90,10 @@ def k_result_value(claim, ctx):
 
 
 def k_support_within(claim, ctx):
-    """Support of the basic limit function ``[low/(m-1), high/(m-1)]`` lies in the printed interval."""
+    """Support of the basic limit function ``[low/(m-1), high/(m-1)]`` lies in the printed interval.
+
+    Pitolli Sect. 2; Alshammari Sect. 2.
+    """
     lo, hi = (_q(v, claim) for v in claim["published"])
     parts, ok = [], True
     for label, m in _masks_of(claim, ctx):
@@ -94,7 +104,10 @@ def k_support_within(claim, ctx):
 
 
 def k_support_length(claim, ctx):
-    """Length of the support of the basic limit function of each mask."""
+    """Length of the support of the basic limit function of each mask.
+
+    Pitolli Sects. 2 and 5.
+    """
     lengths = []
     for label, m in _masks_of(claim, ctx):
         a, b = support_of_basic_limit_function(m)

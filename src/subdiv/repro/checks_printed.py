@@ -60,7 +60,10 @@ def k_table2_orders(claim, ctx):
 
 
 def k_table2_values(claim, ctx):
-    """Does any reading of the paper give the printed errors at their printed number of digits?"""
+    """Does any reading of the paper give the printed errors at their printed number of digits?
+
+    Alshammari Table 2 and Example 1.
+    """
     import mpmath
 
     data = json.loads(Path(ctx["results"]["alshammari2025_table2_fit"]).read_text(encoding="utf-8"))
@@ -115,7 +118,10 @@ CANDIDATES = {"logistic": _logistic, "logistic_derivative": _logistic_derivative
 
 
 def k_samples_function(claim, ctx):
-    """Do printed data equal samples of a candidate function to their printed digits?"""
+    """Do printed data equal samples of a candidate function to their printed digits?
+
+    Alshammari Tables 3 and 5 (the data of Examples 5-6).
+    """
     import mpmath
 
     f = CANDIDATES[claim["candidate"]]
@@ -132,7 +138,10 @@ def k_samples_function(claim, ctx):
 
 def k_printed_pair(claim, ctx):
     """Two places of a paper that state one value (e.g. the psi0 of Fig. 3): equal as exact numbers? The
-    note gives the effect on the curve (max difference of the refined Example 3 data, 3 steps)."""
+    note gives the effect on the curve (max difference of the refined Example 3 data, 3 steps).
+
+    Either paper; the claim's ``location`` names both places.
+    """
     pub = claim["published"]
     if isinstance(pub["first"], list):
         a, b = ([_q(v, claim, f"published.{k}") for v in pub[k]] for k in ("first", "second"))
@@ -162,7 +171,10 @@ def k_printed_difference(claim, ctx):
 
 
 def k_unverifiable(claim, ctx):
-    """A statement that cannot be checked from the paper (the reason is the note)."""
+    """A statement that cannot be checked from the paper (the reason is the note).
+
+    Statements of either paper that no computation can decide (cited in each claim's location).
+    """
     return "not computable from the paper", None, claim["reason"]
 
 _FONT = re.compile(r"\\(?:mathcal|mathbf|mathrm|boldsymbol|mathit)\{([^{}]*)\}")

@@ -59,6 +59,8 @@ def k_shape_kept(claim, ctx):
     """Check whether ``steps`` refinements of the exact ``data`` keep the sign of its ``order``-th
     differences (:func:`~subdiv.shape.differences_keep_sign`).
 
+    Pitolli Definitions 1 and 2; Alshammari Sects. 4-5.
+
     Returns ``(computed, ok, note)``: kept or not with the first violation, whether "kept" equals
     ``published``, and ``""``.
     """
@@ -117,6 +119,8 @@ def k_condition_a(claim, ctx):
 def k_lemma5_zeros(claim, ctx):
     """Lemma 5 (24): after one step of R_A, nabla(D^3 g) vanishes at positions 3n+1 and 3n+2.
 
+    Alshammari Lemma 5, (24), in the proof of convexity preservation under Condition-A (25).
+
     Scale-free check: exact fourth differences of one refinement step of random exact data,
     grouped by residue mod 3; reports which residues vanish identically."""
 
@@ -152,7 +156,10 @@ def k_shape_order(claim, ctx):
 
 
 def k_shape_order_at_least(claim, ctx):
-    """The scheme preserves the sign of differences of order ``l`` for all data (difference mask test)."""
+    """The scheme preserves the sign of differences of order ``l`` for all data (difference mask test).
+
+    Pitolli (3.2)-(3.3), (4.3)-(4.4).
+    """
     k = _int(claim)
     orders = [(label, shape_preservation_order(m)) for label, m in _masks_of(claim, ctx)]
     return "; ".join(f"{label}: order {o}" for label, o in orders), all(o >= k for _, o in orders), ""
@@ -160,7 +167,10 @@ def k_shape_order_at_least(claim, ctx):
 
 def k_shape_unconditional(claim, ctx):
     """A shape statement that needs no data condition: the difference mask of order l is nonnegative
-    for every psi0 of the grid (then S preserves the sign of Delta^l for all data)."""
+    for every psi0 of the grid (then S preserves the sign of Delta^l for all data).
+
+    Pitolli (3.2)-(3.3), (4.3)-(4.4): the data-independent condition.
+    """
     order = int(claim["order"])
     bad = [label for label, m in _masks_of(claim, ctx) if shape_preservation_order(m) < order]
     return _search_verdict(claim, bad, "nonnegative difference masks for all grid points",

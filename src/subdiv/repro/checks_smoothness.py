@@ -37,6 +37,8 @@ __all__ = ["CHECKS", "k_smoothness", "k_interval_l1", "k_smoothness_grid", "k_sa
 def k_smoothness(claim, ctx):
     """Check the claim that a mask's limit functions are ``C^k`` with ``k = published``.
 
+    Pitolli (2.13) and Sects. 3-6; Alshammari Theorems 2-3.
+
     Returns ``(computed, ok, note)``: the certified order (with the product length ``L``) and the
     upper bound, True if certified ``>= k``, False if the upper bound is below ``k``, None
     (unverifiable) in between, and the reason of the upper bound.
@@ -58,6 +60,8 @@ def k_smoothness(claim, ctx):
 def k_interval_l1(claim, ctx):
     """Check a printed parameter interval of a family on which the ``k``-th difference scheme is
     contractive with ``L = 1`` (:func:`~subdiv.smoothness.contractivity_interval_l1`).
+
+    Pitolli Sect. 3: the parameter ranges of a(gamma, zeta, eta), by contractivity (2.13).
 
     Returns ``(computed, ok, note)``: the exact interval (or ``"empty"``), whether it equals the
     printed end points, and a fixed note.
@@ -134,6 +138,8 @@ def _exact_end_status(value: Fraction, paper_closed: bool, end: dict, side: str)
 
 def k_exact_range(claim, ctx):
     """How the paper's C^k range compares with the proven one (results/regularity/exact_ranges.json).
+
+    The C^k ranges claimed by either paper for its one-parameter family.
 
     The JSR curves (:mod:`subdiv.repro.regularity_curves`) give each end of
     ``{param : alpha > k}`` exactly (a rational or an isolated algebraic number, proven on both

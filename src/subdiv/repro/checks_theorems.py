@@ -162,7 +162,10 @@ RANDOM_PROPS = {
 def k_random_bell(claim, ctx):
     """A statement about every bell-shaped mask (2.15) with the sum rules and a factor (1+z+z^2)^f,
     tested on seeded random exact masks (subdiv.repro.theorems.random_bell_masks); the first
-    counterexample is named.  ``property: c2`` tests "the limit curve is at least C^2"."""
+    counterexample is named.  ``property: c2`` tests "the limit curve is at least C^2".
+
+    Pitolli Theorem 1 (Sect. 3) and its Sect. 4 analogue, and the displays (3.4)-(3.5), (4.6)-(4.7) of their proofs.
+    """
     prop = claim["property"]
     pool = random_bell_masks(int(claim.get("factor", 1)), int(claim.get("count", 30)), int(claim.get("seed", 11)))
     bad = None
@@ -316,7 +319,10 @@ def k_random_alshammari(claim, ctx):
 
 def k_random_shape(claim, ctx):
     """Random strictly convex (order 2) or increasing (order 1) exact data: does S keep the sign of
-    Delta^order for ``steps`` steps?  Evidence only (not a proof)."""
+    Delta^order for ``steps`` steps?  Evidence only (not a proof).
+
+    Pitolli Theorems 1-2; Alshammari Sect. 4.
+    """
     order = int(claim["order"])
     rng = random.Random(int(claim.get("seed", 5)))
     parts, holds = [], True
