@@ -100,10 +100,11 @@ def test_lazy_top_level_names_are_typed(tmp_path):
                      "reveal_type(subdiv.plot_limit_curve)\n"
                      "k: int = subdiv.certify_smoothness(subdiv.bspline(2)).certified_k\n")
     env = {**__import__("os").environ, "MYPYPATH": str(ROOT / "src")}
-    res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "--cache-dir", str(tmp_path / "cache"),
-                          str(probe)], cwd=tmp_path, capture_output=True, text=True, env=env)
+    res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "--config-file",
+                          str(ROOT / "pyproject.toml"), "--cache-dir", str(tmp_path / "cache"), str(probe)],
+                         cwd=tmp_path, capture_output=True, text=True, env=env)
     notes = [line for line in res.stdout.splitlines() if "Revealed type" in line]
     assert len(notes) == 3, res.stdout[-3000:] + res.stderr[-1000:]
     assert all(line.split("Revealed type is", 1)[1].strip().startswith('"def (') for line in notes), "\n".join(notes)
     assert "def (mask: subdiv.mask.Mask" in notes[0] and "SmoothnessCertificate" in notes[0], notes[0]
-    assert res.returncode == 1 and "error" not in res.stdout.replace("Revealed type", ""), res.stdout[-3000:]
+    assert res.returncode == 0 and "error:" not in res.stdout, res.stdout[-3000:]
