@@ -187,3 +187,29 @@ def test_imports_under_type_checking_and_absolute_ones_are_told_apart(tmp_path):
     assert graph["pkg.b"] == {"pkg.sub.c"}
     assert graph["pkg.sub.c"] == {"pkg.a"}
     assert find_cycle(graph) == ["pkg.a", "pkg.b", "pkg.sub.c", "pkg.a"]
+
+
+def documented_layers() -> list[list[str]]:
+    """The layers of the ``subdiv`` package docstring, lowest first (module names without ``subdiv.``)."""
+    import subdiv
+
+    doc = subdiv.__doc__ or ""
+    block = doc.split("Layers\n------\n", 1)[1].split("::\n\n", 1)[1].split("\n\n", 1)[0]
+    layers = []
+    for line in block.splitlines():
+        names = line.strip().removeprefix("->").split("   ")[0]
+        layers.append([n.strip() for n in names.split(",") if n.strip()])
+    return layers
+
+
+def test_core_imports_only_its_own_or_lower_layers():
+    """Every import of a core module goes to its own layer or one below, as the ``subdiv``
+    docstring draws them; every core module is in exactly one layer."""
+    layers = documented_layers()
+    level = {f"subdiv.{name}": i for i, names in enumerate(layers) for name in names}
+    graph = import_graph(SRC, "subdiv")
+    core = {m for m in graph if m != "subdiv" and not m.startswith("subdiv.repro")}
+    assert core == set(level), f"not in a layer: {sorted(core - set(level))}; no such module: {sorted(set(level) - core)}"
+    upward = [f"{m} (layer {level[m]}) imports {t} (layer {level[t]})"
+              for m in sorted(core) for t in sorted(graph[m]) if t in level and level[t] > level[m]]
+    assert not upward, "\n".join(upward)
