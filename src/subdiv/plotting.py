@@ -38,7 +38,6 @@ from matplotlib.figure import Figure  # noqa: E402
 
 if TYPE_CHECKING:  # pragma: no cover
     from .mask import Mask
-    from .refine import Sequence
 
 __all__ = ["new_figure", "save_figure", "plot_basic_limit_function", "plot_limit_curve", "plot_refinement",
            "read_polygon", "tex_label", "mask_tex", "STYLE", "CURVE_COLOR", "POLYGON_STYLE"]
@@ -268,7 +267,8 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
     "$\\\\varphi'$ of $\\\\frac{1}{9}(1 + 3z + 6z^{2} + 7z^{3} + 6z^{4} + 3z^{5} + z^{6})$"
     >>> plt.close(fig)
     """
-    from .limit import basic_limit_function, limit_derivative
+    from .derivative import limit_derivative
+    from .limit import basic_limit_function
     from .refine import Sequence
 
     if derivative:

@@ -1,11 +1,11 @@
 """Ledger checker kinds of the exact smoothness ranges (``results/regularity/exact_ranges.json``).
 
 Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)`` like the kinds of
-:mod:`subdiv.repro.checks`; a different ``published`` value changes the verdict.
+the other ``subdiv.repro.checks_*`` modules; a different ``published`` value changes the verdict.
 
 Public names:
 
-- :data:`CHECKS` -- kind name -> checker; merged into :data:`subdiv.repro.claims.KINDS`.
+- :data:`CHECKS` -- kind name -> checker; merged into :data:`subdiv.repro.ledger.KINDS`.
 - :func:`range_text` -- the text of a proven ``C^k`` range, ``(a, b)`` / ``[a, b]``.
 - :func:`k_exact_range_ends` -- the proven ``C^k`` range of a regularity curve, both ends exact
   (a range the paper does not print: the 4-point scheme (5.5) of Pitolli, its ``C^2`` "for suitable
