@@ -1,8 +1,13 @@
 """The ``subdiv`` command line.
 
-- ``subdiv analyse --arity 3 --mask "1/27 4/27 ..." [--offset N] [--max-L 8] [--json]``
+- ``subdiv analyse --arity 3 --mask "1/27 4/27 ..." [--offset N] [--max-L 8] [--json | --latex]``
+  -- every property of one scheme, each with what it means: factored symbol, refinement rules,
+  smoothness, Hölder exponent (exact or a certified bracket), reproduction, shape preservation.
 - ``subdiv analyse --family a_gamma_n --param gamma=1/4 --param N=3``
-- ``subdiv plot --mask "..." --output phi.png [--level 5] [--derivative 1]``
+- ``subdiv analyse --rules "g_{3n} = ...; g_{3n+1} = ...; g_{3n+2} = ..." [--param psi0=5/7]`` (or
+  ``--rules-file rules.tex``) -- the scheme as papers print it (:mod:`subdiv.rules`).
+- ``subdiv plot --mask "..." --output phi.png [--level 5] [--derivative 1 | --derivative 0,1,2]``
+  (``.png``, ``.pdf`` or ``.svg``)
 - ``subdiv plot --family bspline --param N=2 --polygon points.csv [--closed] [--iterates K] -o curve.png``
   -- the limit curve (or the first ``K`` refinement iterates) of a polygon of ``x,y`` rows.
 - ``subdiv regularity --family alshammari --param psi0=5/7 [--json]`` -- Hölder exponent bounds
@@ -36,7 +41,7 @@ from .mask import Mask, parse_mask
 __all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress"]
 
 #: version of the ``--json`` output format (``schemas/<command>.schema.json``); bump on change
-SCHEMA_VERSION = "1.0"
+SCHEMA_VERSION = "1.1"
 
 #: example command lines shown in each ``--help`` (and all run by the test suite)
 EXAMPLES: dict[str, list[str]] = {
@@ -44,10 +49,14 @@ EXAMPLES: dict[str, list[str]] = {
         'subdiv analyse --mask "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"',
         "subdiv analyse --family a_gamma_n --param gamma=1/4 --param N=3 --json",
         "subdiv analyse --family alshammari --param psi0=5/7 --max-L 10 --quiet",
+        'subdiv analyse --rules "g_{3n} = g_n; g_{3n+1} = (-5 g_{n-1} + 60 g_n + 30 g_{n+1} - 4 g_{n+2})/81; '
+        'g_{3n+2} = (-4 g_{n-1} + 30 g_n + 60 g_{n+1} - 5 g_{n+2})/81"',
+        "subdiv analyse --family four_point_ternary --param mu=7/81 --latex",
     ],
     "plot": [
         'subdiv plot --mask "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27" -o phi.png',
         "subdiv plot --family bspline --param N=3 --derivative 1 --level 4 -o dphi.pdf",
+        "subdiv plot --family bspline --param N=3 --derivative 0,1,2 --level 4 -o phi012.svg",
         "subdiv plot --family alshammari --param psi0=5/7 --polygon square.csv --closed -o curve.png",
         "subdiv plot --family bspline --param N=2 --polygon square.csv --closed --iterates 3 -o iterates.png",
     ],
@@ -65,7 +74,7 @@ def json_schema(command: str) -> dict[str, Any]:
     Examples
     --------
     >>> json_schema("analyse")["properties"]["schema_version"]["const"]
-    '1.0'
+    '1.1'
     """
     text = resources.files("subdiv").joinpath("schemas", f"{command}.schema.json").read_text(encoding="utf-8")
     schema: dict[str, Any] = json.loads(text)
@@ -150,17 +159,57 @@ def _mask_from_args(args: argparse.Namespace) -> Mask:
     return parse_mask(args.mask, offset=args.offset, arity=args.arity)
 
 
+def _rules_mask(args: argparse.Namespace) -> Mask:
+    """The mask of ``--rules``/``--rules-file`` (symbols from ``--param NAME=VALUE``)."""
+    from .rules import MAX_RULES_CHARS, mask_from_rule_text
+
+    if args.rules is not None and args.rules_file is not None:
+        raise SubdivError("give either --rules or --rules-file, not both")
+    if args.mask or args.family:
+        raise SubdivError("give one of --rules, --mask or --family")
+    if args.rules_file is not None:
+        path = Path(args.rules_file)
+        if not path.is_file():
+            raise SubdivError(f"--rules-file {args.rules_file!r}: no such file")
+        size = path.stat().st_size
+        if size > 4 * MAX_RULES_CHARS:
+            raise SubdivError(f"--rules-file {args.rules_file!r}: {size:,} bytes, over the limit of "
+                              f"{4 * MAX_RULES_CHARS:,}")
+        try:
+            text = path.read_text(encoding="utf-8")
+        except UnicodeDecodeError as err:
+            raise SubdivError(f"--rules-file {args.rules_file!r}: not UTF-8 text ({err.reason})") from None
+    else:
+        text = args.rules
+    values = {}
+    for item in args.param or []:
+        if "=" not in item:
+            raise SubdivError(f"--param {item!r} must look like name=value")
+        key, value = item.split("=", 1)
+        values[key.strip()] = value.strip()
+    return mask_from_rule_text(text, values=values)
+
+
 def _cmd_analyse(args: argparse.Namespace) -> int:
     from .analysis import analyse, format_report
 
     check_size("--max-L", args.max_L, 16)
-    mask = _mask_from_args(args)
-    with Progress(enabled=not args.quiet) as progress:
-        report = analyse(mask, max_L=args.max_L, progress=progress)
-    if args.json:
-        print(json.dumps(_with_schema("analyse", report), indent=2, sort_keys=False))
+    if args.json and args.latex:
+        raise SubdivError("give either --json or --latex, not both")
+    mask = _rules_mask(args) if args.rules is not None or args.rules_file is not None else _mask_from_args(args)
+    if args.latex:
+        from .latex import scheme_latex
+
+        print(scheme_latex(mask))
+        report = {"satisfies_sum_rules": mask.satisfies_sum_rules(),
+                  "residue_sums": [str(v) for v in mask.residue_sums()]}
     else:
-        print(format_report(report))
+        with Progress(enabled=not args.quiet) as progress:
+            report = analyse(mask, max_L=args.max_L, holder=not args.no_holder, progress=progress)
+        if args.json:
+            print(json.dumps(_with_schema("analyse", report), indent=2, sort_keys=False))
+        else:
+            print(format_report(report))
     if not report["satisfies_sum_rules"]:
         sums = ", ".join(report["residue_sums"])
         print(f"subdiv: error: mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
@@ -169,19 +218,19 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
     return 0
 
 
-FIGURE_SUFFIXES = (".png", ".pdf")
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
 MAX_LEVEL = 20
 
 
 def _check_output(output: str) -> Path:
     """The output path, checked before any work: suffix, not a directory, a writable directory."""
     if not output or not output.strip():
-        raise SubdivError("--output '': give a file name ending in .png or .pdf")
+        raise SubdivError("--output '': give a file name ending in .png, .pdf or .svg")
     path = Path(output)
     if path.is_dir() or output.endswith(("/", os.sep)):
-        raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png or .pdf")
+        raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png, .pdf or .svg")
     if path.suffix.lower() not in FIGURE_SUFFIXES:
-        raise SubdivError(f"--output {output!r}: unsupported suffix {path.suffix or '(none)'!r}; use .png or .pdf")
+        raise SubdivError(f"--output {output!r}: unsupported suffix {path.suffix or '(none)'!r}; use .png, .pdf or .svg")
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise SubdivError(f"--output {output!r}: cannot write there: directory {str(parent)!r} does not exist")
@@ -194,13 +243,27 @@ def _check_int(name: str, value: int, lo: int, hi: int) -> None:
     require_int(value, name, minimum=lo, limit=hi, sep=" ")
 
 
+def _derivative_orders(text: str) -> list[int]:
+    """``--derivative``: one order ``K`` or distinct orders ``K1,K2,...`` (each 0..8)."""
+    items = [item.strip() for item in str(text).split(",")]
+    if not all(item.isdigit() for item in items) or len(items) > 9:
+        raise SubdivError(f"--derivative {text!r}: give an order 0..8 or distinct orders like 0,1,2")
+    orders = [int(item) for item in items]
+    for order in orders:
+        _check_int("--derivative", order, 0, 8)
+    if len(set(orders)) != len(orders):
+        raise SubdivError(f"--derivative {text!r}: an order is given twice")
+    return orders
+
+
 def _cmd_plot(args: argparse.Namespace) -> int:
     from . import plotting
     from .smoothness import certify_smoothness
 
     path = _check_output(args.output)
     _check_int("--level", args.level, 0, MAX_LEVEL)
-    _check_int("--derivative", args.derivative, 0, 8)
+    orders = _derivative_orders(args.derivative)
+    args.derivative = max(orders)  # the checks below need the highest order
     mask = _mask_from_args(args)
     # bytes before any allocation: the basic limit function has about (len-1)/(m-1) m^level + 1
     # values (a polygon: its points times m^level); each exact value is counted with its
@@ -236,7 +299,8 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
     try:
         if points is None:
-            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative,
+            plotting.plot_basic_limit_function(mask, tmp, level=args.level,
+                                               derivative=orders[0] if len(orders) == 1 else orders,
                                                max_points=max_points)
         else:
             with Progress(enabled=not args.quiet) as progress:
@@ -337,10 +401,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     a = sub.add_parser("analyse", aliases=["analyze"], help="report the properties of a mask",
                        formatter_class=_HelpFormatter, epilog=_epilog("analyse"),
-                       description="Sum rules, symmetry, bell shape, factor power, certified smoothness,\n"
-                                   "polynomial reproduction, shape preservation and phi at the integers.")
+                       description="Every property of one scheme, each with one line on what it means: the\n"
+                                   "symbol factored over the rationals, the refinement rules, sum rules, symmetry,\n"
+                                   "bell shape, factor power, certified smoothness, the Hölder exponent alpha (exact\n"
+                                   "with its proof, or a certified bracket), polynomial reproduction, shape\n"
+                                   "preservation and phi at the integers.")
     mask_args(a)
+    a.add_argument("--rules", metavar="TEXT",
+                   help='the scheme as refinement rules, e.g. "g_{3n} = g_n; g_{3n+1} = 2/3 g_n + 1/3 g_{n+1}; '
+                        'g_{3n+2} = 1/3 g_n + 2/3 g_{n+1}" (TeX as printed also works: \\frac{1}{27}, '
+                        '\\lambda_{3\\alpha+1}^{k+1}; symbols such as \\psi_0 from --param psi0=VALUE)')
+    a.add_argument("--rules-file", dest="rules_file", metavar="PATH", help="read --rules from a file")
     a.add_argument("--max-L", dest="max_L", type=int, default=8, help="largest power L in the smoothness test")
+    a.add_argument("--latex", action="store_true", help="print the mask, factored symbol and rules as LaTeX")
+    a.add_argument("--no-holder", dest="no_holder", action="store_true",
+                   help="skip the Hölder exponent (the one step that can take seconds)")
     json_quiet_args(a, "analyse")
     a.set_defaults(func=_cmd_analyse)
 
@@ -351,9 +426,10 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Deterministic PNG/PDF/SVG figures: phi_a (or a derivative), or with\n"
                                    "--polygon the limit curve of a plane control polygon.")
     mask_args(p)
-    p.add_argument("--output", "-o", required=True, help="output file (.png or .pdf)")
+    p.add_argument("--output", "-o", required=True, help="output file (.png, .pdf or .svg)")
     p.add_argument("--level", type=int, default=5, help="evaluate at points i/m^level")
-    p.add_argument("--derivative", type=int, default=0, help="plot this derivative of phi instead")
+    p.add_argument("--derivative", default="0", metavar="K[,K...]",
+                   help="plot this derivative of phi instead, or several in one figure (0,1,2: phi, phi', phi'')")
     p.add_argument("--polygon", metavar="CSV", help="control points, one x,y row each: plot their limit curve")
     p.add_argument("--closed", action="store_true", help="the polygon is closed (periodic)")
     p.add_argument("--iterates", type=int, metavar="K", help="plot the refinement iterates 0..K instead of the limit")

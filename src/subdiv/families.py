@@ -21,8 +21,13 @@ Alshammari et al. (2025):
 - :func:`deslauriers_dubuc` -- the ``2n``-point Deslauriers--Dubuc scheme of any arity, built
   independently from Lagrange interpolation (``R_D`` is the ternary 4-point case).
 
-Helpers: :func:`mask_from_rules` (refinement rules to mask), :data:`FAMILIES` (registry used
-by configs and sweeps), :func:`make_mask`.
+Refinement rules (how papers print a scheme):
+
+- :func:`mask_from_rules` -- the mask of the rules ``lam_(m n + r) = sum_j w_(r,j) lam_(n + j)``.
+- :func:`rules_from_mask` -- the inverse: the ``m`` rules of a mask (text and TeX forms of the
+  rules are in :mod:`subdiv.rules`).
+
+Registry: :data:`FAMILIES` (used by configs and sweeps), :func:`make_mask`.
 """
 
 from __future__ import annotations
@@ -58,30 +63,74 @@ __all__ = [
     "alshammari_b_mask_sect5",
     "deslauriers_dubuc",
     "mask_from_rules",
+    "rules_from_mask",
     "FAMILIES",
     "Family",
     "make_mask",
 ]
 
 def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
-    """Mask of the scheme ``lam^(k+1)_(m alpha + r) = sum_j rules[r][j] * lam^k_(alpha + j)``.
+    """Mask of the scheme ``lam^(k+1)_(m n + r) = sum_j rules[r][j] * lam^k_(n + j)``.
 
-    The entry is ``a_(r - m j) = rules[r][j]`` by (2.2).
+    The entry is ``a_(r - m j) = rules[r][j]`` (Pitolli (2.2), Alshammari (3)).  Every residue
+    ``r`` must be one of ``0..m-1``; a mask index given twice, or no weight at all, is an error.
+    Zero end entries are dropped (the support is that of the nonzero weights).
+
+    Parameters
+    ----------
+    rules : dict
+        ``{r: {j: weight}}`` for the residues ``r = 0..m-1`` (a missing ``r`` is the rule ``0``).
+    arity : int
+        The dilation ``m >= 2``.
 
     Examples
     --------
     >>> mask_from_rules({0: {0: 1}, 1: {0: Fraction(1, 2), 1: Fraction(1, 2)}}, arity=2).coefficient_strings()
     ['1/2', '1', '1/2']
+    >>> mask_from_rules({0: {0: 1}, 1: {0: 1}, 2: {0: 1}}, arity=3)     # the rules of b_0
+    Mask(Laurent([1, 1, 1], low=0), arity=3)
     """
+    arity = require_int(arity, "arity", minimum=2)
     coeffs: dict[int, Fraction] = {}
     for r, rule in rules.items():
+        if not 0 <= r < arity:
+            raise SubdivError(f"rule residue r={r} is invalid: use 0..{arity - 1} (lam_(m n + r), m = {arity})")
         for j, w in rule.items():
             index = r - arity * j
             if index in coeffs:
                 raise SubdivError(f"rules give mask index {index} twice")
             coeffs[index] = Fraction(w)
+    if not any(coeffs.values()):
+        raise SubdivError("the rules have no nonzero weight: there is no mask")
     low, high = min(coeffs), max(coeffs)
     return Mask(Laurent([coeffs.get(i, Fraction(0)) for i in range(low, high + 1)], low), arity)
+
+
+def rules_from_mask(mask: Mask) -> dict[int, dict[int, Fraction]]:
+    """The refinement rules of ``mask``: ``rules[r][j] = a_(r - m j)``, nonzero weights only.
+
+    The inverse of :func:`mask_from_rules`: ``lam_(m n + r) = sum_j rules[r][j] lam_(n + j)``
+    for ``r = 0..m-1``, each rule's shifts ``j`` in increasing order (a residue with no nonzero
+    weight has an empty rule).
+
+    Examples
+    --------
+    >>> rules = rules_from_mask(bspline(2))        # quadratic B-spline, support [0, 6]
+    >>> {r: {j: str(w) for j, w in rule.items()} for r, rule in rules.items()}
+    {0: {-2: '1/9', -1: '7/9', 0: '1/9'}, 1: {-1: '2/3', 0: '1/3'}, 2: {-1: '1/3', 0: '2/3'}}
+    >>> mask_from_rules(rules, 3) == bspline(2)
+    True
+    """
+    m = mask.arity
+    rules: dict[int, dict[int, Fraction]] = {r: {} for r in range(m)}
+    low, high = mask.support
+    for r in range(m):
+        # a_(r - m j) != 0 needs low <= r - m j <= high
+        for j in range(-((high - r) // m), (r - low) // m + 1):
+            weight = mask.symbol.coefficient(r - m * j)
+            if weight:
+                rules[r][j] = weight
+    return rules
 
 
 # -- Pitolli (2014) ------------------------------------------------------------------

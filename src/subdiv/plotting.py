@@ -1,10 +1,10 @@
 """Deterministic matplotlib output.
 
 - :func:`new_figure` -- a figure with the project style (Agg backend, fixed fonts and size).
-- :func:`save_figure` -- write PDF/PNG with fixed metadata (no dates, no version strings), so
-  that the same data gives byte-identical files.
-- :func:`plot_basic_limit_function` -- ``phi_a`` (or a derivative) of one mask, from exact
-  limit values.
+- :func:`save_figure` -- write PDF/PNG/SVG with fixed metadata (no dates, no version strings;
+  SVG ids from the fixed ``svg.hashsalt``), so that the same data gives byte-identical files.
+- :func:`plot_basic_limit_function` -- ``phi_a`` (or a derivative, or ``phi_a`` and several
+  derivatives in one figure) of one mask, from exact limit values.
 - :func:`plot_limit_curve` -- the limit curve of an open or closed 2-D control polygon, with
   the polygon drawn as in the papers' figures (red circles, thin line).
 - :func:`plot_refinement` -- the refinement iterates ``lam^0, ..., lam^k`` of data or of a
@@ -244,9 +244,27 @@ def _mask_label(mask: "Mask") -> str:
     return mask_tex(mask)
 
 
+def _derivative_label(order: int) -> str:
+    return r"$\varphi" + ("'" * order if order <= 2 else f"^{{({order})}}") + "$"
+
+
+def _basic_limit_values(mask: "Mask", level: int, derivative: int, max_points: int | None) -> tuple[list[float], list[float]]:
+    from .limit import basic_limit_function, limit_derivative
+    from .refine import Sequence
+
+    if derivative:
+        seq = limit_derivative(mask, Sequence.from_values([1]), derivative, level, boundary="full",
+                               max_points=max_points)
+    else:
+        seq = basic_limit_function(mask, level, max_points=max_points)
+    return [float(x) for x in seq.points(level, mask.arity)], [float(v) for v in seq.values]
+
+
 def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | None = None, *, level: int = 5,
-                              derivative: int = 0, max_points: int | None = None) -> Figure | Path:
-    """Plot ``phi_a`` (``derivative=0``) or ``phi_a^(l)`` at the level-``level`` points.
+                              derivative: int | list[int] | tuple[int, ...] = 0, max_points: int | None = None) -> Figure | Path:
+    """Plot ``phi_a`` (``derivative=0``) or ``phi_a^(l)`` at the level-``level`` points; a list
+    of orders (``[0, 1, 2]``) draws ``phi_a`` and its derivatives in one figure, one panel each
+    (shared ``x`` axis).
 
     Parameters
     ----------
@@ -255,8 +273,8 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
         ``.png``, ``.pdf`` or ``.svg``; ``None`` returns the figure instead of saving it.
     level : int
         Evaluate exactly at the points ``i / m^level``.
-    derivative : int
-        Order ``l`` of the derivative (the limit must be certified ``C^l``).
+    derivative : int or sequence of int
+        Order ``l`` of the derivative (the limit must be certified ``C^l``), or several orders.
     max_points : int, optional
         Refuse refinements with more values (:func:`subdiv.refine.refine`).
 
@@ -267,23 +285,31 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
     >>> fig.axes[0].get_title()
     "$\\\\varphi'$ of $\\\\frac{1}{9}(1 + 3z + 6z^{2} + 7z^{3} + 6z^{4} + 3z^{5} + z^{6})$"
     >>> plt.close(fig)
+    >>> fig = plot_basic_limit_function(bspline(3), level=3, derivative=[0, 1, 2])
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['$\\\\varphi$', "$\\\\varphi'$", "$\\\\varphi''$"]
+    >>> plt.close(fig)
     """
-    from .limit import basic_limit_function, limit_derivative
-    from .refine import Sequence
-
-    if derivative:
-        seq = limit_derivative(mask, Sequence.from_values([1]), derivative, level, boundary="full",
-                               max_points=max_points)
-    else:
-        seq = basic_limit_function(mask, level, max_points=max_points)
-    xs = [float(x) for x in seq.points(level, mask.arity)]
-    ys = [float(v) for v in seq.values]
-    fig, axes = new_figure()
-    ax = axes[0][0]
-    ax.plot(xs, ys, color=CURVE_COLOR)
-    label = r"$\varphi" + ("'" * derivative if derivative <= 2 else f"^{{({derivative})}}") + "$"
-    ax.set_title(f"{label} of {_mask_label(mask)}")
-    ax.set_xlabel("$x$")
+    if isinstance(derivative, int):
+        xs, ys = _basic_limit_values(mask, level, derivative, max_points)
+        fig, axes = new_figure()
+        ax = axes[0][0]
+        ax.plot(xs, ys, color=CURVE_COLOR)
+        ax.set_title(f"{_derivative_label(derivative)} of {_mask_label(mask)}")
+        ax.set_xlabel("$x$")
+        return _finish(fig, output)
+    orders = list(derivative)
+    if not orders or len(set(orders)) != len(orders):
+        raise ValueError(f"derivative orders {orders}: give distinct orders, at least one")
+    fig, axes = new_figure(1, len(orders), height=1.2 + 1.6 * len(orders), sharex=True)
+    for row, order in enumerate(orders):
+        xs, ys = _basic_limit_values(mask, level, order, max_points)
+        ax = axes[row][0]
+        ax.plot(xs, ys, color=CURVE_COLOR)
+        ax.set_ylabel(_derivative_label(order))
+    labels = ", ".join(_derivative_label(order) for order in orders)
+    axes[0][0].set_title(f"{labels} of {_mask_label(mask)}")
+    axes[-1][0].set_xlabel("$x$")
     return _finish(fig, output)
 
 
