@@ -23,7 +23,8 @@ masks
     :class:`Mask`, :func:`parse_mask`, :class:`Laurent`, :func:`box`, and the named families
     of both papers (:func:`bspline`, :func:`pitolli_abc`, :func:`a_gamma_n_symbol`,
     :func:`alshammari_symbol`, :func:`four_point_ternary`, :func:`deslauriers_dubuc`,
-    :func:`make_mask`, ...).
+    :func:`make_mask`, ...); refinement rules: :func:`mask_from_rules`, :func:`rules_from_mask`,
+    :func:`parse_rules` and :func:`format_rules` (the text papers print).
 refinement and limits
     :func:`refine`, :func:`refine_polygon`, :class:`Sequence`, :func:`limit_values`,
     :func:`limit_derivative`, :func:`basic_limit_function`.
@@ -33,7 +34,8 @@ smoothness and regularity
 approximation
     :func:`max_limit_error` (proven maximum error on an interval), :func:`reproduction_degree`,
     :func:`approximation_order`, :func:`mask_properties` (every property, computed once),
-    :func:`analyse` (the full property report).
+    :func:`analyse` (the full property report, with :func:`symbol_factorisation` and
+    :func:`holder_exponent`).
 plotting
     :func:`plot_basic_limit_function`, :func:`plot_limit_curve`, :func:`save_figure`, ...
     (matplotlib is imported only when one of them is first used).
@@ -54,6 +56,7 @@ rational           exact rationals from and to text; :func:`over_common_denomina
 laurent            exact Laurent polynomials (symbols) and the box factor ``1+z+...+z^(m-1)``
 mask               :class:`Mask`: sum rules, symmetry, bell shape, factor power, difference masks
 families           named masks of both papers (b_N, a(gamma,zeta,eta), a_{gamma,N}, (5.5), R_A, ...)
+rules              refinement rules as text (plain and TeX): read them, print a mask back as rules
 refine             refinement of sequences and polygons (float64, Fraction, mpmath)
 limit              exact values of limit functions and their derivatives; backward differences
 smoothness         C^k certification, parameter intervals, spectral lower bounds
@@ -62,7 +65,9 @@ exact_ends         exact ends of the C^k ranges of one-parameter families, both 
 supremum           proven maximum of the approximation error on an interval
 polynomials        polynomial generation/reproduction, approximation order
 shape              sign preservation of differences (monotonicity, convexity, ...)
-analysis           :func:`mask_properties` (computed once for CLI, tables, sweeps) and :func:`analyse`
+analysis           :func:`mask_properties` (computed once for CLI, tables, sweeps), :func:`analyse`,
+                   the factored symbol and the Hölder exponent of the report
+latex              LaTeX of a mask, its factored symbol and its rules
 plotting           deterministic matplotlib figures
 cli                the ``subdiv`` command
 errors             the exception types (:class:`SubdivError` and its subclasses)
@@ -116,6 +121,8 @@ _LAZY = {
     "mask_properties": "analysis",
     "MaskProperties": "analysis",
     "format_report": "analysis",
+    "symbol_factorisation": "analysis",
+    "holder_exponent": "analysis",
     # families
     "bspline": "families",
     "pitolli_abc": "families",
@@ -127,6 +134,10 @@ _LAZY = {
     "alshammari_rules": "families",
     "deslauriers_dubuc": "families",
     "make_mask": "families",
+    "mask_from_rules": "families",
+    "rules_from_mask": "families",
+    "parse_rules": "rules",
+    "format_rules": "rules",
     "FAMILIES": "families",
     # plotting
     "plot_basic_limit_function": "plotting",

@@ -197,12 +197,14 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
     if args.json and args.latex:
         raise SubdivError("give either --json or --latex, not both")
     mask = _rules_mask(args) if args.rules is not None or args.rules_file is not None else _mask_from_args(args)
+    report: dict[str, Any]
     if args.latex:
         from .latex import scheme_latex
 
         print(scheme_latex(mask))
         report = {"satisfies_sum_rules": mask.satisfies_sum_rules(),
-                  "residue_sums": [str(v) for v in mask.residue_sums()]}
+                  "residue_sums": [f"{v.numerator}/{v.denominator}" if v.denominator > 1 else str(v.numerator)
+                                   for v in mask.residue_sums()]}
     else:
         with Progress(enabled=not args.quiet) as progress:
             report = analyse(mask, max_L=args.max_L, holder=not args.no_holder, progress=progress)

@@ -238,7 +238,7 @@ class _Parser:
         first = self.take()
         if first.text != "{":
             return first.text
-        depth, parts = 1, []
+        depth, parts = 1, list[str]()
         while True:
             token = self.take("}") if self.peek() is None else self.take()
             if token.text == "{":
