@@ -65,8 +65,7 @@ exact_ends         exact ends of the C^k ranges of one-parameter families, both 
 supremum           proven maximum of the approximation error on an interval
 polynomials        polynomial generation/reproduction, approximation order
 shape              sign preservation of differences (monotonicity, convexity, ...)
-analysis           :func:`mask_properties` (computed once for CLI, tables, sweeps), :func:`analyse`,
-                   the factored symbol and the Hölder exponent of the report
+analysis           :func:`mask_properties` (computed once), :func:`analyse` with factored symbol and alpha
 latex              LaTeX of a mask, its factored symbol and its rules
 plotting           deterministic matplotlib figures
 cli                the ``subdiv`` command
