@@ -500,7 +500,7 @@ CLI_CASES = [
     ("offset-huge", ["analyse", "--mask", VALID, "--offset", "10" * 20], ["offset"]),
     ("regularity-max-length", ["regularity", "--mask", VALID, "--max-length", "100"], ["--max-length", "limit"]),
     ("regularity-max-vertices", ["regularity", "--mask", VALID, "--max-vertices", "10000000"], ["--max-vertices", "limit"]),
-    ("plot-txt", ["plot", "--mask", VALID, "-o", "phi.txt"], ["phi.txt", "suffix", ".png or .pdf"]),
+    ("plot-txt", ["plot", "--mask", VALID, "-o", "phi.txt"], ["phi.txt", "suffix", ".png, .pdf or .svg"]),
     ("plot-empty-name", ["plot", "--mask", VALID, "-o", ""], ["--output ''"]),
     ("plot-directory", ["plot", "--mask", VALID, "-o", "."], ["directory"]),
     ("plot-directory-slash", ["plot", "--mask", VALID, "-o", "sub/"], ["directory"]),

@@ -200,11 +200,11 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
     report: dict[str, Any]
     if args.latex:
         from .latex import scheme_latex
+        from .rational import format_rational
 
         print(scheme_latex(mask))
         report = {"satisfies_sum_rules": mask.satisfies_sum_rules(),
-                  "residue_sums": [f"{v.numerator}/{v.denominator}" if v.denominator > 1 else str(v.numerator)
-                                   for v in mask.residue_sums()]}
+                  "residue_sums": [format_rational(v) for v in mask.residue_sums()]}
     else:
         with Progress(enabled=not args.quiet) as progress:
             report = analyse(mask, max_L=args.max_L, holder=not args.no_holder, progress=progress)
