@@ -56,7 +56,10 @@ PITOLLI_RULES_5_5 = (
 
 
 def run_cli(capsys, *args):
-    code = main(list(args))
+    try:
+        code = main(list(args))
+    except SystemExit as exc:  # argparse refuses an option value (one line, status 2)
+        code = exc.code
     out = capsys.readouterr()
     return code, out.out, out.err
 
@@ -339,7 +342,7 @@ def test_plot_derivatives_in_one_svg_is_deterministic(tmp_path, capsys):
 
 
 @pytest.mark.parametrize(("value", "message"), [("1,1", "given twice"), ("x", "give an order 0..8"),
-                                                 ("9", "--derivative"), ("0,3", "not certified")])
+                                                 ("9", "over the limit of 8"), ("0,3", "not certified")])
 def test_bad_derivative_lists_are_one_line_errors(value, message, tmp_path, capsys):
     target = tmp_path / "x.svg"
     code, out, err = run_cli(capsys, "plot", "--mask", B3, "--derivative", value, "--level", "2", "-o", str(target))

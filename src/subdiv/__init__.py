@@ -69,6 +69,7 @@ analysis           :func:`mask_properties` (computed once), :func:`analyse` with
 latex              LaTeX of a mask, its factored symbol and its rules
 plotting           deterministic matplotlib figures
 cli                the ``subdiv`` command
+budget             the command line's cost model: work and memory estimated before computing
 errors             the exception types (:class:`SubdivError` and its subclasses)
 limits             input and memory budgets, :func:`~subdiv.limits.require_int`
 _typing            type aliases of the public signatures

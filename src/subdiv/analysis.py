@@ -359,8 +359,8 @@ def _line(name: str, value: str, meaning: str = "") -> list[str]:
 def _holder_lines(holder: dict[str, Any] | None, m: int) -> list[str]:
     if holder is None:
         return []
-    if holder["status"] == "none":
-        return _line("Hölder exponent alpha", "none", holder["note"])
+    if holder["status"] in ("none", "skipped"):
+        return _line("Hölder exponent alpha", holder["status"], holder["note"])
     meaning = (f"alpha = k - log_{m} JSR of the order-(k+1) difference scheme, k = {holder['k']}; "
                "the limit is C^j exactly when alpha > j")
     if holder["status"] == "exact":

@@ -14,7 +14,9 @@
   from the joint spectral radius (``--mask "..."`` as for ``analyse``).
 - ``subdiv families`` -- list the named families.
 
-User errors print one line ``subdiv: error: ...`` and exit with status 2.  ``--json`` output
+User errors print one line ``subdiv: error: ...`` and exit with status 2.  Every input is bounded
+before computing, by its size and by the estimated cost of the request (:mod:`subdiv.budget`;
+``docs/cli.rst``, "Limits"); an option given twice is an error.  ``--json`` output
 carries ``"schema"`` and ``"schema_version"``; its JSON Schemas ship with the package
 (:func:`json_schema`).  Steps that take more than a second are announced on stderr (never on
 stdout), unless ``--quiet``.  ``subdiv --version`` prints the version.
@@ -34,11 +36,12 @@ from importlib import resources
 from typing import Any, Callable, Sequence
 
 from . import __version__
+from . import budget
 from .errors import SubdivError
-from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes, require_int
-from .mask import Mask, parse_mask
+from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, MAX_ARITY, MAX_MASK_LENGTH, check_size, estimate_bytes, require_int
+from .mask import MAX_OFFSET, Mask, parse_mask
 
-__all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress"]
+__all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress", "DerivativeOrders"]
 
 #: version of the ``--json`` output format (``schemas/<command>.schema.json``); bump on change
 SCHEMA_VERSION = "1.1"
@@ -141,22 +144,75 @@ def _mask_from_args(args: argparse.Namespace) -> Mask:
     if args.family:
         from .families import make_mask
 
-        params = {}
+        params: dict[str, Any] = {}
         for item in args.param or []:
             if "=" not in item:
-                raise SubdivError(f"--param {item!r} must look like name=value")
+                raise SubdivError(f"--param {_shown(item)!r} must look like name=value")
             key, value = item.split("=", 1)
-            value = value.strip()
-            if key.strip() in ("N", "arity", "points") and value.lstrip("-").isdigit():
-                check_size(f"--param {key.strip()}", len(value), 12, "digits")
-                value = int(value)
-            params[key.strip()] = value
+            key, value = key.strip(), value.strip()
+            if key in params:
+                raise SubdivError(f"--param {key} given twice ({key}={_shown(str(params[key]))} and "
+                                  f"{key}={_shown(value)}); give each parameter once")
+            if key in ("N", "arity", "points") and value.lstrip("-").isdigit():
+                check_size(f"--param {key}", len(value), 12, "digits")
+                params[key] = int(value)
+            else:
+                params[key] = value
         if args.mask:
             raise SubdivError("give either --mask or --family, not both")
-        return make_mask(args.family, **params)
-    if not args.mask:
-        raise SubdivError("--mask (or --family) is required")
-    return parse_mask(args.mask, offset=args.offset, arity=args.arity)
+        source = f"--family {_shown(args.family)}" + "".join(f" --param {k}={_shown(str(v))}" for k, v in params.items())
+        length = budget.family_mask_length(args.family, params)
+        if length is not None:  # the mask is not built when it would be too long
+            check_size(source, length, MAX_MASK_LENGTH, "mask entries")
+        mask = make_mask(args.family, **params)
+    else:
+        if args.param:
+            raise SubdivError(f"--param {_shown(args.param[0])!r} needs --family")
+        if not args.mask:
+            raise SubdivError("--mask (or --family) is required")
+        source = "--mask"
+        mask = parse_mask(args.mask, offset=args.offset, arity=args.arity)
+    _check_cost(args, mask, source)
+    return mask
+
+
+def _shown(text: str, width: int = 40) -> str:
+    """``text`` cut to ``width`` characters for a one-line message."""
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
+def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
+    """The mask's size and the estimated work of the command on it, before computing (:mod:`subdiv.budget`)."""
+    budget.check_mask(mask, source)
+    m, where = mask.arity, f"(arity {mask.arity}, {len(mask)} mask entries)"
+    cost: Callable[[int], budget.Cost]
+    if args.command in ("analyse", "analyze"):
+        option, lowest, value = "--max-L", 1, args.max_L
+
+        def cost(n: int) -> budget.Cost:
+            return budget.analyse_cost(mask, n)
+    elif args.command == "plot":  # its convergence test: certify_smoothness with L <= 8
+        budget.check_cost(budget.certificate_cost(mask, 8) + budget.phi_cost(mask),
+                          f"the convergence test (L <= 8) and phi at the integers {where}",
+                          "use a lower arity or a shorter mask")
+        return
+    elif args.command == "regularity":
+        option, lowest, value = "--max-length", 1, args.max_length
+        least = budget.regularity_cost(mask, 1, args.max_vertices)
+        if not least.fits():
+            vertices = budget.affordable(lambda v: budget.regularity_cost(mask, 1, v), 1, args.max_vertices - 1)
+            budget.check_cost(least, f"--max-vertices {args.max_vertices} {where}",
+                              f"use --max-vertices {vertices} or lower" if vertices else "use a shorter mask")
+
+        def cost(n: int) -> budget.Cost:
+            return budget.regularity_cost(mask, n, args.max_vertices)
+    else:
+        return
+    estimate = cost(value)
+    if not estimate.fits():
+        best = budget.affordable(cost, lowest, value - 1) if value > lowest else None
+        hint = f"use {option} {best} or lower" if best is not None else "use a lower arity or a shorter mask"
+        budget.check_cost(estimate, f"{option} {value} {where}", hint)
 
 
 def _rules_mask(args: argparse.Namespace) -> Mask:
@@ -168,26 +224,37 @@ def _rules_mask(args: argparse.Namespace) -> Mask:
     if args.mask or args.family:
         raise SubdivError("give one of --rules, --mask or --family")
     if args.rules_file is not None:
+        shown = _shown(args.rules_file)
         path = Path(args.rules_file)
+        if not path.exists():
+            raise SubdivError(f"--rules-file {shown!r}: no such file")
         if not path.is_file():
-            raise SubdivError(f"--rules-file {args.rules_file!r}: no such file")
+            raise SubdivError(f"--rules-file {shown!r}: not a regular file")
         size = path.stat().st_size
         if size > 4 * MAX_RULES_CHARS:
-            raise SubdivError(f"--rules-file {args.rules_file!r}: {size:,} bytes, over the limit of "
-                              f"{4 * MAX_RULES_CHARS:,}")
+            raise SubdivError(f"--rules-file {shown!r}: {size:,} bytes, over the limit of {4 * MAX_RULES_CHARS:,}")
         try:
-            text = path.read_text(encoding="utf-8")
+            with open(path, "rb") as handle:  # at most the limit, whatever the size said
+                raw = handle.read(4 * MAX_RULES_CHARS + 1)
+            text = raw.decode("utf-8")
         except UnicodeDecodeError as err:
-            raise SubdivError(f"--rules-file {args.rules_file!r}: not UTF-8 text ({err.reason})") from None
+            raise SubdivError(f"--rules-file {shown!r}: not UTF-8 text ({err.reason})") from None
+        except OSError as err:
+            raise SubdivError(f"--rules-file {shown!r}: cannot read it ({err.strerror})") from None
     else:
         text = args.rules
-    values = {}
+    values: dict[str, str] = {}
     for item in args.param or []:
         if "=" not in item:
-            raise SubdivError(f"--param {item!r} must look like name=value")
-        key, value = item.split("=", 1)
-        values[key.strip()] = value.strip()
-    return mask_from_rule_text(text, values=values)
+            raise SubdivError(f"--param {_shown(item)!r} must look like name=value")
+        key, value = (part.strip() for part in item.split("=", 1))
+        if key in values:
+            raise SubdivError(f"--param {key} given twice; give each parameter once")
+        values[key] = value
+    source = "--rules-file" if args.rules_file is not None else "--rules"
+    mask = mask_from_rule_text(text, values=values)
+    _check_cost(args, mask, source)
+    return mask
 
 
 def _cmd_analyse(args: argparse.Namespace) -> int:
@@ -206,8 +273,18 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
         report = {"satisfies_sum_rules": mask.satisfies_sum_rules(),
                   "residue_sums": [format_rational(v) for v in mask.residue_sums()]}
     else:
+        # the Hölder exponent is the one step whose work can exceed the budget on masks that are
+        # otherwise affordable: then it is skipped, and the report says so and how to get it
+        holder_cost = budget.regularity_cost(mask, 8, 200) if not args.no_holder else None
+        holder = holder_cost is not None and holder_cost.fits()
         with Progress(enabled=not args.quiet) as progress:
-            report = analyse(mask, max_L=args.max_L, holder=not args.no_holder, progress=progress)
+            report = analyse(mask, max_L=args.max_L, holder=holder, progress=progress)
+        if holder_cost is not None and not holder:
+            report["holder_exponent"] = {
+                "status": "skipped",
+                "note": "the joint spectral radius search (products of length <= 8, <= 200 polytope vertices) "
+                        "would exceed the work budget; 'subdiv regularity' with a lower --max-length or "
+                        "--max-vertices bounds alpha"}
         if args.json:
             print(json.dumps(_with_schema("analyse", report), indent=2, sort_keys=False))
         else:
@@ -228,6 +305,8 @@ def _check_output(output: str) -> Path:
     """The output path, checked before any work: suffix, not a directory, a writable directory."""
     if not output or not output.strip():
         raise SubdivError("--output '': give a file name ending in .png, .pdf or .svg")
+    if len(output) > 4096 or any(len(part.encode("utf-8", "replace")) > 255 for part in Path(output).parts):
+        raise SubdivError(f"--output {_shown(output)!r}: file name too long")
     path = Path(output)
     if path.is_dir() or output.endswith(("/", os.sep)):
         raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png, .pdf or .svg")
@@ -245,17 +324,38 @@ def _check_int(name: str, value: int, lo: int, hi: int) -> None:
     require_int(value, name, minimum=lo, limit=hi, sep=" ")
 
 
-def _derivative_orders(text: str) -> list[int]:
-    """``--derivative``: one order ``K`` or distinct orders ``K1,K2,...`` (each 0..8)."""
-    items = [item.strip() for item in str(text).split(",")]
-    if not all(item.isdigit() for item in items) or len(items) > 9:
-        raise SubdivError(f"--derivative {text!r}: give an order 0..8 or distinct orders like 0,1,2")
-    orders = [int(item) for item in items]
-    for order in orders:
-        _check_int("--derivative", order, 0, 8)
-    if len(set(orders)) != len(orders):
-        raise SubdivError(f"--derivative {text!r}: an order is given twice")
-    return orders
+class DerivativeOrders:
+    """``argparse`` type of ``plot --derivative``: one order ``K`` or distinct orders ``K1,K2,...``,
+    each ``0 <= K <= maximum``, else a one-line error naming the value.
+
+    Examples
+    --------
+    >>> DerivativeOrders(8)("0,1,2")
+    (0, 1, 2)
+    >>> DerivativeOrders(8)("1,1")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: '1,1': an order is given twice
+    """
+
+    def __init__(self, maximum: int) -> None:
+        self.maximum = maximum
+        self.__name__ = "orders"
+
+    def __repr__(self) -> str:
+        return f"DerivativeOrders({self.maximum})"
+
+    def __call__(self, text: str) -> tuple[int, ...]:
+        items = [item.strip() for item in text.split(",")]
+        if len(text) > 64 or not all(item.isascii() and item.isdigit() for item in items):
+            shown = text if len(text) <= 20 else text[:17] + "..."
+            raise argparse.ArgumentTypeError(f"{shown!r}: give an order 0..{self.maximum} or distinct orders like 0,1,2")
+        orders = [int(item) for item in items]
+        if max(orders) > self.maximum:
+            raise argparse.ArgumentTypeError(f"{max(orders)} is over the limit of {self.maximum}")
+        if len(set(orders)) != len(orders):
+            raise argparse.ArgumentTypeError(f"{text!r}: an order is given twice")
+        return tuple(orders)  # not a list: the store action reads a list as a dropped "--" value
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
@@ -264,7 +364,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 
     path = _check_output(args.output)
     _check_int("--level", args.level, 0, MAX_LEVEL)
-    orders = _derivative_orders(args.derivative)
+    orders: list[int] = list(args.derivative)
     args.derivative = max(orders)  # the checks below need the highest order
     mask = _mask_from_args(args)
     # bytes before any allocation: the basic limit function has about (len-1)/(m-1) m^level + 1
@@ -288,6 +388,9 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if need > args.max_bytes:
         raise SubdivError(f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
                           f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level")
+    steps_option = "--level" if points is None or args.iterates is None else "--iterates"
+    budget.check_cost(budget.refinement_cost(n_values, mask, digits), f"{steps_option} {steps}" if points is not None
+                      else f"--level {args.level}", f"use a lower {steps_option}")
     max_points = max(1000, args.max_bytes // BYTES_PER_VALUE)
     mask.require_sum_rules("the scheme cannot converge and there is no limit function to plot")
     cert = certify_smoothness(mask, max_L=8)
@@ -355,6 +458,45 @@ def _cmd_families(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """Errors as one line ``subdiv COMMAND: error: ...`` (exit 2); an option given twice is an error."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.register("action", None, _StoreOnce)
+        self.register("action", "store", _StoreOnce)
+        self.register("action", "store_true", _StoreTrueOnce)
+
+    def error(self, message: str) -> Any:
+        text = " ".join(message.split())
+        self.exit(2, f"{self.prog}: error: {_shown(text, 300)} (see '{self.prog} --help')\n")
+
+
+def _given_once(parser: argparse.ArgumentParser, namespace: argparse.Namespace, action: argparse.Action,
+                option_string: str | None) -> None:
+    given: set[str] = namespace.__dict__.setdefault("_given", set())
+    if action.dest in given:
+        parser.error(f"{option_string or action.dest} given twice; give it once")
+    given.add(action.dest)
+
+
+class _StoreOnce(argparse._StoreAction):
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
+                 option_string: str | None = None) -> None:
+        if option_string is not None:
+            _given_once(parser, namespace, self, option_string)
+            if isinstance(values, list):  # argparse drops a "--" value ("--level=--") and passes []
+                parser.error(f"argument {option_string}: expected one value")
+        super().__call__(parser, namespace, values, option_string)
+
+
+class _StoreTrueOnce(argparse._StoreTrueAction):
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
+                 option_string: str | None = None) -> None:
+        _given_once(parser, namespace, self, option_string)
+        super().__call__(parser, namespace, values, option_string)
+
+
 class _HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
     """Epilogs kept as written; every real default (not ``None``/``False``) shown in the help."""
 
@@ -377,7 +519,7 @@ def build_parser() -> argparse.ArgumentParser:
     >>> build_parser().parse_args(["analyse", "--mask", "1 1 1"]).max_L
     8
     """
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="subdiv", description="Exact analysis of stationary subdivision schemes.",
         formatter_class=_HelpFormatter,
         epilog="examples:\n" + "\n".join(f"  {EXAMPLES[c][0]}" for c in EXAMPLES)
@@ -387,8 +529,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     def mask_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("--mask", help='exact coefficients, low to high index, e.g. "1/27 4/27 10/27"')
-        p.add_argument("--offset", type=int, default=0, help="index of the first coefficient")
-        p.add_argument("--arity", type=int, default=3, help="dilation m >= 2")
+        p.add_argument("--offset", type=budget.IntRange(-MAX_OFFSET, MAX_OFFSET), default=0,
+                       help="index of the first coefficient")
+        p.add_argument("--arity", type=budget.IntRange(2, MAX_ARITY), default=3, help="dilation m >= 2")
         p.add_argument("--family", help="a named family instead of --mask (see 'subdiv families')")
         p.add_argument("--param", action="append", metavar="NAME=VALUE",
                        help="family parameter (repeatable)")
@@ -414,7 +557,7 @@ def build_parser() -> argparse.ArgumentParser:
                         'g_{3n+2} = 1/3 g_n + 2/3 g_{n+1}" (TeX as printed also works: \\frac{1}{27}, '
                         '\\lambda_{3\\alpha+1}^{k+1}; symbols such as \\psi_0 from --param psi0=VALUE)')
     a.add_argument("--rules-file", dest="rules_file", metavar="PATH", help="read --rules from a file")
-    a.add_argument("--max-L", dest="max_L", type=int, default=8, help="largest power L in the smoothness test")
+    a.add_argument("--max-L", dest="max_L", type=budget.IntRange(1, 16), default=8, help="largest power L in the smoothness test")
     a.add_argument("--latex", action="store_true", help="print the mask, factored symbol and rules as LaTeX")
     a.add_argument("--no-holder", dest="no_holder", action="store_true",
                    help="skip the Hölder exponent (the one step that can take seconds)")
@@ -429,13 +572,14 @@ def build_parser() -> argparse.ArgumentParser:
                                    "--polygon the limit curve of a plane control polygon.")
     mask_args(p)
     p.add_argument("--output", "-o", required=True, help="output file (.png, .pdf or .svg)")
-    p.add_argument("--level", type=int, default=5, help="evaluate at points i/m^level")
-    p.add_argument("--derivative", default="0", metavar="K[,K...]",
+    p.add_argument("--level", type=budget.IntRange(0, MAX_LEVEL), default=5, help="evaluate at points i/m^level")
+    p.add_argument("--derivative", type=DerivativeOrders(8), default="0", metavar="K[,K...]",
                    help="plot this derivative of phi instead, or several in one figure (0,1,2: phi, phi', phi'')")
     p.add_argument("--polygon", metavar="CSV", help="control points, one x,y row each: plot their limit curve")
     p.add_argument("--closed", action="store_true", help="the polygon is closed (periodic)")
-    p.add_argument("--iterates", type=int, metavar="K", help="plot the refinement iterates 0..K instead of the limit")
-    p.add_argument("--max-bytes", dest="max_bytes", type=int, default=DEFAULT_MAX_BYTES,
+    p.add_argument("--iterates", type=budget.IntRange(0, MAX_LEVEL), metavar="K", help="plot the refinement iterates 0..K instead of the limit")
+    p.add_argument("--max-bytes", dest="max_bytes", type=budget.IntRange(1, budget.MAX_BYTES_OPTION),
+                   default=DEFAULT_MAX_BYTES,
                    help="refuse levels whose exact values would need more memory")
     p.add_argument("--force", action="store_true",
                    help="draw the level values even when the scheme is not certified convergent")
@@ -450,9 +594,9 @@ def build_parser() -> argparse.ArgumentParser:
                        "k = factor power - 1;\n"
                        "the limit is C^j exactly when alpha > j.  'exact' is printed only when proven."))
     mask_args(r)
-    r.add_argument("--max-length", dest="max_length", type=int, default=8,
+    r.add_argument("--max-length", dest="max_length", type=budget.IntRange(1, 16), default=8,
                    help="longest product searched for the spectral lower bound")
-    r.add_argument("--max-vertices", dest="max_vertices", type=int, default=200,
+    r.add_argument("--max-vertices", dest="max_vertices", type=budget.IntRange(1, 10000), default=200,
                    help="vertex budget of the invariant polytope")
     json_quiet_args(r, "regularity")
     r.set_defaults(func=_cmd_regularity)

@@ -27,6 +27,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING, Mapping
 
 from .errors import SubdivError
+from .limits import MAX_ARITY, MAX_MASK_LENGTH
 from .rational import format_rational, parse_rational
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -39,6 +40,8 @@ __all__ = ["parse_rules", "mask_from_rule_text", "format_rules", "MAX_RULES_CHAR
 MAX_RULES_CHARS = 20_000
 #: longest number in a rule (as for masks, :mod:`subdiv.limits`)
 MAX_NUMBER_CHARS = 400
+#: deepest nesting of parentheses, braces and fractions in a rule
+MAX_NESTING = 50
 
 _IGNORED = re.compile(r"\\begin\{(cases|array|aligned)\}(\{[a-z]*\})?|\\end\{(cases|array|aligned)\}"
                       r"|\\left\\\{|\\left\.|\\right\\\}|\\right\.|\\left|\\right|\\tag\{[^}]*\}"
@@ -111,7 +114,7 @@ class _Parser:
     """Recursive descent over the tokens of one right-hand side."""
 
     def __init__(self, tokens: list[_Token], sequence: str, index: str, values: Mapping[str, Fraction]) -> None:
-        self.tokens, self.pos = tokens, 0
+        self.tokens, self.pos, self.depth = tokens, 0, 0
         self.sequence, self.index, self.values = sequence, index, values
 
     def peek(self) -> _Token | None:
@@ -193,8 +196,12 @@ class _Parser:
     def group(self, opening: str) -> _Linear:
         closing = {"(": ")", "[": "]", "{": "}"}[opening]
         self.take(opening)
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise _RuleError(f"nested deeper than {MAX_NESTING} levels")
         value = self.expression()
         self.take(closing)
+        self.depth -= 1
         return value
 
     def atom(self) -> _Linear:
@@ -266,14 +273,14 @@ def _symbol_key(text: str) -> str:
 
 def _shift(subscript: str, index: str) -> int:
     """``j`` of the right-hand index ``n + j``."""
-    match = re.fullmatch(rf"\s*{re.escape(index)}\s*(?:([-+])\s*(\d+))?\s*", subscript)
+    match = re.fullmatch(rf"\s*{re.escape(index)}\s*(?:([-+])\s*(\d{{1,6}}))?\s*", subscript)
     if match is None:
         raise _RuleError(f"right-hand index {subscript!r} must read {index}+j with an integer j")
     return 0 if match.group(1) is None else int(match.group(1) + match.group(2))
 
 
-_LEFT = re.compile(r"\s*(?P<name>\\?[A-Za-z]+)\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*_\s*\{\s*(?P<m>\d+)\s*(?:\\cdot\s*)?"
-                   r"(?P<index>\\?[A-Za-z]+)\s*(?:(?P<sign>[-+])\s*(?P<r>\d+))?\s*\}\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*")
+_LEFT = re.compile(r"\s*(?P<name>\\?[A-Za-z]+)\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*_\s*\{\s*(?P<m>\d{1,6})\s*(?:\\cdot\s*)?"
+                   r"(?P<index>\\?[A-Za-z]+)\s*(?:(?P<sign>[-+])\s*(?P<r>\d{1,6}))?\s*\}\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*")
 
 
 def _split_rules(text: str) -> list[str]:
@@ -321,6 +328,7 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
         raise SubdivError("rules text is empty: give one rule g_{mn+r} = ... per residue r, separated by ';'")
     rules: dict[int, dict[int, Fraction]] = {}
     found_arity, sequence, index = arity, None, None
+    span: tuple[int, ...] = ()  # the lowest and highest mask index so far
     for number, piece in enumerate(pieces, start=1):
         label = f"rule {number} {piece if len(piece) <= 70 else piece[:67] + '...'!r}"
         try:
@@ -332,8 +340,8 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
                 raise _RuleError(f"left side {left.strip()!r} must read g_{{mn+r}} with integers m >= 2 and r")
             m = int(match["m"])
             r = 0 if match["r"] is None else int((match["sign"] or "+") + match["r"])
-            if m < 2:
-                raise _RuleError(f"left side {left.strip()!r}: the arity m = {m} must be at least 2")
+            if not 2 <= m <= MAX_ARITY:
+                raise _RuleError(f"left side {left.strip()[:30]!r}: the arity m = {m} must be 2..{MAX_ARITY}")
             if found_arity is not None and m != found_arity:
                 raise _RuleError(f"arity {m} differs from the arity {found_arity} of the other rules")
             if sequence is not None and (match["name"], match["index"]) != (sequence, index):
@@ -349,6 +357,10 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
             if r0 in rules:
                 raise _RuleError(f"a second rule for {sequence}_{{{_left_index(m, r0, index)}}}")
             rules[r0] = {j - q: w for j, w in sorted((j, w) for j, w in form.items() if j is not None)}
+            indices = [r0 - m * j for j in rules[r0]] + list(span)
+            if indices and max(indices) - min(indices) + 1 > MAX_MASK_LENGTH:
+                raise _RuleError(f"the rules span more than {MAX_MASK_LENGTH} mask entries (the limit of a mask)")
+            span = (min(indices), max(indices)) if indices else span
         except _RuleError as err:
             raise SubdivError(f"{label}: {err}") from None
     assert found_arity is not None and index is not None
