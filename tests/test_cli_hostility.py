@@ -3,7 +3,8 @@
 Every option of every subcommand gets hostile values by its type: integer options (their range is
 in the table, :class:`subdiv.budget.IntRange`) the values just outside it, huge and tiny numbers,
 text that is not an integer, and the option given twice; flags given twice; text options
-(``--mask``, ``--family``, ``--param`` per family parameter, ``--output``, ``--polygon``) malformed,
+(``--mask``, ``--family``, ``--param`` per family parameter, ``--output``, ``--polygon``, ``--rules``,
+``--rules-file``) malformed,
 huge, tiny, binary or endless inputs (``/dev/zero``, ``/dev/urandom``, a FIFO, a 2 GiB file).  The
 costly requests of the issue (arity 16 with the default ``--max-L``, ...) are added by hand.
 
@@ -195,7 +196,7 @@ def _param_cases() -> list[tuple[str, list[str], str]]:
 
 def _polygon_fixtures(root: Path) -> dict[str, str]:
     files = root / "inputs"
-    files.mkdir()
+    files.mkdir(parents=True)
     (files / "random.bin").write_bytes(os.urandom(4096))
     (files / "latin1.csv").write_bytes("x,y\n0,0\n1,\xe9\n".encode("latin-1"))
     (files / "utf16.csv").write_text(SQUARE, encoding="utf-16")
@@ -250,6 +251,27 @@ def _cases(root: Path) -> list[tuple[str, list[str], str]]:
                 for value in ["", " ", "x.txt", "x", "/", ".", "nodir/x.png", "a" * 300 + ".png", "/proc/x.png",
                               "x" * 5000 + "/y.png"]:
                     cases.append(("refused", [*argv, option, value], f"{label}={value[:12]!r}"))
+            elif action.dest == "derivative":  # one order or distinct orders K1,K2,... (DerivativeOrders)
+                for value in ["-1", "9", "1,1", "0,,1", "", "x", "9" * 5000, ",".join("0123456789"), "\u0663", "1e3",
+                              "0," * 5000 + "1"]:
+                    cases.append(("refused", [*base, f"{option}={value}"], f"{label}={value[:20]!r}"))
+                cases.append(("bounded", [*base, f"{option}=0,1,2,3,4,5,6,7,8"], f"{label}=0..8"))
+                cases.append(("refused", [*base, f"{option}=0", f"{option}=0"], f"{label} twice"))
+            elif action.dest == "rules":
+                argv = _without(base, "--mask", "--family", "--param", "--offset", "--arity")
+                deep = "g_{3n} = " + "(" * 10_000 + "g_n" + ")" * 10_000
+                for value in ["", " ", ";;;", "x" * 100_000, "g_{3n} = g_n", "g_{3n} = g_n; g_{3n+1} = g_n g_n",
+                              deep, "g_{3n} = " + " + ".join(["g_n"] * 5000), "g_{99999999n} = g_n",
+                              "g_{3n} = g_{n+99999999}; g_{3n+1} = g_n; g_{3n+2} = g_n",
+                              "g_{3n} = 9^{64} 9^{64} 9^{64} 9^{64} g_n; g_{3n+1} = g_n; g_{3n+2} = g_n",
+                              "g_{3n} = " + "9" * 5000 + " g_n", "g_{3n} = \\frac{1}{0} g_n", "\udcff",
+                              "g_{3n+" + "9" * 5000 + "} = g_n", "g_{3n} = \\psi_0 g_n; g_{3n+1} = g_n; g_{3n+2} = g_n"]:
+                    cases.append(("refused", [*argv, option, value], f"{label}={value[:12]!r}"))
+                cases.append(("refused", [*argv, option, "g_{3n} = g_n", option, "g_{3n} = g_n"], f"{label} twice"))
+            elif action.dest == "rules_file":
+                argv = _without(base, "--mask", "--family", "--param", "--offset", "--arity")
+                for name, path in _polygon_fixtures(root / "rules").items():
+                    cases.append(("refused", [*argv, option, path], f"{label}={name}"))
             elif action.dest == "polygon":
                 argv = _without(base, "--polygon")
                 for name, path in _polygon_fixtures(root).items():

@@ -26,6 +26,8 @@ from .analysis import analyse as analyse
 from .analysis import mask_properties as mask_properties
 from .analysis import MaskProperties as MaskProperties
 from .analysis import format_report as format_report
+from .analysis import symbol_factorisation as symbol_factorisation
+from .analysis import holder_exponent as holder_exponent
 from .derivative import limit_derivative as limit_derivative
 from .families import bspline as bspline
 from .families import pitolli_abc as pitolli_abc
@@ -38,6 +40,10 @@ from .families import alshammari_rules as alshammari_rules
 from .families import deslauriers_dubuc as deslauriers_dubuc
 from .families import make_mask as make_mask
 from .families import FAMILIES as FAMILIES
+from .families import mask_from_rules as mask_from_rules
+from .families import rules_from_mask as rules_from_mask
+from .rules import parse_rules as parse_rules
+from .rules import format_rules as format_rules
 from .limit import limit_values as limit_values
 from .limit import basic_limit_function as basic_limit_function
 from .limit import basic_limit_at_integers as basic_limit_at_integers

@@ -268,11 +268,11 @@ def certificate_cost(mask: Mask, max_L: int, *, probe: int = PROBE_WORK) -> Cost
     >>> certificate_cost(bspline(1, arity=16), 8).what
     '16^8 residue sums, products of up to 1 coefficient'
     """
-    from . import _exact
+    from .mask import box_chain
 
     if not mask.satisfies_sum_rules():
         return Cost(0, 0)
-    chain = _exact.box_chain(mask)
+    chain = box_chain(mask)
     m = mask.arity
     ks = list(range(len(chain) - 2, -1, -1))
 
@@ -317,11 +317,11 @@ def spectral_test_cost(mask: Mask, length: int = 4) -> Cost:
     >>> spectral_test_cost(bspline(3), 4).what
     '120 products of 3x3 matrices'
     """
-    from . import _exact
+    from .mask import box_chain
 
     if not mask.satisfies_sum_rules():
         return Cost(0, 0)
-    chain = _exact.box_chain(mask)
+    chain = box_chain(mask)
     total = Cost(0, 0)
     for k in range(len(chain) - 1):
         total = total + _products_cost(mask.arity, _window(len(chain[k + 1]), mask.arity), length)
@@ -367,12 +367,12 @@ def regularity_cost(mask: Mask, max_length: int, max_vertices: int) -> Cost:
     >>> regularity_cost(deslauriers_dubuc(4, 2), 8, 10_000).fits()
     False
     """
-    from . import _exact
+    from .mask import box_chain
 
     if not mask.satisfies_sum_rules():
         return Cost(0, 0)
     m = mask.arity
-    chain = _exact.box_chain(mask)
+    chain = box_chain(mask)
     width = _window(len(chain[-1]), m)
     if width == 1:
         return Cost(m, 0, "scalar matrices")

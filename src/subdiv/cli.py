@@ -1,8 +1,13 @@
 """The ``subdiv`` command line.
 
-- ``subdiv analyse --arity 3 --mask "1/27 4/27 ..." [--offset N] [--max-L 8] [--json]``
+- ``subdiv analyse --arity 3 --mask "1/27 4/27 ..." [--offset N] [--max-L 8] [--json | --latex]``
+  -- every property of one scheme, each with what it means: factored symbol, refinement rules,
+  smoothness, Hölder exponent (exact or a certified bracket), reproduction, shape preservation.
 - ``subdiv analyse --family a_gamma_n --param gamma=1/4 --param N=3``
-- ``subdiv plot --mask "..." --output phi.png [--level 5] [--derivative 1]``
+- ``subdiv analyse --rules "g_{3n} = ...; g_{3n+1} = ...; g_{3n+2} = ..." [--param psi0=5/7]`` (or
+  ``--rules-file rules.tex``) -- the scheme as papers print it (:mod:`subdiv.rules`).
+- ``subdiv plot --mask "..." --output phi.png [--level 5] [--derivative 1 | --derivative 0,1,2]``
+  (``.png``, ``.pdf`` or ``.svg``)
 - ``subdiv plot --family bspline --param N=2 --polygon points.csv [--closed] [--iterates K] -o curve.png``
   -- the limit curve (or the first ``K`` refinement iterates) of a polygon of ``x,y`` rows.
 - ``subdiv regularity --family alshammari --param psi0=5/7 [--json]`` -- Hölder exponent bounds
@@ -36,10 +41,10 @@ from .errors import SubdivError
 from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, MAX_ARITY, MAX_MASK_LENGTH, check_size, estimate_bytes, require_int
 from .mask import MAX_OFFSET, Mask, parse_mask
 
-__all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress"]
+__all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress", "DerivativeOrders"]
 
 #: version of the ``--json`` output format (``schemas/<command>.schema.json``); bump on change
-SCHEMA_VERSION = "1.0"
+SCHEMA_VERSION = "1.1"
 
 #: example command lines shown in each ``--help`` (and all run by the test suite)
 EXAMPLES: dict[str, list[str]] = {
@@ -47,10 +52,14 @@ EXAMPLES: dict[str, list[str]] = {
         'subdiv analyse --mask "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"',
         "subdiv analyse --family a_gamma_n --param gamma=1/4 --param N=3 --json",
         "subdiv analyse --family alshammari --param psi0=5/7 --max-L 10 --quiet",
+        'subdiv analyse --rules "g_{3n} = g_n; g_{3n+1} = (-5 g_{n-1} + 60 g_n + 30 g_{n+1} - 4 g_{n+2})/81; '
+        'g_{3n+2} = (-4 g_{n-1} + 30 g_n + 60 g_{n+1} - 5 g_{n+2})/81"',
+        "subdiv analyse --family four_point_ternary --param mu=7/81 --latex",
     ],
     "plot": [
         'subdiv plot --mask "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27" -o phi.png',
         "subdiv plot --family bspline --param N=3 --derivative 1 --level 4 -o dphi.pdf",
+        "subdiv plot --family bspline --param N=3 --derivative 0,1,2 --level 4 -o phi012.svg",
         "subdiv plot --family alshammari --param psi0=5/7 --polygon square.csv --closed -o curve.png",
         "subdiv plot --family bspline --param N=2 --polygon square.csv --closed --iterates 3 -o iterates.png",
     ],
@@ -68,7 +77,7 @@ def json_schema(command: str) -> dict[str, Any]:
     Examples
     --------
     >>> json_schema("analyse")["properties"]["schema_version"]["const"]
-    '1.0'
+    '1.1'
     """
     text = resources.files("subdiv").joinpath("schemas", f"{command}.schema.json").read_text(encoding="utf-8")
     schema: dict[str, Any] = json.loads(text)
@@ -206,17 +215,80 @@ def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
         budget.check_cost(estimate, f"{option} {value} {where}", hint)
 
 
+def _rules_mask(args: argparse.Namespace) -> Mask:
+    """The mask of ``--rules``/``--rules-file`` (symbols from ``--param NAME=VALUE``)."""
+    from .rules import MAX_RULES_CHARS, mask_from_rule_text
+
+    if args.rules is not None and args.rules_file is not None:
+        raise SubdivError("give either --rules or --rules-file, not both")
+    if args.mask or args.family:
+        raise SubdivError("give one of --rules, --mask or --family")
+    if args.rules_file is not None:
+        shown = _shown(args.rules_file)
+        path = Path(args.rules_file)
+        if not path.exists():
+            raise SubdivError(f"--rules-file {shown!r}: no such file")
+        if not path.is_file():
+            raise SubdivError(f"--rules-file {shown!r}: not a regular file")
+        size = path.stat().st_size
+        if size > 4 * MAX_RULES_CHARS:
+            raise SubdivError(f"--rules-file {shown!r}: {size:,} bytes, over the limit of {4 * MAX_RULES_CHARS:,}")
+        try:
+            with open(path, "rb") as handle:  # at most the limit, whatever the size said
+                raw = handle.read(4 * MAX_RULES_CHARS + 1)
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as err:
+            raise SubdivError(f"--rules-file {shown!r}: not UTF-8 text ({err.reason})") from None
+        except OSError as err:
+            raise SubdivError(f"--rules-file {shown!r}: cannot read it ({err.strerror})") from None
+    else:
+        text = args.rules
+    values: dict[str, str] = {}
+    for item in args.param or []:
+        if "=" not in item:
+            raise SubdivError(f"--param {_shown(item)!r} must look like name=value")
+        key, value = (part.strip() for part in item.split("=", 1))
+        if key in values:
+            raise SubdivError(f"--param {key} given twice; give each parameter once")
+        values[key] = value
+    source = "--rules-file" if args.rules_file is not None else "--rules"
+    mask = mask_from_rule_text(text, values=values)
+    _check_cost(args, mask, source)
+    return mask
+
+
 def _cmd_analyse(args: argparse.Namespace) -> int:
     from .analysis import analyse, format_report
 
     check_size("--max-L", args.max_L, 16)
-    mask = _mask_from_args(args)
-    with Progress(enabled=not args.quiet) as progress:
-        report = analyse(mask, max_L=args.max_L, progress=progress)
-    if args.json:
-        print(json.dumps(_with_schema("analyse", report), indent=2, sort_keys=False))
+    if args.json and args.latex:
+        raise SubdivError("give either --json or --latex, not both")
+    mask = _rules_mask(args) if args.rules is not None or args.rules_file is not None else _mask_from_args(args)
+    report: dict[str, Any]
+    if args.latex:
+        from .latex import scheme_latex
+        from .rational import format_rational
+
+        print(scheme_latex(mask))
+        report = {"satisfies_sum_rules": mask.satisfies_sum_rules(),
+                  "residue_sums": [format_rational(v) for v in mask.residue_sums()]}
     else:
-        print(format_report(report))
+        # the Hölder exponent is the one step whose work can exceed the budget on masks that are
+        # otherwise affordable: then it is skipped, and the report says so and how to get it
+        holder_cost = budget.regularity_cost(mask, 8, 200) if not args.no_holder else None
+        holder = holder_cost is not None and holder_cost.fits()
+        with Progress(enabled=not args.quiet) as progress:
+            report = analyse(mask, max_L=args.max_L, holder=holder, progress=progress)
+        if holder_cost is not None and not holder:
+            report["holder_exponent"] = {
+                "status": "skipped",
+                "note": "the joint spectral radius search (products of length <= 8, <= 200 polytope vertices) "
+                        "would exceed the work budget; 'subdiv regularity' with a lower --max-length or "
+                        "--max-vertices bounds alpha"}
+        if args.json:
+            print(json.dumps(_with_schema("analyse", report), indent=2, sort_keys=False))
+        else:
+            print(format_report(report))
     if not report["satisfies_sum_rules"]:
         sums = ", ".join(report["residue_sums"])
         print(f"subdiv: error: mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
@@ -225,21 +297,21 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
     return 0
 
 
-FIGURE_SUFFIXES = (".png", ".pdf")
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
 MAX_LEVEL = 20
 
 
 def _check_output(output: str) -> Path:
     """The output path, checked before any work: suffix, not a directory, a writable directory."""
     if not output or not output.strip():
-        raise SubdivError("--output '': give a file name ending in .png or .pdf")
+        raise SubdivError("--output '': give a file name ending in .png, .pdf or .svg")
     if len(output) > 4096 or any(len(part.encode("utf-8", "replace")) > 255 for part in Path(output).parts):
         raise SubdivError(f"--output {_shown(output)!r}: file name too long")
     path = Path(output)
     if path.is_dir() or output.endswith(("/", os.sep)):
-        raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png or .pdf")
+        raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png, .pdf or .svg")
     if path.suffix.lower() not in FIGURE_SUFFIXES:
-        raise SubdivError(f"--output {output!r}: unsupported suffix {path.suffix or '(none)'!r}; use .png or .pdf")
+        raise SubdivError(f"--output {output!r}: unsupported suffix {path.suffix or '(none)'!r}; use .png, .pdf or .svg")
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise SubdivError(f"--output {output!r}: cannot write there: directory {str(parent)!r} does not exist")
@@ -252,13 +324,48 @@ def _check_int(name: str, value: int, lo: int, hi: int) -> None:
     require_int(value, name, minimum=lo, limit=hi, sep=" ")
 
 
+class DerivativeOrders:
+    """``argparse`` type of ``plot --derivative``: one order ``K`` or distinct orders ``K1,K2,...``,
+    each ``0 <= K <= maximum``, else a one-line error naming the value.
+
+    Examples
+    --------
+    >>> DerivativeOrders(8)("0,1,2")
+    (0, 1, 2)
+    >>> DerivativeOrders(8)("1,1")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: '1,1': an order is given twice
+    """
+
+    def __init__(self, maximum: int) -> None:
+        self.maximum = maximum
+        self.__name__ = "orders"
+
+    def __repr__(self) -> str:
+        return f"DerivativeOrders({self.maximum})"
+
+    def __call__(self, text: str) -> tuple[int, ...]:
+        items = [item.strip() for item in text.split(",")]
+        if len(text) > 64 or not all(item.isascii() and item.isdigit() for item in items):
+            shown = text if len(text) <= 20 else text[:17] + "..."
+            raise argparse.ArgumentTypeError(f"{shown!r}: give an order 0..{self.maximum} or distinct orders like 0,1,2")
+        orders = [int(item) for item in items]
+        if max(orders) > self.maximum:
+            raise argparse.ArgumentTypeError(f"{max(orders)} is over the limit of {self.maximum}")
+        if len(set(orders)) != len(orders):
+            raise argparse.ArgumentTypeError(f"{text!r}: an order is given twice")
+        return tuple(orders)  # not a list: the store action reads a list as a dropped "--" value
+
+
 def _cmd_plot(args: argparse.Namespace) -> int:
     from . import plotting
     from .smoothness import certify_smoothness
 
     path = _check_output(args.output)
     _check_int("--level", args.level, 0, MAX_LEVEL)
-    _check_int("--derivative", args.derivative, 0, 8)
+    orders: list[int] = list(args.derivative)
+    args.derivative = max(orders)  # the checks below need the highest order
     mask = _mask_from_args(args)
     # bytes before any allocation: the basic limit function has about (len-1)/(m-1) m^level + 1
     # values (a polygon: its points times m^level); each exact value is counted with its
@@ -297,7 +404,8 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
     try:
         if points is None:
-            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative,
+            plotting.plot_basic_limit_function(mask, tmp, level=args.level,
+                                               derivative=orders[0] if len(orders) == 1 else orders,
                                                max_points=max_points)
         else:
             with Progress(enabled=not args.quiet) as progress:
@@ -438,10 +546,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     a = sub.add_parser("analyse", aliases=["analyze"], help="report the properties of a mask",
                        formatter_class=_HelpFormatter, epilog=_epilog("analyse"),
-                       description="Sum rules, symmetry, bell shape, factor power, certified smoothness,\n"
-                                   "polynomial reproduction, shape preservation and phi at the integers.")
+                       description="Every property of one scheme, each with one line on what it means: the\n"
+                                   "symbol factored over the rationals, the refinement rules, sum rules, symmetry,\n"
+                                   "bell shape, factor power, certified smoothness, the Hölder exponent alpha (exact\n"
+                                   "with its proof, or a certified bracket), polynomial reproduction, shape\n"
+                                   "preservation and phi at the integers.")
     mask_args(a)
+    a.add_argument("--rules", metavar="TEXT",
+                   help='the scheme as refinement rules, e.g. "g_{3n} = g_n; g_{3n+1} = 2/3 g_n + 1/3 g_{n+1}; '
+                        'g_{3n+2} = 1/3 g_n + 2/3 g_{n+1}" (TeX as printed also works: \\frac{1}{27}, '
+                        '\\lambda_{3\\alpha+1}^{k+1}; symbols such as \\psi_0 from --param psi0=VALUE)')
+    a.add_argument("--rules-file", dest="rules_file", metavar="PATH", help="read --rules from a file")
     a.add_argument("--max-L", dest="max_L", type=budget.IntRange(1, 16), default=8, help="largest power L in the smoothness test")
+    a.add_argument("--latex", action="store_true", help="print the mask, factored symbol and rules as LaTeX")
+    a.add_argument("--no-holder", dest="no_holder", action="store_true",
+                   help="skip the Hölder exponent (the one step that can take seconds)")
     json_quiet_args(a, "analyse")
     a.set_defaults(func=_cmd_analyse)
 
@@ -452,9 +571,10 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Deterministic PNG/PDF/SVG figures: phi_a (or a derivative), or with\n"
                                    "--polygon the limit curve of a plane control polygon.")
     mask_args(p)
-    p.add_argument("--output", "-o", required=True, help="output file (.png or .pdf)")
+    p.add_argument("--output", "-o", required=True, help="output file (.png, .pdf or .svg)")
     p.add_argument("--level", type=budget.IntRange(0, MAX_LEVEL), default=5, help="evaluate at points i/m^level")
-    p.add_argument("--derivative", type=budget.IntRange(0, 8), default=0, help="plot this derivative of phi instead")
+    p.add_argument("--derivative", type=DerivativeOrders(8), default="0", metavar="K[,K...]",
+                   help="plot this derivative of phi instead, or several in one figure (0,1,2: phi, phi', phi'')")
     p.add_argument("--polygon", metavar="CSV", help="control points, one x,y row each: plot their limit curve")
     p.add_argument("--closed", action="store_true", help="the polygon is closed (periodic)")
     p.add_argument("--iterates", type=budget.IntRange(0, MAX_LEVEL), metavar="K", help="plot the refinement iterates 0..K instead of the limit")
