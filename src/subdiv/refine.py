@@ -29,6 +29,7 @@ Boundary handling (``boundary=``):
 
 from __future__ import annotations
 
+import math
 import sys
 import warnings
 from dataclasses import dataclass
@@ -233,6 +234,9 @@ def _full_step_numpy(values: Array, coeffs: list[Any], arity: int) -> Array:
     out_len = arity * (n - 1) + length
     out = np.zeros((out_len,) + values.shape[1:], dtype=values.dtype)
     if values.dtype == object:
+        exact = _full_step_rational(values, coeffs, arity, out_len)
+        if exact is not None:
+            return exact
         out[...] = 0
         for r in range(arity):
             phase = coeffs[r::arity]
@@ -250,6 +254,58 @@ def _full_step_numpy(values: Array, coeffs: list[Any], arity: int) -> Array:
         else:
             for k in range(values.shape[1]):
                 out[r::arity, k] = np.convolve(values[:, k], taps)
+    return out
+
+
+def _common_denominator(items: Any) -> int | None:
+    """The lcm of the denominators if every item is a :class:`~fractions.Fraction`, else None."""
+    den = 1
+    for v in items:
+        if type(v) is not Fraction:
+            return None
+        d = v.denominator
+        if den % d:
+            den = math.lcm(den, d)
+    return den
+
+
+def _full_step_rational(values: Array, coeffs: list[Any], arity: int, out_len: int) -> Array | None:
+    """:func:`_full_step_numpy` for Fraction data and Fraction taps in Python-int arithmetic.
+
+    Values and taps are written over their common denominators ``D`` and ``E``; the integer
+    polyphase sums are divided by ``D E`` once at the end.  ``Fraction(num, D E)`` is reduced, so
+    every value is the very Fraction (numerator and denominator) that Fraction arithmetic gives,
+    several times faster; positions no nonzero tap reaches stay the int ``0``, as there.  None
+    (use the general path) unless every value and tap is a Fraction.
+    """
+    den_c = _common_denominator(coeffs)
+    flat = values.reshape(-1)
+    den_v = _common_denominator(flat) if den_c is not None else None
+    if den_c is None or den_v is None:
+        return None
+    ints = np.empty(flat.shape, dtype=object)
+    ints[:] = [v.numerator * (den_v // v.denominator) for v in flat]
+    ints = ints.reshape(values.shape)
+    n = values.shape[0]
+    acc_all = np.zeros((out_len,) + values.shape[1:], dtype=object)
+    acc_all[...] = 0
+    touched = np.zeros(out_len, dtype=bool)
+    for r in range(arity):
+        acc = acc_all[r::arity]
+        hit = touched[r::arity]
+        for j, c in enumerate(coeffs[r::arity]):
+            if c != 0:
+                acc[j : j + n] = acc[j : j + n] + ints * (c.numerator * (den_c // c.denominator))
+                hit[j : j + n] = True
+    den = den_v * den_c
+    out = np.empty(acc_all.shape, dtype=object)
+    out[...] = 0
+    rows = np.flatnonzero(touched)
+    if rows.size:
+        block = acc_all[rows].reshape(-1)
+        fracs = np.empty(block.shape, dtype=object)
+        fracs[:] = [Fraction(v, den) for v in block]
+        out[rows] = fracs.reshape((rows.size,) + values.shape[1:])
     return out
 
 
