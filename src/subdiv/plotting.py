@@ -30,13 +30,9 @@ from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
 if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
     from .mask import Mask
     from .refine import Sequence
 
@@ -63,6 +59,17 @@ STYLE: dict[str, Any] = {
 }
 
 
+def _pyplot() -> Any:
+    """``matplotlib.pyplot`` on the Agg backend, imported on first use: importing this module
+    (and the table jobs that only format labels) costs no matplotlib start-up (~1 s)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def new_figure(ncols: int = 1, nrows: int = 1, *, width: float = 6.4, height: float = 3.6,
                **kwargs: Any) -> tuple[Figure, Any]:
     """``plt.subplots`` under the project style; returns ``(fig, axes)`` (axes always 2-D).
@@ -72,9 +79,11 @@ def new_figure(ncols: int = 1, nrows: int = 1, *, width: float = 6.4, height: fl
     >>> fig, axes = new_figure(2, 1)
     >>> axes.shape
     (1, 2)
+    >>> import matplotlib.pyplot as plt
     >>> plt.close(fig)
     """
-    with plt.rc_context(STYLE):  # type: ignore[arg-type]  # keys checked by matplotlib at run time
+    plt = _pyplot()
+    with plt.rc_context(STYLE):
         return plt.subplots(nrows, ncols, figsize=(width, height), squeeze=False, **kwargs)
 
 
@@ -91,7 +100,8 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, close: bool = True
         raise ValueError(f"unsupported figure format {suffix!r}: use .png, .pdf or .svg")
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{suffix}")
     path.parent.mkdir(parents=True, exist_ok=True)
-    with plt.rc_context(STYLE):  # type: ignore[arg-type]  # keys checked by matplotlib at run time
+    plt = _pyplot()
+    with plt.rc_context(STYLE):
         fig.savefig(tmp, metadata=metadata)
     os.replace(tmp, path)
     if close:
@@ -266,6 +276,7 @@ def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | Non
     >>> fig = plot_basic_limit_function(bspline(2), level=3, derivative=1)
     >>> fig.axes[0].get_title()
     "$\\\\varphi'$ of $\\\\frac{1}{9}(1 + 3z + 6z^{2} + 7z^{3} + 6z^{4} + 3z^{5} + z^{6})$"
+    >>> import matplotlib.pyplot as plt
     >>> plt.close(fig)
     """
     from .limit import basic_limit_function, limit_derivative
@@ -342,6 +353,7 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
     >>> line = fig.axes[0].lines[0]
     >>> len(line.get_xdata())                  # 4 * 3^3 points, closed up
     109
+    >>> import matplotlib.pyplot as plt
     >>> plt.close(fig)
     """
     from .limit import limit_values
@@ -372,6 +384,7 @@ def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.Pa
     >>> fig = plot_refinement(bspline(2), [0, 1, 0, 2, 0, 1, 0], steps=2)
     >>> len(fig.axes[0].lines)                # data + 2 iterates
     3
+    >>> import matplotlib.pyplot as plt
     >>> plt.close(fig)
     """
     import numpy as np
