@@ -1,13 +1,17 @@
-"""Sweep chunks address the unfiltered grid by index; the aggregate equals the one-piece sweep."""
+"""Sweep chunks address the unfiltered grid by index; the aggregate equals the one-piece sweep; the
+chunk plan: one chunk per sweep and curve at the default scale, the configured chunks at ``large``."""
 
 import csv
 import io
 import itertools
+from pathlib import Path
 
 import pytest
 
 from subdiv.errors import SubdivError
-from subdiv.repro.sweeps import Grid, aggregate, grid_size, n_chunks, run_chunk, sweep_points
+from subdiv.repro.sweeps import Grid, aggregate, chunk_plan, grid_size, n_chunks, run_chunk, sweep_points
+
+ROOT = Path(__file__).resolve().parents[1]
 
 SPEC = {
     "family": "pitolli_abc",
@@ -55,3 +59,41 @@ def test_chunk_past_the_grid_and_empty_region_are_errors():
     assert header_only.count("\n") == 1
     with pytest.raises(SubdivError, match="no point"):
         aggregate([header_only], "t")
+
+
+def test_chunk_plan_is_one_chunk_without_a_chunk_size_and_partitions_the_grid_with_one():
+    assert chunk_plan(37, None) == (37, 1)
+    assert chunk_plan(37, 10) == (10, 4)
+    size, chunks = chunk_plan(grid_size("t", SPEC), 3)
+    indices = [i for c in range(chunks) for i in Grid("t", SPEC).chunk_indices(c, size)]
+    assert indices == list(range(grid_size("t", SPEC)))
+
+
+def _planned(tmp_path, **overrides):
+    """The chunk plan of the repository's configs (copied: nothing is written to the checkout)."""
+    import shutil
+
+    from subdiv.repro.config import load_workflow_config, load_yaml
+
+    shutil.copytree(ROOT / "config", tmp_path / "config")
+    config = {**load_yaml(tmp_path / "config" / "config.yaml"), **overrides}
+    return load_workflow_config(tmp_path, config)
+
+
+def test_default_scale_is_one_chunk_job_per_sweep_and_curve(tmp_path):
+    plan = _planned(tmp_path)
+    assert plan["sweep_chunks"] == {name: 1 for name in plan["sweep_sizes"]}
+    assert plan["sweep_chunk_sizes"] == plan["sweep_sizes"]
+    assert plan["regularity_chunks"] == 1 and plan["regularity_chunk_size"] == plan["regularity"]["points"]
+
+
+def test_large_scale_and_an_explicit_chunk_size_fan_out_as_configured(tmp_path):
+    large = _planned(tmp_path / "large", sweep_scale="large")
+    chunk = large["sweeps"]["chunk_size"]
+    assert large["sweep_chunks"] == {name: -(-size // chunk) for name, size in large["sweep_sizes"].items()}
+    assert max(large["sweep_chunks"].values()) > 1
+    reg = large["regularity"]
+    assert (large["regularity_chunk_size"], large["regularity_chunks"]) == (reg["chunk_size"], -(-reg["points"] // reg["chunk_size"]))
+    small = _planned(tmp_path / "small", sweep_chunk_size=10)   # the Slurm test's setting, default scale
+    assert small["sweep_chunks"] == {name: -(-size // 10) for name, size in small["sweep_sizes"].items()}
+    assert small["regularity_chunks"] == 1

@@ -145,9 +145,37 @@ def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     res = smk(repo, "-n", "--quiet", "rules")
     assert res.returncode == 0, res.stderr
     out = res.stdout
-    assert "export_mask" in out and "claims" in out
     rules = {line.split()[0] for line in out.splitlines() if line.strip()}   # the job-stats table
+    # the one export job reruns, and of its consumers only those that use R_B (their `masks` param)
+    assert {"export_masks", "claims"} <= rules, out
     assert "figure" not in rules and "alshammari_table2_reading" not in rules, out
+
+
+def _job_counts(out: str) -> dict[str, int]:
+    """The job-stats table of ``snakemake -n --quiet rules``: rule -> number of jobs."""
+    counts = {}
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[1].isdigit():
+            counts[parts[0]] = int(parts[1])
+    return counts
+
+
+def test_default_scale_runs_one_process_per_sweep_curve_and_for_all_masks(tmp_path):
+    """Each job is a new process paying ~1 s of start-up: at the default scale one job exports every
+    mask and each sweep and curve is one job (no chunk jobs); `large` fans out into the chunks."""
+    from subdiv.repro.config import load_workflow_config, load_yaml
+
+    repo = copy_repo(tmp_path / "repo")
+    small = _job_counts(smk(repo, "-n", "--quiet", "rules").stdout)
+    plan = load_workflow_config(repo, load_yaml(repo / "config" / "config.yaml"))
+    assert small["export_masks"] == 1 and "export_mask" not in small
+    assert "sweep_chunk" not in small and "regularity_chunk" not in small, small
+    assert small["sweep_aggregate"] == len(plan["sweep_names"]) and small["regularity_curve"] == len(plan["regularity_curves"])
+    large = _job_counts(smk(repo, "-n", "--quiet", "rules", "--config", "sweep_scale=large").stdout)
+    plan = load_workflow_config(repo, {**load_yaml(repo / "config" / "config.yaml"), "sweep_scale": "large"})
+    assert large["sweep_chunk"] == sum(plan["sweep_chunks"][n] for n in plan["sweep_names"]) > len(plan["sweep_names"])
+    assert large["regularity_chunk"] == plan["regularity_chunks"] * len(plan["regularity_curves"]) > len(plan["regularity_curves"])
 
 
 def _readme_steps(text: str):

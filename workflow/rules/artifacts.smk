@@ -12,6 +12,7 @@ rule figure:
         json="results/{paper}/{name}.json",
     params:
         code=artifact_code,
+        masks=artifact_mask_params,
         spec=artifact_spec,
         max_L=config["max_L"],
         max_points=config["memory"]["max_points"],
@@ -20,6 +21,8 @@ rule figure:
         name=artifact_pattern("figure"),
     log:
         "logs/{paper}/{name}.log",
+    benchmark:
+        "logs/benchmarks/{paper}/{name}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:
@@ -35,6 +38,7 @@ rule table:
         tex="results/{paper}/{name}.tex",
     params:
         code=artifact_code,
+        masks=artifact_mask_params,
         spec=artifact_spec,
         published=artifact_published,
         max_L=config["max_L"],
@@ -44,6 +48,8 @@ rule table:
         name=artifact_pattern("table"),
     log:
         "logs/{paper}/{name}.log",
+    benchmark:
+        "logs/benchmarks/{paper}/{name}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

@@ -35,9 +35,12 @@ REFEREE = CONFIGS["referee"]
 SWEEPS = CONFIGS["sweeps"]
 SWEEP_SCALE = CONFIGS["sweep_scale"]
 SWEEP_CHUNKS = CONFIGS["sweep_chunks"]
+SWEEP_CHUNK_SIZES = CONFIGS["sweep_chunk_sizes"]
 SWEEP_NAMES = CONFIGS["sweep_names"]
 REGULARITY = CONFIGS["regularity"]
 REGULARITY_CURVES = CONFIGS["regularity_curves"]
+REGULARITY_CHUNK_SIZE = CONFIGS["regularity_chunk_size"]
+REGULARITY_CHUNKS = CONFIGS["regularity_chunks"]
 MASK_NAMES = sorted(MASKS_CONFIG["masks"])
 PAPERS = list(config["papers"])
 FORMATS = list(config["formats"])
@@ -59,6 +62,17 @@ def artifact_pattern(kind):
 
 def mask_json(name):
     return f"results/masks/{name}.json"
+
+
+def mask_inputs(names):
+    """The exported mask files of ``names`` as ancient() inputs: the one export_masks job rerunning
+    does not rerun their consumers; the consumers' `masks` param (mask_params) does, per mask."""
+    return [ancient(mask_json(n)) for n in names]
+
+
+def mask_params(names):
+    """What a consumer of the masks ``names`` depends on: their specs and the export code."""
+    return {"code": code_hash("export_masks.py"), "specs": {n: MASKS_CONFIG["masks"][n] for n in names}}
 
 
 def _artifact(wildcards):
@@ -88,16 +102,27 @@ def artifact_published(wildcards):
     return CLAIMS_CONFIG["tables"][key] if key else None
 
 
+def _artifact_mask_names(wildcards):
+    artifact = _artifact(wildcards)
+    return masks_used(artifact.spec(config), set(MASK_NAMES), artifact_published(wildcards))
+
+
 def artifact_masks(wildcards):
     """The exported masks an artifact uses (its config section and published table name them)."""
-    artifact = _artifact(wildcards)
-    return [mask_json(n) for n in masks_used(artifact.spec(config), set(MASK_NAMES), artifact_published(wildcards))]
+    return mask_inputs(_artifact_mask_names(wildcards))
+
+
+def artifact_mask_params(wildcards):
+    """The specs of the masks an artifact uses (mask_params): its rerun trigger for mask edits."""
+    return mask_params(_artifact_mask_names(wildcards))
 
 
 def regularity_chunk_files(wildcards):
-    """The chunk files of one regularity curve."""
-    chunks = -(-REGULARITY["points"] // REGULARITY["chunk_size"])
-    return [f"results/regularity/{wildcards.curve}/chunk_{i}.csv" for i in range(chunks)]
+    """The chunk files of one regularity curve; none when the curve is one chunk (the default
+    scale): the curve's own job computes it, one process instead of two."""
+    if REGULARITY_CHUNKS == 1:
+        return []
+    return [f"results/regularity/{wildcards.curve}/chunk_{i}.csv" for i in range(REGULARITY_CHUNKS)]
 
 
 def sweep_spec(wildcards):
@@ -106,7 +131,10 @@ def sweep_spec(wildcards):
 
 
 def sweep_chunk_files(wildcards):
-    """The chunk files of one sweep."""
+    """The chunk files of one sweep; none when the sweep is one chunk (the default scale): the
+    aggregate job computes it, one process instead of two."""
+    if SWEEP_CHUNKS[wildcards.sweep] == 1:
+        return []
     return [f"results/sweeps/{wildcards.sweep}/chunk_{i}.csv" for i in range(SWEEP_CHUNKS[wildcards.sweep])]
 
 
@@ -139,7 +167,7 @@ LEDGER_RESULTS = {
 
 def ledger_inputs(wildcards):
     """Mask files and the results files that the claims of the selected papers read."""
-    inputs = {"masks": [mask_json(n) for n in MASK_NAMES]}
+    inputs = {"masks": mask_inputs(MASK_NAMES)}
     inputs.update({key: path for key, (paper, path) in LEDGER_RESULTS.items() if paper is None or paper in PAPERS})
     return inputs
 

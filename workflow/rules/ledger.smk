@@ -11,12 +11,15 @@ rule claims:
         findings="results/findings.csv",
     params:
         code=code_hash("claims.py"),
+        masks=mask_params(MASK_NAMES),
         claims=[c for c in CLAIMS_CONFIG["claims"] if c["id"].split(":")[0] in PAPERS],
         findings=FINDINGS_CONFIG["findings"],
         referee={k: REFEREE[k] for k in ("errata", "notes")},
         max_L=config["max_L"],
     log:
         "logs/claims.log",
+    benchmark:
+        "logs/benchmarks/claims.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

@@ -1,19 +1,21 @@
-# One exact JSON record per mask of config/masks.yaml: jobs depend on the masks they use only,
-# so editing one mask reruns only what uses it (params changes are a rerun trigger).
+# The exact JSON record of every mask of config/masks.yaml, all in one job (35 one-file jobs cost
+# ~35 process start-ups).  Consumers list the files as ancient() inputs -- so this job rerunning
+# does not rerun them by itself -- and carry the specs of the masks they use (and this job's code
+# hash) as params: editing one mask reruns exactly the jobs that use it.
 
 
-rule export_mask:
+rule export_masks:
     output:
-        "results/masks/{mask}.json",
+        [mask_json(name) for name in MASK_NAMES],
     params:
-        code=code_hash("export_mask.py"),
-        spec=lambda wildcards: MASKS_CONFIG["masks"][wildcards.mask],
+        code=code_hash("export_masks.py"),
+        specs={name: MASKS_CONFIG["masks"][name] for name in MASK_NAMES},
     log:
-        "logs/masks/{mask}.log",
+        "logs/masks.log",
+    benchmark:
+        "logs/benchmarks/export_masks.tsv"
     conda:
         "../envs/subdiv.yaml"
-    wildcard_constraints:
-        mask="[A-Za-z0-9_]+",
     localrule: True
     script:
-        "../scripts/export_mask.py"
+        "../scripts/export_masks.py"

@@ -1,13 +1,14 @@
 # Hölder-regularity curves alpha(param) (subdiv.repro.regularity_curves): each curve fans out into
-# chunk jobs (paths use curve names and chunk numbers, never parameter text), grouped for Slurm;
-# the per-curve job aggregates, plots and brackets the C^k range ends; one job merges the ranges.
+# chunk jobs (paths use curve names and chunk numbers, never parameter text; one chunk per curve at
+# the default scale, `regularity.chunk_size` values per chunk at sweep_scale=large), grouped for Slurm;
+# the per-curve job computes a single chunk itself (no chunk job), aggregates, plots and brackets the C^k range ends; one job merges the ranges.
 rule regularity_chunk:
     output:
         "results/regularity/{curve}/chunk_{chunk}.csv",
     params:
         code=code_hash("regularity_chunk.py"),
         points=REGULARITY["points"],
-        chunk_size=REGULARITY["chunk_size"],
+        chunk_size=REGULARITY_CHUNK_SIZE,
     wildcard_constraints:
         curve=REGULARITY_PATTERN,
         chunk="[0-9]+",
@@ -18,6 +19,8 @@ rule regularity_chunk:
         "regularity"
     log:
         "logs/regularity/{curve}/chunk_{chunk}.log",
+    benchmark:
+        "logs/benchmarks/regularity/{curve}/chunk_{chunk}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:
@@ -35,6 +38,9 @@ rule regularity_curve:
     params:
         code=code_hash("regularity_curve.py"),
         tables=CLAIMS_CONFIG["tables"],
+        # what the single chunk needs when this job computes it (regularity_chunk_files is empty)
+        points=REGULARITY["points"],
+        chunk_size=REGULARITY_CHUNK_SIZE,
     wildcard_constraints:
         curve=REGULARITY_PATTERN,
     resources:
@@ -42,6 +48,8 @@ rule regularity_curve:
         mem_mb=1000,
     log:
         "logs/regularity/{curve}.log",
+    benchmark:
+        "logs/benchmarks/regularity/{curve}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:
@@ -61,6 +69,8 @@ rule regularity_ranges:
         mem_mb=500,
     log:
         "logs/regularity/exact_ranges.log",
+    benchmark:
+        "logs/benchmarks/regularity/exact_ranges.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

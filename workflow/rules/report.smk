@@ -14,6 +14,8 @@ rule provenance:
         precision=config["precision"],
     log:
         "logs/provenance.log",
+    benchmark:
+        "logs/benchmarks/provenance.tsv"
     conda:
         "../envs/subdiv.yaml"
     localrule: True
@@ -37,6 +39,8 @@ rule report_html:
         },
     log:
         "logs/report.log",
+    benchmark:
+        "logs/benchmarks/report.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

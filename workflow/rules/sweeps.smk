@@ -1,12 +1,14 @@
 # Parameter sweeps of config/sweeps.yaml: each sweep fans out into chunk jobs (paths use chunk
-# numbers, never parameter text), grouped so thousands of tiny points are few cluster jobs.
+# numbers, never parameter text) -- one chunk per sweep at the default scale, `chunk_size` points
+# per chunk at sweep_scale=large -- grouped so thousands of tiny points are few cluster jobs.  A sweep
+# of one chunk has no chunk job: its aggregate job computes the chunk itself.
 rule sweep_chunk:
     output:
         "results/sweeps/{sweep}/chunk_{chunk}.csv",
     params:
         code=code_hash("sweep_chunk.py"),
         spec=sweep_spec,
-        chunk_size=SWEEPS["chunk_size"],
+        chunk_size=lambda wildcards: SWEEP_CHUNK_SIZES[wildcards.sweep],
         scale=SWEEP_SCALE,
         test_data=SWEEPS["test_data"],
     wildcard_constraints:
@@ -19,6 +21,8 @@ rule sweep_chunk:
         "sweeps"
     log:
         "logs/sweeps/{sweep}/chunk_{chunk}.log",
+    benchmark:
+        "logs/benchmarks/sweeps/{sweep}/chunk_{chunk}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:
@@ -35,6 +39,10 @@ rule sweep_aggregate:
     params:
         code=code_hash("sweep_aggregate.py"),
         spec=sweep_spec,
+        # what the single chunk needs when the aggregate computes it (sweep_chunk_files is empty)
+        chunk_size=lambda wildcards: SWEEP_CHUNK_SIZES[wildcards.sweep],
+        scale=SWEEP_SCALE,
+        test_data=SWEEPS["test_data"],
     wildcard_constraints:
         sweep="[A-Za-z0-9_]+",
     resources:
@@ -42,6 +50,8 @@ rule sweep_aggregate:
         mem_mb=1000,
     log:
         "logs/sweeps/{sweep}.log",
+    benchmark:
+        "logs/benchmarks/sweeps/{sweep}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

@@ -14,6 +14,8 @@ rule alshammari_table2_reading:
         mem_mb=2000,
     log:
         "logs/alshammari2025/table2_{variant}.log",
+    benchmark:
+        "logs/benchmarks/alshammari2025/table2/{variant}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:
@@ -39,6 +41,8 @@ rule alshammari_table2:
         max_points=config["memory"]["max_points"],
     log:
         "logs/alshammari2025/table2.log",
+    benchmark:
+        "logs/benchmarks/alshammari2025/table2.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

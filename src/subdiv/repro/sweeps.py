@@ -4,6 +4,8 @@
   by index (index -> point is arithmetic, nothing is listed), and its optional exact region filter.
 - :func:`grid_size`, :func:`n_chunks` -- how many chunk jobs a sweep fans out into: chunks
   partition the *unfiltered* index space, so this costs the same at any grid size.
+- :func:`chunk_plan` -- the chunk size in effect: one chunk per grid at the default scale
+  (one job does the work), ``chunk_size`` at ``sweep_scale: large`` or when set explicitly.
 - :func:`sweep_points` -- the filtered points with sequential ids (lists the grid; tests, benchmarks).
 - :func:`analyse_point` -- the per-point quantities asked for (sum rules, bell shape, factor
   power, certified C^k with L, the spectral upper bound, shape-preservation order,
@@ -30,7 +32,7 @@ from ..families import FAMILIES
 from ..rational import format_rational, parse_rational
 from .io import format_cell, merge_csv_chunks
 
-__all__ = ["Grid", "grid_size", "sweep_points", "n_chunks", "analyse_point", "run_chunk", "aggregate", "plot_sweep", "COMPUTE_KEYS"]
+__all__ = ["Grid", "grid_size", "sweep_points", "n_chunks", "chunk_plan", "analyse_point", "run_chunk", "aggregate", "plot_sweep", "COMPUTE_KEYS"]
 
 COMPUTE_KEYS = ("sum_rules", "bell_shaped", "factor_power", "smoothness", "upper_bound", "shape_order",
                 "reproduction_degree", "keeps")
@@ -265,6 +267,35 @@ def n_chunks(points: int | list, chunk_size: int) -> int:
     """
     size = points if isinstance(points, int) else len(points)
     return -(-size // chunk_size)
+
+
+def chunk_plan(points: int, chunk_size: int | None) -> tuple[int, int]:
+    """The chunk size in effect and the number of chunk jobs of one grid.
+
+    At the default scale a sweep or a curve is one job (each job is a new process that pays
+    about a second of start-up before it computes anything, more than a chunk's work); at
+    ``sweep_scale: large`` (the cluster) or with an explicit ``--config sweep_chunk_size`` the
+    configured ``chunk_size`` fans the grid out.
+
+    Parameters
+    ----------
+    points : int
+        The number of grid points (unfiltered) or curve values.
+    chunk_size : int or None
+        The configured chunk size, or None for one chunk of the whole grid.
+
+    Returns
+    -------
+    tuple of int
+        ``(chunk size, number of chunks)``; the chunks partition ``range(points)``.
+
+    Examples
+    --------
+    >>> chunk_plan(500, None), chunk_plan(500, 250), chunk_plan(37, 40)
+    ((500, 1), (250, 2), (40, 1))
+    """
+    size = chunk_size if chunk_size is not None else max(points, 1)
+    return size, n_chunks(points, size)
 
 
 def analyse_point(family: str, params: dict, compute: list, test_data: dict, max_L: int) -> dict:

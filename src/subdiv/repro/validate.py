@@ -457,9 +457,11 @@ def load_workflow_config(root: str | Path = ".", config: dict | None = None, res
     dict
         ``config``, ``masks``, ``claims``, ``findings``, ``sweeps``, ``captions`` (the files, each
         schema-checked once; ``sweeps["chunk_size"]`` with its ``--config sweep_chunk_size``
-        override), ``sweep_scale`` (grid factor), ``sweep_sizes`` and ``sweep_chunks`` (points and
-        chunk jobs per sweep), ``sweep_names`` (the enabled sweeps, in file order),
-        ``regularity`` (``points``, ``chunk_size``), ``regularity_curves`` (names) and ``referee``
+        override), ``sweep_scale`` (grid factor), ``sweep_sizes``, ``sweep_chunk_sizes`` and
+        ``sweep_chunks`` (points, points per chunk and chunk jobs per sweep: one chunk at the
+        default scale, :func:`subdiv.repro.sweeps.chunk_plan`), ``sweep_names`` (the enabled sweeps,
+        in file order), ``regularity`` (``points``, ``chunk_size``), ``regularity_chunk_size`` and
+        ``regularity_chunks`` (in effect, per curve), ``regularity_curves`` (names) and ``referee``
         (the errata, notes and coverage of ``config/referee/*.yaml``, :mod:`subdiv.repro.referee`).
 
     Raises
@@ -469,7 +471,7 @@ def load_workflow_config(root: str | Path = ".", config: dict | None = None, res
     """
     from .referee import check_referee, load_referee
     from .regularity_curves import CURVES
-    from .sweeps import n_chunks
+    from .sweeps import chunk_plan
 
     root = Path(root)
     data = {}
@@ -487,10 +489,17 @@ def load_workflow_config(root: str | Path = ".", config: dict | None = None, res
                                          data["captions"], scale=scale, chunk_size=chunk)
     data["sweep_scale"] = scale
     sweeps["chunk_size"] = chunk
-    data["sweep_chunks"] = {name: n_chunks(size, chunk) for name, size in data["sweep_sizes"].items()}
+    # one chunk job per sweep and curve at the default scale, the configured chunks at `large`
+    # (or with an explicit --config sweep_chunk_size)
+    fan_out = scale > 1 or "sweep_chunk_size" in cfg
+    plans = {name: chunk_plan(size, chunk if fan_out else None) for name, size in data["sweep_sizes"].items()}
+    data["sweep_chunk_sizes"] = {name: plan[0] for name, plan in plans.items()}
+    data["sweep_chunks"] = {name: plan[1] for name, plan in plans.items()}
     enabled = cfg.get("sweeps_enabled", list(sweeps["sweeps"]))
     data["sweep_names"] = [name for name in sweeps["sweeps"] if name in enabled]
     data["regularity"] = {"points": 500, "chunk_size": 250, **cfg.get("regularity", {})}
+    reg_size, reg_chunks = chunk_plan(data["regularity"]["points"], data["regularity"]["chunk_size"] if scale > 1 else None)
+    data["regularity_chunk_size"], data["regularity_chunks"] = reg_size, reg_chunks
     data["regularity_curves"] = list(CURVES)
     data["referee"] = load_referee(root)
     check_referee(data["referee"], data["claims"]["claims"])
