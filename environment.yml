@@ -11,13 +11,13 @@ dependencies:
   - pyyaml>=6
   - jsonschema>=4
   - python-flint>=0.6
+  - numba>=0.60
   - snakemake>=9,<10
   - snakemake-executor-plugin-slurm>=1
   - jinja2>=3.1
   - latex2mathml>=3.81
   - pytest>=8
   - hypothesis>=6
-  - numba>=0.60
   - mypy>=1.10
   - sphinx>=7
   - scipy>=1.11
