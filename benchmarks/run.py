@@ -9,15 +9,16 @@ Sections: 1 one refinement step (subdiv vs scipy.signal.upfirdn vs the memory-tr
 also with a busy process that the benchmark starts itself; and a new process's first float
 refinement with fresh vs warm kernel caches), 2 Table 2 as the adaptive supremum
 (every reading, against plain mpmath at every point of the same finest levels), 3 the whole
-workflow (clean run, no-op vs a one-rule Snakefile, dry run at both sweep scales, the Slurm
-plugin's import-time probe), 4 sweep
+workflow (clean rebuild: wall and CPU time of the whole process tree, Python processes, CPU per rule
+from Snakemake's ``benchmark:`` files, beside the per-job cost of a one-rule Snakefile; no-op vs a
+one-rule Snakefile, dry run at both sweep scales, the Slurm plugin's import-time probe), 4 sweep
 throughput (fast exact path vs the Fraction path), 5 scaling of time and peak memory with the
 level k, 6 exact Hölder regularity (joint spectral radius) against the sufficient norm test.
 Timings are medians of several runs (wall clock, time.perf_counter); every target is printed
 as a ratio against its baseline measured in the same run, with met / not met, and the machine
 load is printed with each section (the machine may be shared: compare ratios, not times).
-Sections that need an optional package (scipy for upfirdn: ``pip install -e ".[bench]"``)
-say so and run everything else.
+A missing package (scipy for upfirdn, numba: both core dependencies) is said so, and everything
+else runs.
 """
 
 from __future__ import annotations
@@ -183,8 +184,8 @@ def section1():
     print(load_note())
     upfirdn = _upfirdn()
     if upfirdn is None:
-        print("scipy is not installed: the upfirdn comparison is skipped -- install `.[bench]` "
-              "(pip install -e \".[bench]\") for it; the other columns are measured")
+        print("scipy is not installed: the upfirdn comparison is skipped -- reinstall the project "
+              "(pip install -e .: scipy is a core dependency); the other columns are measured")
     rows, ratios = [], []
     for name, mask in (("b3 (9 taps)", bspline(3)), ("R_A 5/7 (11 taps)", alshammari_rules(Fraction(5, 7)))):
         for n in (10**4, 10**6, 10**7):
@@ -203,7 +204,7 @@ def section1():
     first_call_cost()
     for label, ratio in ratios:
         if ratio is None:
-            print(f"target: upfirdn/subdiv {label}: not measured -- install `.[bench]`")
+            print(f"target: upfirdn/subdiv {label}: not measured -- scipy is not installed")
         else:
             target(f"upfirdn/subdiv {label}", ratio, 2)
     print()
@@ -384,6 +385,88 @@ def _parse_path_imports(repo: Path) -> str:
     return res.stdout.strip() or res.stderr.strip()[-300:]
 
 
+_COUNTER = """import os, sys
+if os.environ.get("TERNARY_BENCH_PROCESSES"):
+    with open(os.environ["TERNARY_BENCH_PROCESSES"], "a") as _fh:
+        _fh.write(" ".join(sys.argv[:1]) + "\\n")
+"""
+
+
+def _counted_run(cmd, cwd, tmp: Path) -> dict:
+    """:func:`_measured_run` that also counts the Python processes of the tree (a sitecustomize
+    on PYTHONPATH appends one line per interpreter start to a file)."""
+    hook = tmp / "count-processes"
+    hook.mkdir(exist_ok=True)
+    (hook / "sitecustomize.py").write_text(_COUNTER)
+    tally = tmp / f"processes-{time.monotonic_ns()}.txt"
+    tally.write_text("")
+    env = {**os.environ, "TERNARY_BENCH_PROCESSES": str(tally),
+           "PYTHONPATH": os.pathsep.join([str(hook), str(cwd / "src"), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep)}
+    run = _measured_run(cmd, cwd, env)
+    run["processes"] = len(tally.read_text().splitlines())
+    return run
+
+
+def _rule_of(rel: str) -> str:
+    """The rule of a benchmark file ``logs/benchmarks/<rel>`` (the paths of workflow/rules/*.smk)."""
+    parts = rel[: -len(".tsv")].split("/")
+    if len(parts) == 1:
+        return {"exact_ranges": "regularity_ranges", "report": "report_html"}.get(parts[0], parts[0])
+    head = parts[0]
+    if head == "sweeps":
+        return "sweep_chunk" if len(parts) == 3 else "sweep_aggregate"
+    if head == "regularity":
+        return "regularity_chunk" if len(parts) == 3 else (
+            "regularity_ranges" if parts[1] == "exact_ranges" else "regularity_curve")
+    if len(parts) == 3:
+        return "alshammari_table2_reading"
+    from subdiv.repro.artifacts import REGISTRY
+
+    artifact = REGISTRY.get((head, parts[1]))
+    return "alshammari_table2" if parts[1] == "table2" else (artifact.kind if artifact else "?")
+
+
+def _per_rule_cpu(repo: Path) -> dict[str, list[float]]:
+    """CPU seconds per job from Snakemake's ``benchmark:`` files, by rule.  (Snakemake samples a
+    job's process tree with psutil every few tenths of a second, so a short job's CPU is
+    undercounted: the whole tree's os.wait4 total is the number that adds up.)"""
+    out: dict[str, list[float]] = {}
+    for tsv in sorted((repo / "logs" / "benchmarks").rglob("*.tsv")):
+        lines = tsv.read_text().splitlines()
+        if len(lines) < 2:
+            continue
+        row = dict(zip(lines[0].split("\t"), lines[-1].split("\t")))
+        try:
+            cpu = float(row.get("cpu_time", "nan"))
+        except ValueError:
+            continue
+        out.setdefault(_rule_of(str(tsv.relative_to(repo / "logs" / "benchmarks"))), []).append(cpu)
+    return out
+
+
+def _per_job_cost(tmp: Path, jobs: int = 10) -> dict:
+    """What one job costs Snakemake and the script wrapper, and what our wrapper adds: CPU of a
+    clean run of a one-rule Snakefile with ``jobs`` trivial ``script:`` jobs, less that of its
+    no-op rerun, per job; once with a bare script, once with one that imports subdiv.repro.script."""
+    out = {}
+    for name, script in (("bare", "open(snakemake.output[0], 'w').write('x')\n"),
+                         ("subdiv", "from subdiv.repro.script import run_job\n\n\n"
+                                    "def body(log):\n    open(snakemake.output[0], 'w').write('x')\n\n\n"
+                                    "run_job(snakemake, body)\n")):
+        wf = tmp / f"one-rule-{name}"
+        wf.mkdir()
+        (wf / "job.py").write_text(script)
+        (wf / "Snakefile").write_text(f'rule all:\n    input: expand("out/{{i}}.txt", i=range({jobs}))\n\n\n'
+                                      'rule one:\n    output: "out/{i}.txt"\n    script: "job.py"\n')
+        (wf / "src").mkdir()
+        cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all"]
+        clean = _counted_run(cmd, wf, tmp)
+        noop = _counted_run(cmd, wf, tmp)
+        out[name] = {"per_job": (clean["cpu"] - noop["cpu"]) / jobs, "noop": noop["cpu"], "wall": clean["wall"],
+                     "processes": clean["processes"]}
+    return out
+
+
 def section3():
     print("== 3. Whole workflow: snakemake --cores 2 from a clean results/ ==")
     print(load_note())
@@ -392,11 +475,12 @@ def section3():
     shutil.copytree(ROOT, repo, symlinks=True, ignore=shutil.ignore_patterns(
         "results", ".snakemake", "logs", ".venv", "venv", ".git", "__pycache__", ".pytest_cache", ".hypothesis"))
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all", "all"]
-    t0 = time.perf_counter()
-    res = subprocess.run(cmd, cwd=repo, capture_output=True, text=True)
-    t_clean = time.perf_counter() - t0
-    if res.returncode != 0:
-        print(res.stderr[-2000:])
+    load_before = os.getloadavg()[0]
+    clean = _counted_run(cmd, repo, tmp)
+    load_after = os.getloadavg()[0]
+    t_clean = clean["wall"]
+    if clean["rc"] != 0:
+        print(clean["output"][-2000:])
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-c", "import subdiv.refine"], cwd=repo, capture_output=True)
     t_import = time.perf_counter() - t0
@@ -411,13 +495,23 @@ def section3():
             dry[scale].append(_timed_run([sys.executable, "-m", "snakemake", "-n", "--quiet", "all", "all", "--config",
                                           f"sweep_scale={scale}"], repo))
     dry = {scale: statistics.median(times) for scale, times in dry.items()}
-    jobs = []
-    for log in (repo / "logs").rglob("*.log"):
-        m = re.search(r"done in ([0-9.]+) s", log.read_text())
-        if m:
-            jobs.append((float(m.group(1)), str(log.relative_to(repo / "logs"))))
-    jobs.sort(reverse=True)
-    print(f"clean run: {t_clean:.1f} s (target <= 60 s); {len(jobs)} jobs; 'import subdiv.refine': {t_import:.2f} s")
+    per_rule = _per_rule_cpu(repo)
+    n_jobs = sum(len(v) for v in per_rule.values())
+    cost = _per_job_cost(tmp)
+    print(f"clean rebuild: {t_clean:.1f} s wall, {clean['cpu']:.1f} CPU-s (user + sys of the whole process tree, "
+          f"os.wait4), {n_jobs} jobs, {clean['processes']} Python processes; load average {load_before:.2f} before, "
+          f"{load_after:.2f} after; 'import subdiv.refine': {t_import:.2f} s")
+    rows = sorted(per_rule.items(), key=lambda kv: -sum(kv[1]))
+    table(["rule", "jobs", "CPU-s (benchmark: files)", "largest job"],
+          [[rule, len(v), f"{sum(v):.2f}", f"{max(v):.2f}"] for rule, v in rows])
+    jobs_cpu = sum(sum(v) for v in per_rule.values())
+    print(f"jobs (benchmark: files, sampled): {jobs_cpu:.1f} CPU-s; the rest, {clean['cpu'] - jobs_cpu:.1f} CPU-s, is "
+          f"Snakemake itself (parse, DAG, scheduling) and what the sampling misses")
+    bare, ours = cost["bare"], cost["subdiv"]
+    print(f"one-rule Snakefile, 10 trivial script: jobs: {bare['per_job']:.2f} CPU-s per job (Snakemake's script "
+          f"wrapper: a new Python process that unpickles the job), {ours['per_job']:.2f} CPU-s with "
+          f"subdiv.repro.script imported (numpy, python-flint, the core); its no-op: {bare['noop']:.2f} CPU-s; "
+          f"start-up share of this rebuild ~{n_jobs * ours['per_job']:.1f} CPU-s ({n_jobs} jobs)")
     print(f"no-op 'snakemake all': {t_noop:.2f} s; no-op of a one-rule Snakefile, same environment: {t_trivial:.2f} s "
           f"(medians of 3, interleaved); this workflow adds {t_noop - t_trivial:.2f} s to Snakemake's own start-up")
     print(f"'snakemake -n all' (a no-op dry run at the scale that was built): {dry['small']:.2f} s at sweep_scale=small, "
@@ -425,9 +519,10 @@ def section3():
     print(f"modules loaded by the parse path: {_parse_path_imports(repo)}")
     probe, probe_note = slurm_probe()
     print(f"Slurm: {probe_note}")
-    table(["job (log)", "seconds in job body"], [[name, f"{sec:.2f}"] for sec, name in jobs[:5]])
     print(load_note())
-    target("clean run / 60 s", t_clean / 60, 1, at_most=True)
+    target("clean rebuild CPU, whole process tree (CPU-s)", clean["cpu"], 40, at_most=True, unit=" CPU-s")
+    target(f"clean rebuild wall, 2 cores (s; load {load_before:.1f}-{load_after:.1f}: the goal holds on idle cores)",
+           t_clean, 20, at_most=True, unit=" s")
     target("Slurm probe at every Snakemake start, any profile (s)", probe, 1, at_most=True, unit=" s")
     target("no-op 'snakemake all' / no-op one-rule Snakefile", t_noop / t_trivial, 2, at_most=True)
     for scale in ("small", "large"):
@@ -556,8 +651,9 @@ def _workflow_sweep(cfg: dict, points: int = _BIG_POINTS, chunk_size: int = _BIG
         (repo / "config" / "sweeps.yaml").write_text(yaml.safe_dump(sweeps, sort_keys=False))
         env = {**os.environ, "PYTHONPATH": str(repo / "src")}
         target_csv = f"results/sweeps/{_LINEAR_SWEEP}.csv"
+        # an explicit sweep_chunk_size: at the default scale a sweep is otherwise one job
         cmd = [sys.executable, "-m", "snakemake", target_csv, "--cores", "2", "--config",
-               f"sweeps_enabled=[{_LINEAR_SWEEP}]", "--quiet", "all"]
+               f"sweeps_enabled=[{_LINEAR_SWEEP}]", f"sweep_chunk_size={chunk_size}", "--quiet", "all"]
         run = _measured_run(cmd, repo, env)
         csv_path = repo / target_csv
         run["rows"] = csv_path.read_text().count("\n") - 1 if csv_path.exists() else 0

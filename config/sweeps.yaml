@@ -2,7 +2,7 @@
 # sweep_scale: small (default, laptop) or large (cluster): `large` divides every step by large_factor.
 sweep_scale: small
 large_factor: 8
-chunk_size: 40               # points per Snakemake job (jobs are also grouped, see the slurm profile)
+chunk_size: 40               # points per chunk job at sweep_scale=large or with --config sweep_chunk_size (one job per sweep otherwise; chunks are grouped, see the slurm profile)
 test_data:
   monotone: {order: 1, steps: 3, values: [0, 1, 3, 4, 8, 9, 15, 16, 16, 20]}
   convex: {order: 2, steps: 3, values: [20, 12, 6, 3, 1, 0, 1, 3, 6, 12, 20]}

@@ -54,3 +54,29 @@ def test_slurm_probe_explains_a_configured_but_absent_controller(bench, monkeypa
     assert secs < 5 and "names one" in note
     conf.unlink()
     assert "fails at once" in bench.slurm_probe()[1]
+
+
+def test_benchmark_names_the_rule_of_every_benchmark_file(bench):
+    """Section 3 adds up Snakemake's benchmark: files by rule: every rule's benchmark path (an
+    instance of it) maps back to that rule."""
+    import re
+
+    from subdiv.repro.artifacts import REGISTRY
+
+    text = "\n".join(p.read_text() for p in sorted((ROOT / "workflow" / "rules").glob("*.smk")))
+    rules = {}
+    for block in re.split(r"^(?=rule |use rule )", text, flags=re.M):
+        head = re.match(r"rule (\w+):", block)
+        path = re.search(r'^    benchmark:\n        "logs/benchmarks/([^"]+)"', block, re.M)
+        if head and path:
+            rules[head[1]] = path[1]
+    assert {"figure", "table", "export_masks", "claims", "sweep_chunk", "regularity_curve"} <= set(rules)
+    example = {"paper": "pitolli2014", "sweep": "a_gamma_n", "chunk": "0", "curve": "alshammari", "variant": "eq5_relative"}
+    names = {"figure": "fig1", "table": "table1"}
+    for rule, path in rules.items():
+        rel = path.format(**example, name=names.get(rule, "x"))
+        assert bench._rule_of(rel) == rule, (rule, rel)
+    kinds = {a.kind for a in REGISTRY.values()}
+    assert "table_with_summary" in kinds
+    with_summary = next(f"{p}/{n}.tsv" for (p, n), a in REGISTRY.items() if a.kind == "table_with_summary")
+    assert bench._rule_of(with_summary) == "table_with_summary"

@@ -6,7 +6,9 @@
   number types: float64 arrays (the compiled single-pass kernel of :mod:`subdiv._kernels`,
   threads chosen by size and free cores; without numba one ``np.convolve`` per phase sub-mask)
   and object arrays of :class:`fractions.Fraction` or :class:`mpmath.mpf` (exact / high
-  precision), so indexing is identical by construction.
+  precision), so indexing is identical by construction.  Fraction data are refined in
+  Python-int arithmetic over common denominators and reduced once per step (the very Fractions
+  that Fraction arithmetic gives).
 - :func:`refine_polygon` -- open or closed (periodic) 2-D control polygons.
 - :func:`convolve` -- the valid or full discrete convolution of two indexed sequences.
 - :func:`as_exact`, :func:`as_mpf` -- convert data to Fractions or to mpmath numbers;
