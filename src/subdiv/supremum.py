@@ -771,17 +771,19 @@ def _float_bounds(bounds: list[_Bound]) -> np.ndarray:
 def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
     best = start
-    open_ = [b for b in bounds if not b.cheap <= arb(best - data_err)]   # value() <= cheap + data_err
+    skip = arb(best - data_err)   # the same ball as before, made once per value of best
+    open_ = [b for b in bounds if not b.cheap <= skip]   # value() <= cheap + data_err
     if not open_:
         return best
     estimates = _float_bounds(open_)   # only the order: the likely largest first, so that ...
     for i in np.argsort(-estimates, kind="stable"):
         bound = open_[i]
-        if bound.cheap <= arb(best - data_err):   # ... most are then skipped by a proven test
-            continue                              # (value() <= cheap + data_err <= best)
+        if bound.cheap <= skip:   # ... most are then skipped by a proven test
+            continue              # (value() <= cheap + data_err <= best)
         v = bound.value()
         if v > best:
             best = v
+            skip = arb(best - data_err)
     return best
 
 
@@ -954,9 +956,12 @@ class _Search:
         centre0, step = lv.centre0_arb, lv.step_arb
         out = []
         node, taylor = self.node, g.taylor_balls
+        nodes = self.nodes
         for cell in cells:
             j, row = cell[0], cell[2]
-            xa, low_a = node(lv, j, row[0])
+            # node(): a cell's left node is often the right node of the cell before (cache hit)
+            hit = nodes.get(j)
+            xa, low_a = hit if hit is not None else node(lv, j, row[0])
             xb, low_b = node(lv, j + 1, row[1])
             if low_a is None:
                 lows, low = ([] if low_b is None else [(low_b, xb)]), low_b
