@@ -58,6 +58,7 @@ def test_editing_one_module_reruns_only_its_dependents(built, tmp_path):
     sweeps.write_text(text + "\n_AN_EDIT = 1\n")
     res = smk(repo, "-n", "--quiet", "rules")
     assert res.returncode == 0, res.stderr
-    # the rules of the dry run's job-stats table: the sweeps, and the provenance that describes every job's code
+    # the rules of the dry run's job-stats table: the sweeps (one job each at the default scale: no
+    # chunk jobs), and the provenance that describes every job's code
     jobs = {m.group(1) for m in re.finditer(r"(?m)^(\w+)\s+\d+\s*$", res.stdout)} - {"total"}
-    assert jobs == {"sweep_chunk", "sweep_aggregate", "provenance", "report_html", "all"}, res.stdout
+    assert jobs == {"sweep_aggregate", "provenance", "report_html", "all"}, res.stdout
