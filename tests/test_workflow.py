@@ -146,8 +146,8 @@ def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     assert res.returncode == 0, res.stderr
     out = res.stdout
     rules = {line.split()[0] for line in out.splitlines() if line.strip()}   # the job-stats table
-    # the one export job reruns, and of its consumers only those that use R_B (their `masks` param)
-    assert {"export_masks", "claims"} <= rules, out
+    # R_B's export job reruns, and of the consumers only those that use R_B
+    assert {"export_mask", "claims"} <= rules, out
     assert "figure" not in rules and "alshammari_table2_reading" not in rules, out
 
 
@@ -161,15 +161,20 @@ def _job_counts(out: str) -> dict[str, int]:
     return counts
 
 
-def test_default_scale_runs_one_process_per_sweep_curve_and_for_all_masks(tmp_path):
-    """Each job is a new process paying ~1 s of start-up: at the default scale one job exports every
-    mask and each sweep and curve is one job (no chunk jobs); `large` fans out into the chunks."""
+def test_default_scale_runs_one_process_per_sweep_and_curve_and_none_per_mask(tmp_path):
+    """Each script job is a new process paying ~1 s of start-up: at the default scale each sweep and
+    curve is one job (no chunk jobs) and the mask exports run in Snakemake's own process (a `run:`
+    block, threads by the default profile); `large` fans out into the chunks."""
     from subdiv.repro.config import load_workflow_config, load_yaml
 
     repo = copy_repo(tmp_path / "repo")
     small = _job_counts(smk(repo, "-n", "--quiet", "rules").stdout)
     plan = load_workflow_config(repo, load_yaml(repo / "config" / "config.yaml"))
-    assert small["export_masks"] == 1 and "export_mask" not in small
+    assert small["export_mask"] == len(plan["masks"]["masks"])
+    masks_rule = (repo / "workflow" / "rules" / "masks.smk").read_text()
+    assert "    run:\n" in masks_rule and "script:" not in masks_rule
+    profile = load_yaml(repo / "workflow" / "profiles" / "default" / "config.yaml")
+    assert profile["force-use-threads"] is True
     assert "sweep_chunk" not in small and "regularity_chunk" not in small, small
     assert small["sweep_aggregate"] == len(plan["sweep_names"]) and small["regularity_curve"] == len(plan["regularity_curves"])
     large = _job_counts(smk(repo, "-n", "--quiet", "rules", "--config", "sweep_scale=large").stdout)

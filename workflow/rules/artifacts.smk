@@ -12,7 +12,6 @@ rule figure:
         json="results/{paper}/{name}.json",
     params:
         code=artifact_code,
-        masks=artifact_mask_params,
         spec=artifact_spec,
         max_L=config["max_L"],
         max_points=config["memory"]["max_points"],
@@ -38,7 +37,6 @@ rule table:
         tex="results/{paper}/{name}.tex",
     params:
         code=artifact_code,
-        masks=artifact_mask_params,
         spec=artifact_spec,
         published=artifact_published,
         max_L=config["max_L"],

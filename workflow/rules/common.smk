@@ -65,14 +65,8 @@ def mask_json(name):
 
 
 def mask_inputs(names):
-    """The exported mask files of ``names`` as ancient() inputs: the one export_masks job rerunning
-    does not rerun their consumers; the consumers' `masks` param (mask_params) does, per mask."""
-    return [ancient(mask_json(n)) for n in names]
-
-
-def mask_params(names):
-    """What a consumer of the masks ``names`` depends on: their specs and the export code."""
-    return {"code": code_hash("export_masks.py"), "specs": {n: MASKS_CONFIG["masks"][n] for n in names}}
+    """The exported mask files of ``names`` (one export_mask job each)."""
+    return [mask_json(n) for n in names]
 
 
 def _artifact(wildcards):
@@ -110,11 +104,6 @@ def _artifact_mask_names(wildcards):
 def artifact_masks(wildcards):
     """The exported masks an artifact uses (its config section and published table name them)."""
     return mask_inputs(_artifact_mask_names(wildcards))
-
-
-def artifact_mask_params(wildcards):
-    """The specs of the masks an artifact uses (mask_params): its rerun trigger for mask edits."""
-    return mask_params(_artifact_mask_names(wildcards))
 
 
 def regularity_chunk_files(wildcards):

@@ -11,7 +11,6 @@ rule claims:
         findings="results/findings.csv",
     params:
         code=code_hash("claims.py"),
-        masks=mask_params(MASK_NAMES),
         claims=[c for c in CLAIMS_CONFIG["claims"] if c["id"].split(":")[0] in PAPERS],
         findings=FINDINGS_CONFIG["findings"],
         referee={k: REFEREE[k] for k in ("errata", "notes")},
