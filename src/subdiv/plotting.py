@@ -84,7 +84,9 @@ def new_figure(ncols: int = 1, nrows: int = 1, *, width: float = 6.4, height: fl
     """
     plt = _pyplot()
     with plt.rc_context(STYLE):
-        return plt.subplots(nrows, ncols, figsize=(width, height), squeeze=False, **kwargs)
+        fig: Figure
+        fig, axes = plt.subplots(nrows, ncols, figsize=(width, height), squeeze=False, **kwargs)
+        return fig, axes
 
 
 def save_figure(fig: Figure, path: str | os.PathLike[str], *, close: bool = True) -> Path:

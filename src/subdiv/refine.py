@@ -285,9 +285,9 @@ def _full_step_rational(values: Array, coeffs: list[Any], arity: int, out_len: i
     den_v = _common_denominator(flat) if den_c is not None else None
     if den_c is None or den_v is None:
         return None
-    ints = np.empty(flat.shape, dtype=object)
-    ints[:] = [v.numerator * (den_v // v.denominator) for v in flat]
-    ints = ints.reshape(values.shape)
+    flat_ints: Array = np.empty(flat.shape, dtype=object)
+    flat_ints[:] = [v.numerator * (den_v // v.denominator) for v in flat]
+    ints: Array = flat_ints.reshape(values.shape)
     n = values.shape[0]
     acc_all = np.zeros((out_len,) + values.shape[1:], dtype=object)
     acc_all[...] = 0
