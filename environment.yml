@@ -12,6 +12,7 @@ dependencies:
   - mpmath>=1.3
   - scipy>=1.11
   - python-flint>=0.6
+  - numba>=0.60
   # the workflow extra
   - pyyaml>=6
   - jsonschema>=4
@@ -22,7 +23,6 @@ dependencies:
   # tests and formatters
   - pytest>=8
   - hypothesis>=6
-  - numba>=0.60
   - mypy>=1.10
   - sphinx>=7
   - ruff>=0.6

@@ -58,7 +58,7 @@ def test_lock_file_pins_every_direct_dependency_with_hashes():
 
 
 # the library's own dependencies; everything the workflow needs is the 'workflow' extra
-CORE_DEPENDENCIES = {"numpy", "mpmath", "python-flint", "scipy", "matplotlib"}
+CORE_DEPENDENCIES = {"numpy", "mpmath", "python-flint", "scipy", "matplotlib", "numba"}
 WORKFLOW_STACK = ("snakemake", "jinja2", "yaml", "jsonschema", "pandas", "latex2mathml")
 
 

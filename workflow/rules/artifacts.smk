@@ -20,6 +20,8 @@ rule figure:
         name=artifact_pattern("figure"),
     log:
         "logs/{paper}/{name}.log",
+    benchmark:
+        "logs/benchmarks/{paper}/{name}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:
@@ -44,6 +46,8 @@ rule table:
         name=artifact_pattern("table"),
     log:
         "logs/{paper}/{name}.log",
+    benchmark:
+        "logs/benchmarks/{paper}/{name}.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

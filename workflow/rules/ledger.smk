@@ -17,6 +17,8 @@ rule claims:
         max_L=config["max_L"],
     log:
         "logs/claims.log",
+    benchmark:
+        "logs/benchmarks/claims.tsv"
     conda:
         "../envs/subdiv.yaml"
     script:

@@ -1,5 +1,13 @@
 # One exact JSON record per mask of config/masks.yaml: jobs depend on the masks they use only,
-# so editing one mask reruns only what uses it (params changes are a rerun trigger).
+# so editing one mask reruns only what uses it (params changes are a rerun trigger).  The jobs
+# run in the Snakemake process (a `run:` block, threads: `force-use-threads` in the default
+# profile): 35 one-file jobs would otherwise pay 35 process start-ups.
+import importlib.util
+
+_EXPORT_SPEC = importlib.util.spec_from_file_location(
+    "ternary_export_mask", os.path.join(workflow.basedir, "workflow", "scripts", "export_mask.py"))
+EXPORT_MASK = importlib.util.module_from_spec(_EXPORT_SPEC)
+_EXPORT_SPEC.loader.exec_module(EXPORT_MASK)
 
 
 rule export_mask:
@@ -10,10 +18,8 @@ rule export_mask:
         spec=lambda wildcards: MASKS_CONFIG["masks"][wildcards.mask],
     log:
         "logs/masks/{mask}.log",
-    conda:
-        "../envs/subdiv.yaml"
     wildcard_constraints:
         mask="[A-Za-z0-9_]+",
     localrule: True
-    script:
-        "../scripts/export_mask.py"
+    run:
+        EXPORT_MASK.export_mask(wildcards.mask, params.spec, output[0], log[0])
