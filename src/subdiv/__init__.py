@@ -69,6 +69,7 @@ errors             the exception types (:class:`SubdivError` and its subclasses)
 limits             input and memory budgets, :func:`~subdiv.limits.require_int`
 _typing            type aliases of the public signatures
 _exact             integer kernels over a common denominator (python-flint), small sequence helpers
+_atomic            temporary files owned by one process, atomic rename, one-line write errors
 _kernels           compiled (numba) refinement of float64 data; unrolled rows generated into a user cache
 repro              the reproduction workflow layer (figures, tables, sweeps, report); not imported here
 """

@@ -29,6 +29,7 @@ from importlib import resources
 from typing import Any, Callable, Sequence
 
 from . import __version__
+from ._atomic import write_error
 from .errors import SubdivError
 from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, check_size, estimate_bytes, require_int
 from .mask import Mask, parse_mask
@@ -233,25 +234,21 @@ def _cmd_plot(args: argparse.Namespace) -> int:
         if not args.force:
             raise SubdivError(msg + "; use --force to draw them anyway")
         print(f"subdiv: warning: {msg}; drawn anyway (--force)", file=sys.stderr)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
-    try:
-        if points is None:
-            plotting.plot_basic_limit_function(mask, tmp, level=args.level, derivative=args.derivative,
-                                               max_points=max_points)
-        else:
-            with Progress(enabled=not args.quiet) as progress:
-                if args.iterates is not None:
-                    progress(f"{args.iterates} refinement steps")
-                    plotting.plot_refinement(mask, points, args.iterates, tmp, closed=args.closed,
-                                             max_points=max_points)
-                else:
-                    progress(f"limit curve at level {args.level}")
-                    plotting.plot_limit_curve(mask, points, tmp, closed=args.closed, level=args.level,
-                                              max_points=max_points)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    # plotting.save_figure writes through a temporary file of this process and renames it; a failed
+    # write is one line "cannot write <path>: <reason>" and removes the temporary file
+    if points is None:
+        plotting.plot_basic_limit_function(mask, path, level=args.level, derivative=args.derivative,
+                                           max_points=max_points)
+    else:
+        with Progress(enabled=not args.quiet) as progress:
+            if args.iterates is not None:
+                progress(f"{args.iterates} refinement steps")
+                plotting.plot_refinement(mask, points, args.iterates, path, closed=args.closed,
+                                         max_points=max_points)
+            else:
+                progress(f"limit curve at level {args.level}")
+                plotting.plot_limit_curve(mask, points, path, closed=args.closed, level=args.level,
+                                          max_points=max_points)
     print(f"wrote {args.output}")
     return 0
 
@@ -395,8 +392,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SubdivError as err:
         print(f"subdiv: error: {err}", file=sys.stderr)
         return 2
-    except OSError as err:
-        print(f"subdiv: error: cannot write {err.filename or ''}: {err.strerror}", file=sys.stderr)
+    except OSError as err:  # a write that bypassed the atomic writers: name what is known
+        print(f"subdiv: error: {write_error(err.filename or '(output)', err)}", file=sys.stderr)
         return 2
     except MemoryError:
         print("subdiv: error: out of memory (lower --level, --max-L or the mask length)", file=sys.stderr)

@@ -36,6 +36,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
+from ._atomic import replaced_atomically  # noqa: E402
+
 if TYPE_CHECKING:  # pragma: no cover
     from .mask import Mask
     from .refine import Sequence
@@ -81,7 +83,9 @@ def new_figure(ncols: int = 1, nrows: int = 1, *, width: float = 6.4, height: fl
 def save_figure(fig: Figure, path: str | os.PathLike[str], *, close: bool = True) -> Path:
     """Save ``fig`` to ``path`` (format from the suffix) with deterministic metadata.
 
-    Written to a temporary name and renamed, so an interrupted run leaves no half file.
+    Written to a temporary name of this process and renamed, so an interrupted run leaves no half
+    file; a failed write (disk full, no permission) raises :class:`~subdiv.errors.SubdivError`
+    ``cannot write <path>: <reason>`` and leaves no temporary file.
     """
     path = Path(path)
     suffix = path.suffix.lower()
@@ -89,13 +93,12 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, close: bool = True
                 "png": {"Software": None}, "svg": {"Date": None, "Creator": None}}.get(suffix[1:], None)
     if metadata is None:
         raise ValueError(f"unsupported figure format {suffix!r}: use .png, .pdf or .svg")
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{suffix}")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with plt.rc_context(STYLE):  # type: ignore[arg-type]  # keys checked by matplotlib at run time
-        fig.savefig(tmp, metadata=metadata)
-    os.replace(tmp, path)
-    if close:
-        plt.close(fig)
+    try:
+        with replaced_atomically(path) as tmp, plt.rc_context(STYLE):  # type: ignore[arg-type]  # keys checked at run time
+            fig.savefig(tmp, metadata=metadata)
+    finally:
+        if close:
+            plt.close(fig)
     return path
 
 

@@ -1,7 +1,8 @@
 """Atomic, deterministic output files.
 
 - :func:`atomic_write` -- write bytes/text to a temporary file in the target folder, then rename
-  (an interrupted job never leaves a partial file under the final name).
+  (an interrupted job never leaves a partial file under the final name; a failed write is one
+  line ``cannot write <path>: <reason>`` and leaves no temporary file).
 - :func:`write_json` -- sorted keys, fixed indentation, trailing newline.
 - :func:`write_table` -- one table as ``.csv``, ``.md`` and ``.tex`` (same rows, same order).
 - :func:`csv_table`, :func:`markdown_table`, :func:`latex_table` -- the text forms.
@@ -12,10 +13,10 @@
 from __future__ import annotations
 
 import json
-import os
 from fractions import Fraction
 from pathlib import Path
 
+from .._atomic import replaced_atomically
 from ..rational import format_rational
 
 __all__ = ["atomic_write", "write_json", "write_table", "markdown_table", "latex_table", "csv_table", "format_cell",
@@ -36,14 +37,18 @@ def atomic_write(path: str | Path, data: str | bytes) -> Path:
     -------
     Path
         ``path``.
+
+    Raises
+    ------
+    SubdivError
+        ``cannot write <path>: <reason>`` when the disk is full, the folder is not writable, ...;
+        the temporary file (named after this host and process) is removed, the target untouched.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     mode = "wb" if isinstance(data, bytes) else "w"
-    with open(tmp, mode, **({} if mode == "wb" else {"encoding": "utf-8", "newline": "\n"})) as fh:
-        fh.write(data)
-    os.replace(tmp, path)
+    with replaced_atomically(path) as tmp:
+        with open(tmp, mode, **({} if mode == "wb" else {"encoding": "utf-8", "newline": "\n"})) as fh:
+            fh.write(data)
     return path
 
 
