@@ -16,6 +16,40 @@ try:
 except ConfigError as err:
     sys.exit(f"error: {err}")
 
+# One run per directory (subdiv.repro.runlock): beside a live run, or while a killed Slurm run's jobs
+# still run, a new run (or --unlock) is refused in one line; Snakemake alone would call the live
+# run's files incomplete and advise --rerun-incomplete, breaking both runs.  Jobs that Snakemake
+# runs on a cluster node parse this file too (not the main process): they are not checked.
+import atexit
+
+from subdiv.errors import SubdivError
+from subdiv.repro.runlock import check_directory_free, record_run, release_run
+
+if workflow.is_main_process:
+    try:
+        check_directory_free(".")
+    except SubdivError as err:
+        sys.exit(f"error: {err}")
+
+# A failed group job (sweep chunks on Slurm) would show `message: None` instead of e.g. Slurm's
+# "sbatch: error: Memory specification can not be satisfied" (subdiv.repro.snakemake_fixes).
+from subdiv.repro.snakemake_fixes import show_group_job_messages
+
+show_group_job_messages()
+
+
+onstart:
+    record_run(".", getattr(workflow.executor_plugin, "name", "local"))
+    atexit.register(release_run, ".")
+
+
+onsuccess:
+    release_run(".")
+
+
+onerror:
+    release_run(".")
+
 
 configfile: "config/config.yaml"
 

@@ -1,13 +1,16 @@
 """A sweep through the Slurm profile on a real single-node Slurm (started by ``.ci/run``, never here).
 
-The aggregated CSV must equal the one from a local run, also after the cluster run is killed
-mid-way and resumed with --rerun-incomplete.  Every Snakemake call has a hard timeout and is
+The aggregated CSV must equal the one from a local run, also after the driver of a large sweep is
+killed mid-way and recovered as docs/workflow.rst says (workflow/scripts/recover.py cancels the
+dead run's jobs, then --rerun-incomplete), with no chunk computed by two jobs at once; a submission
+Slurm rejects shows Slurm's message.  Every Snakemake call has a hard timeout and is
 killed with SIGKILL (a stuck Snakemake ignores SIGTERM).
 """
 
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -20,7 +23,8 @@ from .test_workflow import ROOT, copy_repo
 
 SWEEP = "four_point_mu"
 TARGET = f"results/sweeps/{SWEEP}.csv"
-CONFIG = ["--config", "sweep_chunk_size=10"]
+CONFIG = ["--config", "sweep_chunk_size=10"]   # 4 chunks, 2 group jobs, whatever the default chunk size
+# (--config takes every later word as a config value: it goes after the target, or before "--")
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 
@@ -95,23 +99,93 @@ def test_sweep_on_slurm_equals_local_run(slurm_cluster, local_csv, tmp_path):
     assert (repo / TARGET).read_bytes() == local_csv
 
 
+class JobWatch:
+    """The Slurm jobs submitted from one directory, polled in a thread: per job its name (run uuid),
+    the chunks it computes (from its batch script) and when it was first and last seen."""
+
+    def __init__(self, workdir: Path):
+        import threading
+
+        self.workdir, self.jobs, self._stop = str(workdir.resolve()), {}, threading.Event()
+        self._thread = threading.Thread(target=self._poll, daemon=True)
+        self._thread.start()
+
+    def live(self) -> dict[str, str]:
+        out = subprocess.run(["squeue", "-h", "-o", "%i|%j|%T|%Z"], capture_output=True, text=True, timeout=10)
+        rows = [line.split("|") for line in out.stdout.splitlines()]
+        return {r[0]: r[1] for r in rows if len(r) == 4 and os.path.realpath(r[3]) == self.workdir}
+
+    def _chunks(self, job_id: str) -> set[str]:
+        out = subprocess.run(["scontrol", "write", "batch_script", job_id, "-"], capture_output=True, text=True, timeout=10)
+        return set(re.findall(r"sweep_chunk:sweep=\w+,chunk=\d+", out.stdout))
+
+    def _poll(self):
+        while not self._stop.is_set():
+            now = time.monotonic()
+            for job_id, name in self.live().items():
+                if job_id not in self.jobs:
+                    self.jobs[job_id] = {"name": name, "chunks": self._chunks(job_id), "first": now, "last": now}
+                self.jobs[job_id]["last"] = now
+            time.sleep(0.3)
+
+    def stop(self):
+        self._stop.set()
+        self._thread.join()
+
+    def overlapping_duplicates(self) -> list[tuple[str, str, str]]:
+        """(chunk, job, job) for two jobs alive at the same time that compute the same chunk."""
+        items = sorted(self.jobs.items())
+        return [(c, a, b) for i, (a, ja) in enumerate(items) for b, jb in items[i + 1:]
+                for c in ja["chunks"] & jb["chunks"] if ja["first"] <= jb["last"] and jb["first"] <= ja["last"]]
+
+
 @pytest.mark.slow
 @pytest.mark.slurm
-def test_killed_cluster_sweep_resumes_with_rerun_incomplete(slurm_cluster, local_csv, tmp_path):
+def test_killed_driver_documented_recovery_runs_no_chunk_twice(slurm_cluster, local_csv, tmp_path):
+    """docs/workflow.rst "Recovery": kill -9 of the driver mid-sweep leaves its Slurm jobs running;
+    a plain rerun is refused naming them, workflow/scripts/recover.py cancels them and unlocks, and
+    the rerun with --rerun-incomplete never has two jobs computing one chunk at the same time."""
     repo = copy_repo(tmp_path / "repo")
+    watch = JobWatch(repo)
+    try:
+        def a_job_runs():
+            return any(j["chunks"] for j in watch.jobs.values()) and bool(watch.live())
 
-    before = _job_ids()
-
-    def a_job_was_submitted():
-        return bool(_job_ids() - before)
-
-    killed = run_hard(["--workflow-profile", "workflow/profiles/slurm", *CONFIG, "--", TARGET], repo, 600,
-                      stop_when=a_job_was_submitted)
-    assert killed is None, "the run finished before it could be interrupted"
-    _cancel(_job_ids() - before)
-    assert not (repo / TARGET).exists()
-    unlock = run_hard(["--unlock", *CONFIG, "--", TARGET], repo, 120)
-    assert unlock.returncode == 0, unlock.stdout[-2000:]
-    res = run_hard(["--workflow-profile", "workflow/profiles/slurm", "--rerun-incomplete", *CONFIG, "--", TARGET], repo, 900)
-    assert res.returncode == 0, res.stdout[-4000:]
+        killed = run_hard(["--workflow-profile", "workflow/profiles/slurm", TARGET, *CONFIG], repo, 600, stop_when=a_job_runs)
+        assert killed is None, "the run finished before it could be interrupted"
+        orphans = watch.live()
+        assert orphans, "the killed driver's Slurm jobs should still be queued or running"
+        refused = run_hard(["--workflow-profile", "workflow/profiles/slurm", TARGET, *CONFIG], repo, 120)
+        assert refused.returncode != 0
+        errors = [ln for ln in refused.stdout.splitlines() if ln.startswith("error:")]
+        assert len(errors) == 1 and "left" in errors[0] and "recover.py" in errors[0], refused.stdout[-2000:]
+        assert "Traceback" not in refused.stdout
+        recover = subprocess.run([sys.executable, "workflow/scripts/recover.py"], cwd=repo, capture_output=True,
+                                 text=True, timeout=300)
+        assert recover.returncode == 0, recover.stderr
+        assert not watch.live(), "recover.py left jobs of the dead run in the queue"
+        dead_runs = {j["name"] for j in watch.jobs.values()}
+        res = run_hard(["--workflow-profile", "workflow/profiles/slurm", TARGET, *CONFIG], repo, 900)
+        assert res.returncode == 0, res.stdout[-4000:]
+    finally:
+        watch.stop()
+        _cancel(set(watch.live()))
     assert (repo / TARGET).read_bytes() == local_csv
+    rerun_jobs = [j for j in watch.jobs.values() if j["name"] not in dead_runs]
+    assert rerun_jobs and all(j["first"] > max(o["last"] for o in watch.jobs.values() if o["name"] in dead_runs)
+                              for j in rerun_jobs), "a job of the rerun ran beside one of the dead run"
+    assert not watch.overlapping_duplicates(), watch.overlapping_duplicates()
+    assert not list((repo / "results").rglob(".*.tmp*")), "temporary files left behind"
+
+
+@pytest.mark.slow
+@pytest.mark.slurm
+def test_rejected_submission_shows_slurms_message(slurm_cluster, tmp_path):
+    """A group job Slurm refuses (impossible memory) fails with sbatch's own message, not `message: None`."""
+    repo = copy_repo(tmp_path / "repo")
+    res = run_hard(["--workflow-profile", "workflow/profiles/slurm", "--retries", "0",
+                    "--set-resources", "sweep_chunk:mem_mb=100000000", "--", f"results/sweeps/{SWEEP}/chunk_0.csv"],
+                   repo, 300)
+    assert res.returncode != 0
+    assert "Error in group sweeps: SLURM sbatch failed" in res.stdout, res.stdout[-3000:]
+    assert "Memory specification can not be satisfied" in res.stdout, res.stdout[-3000:]

@@ -32,4 +32,6 @@ browser            checking the report in headless Chromium
 provenance         commit, versions, compiled kernel, platform, lock-file and config hashes
 codehash           which ``subdiv`` sources a workflow script runs, hashed (rule ``code`` params)
 script             glue for ``workflow/scripts``: logging, one-line errors, no partial outputs
+runlock            which run holds a workflow directory; the Slurm jobs a killed run left behind
+snakemake_fixes    workarounds for Snakemake behaviours (the message of a failed group job)
 """

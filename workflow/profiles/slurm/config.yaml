@@ -27,3 +27,6 @@ group-components:
 slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 5
 slurm-no-account: true
+# Every job of a run is named ternary-repro_<run uuid> (subdiv.repro.runlock.JOBNAME_PREFIX): after the
+# driver is killed, workflow/scripts/recover.py finds and cancels exactly this directory's jobs.
+slurm-jobname-prefix: ternary-repro
