@@ -563,3 +563,282 @@ def test_provenance_hashes_every_config_file():
     assert 'glob.glob("config/*.yaml") + glob.glob("config/*/*.yaml")' in text
     for name, schema in rc.CONFIG_FILES.items():
         assert (ROOT / f"config/{name}.yaml").is_file() and (ROOT / schema).is_file()
+
+
+# ---- disk, permission and concurrency failures ----------------------------------------------
+# Fault injection, no root needed: RLIMIT_FSIZE makes the kernel refuse a write past a size (a
+# partial file is really written, as on a full disk), or a patched write raises ENOSPC.
+
+import errno  # noqa: E402
+import re  # noqa: E402
+
+from subdiv import _atomic  # noqa: E402
+from subdiv.repro import io as rio  # noqa: E402
+from subdiv.repro import runlock  # noqa: E402
+from subdiv.repro.script import check_imported_subdiv  # noqa: E402
+
+ENV_HERE = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "SOURCE_DATE_EPOCH": "1700000000"}
+
+
+def _file_size_limit(limit):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+    return apply
+
+
+def _everything(root: Path) -> list[str]:
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*"))
+
+
+class _FullDisk:
+    """A file that takes ``room`` bytes and then fails like a full disk (ENOSPC)."""
+
+    def __init__(self, real, room):
+        self.real, self.room = real, room
+
+    def write(self, data):
+        if len(data) > self.room:
+            self.real.write(data[:self.room])
+            self.real.flush()
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        self.room -= len(data)
+        return self.real.write(data)
+
+    def __getattr__(self, name):
+        return getattr(self.real, name)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.real.close()
+
+
+def test_atomic_write_disk_full_is_one_line_naming_the_file_and_leaves_no_temporary(tmp_path, monkeypatch):
+    monkeypatch.setattr(rio, "open", lambda *a, **k: _FullDisk(open(*a, **k), 10), raising=False)
+    target = tmp_path / "sweeps" / "t.csv"
+    with pytest.raises(SubdivError) as info:
+        rio.atomic_write(target, "a,b\n" * 100)
+    assert str(info.value) == f"cannot write {target}: No space left on device"
+    assert _everything(tmp_path) == ["sweeps"]
+
+
+def test_atomic_write_file_too_large_from_the_kernel_leaves_no_temporary(tmp_path):
+    code = ("from subdiv.errors import SubdivError\nfrom subdiv.repro.io import atomic_write\n"
+            "try:\n    atomic_write('out/t.csv', 'x' * 100000)\nexcept SubdivError as err:\n    print(err)\n")
+    res = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                         env=ENV_HERE, preexec_fn=_file_size_limit(4096))
+    assert res.stdout == "cannot write out/t.csv: File too large\n", res.stderr[-2000:]
+    assert _everything(tmp_path) == ["out"]
+
+
+def test_save_figure_disk_full_leaves_no_temporary(tmp_path, monkeypatch):
+    from matplotlib.figure import Figure
+
+    from subdiv import plotting
+
+    def full_disk(self, fname, **kwargs):
+        Path(fname).write_bytes(b"%PDF-partial")
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(Figure, "savefig", full_disk)
+    fig, _ = plotting.new_figure()
+    with pytest.raises(SubdivError, match=r"^cannot write .*phi\.pdf: No space left on device$"):
+        plotting.save_figure(fig, tmp_path / "phi.pdf")
+    assert _everything(tmp_path) == []
+
+
+def test_cli_plot_disk_full_names_the_file_and_leaves_no_temporary(tmp_path, monkeypatch, capsys):
+    from matplotlib.figure import Figure
+
+    def full_disk(self, fname, **kwargs):
+        Path(fname).write_bytes(b"\x89PNG partial")
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(Figure, "savefig", full_disk)
+    monkeypatch.chdir(tmp_path)
+    assert cli_main(["plot", "--mask", VALID, "-o", "phi.png"]) == 2
+    assert capsys.readouterr().err == "subdiv: error: cannot write phi.png: No space left on device\n"
+    assert _everything(tmp_path) == []
+
+
+@pytest.mark.parametrize("suffix", [".png", ".pdf"])
+def test_cli_plot_file_size_limit_one_line_no_temporary(tmp_path, suffix):
+    res = subprocess.run([sys.executable, "-m", "subdiv.cli", "plot", "--mask", VALID, "-o", f"phi{suffix}"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=120, env=ENV_HERE,
+                         preexec_fn=_file_size_limit(2000))
+    assert res.returncode == 2
+    assert res.stderr == f"subdiv: error: cannot write phi{suffix}: File too large\n", res.stderr[-2000:]
+    assert _everything(tmp_path) == []
+
+
+_JOB_FILE_SIZE_LIMIT = """\
+import resource, sys
+if any("/.snakemake/scripts/" in arg for arg in sys.argv):   # a job's script, not Snakemake itself
+    resource.setrlimit(resource.RLIMIT_FSIZE, ({limit}, {limit}))
+"""
+
+
+def _inject(tmp_path: Path, code: str) -> dict[str, str]:
+    """The environment of a run whose every Python process first runs ``code`` (a sitecustomize)."""
+    inject = tmp_path / "inject"
+    inject.mkdir(exist_ok=True)
+    (inject / "sitecustomize.py").write_text(code)
+    return {**ENV_HERE, "PYTHONPATH": f"{inject}{os.pathsep}{ENV_HERE['PYTHONPATH']}"}
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_workflow_job_disk_full_is_one_line_and_leaves_no_temporary(tmp_path):
+    """A figure job past a file-size limit (the disk filling while it writes): one line
+    `error: cannot write results/...: File too large`, no traceback (no `OSError: [Errno 28]`, no
+    `'_idat' object has no attribute 'fileno'`), no output and no temporary file."""
+    repo = copy_repo(tmp_path / "repo")
+    target = "results/pitolli2014/fig1.png"
+    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target], cwd=repo, capture_output=True,
+                         text=True, timeout=600, env=_inject(tmp_path, _JOB_FILE_SIZE_LIMIT.format(limit=4000)))
+    _check_one_line(res, ["cannot write results/pitolli2014/fig1.", "File too large"])
+    assert "_idat" not in res.stdout + res.stderr and "Errno" not in res.stdout + res.stderr
+    assert not list((repo / "results" / "pitolli2014").glob("fig1*"))
+    assert not list((repo / "results").rglob(".*tmp*"))
+
+
+_NO_PERMISSION = """\
+import os, builtins
+_real_access, _real_makedirs, _real_mkdir = os.access, os.makedirs, os.mkdir
+def _denied(path):
+    return "results/sweeps/" in os.path.abspath(os.fspath(path)) + "/"
+def access(path, mode, *a, **k):
+    return False if _denied(path) and mode & os.W_OK else _real_access(path, mode, *a, **k)
+def makedirs(name, *a, **k):
+    if _denied(name) and not os.path.isdir(name):
+        raise PermissionError(13, "Permission denied", os.fspath(name))
+    return _real_makedirs(name, *a, **k)
+def mkdir(name, *a, **k):
+    if _denied(name):
+        raise PermissionError(13, "Permission denied", os.fspath(name))
+    return _real_mkdir(name, *a, **k)
+os.access, os.makedirs, os.mkdir = access, makedirs, mkdir
+"""
+
+
+@pytest.mark.slow
+def test_unwritable_results_subfolder_is_one_line(tmp_path):
+    """results/sweeps not writable: one line naming it, before any job (no Snakemake
+    PermissionError traceback).  As root (CI) permissions do not bind, so the denial is injected
+    into every Python process of the run by a sitecustomize; otherwise the folder is chmod 555."""
+    repo = copy_repo(tmp_path / "repo")
+    (repo / "results" / "sweeps").mkdir(parents=True)
+    env = dict(ENV_HERE)
+    if os.geteuid() == 0:
+        env = _inject(tmp_path, _NO_PERMISSION)
+    else:
+        (repo / "results" / "sweeps").chmod(0o555)
+    try:
+        res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "results/sweeps/four_point_mu/chunk_0.csv"],
+                             cwd=repo, capture_output=True, text=True, timeout=300, env=env)
+    finally:
+        (repo / "results" / "sweeps").chmod(0o755)
+    _check_one_line(res, ["results/sweeps", "not writable"])
+    assert _everything(repo / "results") == ["sweeps"]
+
+
+def test_job_refuses_another_checkouts_subdiv(tmp_path):
+    """Two checkouts, one environment: the code hash reads this checkout's src, so a job importing
+    another (different) subdiv refuses in one line; an identical copy (the tests' copies) passes."""
+    src = tmp_path / "checkout" / "src"
+    shutil.copytree(ROOT / "src" / "subdiv", src / "subdiv", ignore=shutil.ignore_patterns("__pycache__"))
+    check_imported_subdiv(src.parent, ROOT / "src" / "subdiv")     # identical: fine
+    sweeps = src / "subdiv" / "repro" / "sweeps.py"
+    sweeps.write_text(sweeps.read_text() + "\n_EDITED = 1\n")
+    with pytest.raises(SubdivError) as info:
+        check_imported_subdiv(src.parent, ROOT / "src" / "subdiv")
+    msg = str(info.value)
+    assert "\n" not in msg and "repro/sweeps.py" in msg and f"PYTHONPATH={src.resolve()}" in msg
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_workflow_with_another_checkouts_subdiv_refuses_one_line(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    sweeps = repo / "src" / "subdiv" / "repro" / "sweeps.py"
+    sweeps.write_text(sweeps.read_text() + "\n_EDITED = 1\n")
+    target = "results/sweeps/four_point_mu/chunk_0.csv"
+    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target], cwd=repo, capture_output=True,
+                         text=True, timeout=600, env=ENV_HERE)      # PYTHONPATH: this checkout's src, not the copy's
+    _check_one_line(res, ["imports subdiv from", "repro/sweeps.py", f"PYTHONPATH={repo.resolve() / 'src'}"])
+    assert not (repo / target).exists()
+    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target], cwd=repo, capture_output=True,
+                         text=True, timeout=600, env={**ENV_HERE, "PYTHONPATH": str(repo / "src")})
+    assert res.returncode == 0, res.stderr[-3000:]
+
+
+def test_temporaries_of_live_processes_are_never_stale(tmp_path):
+    """Only a dead process's temporary file (this host) is stale; a live one's, another host's, are not."""
+    target = tmp_path / "chunk_0.csv"
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        host = _atomic._host()
+        live = tmp_path / f".chunk_0.csv.tmp.{host}.{sleeper.pid}.csv"
+        mine = _atomic.temporary_path(target)
+        other_host = tmp_path / f".chunk_0.csv.tmp.elsewhere.1.csv"
+        done = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+        dead = tmp_path / f".chunk_0.csv.tmp.{host}.{int(done.stdout)}.csv"
+        legacy_dead = tmp_path / f".chunk_0.csv.tmp{int(done.stdout)}"
+        for p in (live, mine, other_host, dead, legacy_dead):
+            p.write_text("partial")
+        assert _atomic.stale_temporaries(target) == sorted([dead, legacy_dead])
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    assert live in _atomic.stale_temporaries(target)
+
+
+def test_directory_held_by_a_live_run_is_refused_and_a_dead_ones_is_free(tmp_path):
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        runlock.record_run(tmp_path, "local")
+        record = json.loads((tmp_path / runlock.RUN_RECORD).read_text())
+        record.update(pid=sleeper.pid, start_ticks=runlock._start_ticks(sleeper.pid))
+        (tmp_path / runlock.RUN_RECORD).write_text(json.dumps(record))
+        with pytest.raises(SubdivError, match=rf"another snakemake run \(pid {sleeper.pid} .*still running.*--unlock"):
+            runlock.check_directory_free(tmp_path)
+        record["start_ticks"] += 1            # the same pid, another process: not the run
+        (tmp_path / runlock.RUN_RECORD).write_text(json.dumps(record))
+        runlock.check_directory_free(tmp_path)
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    record["start_ticks"] -= 1
+    (tmp_path / runlock.RUN_RECORD).write_text(json.dumps(record))
+    runlock.check_directory_free(tmp_path)   # the holder is dead: free
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
+def test_second_run_beside_a_live_one_is_told_one_line_and_breaks_nothing(tmp_path):
+    """A second run (and --unlock) while one runs: one line "another snakemake run ... holds this
+    directory"; the first run finishes with the same results as a run alone."""
+    repo = copy_repo(tmp_path / "repo")
+    target, config = "results/sweeps/four_point_mu.csv", ["--config", "sweep_chunk_size=5"]
+    first = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "1", target, *config], cwd=repo,
+                             env=ENV_HERE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                             start_new_session=True)
+    try:
+        deadline = time.monotonic() + 300
+        while not (repo / runlock.RUN_RECORD).exists() and first.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert first.poll() is None, "the first run ended before the second started"
+        for args in (["--cores", "1", target, *config], ["--unlock"]):
+            second = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=repo, capture_output=True,
+                                    text=True, timeout=300, env=ENV_HERE)
+            _check_one_line(second, ["another snakemake run", "holds this directory"])
+            assert "IncompleteFilesException" not in second.stdout + second.stderr
+        out, _ = first.communicate(timeout=600)
+    finally:
+        if first.poll() is None:
+            os.killpg(first.pid, signal.SIGKILL)
+            first.wait()
+    assert first.returncode == 0, out[-3000:]
+    assert not (repo / runlock.RUN_RECORD).exists(), "the finished run did not release the directory"
+    assert not list((repo / "results").rglob(".*tmp*"))

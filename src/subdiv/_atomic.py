@@ -4,8 +4,9 @@
   process that write it are in its name, so no other process mistakes it for its own.
 - :func:`replaced_atomically` -- a context manager yielding that temporary path and renaming it to
   the target when the block succeeds; on any error it removes the temporary file, and an
-  :class:`OSError` (disk full, no permission, file too large) becomes one line
-  ``cannot write <target>: <reason>`` (a :class:`~subdiv.errors.SubdivError`).
+  :class:`OSError` (disk full, no permission, file too large) -- also one that a writer's own
+  cleanup then hid behind another exception -- becomes one line ``cannot write <target>: <reason>``
+  (a :class:`~subdiv.errors.SubdivError`).
 - :func:`stale_temporaries` -- the temporary files beside a target whose writing process is dead
   (a killed earlier attempt); those of live processes and of other hosts are never listed.
 """
@@ -73,8 +74,9 @@ def replaced_atomically(path: str | os.PathLike[str]) -> Iterator[Path]:
     ------
     SubdivError
         ``cannot write <path>: <reason>`` when creating the folder, writing or renaming fails
-        with an :class:`OSError`; the temporary file is removed first.  Any other exception of the
-        block propagates unchanged, also after removing the temporary file.
+        with an :class:`OSError` (or with an exception raised while handling one); the temporary
+        file is removed first.  Any other exception of the block propagates unchanged, also after
+        removing the temporary file.
 
     Examples
     --------
@@ -94,9 +96,28 @@ def replaced_atomically(path: str | os.PathLike[str]) -> Iterator[Path]:
     except OSError as err:
         _remove(tmp)
         raise write_error(path, err) from err
+    except Exception as err:
+        _remove(tmp)
+        cause = _failed_write(err)
+        if cause is None:
+            raise
+        raise write_error(path, cause) from err
     except BaseException:
         _remove(tmp)
         raise
+
+
+def _failed_write(err: BaseException) -> OSError | None:
+    """The OSError behind ``err`` when ``err`` was raised while handling it (matplotlib's PDF and
+    PNG writers fail again in their cleanup after a full disk: ``'Stream' object has no attribute
+    'pos'``, ``'_idat' object has no attribute 'fileno'``)."""
+    seen = 0
+    cause = err.__cause__ or err.__context__
+    while cause is not None and seen < 20:
+        if isinstance(cause, OSError):
+            return cause
+        cause, seen = cause.__cause__ or cause.__context__, seen + 1
+    return None
 
 
 def _remove(tmp: Path) -> None:

@@ -120,7 +120,7 @@ def run_job(snakemake, body) -> None:
             log_path.parent.mkdir(parents=True, exist_ok=True)
             fh = open(log_path, "w", encoding="utf-8")
         scriptdir = getattr(snakemake, "scriptdir", None)
-        check_imported_subdiv(Path(scriptdir).parents[1] if scriptdir else Path.cwd())
+        check_imported_subdiv(Path(scriptdir).resolve().parents[1] if scriptdir else Path.cwd())
         for out in snakemake.output:  # temporary files of an earlier, killed attempt of this job
             for stale in stale_temporaries(out):
                 stale.unlink(missing_ok=True)

@@ -499,7 +499,7 @@ def load_workflow_config(root: str | Path = ".", config: dict | None = None, res
 
 
 def check_output_directory(path: str | Path, shown: str = "results") -> None:
-    """Refuse an output directory that is a file, is not writable, or cannot be created.
+    """Refuse an output directory that is a file, is not writable (nor any folder in it), or cannot be created.
 
     Parameters
     ----------
@@ -526,6 +526,11 @@ def check_output_directory(path: str | Path, shown: str = "results") -> None:
         raise ConfigError(f"{shown}: exists but is not a directory; move it away so results can be written")
     if path.is_dir() and not os.access(path, os.W_OK):
         raise ConfigError(f"{shown}: the output directory is not writable")
+    if path.is_dir():  # a job would fail writing into (or creating a folder in) one of its folders
+        for sub in sorted(p for p in path.rglob("*") if p.is_dir()):
+            if not os.access(sub, os.W_OK | os.X_OK):
+                raise ConfigError(f"{shown}/{sub.relative_to(path).as_posix()}: a results folder is not writable "
+                                  f"(fix its permissions or remove it)")
     parent = path.absolute().parent
     if not path.exists() and not os.access(parent, os.W_OK):
         raise ConfigError(f"{parent}: cannot create the output directory {shown}/ here (not writable)")
