@@ -55,7 +55,8 @@ Layers
 Every module imports only from its own layer or the layers before it (``tests/test_layers.py``
 builds the import graph and fails on any cycle)::
 
-    rational, limits, errors, _arith, _typing     exact numbers, budgets, exceptions
+    rational, limits, errors, _arith, _typing,    exact numbers, budgets, exceptions,
+    _atomic                                       atomic file writes
     -> laurent                                    symbols
     -> mask, families, rules                      masks, the named masks of the papers, refinement rules
     -> _exact, _kernels                           integer and compiled kernels
@@ -93,6 +94,7 @@ limits             input and memory budgets, :func:`~subdiv.limits.require_int`
 _typing            type aliases of the public signatures
 _arith             integer convolution, end-zero stripping, the switch of the integer kernels
 _exact             integer kernels over a common denominator (python-flint), small sequence helpers
+_atomic            temporary files owned by one process, atomic rename, one-line write errors
 _kernels           compiled (numba) refinement of float64 data; unrolled rows generated into a user cache
 repro              the reproduction workflow layer (figures, tables, sweeps, report); not imported here
 """
