@@ -6,7 +6,9 @@ exit, no Python traceback, and no result file.
 
 from __future__ import annotations
 
+import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -17,6 +19,9 @@ import pytest
 
 from subdiv.cli import main as cli_main
 from subdiv.errors import SubdivError
+
+#: a command-line error: "subdiv: error: ..." or, for an option argparse refuses, "subdiv <command>: error: ..."
+ONE_LINE_ERROR = re.compile(r"subdiv( [a-z]+)?: error: ")
 from subdiv.refine import as_exact
 from subdiv.repro.table2 import table2_errors
 
@@ -115,16 +120,19 @@ def test_unusable_output_directory_is_refused(tmp_path):
 
 @pytest.mark.parametrize("args, substring", [
     (["analyse", "--mask", "1/0"], "1/0"),
-    (["analyse", "--mask", "1 1 1", "--max-L", "0"], "max_L=0"),
-    (["analyse", "--mask", "1 1", "--arity", "1"], "arity 1"),
+    (["analyse", "--mask", "1 1 1", "--max-L", "0"], "--max-L: 0 is below the minimum of 1"),
+    (["analyse", "--mask", "1 1", "--arity", "1"], "--arity: 1 is below the minimum of 2"),
     (["analyse", "--family", "alshammari", "--param", "psi0"], "psi0"),
     (["analyse", "--family", "nope"], "nope"),
     (["plot", "--mask", "1/3 2/3 1 2/3 1/3", "-o", "/proc/forbidden/phi.png"], "cannot write"),
 ])
 def test_cli_bad_input_catalogue(capsys, args, substring):
-    code = cli_main(args)
+    try:
+        code = cli_main(args)
+    except SystemExit as exc:  # option values refused by argparse itself
+        code = exc.code
     err = capsys.readouterr().err
-    assert code == 2 and err.startswith("subdiv: error:") and err.count("\n") == 1 and substring in err
+    assert code == 2 and ONE_LINE_ERROR.match(err) and err.count("\n") == 1 and substring in err, err
 
 
 def test_exact_path_refuses_floats():
@@ -491,13 +499,13 @@ CLI_CASES = [
     ("bspline-arity-zero", ["analyse", "--family", "bspline", "--param", "N=3", "--param", "arity=0"], ["arity=0", ">= 2"]),
     ("dd-arity-zero", ["analyse", "--family", "deslauriers_dubuc", "--param", "points=4", "--param", "arity=0"], ["arity=0"]),
     ("dd-points-odd", ["analyse", "--family", "deslauriers_dubuc", "--param", "points=3", "--param", "arity=3"], ["points=3"]),
-    ("bspline-N-huge", ["analyse", "--family", "bspline", "--param", "N=100000"], ["N=100,000", "limit of 40"]),
+    ("bspline-N-huge", ["analyse", "--family", "bspline", "--param", "N=100000"], ["N=100000", "limit of 128"]),
     ("bspline-N-digits", ["analyse", "--family", "bspline", "--param", "N=" + "9" * 5000], ["digits", "limit"]),
     ("bspline-N-text", ["analyse", "--family", "bspline", "--param", "N=three"], ["N='three'", "integer"]),
-    ("arity-100", ["analyse", "--arity", "100", "--mask", "1 1 1"], ["arity 100", "limit of 16"]),
+    ("arity-100", ["analyse", "--arity", "100", "--mask", "1 1 1"], ["--arity: 100", "limit of 16"]),
     ("mask-300", ["analyse", "--mask", " ".join(["1/100"] * 300)], ["300 coefficients", "limit of 128"]),
     ("mask-digits", ["analyse", "--mask", " ".join([f"1/{3 ** 100}"] * 100)], ["digits", "limit"]),
-    ("max-L-huge", ["analyse", "--mask", VALID, "--max-L", "1000"], ["--max-L", "1,000", "limit of 16"]),
+    ("max-L-huge", ["analyse", "--mask", VALID, "--max-L", "1000"], ["--max-L: 1000", "limit of 16"]),
     ("offset-huge", ["analyse", "--mask", VALID, "--offset", "10" * 20], ["offset"]),
     ("regularity-max-length", ["regularity", "--mask", VALID, "--max-length", "100"], ["--max-length", "limit"]),
     ("regularity-max-vertices", ["regularity", "--mask", VALID, "--max-vertices", "10000000"], ["--max-vertices", "limit"]),
@@ -507,13 +515,13 @@ CLI_CASES = [
     ("plot-directory-slash", ["plot", "--mask", VALID, "-o", "sub/"], ["directory"]),
     ("plot-missing-directory", ["plot", "--mask", VALID, "-o", "nope/phi.png"], ["does not exist"]),
     ("plot-level-14", ["plot", "--mask", VALID, "--level", "14", "-o", "phi.png"], ["--level 14", "bytes", "limit"]),
-    ("plot-level-negative", ["plot", "--mask", VALID, "--level", "-1", "-o", "phi.png"], ["--level -1"]),
+    ("plot-level-negative", ["plot", "--mask", VALID, "--level", "-1", "-o", "phi.png"], ["--level: -1", "minimum of 0"]),
     ("plot-level-100", ["plot", "--mask", VALID, "--level", "100", "-o", "phi.png"], ["--level", "limit of 20"]),
     ("plot-max-bytes", ["plot", "--mask", VALID, "--level", "8", "--max-bytes", "1000", "-o", "phi.png"], ["bytes", "--max-bytes"]),
     ("plot-not-convergent", ["plot", "--mask", "-1 0 2 2 1 -1", "-o", "phi.png"], ["not certified convergent", "--force"]),
     ("plot-derivative-not-smooth", ["plot", "--mask", VALID, "--derivative", "1", "-o", "phi.png"], ["not certified C^1"]),
     ("plot-sum-rules", ["plot", "--mask", "1 2 3", "-o", "phi.png"], ["sum rules", "cannot converge"]),
-    ("plot-arity-100", ["plot", "--mask", "1 1 1", "--arity", "100", "-o", "phi.png"], ["arity 100"]),
+    ("plot-arity-100", ["plot", "--mask", "1 1 1", "--arity", "100", "-o", "phi.png"], ["--arity: 100", "limit of 16"]),
     ("plot-bad-mask-before-output", ["plot", "--mask", "1/0", "-o", "phi.png"], ["1/0"]),
 ]
 
@@ -526,7 +534,7 @@ def test_cli_refuses_in_one_line_bounded(tmp_path, case):
     res, seconds = _run_bounded([sys.executable, "-m", "subdiv.cli", *args], tmp_path)
     assert res.returncode == 2, (res.returncode, res.stderr[-2000:])
     lines = res.stderr.splitlines()
-    assert len(lines) == 1 and lines[0].startswith("subdiv: error: "), res.stderr[-2000:]
+    assert len(lines) == 1 and ONE_LINE_ERROR.match(lines[0]), res.stderr[-2000:]
     assert "Traceback" not in res.stderr
     assert all(s in lines[0] for s in substrings), lines[0]
     assert seconds < 30, f"{seconds:.1f} s"
