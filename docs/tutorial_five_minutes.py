@@ -17,7 +17,7 @@ print("reproduces polynomials up to degree", subdiv.reproduction_degree(mask))
 
 # 3. smoothness: a certificate from one side, the Hölder exponent from both
 certificate = subdiv.certify_smoothness(mask, max_L=8)
-print("certified C^%d with L = %s" % (certificate.certified_k, certificate.L))
+print(f"certified C^{certificate.certified_k} with L = {certificate.L}")
 regularity = subdiv.holder_regularity(mask)
 print(f"{regularity.alpha_lower:.6f} <= alpha <= {regularity.alpha_upper:.6f}")
 assert regularity.alpha_lower <= regularity.alpha_upper

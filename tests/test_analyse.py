@@ -30,12 +30,21 @@ import pytest
 
 from subdiv.analysis import analyse, format_report, holder_exponent, symbol_factorisation
 from subdiv.cli import json_schema, main
-from subdiv.families import (FAMILIES, a_gamma_n_symbol, alshammari_rules, alshammari_symbol, bspline,
-                             deslauriers_dubuc, four_point_ternary, make_mask, mask_from_rules, rules_from_mask)
+from subdiv.families import (
+    FAMILIES,
+    a_gamma_n_symbol,
+    alshammari_rules,
+    alshammari_symbol,
+    bspline,
+    deslauriers_dubuc,
+    four_point_ternary,
+    make_mask,
+    mask_from_rules,
+    rules_from_mask,
+)
 from subdiv.latex import mask_latex, rules_latex, scheme_latex, symbol_latex
 from subdiv.mask import Mask
 from subdiv.refine import refine
-from subdiv.regularity import regularity_bounds
 from subdiv.rules import format_rules, mask_from_rule_text, parse_rules
 
 B3 = "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import pytest
 
-from subdiv.budget import IntRange, MAX_INPUT_BYTES, MAX_POLYGON_POINTS
+from subdiv.budget import MAX_INPUT_BYTES, MAX_POLYGON_POINTS, IntRange
 from subdiv.cli import EXAMPLES, build_parser
 from subdiv.families import FAMILIES
 from subdiv.limits import MAX_FAMILY_INT, MIN_FAMILY_INT

@@ -16,7 +16,14 @@ from subdiv.limit import basic_limit_function, differences, limit_values
 from subdiv.limits import require_int
 from subdiv.mask import Mask
 from subdiv.rational import over_common_denominator
-from subdiv.refine import DEFAULT_MAX_POINTS, Sequence, is_high_precision, refine, refine_polygon, set_memory_budget
+from subdiv.refine import (
+    DEFAULT_MAX_POINTS,
+    Sequence,
+    is_high_precision,
+    refine,
+    refine_polygon,
+    set_memory_budget,
+)
 from subdiv.smoothness import certify_smoothness, smoothness_upper_bound, upper_k
 
 

@@ -11,9 +11,16 @@ import pytest
 from flint import fmpq_poly
 
 from subdiv.exact_ends import AlgebraicNumber, decide, real_roots, solve_end
-from subdiv.families import alshammari_rules, a_gamma_n_symbol
-from subdiv.repro.regularity_curves import (CURVES, add_points, aggregate, exact_ranges, run_chunk, scan_interval,
-                                            special_points)
+from subdiv.families import a_gamma_n_symbol, alshammari_rules
+from subdiv.repro.regularity_curves import (
+    CURVES,
+    add_points,
+    aggregate,
+    exact_ranges,
+    run_chunk,
+    scan_interval,
+    special_points,
+)
 
 # C^k of R_A iff max(|7 psi0 - 4|, |11 - 14 psi0|) < 3^(4-k): hand-derived ends (Alshammari Theorem 4 family)
 RA_ENDS = {0: (F(-5), F(46, 7)), 1: (F(-8, 7), F(19, 7)), 2: (F(1, 7), F(10, 7)), 3: (F(4, 7), F(1))}

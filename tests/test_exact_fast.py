@@ -8,11 +8,26 @@ import pytest
 from subdiv import Mask
 from subdiv.families import alshammari_rules, bspline, deslauriers_dubuc, four_point_ternary, pitolli_abc
 from subdiv.laurent import Laurent, box
-from subdiv.polynomials import _reproduction_degree_fraction, _reproduces_fraction, reproduces, reproduction_degree
-from subdiv.shape import (_differences_keep_sign_fraction, _shape_preservation_order_fraction, differences_keep_sign,
-                          keeps_sign, shape_preservation_order)
-from subdiv.smoothness import (_certify_smoothness_fraction, _smoothness_upper_bound_fraction, certify_smoothness,
-                               smoothness_upper_bound, upper_k)
+from subdiv.polynomials import (
+    _reproduces_fraction,
+    _reproduction_degree_fraction,
+    reproduces,
+    reproduction_degree,
+)
+from subdiv.shape import (
+    _differences_keep_sign_fraction,
+    _shape_preservation_order_fraction,
+    differences_keep_sign,
+    keeps_sign,
+    shape_preservation_order,
+)
+from subdiv.smoothness import (
+    _certify_smoothness_fraction,
+    _smoothness_upper_bound_fraction,
+    certify_smoothness,
+    smoothness_upper_bound,
+    upper_k,
+)
 
 
 def _random_masks(seed: int, count: int):
@@ -82,12 +97,12 @@ def test_fast_keep_sign_equals_fraction_path(i):
 
 def test_sweep_rows_equal_on_the_fraction_path():
     """analyse_point gives the same row with every quantity on its Fraction path."""
+    from pathlib import Path
+
     import yaml
 
     from subdiv._arith import fraction_arithmetic
     from subdiv.repro.sweeps import analyse_point, sweep_points
-
-    from pathlib import Path
 
     cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "sweeps.yaml").read_text(encoding="utf-8"))
     for name, spec in cfg["sweeps"].items():

@@ -6,10 +6,23 @@ import pytest
 
 from subdiv.errors import SubdivError
 from subdiv.families import (
-    FAMILIES, a_gamma_n_coefficients, a_gamma_n_symbol, a_tilde, a_tilde_2, a_tilde_4,
-    alshammari_b_mask_sect5, alshammari_rules, alshammari_symbol, binary_analogue_a_gamma, bspline,
-    bspline_explicit_as_printed, bspline_explicit_corrected, deslauriers_dubuc, four_point_ternary,
-    make_mask, pitolli_abc,
+    FAMILIES,
+    a_gamma_n_coefficients,
+    a_gamma_n_symbol,
+    a_tilde,
+    a_tilde_2,
+    a_tilde_4,
+    alshammari_b_mask_sect5,
+    alshammari_rules,
+    alshammari_symbol,
+    binary_analogue_a_gamma,
+    bspline,
+    bspline_explicit_as_printed,
+    bspline_explicit_corrected,
+    deslauriers_dubuc,
+    four_point_ternary,
+    make_mask,
+    pitolli_abc,
 )
 
 PSI_VALUES = [F(0), F(1), F(5, 7), F(2, 7), F(-1, 5), F(3, 2), F(-7, 3)]

@@ -22,10 +22,16 @@ from pathlib import Path
 import mpmath
 import pytest
 
-from subdiv.repro.ledger import (
-    FINDING_COLUMNS, LEDGER_COLUMNS, MISMATCH_CLASSES, evaluate_claims, evaluate_findings, perturb, run_checker,
-)
 from subdiv.repro.config import ConfigError, load_masks, load_yaml
+from subdiv.repro.ledger import (
+    FINDING_COLUMNS,
+    LEDGER_COLUMNS,
+    MISMATCH_CLASSES,
+    evaluate_claims,
+    evaluate_findings,
+    perturb,
+    run_checker,
+)
 from subdiv.repro.referee import CLASSES, load_referee
 
 ROOT = Path(__file__).resolve().parents[1]

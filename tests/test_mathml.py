@@ -13,7 +13,13 @@ import pytest
 pytest.importorskip("latex2mathml", reason="latex2mathml is a core dependency (pyproject.toml); not installed here")
 
 from subdiv.repro import mathml
-from subdiv.repro.mathml import TexConversionError, TexConversionWarning, formula_to_mathml, split_math, to_html
+from subdiv.repro.mathml import (
+    TexConversionError,
+    TexConversionWarning,
+    formula_to_mathml,
+    split_math,
+    to_html,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = [ROOT / "config" / "claims.yaml", *sorted((ROOT / "config" / "referee").glob("*.yaml"))]

@@ -13,10 +13,15 @@ import mpmath
 import pytest
 
 from subdiv.families import (
-    a_gamma_n_symbol, a_tilde, a_tilde_4, alshammari_rules, bspline, bspline_explicit_as_printed,
+    a_gamma_n_symbol,
+    a_tilde,
+    a_tilde_4,
+    alshammari_rules,
+    bspline,
+    bspline_explicit_as_printed,
 )
-from subdiv.repro.ledger import LEDGER_COLUMNS, evaluate_claims
 from subdiv.repro.config import load_masks, load_yaml
+from subdiv.repro.ledger import LEDGER_COLUMNS, evaluate_claims
 from subdiv.repro.table2 import certified_digits, error_g1, error_g2, orders, table2_errors
 from subdiv.repro.theorems import test_theorem as run_theorem_test
 from subdiv.smoothness import contractivity_interval_l1

@@ -9,11 +9,15 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from subdiv import Mask
+from subdiv.derivative import limit_derivative
 from subdiv.errors import ResourceError, SubdivError, SumRuleError
 from subdiv.families import alshammari_rules, bspline, deslauriers_dubuc, four_point_ternary
-from subdiv.derivative import limit_derivative
 from subdiv.limit import (
-    basic_limit_at_integers, basic_limit_function, differences, limit_values, support_of_basic_limit_function,
+    basic_limit_at_integers,
+    basic_limit_function,
+    differences,
+    limit_values,
+    support_of_basic_limit_function,
 )
 from subdiv.refine import Sequence, as_mpf, refine, refine_polygon
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
 from fractions import Fraction as F
+from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -18,8 +18,14 @@ from subdiv.cli import main
 from subdiv.errors import SubdivError
 from subdiv.families import a_gamma_n_symbol, alshammari_rules, bspline, four_point_ternary
 from subdiv.mask import Mask
-from subdiv.regularity import (difference_matrices, jsr_bounds, lyndon_words, regularity_bounds,
-                               smoothness_decision, verify_invariant_polytope)
+from subdiv.regularity import (
+    difference_matrices,
+    jsr_bounds,
+    lyndon_words,
+    regularity_bounds,
+    smoothness_decision,
+    verify_invariant_polytope,
+)
 from subdiv.smoothness import certify_smoothness, contractivity_interval_l1
 
 from .conftest import sum_rule_masks

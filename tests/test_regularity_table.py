@@ -17,8 +17,16 @@ import yaml
 from subdiv.families import FAMILIES
 from subdiv.regularity import regularity_bounds, smoothness_decision
 from subdiv.repro.checks_regularity import k_exact_range_ends
-from subdiv.repro.regularity_curves import (COLUMNS, CURVES, add_points, aggregate, claimed_ranges, exact_ranges,
-                                            run_chunk, scan_interval)
+from subdiv.repro.regularity_curves import (
+    COLUMNS,
+    CURVES,
+    add_points,
+    aggregate,
+    claimed_ranges,
+    exact_ranges,
+    run_chunk,
+    scan_interval,
+)
 from subdiv.repro.regularity_table import charpoly_factors, closed_form, closed_form_csv, closed_form_md
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -19,13 +19,13 @@ import pytest
 
 from subdiv.cli import main as cli_main
 from subdiv.errors import SubdivError
-
-#: a command-line error: "subdiv: error: ..." or, for an option argparse refuses, "subdiv <command>: error: ..."
-ONE_LINE_ERROR = re.compile(r"subdiv( [a-z]+)?: error: ")
 from subdiv.refine import as_exact
 from subdiv.repro.table2 import table2_errors
 
 from .test_workflow import copy_repo, smk
+
+#: a command-line error: "subdiv: error: ..." or, for an option argparse refuses, "subdiv <command>: error: ..."
+ONE_LINE_ERROR = re.compile(r"subdiv( [a-z]+)?: error: ")
 
 CFG, MASKS, CLAIMS, SWEEPS = "config/config.yaml", "config/masks.yaml", "config/claims.yaml", "config/sweeps.yaml"
 A_TILDE = 'coefficients: "1/8 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8"'
@@ -485,7 +485,7 @@ def test_schemas_close_every_mapping():
         elif isinstance(node, list):
             for i, v in enumerate(node):
                 walk(v, f"{where}[{i}]")
-    for name, schema in rc.CONFIG_FILES.items():
+    for _name, schema in rc.CONFIG_FILES.items():
         walk(rc.load_yaml(ROOT / schema, allow_aliases=True), schema)
 
 
@@ -790,7 +790,7 @@ def test_temporaries_of_live_processes_are_never_stale(tmp_path):
         host = _atomic._host()
         live = tmp_path / f".chunk_0.csv.tmp.{host}.{sleeper.pid}.csv"
         mine = _atomic.temporary_path(target)
-        other_host = tmp_path / f".chunk_0.csv.tmp.elsewhere.1.csv"
+        other_host = tmp_path / ".chunk_0.csv.tmp.elsewhere.1.csv"
         done = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
         dead = tmp_path / f".chunk_0.csv.tmp.{host}.{int(done.stdout)}.csv"
         legacy_dead = tmp_path / f".chunk_0.csv.tmp{int(done.stdout)}"

@@ -10,6 +10,7 @@ import jinja2
 import pytest
 import yaml
 from docutils.core import publish_parts
+from docutils.utils import SystemMessage
 from docutils.writers.html4css1 import Writer
 
 from subdiv.repro.artifacts import REGISTRY
@@ -59,5 +60,5 @@ def test_static_captions_render(rst):
 
 
 def test_unescaped_markup_would_be_caught():
-    with pytest.raises(Exception):
+    with pytest.raises(SystemMessage):
         publish_parts("curves of S_{a_{gamma,2}} and `x", writer=Writer(), settings_overrides={"report_level": 5, "halt_level": 2})

@@ -6,14 +6,24 @@ import pytest
 
 from subdiv.errors import SubdivError
 from subdiv.families import (
-    a_gamma_n_symbol, a_tilde, a_tilde_2, a_tilde_4, alshammari_rules, bspline, deslauriers_dubuc,
+    a_gamma_n_symbol,
+    a_tilde,
+    a_tilde_2,
+    a_tilde_4,
+    alshammari_rules,
+    bspline,
+    deslauriers_dubuc,
     four_point_ternary,
 )
 from subdiv.mask import Mask
 from subdiv.polynomials import generation_degree, limit_of_polynomial, reproduction_degree
 from subdiv.shape import differences_keep_sign, shape_preservation_order
 from subdiv.smoothness import (
-    certified_interval, certify_smoothness, contractivity_interval_l1, iterated_symbol, power_norm,
+    certified_interval,
+    certify_smoothness,
+    contractivity_interval_l1,
+    iterated_symbol,
+    power_norm,
     smoothness_upper_bound,
 )
 

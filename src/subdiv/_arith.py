@@ -40,7 +40,7 @@ class fraction_arithmetic:
     True
     """
 
-    def __enter__(self) -> "fraction_arithmetic":
+    def __enter__(self) -> fraction_arithmetic:
         global ENABLED
         self._saved, ENABLED = ENABLED, False
         return self

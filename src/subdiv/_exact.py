@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union
+from typing import TYPE_CHECKING, Any, Literal, TypeVar
 
 import numpy as np
 import numpy.typing as npt
@@ -246,7 +246,7 @@ _INT64_LIMIT = 2**62
 
 #: one exact refinement step ``(values, start) -> (determined values, start)``, ``None`` when
 #: no value is determined
-_Step = Callable[[Values, int], Union[tuple[Values, int], None]]
+_Step = Callable[[Values, int], tuple[Values, int] | None]
 #: :func:`subdiv.shape.differences_keep_sign`'s dict (``{"kept"}`` only for a decision)
 SignReport = dict[str, Any]
 

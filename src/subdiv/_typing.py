@@ -11,13 +11,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from fractions import Fraction
-from typing import Any, Iterable, Union
-
+from typing import Any
 
 __all__ = ["RationalLike", "RationalsLike", "DataLike", "RationalMatrix"]
 
-RationalLike = Union[Fraction, int, float, str]
-RationalsLike = Union[str, Iterable[RationalLike]]
+RationalLike = Fraction | int | float | str
+RationalsLike = str | Iterable[RationalLike]
 RationalMatrix = list[list[Fraction]]
 DataLike = Any

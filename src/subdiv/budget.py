@@ -37,8 +37,9 @@ from __future__ import annotations
 import math
 import os
 import stat
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Callable, Mapping
+from typing import TYPE_CHECKING
 
 from .errors import ResourceError, SubdivError
 from .limits import DEFAULT_MAX_BYTES, MAX_MASK_DIGITS, MAX_MASK_LENGTH
@@ -96,7 +97,7 @@ class Cost:
     bytes: int
     what: str = ""
 
-    def __add__(self, other: "Cost") -> "Cost":
+    def __add__(self, other: Cost) -> Cost:
         what = other.what if other.steps >= self.steps else self.what
         return Cost(self.steps + other.steps, max(self.bytes, other.bytes), what)
 

@@ -29,17 +29,25 @@ import json
 import math
 import os
 import sys
-from pathlib import Path
 import threading
 import time
+from collections.abc import Callable, Sequence
 from importlib import resources
-from typing import Any, Callable, Sequence
+from pathlib import Path
+from typing import Any
 
-from . import __version__
-from . import budget
+from . import __version__, budget
 from ._atomic import write_error
 from .errors import SubdivError
-from .limits import BYTES_PER_VALUE, DEFAULT_MAX_BYTES, MAX_ARITY, MAX_MASK_LENGTH, check_size, estimate_bytes, require_int
+from .limits import (
+    BYTES_PER_VALUE,
+    DEFAULT_MAX_BYTES,
+    MAX_ARITY,
+    MAX_MASK_LENGTH,
+    check_size,
+    estimate_bytes,
+    require_int,
+)
 from .mask import MAX_OFFSET, Mask, parse_mask
 
 __all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress", "DerivativeOrders"]
@@ -133,7 +141,7 @@ class Progress:
         self._timer.daemon = True
         self._timer.start()
 
-    def __enter__(self) -> "Progress":
+    def __enter__(self) -> Progress:
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -185,7 +193,7 @@ def _shown(text: str, width: int = 40) -> str:
 def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
     """The mask's size and the estimated work of the command on it, before computing (:mod:`subdiv.budget`)."""
     budget.check_mask(mask, source)
-    m, where = mask.arity, f"(arity {mask.arity}, {len(mask)} mask entries)"
+    where = f"(arity {mask.arity}, {len(mask)} mask entries)"
     cost: Callable[[int], budget.Cost]
     if args.command in ("analyse", "analyze"):
         option, lowest, value = "--max-L", 1, args.max_L

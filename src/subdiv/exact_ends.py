@@ -36,10 +36,11 @@ the end lies between the proven-inside point and the root, a gap below ``1e-12``
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
 from fractions import Fraction
-from typing import Any, Callable
+from typing import Any
 
 from .errors import SubdivError
 from .mask import Mask
@@ -149,7 +150,7 @@ class AlgebraicNumber:
         """The value if rational, else ``None``."""
         return self.lo if self.lo == self.hi else None
 
-    def narrowed(self, width: Fraction) -> "AlgebraicNumber":
+    def narrowed(self, width: Fraction) -> AlgebraicNumber:
         """The same number with an isolating interval of width ``<= width`` (exact bisection on the sign)."""
         lo, hi = self.lo, self.hi
         if lo == hi:
@@ -201,7 +202,7 @@ class AlgebraicNumber:
                 "interval": [format_rational(self.lo), format_rational(self.hi)],
                 "form": "rational" if self.rational is not None else "algebraic"}
 
-    def __lt__(self, other: "AlgebraicNumber") -> bool:
+    def __lt__(self, other: AlgebraicNumber) -> bool:
         return self.hi < other.lo or (self.hi == other.hi and self.lo < other.lo)
 
 

@@ -33,8 +33,8 @@ Registry: :data:`FAMILIES` (used by configs and sweeps), :func:`make_mask`.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from fractions import Fraction
-from typing import Callable
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # pragma: no cover

@@ -173,7 +173,7 @@ class Laurent:
         return sum((power * c for power, c in self.items()), Fraction(0))
 
     # -- arithmetic ----------------------------------------------------------------
-    def __add__(self, other: "Laurent") -> "Laurent":
+    def __add__(self, other: Laurent) -> Laurent:
         if self.is_zero:
             return other
         if other.is_zero:
@@ -182,13 +182,13 @@ class Laurent:
         high = max(self.high, other.high)
         return Laurent([self.coefficient(p) + other.coefficient(p) for p in range(low, high + 1)], low)
 
-    def __neg__(self) -> "Laurent":
+    def __neg__(self) -> Laurent:
         return Laurent([-c for c in self.coeffs], self.low)
 
-    def __sub__(self, other: "Laurent") -> "Laurent":
+    def __sub__(self, other: Laurent) -> Laurent:
         return self + (-other)
 
-    def __mul__(self, other: "Laurent | Fraction | int | str") -> "Laurent":
+    def __mul__(self, other: Laurent | Fraction | int | str) -> Laurent:
         if not isinstance(other, Laurent):
             return Laurent([c * Fraction(other) for c in self.coeffs], self.low)
         if self.is_zero or other.is_zero:
@@ -201,7 +201,7 @@ class Laurent:
         den = da * db
         return Laurent._from_stripped([Fraction(v, den) for v in _arith.conv(na, nb)], self.low + other.low)
 
-    def _mul_fraction(self, other: "Laurent") -> "Laurent":
+    def _mul_fraction(self, other: Laurent) -> Laurent:
         out = [Fraction(0)] * (len(self.coeffs) + len(other.coeffs) - 1)
         for i, a in enumerate(self.coeffs):
             if a:
@@ -210,7 +210,7 @@ class Laurent:
         return Laurent(out, self.low + other.low)
 
     @classmethod
-    def _from_stripped(cls, coeffs: list[Fraction], low: int) -> "Laurent":
+    def _from_stripped(cls, coeffs: list[Fraction], low: int) -> Laurent:
         """From Fractions whose first and last entries are nonzero (no conversion, no strip)."""
         obj = object.__new__(cls)
         object.__setattr__(obj, "coeffs", tuple(coeffs))
@@ -219,17 +219,17 @@ class Laurent:
 
     __rmul__ = __mul__
 
-    def __pow__(self, exponent: int) -> "Laurent":
+    def __pow__(self, exponent: int) -> Laurent:
         result = Laurent([1])
         for _ in range(int(exponent)):
             result = result * self
         return result
 
-    def shift(self, power: int) -> "Laurent":
+    def shift(self, power: int) -> Laurent:
         """Multiply by ``z**power``."""
         return Laurent(self.coeffs, self.low + power)
 
-    def dilate(self, factor: int) -> "Laurent":
+    def dilate(self, factor: int) -> Laurent:
         """The polynomial ``p(z**factor)``.
 
         Examples
@@ -242,7 +242,7 @@ class Laurent:
             out[k * factor] = c
         return Laurent(out, self.low * factor)
 
-    def divmod_exact(self, divisor: "Laurent") -> tuple["Laurent", "Laurent"]:
+    def divmod_exact(self, divisor: Laurent) -> tuple[Laurent, Laurent]:
         """Polynomial long division ``self = q * divisor + r`` with ``0 <= deg r < deg divisor``.
 
         Both are treated as ``z^low`` times an ordinary polynomial; the quotient keeps
@@ -275,7 +275,7 @@ class Laurent:
         r = Laurent(num[: len(den) - 1], self.low)
         return q, r
 
-    def divide_exact(self, divisor: "Laurent") -> "Laurent":
+    def divide_exact(self, divisor: Laurent) -> Laurent:
         """Exact quotient; raises :class:`NotDivisibleError` if the remainder is nonzero."""
         q, r = self.divmod_exact(divisor)
         if not r.is_zero:

@@ -80,7 +80,7 @@ class Mask:
 
     # -- construction ----------------------------------------------------------------
     @classmethod
-    def from_coefficients(cls, coefficients: RationalsLike, offset: int = 0, arity: int = 3) -> "Mask":
+    def from_coefficients(cls, coefficients: RationalsLike, offset: int = 0, arity: int = 3) -> Mask:
         """Mask from exact coefficients (text, ints or Fractions), ``offset`` = first index."""
         if isinstance(coefficients, (list, tuple)):
             n = len(coefficients)
@@ -133,11 +133,11 @@ class Mask:
         """Alias of :attr:`coefficients` (the name :class:`~subdiv.laurent.Laurent` uses)."""
         return self.symbol.coeffs
 
-    def shifted(self, shift: int) -> "Mask":
+    def shifted(self, shift: int) -> Mask:
         """The same mask with indices moved by ``shift`` (symbol times ``z**shift``)."""
         return Mask(self.symbol.shift(shift), self.arity)
 
-    def centered(self) -> "Mask":
+    def centered(self) -> Mask:
         """Shift so the support is as symmetric about 0 as possible (offset ``-(len-1)//2``)."""
         return self.shifted(-(len(self) - 1) // 2 - self.offset)
 
@@ -303,7 +303,7 @@ class Mask:
             sym = q
         return sym
 
-    def difference_mask(self, order: int = 1) -> "Mask":
+    def difference_mask(self, order: int = 1) -> Mask:
         """``a(z)/(1+z+z^2)^order`` -- the scheme acting on ``Delta^order lam`` (Pitolli (3.3), (4.3)).
 
         With this indexing ``Delta^l (S_a lam) = S_d (Delta^l lam)`` holds index by index, for
@@ -311,7 +311,7 @@ class Mask:
         """
         return Mask(self.quotient_by_box(order), self.arity)
 
-    def divided_difference_mask(self, order: int = 1) -> "Mask":
+    def divided_difference_mask(self, order: int = 1) -> Mask:
         """``m^order a(z)/(1+z+z^2)^order`` -- Pitolli (2.14); Alshammari's ``m^[order]``."""
         return Mask(self.quotient_by_box(order) * Fraction(self.arity) ** order, self.arity)
 

@@ -219,7 +219,7 @@ def _single_formulas(text: str) -> str:
     return re.sub(r"\$([A-Za-z]|-?\d+(?:\.\d+)?(?:/\d+)?)\$", r"\1", text)
 
 
-def mask_tex(mask: "Mask", max_terms: int = 6) -> str:
+def mask_tex(mask: Mask, max_terms: int = 6) -> str:
     r"""The symbol of a mask as mathtext, cut after ``max_terms`` terms (``\cdots``).
 
     Examples
@@ -255,7 +255,7 @@ def _finish_with_legend(fig: Figure, ax: Any, title: str, output: str | os.PathL
     return _finish(fig, output)
 
 
-def _mask_label(mask: "Mask") -> str:
+def _mask_label(mask: Mask) -> str:
     return mask_tex(mask)
 
 
@@ -263,7 +263,7 @@ def _derivative_label(order: int) -> str:
     return r"$\varphi" + ("'" * order if order <= 2 else f"^{{({order})}}") + "$"
 
 
-def _basic_limit_values(mask: "Mask", level: int, derivative: int, max_points: int | None) -> tuple[list[float], list[float]]:
+def _basic_limit_values(mask: Mask, level: int, derivative: int, max_points: int | None) -> tuple[list[float], list[float]]:
     from .derivative import limit_derivative
     from .limit import basic_limit_function
     from .refine import Sequence
@@ -276,7 +276,7 @@ def _basic_limit_values(mask: "Mask", level: int, derivative: int, max_points: i
     return [float(x) for x in seq.points(level, mask.arity)], [float(v) for v in seq.values]
 
 
-def plot_basic_limit_function(mask: "Mask", output: str | os.PathLike[str] | None = None, *, level: int = 5,
+def plot_basic_limit_function(mask: Mask, output: str | os.PathLike[str] | None = None, *, level: int = 5,
                               derivative: int | list[int] | tuple[int, ...] = 0, max_points: int | None = None) -> Figure | Path:
     """Plot ``phi_a`` (``derivative=0``) or ``phi_a^(l)`` at the level-``level`` points; a list
     of orders (``[0, 1, 2]``) draws ``phi_a`` and its derivatives in one figure, one panel each
@@ -355,7 +355,7 @@ def _draw_polygon(ax: Any, arr: Any, closed: bool) -> None:
     ax.plot(xs, ys, label="control polygon", **POLYGON_STYLE)
 
 
-def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] | None = None, *,
+def plot_limit_curve(mask: Mask, points: Any, output: str | os.PathLike[str] | None = None, *,
                      closed: bool = False, level: int = 5, show_polygon: bool = True,
                      max_points: int | None = None) -> Figure | Path:
     """Plot the limit curve of a plane control polygon (points of the limit, exactly computed).
@@ -402,7 +402,7 @@ def plot_limit_curve(mask: "Mask", points: Any, output: str | os.PathLike[str] |
     return _finish_with_legend(fig, ax, f"limit curve of {_mask_label(mask)}", output)
 
 
-def plot_refinement(mask: "Mask", data: Any, steps: int = 3, output: str | os.PathLike[str] | None = None, *,
+def plot_refinement(mask: Mask, data: Any, steps: int = 3, output: str | os.PathLike[str] | None = None, *,
                     closed: bool = False, max_points: int | None = None) -> Figure | Path:
     """Plot the iterates ``lam^0, ..., lam^steps`` of ``S_a`` (as in Pitolli Fig. 1).
 

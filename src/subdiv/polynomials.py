@@ -12,8 +12,8 @@ Polynomials are coefficient lists, low to high, as in :mod:`numpy.polynomial`.
 
 from __future__ import annotations
 
-from fractions import Fraction
 from collections.abc import Callable, Iterable
+from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from . import _arith

@@ -96,7 +96,7 @@ class Sequence:
     level: int = 0
 
     @classmethod
-    def from_values(cls, values: Any, start: int = 0, *, exact: bool | None = None) -> "Sequence":
+    def from_values(cls, values: Any, start: int = 0, *, exact: bool | None = None) -> Sequence:
         """Build from a list/array. ``exact=True`` converts to Fractions, ``False`` to float64,
         ``None`` keeps Fractions/ints as exact objects and floats as float64."""
         arr = np.asarray(values, dtype=object if _is_exact_input(values) else None)
@@ -142,7 +142,7 @@ class Sequence:
         scale = arity**level
         return [Fraction(int(i), scale) for i in self.indices()]
 
-    def with_values(self, values: Array, start: int | None = None) -> "Sequence":
+    def with_values(self, values: Array, start: int | None = None) -> Sequence:
         """The same arity and level with new values (and first index ``start``)."""
         return Sequence(values, self.start if start is None else start, self.arity, self.level)
 
@@ -198,7 +198,7 @@ def as_mpf(values: DataLike) -> Array:
     return out
 
 
-def coefficients_like(values: Array, coefficients: "tuple[Fraction, ...] | list[Fraction]") -> list[Any]:
+def coefficients_like(values: Array, coefficients: tuple[Fraction, ...] | list[Fraction]) -> list[Any]:
     """Exact ``coefficients`` in the number type of ``values``: floats for float data, mpmath
     numbers for high-precision data (:func:`is_high_precision`), the Fractions themselves for
     exact data."""

@@ -22,9 +22,10 @@ parentheses, ``*``, ``\cdot``, juxtaposition).  Anything else is one-line
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Mapping
+from typing import TYPE_CHECKING
 
 from .errors import SubdivError
 from .limits import MAX_ARITY, MAX_MASK_LENGTH

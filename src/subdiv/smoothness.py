@@ -79,7 +79,7 @@ def iterated_symbol(mask: Mask, steps: int) -> Mask:
     """
     steps = require_int(steps, "steps", minimum=1)
     symbol = mask.symbol
-    for _, symbol in _iterated_symbols(mask, steps):
+    for _, symbol in _iterated_symbols(mask, steps):  # noqa: B007  (keeps the last one)
         pass
     return Mask(symbol, mask.arity**steps)
 
@@ -95,7 +95,7 @@ def power_norm(mask: Mask, steps: int = 1) -> Fraction:
     steps = require_int(steps, "steps", minimum=1)
     ints, den = mask.integer_form
     value = 0
-    for _, value in _exact.power_residue_sums(ints, mask.offset, mask.arity, steps):
+    for _, value in _exact.power_residue_sums(ints, mask.offset, mask.arity, steps):  # noqa: B007  (keeps the last one)
         pass
     return Fraction(value, den**steps)
 

@@ -68,16 +68,17 @@ import functools
 import gc
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any, Callable, Protocol, TypeVar, cast
+from typing import Any, Protocol, TypeVar, cast
 
 import flint
 import numpy as np
 from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
-from .errors import SubdivError
 from . import _exact
+from .errors import SubdivError
 from .limit import basic_limit_at_integers, basic_limit_ints
 from .mask import Mask
 from .smoothness import power_norm
@@ -1190,8 +1191,8 @@ def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo
     residual = flint.fmpq_mat([[int(r == c) for c in range(n)] for r in range(n)]) - vander * coef
     # P^(l)(1/2) = sum_i coef_i perm(i, l) (1/2)^(i - l)
     half = fmpq(1, 2)
-    p_rows = [[sum((coef[i, r] * math.perm(i, l) * half ** (i - l) for i in range(l, deg + 1)), fmpq(0))
-               for r in range(n)] for l in range(deg + 1)]
+    p_rows = [[sum((coef[i, r] * math.perm(i, j) * half ** (i - j) for i in range(j, deg + 1)), fmpq(0))
+               for r in range(n)] for j in range(deg + 1)]
     mu = [fmpq(sum((-(phi_lo + idx)) ** k * v for idx, v in enumerate(phi)), dphi) for k in range(deg + 1)]
     q_rows = [[sum((mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k)), fmpq(0))
                for r in range(n)] for k in range(deg + 1)]

@@ -1,8 +1,8 @@
 """The claims ledger, the distinct errata and our findings (subdiv.repro.ledger, subdiv.repro.referee)."""
-from subdiv.repro.ledger import FINDING_COLUMNS, LEDGER_COLUMNS, evaluate_claims, evaluate_findings
 from subdiv.repro.config import load_mask_file
 from subdiv.repro.errata import errata_markdown
 from subdiv.repro.io import atomic_write, csv_table
+from subdiv.repro.ledger import FINDING_COLUMNS, LEDGER_COLUMNS, evaluate_claims, evaluate_findings
 from subdiv.repro.referee import ERRATA_COLUMNS, errata_rows
 from subdiv.repro.script import run_job
 

@@ -2,8 +2,15 @@
 from pathlib import Path
 
 from subdiv.repro.io import atomic_write, write_json
-from subdiv.repro.regularity_curves import (add_points, aggregate, claimed_ranges, exact_ranges, plot_curve, run_chunk,
-                                            special_points)
+from subdiv.repro.regularity_curves import (
+    add_points,
+    aggregate,
+    claimed_ranges,
+    exact_ranges,
+    plot_curve,
+    run_chunk,
+    special_points,
+)
 from subdiv.repro.regularity_table import switch_points
 from subdiv.repro.script import run_job
 

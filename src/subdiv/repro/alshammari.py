@@ -26,8 +26,8 @@ from typing import TYPE_CHECKING
 
 import mpmath
 
-from ..families import alshammari_rules, alshammari_symbol
 from ..derivative import limit_derivative
+from ..families import alshammari_rules, alshammari_symbol
 from ..limit import basic_limit_function, limit_values, support_of_basic_limit_function
 from ..plotting import new_figure, tex_label
 from ..rational import format_rational, parse_rational
@@ -114,7 +114,7 @@ def fig4(job: Job) -> None:
     fig, axes = new_figure(3, 2, width=10, height=6.4)
     flat = [ax for row in axes for ax in row]
     items = list(job.spec["curves"].items())
-    for ax, (color, (label, name)) in zip(flat, zip(COLORS, items)):
+    for ax, (_color, (label, name)) in zip(flat, zip(COLORS, items)):
         _curves_panel(ax, polygon, closed, {label: name}, job)
         ax.set_title(tex_label(label))
     _curves_panel(flat[4], polygon, closed, dict(items), job)

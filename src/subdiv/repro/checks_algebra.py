@@ -239,7 +239,8 @@ def _at_every_grid_point(claim, test, all_text: str, some_text: str):
 
 def _d_bell_1_to_n_minus_1(m, params):
     """Pitolli Sect. 5: the divided-difference masks ``d^l`` (2.14), ``l = 1..N-1``, are all bell-shaped."""
-    return all(m.factor_power() >= l and m.divided_difference_mask(l).is_bell_shaped() for l in range(1, int(params["N"])))
+    return all(m.factor_power() >= order and m.divided_difference_mask(order).is_bell_shaped()
+               for order in range(1, int(params["N"])))
 
 
 #: property name (the ``property`` of a family_property claim) -> its test at one grid point

@@ -259,7 +259,7 @@ def k_proof_step(claim, ctx):
             tables = _data_tables(sample, seed, psi)
             memo: dict = {}   # a definition depends on its argument and the scalars i, psi, c only
 
-            def call(fname, idx, env, tables=tables, memo=memo):
+            def call(fname, idx, env, tables=tables, memo=memo, compiled=compiled):
                 if idx.denominator != 1:
                     raise ValueError(f"non-integer index {idx}")
                 if fname in tables:
@@ -292,7 +292,7 @@ def k_proof_step(claim, ctx):
             for c in c_values:
                 env0 = dict(base, c=c)
                 ok_assume = True
-                for sym, fn, lhs, rhs in assumes:
+                for _sym, fn, lhs, rhs in assumes:
                     for n in range(-_ASSUME_RANGE, _ASSUME_RANGE + 1):
                         env = dict(env0, **{var: Fraction(n)})
                         try:

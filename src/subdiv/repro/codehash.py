@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import ast
 import hashlib
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 __all__ = ["module_files", "source_hash", "package_hash", "code_meaning", "PACKAGE_DATA"]
@@ -42,7 +42,7 @@ def _module_path(name: str, root: Path) -> Path | None:
     return None
 
 
-@lru_cache(maxsize=None)
+@cache
 def _imports(path: Path, module: str, root: Path) -> frozenset[str]:
     """Dotted names of ``subdiv`` modules (or candidate modules) imported by one file (parsed once
     per process: the closures of every rule share the core modules)."""
@@ -69,7 +69,7 @@ def _with_parents(name: str) -> list[str]:
     return [".".join(parts[:i]) for i in range(1, len(parts) + 1)]
 
 
-@lru_cache(maxsize=None)
+@cache
 def _closure(start: str, root: str) -> tuple[str, ...]:
     rootp = Path(root)
     script = Path(start)
@@ -198,7 +198,7 @@ def code_meaning(path: str | Path) -> bytes:
     return _python_meaning(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _python_meaning(path: str, mtime_ns: int, size: int) -> bytes:
     """The docstring-free syntax tree of one module, parsed once per process and version of the file."""
     text = Path(path).read_text(encoding="utf-8")

@@ -208,7 +208,7 @@ def unknown_key(source: str | Path, where: str, key: object, allowed) -> ConfigE
     return ConfigError(f"{source}: {path}: unknown key{did_you_mean(key, allowed)} (allowed: {', '.join(sorted(map(str, allowed)))})")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _validator(schema_path: str):
     import jsonschema
 

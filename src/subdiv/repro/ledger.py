@@ -41,8 +41,17 @@ from pathlib import Path
 
 from ..errors import SubdivError
 from ..rational import format_rational, parse_rational
-from . import (checks_accuracy, checks_algebra, checks_limits, checks_printed, checks_proofs, checks_regularity,
-               checks_shape, checks_smoothness, checks_theorems)
+from . import (
+    checks_accuracy,
+    checks_algebra,
+    checks_limits,
+    checks_printed,
+    checks_proofs,
+    checks_regularity,
+    checks_shape,
+    checks_smoothness,
+    checks_theorems,
+)
 from .claim_args import _fmt_list
 from .config import ConfigError
 

@@ -28,8 +28,16 @@ from ..plotting import new_figure, tex_label
 from ..rational import format_rational
 from ..refine import Sequence, refine
 from ..shape import differences_keep_sign
-from .common import (GAMMA_STYLES, apply_zoom, distance_to_polygon, fractions_of, limit_curve, plot_polygon,
-                     polygon_of, polygon_spec)
+from .common import (
+    GAMMA_STYLES,
+    apply_zoom,
+    distance_to_polygon,
+    fractions_of,
+    limit_curve,
+    plot_polygon,
+    polygon_of,
+    polygon_spec,
+)
 from .io import write_table
 
 if TYPE_CHECKING:

@@ -17,7 +17,7 @@ import hashlib
 import os
 import platform
 import subprocess
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
 
@@ -134,7 +134,7 @@ def provenance(config_files, precision: dict, lock_file: str | Path | None = Non
     }
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
     if epoch and epoch.strip().isdigit():
-        record["date"] = datetime.fromtimestamp(int(epoch), tz=timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        record["date"] = datetime.fromtimestamp(int(epoch), tz=UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
     else:
         record["date"] = "not recorded (set SOURCE_DATE_EPOCH to record one reproducibly)"
     return record

@@ -67,8 +67,7 @@ from __future__ import annotations
 import csv
 import io
 from fractions import Fraction
-
-from functools import lru_cache
+from functools import cache
 
 from ..errors import SubdivError
 from ..exact_ends import AlgebraicNumber, decide, solve_end
@@ -160,7 +159,7 @@ def _builder(curve: str):
     return build
 
 
-@lru_cache(maxsize=None)
+@cache
 def scan_interval(curve: str) -> tuple[Fraction, Fraction]:
     """The scanned interval of a curve, from its family.
 

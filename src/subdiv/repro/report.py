@@ -33,7 +33,6 @@ from importlib import resources
 from pathlib import Path
 
 from .artifacts import REGISTRY, artifacts_of
-
 from .errata import CLASS_TEXT, SEVERITY_TEXT, errata_headline
 from .referee import CLASSES as ERRATA_CLASSES
 from .referee import SEVERITIES

@@ -20,8 +20,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .config import (CLAIM_COMMON_KEYS, CONFIG_FILES, FINDING_COMMON_KEYS, ConfigError, build_mask, did_you_mean,
-                     load_yaml, unknown_key, validate_schema)
+from .config import (
+    CLAIM_COMMON_KEYS,
+    CONFIG_FILES,
+    FINDING_COMMON_KEYS,
+    ConfigError,
+    build_mask,
+    did_you_mean,
+    load_yaml,
+    unknown_key,
+    validate_schema,
+)
 
 __all__ = ["KIND_ARGS", "check_claim_args", "check_output_directory", "check_workflow", "load_workflow_config"]
 
