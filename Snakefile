@@ -53,6 +53,7 @@ onerror:
 
 configfile: "config/config.yaml"
 
+
 # workflow description of `snakemake --report report.zip`
 report: "workflow/report/workflow.rst"
 

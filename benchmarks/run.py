@@ -82,8 +82,10 @@ def table(headers, rows):
 
 
 def machine():
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-          f"numpy {np.__version__}, numba kernel: {_kernels.HAVE_NUMBA}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}")
+    print(
+        f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+        f"numpy {np.__version__}, numba kernel: {_kernels.HAVE_NUMBA}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}"
+    )
     print(load_note())
     print()
 
@@ -101,8 +103,10 @@ def load_note() -> str:
         cores = len(os.sched_getaffinity(0))
     except AttributeError:  # pragma: no cover
         cores = os.cpu_count()
-    return (f"load average {la[0]:.2f} / {la[1]:.2f} / {la[2]:.2f} (1/5/15 min), runnable/total tasks {running}, "
-            f"{cores} cores in this process's affinity mask")
+    return (
+        f"load average {la[0]:.2f} / {la[1]:.2f} / {la[2]:.2f} (1/5/15 min), runnable/total tasks {running}, "
+        f"{cores} cores in this process's affinity mask"
+    )
 
 
 def target(name: str, ratio: float, goal: float, *, at_most: bool = False, unit: str = "x") -> None:
@@ -174,8 +178,13 @@ def _refine_case(name, mask, n, upfirdn, rep):
     else:
         t_up, err = None, float("nan")
         row += ["-", "-"]
-    row += [f"{t_np * 1e3:.2f}", f"{t_np / t_sub:.2f}x", f"{t_floor * 1e3:.2f}", f"{t_sub / t_floor:.2f}x",
-            "-" if t_up is None else f"{err:.1e}"]
+    row += [
+        f"{t_np * 1e3:.2f}",
+        f"{t_np / t_sub:.2f}x",
+        f"{t_floor * 1e3:.2f}",
+        f"{t_sub / t_floor:.2f}x",
+        "-" if t_up is None else f"{err:.1e}",
+    ]
     return row, (None if t_up is None else t_up / t_sub)
 
 
@@ -184,8 +193,10 @@ def section1():
     print(load_note())
     upfirdn = _upfirdn()
     if upfirdn is None:
-        print("scipy is not installed: the upfirdn comparison is skipped -- reinstall the project "
-              "(pip install -e .: scipy is a core dependency); the other columns are measured")
+        print(
+            "scipy is not installed: the upfirdn comparison is skipped -- reinstall the project "
+            "(pip install -e .: scipy is a core dependency); the other columns are measured"
+        )
     rows, ratios = [], []
     for name, mask in (("b3 (9 taps)", bspline(3)), ("R_A 5/7 (11 taps)", alshammari_rules(Fraction(5, 7)))):
         for n in (10**4, 10**6, 10**7):
@@ -195,11 +206,26 @@ def section1():
     with busy_process():
         note = load_note()
         for n in (10**4, 10**6):
-            row, ratio = _refine_case("R_A 5/7, busy process", alshammari_rules(Fraction(5, 7)), n, upfirdn, 7)
+            row, ratio = _refine_case(
+                "R_A 5/7, busy process", alshammari_rules(Fraction(5, 7)), n, upfirdn, 7
+            )
             rows.append(row)
             ratios.append((f"R_A n={n:.0e} with a busy process", ratio))
-    table(["mask", "n", "subdiv ms", "upfirdn ms", "upfirdn/subdiv", "numpy-path ms", "numpy/subdiv", "floor ms",
-           "subdiv/floor", "rel. diff"], rows)
+    table(
+        [
+            "mask",
+            "n",
+            "subdiv ms",
+            "upfirdn ms",
+            "upfirdn/subdiv",
+            "numpy-path ms",
+            "numpy/subdiv",
+            "floor ms",
+            "subdiv/floor",
+            "rel. diff",
+        ],
+        rows,
+    )
     print(f"(busy-process rows measured under: {note})")
     first_call_cost()
     for label, ratio in ratios:
@@ -210,10 +236,12 @@ def section1():
     print()
 
 
-_FIRST_CALL = ("import time; t0 = time.perf_counter(); import numpy as np; from subdiv.families import bspline; "
-               "from subdiv.refine import Sequence, refine; t1 = time.perf_counter(); "
-               "refine(bspline(3), Sequence(np.linspace(0, 1, 1000), 0), 1); "
-               "print(f'{t1 - t0:.4f} {time.perf_counter() - t1:.4f}')")
+_FIRST_CALL = (
+    "import time; t0 = time.perf_counter(); import numpy as np; from subdiv.families import bspline; "
+    "from subdiv.refine import Sequence, refine; t1 = time.perf_counter(); "
+    "refine(bspline(3), Sequence(np.linspace(0, 1, 1000), 0), 1); "
+    "print(f'{t1 - t0:.4f} {time.perf_counter() - t1:.4f}')"
+)
 
 
 def first_call_cost(repeat: int = 3) -> None:
@@ -226,18 +254,28 @@ def first_call_cost(repeat: int = 3) -> None:
     cold, warm, imports = [], [], []
     for _ in range(repeat):
         with tempfile.TemporaryDirectory(prefix="subdiv-bench-cache-") as d:
-            env = dict(os.environ, SUBDIV_CACHE_DIR=str(Path(d) / "subdiv"), NUMBA_CACHE_DIR=str(Path(d) / "numba"))
+            env = dict(
+                os.environ, SUBDIV_CACHE_DIR=str(Path(d) / "subdiv"), NUMBA_CACHE_DIR=str(Path(d) / "numba")
+            )
             env.pop("SUBDIV_NO_NUMBA", None)
             for bucket in (cold, warm):
                 t0 = time.perf_counter()
-                out = subprocess.run([sys.executable, "-c", _FIRST_CALL], env=env, capture_output=True, text=True,
-                                     check=True, cwd=ROOT)
+                out = subprocess.run(
+                    [sys.executable, "-c", _FIRST_CALL],
+                    env=env,
+                    capture_output=True,
+                    text=True,
+                    check=True,
+                    cwd=ROOT,
+                )
                 bucket.append(time.perf_counter() - t0)
                 imports.append(float(out.stdout.split()[0]))
     c, w = statistics.median(cold), statistics.median(warm)
-    print(f"first float refinement in a new process (whole process, imports {statistics.median(imports):.2f} s "
-          f"included): fresh caches {c:.2f} s, warm caches {w:.2f} s (generate the unrolled kernels + numba "
-          f"compile: {c - w:.2f} s, once per user and numba version)")
+    print(
+        f"first float refinement in a new process (whole process, imports {statistics.median(imports):.2f} s "
+        f"included): fresh caches {c:.2f} s, warm caches {w:.2f} s (generate the unrolled kernels + numba "
+        f"compile: {c - w:.2f} s, once per user and numba version)"
+    )
     print(load_note())
 
 
@@ -277,25 +315,42 @@ def _plain_error(psi, h, k, dps, func):
 
 
 def section2(dps=50, extra=20):
-    print("== 2. Table 2: adaptive supremum on [0, 1/10] (subdiv.supremum), every reading, both functions, "
-          "i0 = 1..7 ==")
+    print(
+        "== 2. Table 2: adaptive supremum on [0, 1/10] (subdiv.supremum), every reading, both functions, "
+        "i0 = 1..7 =="
+    )
     import yaml
 
-    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text(encoding="utf-8"))["alshammari2025"]["table2"]
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text(encoding="utf-8"))["alshammari2025"][
+        "table2"
+    ]
     variants = cfg["variants"]
     t0 = time.perf_counter()
     per_reading = {}
     for variant in variants:
         t1 = time.perf_counter()
-        rows = table2_errors(variant, i0_values=variant.get("i0", cfg["i0"]), dps=dps, report_digits=4,
-                             search=cfg.get("search"))
+        rows = table2_errors(
+            variant,
+            i0_values=variant.get("i0", cfg["i0"]),
+            dps=dps,
+            report_digits=4,
+            search=cfg.get("search"),
+        )
         per_reading[variant["name"]] = (rows, time.perf_counter() - t1)
     t_all = time.perf_counter() - t0
     out = []
     for name, (rows, secs) in per_reading.items():
         proven = sum(r[f"{g}_status"] == "proven" for r in rows for g in ("g1", "g2"))
-        out.append([name, f"{secs:.2f}", f"{proven}/{2 * len(rows)}", rows[-1]["i0"], rows[-1]["g1"],
-                    rows[-1]["g1_describe"]])
+        out.append(
+            [
+                name,
+                f"{secs:.2f}",
+                f"{proven}/{2 * len(rows)}",
+                rows[-1]["i0"],
+                rows[-1]["g1"],
+                rows[-1]["g1_describe"],
+            ]
+        )
     table(["reading", "seconds", "values proven", "last i0", "g1 there", "status"], out)
     # baselines on one reading, same run: the former fixed-grid maximum (level i0 + 2, exact g1, g2 at two
     # precisions), and a plain per-point mpmath evaluation of the same quantity the adaptive search
@@ -321,13 +376,17 @@ def section2(dps=50, extra=20):
     print(load_note())
     print(f"all {len(variants)} readings x 2 functions: {t_all:.2f} s")
     target("Table 2, every reading (s)", t_all, 15, at_most=True, unit=" s")
-    print(f"eq5_relative, i0 = 1..5: adaptive supremum {t_adaptive:.2f} s ({c_adaptive:.2f} CPU-s); plain mpmath at "
-          f"every point of the same finest levels {t_plain:.2f} s ({c_plain:.2f} CPU-s)")
+    print(
+        f"eq5_relative, i0 = 1..5: adaptive supremum {t_adaptive:.2f} s ({c_adaptive:.2f} CPU-s); plain mpmath at "
+        f"every point of the same finest levels {t_plain:.2f} s ({c_plain:.2f} CPU-s)"
+    )
     # both run in this process, one after the other: the CPU-time ratio is the one other load does not
     # distort (wall clock shown beside it)
     print(f"wall-clock ratio: {t_plain / t_adaptive:.2f}x")
     target("Table 2, plain mpmath / adaptive supremum (CPU time)", c_plain / c_adaptive, 30)
-    print(f"(the former fixed-grid maximum at level i0 + 2, i0 = 1..7, a different and smaller quantity: {t_fixed:.2f} s)")
+    print(
+        f"(the former fixed-grid maximum at level i0 + 2, i0 = 1..7, a different and smaller quantity: {t_fixed:.2f} s)"
+    )
     print()
 
 
@@ -342,7 +401,9 @@ def _startup_comparison(repo: Path, trivial: Path, repeat: int = 3) -> tuple[flo
     """Median no-op of ``snakemake all`` here and of a one-rule Snakefile, runs interleaved."""
     ours, one = [], []
     for _ in range(repeat):
-        ours.append(_timed_run([sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all", "all"], repo))
+        ours.append(
+            _timed_run([sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all", "all"], repo)
+        )
         one.append(_timed_run([sys.executable, "-m", "snakemake", "-c1", "-q", "all"], trivial))
     return statistics.median(ours), statistics.median(one)
 
@@ -370,17 +431,22 @@ def slurm_probe() -> tuple[float, str]:
     if answered:
         why = "a controller answers"
     elif os.path.exists(conf):
-        why = (f"no controller answers but {conf} names one, so scontrol retries for MessageTimeout: every "
-               "Snakemake start waits this long (.ci/slurm-down moves the file aside)")
+        why = (
+            f"no controller answers but {conf} names one, so scontrol retries for MessageTimeout: every "
+            "Snakemake start waits this long (.ci/slurm-down moves the file aside)"
+        )
     else:
         why = "no client configuration, so scontrol fails at once"
-    return secs, (f"client tools on PATH; the plugin's import-time 'scontrol show config' takes {secs:.2f} s "
-                  f"({why})")
+    return secs, (
+        f"client tools on PATH; the plugin's import-time 'scontrol show config' takes {secs:.2f} s ({why})"
+    )
 
 
 def _parse_path_imports(repo: Path) -> str:
-    code = ("import sys; import subdiv.repro.artifacts, subdiv.repro.config, subdiv.repro.sweeps, subdiv.repro.claims; "
-            "print(', '.join(f'{m}: {m in sys.modules}' for m in ('matplotlib.pyplot', 'numba', 'scipy')))")
+    code = (
+        "import sys; import subdiv.repro.artifacts, subdiv.repro.config, subdiv.repro.sweeps, subdiv.repro.claims; "
+        "print(', '.join(f'{m}: {m in sys.modules}' for m in ('matplotlib.pyplot', 'numba', 'scipy')))"
+    )
     res = subprocess.run([sys.executable, "-c", code], cwd=repo, capture_output=True, text=True)
     return res.stdout.strip() or res.stderr.strip()[-300:]
 
@@ -400,8 +466,13 @@ def _counted_run(cmd, cwd, tmp: Path) -> dict:
     (hook / "sitecustomize.py").write_text(_COUNTER)
     tally = tmp / f"processes-{time.monotonic_ns()}.txt"
     tally.write_text("")
-    env = {**os.environ, "TERNARY_BENCH_PROCESSES": str(tally),
-           "PYTHONPATH": os.pathsep.join([str(hook), str(cwd / "src"), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep)}
+    env = {
+        **os.environ,
+        "TERNARY_BENCH_PROCESSES": str(tally),
+        "PYTHONPATH": os.pathsep.join([str(hook), str(cwd / "src"), os.environ.get("PYTHONPATH", "")]).rstrip(
+            os.pathsep
+        ),
+    }
     run = _measured_run(cmd, cwd, env)
     run["processes"] = len(tally.read_text().splitlines())
     return run
@@ -416,8 +487,11 @@ def _rule_of(rel: str) -> str:
     if head == "sweeps":
         return "sweep_chunk" if len(parts) == 3 else "sweep_aggregate"
     if head == "regularity":
-        return "regularity_chunk" if len(parts) == 3 else (
-            "regularity_ranges" if parts[1] == "exact_ranges" else "regularity_curve")
+        return (
+            "regularity_chunk"
+            if len(parts) == 3
+            else ("regularity_ranges" if parts[1] == "exact_ranges" else "regularity_curve")
+        )
     if len(parts) == 3:
         return "alshammari_table2_reading"
     from subdiv.repro.artifacts import REGISTRY
@@ -449,21 +523,32 @@ def _per_job_cost(tmp: Path, jobs: int = 10) -> dict:
     clean run of a one-rule Snakefile with ``jobs`` trivial ``script:`` jobs, less that of its
     no-op rerun, per job; once with a bare script, once with one that imports subdiv.repro.script."""
     out = {}
-    for name, script in (("bare", "open(snakemake.output[0], 'w').write('x')\n"),
-                         ("subdiv", "from subdiv.repro.script import run_job\n\n\n"
-                                    "def body(log):\n    open(snakemake.output[0], 'w').write('x')\n\n\n"
-                                    "run_job(snakemake, body)\n")):
+    for name, script in (
+        ("bare", "open(snakemake.output[0], 'w').write('x')\n"),
+        (
+            "subdiv",
+            "from subdiv.repro.script import run_job\n\n\n"
+            "def body(log):\n    open(snakemake.output[0], 'w').write('x')\n\n\n"
+            "run_job(snakemake, body)\n",
+        ),
+    ):
         wf = tmp / f"one-rule-{name}"
         wf.mkdir()
         (wf / "job.py").write_text(script)
-        (wf / "Snakefile").write_text(f'rule all:\n    input: expand("out/{{i}}.txt", i=range({jobs}))\n\n\n'
-                                      'rule one:\n    output: "out/{i}.txt"\n    script: "job.py"\n')
+        (wf / "Snakefile").write_text(
+            f'rule all:\n    input: expand("out/{{i}}.txt", i=range({jobs}))\n\n\n'
+            'rule one:\n    output: "out/{i}.txt"\n    script: "job.py"\n'
+        )
         (wf / "src").mkdir()
         cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all"]
         clean = _counted_run(cmd, wf, tmp)
         noop = _counted_run(cmd, wf, tmp)
-        out[name] = {"per_job": (clean["cpu"] - noop["cpu"]) / jobs, "noop": noop["cpu"], "wall": clean["wall"],
-                     "processes": clean["processes"]}
+        out[name] = {
+            "per_job": (clean["cpu"] - noop["cpu"]) / jobs,
+            "noop": noop["cpu"],
+            "wall": clean["wall"],
+            "processes": clean["processes"],
+        }
     return out
 
 
@@ -472,8 +557,22 @@ def section3():
     print(load_note())
     tmp = Path(tempfile.mkdtemp(prefix="ternary-bench-"))
     repo = tmp / "repo"
-    shutil.copytree(ROOT, repo, symlinks=True, ignore=shutil.ignore_patterns(
-        "results", ".snakemake", "logs", ".venv", "venv", ".git", "__pycache__", ".pytest_cache", ".hypothesis"))
+    shutil.copytree(
+        ROOT,
+        repo,
+        symlinks=True,
+        ignore=shutil.ignore_patterns(
+            "results",
+            ".snakemake",
+            "logs",
+            ".venv",
+            "venv",
+            ".git",
+            "__pycache__",
+            ".pytest_cache",
+            ".hypothesis",
+        ),
+    )
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all", "all"]
     load_before = os.getloadavg()[0]
     clean = _counted_run(cmd, repo, tmp)
@@ -492,46 +591,85 @@ def section3():
     dry: dict[str, list[float]] = {"small": [], "large": []}
     for _ in range(3):  # interleaved, medians of 3
         for scale in dry:
-            dry[scale].append(_timed_run([sys.executable, "-m", "snakemake", "-n", "--quiet", "all", "all", "--config",
-                                          f"sweep_scale={scale}"], repo))
+            dry[scale].append(
+                _timed_run(
+                    [
+                        sys.executable,
+                        "-m",
+                        "snakemake",
+                        "-n",
+                        "--quiet",
+                        "all",
+                        "all",
+                        "--config",
+                        f"sweep_scale={scale}",
+                    ],
+                    repo,
+                )
+            )
     dry = {scale: statistics.median(times) for scale, times in dry.items()}
     per_rule = _per_rule_cpu(repo)
     n_jobs = sum(len(v) for v in per_rule.values())
     cost = _per_job_cost(tmp)
-    print(f"clean rebuild: {t_clean:.1f} s wall, {clean['cpu']:.1f} CPU-s (user + sys of the whole process tree, "
-          f"os.wait4), {n_jobs} jobs, {clean['processes']} Python processes; load average {load_before:.2f} before, "
-          f"{load_after:.2f} after; 'import subdiv.refine': {t_import:.2f} s")
+    print(
+        f"clean rebuild: {t_clean:.1f} s wall, {clean['cpu']:.1f} CPU-s (user + sys of the whole process tree, "
+        f"os.wait4), {n_jobs} jobs, {clean['processes']} Python processes; load average {load_before:.2f} before, "
+        f"{load_after:.2f} after; 'import subdiv.refine': {t_import:.2f} s"
+    )
     rows = sorted(per_rule.items(), key=lambda kv: -sum(kv[1]))
-    table(["rule", "jobs", "CPU-s (benchmark: files)", "largest job"],
-          [[rule, len(v), f"{sum(v):.2f}", f"{max(v):.2f}"] for rule, v in rows])
+    table(
+        ["rule", "jobs", "CPU-s (benchmark: files)", "largest job"],
+        [[rule, len(v), f"{sum(v):.2f}", f"{max(v):.2f}"] for rule, v in rows],
+    )
     jobs_cpu = sum(sum(v) for v in per_rule.values())
-    print(f"jobs (benchmark: files, sampled): {jobs_cpu:.1f} CPU-s; the rest, {clean['cpu'] - jobs_cpu:.1f} CPU-s, is "
-          f"Snakemake itself (parse, DAG, scheduling) and what the sampling misses")
+    print(
+        f"jobs (benchmark: files, sampled): {jobs_cpu:.1f} CPU-s; the rest, {clean['cpu'] - jobs_cpu:.1f} CPU-s, is "
+        f"Snakemake itself (parse, DAG, scheduling) and what the sampling misses"
+    )
     bare, ours = cost["bare"], cost["subdiv"]
-    print(f"one-rule Snakefile, 10 trivial script: jobs: {bare['per_job']:.2f} CPU-s per job (Snakemake's script "
-          f"wrapper: a new Python process that unpickles the job), {ours['per_job']:.2f} CPU-s with "
-          f"subdiv.repro.script imported (numpy, python-flint, the core); its no-op: {bare['noop']:.2f} CPU-s; "
-          f"start-up share of this rebuild ~{n_jobs * ours['per_job']:.1f} CPU-s ({n_jobs} jobs)")
-    print(f"no-op 'snakemake all': {t_noop:.2f} s; no-op of a one-rule Snakefile, same environment: {t_trivial:.2f} s "
-          f"(medians of 3, interleaved); this workflow adds {t_noop - t_trivial:.2f} s to Snakemake's own start-up")
-    print(f"'snakemake -n all' (a no-op dry run at the scale that was built): {dry['small']:.2f} s at sweep_scale=small, "
-          f"{dry['large']:.2f} s at sweep_scale=large (medians of 3, interleaved)")
+    print(
+        f"one-rule Snakefile, 10 trivial script: jobs: {bare['per_job']:.2f} CPU-s per job (Snakemake's script "
+        f"wrapper: a new Python process that unpickles the job), {ours['per_job']:.2f} CPU-s with "
+        f"subdiv.repro.script imported (numpy, python-flint, the core); its no-op: {bare['noop']:.2f} CPU-s; "
+        f"start-up share of this rebuild ~{n_jobs * ours['per_job']:.1f} CPU-s ({n_jobs} jobs)"
+    )
+    print(
+        f"no-op 'snakemake all': {t_noop:.2f} s; no-op of a one-rule Snakefile, same environment: {t_trivial:.2f} s "
+        f"(medians of 3, interleaved); this workflow adds {t_noop - t_trivial:.2f} s to Snakemake's own start-up"
+    )
+    print(
+        f"'snakemake -n all' (a no-op dry run at the scale that was built): {dry['small']:.2f} s at sweep_scale=small, "
+        f"{dry['large']:.2f} s at sweep_scale=large (medians of 3, interleaved)"
+    )
     print(f"modules loaded by the parse path: {_parse_path_imports(repo)}")
     probe, probe_note = slurm_probe()
     print(f"Slurm: {probe_note}")
     print(load_note())
     target("clean rebuild CPU, whole process tree (CPU-s)", clean["cpu"], 40, at_most=True, unit=" CPU-s")
-    target(f"clean rebuild wall, 2 cores (s; load {load_before:.1f}-{load_after:.1f}: the goal holds on idle cores)",
-           t_clean, 20, at_most=True, unit=" s")
+    target(
+        f"clean rebuild wall, 2 cores (s; load {load_before:.1f}-{load_after:.1f}: the goal holds on idle cores)",
+        t_clean,
+        20,
+        at_most=True,
+        unit=" s",
+    )
     target("Slurm probe at every Snakemake start, any profile (s)", probe, 1, at_most=True, unit=" s")
     target("no-op 'snakemake all' / no-op one-rule Snakefile", t_noop / t_trivial, 2, at_most=True)
     for scale in ("small", "large"):
         target(f"'snakemake -n' at sweep_scale={scale} / 5 s", dry[scale] / 5, 1, at_most=True)
     for scale in ("small", "large"):  # Snakemake's own start-up (a one-rule Snakefile) taken out
-        target(f"('snakemake -n' at sweep_scale={scale} - one-rule no-op) / 5 s", max(dry[scale] - t_trivial, 0) / 5, 1,
-               at_most=True)
-    target("'snakemake -n' sweep_scale=large / sweep_scale=small (parse independent of grid size)",
-           dry["large"] / dry["small"], 1.5, at_most=True)
+        target(
+            f"('snakemake -n' at sweep_scale={scale} - one-rule no-op) / 5 s",
+            max(dry[scale] - t_trivial, 0) / 5,
+            1,
+            at_most=True,
+        )
+    target(
+        "'snakemake -n' sweep_scale=large / sweep_scale=small (parse independent of grid size)",
+        dry["large"] / dry["small"],
+        1.5,
+        at_most=True,
+    )
     print()
     shutil.rmtree(tmp, ignore_errors=True)
 
@@ -629,8 +767,14 @@ def _measured_run(cmd, cwd, env) -> dict:
     proc.returncode = os.waitstatus_to_exitcode(status)
     done.set()
     sampler.join()
-    return {"wall": wall, "cpu": ru.ru_utime + ru.ru_stime, "maxrss": ru.ru_maxrss * 1024, "tree_rss": peak[0],
-            "rc": proc.returncode, "output": output}
+    return {
+        "wall": wall,
+        "cpu": ru.ru_utime + ru.ru_stime,
+        "maxrss": ru.ru_maxrss * 1024,
+        "tree_rss": peak[0],
+        "rc": proc.returncode,
+        "output": output,
+    }
 
 
 def _workflow_sweep(cfg: dict, points: int = _BIG_POINTS, chunk_size: int = _BIG_CHUNK) -> dict:
@@ -643,8 +787,22 @@ def _workflow_sweep(cfg: dict, points: int = _BIG_POINTS, chunk_size: int = _BIG
     tmp = Path(tempfile.mkdtemp(prefix="ternary-bench-sweep-"))
     repo = tmp / "repo"
     try:
-        shutil.copytree(ROOT, repo, symlinks=True, ignore=shutil.ignore_patterns(
-            "results", ".snakemake", "logs", ".venv", "venv", ".git", "__pycache__", ".pytest_cache", ".hypothesis"))
+        shutil.copytree(
+            ROOT,
+            repo,
+            symlinks=True,
+            ignore=shutil.ignore_patterns(
+                "results",
+                ".snakemake",
+                "logs",
+                ".venv",
+                "venv",
+                ".git",
+                "__pycache__",
+                ".pytest_cache",
+                ".hypothesis",
+            ),
+        )
         spec = _fine_spec(cfg["sweeps"][_LINEAR_SWEEP], points)
         sweeps = {k: v for k, v in cfg.items() if k != "sweeps"}
         sweeps.update(chunk_size=chunk_size, sweeps={_LINEAR_SWEEP: spec})
@@ -652,8 +810,19 @@ def _workflow_sweep(cfg: dict, points: int = _BIG_POINTS, chunk_size: int = _BIG
         env = {**os.environ, "PYTHONPATH": str(repo / "src")}
         target_csv = f"results/sweeps/{_LINEAR_SWEEP}.csv"
         # an explicit sweep_chunk_size: at the default scale a sweep is otherwise one job
-        cmd = [sys.executable, "-m", "snakemake", target_csv, "--cores", "2", "--config",
-               f"sweeps_enabled=[{_LINEAR_SWEEP}]", f"sweep_chunk_size={chunk_size}", "--quiet", "all"]
+        cmd = [
+            sys.executable,
+            "-m",
+            "snakemake",
+            target_csv,
+            "--cores",
+            "2",
+            "--config",
+            f"sweeps_enabled=[{_LINEAR_SWEEP}]",
+            f"sweep_chunk_size={chunk_size}",
+            "--quiet",
+            "all",
+        ]
         run = _measured_run(cmd, repo, env)
         csv_path = repo / target_csv
         run["rows"] = csv_path.read_text().count("\n") - 1 if csv_path.exists() else 0
@@ -700,10 +869,15 @@ def slurm_job_overhead() -> tuple[float | None, float | None, str]:
         sbatch = _median_wall(["sbatch", "--wait", "-Q", "-o", "/dev/null", "--wrap", "true"], 3) - local
     except (OSError, subprocess.SubprocessError) as err:
         return None, None, f"a test job on the local Slurm failed or hung ({type(err).__name__})"
-    return max(sbatch, 0.0), max(srun, 0.0), (
-        f"local Slurm (single node, idle queue), over a local 'true' ({local * 1e3:.1f} ms): 'srun -N1 -n1 true' "
-        f"adds {srun:.3f} s (median of 5), 'sbatch --wait --wrap true' {sbatch:.3f} s (median of 3; most of it is "
-        "the submit-then-poll cycle, as the Snakemake executor also submits and polls)")
+    return (
+        max(sbatch, 0.0),
+        max(srun, 0.0),
+        (
+            f"local Slurm (single node, idle queue), over a local 'true' ({local * 1e3:.1f} ms): 'srun -N1 -n1 true' "
+            f"adds {srun:.3f} s (median of 5), 'sbatch --wait --wrap true' {sbatch:.3f} s (median of 3; most of it is "
+            "the submit-then-poll cycle, as the Snakemake executor also submits and polls)"
+        ),
+    )
 
 
 def _slurm_grouping() -> tuple[int, int]:
@@ -726,12 +900,20 @@ def _linear_and_cluster(cfg: dict) -> None:
 
     base = cfg["sweeps"][_LINEAR_SWEEP]
     print()
-    print(f"-- seconds per point, 10^2 to 10^5 points ({_LINEAR_SWEEP}: psi0 from {base['grid']['psi0']['from']} to "
-          f"{base['grid']['psi0']['to']}, step 6/(n-1); every quantity of its compute list) --")
-    print("10^2-10^4: subdiv.repro.sweeps.run_chunk over the whole grid in this process (CPU time, one pass);")
-    print(f"10^5: the real workflow in a copy of the repository, 'snakemake --cores 2 results/sweeps/{_LINEAR_SWEEP}.csv',")
-    print(f"chunk_size {_BIG_CHUNK} ({-(-_BIG_POINTS // _BIG_CHUNK)} chunk jobs + the aggregate and its plot), CPU of the whole "
-          "process tree (Snakemake, every job's start-up, chunks, aggregate), less that of the same DAG on 20 points.")
+    print(
+        f"-- seconds per point, 10^2 to 10^5 points ({_LINEAR_SWEEP}: psi0 from {base['grid']['psi0']['from']} to "
+        f"{base['grid']['psi0']['to']}, step 6/(n-1); every quantity of its compute list) --"
+    )
+    print(
+        "10^2-10^4: subdiv.repro.sweeps.run_chunk over the whole grid in this process (CPU time, one pass);"
+    )
+    print(
+        f"10^5: the real workflow in a copy of the repository, 'snakemake --cores 2 results/sweeps/{_LINEAR_SWEEP}.csv',"
+    )
+    print(
+        f"chunk_size {_BIG_CHUNK} ({-(-_BIG_POINTS // _BIG_CHUNK)} chunk jobs + the aggregate and its plot), CPU of the whole "
+        "process tree (Snakemake, every job's start-up, chunks, aggregate), less that of the same DAG on 20 points."
+    )
     print(load_note())
     rows, per_point = [], {}
     _run_chunk_cpu(_fine_spec(base, 100), 100, cfg["test_data"])  # warm-up (imports, caches)
@@ -748,36 +930,72 @@ def _linear_and_cluster(cfg: dict) -> None:
     ok_rows = big["rc"] == 0 and big["rows"] == _BIG_POINTS and fixed["rc"] == 0
     n_fixed = big["chunk_jobs"]
     # marginal cost per point in the workflow: (CPU of the 10^5-point run - CPU of the same DAG on 20 points)
-    per_point[_BIG_POINTS] = (big["cpu"] - fixed["cpu"]) / (_BIG_POINTS - n_fixed) if ok_rows else float("inf")
+    per_point[_BIG_POINTS] = (
+        (big["cpu"] - fixed["cpu"]) / (_BIG_POINTS - n_fixed) if ok_rows else float("inf")
+    )
     all_in_pp = big["cpu"] / _BIG_POINTS
     pure_pp = per_point[10_000]  # run_chunk's own CPU per point, largest in-process size
-    rows.append([f"{n_fixed}", f"workflow, {fixed['chunk_jobs']} chunks, --cores 2 (fixed cost)", f"{fixed['cpu']:.2f}",
-                 f"({fixed['cpu'] / n_fixed * 1e6:.0f})", f"{fixed['rows']:,}"])
-    rows.append([f"{_BIG_POINTS:,}", f"workflow, {big['chunk_jobs']} chunks, --cores 2", f"{big['cpu']:.2f}",
-                 f"{per_point[_BIG_POINTS] * 1e6:.0f} ({all_in_pp * 1e6:.0f} all included)", f"{big['rows']:,}"])
+    rows.append(
+        [
+            f"{n_fixed}",
+            f"workflow, {fixed['chunk_jobs']} chunks, --cores 2 (fixed cost)",
+            f"{fixed['cpu']:.2f}",
+            f"({fixed['cpu'] / n_fixed * 1e6:.0f})",
+            f"{fixed['rows']:,}",
+        ]
+    )
+    rows.append(
+        [
+            f"{_BIG_POINTS:,}",
+            f"workflow, {big['chunk_jobs']} chunks, --cores 2",
+            f"{big['cpu']:.2f}",
+            f"{per_point[_BIG_POINTS] * 1e6:.0f} ({all_in_pp * 1e6:.0f} all included)",
+            f"{big['rows']:,}",
+        ]
+    )
     table(["points", "how", "CPU s", "µs per point", "CSV rows"], rows)
-    print(f"10^5 row: µs per point = (CPU of the 10^5-point run - CPU of the same {big['chunk_jobs']}-chunk DAG on "
-          f"{n_fixed} points) / {_BIG_POINTS - n_fixed:,}; all included: its CPU / 10^5 (the fixed cost spread over the "
-          f"points: it shrinks with larger chunks and grows with more jobs, whatever the per-point cost)")
-    print(f"10^5-point run: wall {big['wall']:.1f} s, CPU {big['cpu']:.1f} s (whole tree); peak RSS: largest process "
-          f"{big['maxrss'] / 2**20:.0f} MiB, whole tree {big['tree_rss'] / 2**20:.0f} MiB (sum, sampled every 0.2 s); "
-          f"CSV rows {big['rows']:,} (expected {_BIG_POINTS:,}); grid step {big['step']}; the {big['jobs']} job bodies "
-          f"took {big['all_bodies']:.1f} s wall clock in all (job logs: more than the CPU when they waited for a core)")
+    print(
+        f"10^5 row: µs per point = (CPU of the 10^5-point run - CPU of the same {big['chunk_jobs']}-chunk DAG on "
+        f"{n_fixed} points) / {_BIG_POINTS - n_fixed:,}; all included: its CPU / 10^5 (the fixed cost spread over the "
+        f"points: it shrinks with larger chunks and grows with more jobs, whatever the per-point cost)"
+    )
+    print(
+        f"10^5-point run: wall {big['wall']:.1f} s, CPU {big['cpu']:.1f} s (whole tree); peak RSS: largest process "
+        f"{big['maxrss'] / 2**20:.0f} MiB, whole tree {big['tree_rss'] / 2**20:.0f} MiB (sum, sampled every 0.2 s); "
+        f"CSV rows {big['rows']:,} (expected {_BIG_POINTS:,}); grid step {big['step']}; the {big['jobs']} job bodies "
+        f"took {big['all_bodies']:.1f} s wall clock in all (job logs: more than the CPU when they waited for a core)"
+    )
     # what the workflow adds to run_chunk's per-point work: Snakemake's parse and scheduling, each job's
     # process start-up and imports, the aggregate and its plot; spread over the jobs of the run
     start_cpu = fixed["cpu"] / max(fixed["jobs"], 1) if fixed["rc"] == 0 else 0.0
-    print(f"workflow cost per job, locally: CPU of the {n_fixed}-point run / its {fixed['jobs']} jobs = {start_cpu:.2f} "
-          "CPU s (Snakemake's parse and scheduling, each job's process start-up and imports, the aggregate)")
+    print(
+        f"workflow cost per job, locally: CPU of the {n_fixed}-point run / its {fixed['jobs']} jobs = {start_cpu:.2f} "
+        "CPU s (Snakemake's parse and scheduling, each job's process start-up and imports, the aggregate)"
+    )
     print(load_note())
-    print(f"per-point cost at 10^5 all included / at 10^2 (run_chunk): {all_in_pp / per_point[100]:.2f}x (information: "
-          "includes the fixed cost, see above)")
-    target("per-point cost at 10^5 (workflow, marginal) / at 10^2 (run_chunk) [linear: constant per point]"
-           f"{'' if ok_rows else ' (RUN FAILED OR ROWS MISSING)'}", per_point[_BIG_POINTS] / per_point[100], 1.5,
-           at_most=True)
-    target("per-point cost at 10^4 / at 10^2 (run_chunk, same code)", per_point[10_000] / per_point[100], 1.5,
-           at_most=True)
-    target(f"10^5-point sweep wall time / 120 s{'' if ok_rows else ' (RUN FAILED OR ROWS MISSING)'}",
-           big["wall"] / 120 if ok_rows else float("inf"), 1, at_most=True)
+    print(
+        f"per-point cost at 10^5 all included / at 10^2 (run_chunk): {all_in_pp / per_point[100]:.2f}x (information: "
+        "includes the fixed cost, see above)"
+    )
+    target(
+        "per-point cost at 10^5 (workflow, marginal) / at 10^2 (run_chunk) [linear: constant per point]"
+        f"{'' if ok_rows else ' (RUN FAILED OR ROWS MISSING)'}",
+        per_point[_BIG_POINTS] / per_point[100],
+        1.5,
+        at_most=True,
+    )
+    target(
+        "per-point cost at 10^4 / at 10^2 (run_chunk, same code)",
+        per_point[10_000] / per_point[100],
+        1.5,
+        at_most=True,
+    )
+    target(
+        f"10^5-point sweep wall time / 120 s{'' if ok_rows else ' (RUN FAILED OR ROWS MISSING)'}",
+        big["wall"] / 120 if ok_rows else float("inf"),
+        1,
+        at_most=True,
+    )
     target("peak RSS of the whole process tree / 2 GiB", big["tree_rss"] / 2**30, 1, at_most=True)
 
     print()
@@ -791,28 +1009,38 @@ def _linear_and_cluster(cfg: dict) -> None:
     slurm_jobs = -(-chunk_jobs // group)
     at_once = max(cores // (group * cpus), 1)
     waves = -(-slurm_jobs // at_once)
-    print(f"chunk_size {chunk} (config/sweeps.yaml), {group} chunks per Slurm job at {cpus} CPU each "
-          f"(workflow/profiles/slurm group-components): {chunk_jobs:,} chunk jobs in {slurm_jobs:,} Slurm jobs, "
-          f"{at_once} at a time on {cores} cores: {waves:,} waves")
+    print(
+        f"chunk_size {chunk} (config/sweeps.yaml), {group} chunks per Slurm job at {cpus} CPU each "
+        f"(workflow/profiles/slurm group-components): {chunk_jobs:,} chunk jobs in {slurm_jobs:,} Slurm jobs, "
+        f"{at_once} at a time on {cores} cores: {waves:,} waves"
+    )
     if overhead is None:
-        print("no Slurm overhead measured (see above): the projection counts 0 s per Slurm job, so it is a lower bound")
+        print(
+            "no Slurm overhead measured (see above): the projection counts 0 s per Slurm job, so it is a lower bound"
+        )
         overhead = srun_overhead = 0.0
     all_in = all_in_pp if ok_rows else pure_pp
     t1 = points * all_in / cores + waves * overhead
-    print(f"T = points x per-point cost / cores + waves x per-job overhead = {points:,} x {all_in * 1e6:.0f} µs "
-          f"(10^5 run, all included) / {cores} + {waves:,} x {overhead:.2f} s (sbatch) = "
-          f"{points * all_in / cores:.0f} + {waves * overhead:.0f} = {t1:.0f} s ({t1 / 60:.1f} min); with srun's "
-          f"{srun_overhead:.3f} s: {points * all_in / cores + waves * srun_overhead:.0f} s")
+    print(
+        f"T = points x per-point cost / cores + waves x per-job overhead = {points:,} x {all_in * 1e6:.0f} µs "
+        f"(10^5 run, all included) / {cores} + {waves:,} x {overhead:.2f} s (sbatch) = "
+        f"{points * all_in / cores:.0f} + {waves * overhead:.0f} = {t1:.0f} s ({t1 / 60:.1f} min); with srun's "
+        f"{srun_overhead:.3f} s: {points * all_in / cores + waves * srun_overhead:.0f} s"
+    )
     t2 = points * pure_pp / cores + chunk_jobs * start_cpu / cores + waves * overhead
-    print(f"with chunk_size {chunk} each chunk job also pays the workflow cost per job measured above: T = "
-          f"{points:,} x {pure_pp * 1e6:.0f} µs / {cores} + {chunk_jobs:,} x {start_cpu:.2f} s / {cores} + {waves:,} x "
-          f"{overhead:.2f} s = {points * pure_pp / cores:.0f} + {chunk_jobs * start_cpu / cores:.0f} + "
-          f"{waves * overhead:.0f} = {t2:.0f} s ({t2 / 60:.1f} min)")
-    print("assumptions: per-point cost constant (linear, above) and the same on the cluster's cores; one Slurm "
-          "overhead per wave (the jobs of a wave start together, no queue of other users); no shared-filesystem "
-          "latency (latency-wait); the Snakemake start inside each Slurm job is not counted separately.  "
-          f"10^6 points at chunk_size {chunk} are over the workflow's parse-time budgets ({MAX_SWEEP_POINTS:,} sweep "
-          f"points, {MAX_CHUNK_JOBS:,} chunk jobs): such a run needs both raised (or a larger chunk_size).")
+    print(
+        f"with chunk_size {chunk} each chunk job also pays the workflow cost per job measured above: T = "
+        f"{points:,} x {pure_pp * 1e6:.0f} µs / {cores} + {chunk_jobs:,} x {start_cpu:.2f} s / {cores} + {waves:,} x "
+        f"{overhead:.2f} s = {points * pure_pp / cores:.0f} + {chunk_jobs * start_cpu / cores:.0f} + "
+        f"{waves * overhead:.0f} = {t2:.0f} s ({t2 / 60:.1f} min)"
+    )
+    print(
+        "assumptions: per-point cost constant (linear, above) and the same on the cluster's cores; one Slurm "
+        "overhead per wave (the jobs of a wave start together, no queue of other users); no shared-filesystem "
+        "latency (latency-wait); the Snakemake start inside each Slurm job is not counted separately.  "
+        f"10^6 points at chunk_size {chunk} are over the workflow's parse-time budgets ({MAX_SWEEP_POINTS:,} sweep "
+        f"points, {MAX_CHUNK_JOBS:,} chunk jobs): such a run needs both raised (or a larger chunk_size)."
+    )
 
 
 def section4():
@@ -820,15 +1048,22 @@ def section4():
 
     from subdiv.repro.sweeps import analyse_point, sweep_points
 
-    print("== 4. Sweep throughput (points per second in one sweep job): fast exact path vs the Fraction path; seconds "
-          "per point from 10^2 to 10^5 points, a 10^5-point workflow run, 10^6 points on Slurm projected ==")
+    print(
+        "== 4. Sweep throughput (points per second in one sweep job): fast exact path vs the Fraction path; seconds "
+        "per point from 10^2 to 10^5 points, a 10^5-point workflow run, 10^6 points on Slurm projected =="
+    )
     print("CPU time of this process (time.process_time): on a shared machine wall-clock time also counts the")
-    print("time spent waiting for a core.  Fast path: median of 3 passes after one warm-up pass; Fraction path")
+    print(
+        "time spent waiting for a core.  Fast path: median of 3 passes after one warm-up pass; Fraction path"
+    )
     print("(subdiv._arith.fraction_arithmetic, the code before the integer kernels): one pass.")
     print(load_note())
     cfg = yaml.safe_load((ROOT / "config" / "sweeps.yaml").read_text())
     rows, ratios = [], []
-    cases = [(name, 1, 40) for name in cfg["sweeps"]] + [("alshammari_psi", 4, None), ("alshammari_psi", 16, None)]
+    cases = [(name, 1, 40) for name in cfg["sweeps"]] + [
+        ("alshammari_psi", 4, None),
+        ("alshammari_psi", 16, None),
+    ]
     for name, scale, limit in cases:
         spec = cfg["sweeps"][name]
         pts = sweep_points(name, spec, scale)[:limit]
@@ -859,13 +1094,38 @@ def section4():
             float_cols = [f"{t_float:.3f}", f"{len(pts) / t_float:.0f}"]
         else:
             float_cols = ["-", "-"]
-        rows.append([f"{name} (scale {scale})", len(pts), f"{t_fast:.3f}", f"{len(pts) / t_fast:.0f}", *slow_cols,
-                     *float_cols])
-    table(["sweep", "points", "exact CPU s", "exact points/s", "Fraction path CPU s", "Fraction points/s",
-           "Fraction/exact", "same rows", "float CPU s", "float points/s"], rows)
+        rows.append(
+            [
+                f"{name} (scale {scale})",
+                len(pts),
+                f"{t_fast:.3f}",
+                f"{len(pts) / t_fast:.0f}",
+                *slow_cols,
+                *float_cols,
+            ]
+        )
+    table(
+        [
+            "sweep",
+            "points",
+            "exact CPU s",
+            "exact points/s",
+            "Fraction path CPU s",
+            "Fraction points/s",
+            "Fraction/exact",
+            "same rows",
+            "float CPU s",
+            "float points/s",
+        ],
+        rows,
+    )
     print(load_note())
     for name, ratio, same in ratios:
-        target(f"exact analysis, Fraction path / fast path ({name}{'' if same else ', ROWS DIFFER'})", ratio if same else 0.0, 25)
+        target(
+            f"exact analysis, Fraction path / fast path ({name}{'' if same else ', ROWS DIFFER'})",
+            ratio if same else 0.0,
+            25,
+        )
     _linear_and_cluster(cfg)
     print()
 
@@ -885,8 +1145,17 @@ def section5():
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
         out_bytes = out.values.nbytes
-        rows.append([k, len(out), f"{t_ref * 1e3:.2f}", f"{t_lim * 1e3:.2f}",
-                     "-" if prev is None else f"{t_lim / prev:.2f}", f"{peak / 2**20:.1f}", f"{peak / out_bytes:.1f}"])
+        rows.append(
+            [
+                k,
+                len(out),
+                f"{t_ref * 1e3:.2f}",
+                f"{t_lim * 1e3:.2f}",
+                "-" if prev is None else f"{t_lim / prev:.2f}",
+                f"{peak / 2**20:.1f}",
+                f"{peak / out_bytes:.1f}",
+            ]
+        )
         prev = t_lim
     table(["k", "points", "refine ms", "limit ms", "limit t(k)/t(k-1)", "peak MiB", "peak/output"], rows)
 
@@ -899,9 +1168,13 @@ def section6():
     from subdiv.smoothness import certify_smoothness
 
     print("== 6. Hölder regularity from the joint spectral radius (subdiv.regularity) ==")
-    cases = [("R_A psi0 = 5/7", alshammari_rules(Fraction(5, 7))), ("R_A psi0 = 2/3", alshammari_rules(Fraction(2, 3))),
-             ("a_tilde (Pitolli Sect. 3)", a_tilde()), ("4-point (5.5) mu = 1/11", four_point_ternary(Fraction(1, 11))),
-             ("DD 6-point binary", deslauriers_dubuc(6, 2))]
+    cases = [
+        ("R_A psi0 = 5/7", alshammari_rules(Fraction(5, 7))),
+        ("R_A psi0 = 2/3", alshammari_rules(Fraction(2, 3))),
+        ("a_tilde (Pitolli Sect. 3)", a_tilde()),
+        ("4-point (5.5) mu = 1/11", four_point_ternary(Fraction(1, 11))),
+        ("DD 6-point binary", deslauriers_dubuc(6, 2)),
+    ]
     rows = []
     for name, mask in cases:
         reg = regularity_bounds(mask)
@@ -910,17 +1183,55 @@ def section6():
         cert = certify_smoothness(mask, max_L=14)
         gap = reg.alpha_upper - reg.alpha_lower
         ok = t_reg <= 2 and gap <= 1e-6
-        rows.append([name, f"{reg.alpha_lower:.9f}", f"{gap:.1e}", reg.exact or "-", f"{t_reg * 1e3:.2f}",
-                     f"C^{cert.certified_k} (L={cert.L})", f"{t_cert * 1e3:.2f}", f"{t_cert / t_reg:.1f}",
-                     "met" if ok else "not met"])
-    table(["mask", "alpha >=", "gap", "exact", "JSR ms", "norm test max_L=14", "norm ms", "norm/JSR",
-           "gap <= 1e-6 in <= 2 s"], rows)
+        rows.append(
+            [
+                name,
+                f"{reg.alpha_lower:.9f}",
+                f"{gap:.1e}",
+                reg.exact or "-",
+                f"{t_reg * 1e3:.2f}",
+                f"C^{cert.certified_k} (L={cert.L})",
+                f"{t_cert * 1e3:.2f}",
+                f"{t_cert / t_reg:.1f}",
+                "met" if ok else "not met",
+            ]
+        )
+    table(
+        [
+            "mask",
+            "alpha >=",
+            "gap",
+            "exact",
+            "JSR ms",
+            "norm test max_L=14",
+            "norm ms",
+            "norm/JSR",
+            "gap <= 1e-6 in <= 2 s",
+        ],
+        rows,
+    )
     t0 = time.perf_counter()
-    cold = subprocess.run([sys.executable, "-m", "subdiv.cli", "regularity", "--family", "alshammari", "--param",
-                           "psi0=5/7", "--json"], capture_output=True, text=True, cwd=ROOT)
+    cold = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "subdiv.cli",
+            "regularity",
+            "--family",
+            "alshammari",
+            "--param",
+            "psi0=5/7",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     t_cold = time.perf_counter() - t0
-    print(f"cold CLI call (new process, imports included), psi0 = 5/7: {t_cold:.2f} s (target <= 2 s: "
-          f"{'met' if t_cold <= 2 and cold.returncode == 0 else 'not met'})")
+    print(
+        f"cold CLI call (new process, imports included), psi0 = 5/7: {t_cold:.2f} s (target <= 2 s: "
+        f"{'met' if t_cold <= 2 and cold.returncode == 0 else 'not met'})"
+    )
     rows = []
     for curve in ("alshammari", "a_gamma_n_N3"):
         values = curve_points(curve, 500)
@@ -932,7 +1243,16 @@ def section6():
         closed = sum(evaluate(curve, v)[1].closed for v in values)
         t500 = time.perf_counter() - t0
         rows.append([curve, f"{t50 * 10:.2f}", f"{t500:.2f}", f"{t500 / 500 * 1e3:.1f}", f"{closed}/500"])
-    table(["curve", "500 points projected from 50 (s)", "500 points measured (s)", "ms/point", "polytopes closed"], rows)
+    table(
+        [
+            "curve",
+            "500 points projected from 50 (s)",
+            "500 points measured (s)",
+            "ms/point",
+            "polytopes closed",
+        ],
+        rows,
+    )
 
 
 def summary():

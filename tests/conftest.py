@@ -18,6 +18,7 @@ from subdiv.mask import Mask
 settings.register_profile("ci", max_examples=60, deadline=None, derandomize=True)
 settings.load_profile("ci")
 
+
 def load_script(path: Path, name: str) -> ModuleType:
     """Import a script of the repository that is not part of a package (benchmarks/run.py,
     docs/papers/generate.py) as module ``name``."""

@@ -54,14 +54,16 @@ ALSHAMMARI_RULES_4 = (
     r"$$\begin{cases} g_{3n}^{i+1} = \frac{1}{81}((21\psi_0)g_{n-1}^i + (81 - 42\psi_0)g_n^i + (21\psi_0)g_{n+1}^i), "
     r"\\ g_{3n+1}^{i+1} = \frac{1}{81}((-5 + 14\psi_0)g_{n-1}^i + (60 - 21\psi_0)g_n^i + 30g_{n+1}^i "
     r"+ (-4 + 7\psi_0)g_{n+2}^i), \\ g_{3n+2}^{i+1} = \frac{1}{81}((-4 + 7\psi_0)g_{n-1}^i + 30g_n^i "
-    r"+ (60 - 21\psi_0)g_{n+1}^i + (-5 + 14\psi_0)g_{n+2}^i). \end{cases} \quad (4)$$")
+    r"+ (60 - 21\psi_0)g_{n+1}^i + (-5 + 14\psi_0)g_{n+2}^i). \end{cases} \quad (4)$$"
+)
 #: Pitolli (2014), eq. (5.5): the ternary 4-point scheme of Hassan et al. as printed
 PITOLLI_RULES_5_5 = (
     r"$$\begin{cases} \lambda_{3\alpha}^{k+1} = \lambda_{\alpha}^k, \\ \lambda_{3\alpha+1}^{k+1} = "
     r"\frac{-1-3\mu}{18} \lambda_{\alpha-1}^k + \frac{13+9\mu}{18} \lambda_{\alpha}^k + \frac{7-9\mu}{18} "
     r"\lambda_{\alpha+1}^k + \frac{-1+3\mu}{18} \lambda_{\alpha+2}^k, \\ \lambda_{3\alpha+2}^{k+1} = "
     r"\frac{-1+3\mu}{18} \lambda_{\alpha-1}^k + \frac{7-9\mu}{18} \lambda_{\alpha}^k + \frac{13+9\mu}{18} "
-    r"\lambda_{\alpha+1}^k + \frac{-1-3\mu}{18} \lambda_{\alpha+2}^k. \end{cases} \tag{5.5}$$")
+    r"\lambda_{\alpha+1}^k + \frac{-1-3\mu}{18} \lambda_{\alpha+2}^k. \end{cases} \tag{5.5}$$"
+)
 
 
 def run_cli(capsys, *args):
@@ -83,27 +85,43 @@ def _is_irreducible_quadratic(c0: int, c1: int, c2: int) -> bool:
 LITERATURE = {
     # Pitolli (2.16), N = 3: b_3 = (1+z+z^2)^4 / 27; d_3 = 27 b_3/(1+z+z^2)^4 = 1: JSR 1, alpha = 3
     "cubic B-spline b_3 (Pitolli (2.16))": (
-        bspline(3), "1/27 * (1 + z + z^2)^4", "3 - log_3(1)", 3.0,
-        ["g_{3n} = 10/27 g_{n-2} + 16/27 g_{n-1} + 1/27 g_{n}",
-         "g_{3n+1} = 4/27 g_{n-2} + 19/27 g_{n-1} + 4/27 g_{n}",
-         "g_{3n+2} = 1/27 g_{n-2} + 16/27 g_{n-1} + 10/27 g_{n}"]),
+        bspline(3),
+        "1/27 * (1 + z + z^2)^4",
+        "3 - log_3(1)",
+        3.0,
+        [
+            "g_{3n} = 10/27 g_{n-2} + 16/27 g_{n-1} + 1/27 g_{n}",
+            "g_{3n+1} = 4/27 g_{n-2} + 19/27 g_{n-1} + 4/27 g_{n}",
+            "g_{3n+2} = 1/27 g_{n-2} + 16/27 g_{n-1} + 10/27 g_{n}",
+        ],
+    ),
     # Alshammari (8) at psi_0 = 0 (R_D, the ternary 4-point Deslauriers-Dubuc scheme):
     # (1+z+z^2)^4/81 * (-4 z^-5 + 11 z^-4 - 4 z^-3); d_3 = 27/81 (-4, 11, -4): JSR 11/3
     "4-point Deslauriers-Dubuc R_D (Alshammari (4), (8), psi_0 = 0)": (
-        deslauriers_dubuc(4, 3), "-1/81 * z^-5 * (1 + z + z^2)^4 * (4 - 11z + 4z^2)", "3 - log_3(11/3)",
+        deslauriers_dubuc(4, 3),
+        "-1/81 * z^-5 * (1 + z + z^2)^4 * (4 - 11z + 4z^2)",
+        "3 - log_3(11/3)",
         4 - math.log(11) / math.log(3),
-        ["g_{3n} = g_{n}",
-         "g_{3n+1} = -5/81 g_{n-1} + 20/27 g_{n} + 10/27 g_{n+1} - 4/81 g_{n+2}",
-         "g_{3n+2} = -4/81 g_{n-1} + 10/27 g_{n} + 20/27 g_{n+1} - 5/81 g_{n+2}"]),
+        [
+            "g_{3n} = g_{n}",
+            "g_{3n+1} = -5/81 g_{n-1} + 20/27 g_{n} + 10/27 g_{n+1} - 4/81 g_{n+2}",
+            "g_{3n+2} = -4/81 g_{n-1} + 10/27 g_{n} + 20/27 g_{n+1} - 5/81 g_{n+2}",
+        ],
+    ),
     # Pitolli (5.4), gamma = 1/4, N = 3: (1+z+z^2)^3 (1/4 + 5/2 z + 1/4 z^2)/27;
     # d_2 = 9 a/(1+z+z^2)^3 = (1/12, 5/6, 1/12): JSR 5/6
     "a_{1/4,3} (Pitolli (5.4))": (
-        a_gamma_n_symbol("1/4", 3), "1/108 * (1 + z + z^2)^3 * (1 + 10z + z^2)", "2 - log_3(5/6)",
+        a_gamma_n_symbol("1/4", 3),
+        "1/108 * (1 + z + z^2)^3 * (1 + 10z + z^2)",
+        "2 - log_3(5/6)",
         2 - math.log(5 / 6) / math.log(3),
         # (1+z+z^2)^3 (1 + 10z + z^2) = 1 + 13z + 37z^2 + 70z^3 + 82z^4 + ...: a_(r-3j) by hand
-        ["g_{3n} = 37/108 g_{n-2} + 35/54 g_{n-1} + 1/108 g_{n}",
-         "g_{3n+1} = 13/108 g_{n-2} + 41/54 g_{n-1} + 13/108 g_{n}",
-         "g_{3n+2} = 1/108 g_{n-2} + 35/54 g_{n-1} + 37/108 g_{n}"]),
+        [
+            "g_{3n} = 37/108 g_{n-2} + 35/54 g_{n-1} + 1/108 g_{n}",
+            "g_{3n+1} = 13/108 g_{n-2} + 41/54 g_{n-1} + 13/108 g_{n}",
+            "g_{3n+2} = 1/108 g_{n-2} + 35/54 g_{n-1} + 37/108 g_{n}",
+        ],
+    ),
 }
 
 
@@ -111,7 +129,7 @@ def test_the_literature_masks_are_the_papers_closed_forms():
     """The three masks above are what the cited closed forms give (so the pins below are theirs)."""
     b3, rd, agn = (entry[0] for entry in LITERATURE.values())
     assert b3 == Mask.from_coefficients(B3)
-    assert rd == alshammari_symbol(0)                 # Lagrange weights = Alshammari (8) at psi_0 = 0
+    assert rd == alshammari_symbol(0)  # Lagrange weights = Alshammari (8) at psi_0 = 0
     assert _is_irreducible_quadratic(4, -11, 4) and _is_irreducible_quadratic(1, 10, 1)
     assert agn.symbol(2) == Fraction(7**3 * (1 + 20 + 4), 108)
 
@@ -119,14 +137,29 @@ def test_the_literature_masks_are_the_papers_closed_forms():
 @pytest.mark.parametrize("name", sorted(LITERATURE))
 def test_analyse_shows_alpha_factorisation_and_rules(name, capsys):
     mask, factored, exact, alpha, rules = LITERATURE[name]
-    code, out, err = run_cli(capsys, "analyse", "--mask", " ".join(mask.coefficient_strings()),
-                             "--offset", str(mask.offset), "--quiet")
+    code, out, err = run_cli(
+        capsys,
+        "analyse",
+        "--mask",
+        " ".join(mask.coefficient_strings()),
+        "--offset",
+        str(mask.offset),
+        "--quiet",
+    )
     assert code == 0 and err == ""
     assert f"symbol a(z)               : {factored}\n" in out
     assert f"Hölder exponent alpha     : {exact} = {alpha:.6f} (exact:" in out
     assert "\n".join(f"  {rule}" for rule in rules) in out
-    code, out, _ = run_cli(capsys, "analyse", "--mask", " ".join(mask.coefficient_strings()),
-                           "--offset", str(mask.offset), "--json", "--quiet")
+    code, out, _ = run_cli(
+        capsys,
+        "analyse",
+        "--mask",
+        " ".join(mask.coefficient_strings()),
+        "--offset",
+        str(mask.offset),
+        "--json",
+        "--quiet",
+    )
     report = json.loads(out)
     jsonschema.validate(report, json_schema("analyse"))
     assert report["symbol_factorisation"]["text"] == factored and report["rules"] == rules
@@ -160,7 +193,15 @@ def test_holder_exponent_is_what_subdiv_regularity_computes(capsys):
         reg = json.loads(out)
         _, out, _ = run_cli(capsys, "analyse", *args, "--json", "--quiet", "--max-L", "3")
         holder = json.loads(out)["holder_exponent"]
-        for key in ("alpha_lower", "alpha_upper", "exact", "jsr_lower_exact", "jsr_upper_exact", "method", "k"):
+        for key in (
+            "alpha_lower",
+            "alpha_upper",
+            "exact",
+            "jsr_lower_exact",
+            "jsr_upper_exact",
+            "method",
+            "k",
+        ):
             assert holder[key] == reg[key], (family, key)
         assert "seconds" not in holder
 
@@ -170,7 +211,7 @@ def test_unproven_alpha_is_printed_as_a_certified_bracket():
     mask = make_mask("a_tilde")
     holder = holder_exponent(mask)
     assert holder["status"] == "bracket" and holder["exact"] is None
-    assert 0 < holder["alpha_lower"] <= holder["alpha_upper"] < 1      # C^0 certified, not C^1 (factor power 1)
+    assert 0 < holder["alpha_lower"] <= holder["alpha_upper"] < 1  # C^0 certified, not C^1 (factor power 1)
     line = next(x for x in format_report(analyse(mask, max_L=3)).splitlines() if x.startswith("Hölder"))
     low, high = re.findall(r"\d+\.\d+", line)[:2]
     assert "a certified bracket, not proven exact" in line and float(low) <= float(high)
@@ -199,7 +240,7 @@ def test_factorisation_of_alshammari_matches_symbol_8(psi0):
     elif psi0 == "5/7":
         assert (f.box_power, f.factors, f.shift, f.scalar) == (5, (), -5, Fraction(1, 81))
     else:
-        (coeffs, power), = f.factors
+        ((coeffs, power),) = f.factors
         assert f.box_power == 4 and power == 1 and f.shift == -5
         assert [f.scalar * c for c in coeffs] == [c / 81 for c in rest]
 
@@ -246,31 +287,56 @@ def test_rules_round_trip(name, mask):
 
 
 def test_cli_rules_round_trip(tmp_path, capsys):
-    _, out, _ = run_cli(capsys, "analyse", "--family", "alshammari", "--param", "psi0=3/7", "--json", "--quiet",
-                        "--no-holder")
+    _, out, _ = run_cli(
+        capsys, "analyse", "--family", "alshammari", "--param", "psi0=3/7", "--json", "--quiet", "--no-holder"
+    )
     first = json.loads(out)
-    _, out, _ = run_cli(capsys, "analyse", "--rules", "; ".join(first["rules"]), "--json", "--quiet", "--no-holder")
+    _, out, _ = run_cli(
+        capsys, "analyse", "--rules", "; ".join(first["rules"]), "--json", "--quiet", "--no-holder"
+    )
     again = json.loads(out)
-    assert (again["mask"], again["offset"], again["rules"]) == (first["mask"], first["offset"], first["rules"])
+    assert (again["mask"], again["offset"], again["rules"]) == (
+        first["mask"],
+        first["offset"],
+        first["rules"],
+    )
     path = tmp_path / "rules4.tex"
     path.write_text(ALSHAMMARI_RULES_4, encoding="utf-8")
-    _, out, _ = run_cli(capsys, "analyse", "--rules-file", str(path), "--param", "psi0=3/7", "--json", "--quiet",
-                        "--no-holder")
+    _, out, _ = run_cli(
+        capsys,
+        "analyse",
+        "--rules-file",
+        str(path),
+        "--param",
+        "psi0=3/7",
+        "--json",
+        "--quiet",
+        "--no-holder",
+    )
     assert json.loads(out)["mask"] == first["mask"]
 
 
-@pytest.mark.parametrize(("args", "message"), [
-    (["--rules", "g_{3n} = g_n; g_{3n+1} = g_n"], "no rule for g_{3n+2}"),
-    (["--rules", "g_{3n} = g_n; g_{3n+1} = g_n g_{n+1}; g_{3n+2} = g_n"], "rule 2 'g_{3n+1} = g_n g_{n+1}'"),
-    (["--rules", "g_{3n} = g_n; g_{3n+1} = x g_n; g_{3n+2} = g_n"], "give its value with --param x=VALUE"),
-    (["--rules", "g_{3n} = g_n + 1; g_{3n+1} = g_n; g_{3n+2} = g_n"], "constant term 1"),
-    (["--rules", "g_{3n} = g_{2n}; g_{3n+1} = g_n; g_{3n+2} = g_n"], "right-hand index '2n'"),
-    (["--rules", "g_{3n} = g_n; g_{2n+1} = g_n"], "arity 2 differs"),
-    (["--rules", "g_{3n} = \\frac{1}{0} g_n"], "division by zero"),
-    (["--rules", "g_{3n} = g_n", "--mask", "1 1 1"], "give one of --rules, --mask or --family"),
-    (["--rules-file", "/nonexistent/rules.txt"], "no such file"),
-    (["--mask", B3, "--json", "--latex"], "either --json or --latex"),
-])
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--rules", "g_{3n} = g_n; g_{3n+1} = g_n"], "no rule for g_{3n+2}"),
+        (
+            ["--rules", "g_{3n} = g_n; g_{3n+1} = g_n g_{n+1}; g_{3n+2} = g_n"],
+            "rule 2 'g_{3n+1} = g_n g_{n+1}'",
+        ),
+        (
+            ["--rules", "g_{3n} = g_n; g_{3n+1} = x g_n; g_{3n+2} = g_n"],
+            "give its value with --param x=VALUE",
+        ),
+        (["--rules", "g_{3n} = g_n + 1; g_{3n+1} = g_n; g_{3n+2} = g_n"], "constant term 1"),
+        (["--rules", "g_{3n} = g_{2n}; g_{3n+1} = g_n; g_{3n+2} = g_n"], "right-hand index '2n'"),
+        (["--rules", "g_{3n} = g_n; g_{2n+1} = g_n"], "arity 2 differs"),
+        (["--rules", "g_{3n} = \\frac{1}{0} g_n"], "division by zero"),
+        (["--rules", "g_{3n} = g_n", "--mask", "1 1 1"], "give one of --rules, --mask or --family"),
+        (["--rules-file", "/nonexistent/rules.txt"], "no such file"),
+        (["--mask", B3, "--json", "--latex"], "either --json or --latex"),
+    ],
+)
 def test_bad_rules_are_one_line_errors(args, message, capsys):
     code, out, err = run_cli(capsys, "analyse", *args)
     assert code == 2 and out == "" and err.startswith("subdiv: error:") and err.count("\n") == 1
@@ -284,7 +350,7 @@ def _evaluate_tex(tex: str, z: Fraction) -> Fraction:
     py = tex.replace(r"\left(", "(").replace(r"\right)", ")")
     py = re.sub(r"\\frac\{(\d+)\}\{(\d+)\}", r"F(\1, \2)", py)
     py = re.sub(r"\^\{(-?\d+)\}", r"**(\1)", py).replace("^", "**")
-    py = re.sub(r"(?<=[\dz)])\s*(?=[(zF])", "*", py)            # implicit products
+    py = re.sub(r"(?<=[\dz)])\s*(?=[(zF])", "*", py)  # implicit products
     return eval(py, {"F": Fraction, "z": z})  # noqa: S307 -- our own formula, in a test
 
 
@@ -301,15 +367,24 @@ def test_latex_output_parses(name, capsys):
     """--latex: three display formulas; latex2mathml (an independent parser) reads each; the
     entries of the mask read back; the rules read back to the mask."""
     mask = LITERATURE[name][0]
-    code, out, _ = run_cli(capsys, "analyse", "--mask", " ".join(mask.coefficient_strings()), "--offset",
-                           str(mask.offset), "--latex")
+    code, out, _ = run_cli(
+        capsys,
+        "analyse",
+        "--mask",
+        " ".join(mask.coefficient_strings()),
+        "--offset",
+        str(mask.offset),
+        "--latex",
+    )
     assert code == 0 and out == scheme_latex(mask) + "\n"
     formulas = re.findall(r"\\\[ (.*?) \\\]", out, flags=re.S)
     assert formulas == [mask_latex(mask), symbol_latex(mask), rules_latex(mask)]
     for formula in formulas:
         mathml = latex2mathml.converter.convert(formula)
         assert "<math" in mathml and "merror" not in mathml
-    entries = re.fullmatch(r"\\\{a_\\alpha\\\}_\{\\alpha=(-?\d+)\}\^\{(-?\d+)\} = \\left\\\{(.*)\\right\\\}", formulas[0])
+    entries = re.fullmatch(
+        r"\\\{a_\\alpha\\\}_\{\\alpha=(-?\d+)\}\^\{(-?\d+)\} = \\left\\\{(.*)\\right\\\}", formulas[0]
+    )
     low, high, body = int(entries[1]), int(entries[2]), entries[3]
     values = [_tex_number(item) for item in body.split(", ")]
     assert (low, high) == mask.support and values == list(mask.coefficients)
@@ -334,7 +409,7 @@ def test_every_property_line_is_explained(capsys):
     text = " ".join(out.split())
     assert "shape-preservation order : 0 (no data-independent guarantee" in text
     assert "the sign of the first differences" in text
-    _, out, _ = run_cli(capsys, "analyse", "--mask", "1 1 1", "--quiet")          # b_0: reproduces nothing
+    _, out, _ = run_cli(capsys, "analyse", "--mask", "1 1 1", "--quiet")  # b_0: reproduces nothing
     assert "polynomial reproduction   : degree -1" in out and "not even constant data" in out
 
 
@@ -342,17 +417,38 @@ def test_every_property_line_is_explained(capsys):
 def test_plot_derivatives_in_one_svg_is_deterministic(tmp_path, capsys):
     paths = [tmp_path / "a.svg", tmp_path / "b.svg"]
     for path in paths:
-        code, out, _ = run_cli(capsys, "plot", "--family", "bspline", "--param", "N=3", "--derivative", "0,1,2",
-                               "--level", "3", "-o", str(path))
+        code, out, _ = run_cli(
+            capsys,
+            "plot",
+            "--family",
+            "bspline",
+            "--param",
+            "N=3",
+            "--derivative",
+            "0,1,2",
+            "--level",
+            "3",
+            "-o",
+            str(path),
+        )
         assert code == 0 and out == f"wrote {path}\n"
     data = paths[0].read_bytes()
     assert data == paths[1].read_bytes() and data.startswith(b"<?xml")
-    assert b"<dc:date>" not in data and data.count(b'clip-path="url(#') >= 3     # three panels
+    assert b"<dc:date>" not in data and data.count(b'clip-path="url(#') >= 3  # three panels
 
 
-@pytest.mark.parametrize(("value", "message"), [("1,1", "given twice"), ("x", "give an order 0..8"),
-                                                 ("9", "over the limit of 8"), ("0,3", "not certified")])
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("1,1", "given twice"),
+        ("x", "give an order 0..8"),
+        ("9", "over the limit of 8"),
+        ("0,3", "not certified"),
+    ],
+)
 def test_bad_derivative_lists_are_one_line_errors(value, message, tmp_path, capsys):
     target = tmp_path / "x.svg"
-    code, out, err = run_cli(capsys, "plot", "--mask", B3, "--derivative", value, "--level", "2", "-o", str(target))
+    code, out, err = run_cli(
+        capsys, "plot", "--mask", B3, "--derivative", value, "--level", "2", "-o", str(target)
+    )
     assert code == 2 and err.count("\n") == 1 and message in err and not target.exists()

@@ -59,8 +59,15 @@ def test_help_has_an_overview():
     assert "Quick start" in subdiv.__doc__ and "from subdiv import refine" in subdiv.__doc__
 
 
-@pytest.mark.parametrize("mask", [bspline(3), four_point_ternary(Fraction(7, 81)), alshammari_symbol(Fraction(5, 7)),
-                                  bspline(2, arity=2).shifted(-2)])
+@pytest.mark.parametrize(
+    "mask",
+    [
+        bspline(3),
+        four_point_ternary(Fraction(7, 81)),
+        alshammari_symbol(Fraction(5, 7)),
+        bspline(2, arity=2).shifted(-2),
+    ],
+)
 def test_repr_round_trips(mask):
     assert eval(repr(mask), {"Mask": Mask, "Laurent": Laurent}) == mask
     assert eval(repr(mask.symbol), {"Laurent": Laurent}) == mask.symbol
@@ -95,7 +102,7 @@ def test_sequence_knows_where_it_sits():
     assert phi.points() == phi.points(3, 3)
     binary = subdiv.refine(bspline(2, arity=2), [0, 1, 2, 3], steps=1)
     assert binary.points() == [Fraction(int(i), 2) for i in binary.indices()]
-    plain = Sequence(np.array([1.0, 2.0]), 3)      # old two-argument construction still works
+    plain = Sequence(np.array([1.0, 2.0]), 3)  # old two-argument construction still works
     assert plain.points(1) == [Fraction(1), Fraction(4, 3)] and plain.arity is None
 
 
@@ -107,12 +114,21 @@ def test_package_docstring_lists_every_module(package):
 
     pkg = importlib.import_module(package)
     modules = [m.name for m in pkgutil.iter_modules(pkg.__path__) if not m.name.startswith("_")]
-    missing = [m for m in modules if not any(line.split()[:1] == [m] or f"``{m}``" in line or f":mod:`{m}`" in line
-                                             or f"{package}.{m}" in line for line in pkg.__doc__.splitlines())]
+    missing = [
+        m
+        for m in modules
+        if not any(
+            line.split()[:1] == [m] or f"``{m}``" in line or f":mod:`{m}`" in line or f"{package}.{m}" in line
+            for line in pkg.__doc__.splitlines()
+        )
+    ]
     assert not missing, f"{package} docstring does not list: {missing}"
     # and every module the docstring's module list names exists (no stale entries)
-    listed = [line.split()[0] for line in pkg.__doc__.split("Modules\n-------\n", 1)[-1].splitlines()
-              if line[:1].isalpha() or line.startswith("_")]
+    listed = [
+        line.split()[0]
+        for line in pkg.__doc__.split("Modules\n-------\n", 1)[-1].splitlines()
+        if line[:1].isalpha() or line.startswith("_")
+    ]
     every = [m.name for m in pkgutil.iter_modules(pkg.__path__)]
     stale = [name for name in listed if name not in every]
     assert not stale, f"{package} docstring lists modules that do not exist: {stale}"

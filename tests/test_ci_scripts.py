@@ -70,8 +70,21 @@ def test_benchmark_names_the_rule_of_every_benchmark_file(bench):
         path = re.search(r'^    benchmark:\n        "logs/benchmarks/([^"]+)"', block, re.M)
         if head and path:
             rules[head[1]] = path[1]
-    assert {"figure", "table", "claims", "sweep_chunk", "regularity_curve", "alshammari_table2_reading"} <= set(rules)
-    example = {"paper": "pitolli2014", "sweep": "a_gamma_n", "chunk": "0", "curve": "alshammari", "variant": "eq5_relative"}
+    assert {
+        "figure",
+        "table",
+        "claims",
+        "sweep_chunk",
+        "regularity_curve",
+        "alshammari_table2_reading",
+    } <= set(rules)
+    example = {
+        "paper": "pitolli2014",
+        "sweep": "a_gamma_n",
+        "chunk": "0",
+        "curve": "alshammari",
+        "variant": "eq5_relative",
+    }
     names = {"figure": "fig1", "table": "table1"}
     for rule, path in rules.items():
         rel = path.format(**example, name=names.get(rule, "x"))

@@ -11,9 +11,21 @@ from subdiv.families import FAMILIES
 
 B3 = "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"
 REQUIRED_KEYS = {
-    "arity", "offset", "mask", "residue_sums", "satisfies_sum_rules", "symmetric", "positive",
-    "bell_shaped", "interpolatory", "factor_power", "divided_difference_masks", "smoothness",
-    "polynomial_generation_degree", "polynomial_reproduction_degree", "shape_preservation_order",
+    "arity",
+    "offset",
+    "mask",
+    "residue_sums",
+    "satisfies_sum_rules",
+    "symmetric",
+    "positive",
+    "bell_shaped",
+    "interpolatory",
+    "factor_power",
+    "divided_difference_masks",
+    "smoothness",
+    "polynomial_generation_degree",
+    "polynomial_reproduction_degree",
+    "shape_preservation_order",
     "basic_limit_function_at_integers",
 }
 
@@ -30,13 +42,29 @@ def test_analyse_json_b3(capsys):
     assert code == 0 and REQUIRED_KEYS <= set(report)
     assert report["residue_sums"] == ["1", "1", "1"] and report["factor_power"] == 4
     assert report["smoothness"] == {"certified_k": 2, "L": 1, "norm": "1/3"}
-    assert report["divided_difference_masks"][0]["coefficients"] == ["1/9", "1/3", "2/3", "7/9", "2/3", "1/3", "1/9"]
+    assert report["divided_difference_masks"][0]["coefficients"] == [
+        "1/9",
+        "1/3",
+        "2/3",
+        "7/9",
+        "2/3",
+        "1/3",
+        "1/9",
+    ]
     assert report["basic_limit_function_at_integers"] == {"x": [1, 2, 3], "values": ["1/6", "2/3", "1/6"]}
 
 
 def test_analyse_every_named_family(capsys):
-    samples = {"gamma": "1/4", "zeta": "1/5", "eta": "1/3", "mu": "7/81", "psi0": "5/7", "N": "3",
-               "arity": "3", "points": "4"}
+    samples = {
+        "gamma": "1/4",
+        "zeta": "1/5",
+        "eta": "1/3",
+        "mu": "7/81",
+        "psi0": "5/7",
+        "N": "3",
+        "arity": "3",
+        "points": "4",
+    }
     for name, fam in FAMILIES.items():
         args = ["analyse", "--family", name, "--json", "--max-L", "3"]
         for p in fam.params:
@@ -61,7 +89,9 @@ def test_bad_mask_text_is_one_line_exit_2(capsys, bad):
 
 def test_plot_writes_png(tmp_path, capsys):
     target = tmp_path / "phi.png"
-    code, _, _ = run_cli(capsys, "plot", "--family", "alshammari", "--param", "psi0=3/7", "-o", str(target), "--level", "3")
+    code, _, _ = run_cli(
+        capsys, "plot", "--family", "alshammari", "--param", "psi0=3/7", "-o", str(target), "--level", "3"
+    )
     assert code == 0 and target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -73,6 +103,10 @@ def test_plot_is_deterministic(tmp_path, capsys):
 
 
 def test_console_script_runs_as_module():
-    res = subprocess.run([sys.executable, "-m", "subdiv.cli", "analyse", "--mask", "1 1 1"],  # b_0
-                         capture_output=True, text=True, check=False)
+    res = subprocess.run(
+        [sys.executable, "-m", "subdiv.cli", "analyse", "--mask", "1 1 1"],  # b_0
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert res.returncode == 0 and "factor power" in res.stdout

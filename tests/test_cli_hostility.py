@@ -45,7 +45,7 @@ CPU_LIMIT_S = 10.0
 KILL_AFTER_S = 60.0
 MEMORY_LIMIT = 1 << 30
 
-RUNNER = textwrap.dedent(r'''
+RUNNER = textwrap.dedent(r"""
     import json, os, resource, sys, time, traceback
     import numpy, flint, scipy.optimize, matplotlib
     import subdiv.analysis, subdiv.regularity, subdiv.plotting, subdiv.smoothness
@@ -95,7 +95,7 @@ RUNNER = textwrap.dedent(r'''
                   "cpu": rusage.ru_utime + rusage.ru_stime,
                   "timed_out": timed_out, "maxrss_kb": rusage.ru_maxrss, "files": sorted(os.listdir(case["cwd"]))}
         print(json.dumps(result), flush=True)
-''')
+""")
 
 SQUARE = "x,y\n0,0\n1,0\n1,1\n0,1\n"
 
@@ -153,13 +153,38 @@ def _without(argv: list[str], *options: str) -> list[str]:
 
 def _int_values(kind: IntRange) -> tuple[list[str], list[str]]:
     """(refused, bounded) values of an integer option with range ``kind``."""
-    refused = [str(kind.minimum - 1), str(kind.maximum + 1), "-" + "9" * 40, "9" * 5000, str(2**63), "", "1e3",
-               "nan", "\u0663", "--"]
+    refused = [
+        str(kind.minimum - 1),
+        str(kind.maximum + 1),
+        "-" + "9" * 40,
+        "9" * 5000,
+        str(2**63),
+        "",
+        "1e3",
+        "nan",
+        "\u0663",
+        "--",
+    ]
     return refused, [str(kind.minimum), str(kind.maximum)]
 
 
-RATIONAL_REFUSED = ["1e100", "-1e100", "1e999999999", "1e-999999999", "9" * 5000, "1/" + "9" * 5000, "nan", "inf",
-                    "-inf", "1/0", "", "x" * 500, "1e", "\udcff", "0x10"]
+RATIONAL_REFUSED = [
+    "1e100",
+    "-1e100",
+    "1e999999999",
+    "1e-999999999",
+    "9" * 5000,
+    "1/" + "9" * 5000,
+    "nan",
+    "inf",
+    "-inf",
+    "1/0",
+    "",
+    "x" * 500,
+    "1e",
+    "\udcff",
+    "0x10",
+]
 #: every rational parameter gets these; the first one (psi0) all of RATIONAL_REFUSED
 RATIONAL_SHORT = ["1e100", "-1e100", "1e999999999", "1/" + "9" * 5000, "nan", "1/0", ""]
 RATIONAL_BOUNDED = ["1e-100", "1/" + "7" * 300]
@@ -168,8 +193,16 @@ RATIONAL_BOUNDED = ["1e-100", "1/" + "7" * 300]
 def _param_cases() -> list[tuple[str, list[str], str]]:
     cases = []
     for name, fam in sorted(FAMILIES.items()):
-        valid = {"gamma": "1/4", "zeta": "3/16", "eta": "3/8", "N": "3", "psi0": "5/7", "mu": "7/81",
-                 "points": "4", "arity": "3"}
+        valid = {
+            "gamma": "1/4",
+            "zeta": "3/16",
+            "eta": "3/8",
+            "N": "3",
+            "psi0": "5/7",
+            "mu": "7/81",
+            "points": "4",
+            "arity": "3",
+        }
         for param in fam.params:
             others = [f"--param={p}={valid[p]}" for p in fam.params if p != param]
             if param in fam.integer_params:
@@ -177,16 +210,40 @@ def _param_cases() -> list[tuple[str, list[str], str]]:
                 refused = [str(lo - 1), str(hi + 1), "9" * 13, "1/2", "nan", ""]
                 bounded = [str(hi)]
             else:
-                refused, bounded = RATIONAL_REFUSED if param == "psi0" and name == "alshammari" else RATIONAL_SHORT, \
-                    RATIONAL_BOUNDED
+                refused, bounded = (
+                    RATIONAL_REFUSED if param == "psi0" and name == "alshammari" else RATIONAL_SHORT,
+                    RATIONAL_BOUNDED,
+                )
             for value in refused:
-                cases.append(("refused", ["analyse", "--family", name, *others, f"--param={param}={value}"],
-                              f"{name}:{param}={value[:20]}"))
+                cases.append(
+                    (
+                        "refused",
+                        ["analyse", "--family", name, *others, f"--param={param}={value}"],
+                        f"{name}:{param}={value[:20]}",
+                    )
+                )
             for value in bounded:
-                cases.append(("bounded", ["analyse", "--family", name, *others, f"--param={param}={value}"],
-                              f"{name}:{param}={value[:20]}"))
-            cases.append(("refused", ["analyse", "--family", name, *others, f"--param={param}={valid[param]}",
-                                      f"--param={param}={valid[param]}"], f"{name}:{param} twice"))
+                cases.append(
+                    (
+                        "bounded",
+                        ["analyse", "--family", name, *others, f"--param={param}={value}"],
+                        f"{name}:{param}={value[:20]}",
+                    )
+                )
+            cases.append(
+                (
+                    "refused",
+                    [
+                        "analyse",
+                        "--family",
+                        name,
+                        *others,
+                        f"--param={param}={valid[param]}",
+                        f"--param={param}={valid[param]}",
+                    ],
+                    f"{name}:{param} twice",
+                )
+            )
         cases.append(("refused", ["analyse", "--family", name, "--param=unknown=1"], f"{name}:unknown"))
     for bad in ["noequals", "=3", "=", "N", "N=" + "1" * 100000]:
         cases.append(("refused", ["analyse", "--family", "bspline", f"--param={bad}"], f"param {bad[:12]!r}"))
@@ -214,8 +271,15 @@ def _polygon_fixtures(root: Path) -> dict[str, str]:
     os.mkfifo(files / "fifo.csv")
     (files / "dir.csv").mkdir()
     paths = {name: str(files / name) for name in sorted(os.listdir(files))}
-    paths.update({"dev_zero": "/dev/zero", "dev_urandom": "/dev/urandom", "missing": str(files / "missing.csv"),
-                  "dev_stdin": "/dev/stdin", "proc": "/proc/self/mem"})
+    paths.update(
+        {
+            "dev_zero": "/dev/zero",
+            "dev_urandom": "/dev/urandom",
+            "missing": str(files / "missing.csv"),
+            "dev_stdin": "/dev/stdin",
+            "proc": "/proc/self/mem",
+        }
+    )
     return paths
 
 
@@ -233,41 +297,99 @@ def _cases(root: Path) -> list[tuple[str, list[str], str]]:
                 for value in bounded:
                     cases.append(("bounded", [*base, f"{option}={value}"], f"{label}={value}"))
                 default = str(action.default if action.default is not None else action.type.minimum)
-                cases.append(("refused", [*base, f"{option}={default}", f"{option}={default}"], f"{label} twice"))
+                cases.append(
+                    ("refused", [*base, f"{option}={default}", f"{option}={default}"], f"{label} twice")
+                )
             elif action.nargs == 0:
                 for opt in action.option_strings:
                     cases.append(("refused", [*base, opt, option], f"{command} {opt} {option}"))
             elif action.dest == "mask":
-                for value in ["", " ", "x" * 100_000, "1/0", "nan", "1e999999999", "9" * 5000, " ".join(["1"] * 200),
-                              " ".join(["1e-300"] * 12), "1e100 1e100 1e100", "1e7 -1e7 1", "\udcff", "1,,x"]:
-                    cases.append(("refused", [*_without(base, "--family", "--param"), "--mask", value], f"{label}={value[:12]!r}"))
+                for value in [
+                    "",
+                    " ",
+                    "x" * 100_000,
+                    "1/0",
+                    "nan",
+                    "1e999999999",
+                    "9" * 5000,
+                    " ".join(["1"] * 200),
+                    " ".join(["1e-300"] * 12),
+                    "1e100 1e100 1e100",
+                    "1e7 -1e7 1",
+                    "\udcff",
+                    "1,,x",
+                ]:
+                    cases.append(
+                        (
+                            "refused",
+                            [*_without(base, "--family", "--param"), "--mask", value],
+                            f"{label}={value[:12]!r}",
+                        )
+                    )
             elif action.dest == "family":
                 for value in ["nope", "x" * 10_000, "", "\udcff"]:
-                    cases.append(("refused", [*_without(base, "--mask"), "--family", value], f"{label}={value[:12]!r}"))
+                    cases.append(
+                        ("refused", [*_without(base, "--mask"), "--family", value], f"{label}={value[:12]!r}")
+                    )
             elif action.dest == "param":
                 continue  # per family parameter, below
             elif action.dest == "output":
                 argv = _without(base, "-o", "--output")
-                for value in ["", " ", "x.txt", "x", "/", ".", "nodir/x.png", "a" * 300 + ".png", "/proc/x.png",
-                              "x" * 5000 + "/y.png"]:
+                for value in [
+                    "",
+                    " ",
+                    "x.txt",
+                    "x",
+                    "/",
+                    ".",
+                    "nodir/x.png",
+                    "a" * 300 + ".png",
+                    "/proc/x.png",
+                    "x" * 5000 + "/y.png",
+                ]:
                     cases.append(("refused", [*argv, option, value], f"{label}={value[:12]!r}"))
             elif action.dest == "derivative":  # one order or distinct orders K1,K2,... (DerivativeOrders)
-                for value in ["-1", "9", "1,1", "0,,1", "", "x", "9" * 5000, ",".join("0123456789"), "\u0663", "1e3",
-                              "0," * 5000 + "1"]:
+                for value in [
+                    "-1",
+                    "9",
+                    "1,1",
+                    "0,,1",
+                    "",
+                    "x",
+                    "9" * 5000,
+                    ",".join("0123456789"),
+                    "\u0663",
+                    "1e3",
+                    "0," * 5000 + "1",
+                ]:
                     cases.append(("refused", [*base, f"{option}={value}"], f"{label}={value[:20]!r}"))
                 cases.append(("bounded", [*base, f"{option}=0,1,2,3,4,5,6,7,8"], f"{label}=0..8"))
                 cases.append(("refused", [*base, f"{option}=0", f"{option}=0"], f"{label} twice"))
             elif action.dest == "rules":
                 argv = _without(base, "--mask", "--family", "--param", "--offset", "--arity")
                 deep = "g_{3n} = " + "(" * 10_000 + "g_n" + ")" * 10_000
-                for value in ["", " ", ";;;", "x" * 100_000, "g_{3n} = g_n", "g_{3n} = g_n; g_{3n+1} = g_n g_n",
-                              deep, "g_{3n} = " + " + ".join(["g_n"] * 5000), "g_{99999999n} = g_n",
-                              "g_{3n} = g_{n+99999999}; g_{3n+1} = g_n; g_{3n+2} = g_n",
-                              "g_{3n} = 9^{64} 9^{64} 9^{64} 9^{64} g_n; g_{3n+1} = g_n; g_{3n+2} = g_n",
-                              "g_{3n} = " + "9" * 5000 + " g_n", "g_{3n} = \\frac{1}{0} g_n", "\udcff",
-                              "g_{3n+" + "9" * 5000 + "} = g_n", "g_{3n} = \\psi_0 g_n; g_{3n+1} = g_n; g_{3n+2} = g_n"]:
+                for value in [
+                    "",
+                    " ",
+                    ";;;",
+                    "x" * 100_000,
+                    "g_{3n} = g_n",
+                    "g_{3n} = g_n; g_{3n+1} = g_n g_n",
+                    deep,
+                    "g_{3n} = " + " + ".join(["g_n"] * 5000),
+                    "g_{99999999n} = g_n",
+                    "g_{3n} = g_{n+99999999}; g_{3n+1} = g_n; g_{3n+2} = g_n",
+                    "g_{3n} = 9^{64} 9^{64} 9^{64} 9^{64} g_n; g_{3n+1} = g_n; g_{3n+2} = g_n",
+                    "g_{3n} = " + "9" * 5000 + " g_n",
+                    "g_{3n} = \\frac{1}{0} g_n",
+                    "\udcff",
+                    "g_{3n+" + "9" * 5000 + "} = g_n",
+                    "g_{3n} = \\psi_0 g_n; g_{3n+1} = g_n; g_{3n+2} = g_n",
+                ]:
                     cases.append(("refused", [*argv, option, value], f"{label}={value[:12]!r}"))
-                cases.append(("refused", [*argv, option, "g_{3n} = g_n", option, "g_{3n} = g_n"], f"{label} twice"))
+                cases.append(
+                    ("refused", [*argv, option, "g_{3n} = g_n", option, "g_{3n} = g_n"], f"{label} twice")
+                )
             elif action.dest == "rules_file":
                 argv = _without(base, "--mask", "--family", "--param", "--offset", "--arity")
                 for name, path in _polygon_fixtures(root / "rules").items():
@@ -281,10 +403,16 @@ def _cases(root: Path) -> list[tuple[str, list[str], str]]:
     cases += _param_cases()
     for command, extra in (("analyse", []), ("plot", ["-o", "x.png"]), ("regularity", [])):
         # the issue: costly requests inside the size limits
-        for family, params in (("bspline", ["N=1", "arity=16"]), ("deslauriers_dubuc", ["points=8", "arity=16"]),
-                               ("deslauriers_dubuc", ["points=40", "arity=16"]), ("bspline", ["N=40", "arity=16"]),
-                               ("bspline", ["N=40", "arity=2"]), ("a_gamma_n", ["gamma=1/4", "N=40"]),
-                               ("alshammari", ["psi0=1e100"]), ("four_point_ternary", ["mu=-1e100"])):
+        for family, params in (
+            ("bspline", ["N=1", "arity=16"]),
+            ("deslauriers_dubuc", ["points=8", "arity=16"]),
+            ("deslauriers_dubuc", ["points=40", "arity=16"]),
+            ("bspline", ["N=40", "arity=16"]),
+            ("bspline", ["N=40", "arity=2"]),
+            ("a_gamma_n", ["gamma=1/4", "N=40"]),
+            ("alshammari", ["psi0=1e100"]),
+            ("four_point_ternary", ["mu=-1e100"]),
+        ):
             if command == "analyse" and "N=40" in params:
                 continue  # the largest N of every family is a parameter case already
             argv = [command, "--family", family, *[f"--param={v}" for v in params], *extra]
@@ -292,15 +420,44 @@ def _cases(root: Path) -> list[tuple[str, list[str], str]]:
     for arity, entry in ((2, "1/64"), (3, "1/42"), (16, "1/8")):  # the longest masks, all sum rules hold
         mask = " ".join([entry] * (126 if arity == 3 else 128))
         for command, extra in (("analyse", []), ("plot", ["-o", "x.png"]), ("regularity", [])):
-            cases.append(("bounded", [command, "--arity", str(arity), "--mask", mask, *extra],
-                          f"{command} 128 entries arity {arity}"))
-    cases.append(("refused", ["analyse", "--family", "bspline", "--param=N=1", "--param=arity=16"], "issue: arity 16"))
-    cases.append(("refused", ["analyse", "--family", "deslauriers_dubuc", "--param=points=8", "--param=arity=16"],
-                  "issue: FLINT abort"))
-    cases.append(("refused", ["analyse", "--family", "alshammari", "--param=psi0=1e100"], "issue: LinAlgError"))
-    cases.append(("refused", ["analyse", "--family", "alshammari", "--param=psi0=5/7", "--max-L=16"], "max-L 16"))
-    cases.append(("refused", ["regularity", "--mask", "-1/16 0 9/16 1 9/16 0 -1/16", "--arity", "2",
-                              "--max-vertices", "10000"], "max-vertices 10000"))
+            cases.append(
+                (
+                    "bounded",
+                    [command, "--arity", str(arity), "--mask", mask, *extra],
+                    f"{command} 128 entries arity {arity}",
+                )
+            )
+    cases.append(
+        ("refused", ["analyse", "--family", "bspline", "--param=N=1", "--param=arity=16"], "issue: arity 16")
+    )
+    cases.append(
+        (
+            "refused",
+            ["analyse", "--family", "deslauriers_dubuc", "--param=points=8", "--param=arity=16"],
+            "issue: FLINT abort",
+        )
+    )
+    cases.append(
+        ("refused", ["analyse", "--family", "alshammari", "--param=psi0=1e100"], "issue: LinAlgError")
+    )
+    cases.append(
+        ("refused", ["analyse", "--family", "alshammari", "--param=psi0=5/7", "--max-L=16"], "max-L 16")
+    )
+    cases.append(
+        (
+            "refused",
+            [
+                "regularity",
+                "--mask",
+                "-1/16 0 9/16 1 9/16 0 -1/16",
+                "--arity",
+                "2",
+                "--max-vertices",
+                "10000",
+            ],
+            "max-vertices 10000",
+        )
+    )
     cases.append(("refused", ["nocommand"], "unknown command"))
     cases.append(("refused", ["analyse", "--no-such-option", "1"], "unknown option"))
     return cases
@@ -330,9 +487,15 @@ def test_every_option_refuses_hostile_values_in_one_line(tmp_path):
         (cwd / "square.csv").write_text(SQUARE)
         lines.append(json.dumps({"argv": argv, "cwd": str(cwd)}))
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MPLBACKEND": "Agg"}
-    run = subprocess.run([sys.executable, "-c", RUNNER, str(MEMORY_LIMIT), str(KILL_AFTER_S), str(scratch)],
-                         input="\n".join(lines) + "\n", capture_output=True, text=True, env=env,
-                         timeout=60 + len(cases) * KILL_AFTER_S, check=False)
+    run = subprocess.run(
+        [sys.executable, "-c", RUNNER, str(MEMORY_LIMIT), str(KILL_AFTER_S), str(scratch)],
+        input="\n".join(lines) + "\n",
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60 + len(cases) * KILL_AFTER_S,
+        check=False,
+    )
     assert run.returncode == 0, run.stderr[-3000:]
     results = [json.loads(line) for line in run.stdout.splitlines()]
     assert len(results) == len(cases)
@@ -366,8 +529,10 @@ def test_every_option_refuses_hostile_values_in_one_line(tmp_path):
     assert not failures, f"{len(failures)} of {len(cases)} cases:\n" + "\n".join(failures[:40])
     assert max(r["maxrss_kb"] for r in results) < MEMORY_LIMIT // 1024
     slowest = sorted(zip((r["cpu"] for r in results), (label for _, _, label in cases)))[-5:]
-    print(f"\n{len(cases)} cases, {sum(r['seconds'] for r in results):.1f} s, {sum(r['cpu'] for r in results):.1f} "
-          f"CPU-s in all; most CPU-s: {slowest}")
+    print(
+        f"\n{len(cases)} cases, {sum(r['seconds'] for r in results):.1f} s, {sum(r['cpu'] for r in results):.1f} "
+        f"CPU-s in all; most CPU-s: {slowest}"
+    )
 
 
 def test_issue_cases_name_the_option_and_the_budget(tmp_path, capsys):
@@ -382,10 +547,26 @@ def test_issue_cases_name_the_option_and_the_budget(tmp_path, capsys):
     assert err.count("\n") == 1 and "psi0=1e100" in err and "magnitude" in err
     polygon = tmp_path / "p.bin"
     polygon.write_bytes(b"\xff\xfe\x00\x01" * 10)
-    assert main(["plot", "--family", "bspline", "--param", "N=2", "--polygon", str(polygon),
-                 "-o", str(tmp_path / "x.png")]) == 2
+    assert (
+        main(
+            [
+                "plot",
+                "--family",
+                "bspline",
+                "--param",
+                "N=2",
+                "--polygon",
+                str(polygon),
+                "-o",
+                str(tmp_path / "x.png"),
+            ]
+        )
+        == 2
+    )
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "--polygon" in err and "binary" in err and not (tmp_path / "x.png").exists()
+    assert (
+        err.count("\n") == 1 and "--polygon" in err and "binary" in err and not (tmp_path / "x.png").exists()
+    )
 
 
 def test_budgets_admit_the_paper_scale_requests():
@@ -396,20 +577,32 @@ def test_budgets_admit_the_paper_scale_requests():
 
     mask = make_mask("alshammari", psi0="5/7")
     assert budget.analyse_cost(mask, 14).fits() and not budget.analyse_cost(mask, 16).fits()
-    for family, params in (("a_gamma_n", {"gamma": "1/4", "N": 3}), ("alshammari", {"psi0": "-1/5"}),
-                           ("deslauriers_dubuc", {"points": 4, "arity": 2}), ("bspline", {"N": 3})):
+    for family, params in (
+        ("a_gamma_n", {"gamma": "1/4", "N": 3}),
+        ("alshammari", {"psi0": "-1/5"}),
+        ("deslauriers_dubuc", {"points": 4, "arity": 2}),
+        ("bspline", {"N": 3}),
+    ):
         mask = make_mask(family, **params)
         assert budget.analyse_cost(mask, 8).fits(), family
         assert budget.certificate_cost(mask, 8).fits(), family
         assert budget.regularity_cost(mask, 8, 200).fits(), family
 
 
-@pytest.mark.parametrize(("family", "params", "max_L"), [
-    ("bspline", {"N": 3}, 8), ("alshammari", {"psi0": "5/7"}, 10), ("alshammari", {"psi0": "-1/5"}, 8),
-    ("alshammari", {"psi0": "3"}, 7), ("four_point_ternary", {"mu": "7/81"}, 8),
-    ("deslauriers_dubuc", {"points": 4, "arity": 2}, 10), ("a_gamma_n", {"gamma": "1/4", "N": 3}, 8),
-    ("bspline", {"N": 1, "arity": 16}, 4), ("deslauriers_dubuc", {"points": 6, "arity": 5}, 4),
-])
+@pytest.mark.parametrize(
+    ("family", "params", "max_L"),
+    [
+        ("bspline", {"N": 3}, 8),
+        ("alshammari", {"psi0": "5/7"}, 10),
+        ("alshammari", {"psi0": "-1/5"}, 8),
+        ("alshammari", {"psi0": "3"}, 7),
+        ("four_point_ternary", {"mu": "7/81"}, 8),
+        ("deslauriers_dubuc", {"points": 4, "arity": 2}, 10),
+        ("a_gamma_n", {"gamma": "1/4", "N": 3}, 8),
+        ("bspline", {"N": 1, "arity": 16}, 4),
+        ("deslauriers_dubuc", {"points": 6, "arity": 5}, 4),
+    ],
+)
 def test_certificate_estimate_bounds_the_work_done(family, params, max_L, monkeypatch):
     """The estimate of the smoothness certificate (Alshammari Theorem 2 with Pitolli (2.13)) is an
     upper bound of the work the certificate does: every level it really computes is counted (its

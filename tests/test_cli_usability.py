@@ -74,8 +74,16 @@ def test_every_example_runs(command, line, tmp_path, monkeypatch, capsys):
 def test_analyse_json_matches_its_schema(family, capsys):
     fam = FAMILIES[family]
     args = ["analyse", "--family", family, "--json", "--max-L", "3", "--quiet"]
-    defaults = {"gamma": "1/4", "zeta": "3/16", "eta": "3/8", "N": "3", "psi0": "5/7", "mu": "7/81", "points": "4",
-                "arity": "3"}
+    defaults = {
+        "gamma": "1/4",
+        "zeta": "3/16",
+        "eta": "3/8",
+        "N": "3",
+        "psi0": "5/7",
+        "mu": "7/81",
+        "points": "4",
+        "arity": "3",
+    }
     for name in fam.params:
         args += ["--param", f"{name}={defaults[name]}"]
     code = main(args)
@@ -110,14 +118,25 @@ def test_progress_prints_slow_steps_only(capsys):
 
 
 def test_slow_analyse_reports_on_stderr_not_in_json():
-    cmd = [sys.executable, "-m", "subdiv.cli", "analyse", "--family", "alshammari", "--param", "psi0=5/7", "--json",
-           "--max-L", "14"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "subdiv.cli",
+        "analyse",
+        "--family",
+        "alshammari",
+        "--param",
+        "psi0=5/7",
+        "--json",
+        "--max-L",
+        "14",
+    ]
     loud = subprocess.run(cmd, capture_output=True, text=True)
     quiet = subprocess.run(cmd + ["--quiet"], capture_output=True, text=True)
     assert loud.returncode == quiet.returncode == 0
-    assert json.loads(loud.stdout) == json.loads(quiet.stdout)       # stdout is pure JSON either way
+    assert json.loads(loud.stdout) == json.loads(quiet.stdout)  # stdout is pure JSON either way
     assert quiet.stderr == ""
-    if "done in" not in loud.stderr:                                  # a fast machine: nothing to announce
+    if "done in" not in loud.stderr:  # a fast machine: nothing to announce
         pytest.skip("analysis finished in under a second")
     assert loud.stderr.startswith("subdiv: ")
 
@@ -126,8 +145,24 @@ def test_plot_polygon_curve_is_deterministic(tmp_path, capsys):
     (tmp_path / "p.csv").write_text("0,0\n1,2\n3,3\n4,1\n5,0\n6,2\n")
     outs = [tmp_path / "a.png", tmp_path / "b.png"]
     for out in outs:
-        assert main(["plot", "--family", "bspline", "--param", "N=3", "--polygon", str(tmp_path / "p.csv"),
-                     "-o", str(out), "--level", "3"]) == 0
+        assert (
+            main(
+                [
+                    "plot",
+                    "--family",
+                    "bspline",
+                    "--param",
+                    "N=3",
+                    "--polygon",
+                    str(tmp_path / "p.csv"),
+                    "-o",
+                    str(out),
+                    "--level",
+                    "3",
+                ]
+            )
+            == 0
+        )
     assert outs[0].read_bytes() == outs[1].read_bytes()
 
 
@@ -140,8 +175,22 @@ def test_polygon_options_need_a_polygon(args, tmp_path, capsys):
 def test_bad_polygon_file_is_one_line_error(tmp_path, capsys):
     bad = tmp_path / "bad.csv"
     bad.write_text("x,y\n0,0\n1,zz\n")
-    assert main(["plot", "--family", "bspline", "--param", "N=2", "--polygon", str(bad), "-o",
-                 str(tmp_path / "x.png")]) == 2
+    assert (
+        main(
+            [
+                "plot",
+                "--family",
+                "bspline",
+                "--param",
+                "N=2",
+                "--polygon",
+                str(bad),
+                "-o",
+                str(tmp_path / "x.png"),
+            ]
+        )
+        == 2
+    )
     assert "line 3" in capsys.readouterr().err
 
 
@@ -153,7 +202,9 @@ def test_limit_curve_points_are_exact_limit_values():
     fig = plot_limit_curve(bspline(2), square, closed=True, level=2)
     xs = fig.axes[0].lines[0].get_xdata()
     exact = subdiv.limit_values(bspline(2), square, 2, boundary="periodic")
-    assert list(xs[:-1]) == [float(v) for v in exact.values[:, 0]] and exact.values[0, 0] == Fraction(exact.values[0, 0])
+    assert list(xs[:-1]) == [float(v) for v in exact.values[:, 0]] and exact.values[0, 0] == Fraction(
+        exact.values[0, 0]
+    )
     import matplotlib.pyplot as plt
 
     plt.close(fig)

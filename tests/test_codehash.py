@@ -17,7 +17,12 @@ SCRIPTS = ROOT / "workflow" / "scripts"
 def test_module_files_follow_imports_only():
     names = {p.name for p in module_files(SCRIPTS / "sweep_chunk.py")}
     assert {"sweeps.py", "smoothness.py", "script.py", "__init__.py"} <= names
-    assert "report.py" not in names and "provenance.py" not in names and "ledger.py" not in names and "claims.py" not in names
+    assert (
+        "report.py" not in names
+        and "provenance.py" not in names
+        and "ledger.py" not in names
+        and "claims.py" not in names
+    )
     report = {p.name for p in module_files(SCRIPTS / "report.py")}
     assert {"report.py", "report.html.j2", "report.css"} <= report and "sweeps.py" not in report
 
@@ -30,7 +35,9 @@ def test_source_hash_changes_with_the_code(tmp_path):
     path = src / "subdiv" / "repro" / "provenance.py"
     text = path.read_text()
     # a comment, a docstring and the layout are not the code: nothing changes
-    path.write_text(text.replace('"""Provenance of a run', '"""The provenance of a run', 1) + "\n# edited\n\n")
+    path.write_text(
+        text.replace('"""Provenance of a run', '"""The provenance of a run', 1) + "\n# edited\n\n"
+    )
     assert {s.name: source_hash(s, src) for s in SCRIPTS.glob("*.py")} == before
     assert package_hash(src) == package_before
     path.write_text(text + "\n_EDITED = 1\n")

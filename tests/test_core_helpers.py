@@ -49,14 +49,14 @@ def test_one_common_denominator():
     mask = Mask.from_coefficients("1/6 2/3 1/6 0 -1/4")
     ints, den = over_common_denominator(mask.coefficients)
     assert (ints, den) == mask.integer_form == ([2, 8, 2, 0, -3], 12)
-    assert mask.integer_form is mask.integer_form          # computed once
+    assert mask.integer_form is mask.integer_form  # computed once
     assert [Fraction(v, den) for v in ints] == list(mask.coefficients)
 
 
 def test_factor_power_and_exact_invariants_cached_on_the_mask():
     mask = bspline(4)
     assert mask.factor_power() == 5
-    assert "chain" in mask._exact_cache and mask == bspline(4)   # the cache is not part of equality
+    assert "chain" in mask._exact_cache and mask == bspline(4)  # the cache is not part of equality
     assert hash(mask) == hash(bspline(4))
 
 
@@ -95,7 +95,7 @@ def test_max_points_is_explicit_and_set_memory_budget_is_a_deprecated_no_op():
         basic_limit_function(mask, 5, max_points=100)
     with pytest.warns(DeprecationWarning, match="no effect"):
         set_memory_budget(10)
-    assert len(refine(mask, [0, 1, 2, 3], steps=3)) > 10     # no process-wide budget left behind
+    assert len(refine(mask, [0, 1, 2, 3], steps=3)) > 10  # no process-wide budget left behind
     assert DEFAULT_MAX_POINTS == 200_000_000
     with pytest.raises(SubdivError, match="max_points=0 is invalid"):
         set_memory_budget(0)
@@ -107,8 +107,14 @@ def test_alshammari_support_at_4_7():
     assert all(alshammari_rules(p).support == (-5, 5) for p in ("0", "1/2", "5/7", "1"))
 
 
-MASKS = [bspline(0), bspline(3), a_tilde(), four_point_ternary(Fraction(7, 81)), alshammari_rules(0),
-         Mask.from_coefficients("1/27 3/27 7/27 10/27 13/27 13/27 13/27 10/27 7/27 3/27", offset=-5)]
+MASKS = [
+    bspline(0),
+    bspline(3),
+    a_tilde(),
+    four_point_ternary(Fraction(7, 81)),
+    alshammari_rules(0),
+    Mask.from_coefficients("1/27 3/27 7/27 10/27 13/27 13/27 13/27 10/27 7/27 3/27", offset=-5),
+]
 
 
 @pytest.mark.parametrize("mask", MASKS, ids=lambda m: str(len(m)))
@@ -137,9 +143,20 @@ def test_properties_table_and_sweep_rows_come_from_mask_properties():
     rows = {r[0]: dict(zip(PROPERTY_COLUMNS, r)) for r in properties_rows(list(masks), masks, {}, 6)}
     assert rows["broken"]["not C^(k+1) proof"] == "sum rules fail" and rows["broken"]["upper k"] == -1
     assert rows["b3"]["upper k"] == mask_properties(bspline(3), spectral_length=4).upper_k == 2
-    row = analyse_point("bspline", {"N": 3}, ["sum_rules", "factor_power", "smoothness", "upper_bound",
-                                              "shape_order", "reproduction_degree"], {}, 4)
+    row = analyse_point(
+        "bspline",
+        {"N": 3},
+        ["sum_rules", "factor_power", "smoothness", "upper_bound", "shape_order", "reproduction_degree"],
+        {},
+        4,
+    )
     props = mask_properties(FAMILIES["bspline"](N=3), max_L=4, spectral_length=3)
-    assert row == {"sum_rules": True, "factor_power": props.factor_power, "upper_k": props.upper_k,
-                   "shape_order": props.shape_order, "reproduction_degree": props.reproduction_degree,
-                   "certified_k": props.certificate.certified_k, "L": props.certificate.L}
+    assert row == {
+        "sum_rules": True,
+        "factor_power": props.factor_power,
+        "upper_k": props.upper_k,
+        "shape_order": props.shape_order,
+        "reproduction_degree": props.reproduction_degree,
+        "certified_k": props.certificate.certified_k,
+        "L": props.certificate.L,
+    }

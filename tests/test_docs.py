@@ -34,7 +34,7 @@ def test_paper_pages_are_up_to_date_and_complete():
     for paper in generator.TITLES:
         text = (DOCS / "papers" / f"{paper}.rst").read_text(encoding="utf-8")
         assert text == generator.page(paper), f"run 'python docs/papers/generate.py' ({paper}.rst is stale)"
-        for (p, artifact) in REGISTRY:
+        for p, artifact in REGISTRY:
             if p == paper:
                 assert f'"{generator._escape(artifact)}"' in text, f"{paper} page misses {artifact}"
 
@@ -68,12 +68,35 @@ def test_readme_says_how_to_build_the_docs():
 
 @pytest.mark.slow
 def test_sphinx_build_has_no_warnings(tmp_path):
-    pytest.importorskip("sphinx", reason="sphinx is in the 'test' extra and requirements.lock; not installed here")
-    res = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", str(DOCS),
-                          str(tmp_path / "html")], capture_output=True, text=True, cwd=ROOT)
+    pytest.importorskip(
+        "sphinx", reason="sphinx is in the 'test' extra and requirements.lock; not installed here"
+    )
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sphinx",
+            "-W",
+            "--keep-going",
+            "-q",
+            "-b",
+            "html",
+            str(DOCS),
+            str(tmp_path / "html"),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert res.returncode == 0, res.stderr[-4000:]
     api = (tmp_path / "html" / "api.html").read_text(encoding="utf-8")
-    for name in ("refine_polygon", "limit_derivative", "certify_smoothness", "max_limit_error", "plot_limit_curve"):
+    for name in (
+        "refine_polygon",
+        "limit_derivative",
+        "certify_smoothness",
+        "max_limit_error",
+        "plot_limit_curve",
+    ):
         assert name in api
     assert (tmp_path / "html" / "tutorial.html").is_file()
     # :math: and .. math:: are MathML converted at build time (docs/_ext/mathml_math.py): no MathJax

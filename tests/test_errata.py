@@ -29,11 +29,14 @@ def test_referee_files_check_against_the_claims():
     assert {e["paper"] for e in REFEREE["errata"]} == set(PAPERS)
 
 
-@pytest.mark.parametrize("change, message", [
-    (lambda r: r["errata"][1]["claims"].append(r["errata"][0]["claims"][0]), "already under erratum"),
-    (lambda r: r["errata"][0]["claims"].append("pitolli2014:no:such"), "no such row"),
-    (lambda r: r["notes"].update({"pitolli2014:no:such": {}}), "no such row"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda r: r["errata"][1]["claims"].append(r["errata"][0]["claims"][0]), "already under erratum"),
+        (lambda r: r["errata"][0]["claims"].append("pitolli2014:no:such"), "no such row"),
+        (lambda r: r["notes"].update({"pitolli2014:no:such": {}}), "no such row"),
+    ],
+)
 def test_referee_mistakes_are_one_line_config_errors(change, message):
     broken = copy.deepcopy(REFEREE)
     change(broken)
@@ -56,14 +59,18 @@ def test_every_erratum_row_and_every_unverifiable_row_has_a_referee_note():
     missing = sorted(needing - set(REFEREE["notes"]))
     assert not missing, f"rows without a referee note: {missing}"
     for cid, note in REFEREE["notes"].items():
-        assert all(len(note[k].split()) >= 3 for k in ("definition", "hypothesis", "rebuttal", "outcome")), cid
+        assert all(len(note[k].split()) >= 3 for k in ("definition", "hypothesis", "rebuttal", "outcome")), (
+            cid
+        )
 
 
 @pytest.mark.parametrize("paper", PAPERS)
 def test_the_coverage_names_every_ledger_row_of_the_paper(paper):
     covered = {cid for c in REFEREE["coverage"] if c["paper"] == paper for cid in c.get("claims", [])}
     rows = {c["id"] for c in CLAIMS if c["id"].startswith(paper + ":")}
-    assert rows - covered == set(), f"{paper}: ledger rows missing from the coverage table: {sorted(rows - covered)}"
+    assert rows - covered == set(), (
+        f"{paper}: ledger rows missing from the coverage table: {sorted(rows - covered)}"
+    )
     reasons = [c for c in REFEREE["coverage"] if c["paper"] == paper and "reason" in c]
     assert reasons, f"{paper}: the coverage gives no statement a reason: has every statement really a row?"
 

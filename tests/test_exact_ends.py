@@ -5,6 +5,7 @@ d_K = (c_0, c_1, c_2) of R_A (Alshammari Theorem 4) and a_{gamma,N} (Pitolli Sec
 JSR = max |c_i|) against the exact JSR bounds at rational points on both sides; a planted wrong
 end must fail.
 """
+
 from fractions import Fraction as F
 
 import pytest
@@ -47,7 +48,7 @@ def test_ra_ends_are_exact_and_proven(ra_entries):
         for end, inward in ((lo, 1), (hi, -1)):
             assert _ra_alpha_gt(end + inward * F(1, 10**9), e["k"]) and not _ra_alpha_gt(end, e["k"])
             assert _both_sides(alshammari_rules, e["k"], end, inward) == (True, False)
-            assert decide(alshammari_rules, end, e["k"])[0] is False          # open: alpha = k at the end
+            assert decide(alshammari_rules, end, e["k"])[0] is False  # open: alpha = k at the end
         for side in ("lower", "upper"):
             end = e[side]
             assert end["kind"] == "proven end" and end["form"] == "rational" and not end["closed"]
@@ -73,7 +74,7 @@ def test_planted_wrong_end_fails():
 @pytest.mark.parametrize("n", [2, 3, 4, 5, 6])
 def test_a_gamma_n_domain_ends(n):
     """Pitolli Sect. 5: C^(N-1) on (0, 3/2] -- 0 is a domain end where alpha = N - 1 (open)."""
-    build = lambda g: a_gamma_n_symbol(g, n)           # noqa: E731
+    build = lambda g: a_gamma_n_symbol(g, n)  # noqa: E731
     text = aggregate([run_chunk(f"a_gamma_n_N{n}", 0, 25, 25)])
     entries = exact_ranges(f"a_gamma_n_N{n}", text)
     assert all(e[s]["kind"] == "domain end" for e in entries for s in ("lower", "upper"))
@@ -100,7 +101,7 @@ def test_algebraic_root_isolation():
     r = real_roots(fmpq_poly([-2, 0, 1]), F(0), F(2))
     assert len(r) == 1 and r[0].rational is None and r[0].decimal() == "1.41421356237310"
     n = r[0].narrowed(F(1, 10**20))
-    assert n.lo ** 2 < 2 < n.hi ** 2 and n.hi - n.lo <= F(1, 10**20)
+    assert n.lo**2 < 2 < n.hi**2 and n.hi - n.lo <= F(1, 10**20)
     assert AlgebraicNumber(fmpq_poly([-5, 7]), F(5, 7), F(5, 7)).decimal() == "0.714285714285714"
 
 

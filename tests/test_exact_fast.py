@@ -50,9 +50,19 @@ def _random_masks(seed: int, count: int):
     return out
 
 
-NAMED = [bspline(1), bspline(3), bspline(2, arity=2), alshammari_rules(Fraction(5, 7)), alshammari_rules(0),
-         alshammari_rules(Fraction(-3, 2)), four_point_ternary(Fraction(1, 12)), four_point_ternary(0),
-         deslauriers_dubuc(4, 3), deslauriers_dubuc(6, 2), pitolli_abc("1/8", "3/16", "3/8")]
+NAMED = [
+    bspline(1),
+    bspline(3),
+    bspline(2, arity=2),
+    alshammari_rules(Fraction(5, 7)),
+    alshammari_rules(0),
+    alshammari_rules(Fraction(-3, 2)),
+    four_point_ternary(Fraction(1, 12)),
+    four_point_ternary(0),
+    deslauriers_dubuc(4, 3),
+    deslauriers_dubuc(6, 2),
+    pitolli_abc("1/8", "3/16", "3/8"),
+]
 MASKS = NAMED + _random_masks(18, 160)
 
 
@@ -80,8 +90,11 @@ def test_fast_exact_equals_fraction_path(i):
 @pytest.mark.parametrize("i", range(0, len(MASKS), 3))
 def test_fast_keep_sign_equals_fraction_path(i):
     mask = MASKS[i]
-    for values, order in (([0, 1, 3, 4, 8, 9, 15, 16, 16, 20], 1), (["20", "12", "6", "3", "1", "0", "1/2", "3", "6", "12", "20"], 2),
-                          ([5, 4, "7/2", 1, 0, -1, "-3/2", -4], 1)):
+    for values, order in (
+        ([0, 1, 3, 4, 8, 9, 15, 16, 16, 20], 1),
+        (["20", "12", "6", "3", "1", "0", "1/2", "3", "6", "12", "20"], 2),
+        ([5, 4, "7/2", 1, 0, -1, "-3/2", -4], 1),
+    ):
         data = [Fraction(v) for v in values]
         if len(data) * mask.arity <= len(mask) - mask.arity:
             continue
@@ -104,7 +117,9 @@ def test_sweep_rows_equal_on_the_fraction_path():
     from subdiv._arith import fraction_arithmetic
     from subdiv.repro.sweeps import analyse_point, sweep_points
 
-    cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "sweeps.yaml").read_text(encoding="utf-8"))
+    cfg = yaml.safe_load(
+        (Path(__file__).resolve().parents[1] / "config" / "sweeps.yaml").read_text(encoding="utf-8")
+    )
     for name, spec in cfg["sweeps"].items():
         for p in sweep_points(name, spec)[::9][:4]:
             args = (spec["family"], p["params"], spec["compute"], cfg["test_data"], spec.get("max_L", 4))

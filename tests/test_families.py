@@ -54,7 +54,17 @@ def test_bspline_bell_shaped_with_sum_rules(n):
 
 def test_pitolli_abc_members():
     assert pitolli_abc("1/27", "4/27", "10/27") == bspline(3)
-    assert a_tilde().coefficient_strings() == ["1/8", "3/16", "3/8", "1/2", "5/8", "1/2", "3/8", "3/16", "1/8"]
+    assert a_tilde().coefficient_strings() == [
+        "1/8",
+        "3/16",
+        "3/8",
+        "1/2",
+        "5/8",
+        "1/2",
+        "3/8",
+        "3/16",
+        "1/8",
+    ]
 
 
 def test_pitolli_abc_sum_rules_symbolically_on_a_grid():
@@ -121,8 +131,16 @@ def test_binary_analogue():
 
 
 def test_registry_builds_every_family():
-    samples = {"gamma": "1/4", "zeta": "1/5", "eta": "1/3", "mu": "7/81", "psi0": "5/7", "N": 3,
-               "arity": 3, "points": 4}
+    samples = {
+        "gamma": "1/4",
+        "zeta": "1/5",
+        "eta": "1/3",
+        "mu": "7/81",
+        "psi0": "5/7",
+        "N": 3,
+        "arity": 3,
+        "points": 4,
+    }
     for name, fam in FAMILIES.items():
         mask = fam(**{p: samples[p] for p in fam.params})
         assert len(mask) >= 1, name

@@ -90,7 +90,9 @@ def test_read_only_cache_holding_the_file_is_used(cache, monkeypatch):
     path = _kernels.unrolled_path("0.0-test")
     cache.chmod(0o555)
     try:
-        monkeypatch.setattr(_kernels, "_write_atomically", lambda *a: (_ for _ in ()).throw(PermissionError("ro")))
+        monkeypatch.setattr(
+            _kernels, "_write_atomically", lambda *a: (_ for _ in ()).throw(PermissionError("ro"))
+        )
         assert _kernels.unrolled_path("0.0-test") == path
     finally:
         cache.chmod(0o755)
@@ -118,8 +120,16 @@ def test_shared_temporary_directory_is_not_trusted(cache, tmp_path):
 def test_parallel_writers_leave_one_complete_file(tmp_path):
     folder = tmp_path / "cache"
     code = "from subdiv import _kernels; print(_kernels.unrolled_path('0.0-test'))"
-    procs = [subprocess.Popen([sys.executable, "-c", code], env=_env(SUBDIV_CACHE_DIR=str(folder), SUBDIV_NO_NUMBA="1"),
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(6)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", code],
+            env=_env(SUBDIV_CACHE_DIR=str(folder), SUBDIV_NO_NUMBA="1"),
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for _ in range(6)
+    ]
     outs = [p.communicate(timeout=120) for p in procs]
     assert all(p.returncode == 0 for p in procs), [o[1][-500:] for o in outs]
     paths = {o[0].strip() for o in outs}
@@ -135,13 +145,18 @@ def test_kernels_in_use_come_from_the_cache_and_numba_caches_them(tmp_path):
     numba's cached machine code (cache hits) from beside the generated file; same bits."""
     env = _env(SUBDIV_CACHE_DIR=str(tmp_path / "cache"))
     env.pop("NUMBA_CACHE_DIR", None)
-    code = ("import numpy as np, sys; from subdiv import _kernels as k; "
-            "x = np.random.default_rng(3).standard_normal(5000); "
-            "out = k.full_step_float(x, [1/27, 4/27, 10/27, 16/27, 19/27, 16/27, 10/27, 4/27, 1/27], 3, threads=1); "
-            "kern = k._UNROLLED[3, 3]; "
-            "print(sys.modules[kern.__module__].__file__); print(len(kern.stats.cache_hits)); "
-            "sys.stdout.flush(); sys.stdout.buffer.write(out.tobytes())")
-    runs = [subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, check=True) for _ in range(2)]
+    code = (
+        "import numpy as np, sys; from subdiv import _kernels as k; "
+        "x = np.random.default_rng(3).standard_normal(5000); "
+        "out = k.full_step_float(x, [1/27, 4/27, 10/27, 16/27, 19/27, 16/27, 10/27, 4/27, 1/27], 3, threads=1); "
+        "kern = k._UNROLLED[3, 3]; "
+        "print(sys.modules[kern.__module__].__file__); print(len(kern.stats.cache_hits)); "
+        "sys.stdout.flush(); sys.stdout.buffer.write(out.tobytes())"
+    )
+    runs = [
+        subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, check=True)
+        for _ in range(2)
+    ]
     first, second = (r.stdout.split(b"\n", 2) for r in runs)
     assert first[0] == second[0] and Path(first[0].decode()).parent == tmp_path / "cache"
     assert int(first[1]) == 0 and int(second[1]) >= 1
@@ -162,8 +177,13 @@ def test_unrolled_interior_gives_the_bits_of_the_generic_loop():
 
 
 def test_no_numba_path_writes_nothing(tmp_path):
-    code = ("import numpy as np; from subdiv.families import bspline; from subdiv.refine import Sequence, refine; "
-            "refine(bspline(3), Sequence(np.ones(2000), 0), 2)")
-    subprocess.run([sys.executable, "-c", code], check=True,
-                   env=_env(SUBDIV_NO_NUMBA="1", SUBDIV_CACHE_DIR=str(tmp_path / "cache")))
+    code = (
+        "import numpy as np; from subdiv.families import bspline; from subdiv.refine import Sequence, refine; "
+        "refine(bspline(3), Sequence(np.ones(2000), 0), 2)"
+    )
+    subprocess.run(
+        [sys.executable, "-c", code],
+        check=True,
+        env=_env(SUBDIV_NO_NUMBA="1", SUBDIV_CACHE_DIR=str(tmp_path / "cache")),
+    )
     assert not (tmp_path / "cache").exists()

@@ -48,7 +48,9 @@ def test_difference_identity_2_11(mask, order):
     # compare on the common index range
     lo, hi = max(lhs.start, rhs.start), min(lhs.stop, rhs.stop)
     assert hi > lo
-    assert list(lhs.values[lo - lhs.start : hi - lhs.start]) == list(rhs.values[lo - rhs.start : hi - rhs.start])
+    assert list(lhs.values[lo - lhs.start : hi - lhs.start]) == list(
+        rhs.values[lo - rhs.start : hi - rhs.start]
+    )
 
 
 def test_parse_rational_exact_decimal_and_errors():

@@ -22,7 +22,8 @@ FORBIDDEN_IN_CORE = ("subdiv.repro", "snakemake", "jinja2", "yaml", "jsonschema"
 
 def _is_type_checking(test: ast.expr) -> bool:
     return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
-        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
+    )
 
 
 def _runtime_imports(tree: ast.AST) -> list[ast.Import | ast.ImportFrom]:
@@ -88,7 +89,7 @@ def import_graph(src: Path, package: str) -> dict[str, set[str]]:
     for module, path in modules.items():
         targets = set()
         for base, attr in imported_names(module, path):
-            if attr is not None and f"{base}.{attr}" in modules:   # ``from pkg import module``
+            if attr is not None and f"{base}.{attr}" in modules:  # ``from pkg import module``
                 target = f"{base}.{attr}"
             else:
                 parts = base.split(".")
@@ -111,7 +112,7 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
         stack.append(node)
         for nxt in sorted(graph.get(node, ())):
             if state.get(nxt) == 1:
-                return stack[stack.index(nxt):] + [nxt]
+                return stack[stack.index(nxt) :] + [nxt]
             if nxt not in state:
                 found = visit(nxt)
                 if found:
@@ -130,7 +131,7 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
 
 def test_subdiv_import_graph_has_no_cycle():
     graph = import_graph(SRC, "subdiv")
-    assert len(graph) > 30 and "subdiv.mask" in graph["subdiv.refine"]   # the graph was really read
+    assert len(graph) > 30 and "subdiv.mask" in graph["subdiv.refine"]  # the graph was really read
     cycle = find_cycle(graph)
     assert cycle is None, "import cycle: " + " -> ".join(cycle)
 
@@ -143,7 +144,9 @@ def test_core_never_imports_the_workflow_layer():
     for module, path in modules.items():
         if module == "subdiv.repro" or module.startswith("subdiv.repro."):
             continue
-        for name in sorted({base if attr is None else f"{base}.{attr}" for base, attr in imported_names(module, path)}):
+        for name in sorted(
+            {base if attr is None else f"{base}.{attr}" for base, attr in imported_names(module, path)}
+        ):
             if any(name == bad or name.startswith(bad + ".") for bad in FORBIDDEN_IN_CORE):
                 offending.append(f"{module} imports {name}")
     assert not offending, "\n".join(offending)
@@ -159,11 +162,14 @@ def _write_package(root: Path, files: dict[str, str]) -> None:
 def test_a_planted_cycle_is_found(tmp_path):
     """A synthetic package where ``a -> b`` at import time and ``b -> a`` inside a function and
     through a relative import: the cycle is found and printed."""
-    _write_package(tmp_path, {
-        "pkg/__init__.py": "from .a import f\n",
-        "pkg/a.py": "from .b import g\n\ndef f():\n    return g()\n",
-        "pkg/b.py": "def g():\n    from . import a\n    return a\n",
-    })
+    _write_package(
+        tmp_path,
+        {
+            "pkg/__init__.py": "from .a import f\n",
+            "pkg/a.py": "from .b import g\n\ndef f():\n    return g()\n",
+            "pkg/b.py": "def g():\n    from . import a\n    return a\n",
+        },
+    )
     graph = import_graph(tmp_path, "pkg")
     assert graph["pkg.a"] == {"pkg.b"} and graph["pkg.b"] == {"pkg.a"}
     cycle = find_cycle(graph)
@@ -175,13 +181,16 @@ def test_a_planted_cycle_is_found(tmp_path):
 def test_imports_under_type_checking_and_absolute_ones_are_told_apart(tmp_path):
     """``if TYPE_CHECKING:`` imports are no edges (no cycle); absolute ``import pkg.b`` and
     ``from pkg.sub import c`` are edges like relative ones."""
-    _write_package(tmp_path, {
-        "pkg/__init__.py": "",
-        "pkg/a.py": "from typing import TYPE_CHECKING\nimport pkg.b\nif TYPE_CHECKING:\n    from .sub.c import C\n",
-        "pkg/b.py": "import typing\nif typing.TYPE_CHECKING:\n    from pkg import a\nelse:\n    from pkg.sub import c\n",
-        "pkg/sub/__init__.py": "",
-        "pkg/sub/c.py": "from ..a import x\n",
-    })
+    _write_package(
+        tmp_path,
+        {
+            "pkg/__init__.py": "",
+            "pkg/a.py": "from typing import TYPE_CHECKING\nimport pkg.b\nif TYPE_CHECKING:\n    from .sub.c import C\n",
+            "pkg/b.py": "import typing\nif typing.TYPE_CHECKING:\n    from pkg import a\nelse:\n    from pkg.sub import c\n",
+            "pkg/sub/__init__.py": "",
+            "pkg/sub/c.py": "from ..a import x\n",
+        },
+    )
     graph = import_graph(tmp_path, "pkg")
     assert graph["pkg.a"] == {"pkg.b"}
     assert graph["pkg.b"] == {"pkg.sub.c"}
@@ -209,7 +218,13 @@ def test_core_imports_only_its_own_or_lower_layers():
     level = {f"subdiv.{name}": i for i, names in enumerate(layers) for name in names}
     graph = import_graph(SRC, "subdiv")
     core = {m for m in graph if m != "subdiv" and not m.startswith("subdiv.repro")}
-    assert core == set(level), f"not in a layer: {sorted(core - set(level))}; no such module: {sorted(set(level) - core)}"
-    upward = [f"{m} (layer {level[m]}) imports {t} (layer {level[t]})"
-              for m in sorted(core) for t in sorted(graph[m]) if t in level and level[t] > level[m]]
+    assert core == set(level), (
+        f"not in a layer: {sorted(core - set(level))}; no such module: {sorted(set(level) - core)}"
+    )
+    upward = [
+        f"{m} (layer {level[m]}) imports {t} (layer {level[t]})"
+        for m in sorted(core)
+        for t in sorted(graph[m])
+        if t in level and level[t] > level[m]
+    ]
     assert not upward, "\n".join(upward)

@@ -41,8 +41,15 @@ REFEREE = load_referee(ROOT)
 ERRATUM_OF = {cid: e["id"] for e in REFEREE["errata"] for cid in e["claims"]}
 MASKS = load_masks(ROOT / "config" / "masks.yaml", ROOT / "config" / "schemas" / "masks.schema.yaml")
 CTX = {"masks": MASKS, "results": {}, "max_L": 4}
-RESULT_KINDS = ("result_value", "table2_orders", "table2_values", "table2_stated", "table2_closest", "exact_range",
-                "exact_range_ends")
+RESULT_KINDS = (
+    "result_value",
+    "table2_orders",
+    "table2_values",
+    "table2_stated",
+    "table2_closest",
+    "exact_range",
+    "exact_range_ends",
+)
 PAPER_FILES = {"pitolli2014": "pitolli-2014-*.md", "alshammari2025": "alshammari-2025-*.md"}
 
 
@@ -72,7 +79,9 @@ def paper_texts():
     if where is None:
         # the papers are reference material beside the checkout, not something .ci/run can install:
         # without them the quotes cannot be checked, and the test says so instead of failing
-        pytest.skip("the paper texts are not here (set TERNARY_PAPERS or put shared/papers in a parent directory)")
+        pytest.skip(
+            "the paper texts are not here (set TERNARY_PAPERS or put shared/papers in a parent directory)"
+        )
     texts = {}
     for paper, pattern in PAPER_FILES.items():
         files = sorted(glob.glob(str(where / pattern)))
@@ -123,22 +132,32 @@ def _assert_flips(claim, ctx, corrected=None):
         return
     assert verdict != "unverifiable", f"{claim['id']}: unverifiable without kind 'unverifiable'"
     if verdict == "match":
-        assert claim["id"] not in ERRATUM_OF, f"{claim['id']}: matches but erratum {ERRATUM_OF.get(claim['id'])} lists it"
+        assert claim["id"] not in ERRATUM_OF, (
+            f"{claim['id']}: matches but erratum {ERRATUM_OF.get(claim['id'])} lists it"
+        )
         changed = dict(claim, published=perturb(claim))
         assert changed["published"] != claim["published"]
-        assert _verdict(changed, ctx) == "mismatch", f"{claim['id']}: perturbed {changed['published']!r} still matches"
+        assert _verdict(changed, ctx) == "mismatch", (
+            f"{claim['id']}: perturbed {changed['published']!r} still matches"
+        )
     else:
         assert claim["id"] in ERRATUM_OF, f"{claim['id']}: mismatch under no erratum of config/referee"
-        assert "corrected" in claim, f"{claim['id']}: a mismatch needs 'corrected' (null if no published value can match)"
+        assert "corrected" in claim, (
+            f"{claim['id']}: a mismatch needs 'corrected' (null if no published value can match)"
+        )
         fixed = claim["corrected"] if corrected is None else corrected
-        if fixed is None:   # e.g. a printed entry that has no counterpart: the checker can only reject
+        if fixed is None:  # e.g. a printed entry that has no counterpart: the checker can only reject
             assert _verdict(dict(claim, published=perturb(claim)), ctx) == "mismatch"
         else:
-            assert _verdict(dict(claim, published=fixed), ctx) == "match", f"{claim['id']}: corrected {fixed!r} rejected"
+            assert _verdict(dict(claim, published=fixed), ctx) == "match", (
+                f"{claim['id']}: corrected {fixed!r} rejected"
+            )
 
 
 def _a_mismatch():
-    return next(c for c in CLAIMS if c["id"] in ERRATUM_OF and c["kind"] not in RESULT_KINDS + ("random_theorem",))
+    return next(
+        c for c in CLAIMS if c["id"] in ERRATUM_OF and c["kind"] not in RESULT_KINDS + ("random_theorem",)
+    )
 
 
 def test_mismatch_under_no_erratum_is_a_config_error():
@@ -151,7 +170,9 @@ def test_mismatch_under_no_erratum_is_a_config_error():
 
 
 def test_erratum_resting_on_a_match_and_missing_quote_are_config_errors():
-    claim = copy.deepcopy(next(c for c in CLAIMS if c["id"] not in ERRATUM_OF and c["kind"] == "coefficients"))
+    claim = copy.deepcopy(
+        next(c for c in CLAIMS if c["id"] not in ERRATUM_OF and c["kind"] == "coefficients")
+    )
     err = {"id": "p:e", "class": "typo", "source": "config/referee/x.yaml", "claims": [claim["id"]]}
     with pytest.raises(ConfigError, match="rests on mismatches only"):
         evaluate_claims([claim], CTX, referee={"errata": [err]})
@@ -182,7 +203,7 @@ def test_enough_claims_and_every_class_used():
 def _wrong_expectation(expected):
     if isinstance(expected, bool):
         return not expected
-    if isinstance(expected, str):          # exact_range relations
+    if isinstance(expected, str):  # exact_range relations
         return "narrower" if expected != "narrower" else "equal"
     return expected + 1
 
@@ -220,11 +241,15 @@ def _results_ctx(built):
 def _table2_corrected(claim, ctx):
     """Printed-digit values of the first reading: what the paper would print for that reading."""
     data = json.loads(Path(ctx["results"]["alshammari2025_table2_fit"]).read_text(encoding="utf-8"))
-    name, reading = next((n, r) for n, r in sorted(data["readings"].items()) if not r["variant"].get("reference"))
+    name, reading = next(
+        (n, r) for n, r in sorted(data["readings"].items()) if not r["variant"].get("reference")
+    )
     from subdiv.rational import printed_digits
 
-    return [mpmath.nstr(mpmath.mpf(v), printed_digits(p), min_fixed=1, max_fixed=0)
-            for v, p in zip(reading[f"values_{claim['function']}"], claim["published"])]
+    return [
+        mpmath.nstr(mpmath.mpf(v), printed_digits(p), min_fixed=1, max_fixed=0)
+        for v, p in zip(reading[f"values_{claim['function']}"], claim["published"])
+    ]
 
 
 @pytest.mark.slow
@@ -247,7 +272,9 @@ def test_built_ledger_columns_classes_and_findings(built):
         assert (r["class"] in MISMATCH_CLASSES) == (r["verdict"] == "mismatch") == bool(r["erratum"]), r["id"]
         assert r["quote"]
         if r["evidence"]:
-            assert (built / "results" / r["evidence"]).is_file(), f"{r['id']}: evidence {r['evidence']} missing"
+            assert (built / "results" / r["evidence"]).is_file(), (
+                f"{r['id']}: evidence {r['evidence']} missing"
+            )
     with open(built / "results" / "findings.csv", newline="") as fh:
         findings = list(csv.DictReader(fh))
     assert list(findings[0]) == FINDING_COLUMNS and len(findings) == len(FINDINGS)
@@ -269,4 +296,5 @@ def test_readme_findings_section_is_generated_from_the_ledger(built):
 
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     assert replace_section(text, section_from_results(built / "results")) == text, (
-        "README.md Findings section is stale: run `python -m subdiv.repro.readme` after `snakemake all`")
+        "README.md Findings section is stale: run `python -m subdiv.repro.readme` after `snakemake all`"
+    )

@@ -10,7 +10,9 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("latex2mathml", reason="latex2mathml is a core dependency (pyproject.toml); not installed here")
+pytest.importorskip(
+    "latex2mathml", reason="latex2mathml is a core dependency (pyproject.toml); not installed here"
+)
 
 from subdiv.repro import mathml
 from subdiv.repro.mathml import (
@@ -47,27 +49,43 @@ def test_inline_formula_structure():
     assert html.startswith("the mask <math") and " is <math" in html
 
 
-@pytest.mark.parametrize("tex, tag, needle", [
-    (r"S_{\mathbf{d}} \Delta \lambda = \Delta (S_{\mathbf{a}} \lambda), \tag{2.11}", "2.11", "Δ"),
-    (r"b_{\alpha,N} = \frac{1}{3^N} \sum_{\beta=\lceil(\alpha+1)/2\rceil}^{\alpha} \binom{N+1}{\beta} \tag{2.17}",
-     "2.17", "⌈"),
-])
+@pytest.mark.parametrize(
+    "tex, tag, needle",
+    [
+        (r"S_{\mathbf{d}} \Delta \lambda = \Delta (S_{\mathbf{a}} \lambda), \tag{2.11}", "2.11", "Δ"),
+        (
+            r"b_{\alpha,N} = \frac{1}{3^N} \sum_{\beta=\lceil(\alpha+1)/2\rceil}^{\alpha} \binom{N+1}{\beta} \tag{2.17}",
+            "2.17",
+            "⌈",
+        ),
+    ],
+)
 def test_display_formula_with_tag(tex, tag, needle):
     html, failures = to_html(f"$${tex}$$")
     assert failures == []
-    assert html.startswith('<span class="math-display"><math') and html.endswith(f'<span class="math-tag">({tag})</span></span>')
+    assert html.startswith('<span class="math-display"><math') and html.endswith(
+        f'<span class="math-tag">({tag})</span></span>'
+    )
     (el,) = _math(html)
     assert el.get("display") == "block" and needle in _text(el)
     assert "tag" not in _text(el) and f"({tag})" not in _text(el)  # the label is outside the formula
 
 
-@pytest.mark.parametrize("tex, needle", [
-    (r"\mathbb{Z}", "ℤ"), (r"\mathcal{C}^2", "𝒞"), (r"\left\{ \frac{1}{27}, \dots \right\}", "…"),
-    (r"\lceil x \rceil", "⌈"), (r"\text{for } n \in \mathbb{Z}", "for"), (r"\tilde{\mathbf{a}}", "~"),
-    (r"\begin{cases} 1 & n = 0 \\ 0 & \text{otherwise} \end{cases}", "otherwise"),
-    (r"\begin{aligned} a &= b \\ c &= d \end{aligned}", "="), (r"\|R_A^\infty g^0 - g\|_\infty", "∞"),
-    (r"\varphi_{\mathbf{a}}^{(\ell)} \label{x} \nonumber", "ℓ"),
-])
+@pytest.mark.parametrize(
+    "tex, needle",
+    [
+        (r"\mathbb{Z}", "ℤ"),
+        (r"\mathcal{C}^2", "𝒞"),
+        (r"\left\{ \frac{1}{27}, \dots \right\}", "…"),
+        (r"\lceil x \rceil", "⌈"),
+        (r"\text{for } n \in \mathbb{Z}", "for"),
+        (r"\tilde{\mathbf{a}}", "~"),
+        (r"\begin{cases} 1 & n = 0 \\ 0 & \text{otherwise} \end{cases}", "otherwise"),
+        (r"\begin{aligned} a &= b \\ c &= d \end{aligned}", "="),
+        (r"\|R_A^\infty g^0 - g\|_\infty", "∞"),
+        (r"\varphi_{\mathbf{a}}^{(\ell)} \label{x} \nonumber", "ℓ"),
+    ],
+)
 def test_constructs_of_the_papers_convert(tex, needle):
     out = formula_to_mathml(tex)
     (el,) = _math(out)  # well-formed XML: no bare '&' (alignment) left
@@ -79,10 +97,16 @@ def test_cases_are_a_table():
     assert len(el.findall(f".//{M}mtr")) == 2
 
 
-@pytest.mark.parametrize("tex, reason", [
-    (r"\frac{1}{2", "unbalanced braces"), (r"x^", "MissingSuperScriptOrSubscriptError"),
-    (r"\frobnicate{x}", r"unknown command \frobnicate"), (r"\left( a", "ExtraLeftOrMissingRightError"), ("  ", "empty"),
-])
+@pytest.mark.parametrize(
+    "tex, reason",
+    [
+        (r"\frac{1}{2", "unbalanced braces"),
+        (r"x^", "MissingSuperScriptOrSubscriptError"),
+        (r"\frobnicate{x}", r"unknown command \frobnicate"),
+        (r"\left( a", "ExtraLeftOrMissingRightError"),
+        ("  ", "empty"),
+    ],
+)
 def test_failures_raise(tex, reason):
     with pytest.raises(TexConversionError, match=re.escape(reason)):
         formula_to_mathml(tex)
@@ -95,7 +119,9 @@ def test_failure_is_shown_as_source_warned_and_returned():
     assert len(record) == 2 and "frobnicate" in str(record[0].message)
     assert [(f.tex, f.display) for f in failures] == [(r"\frobnicate{x} < 1", False), ("x^", True)]
     assert "unknown command" in failures[0].reason
-    assert r'<code class="tex-failed" title="unknown command \frobnicate">$\frobnicate{x} &lt; 1$</code>' in html
+    assert (
+        r'<code class="tex-failed" title="unknown command \frobnicate">$\frobnicate{x} &lt; 1$</code>' in html
+    )
     assert '<code class="tex-failed" title="MissingSuperScriptOrSubscriptError">$$x^$$</code>' in html
     assert " &amp; " in html and len(_math(html)) == 1
 
@@ -120,21 +146,35 @@ def test_prose_renderer_is_pluggable():
     assert html.startswith("!a! <math") and html.endswith("</math> !b!")
 
 
-@pytest.mark.parametrize("text, expect", [
-    # a quote that ends inside a display formula (with a \left whose \right was cut)
-    (r"$$L_1(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3}(7\psi_0 - 4)", [(True, True, True)]),
-    # a quote that starts inside one
-    (r"\frac{1}{3} \right\} \equiv \mathbf{b}_3$$ is the mask", [(True, True, True), (False, False, False)]),
-    # a part of a display formula without delimiters
-    (r"\nabla(D^3 g^{i+1})_{3n+1} = 0, \\ \nabla(D^3 g^{i+1})_{3n+2} = 0.", [(True, False, True)]),
-    # joined parts: prose, then a cut formula
-    (r"parameter $\psi_0$ [...] \frac{\tau}{81} 3^{-2i_0}",
-     [(False, False, False), (True, False, False), (False, False, False), (False, False, False),
-      (False, False, False), (True, False, True)]),
-    # prose with a stray command and a markdown table row stay prose
-    (r"similarly done for odd rules. \square", [(False, False, False)]),
-    ("| 3^{-2} | 1.17×10^{-6} | 4.0 |", [(False, False, False)]),
-])
+@pytest.mark.parametrize(
+    "text, expect",
+    [
+        # a quote that ends inside a display formula (with a \left whose \right was cut)
+        (r"$$L_1(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3}(7\psi_0 - 4)", [(True, True, True)]),
+        # a quote that starts inside one
+        (
+            r"\frac{1}{3} \right\} \equiv \mathbf{b}_3$$ is the mask",
+            [(True, True, True), (False, False, False)],
+        ),
+        # a part of a display formula without delimiters
+        (r"\nabla(D^3 g^{i+1})_{3n+1} = 0, \\ \nabla(D^3 g^{i+1})_{3n+2} = 0.", [(True, False, True)]),
+        # joined parts: prose, then a cut formula
+        (
+            r"parameter $\psi_0$ [...] \frac{\tau}{81} 3^{-2i_0}",
+            [
+                (False, False, False),
+                (True, False, False),
+                (False, False, False),
+                (False, False, False),
+                (False, False, False),
+                (True, False, True),
+            ],
+        ),
+        # prose with a stray command and a markdown table row stay prose
+        (r"similarly done for odd rules. \square", [(False, False, False)]),
+        ("| 3^{-2} | 1.17×10^{-6} | 4.0 |", [(False, False, False)]),
+    ],
+)
 def test_fragments(text, expect):
     segments = split_math(text)
     assert [(s.math, s.display, s.fragment) for s in segments] == expect
@@ -144,8 +184,12 @@ def test_fragments(text, expect):
 
 def test_segments_give_back_the_text():
     text = r"a $x$ b $$y$$ c … $z$ [...] \frac{1}{2}"
-    rebuilt = "".join(("$$" if s.display else "$") * (s.math and not s.fragment) + s.text
-                      + ("$$" if s.display else "$") * (s.math and not s.fragment) for s in split_math(text))
+    rebuilt = "".join(
+        ("$$" if s.display else "$") * (s.math and not s.fragment)
+        + s.text
+        + ("$$" if s.display else "$") * (s.math and not s.fragment)
+        for s in split_math(text)
+    )
     assert rebuilt == text
 
 
@@ -174,6 +218,7 @@ def test_survey_command(capsys, monkeypatch):
 
 # ---- figures: matplotlib mathtext (subdiv.plotting.tex_label, the titles of subdiv.repro) ----
 
+
 def _mathtext_renders(text: str) -> None:
     """Parse every ``$...$`` of a figure text with matplotlib's mathtext (raises on bad TeX)."""
     from matplotlib.mathtext import MathTextParser
@@ -194,7 +239,11 @@ def _config_figure_labels() -> set[str]:
             for key, value in node.items():
                 if key in ("title", "label") and isinstance(value, str):
                     labels.add(value)
-                elif key == "curves" and isinstance(value, dict) and all(isinstance(v, str) for v in value.values()):
+                elif (
+                    key == "curves"
+                    and isinstance(value, dict)
+                    and all(isinstance(v, str) for v in value.values())
+                ):
                     labels.update(value)
                 else:
                     walk(value)
@@ -216,8 +265,9 @@ def test_every_config_figure_label_is_mathtext_that_renders():
         tex = tex_label(label)
         _mathtext_renders(tex)
         # only the drawing changes: the plain text stays recognisable (numbers kept as printed)
-        assert re.findall(r"\d+(?:[./]\d+)?", tex.replace("_0", "").replace("_1", "")) == \
-            re.findall(r"\d+(?:[./]\d+)?", label.replace("psi0", "psi")), (label, tex)
+        assert re.findall(r"\d+(?:[./]\d+)?", tex.replace("_0", "").replace("_1", "")) == re.findall(
+            r"\d+(?:[./]\d+)?", label.replace("psi0", "psi")
+        ), (label, tex)
     assert tex_label("gamma = 0.75") == r"$\gamma = 0.75$" and tex_label("psi0") == r"$\psi_0$"
 
 
@@ -227,10 +277,17 @@ def test_code_figure_texts_render():
     from subdiv.repro.common import FAMILY_TEX
     from subdiv.repro.pitolli import SCHEME_TEX
 
-    for text in [*FAMILY_TEX.values(), *SCHEME_TEX.values(), mask_tex(bspline(3)), r"$\lambda^{4}$",
-                 r"basic limit functions $\xi = R_A^\infty \delta$ of $R_A$", r"$i_0$ (density $3^{-i_0}$)",
-                 r"$g_2(x) = x^4 \cos x$: $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$",
-                 r"$\alpha = K - \log_3 \rho(T(d_K))$ ($\rho$: joint spectral radius)", r"proven $C^k$ range: $\alpha > k$"]:
+    for text in [
+        *FAMILY_TEX.values(),
+        *SCHEME_TEX.values(),
+        mask_tex(bspline(3)),
+        r"$\lambda^{4}$",
+        r"basic limit functions $\xi = R_A^\infty \delta$ of $R_A$",
+        r"$i_0$ (density $3^{-i_0}$)",
+        r"$g_2(x) = x^4 \cos x$: $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$",
+        r"$\alpha = K - \log_3 \rho(T(d_K))$ ($\rho$: joint spectral radius)",
+        r"proven $C^k$ range: $\alpha > k$",
+    ]:
         _mathtext_renders(text)
 
 

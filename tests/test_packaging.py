@@ -16,9 +16,15 @@ def _name(req: str) -> str:
 def test_environment_yml_matches_pyproject():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     extras = project["optional-dependencies"]
-    pip_deps = {_name(r): r.replace(" ", "") for r in project["dependencies"] + extras["test"] + extras["bench"]}
+    pip_deps = {
+        _name(r): r.replace(" ", "") for r in project["dependencies"] + extras["test"] + extras["bench"]
+    }
     env = yaml.safe_load((ROOT / "environment.yml").read_text())
-    conda = {_name(d): d.replace(" ", "") for d in env["dependencies"] if isinstance(d, str) and _name(d) not in ("python", "pip")}
+    conda = {
+        _name(d): d.replace(" ", "")
+        for d in env["dependencies"]
+        if isinstance(d, str) and _name(d) not in ("python", "pip")
+    }
     assert conda == pip_deps
 
 
@@ -49,7 +55,9 @@ def test_lock_file_pins_every_direct_dependency_with_hashes():
     for req in direct:
         name = re.sub(r"[-_.]+", "-", req.name).lower()
         assert name in pins, f"{req.name} is in pyproject.toml but not in requirements.lock"
-        assert req.specifier.contains(pins[name], prereleases=True), f"{req.name}=={pins[name]} violates {req.specifier}"
+        assert req.specifier.contains(pins[name], prereleases=True), (
+            f"{req.name}=={pins[name]} violates {req.specifier}"
+        )
     text = (ROOT / "requirements.lock").read_text()
     blocks = re.split(r"\n(?=[A-Za-z0-9_.\-]+==)", text.split("\n\n", 1)[-1])
     assert all("--hash=sha256:" in b for b in blocks if re.match(r"[A-Za-z0-9_.\-]+==", b))
@@ -66,9 +74,13 @@ def test_library_dependencies_are_numerics_only_and_test_includes_workflow():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     extras = project["optional-dependencies"]
     assert {_name(r) for r in project["dependencies"]} == CORE_DEPENDENCIES
-    assert {"snakemake", "jinja2", "pyyaml", "jsonschema", "latex2mathml"} <= {_name(r) for r in extras["workflow"]}
+    assert {"snakemake", "jinja2", "pyyaml", "jsonschema", "latex2mathml"} <= {
+        _name(r) for r in extras["workflow"]
+    }
     test = {r.replace(" ", "") for r in extras["test"]}
-    assert {r.replace(" ", "") for r in extras["workflow"]} <= test, "the 'test' extra must include 'workflow'"
+    assert {r.replace(" ", "") for r in extras["workflow"]} <= test, (
+        "the 'test' extra must include 'workflow'"
+    )
     assert {"ruff", "snakefmt"} <= {_name(r) for r in extras["test"]}
 
 
@@ -101,7 +113,12 @@ def test_library_works_without_the_workflow_extra(tmp_path):
     import sys
 
     code = _WITHOUT_WORKFLOW.format(blocked=WORKFLOW_STACK)
-    res = subprocess.run([sys.executable, "-c", code, str(tmp_path / "phi.png")], capture_output=True, text=True,
-                         cwd=tmp_path, timeout=300)
+    res = subprocess.run(
+        [sys.executable, "-c", code, str(tmp_path / "phi.png")],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
     assert res.returncode == 0 and res.stdout.strip().endswith("ok"), res.stdout[-2000:] + res.stderr[-2000:]
     assert (tmp_path / "phi.png").stat().st_size > 0

@@ -43,13 +43,15 @@ def fr(values):
 
 # ---------------------------------------------------------------- Pitolli (2014)
 def test_pitolli_table1_b3_row_matches():
-    assert list(bspline(3).divided_difference_mask(1).coefficients) == fr(TABLES["pitolli2014_table1"]["rows"][0]["printed"])
+    assert list(bspline(3).divided_difference_mask(1).coefficients) == fr(
+        TABLES["pitolli2014_table1"]["rows"][0]["printed"]
+    )
 
 
 def test_pitolli_table1_a_tilde_row_has_a_typo_in_the_first_entry():
     printed = fr(TABLES["pitolli2014_table1"]["rows"][1]["printed"])
     computed = list(a_tilde().divided_difference_mask(1).coefficients)
-    assert computed[0] == F(3, 8) and printed[0] == F(1, 81)      # corrected value, printed typo
+    assert computed[0] == F(3, 8) and printed[0] == F(1, 81)  # corrected value, printed typo
     assert computed[1:] == printed[1:]
 
 
@@ -64,8 +66,8 @@ def test_pitolli_5_2_differs_from_a_gamma_6_by_about_3_percent_in_sup_norm_only(
     diff = [y - x for x, y in zip(a4.coefficients, a6.coefficients)]
     sup_rel = max(abs(d) for d in diff) / max(a4.coefficients)
     entry_rel = max(abs(d) / x for d, x in zip(diff, a4.coefficients))
-    assert F(3, 100) < sup_rel < F(34, 1000)      # "in the order of 3%": the sup-norm reading
-    assert entry_rel > F(6, 10)                    # entrywise it is 63% (alpha = 1, 13)
+    assert F(3, 100) < sup_rel < F(34, 1000)  # "in the order of 3%": the sup-norm reading
+    assert entry_rel > F(6, 10)  # entrywise it is 63% (alpha = 1, 13)
 
 
 def test_pitolli_theorem1_survives_and_theorem2_fails_random_exact_tests():
@@ -88,7 +90,7 @@ def test_alshammari_table1_psi_one_row_drops_an_entry():
     printed = fr(TABLES["alshammari2025_table1"]["psi1"])
     computed = list(alshammari_rules(1).coefficients)
     assert len(printed) == 10 and len(computed) == 11
-    assert sum(printed) == F(68, 27) and sum(computed) == 3    # printed row breaks the sum rules
+    assert sum(printed) == F(68, 27) and sum(computed) == 3  # printed row breaks the sum rules
 
 
 @pytest.mark.parametrize("item", TABLES["alshammari2025_theorem4"]["ranges"])
@@ -102,9 +104,9 @@ def test_alshammari_theorem1_constant_is_7psi_over_24_not_the_printed_psi_over_8
     rows = [c for c in CLAIMS["claims"] if c["kind"] == "theorem1_psi"]
     assert rows and all(c["published"] == "psi0/81" for c in rows)
     for psi in fr([c["psi0"] for c in rows]):
-        constant = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0] / 2   # (x^2)'' = 2
-        assert constant == 7 * psi / 24          # corrected value
-        assert constant != psi / 81              # the printed value is wrong
+        constant = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0] / 2  # (x^2)'' = 2
+        assert constant == 7 * psi / 24  # corrected value
+        assert constant != psi / 81  # the printed value is wrong
 
 
 def test_table2_orders_eq5_relative_reading_gives_four(mp_precision):
@@ -117,8 +119,12 @@ def test_table2_orders_eq5_relative_reading_gives_four(mp_precision):
 
 def test_table2_example1_reading_gives_order_three_not_four():
     e = [error_g1(alshammari_rules(F(1, 3**i)), F(1, 10 * 3**i), 1) for i in (3, 4, 5)]
-    ratios = [float(mpmath.log(mpmath.mpf(a.numerator) / a.denominator / (mpmath.mpf(b.numerator) / b.denominator), 3))
-              for a, b in zip(e[:-1], e[1:])]
+    ratios = [
+        float(
+            mpmath.log(mpmath.mpf(a.numerator) / a.denominator / (mpmath.mpf(b.numerator) / b.denominator), 3)
+        )
+        for a, b in zip(e[:-1], e[1:])
+    ]
     assert all(abs(r - 3) < 0.05 for r in ratios)
 
 
@@ -145,9 +151,20 @@ def test_table2_g2_digits_certified_as_strings(mp_precision):
 def test_claims_ledger_on_config_without_results():
     """Every claim that needs no results file is computed and has a verdict."""
     ctx = {"masks": MASKS, "results": {}, "max_L": 4}
-    offline = [c for c in CLAIMS["claims"] if c["kind"] not in ("result_value", "table2_orders", "table2_values", "table2_stated",
-                                                                  "table2_closest", "exact_range",
-                                                                  "random_theorem")]
+    offline = [
+        c
+        for c in CLAIMS["claims"]
+        if c["kind"]
+        not in (
+            "result_value",
+            "table2_orders",
+            "table2_values",
+            "table2_stated",
+            "table2_closest",
+            "exact_range",
+            "random_theorem",
+        )
+    ]
     rows = evaluate_claims(offline, ctx)
     verdicts = {r[0]: r[LEDGER_COLUMNS.index("verdict")] for r in rows}
     assert verdicts["pitolli2014:table1:d1_a_tilde"] == "mismatch"

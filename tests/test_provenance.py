@@ -14,17 +14,23 @@ from subdiv.repro.provenance import _git_commit, _git_state, provenance
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.skipif(shutil.which("git") is None or not (ROOT / ".git").exists(), reason="needs git and a git checkout")
+@pytest.mark.skipif(
+    shutil.which("git") is None or not (ROOT / ".git").exists(), reason="needs git and a git checkout"
+)
 def test_fresh_clone_is_clean_despite_untracked_build_files(tmp_path):
     clone = tmp_path / "clone"
-    res = subprocess.run(["git", "clone", "--quiet", "--no-hardlinks", str(ROOT), str(clone)], capture_output=True, text=True)
+    res = subprocess.run(
+        ["git", "clone", "--quiet", "--no-hardlinks", str(ROOT), str(clone)], capture_output=True, text=True
+    )
     assert res.returncode == 0, res.stderr
     # what `pip install -e .` and a workflow run leave behind in a checkout
     (clone / "src" / "subdiv.egg-info").mkdir()
     (clone / "src" / "subdiv.egg-info" / "PKG-INFO").write_text("Name: subdiv\n")
     (clone / "results").mkdir()
     (clone / "results" / "x.csv").write_text("a\n")
-    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=clone, capture_output=True, text=True).stdout.strip()
+    head = subprocess.run(
+        ["git", "rev-parse", "HEAD"], cwd=clone, capture_output=True, text=True
+    ).stdout.strip()
     assert _git_commit(clone) == head
     (clone / "README.md").write_text("edited\n")
     assert _git_commit(clone) == head + "-dirty"

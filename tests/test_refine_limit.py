@@ -36,7 +36,11 @@ def naive_refine(mask, values, start):
     return [out.get(i, 0) for i in range(lo, max(out) + 1)], lo
 
 
-@given(sum_rule_masks(), st.lists(st.fractions(-5, 5, max_denominator=9), min_size=1, max_size=9), st.integers(-3, 3))
+@given(
+    sum_rule_masks(),
+    st.lists(st.fractions(-5, 5, max_denominator=9), min_size=1, max_size=9),
+    st.integers(-3, 3),
+)
 def test_full_refinement_matches_naive_definition(mask, values, start):
     ref = refine(mask, Sequence.from_values(values, start), 1, boundary="full")
     naive, lo = naive_refine(mask, values, start)
@@ -110,7 +114,13 @@ def test_refine_rejects_bad_steps_and_budget():
 
 
 def test_basic_limit_at_integers_is_fixed_point_and_sums_to_one():
-    for mask in [bspline(2), bspline(5), alshammari_rules(F(4, 7)), four_point_ternary(F(1, 11)), a := deslauriers_dubuc(4, 2)]:
+    for mask in [
+        bspline(2),
+        bspline(5),
+        alshammari_rules(F(4, 7)),
+        four_point_ternary(F(1, 11)),
+        a := deslauriers_dubuc(4, 2),
+    ]:
         phi = basic_limit_at_integers(mask)
         assert sum(phi.values) == 1
         values = dict(zip(phi.indices().tolist(), phi.values))
@@ -154,7 +164,7 @@ def test_derivative_requires_smoothness():
     with pytest.raises(SumRuleError):
         limit_derivative(bspline(1), [F(1), F(2), F(3), F(4)], 2)
     with pytest.raises(SubdivError, match="not certified"):
-        limit_derivative(bspline(1), [F(1), F(2), F(3), F(4)], 1)   # hat function: not C^1
+        limit_derivative(bspline(1), [F(1), F(2), F(3), F(4)], 1)  # hat function: not C^1
 
 
 def test_differences():
@@ -204,13 +214,23 @@ def test_kernel_threads_and_polygons_give_identical_values(n, width):
         pytest.skip("numba not installed")
     rng = np.random.default_rng(n)
     x = rng.standard_normal(n if width is None else (n, width))
-    for mask in (alshammari_rules(F(5, 7)), bspline(3), bspline(1), Mask.from_coefficients("1/2 1 1/2", arity=2)):
+    for mask in (
+        alshammari_rules(F(5, 7)),
+        bspline(3),
+        bspline(1),
+        Mask.from_coefficients("1/2 1 1/2", arity=2),
+    ):
         coeffs = [float(c) for c in mask.coefficients]
         one = _kernels.full_step_float(x, coeffs, mask.arity, threads=1)
         assert np.array_equal(one, _kernels.full_step_float(x, coeffs, mask.arity, threads=3))
         if width is not None:
-            cols = np.stack([_kernels.full_step_float(np.ascontiguousarray(x[:, k]), coeffs, mask.arity, threads=1)
-                             for k in range(width)], axis=1)
+            cols = np.stack(
+                [
+                    _kernels.full_step_float(np.ascontiguousarray(x[:, k]), coeffs, mask.arity, threads=1)
+                    for k in range(width)
+                ],
+                axis=1,
+            )
             assert np.array_equal(one, cols)
         from subdiv.refine import _full_step_numpy
 
@@ -223,8 +243,10 @@ def test_exact_refinement_does_not_import_numba():
     import subprocess
     import sys
 
-    code = ("import sys; from subdiv.families import bspline; from subdiv.refine import refine; "
-            "from subdiv.limit import limit_values; refine(bspline(3), [0, 1, 4, 9, 16], 2); "
-            "limit_values(bspline(3), [0, 1, 4, 9, 16, 25], 1); print('numba' in sys.modules)")
+    code = (
+        "import sys; from subdiv.families import bspline; from subdiv.refine import refine; "
+        "from subdiv.limit import limit_values; refine(bspline(3), [0, 1, 4, 9, 16], 2); "
+        "limit_values(bspline(3), [0, 1, 4, 9, 16, 25], 1); print('numba' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

@@ -100,7 +100,7 @@ def test_alshammari_c3_range_matches_l1_contractivity():
     for psi in (lo + F(1, 10**7), (lo + hi) / 2, hi - F(1, 10**7)):
         mask = alshammari_rules(psi)
         assert smoothness_decision(regularity_bounds(mask), 3, mask.factor_power()) is True
-    assert regularity_bounds(alshammari_rules("5/7")).exact == "4 - log_3(1)"   # the quartic B-spline
+    assert regularity_bounds(alshammari_rules("5/7")).exact == "4 - log_3(1)"  # the quartic B-spline
 
 
 def test_polytope_closes_with_irrational_rho():
@@ -123,7 +123,9 @@ def test_polytope_not_closed_within_budget_gives_valid_bounds():
     bad = jsr_bounds([t0, t1], max_length=1, max_vertices=12)
     assert not bad.closed and bad.lower <= golden <= bad.upper and bad.lower_q <= bad.upper_q
     good = jsr_bounds([t0, t1], max_length=4)
-    assert good.closed and good.product == (0, 1) and abs(good.upper - golden) < 1e-12 and good.lower <= golden
+    assert (
+        good.closed and good.product == (0, 1) and abs(good.upper - golden) < 1e-12 and good.lower <= golden
+    )
 
 
 def test_exact_check_rejects_wrong_polytopes():
@@ -136,16 +138,18 @@ def test_exact_check_rejects_wrong_polytopes():
     box_vertices = [[F(1), F(0)], [F(0), F(1)], [F(1), F(1)], [F(1), F(-1)]]
     strong = verify_invariant_polytope([[[F(2), F(0)], [F(0), F(1)]]], box_vertices[:2], F(1))
     assert not strong.invariant and strong.factor == 2 and strong.bound == 2
-    assert not verify_invariant_polytope(mats, [[F(1), F(0)]], rho).invariant          # does not span
+    assert not verify_invariant_polytope(mats, [[F(1), F(0)]], rho).invariant  # does not span
     honest = verify_invariant_polytope(mats, box_vertices, F(1, 2))
     assert not honest.invariant and honest.bound >= rho
 
 
 def test_lyndon_words_count():
     """Number of Lyndon words of length n over k letters: (1/n) sum_(d|n) mu(d) k^(n/d)."""
+
     def count(k, n):
         mob = {1: 1, 2: -1, 3: -1, 4: 0, 5: -1, 6: 1}
         return sum(mob[d] * k ** (n // d) for d in range(1, n + 1) if n % d == 0) // n
+
     words = list(lyndon_words(3, 6))
     for n in range(1, 7):
         assert sum(len(w) == n for w in words) == count(3, n)
@@ -179,7 +183,21 @@ def test_cli_regularity(capsys):
     assert main(["regularity", "--family", "alshammari", "--param", "psi0=5/7"]) == 0
     out = capsys.readouterr().out
     assert "exact: 4 - log_3(1) = 4.0" in out and "JSR upper" in out
-    assert main(["regularity", "--mask", "-1/16 0 9/16 1 9/16 0 -1/16", "--offset", "-3", "--arity", "2", "--json"]) == 0
+    assert (
+        main(
+            [
+                "regularity",
+                "--mask",
+                "-1/16 0 9/16 1 9/16 0 -1/16",
+                "--offset",
+                "-3",
+                "--arity",
+                "2",
+                "--json",
+            ]
+        )
+        == 0
+    )
     data = json.loads(capsys.readouterr().out)
     assert data["exact"] == "3 - log_2(2)" and data["product"] == [0] and data["closed"] is True
 
@@ -190,7 +208,9 @@ def test_exact_ranges_small_curve():
 
     from subdiv.repro.regularity_curves import aggregate, claimed_ranges, exact_ranges, ranges_csv, run_chunk
 
-    tables = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "claims.yaml").read_text())["tables"]
+    tables = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "claims.yaml").read_text())[
+        "tables"
+    ]
     text = aggregate([run_chunk("alshammari", c, 25, 49) for c in range(2)])
     entries = exact_ranges("alshammari", text, claimed_ranges("alshammari", tables))
     c3 = [e for e in entries if e["k"] == 3]

@@ -6,6 +6,7 @@ exact arithmetic.  alpha(p) of the closed form is compared with the proven JSR b
 rational points of every piece.  The exact ends are pinned to config/findings.yaml (the 4-point
 scheme, whose range Pitolli does not print) and to the hand-derived ends of R_A.
 """
+
 import json
 import math
 from fractions import Fraction as F
@@ -93,8 +94,13 @@ def _eval_fraction(expr):
             return -ev(node.operand)
         if isinstance(node, ast.BinOp):
             a, b = ev(node.left), ev(node.right)
-            return {ast.Add: a + b, ast.Sub: a - b, ast.Mult: a * b, ast.Div: a / b if b else None,
-                    ast.Pow: a ** int(b) if b.denominator == 1 else None}[type(node.op)]
+            return {
+                ast.Add: a + b,
+                ast.Sub: a - b,
+                ast.Mult: a * b,
+                ast.Div: a / b if b else None,
+                ast.Pow: a ** int(b) if b.denominator == 1 else None,
+            }[type(node.op)]
         raise ValueError(expr)
 
     return ev(ast.parse(expr, mode="eval"))
@@ -129,7 +135,10 @@ def test_closed_form_alpha_matches_jsr_bounds_on_every_piece(which, request):
             rho = _t_at(table, p, value)
             # the JSR bounds in exact arithmetic, on the closed form's K: lower <= |t| <= upper
             scale = F(3) ** (K - reg.k)
-            assert reg.lower_q * scale - F(1, 10**12) <= rho <= reg.upper_q * scale + F(1, 10**12), (curve, value)
+            assert reg.lower_q * scale - F(1, 10**12) <= rho <= reg.upper_q * scale + F(1, 10**12), (
+                curve,
+                value,
+            )
             assert reg.alpha_lower - 1e-12 <= K - math.log(float(rho), 3) <= reg.alpha_upper + 1e-12
 
 
@@ -144,7 +153,7 @@ def test_every_exact_end_is_proven_independently(which, request):
         for side, inward in (("lower", 1), ("upper", -1)):
             end = e[side]
             value = _end_value(end)
-            assert value is not None, end      # every end of these curves is rational
+            assert value is not None, end  # every end of these curves is rational
             inside = value + inward * step
             if end["kind"] == "domain end" and end["closed"]:
                 assert _decide(curve, value, e["k"]) is True
@@ -158,12 +167,19 @@ def test_every_exact_end_is_proven_independently(which, request):
 
 def test_four_point_exact_ranges_pinned_to_findings(four_point):
     table, entries = four_point
-    expected = {f["k"]: f["expected"] for f in FINDINGS if f["kind"] == "exact_range_ends" and f["curve"] == "four_point"}
+    expected = {
+        f["k"]: f["expected"]
+        for f in FINDINGS
+        if f["kind"] == "exact_range_ends" and f["curve"] == "four_point"
+    }
     assert sorted(expected) == CURVES["four_point"]["ks"]
     assert {g["k"]: g["range"] for g in table["ranges"]} == expected
     for g in table["ranges"]:
         assert g["status"].startswith("exact, proven both sides") and g["paper"] == "none printed"
-    assert "suitable values of the parameter mu" in next(g for g in table["ranges"] if g["k"] == 2)["paper_source"]
+    assert (
+        "suitable values of the parameter mu"
+        in next(g for g in table["ranges"] if g["k"] == 2)["paper_source"]
+    )
 
 
 def test_ra_exact_ranges_pinned_and_beside_theorem4(alshammari):
@@ -180,7 +196,9 @@ def test_four_point_pieces_and_maximum(four_point):
     table, _ = four_point
     assert table["scan"] == ["-1", "1"] and table["K"] == 2
     assert [(p["from"]["exact"], p["to"]["exact"], p["t"]) for p in table["pieces"]] == [
-        ("-1", "1/11", "(3 - 15*mu)/2"), ("1/11", "1", "9*mu")]
+        ("-1", "1/11", "(3 - 15*mu)/2"),
+        ("1/11", "1", "9*mu"),
+    ]
     assert table["checked"] == len(FOUR_POINT_GRID)
 
 
@@ -226,8 +244,15 @@ def test_outputs_are_deterministic_and_typeset(four_point):
 
 def test_exact_range_ends_checker(tmp_path):
     end = {"exact": "1/15", "kind": "proven end", "form": "rational", "closed": False}
-    entry = {"curve": "four_point", "k": 2, "points": 5, "scan": ["-1", "1"], "all_closed": True,
-             "lower": end, "upper": {**end, "exact": "1/9"}}
+    entry = {
+        "curve": "four_point",
+        "k": 2,
+        "points": 5,
+        "scan": ["-1", "1"],
+        "all_closed": True,
+        "lower": end,
+        "upper": {**end, "exact": "1/9"},
+    }
     path = tmp_path / "exact_ranges.json"
     path.write_text(json.dumps([entry]), encoding="utf-8")
     ctx = {"results": {"regularity_exact_ranges": str(path)}}
@@ -248,7 +273,9 @@ def test_regularity_docs_page_is_generated_from_the_built_table(built):
     tables = json.loads((built / "results" / "regularity" / "closed_form.json").read_text(encoding="utf-8"))
     assert [t["curve"] for t in tables] == list(CURVES)
     page = (ROOT / "docs" / "papers" / "regularity.rst").read_text(encoding="utf-8")
-    assert page == generator.regularity_page(tables), "run 'python docs/papers/generate.py' after 'snakemake all'"
+    assert page == generator.regularity_page(tables), (
+        "run 'python docs/papers/generate.py' after 'snakemake all'"
+    )
     assert (built / "results" / "regularity" / "closed_form.csv").stat().st_size > 0
 
 
@@ -270,11 +297,13 @@ def test_pieces_from_the_grid_when_a_factor_is_not_linear():
     text = add_points("four_point", ",".join(COLUMNS) + "\n", grid)
     rows = list(__import__("csv").DictReader(__import__("io").StringIO(text)))
     build, K, A, B, support = rt._generic("four_point", rows)
-    candidates = [dict(c, t_poly=None) for c in rt._candidates("four_point", rows, build, support, K, A, B, "mu")]
+    candidates = [
+        dict(c, t_poly=None) for c in rt._candidates("four_point", rows, build, support, K, A, B, "mu")
+    ]
     pieces, ends = rt._grid_pieces(candidates, rows, build, support, K, F(-1), F(1), "mu")
     assert [str(p["factor_obj"]) for p in pieces] == ["2*x + 15*mu - 3", "x - 9*mu"]
-    assert ends[1]["kind"] == "switch (bracket)" and ends[1]["interval"] == ["0", "1/5"]   # 1/11 inside
+    assert ends[1]["kind"] == "switch (bracket)" and ends[1]["interval"] == ["0", "1/5"]  # 1/11 inside
     _, tex = rt._alpha_texts(K, (1,), None, pieces[0]["factor_obj"], "mu")
     assert r"2x + 15\mu - 3" in tex
-    for value in grid:                                  # the radii of the factors agree with |t(p)|
+    for value in grid:  # the radii of the factors agree with |t(p)|
         assert abs(rt._spectral_radius(pieces[1]["factor_obj"], value) - float(abs(9 * value))) < 1e-12

@@ -27,47 +27,140 @@ from .test_workflow import copy_repo, smk
 #: a command-line error: "subdiv: error: ..." or, for an option argparse refuses, "subdiv <command>: error: ..."
 ONE_LINE_ERROR = re.compile(r"subdiv( [a-z]+)?: error: ")
 
-CFG, MASKS, CLAIMS, SWEEPS = "config/config.yaml", "config/masks.yaml", "config/claims.yaml", "config/sweeps.yaml"
+CFG, MASKS, CLAIMS, SWEEPS = (
+    "config/config.yaml",
+    "config/masks.yaml",
+    "config/claims.yaml",
+    "config/sweeps.yaml",
+)
 A_TILDE = 'coefficients: "1/8 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8"'
 B3 = 'b3:        {family: bspline, params: {N: 3}, source: "Pitolli eq. (2.16), N = 3; Sect. 3"}'
 
 # (id, file, old text, new text, substrings that the one error line must contain)
 PARSE_TIME = [
-    ("malformed-yaml-config", CFG, "formats: [pdf, png]", "formats: [pdf, png", ["config/config.yaml", "malformed YAML", "line"]),
+    (
+        "malformed-yaml-config",
+        CFG,
+        "formats: [pdf, png]",
+        "formats: [pdf, png",
+        ["config/config.yaml", "malformed YAML", "line"],
+    ),
     ("malformed-yaml-masks", MASKS, "masks:\n", "masks:\n  - [\n", ["config/masks.yaml", "malformed YAML"]),
     ("unknown-key", CFG, "max_L: 8", "max_L: 8\nmax_l: 8", ["config/config.yaml", "max_l"]),
     ("missing-key", CFG, "max_L: 8 ", "# max_L removed ", ["config/config.yaml", "max_L"]),
     ("wrong-type", CFG, "max_L: 8", "max_L: eight", ["config/config.yaml", "max_L", "eight"]),
-    ("coefficient-div-zero", MASKS, A_TILDE, 'coefficients: "1/0 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8"', ["config/masks.yaml", "a_tilde", "1/0"]),
+    (
+        "coefficient-div-zero",
+        MASKS,
+        A_TILDE,
+        'coefficients: "1/0 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8"',
+        ["config/masks.yaml", "a_tilde", "1/0"],
+    ),
     ("coefficient-abc", MASKS, A_TILDE, 'coefficients: "abc 3/16"', ["config/masks.yaml", "a_tilde", "abc"]),
     ("coefficient-nan", MASKS, A_TILDE, 'coefficients: "nan 1"', ["config/masks.yaml", "a_tilde", "nan"]),
     ("coefficient-inf", MASKS, A_TILDE, 'coefficients: "inf 1"', ["config/masks.yaml", "a_tilde", "inf"]),
     ("empty-mask", MASKS, A_TILDE, 'coefficients: "0 0 0"', ["config/masks.yaml", "a_tilde", "empty"]),
-    ("arity-below-two", MASKS, "    arity: 3\n    source: \"Pitolli Sect. 3, a(1/8", "    arity: 1\n    source: \"Pitolli Sect. 3, a(1/8",
-     ["config/masks.yaml", "a_tilde", "arity"]),
+    (
+        "arity-below-two",
+        MASKS,
+        '    arity: 3\n    source: "Pitolli Sect. 3, a(1/8',
+        '    arity: 1\n    source: "Pitolli Sect. 3, a(1/8',
+        ["config/masks.yaml", "a_tilde", "arity"],
+    ),
     ("parameter-out-of-range", MASKS, B3, B3.replace("N: 3", "N: -1"), ["config/masks.yaml", "b3", "N=-1"]),
-    ("float-parameter", MASKS, 'params: {gamma: "3/4", N: 2}', "params: {gamma: 0.75, N: 2}", ["config/masks.yaml", "gamma", "0.75"]),
-    ("unknown-family", MASKS, B3, B3.replace("family: bspline", "family: bsplien"), ["config/masks.yaml", "b3", "bsplien"]),
-    ("figure-missing-mask", CFG, "masks: [b3, a_tilde], data", "masks: [b3, a_tildee], data", ["config/config.yaml", "fig1", "a_tildee"]),
-    ("claim-missing-mask", CLAIMS, "    mask: b3\n    divided_difference: 1", "    mask: b33\n    divided_difference: 1", ["config/claims.yaml", "b33"]),
+    (
+        "float-parameter",
+        MASKS,
+        'params: {gamma: "3/4", N: 2}',
+        "params: {gamma: 0.75, N: 2}",
+        ["config/masks.yaml", "gamma", "0.75"],
+    ),
+    (
+        "unknown-family",
+        MASKS,
+        B3,
+        B3.replace("family: bspline", "family: bsplien"),
+        ["config/masks.yaml", "b3", "bsplien"],
+    ),
+    (
+        "figure-missing-mask",
+        CFG,
+        "masks: [b3, a_tilde], data",
+        "masks: [b3, a_tildee], data",
+        ["config/config.yaml", "fig1", "a_tildee"],
+    ),
+    (
+        "claim-missing-mask",
+        CLAIMS,
+        "    mask: b3\n    divided_difference: 1",
+        "    mask: b33\n    divided_difference: 1",
+        ["config/claims.yaml", "b33"],
+    ),
     ("duplicate-mask", MASKS, B3, B3 + "\n  " + B3, ["config/masks.yaml", "duplicate key", "b3"]),
-    ("duplicate-claim-id", CLAIMS, "  - id: pitolli2014:table1:d1_b3", "  - id: pitolli2014:table1:d1_a_tilde", ["config/claims.yaml", "duplicate claim id"]),
-    ("duplicate-sweep-point", SWEEPS, "N: {values: [2, 3, 4, 5, 6, 7]", "N: {values: [2, 3, 3, 5, 6, 7]", ["config/sweeps.yaml", "a_gamma_n", "duplicate"]),
-    ("sweep-unknown-family", SWEEPS, "family: four_point_ternary", "family: four_points", ["config/sweeps.yaml", "four_points"]),
+    (
+        "duplicate-claim-id",
+        CLAIMS,
+        "  - id: pitolli2014:table1:d1_b3",
+        "  - id: pitolli2014:table1:d1_a_tilde",
+        ["config/claims.yaml", "duplicate claim id"],
+    ),
+    (
+        "duplicate-sweep-point",
+        SWEEPS,
+        "N: {values: [2, 3, 4, 5, 6, 7]",
+        "N: {values: [2, 3, 3, 5, 6, 7]",
+        ["config/sweeps.yaml", "a_gamma_n", "duplicate"],
+    ),
+    (
+        "sweep-unknown-family",
+        SWEEPS,
+        "family: four_point_ternary",
+        "family: four_points",
+        ["config/sweeps.yaml", "four_points"],
+    ),
     ("precision-too-low", CFG, "  dps: 50 ", "  dps: 5 ", ["config/config.yaml", "precision.dps", "5"]),
-    ("certified-digits-above-precision", CFG, "min_certified_digits: 20", "min_certified_digits: 60", ["config/config.yaml", "min_certified_digits", "60"]),
-    ("bad-claim-id", CLAIMS, "  - id: pitolli2014:table1:d1_b3", "  - id: somebody:table1:d1_b3", ["config/claims.yaml", "somebody"]),
+    (
+        "certified-digits-above-precision",
+        CFG,
+        "min_certified_digits: 20",
+        "min_certified_digits: 60",
+        ["config/config.yaml", "min_certified_digits", "60"],
+    ),
+    (
+        "bad-claim-id",
+        CLAIMS,
+        "  - id: pitolli2014:table1:d1_b3",
+        "  - id: somebody:table1:d1_b3",
+        ["config/claims.yaml", "somebody"],
+    ),
 ]
 
 # broken inputs only a running job can see: (id, file, old, new, target, substrings)
 JOB_TIME = [
-    ("absurd-levels", CFG, "  fig2:\n    level: 5", "  fig2:\n    level: 40", "results/pitolli2014/fig2.pdf",
-     ["config/config.yaml", "pitolli2014.fig2", "would produce", "max_points"]),
-    ("negative-levels", CFG, "  fig2:\n    level: 5", "  fig2:\n    level: -1", "results/pitolli2014/fig2.pdf",
-     ["config/config.yaml", "pitolli2014.fig2", "-1"]),
-    ("sum-rules-broken", MASKS, 'ra_2o7:    {family: alshammari, params: {psi0: "2/7"}, source: "Alshammari Figs. 1, 6"}',
-     'ra_2o7:    {coefficients: "1 2 3", offset: -1, arity: 3, source: "broken"}', "results/alshammari2025/fig1.pdf",
-     ["config/config.yaml", "alshammari2025.fig1", "'ra_2o7'", "sum rules", "residue sums"]),
+    (
+        "absurd-levels",
+        CFG,
+        "  fig2:\n    level: 5",
+        "  fig2:\n    level: 40",
+        "results/pitolli2014/fig2.pdf",
+        ["config/config.yaml", "pitolli2014.fig2", "would produce", "max_points"],
+    ),
+    (
+        "negative-levels",
+        CFG,
+        "  fig2:\n    level: 5",
+        "  fig2:\n    level: -1",
+        "results/pitolli2014/fig2.pdf",
+        ["config/config.yaml", "pitolli2014.fig2", "-1"],
+    ),
+    (
+        "sum-rules-broken",
+        MASKS,
+        'ra_2o7:    {family: alshammari, params: {psi0: "2/7"}, source: "Alshammari Figs. 1, 6"}',
+        'ra_2o7:    {coefficients: "1 2 3", offset: -1, arity: 3, source: "broken"}',
+        "results/alshammari2025/fig1.pdf",
+        ["config/config.yaml", "alshammari2025.fig1", "'ra_2o7'", "sum rules", "residue sums"],
+    ),
 ]
 
 
@@ -118,14 +211,17 @@ def test_unusable_output_directory_is_refused(tmp_path):
     assert (repo / "results").read_text() == "not a directory\n"
 
 
-@pytest.mark.parametrize("args, substring", [
-    (["analyse", "--mask", "1/0"], "1/0"),
-    (["analyse", "--mask", "1 1 1", "--max-L", "0"], "--max-L: 0 is below the minimum of 1"),
-    (["analyse", "--mask", "1 1", "--arity", "1"], "--arity: 1 is below the minimum of 2"),
-    (["analyse", "--family", "alshammari", "--param", "psi0"], "psi0"),
-    (["analyse", "--family", "nope"], "nope"),
-    (["plot", "--mask", "1/3 2/3 1 2/3 1/3", "-o", "/proc/forbidden/phi.png"], "cannot write"),
-])
+@pytest.mark.parametrize(
+    "args, substring",
+    [
+        (["analyse", "--mask", "1/0"], "1/0"),
+        (["analyse", "--mask", "1 1 1", "--max-L", "0"], "--max-L: 0 is below the minimum of 1"),
+        (["analyse", "--mask", "1 1", "--arity", "1"], "--arity: 1 is below the minimum of 2"),
+        (["analyse", "--family", "alshammari", "--param", "psi0"], "psi0"),
+        (["analyse", "--family", "nope"], "nope"),
+        (["plot", "--mask", "1/3 2/3 1 2/3 1/3", "-o", "/proc/forbidden/phi.png"], "cannot write"),
+    ],
+)
 def test_cli_bad_input_catalogue(capsys, args, substring):
     try:
         code = cli_main(args)
@@ -147,7 +243,9 @@ def test_table2_search_refuses_impossible_digit_counts():
 
 
 def _files(root: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(root)): p.read_bytes() for p in sorted((root / "results").rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(root)): p.read_bytes() for p in sorted((root / "results").rglob("*")) if p.is_file()
+    }
 
 
 @pytest.mark.slow
@@ -166,8 +264,14 @@ def test_sigkill_mid_run_then_rerun_gives_identical_results(built, tmp_path):
     """Kill snakemake with SIGKILL mid-run; rerunning completes with byte-identical results."""
     repo = copy_repo(tmp_path / "repo")
     env = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000"}
-    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2"], cwd=repo, env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", "--cores", "2"],
+        cwd=repo,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and len(list((repo / "results").rglob("*.png"))) < 4:
         time.sleep(0.2)
@@ -207,9 +311,9 @@ from subdiv.repro import validate as rv  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CAPTIONS, FINDINGS = "config/captions.yaml", "config/findings.yaml"
-LIMIT_AS = 1500 * 2**20     # bytes of address space a refused input may use
-LIMIT_CPU = 60              # CPU seconds
-WALL = 45                   # seconds
+LIMIT_AS = 1500 * 2**20  # bytes of address space a refused input may use
+LIMIT_CPU = 60  # CPU seconds
+WALL = 45  # seconds
 
 
 def _limits():
@@ -219,8 +323,15 @@ def _limits():
 
 def _run_bounded(args, cwd):
     t0 = time.monotonic()
-    res = subprocess.run(args, cwd=cwd, capture_output=True, text=True, timeout=WALL, preexec_fn=_limits,
-                         env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
+    res = subprocess.run(
+        args,
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=WALL,
+        preexec_fn=_limits,
+        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
+    )
     return res, time.monotonic() - t0
 
 
@@ -237,94 +348,379 @@ def _config_copy(tmp_path: Path) -> Path:
     return repo
 
 
-_LOAD = "import sys; from subdiv.repro.config import ConfigError\n" \
-        "from subdiv.repro.validate import load_workflow_config\n" \
-        "try:\n    load_workflow_config('.')\nexcept ConfigError as err:\n    print(f'error: {err}', file=sys.stderr); sys.exit(1)\n"
+_LOAD = (
+    "import sys; from subdiv.repro.config import ConfigError\n"
+    "from subdiv.repro.validate import load_workflow_config\n"
+    "try:\n    load_workflow_config('.')\nexcept ConfigError as err:\n    print(f'error: {err}', file=sys.stderr); sys.exit(1)\n"
+)
 
 # (id, file, old text, new text (or callable(text) -> text), substrings of the one error line)
-LARGE_GRID = "    grid:\n      gamma: {from: \"0\", to: \"4000\", step: \"1\"}\n      eta: {from: \"0\", to: \"4000\", step: \"1\"}\n"
+LARGE_GRID = '    grid:\n      gamma: {from: "0", to: "4000", step: "1"}\n      eta: {from: "0", to: "4000", step: "1"}\n'
 BOMB = "".join(f"x{i}: &x{i} [" + ", ".join([f"*x{i - 1}"] * 9) + "]\n" for i in range(1, 10))
 CONFIG_CASES = [
     # typos of keys
-    ("typo-zoom", CFG, "    zoom: {x: [4, 8], y: [7, 11]}", "    zooom: {x: [4, 8], y: [7, 11]}",
-     ["config/config.yaml", "pitolli2014.fig4.zooom", "did you mean `zoom`"]),
-    ("typo-closed", CFG, "  fig3:\n    level: 4\n    closed: true", "  fig3:\n    level: 4\n    close: true",
-     ["config/config.yaml", "pitolli2014.fig3.close", "did you mean `closed`"]),
-    ("typo-fig1-steps", CFG, "data: [0, 5, 8, 9, 8, 5, 0], steps: 4", "data: [0, 5, 8, 9, 8, 5, 0], step: 4",
-     ["pitolli2014.fig1.step", "did you mean `steps`"]),
-    ("typo-curve-color", CFG, 'color: black, linestyle: "-"}', 'colour: black, linestyle: "-"}',
-     ["pitolli2014.fig5.curves[0].colour", "did you mean `color`"]),
-    ("typo-alshammari-derivative", CFG, "    derivative: 1\n", "    derivativ: 1\n", ["alshammari2025.fig5.derivativ", "derivative"]),
-    ("typo-table-theorem4", CFG, "product_length: 3}", "product_lenght: 3}", ["alshammari2025.table_theorem4.product_lenght", "product_length"]),
-    ("typo-table2-search", CFG, "stable_levels: 3", "stable_level: 3", ["alshammari2025.table2.search.stable_level", "stable_levels"]),
-    ("typo-section", CFG, "  table_bspline_formulas: {max_N: 8}", "  table_bspline_formulas: {max_N: 8}\n  table_bspline_formula: {max_N: 8}",
-     ["pitolli2014.table_bspline_formula", "table_bspline_formulas"]),
-    ("typo-claim-divided-difference", CLAIMS, "    mask: b3\n    divided_difference: 1", "    mask: b3\n    divided_diference: 1",
-     ["config/claims.yaml", "divided_diference", "did you mean `divided_difference`"]),
-    ("typo-claim-kind-argument", CLAIMS, "    at_least: true\n", "    at_leest: true\n", ["config/claims.yaml", "at_leest", "at_least"]),
-    ("claim-key-of-other-kind", CLAIMS, "    mask: b3\n    divided_difference: 1", "    mask: b3\n    divided_difference: 1\n    steps: 3",
-     ["config/claims.yaml", "steps", "unknown key"]),
-    ("typo-claim-grid-parameter", CLAIMS, "    grid: {N: [1, 2, 3, 4, 5, 6, 7, 8]}", "    grid: {n: [1, 2, 3, 4, 5, 6, 7, 8]}",
-     ["config/claims.yaml", "grid.n", "did you mean `N`"]),
-    ("typo-claim-table", CLAIMS, "  pitolli2014_table1:\n", "  pitolli2014_tabel1:\n", ["config/claims.yaml", "tables.pitolli2014_tabel1", "pitolli2014_table1"]),
-    ("typo-finding", FINDINGS, "    up_to_shift: true\n", "    up_to_shif: true\n", ["config/findings.yaml", "up_to_shif", "up_to_shift"]),
-    ("typo-sweep-key", SWEEPS, "    max_L: 3\n    plot: {x: gamma, group: N}", "    max_l: 3\n    plot: {x: gamma, group: N}",
-     ["config/sweeps.yaml", "sweeps.a_gamma_n.max_l", "max_L"]),
-    ("typo-sweep-axis", SWEEPS, 'gamma: {from: "0", to: "3/2", step: "1/8"}', 'gamma: {from: "0", to: "3/2", stp: "1/8"}',
-     ["config/sweeps.yaml", "sweeps.a_gamma_n.grid.gamma.stp", "step"]),
-    ("typo-sweep-axis-name", SWEEPS, 'gamma: {from: "0", to: "3/2", step: "1/8"}', 'gama: {from: "0", to: "3/2", step: "1/8"}',
-     ["config/sweeps.yaml", "sweeps.a_gamma_n", "gama"]),
-    ("typo-test-data", SWEEPS, "convex: {order: 2, steps: 3,", "convex: {order: 2, step: 3,", ["config/sweeps.yaml", "test_data.convex.step", "steps"]),
-    ("typo-mask-key", MASKS, "    offset: -5\n", "    ofset: -5\n", ["config/masks.yaml", "masks.rb_remark1.ofset", "offset"]),
-    ("typo-caption-key", CAPTIONS, "    computed: \"Exact limit points at level 5 (not iterates) of an open polygon.\"",
-     "    computd: \"Exact limit points at level 5 (not iterates) of an open polygon.\"", ["config/captions.yaml", "computd", "computed"]),
+    (
+        "typo-zoom",
+        CFG,
+        "    zoom: {x: [4, 8], y: [7, 11]}",
+        "    zooom: {x: [4, 8], y: [7, 11]}",
+        ["config/config.yaml", "pitolli2014.fig4.zooom", "did you mean `zoom`"],
+    ),
+    (
+        "typo-closed",
+        CFG,
+        "  fig3:\n    level: 4\n    closed: true",
+        "  fig3:\n    level: 4\n    close: true",
+        ["config/config.yaml", "pitolli2014.fig3.close", "did you mean `closed`"],
+    ),
+    (
+        "typo-fig1-steps",
+        CFG,
+        "data: [0, 5, 8, 9, 8, 5, 0], steps: 4",
+        "data: [0, 5, 8, 9, 8, 5, 0], step: 4",
+        ["pitolli2014.fig1.step", "did you mean `steps`"],
+    ),
+    (
+        "typo-curve-color",
+        CFG,
+        'color: black, linestyle: "-"}',
+        'colour: black, linestyle: "-"}',
+        ["pitolli2014.fig5.curves[0].colour", "did you mean `color`"],
+    ),
+    (
+        "typo-alshammari-derivative",
+        CFG,
+        "    derivative: 1\n",
+        "    derivativ: 1\n",
+        ["alshammari2025.fig5.derivativ", "derivative"],
+    ),
+    (
+        "typo-table-theorem4",
+        CFG,
+        "product_length: 3}",
+        "product_lenght: 3}",
+        ["alshammari2025.table_theorem4.product_lenght", "product_length"],
+    ),
+    (
+        "typo-table2-search",
+        CFG,
+        "stable_levels: 3",
+        "stable_level: 3",
+        ["alshammari2025.table2.search.stable_level", "stable_levels"],
+    ),
+    (
+        "typo-section",
+        CFG,
+        "  table_bspline_formulas: {max_N: 8}",
+        "  table_bspline_formulas: {max_N: 8}\n  table_bspline_formula: {max_N: 8}",
+        ["pitolli2014.table_bspline_formula", "table_bspline_formulas"],
+    ),
+    (
+        "typo-claim-divided-difference",
+        CLAIMS,
+        "    mask: b3\n    divided_difference: 1",
+        "    mask: b3\n    divided_diference: 1",
+        ["config/claims.yaml", "divided_diference", "did you mean `divided_difference`"],
+    ),
+    (
+        "typo-claim-kind-argument",
+        CLAIMS,
+        "    at_least: true\n",
+        "    at_leest: true\n",
+        ["config/claims.yaml", "at_leest", "at_least"],
+    ),
+    (
+        "claim-key-of-other-kind",
+        CLAIMS,
+        "    mask: b3\n    divided_difference: 1",
+        "    mask: b3\n    divided_difference: 1\n    steps: 3",
+        ["config/claims.yaml", "steps", "unknown key"],
+    ),
+    (
+        "typo-claim-grid-parameter",
+        CLAIMS,
+        "    grid: {N: [1, 2, 3, 4, 5, 6, 7, 8]}",
+        "    grid: {n: [1, 2, 3, 4, 5, 6, 7, 8]}",
+        ["config/claims.yaml", "grid.n", "did you mean `N`"],
+    ),
+    (
+        "typo-claim-table",
+        CLAIMS,
+        "  pitolli2014_table1:\n",
+        "  pitolli2014_tabel1:\n",
+        ["config/claims.yaml", "tables.pitolli2014_tabel1", "pitolli2014_table1"],
+    ),
+    (
+        "typo-finding",
+        FINDINGS,
+        "    up_to_shift: true\n",
+        "    up_to_shif: true\n",
+        ["config/findings.yaml", "up_to_shif", "up_to_shift"],
+    ),
+    (
+        "typo-sweep-key",
+        SWEEPS,
+        "    max_L: 3\n    plot: {x: gamma, group: N}",
+        "    max_l: 3\n    plot: {x: gamma, group: N}",
+        ["config/sweeps.yaml", "sweeps.a_gamma_n.max_l", "max_L"],
+    ),
+    (
+        "typo-sweep-axis",
+        SWEEPS,
+        'gamma: {from: "0", to: "3/2", step: "1/8"}',
+        'gamma: {from: "0", to: "3/2", stp: "1/8"}',
+        ["config/sweeps.yaml", "sweeps.a_gamma_n.grid.gamma.stp", "step"],
+    ),
+    (
+        "typo-sweep-axis-name",
+        SWEEPS,
+        'gamma: {from: "0", to: "3/2", step: "1/8"}',
+        'gama: {from: "0", to: "3/2", step: "1/8"}',
+        ["config/sweeps.yaml", "sweeps.a_gamma_n", "gama"],
+    ),
+    (
+        "typo-test-data",
+        SWEEPS,
+        "convex: {order: 2, steps: 3,",
+        "convex: {order: 2, step: 3,",
+        ["config/sweeps.yaml", "test_data.convex.step", "steps"],
+    ),
+    (
+        "typo-mask-key",
+        MASKS,
+        "    offset: -5\n",
+        "    ofset: -5\n",
+        ["config/masks.yaml", "masks.rb_remark1.ofset", "offset"],
+    ),
+    (
+        "typo-caption-key",
+        CAPTIONS,
+        '    computed: "Exact limit points at level 5 (not iterates) of an open polygon."',
+        '    computd: "Exact limit points at level 5 (not iterates) of an open polygon."',
+        ["config/captions.yaml", "computd", "computed"],
+    ),
     # late errors now found at parse time
-    ("claim-missing-mask", CLAIMS, "    mask: b3\n    divided_difference: 1", "    divided_difference: 1",
-     ["config/claims.yaml", "missing key 'mask'"]),
-    ("claim-result-missing-file", CLAIMS, "    result: alshammari2025_fig5", "    result: alshammari2025_fig55",
-     ["config/claims.yaml", "result", "alshammari2025_fig55", "no such result file", "alshammari2025_fig5"]),
-    ("sweep-compute-typo", SWEEPS, "compute: [sum_rules, factor_power, smoothness, upper_bound, reproduction_degree",
-     "compute: [sum_rule, factor_power, smoothness, upper_bound, reproduction_degree", ["config/sweeps.yaml", "compute", "sum_rule"]),
-    ("sweep-keeps-typo", SWEEPS, "{keeps: [convex]}]", "{keeps: [convexx]}]", ["config/sweeps.yaml", "keeps", "convexx", "did you mean `convex`"]),
-    ("sweep-keeps-key-typo", SWEEPS, "{keeps: [convex]}]", "{keep: [convex]}]", ["config/sweeps.yaml", "four_point_mu.compute"]),
-    ("sweep-plot-axis", SWEEPS, "plot: {x: mu}", "plot: {x: muu}", ["config/sweeps.yaml", "plot.x", "muu", "grid axis"]),
-    ("sweeps-enabled-typo", CFG, "max_L: 8 ", "sweeps_enabled: [a_gamma_nn]\nmax_L: 8 ", ["config/config.yaml", "sweeps_enabled[0]", "a_gamma_nn"]),
-    ("captions-a-list", CAPTIONS, lambda t: "- just a list\n", None, ["config/captions.yaml", "(top level)", "object"]),
-    ("captions-missing-figure", CAPTIONS, "  fig6:\n    caption: \"Fig. 6. ", "  fig66:\n    caption: \"Fig. 6. ",
-     ["config/captions.yaml", "pitolli2014.fig6", "missing"]),
-    ("non-utf8-byte", CFG, lambda t: t.replace("max_L: 8", "max_L: 8 # caf\udce9", 1), None, ["config/config.yaml", "line 4", "0xe9", "UTF-8"]),
-    ("figure-missing-mask-curves", CFG, '"psi0 = 6/7 (caption)": ra_6o7', '"psi0 = 6/7 (caption)": ra_6o8',
-     ["config/config.yaml", "alshammari2025.fig3.curves", "ra_6o8", "did you mean `ra_6o7`"]),
-    ("claim-unknown-family", CLAIMS, "    a: {family: bspline}", "    a: {family: bsplin}", ["config/claims.yaml", "a.family", "bsplin"]),
-    ("claim-unknown-kind", CLAIMS, "    kind: coefficients\n", "    kind: coeficients\n", ["config/claims.yaml", "coeficients"]),
+    (
+        "claim-missing-mask",
+        CLAIMS,
+        "    mask: b3\n    divided_difference: 1",
+        "    divided_difference: 1",
+        ["config/claims.yaml", "missing key 'mask'"],
+    ),
+    (
+        "claim-result-missing-file",
+        CLAIMS,
+        "    result: alshammari2025_fig5",
+        "    result: alshammari2025_fig55",
+        [
+            "config/claims.yaml",
+            "result",
+            "alshammari2025_fig55",
+            "no such result file",
+            "alshammari2025_fig5",
+        ],
+    ),
+    (
+        "sweep-compute-typo",
+        SWEEPS,
+        "compute: [sum_rules, factor_power, smoothness, upper_bound, reproduction_degree",
+        "compute: [sum_rule, factor_power, smoothness, upper_bound, reproduction_degree",
+        ["config/sweeps.yaml", "compute", "sum_rule"],
+    ),
+    (
+        "sweep-keeps-typo",
+        SWEEPS,
+        "{keeps: [convex]}]",
+        "{keeps: [convexx]}]",
+        ["config/sweeps.yaml", "keeps", "convexx", "did you mean `convex`"],
+    ),
+    (
+        "sweep-keeps-key-typo",
+        SWEEPS,
+        "{keeps: [convex]}]",
+        "{keep: [convex]}]",
+        ["config/sweeps.yaml", "four_point_mu.compute"],
+    ),
+    (
+        "sweep-plot-axis",
+        SWEEPS,
+        "plot: {x: mu}",
+        "plot: {x: muu}",
+        ["config/sweeps.yaml", "plot.x", "muu", "grid axis"],
+    ),
+    (
+        "sweeps-enabled-typo",
+        CFG,
+        "max_L: 8 ",
+        "sweeps_enabled: [a_gamma_nn]\nmax_L: 8 ",
+        ["config/config.yaml", "sweeps_enabled[0]", "a_gamma_nn"],
+    ),
+    (
+        "captions-a-list",
+        CAPTIONS,
+        lambda t: "- just a list\n",
+        None,
+        ["config/captions.yaml", "(top level)", "object"],
+    ),
+    (
+        "captions-missing-figure",
+        CAPTIONS,
+        '  fig6:\n    caption: "Fig. 6. ',
+        '  fig66:\n    caption: "Fig. 6. ',
+        ["config/captions.yaml", "pitolli2014.fig6", "missing"],
+    ),
+    (
+        "non-utf8-byte",
+        CFG,
+        lambda t: t.replace("max_L: 8", "max_L: 8 # caf\udce9", 1),
+        None,
+        ["config/config.yaml", "line 4", "0xe9", "UTF-8"],
+    ),
+    (
+        "figure-missing-mask-curves",
+        CFG,
+        '"psi0 = 6/7 (caption)": ra_6o7',
+        '"psi0 = 6/7 (caption)": ra_6o8',
+        ["config/config.yaml", "alshammari2025.fig3.curves", "ra_6o8", "did you mean `ra_6o7`"],
+    ),
+    (
+        "claim-unknown-family",
+        CLAIMS,
+        "    a: {family: bspline}",
+        "    a: {family: bsplin}",
+        ["config/claims.yaml", "a.family", "bsplin"],
+    ),
+    (
+        "claim-unknown-kind",
+        CLAIMS,
+        "    kind: coefficients\n",
+        "    kind: coeficients\n",
+        ["config/claims.yaml", "coeficients"],
+    ),
     # budgets
-    ("bspline-N-100000", MASKS, B3, B3.replace("N: 3", "N: 100000"), ["config/masks.yaml", "b3", "N=100,000", "over the limit of 40"]),
-    ("mask-too-long", MASKS, A_TILDE, 'coefficients: "' + " ".join(["1/300"] * 300) + '"', ["config/masks.yaml", "a_tilde", "300 coefficients", "limit"]),
-    ("huge-number", MASKS, A_TILDE, 'coefficients: "1e999999999 1 1"', ["config/masks.yaml", "a_tilde", "exponent", "limit"]),
-    ("5001-digit-number", MASKS, A_TILDE, 'coefficients: "' + "7" * 5001 + ' 1 1"', ["config/masks.yaml", "a_tilde", "5,001 characters", "limit"]),
-    ("huge-arity", MASKS, "    arity: 3\n    source: \"Pitolli Sect. 3, a(1/8", "    arity: 100\n    source: \"Pitolli Sect. 3, a(1/8",
-     ["config/masks.yaml", "a_tilde", "arity 100", "limit of 16"]),
-    ("dd-arity-zero", MASKS, "params: {points: 4, arity: 3}", "params: {points: 4, arity: 0}", ["config/masks.yaml", "rd_4pt", "arity=0"]),
-    ("dd-points-huge", MASKS, "params: {points: 4, arity: 3}", "params: {points: 4000, arity: 3}", ["config/masks.yaml", "rd_4pt", "points=4,000", "limit"]),
-    ("sweep-4001-squared", SWEEPS, '    grid:\n      gamma: {from: "1/128", to: "15/128", step: "1/128"}\n      eta: {from: "9/64", to: "31/64", step: "1/64"}\n',
-     LARGE_GRID, ["config/sweeps.yaml", "abc_bell_region.grid", "16,008,001 points", "limit"]),
-    ("sweep-axis-too-long", SWEEPS, 'mu: {from: "-1/6", to: "1/3", step: "1/72"}', 'mu: {from: "-1/6", to: "1/3", step: "1/7200000000"}',
-     ["config/sweeps.yaml", "four_point_mu", "too many"]),
-    ("billion-laughs", CFG, "  fig1: {masks: [b3, a_tilde], data: [0, 5, 8, 9, 8, 5, 0], steps: 4}",
-     "  fig1: {masks: [b3, a_tilde], data: [0, 5, 8, 9, 8, 5, 0], steps: 4, bomb: [&x0 [lol], " +
-     ", ".join(f"&x{i} [" + ", ".join([f"*x{i - 1}"] * 9) + "]" for i in range(1, 10)) + "]}",
-     ["config/config.yaml", "alias", "not allowed"]),
-    ("merge-key", CFG, "  fig6:\n    steps: 2\n", "  fig6:\n    <<: {steps: 2}\n", ["config/config.yaml", "merge key"]),
-    ("config-file-too-big", CLAIMS, lambda t: t + "#" * 1_000_000 + "\n", None, ["config/claims.yaml", "bytes", "limit"]),
-    ("figure-level-budget", CFG, "  fig2:\n    level: 5", "  fig2:\n    level: 19",
-     ["config/config.yaml", "pitolli2014.fig2.level", "19", "would produce", "memory.max_points"]),
-    ("figure-byte-budget", CFG, "  max_points: 200000000 ", "  max_points: 200000000\n  max_bytes: 1000000 ",
-     ["config/config.yaml", "level", "bytes", "memory.max_bytes"]),
-    ("regularity-jobs", CFG, lambda t: t.replace("  points: 500 ", "  points: 100000 ").replace("  chunk_size: 250 ", "  chunk_size: 1 "),
-     None, ["config/config.yaml", "chunk jobs", "limit"]),
-    ("deep-nesting", CFG, "  fig6:\n    steps: 2\n", "  fig6:\n    steps: 2\n    deep: " + "[" * 5000 + "]" * 5000 + "\n", ["config/config.yaml"]),
-    ("claim-grid-budget", CLAIMS, "    grid: {N: [1, 2, 3, 4, 5, 6, 7, 8]}", "    grid: {N: [" + ", ".join(map(str, range(20000))) + "]}",
-     ["config/claims.yaml", "grid", "limit"]),
+    (
+        "bspline-N-100000",
+        MASKS,
+        B3,
+        B3.replace("N: 3", "N: 100000"),
+        ["config/masks.yaml", "b3", "N=100,000", "over the limit of 40"],
+    ),
+    (
+        "mask-too-long",
+        MASKS,
+        A_TILDE,
+        'coefficients: "' + " ".join(["1/300"] * 300) + '"',
+        ["config/masks.yaml", "a_tilde", "300 coefficients", "limit"],
+    ),
+    (
+        "huge-number",
+        MASKS,
+        A_TILDE,
+        'coefficients: "1e999999999 1 1"',
+        ["config/masks.yaml", "a_tilde", "exponent", "limit"],
+    ),
+    (
+        "5001-digit-number",
+        MASKS,
+        A_TILDE,
+        'coefficients: "' + "7" * 5001 + ' 1 1"',
+        ["config/masks.yaml", "a_tilde", "5,001 characters", "limit"],
+    ),
+    (
+        "huge-arity",
+        MASKS,
+        '    arity: 3\n    source: "Pitolli Sect. 3, a(1/8',
+        '    arity: 100\n    source: "Pitolli Sect. 3, a(1/8',
+        ["config/masks.yaml", "a_tilde", "arity 100", "limit of 16"],
+    ),
+    (
+        "dd-arity-zero",
+        MASKS,
+        "params: {points: 4, arity: 3}",
+        "params: {points: 4, arity: 0}",
+        ["config/masks.yaml", "rd_4pt", "arity=0"],
+    ),
+    (
+        "dd-points-huge",
+        MASKS,
+        "params: {points: 4, arity: 3}",
+        "params: {points: 4000, arity: 3}",
+        ["config/masks.yaml", "rd_4pt", "points=4,000", "limit"],
+    ),
+    (
+        "sweep-4001-squared",
+        SWEEPS,
+        '    grid:\n      gamma: {from: "1/128", to: "15/128", step: "1/128"}\n      eta: {from: "9/64", to: "31/64", step: "1/64"}\n',
+        LARGE_GRID,
+        ["config/sweeps.yaml", "abc_bell_region.grid", "16,008,001 points", "limit"],
+    ),
+    (
+        "sweep-axis-too-long",
+        SWEEPS,
+        'mu: {from: "-1/6", to: "1/3", step: "1/72"}',
+        'mu: {from: "-1/6", to: "1/3", step: "1/7200000000"}',
+        ["config/sweeps.yaml", "four_point_mu", "too many"],
+    ),
+    (
+        "billion-laughs",
+        CFG,
+        "  fig1: {masks: [b3, a_tilde], data: [0, 5, 8, 9, 8, 5, 0], steps: 4}",
+        "  fig1: {masks: [b3, a_tilde], data: [0, 5, 8, 9, 8, 5, 0], steps: 4, bomb: [&x0 [lol], "
+        + ", ".join(f"&x{i} [" + ", ".join([f"*x{i - 1}"] * 9) + "]" for i in range(1, 10))
+        + "]}",
+        ["config/config.yaml", "alias", "not allowed"],
+    ),
+    (
+        "merge-key",
+        CFG,
+        "  fig6:\n    steps: 2\n",
+        "  fig6:\n    <<: {steps: 2}\n",
+        ["config/config.yaml", "merge key"],
+    ),
+    (
+        "config-file-too-big",
+        CLAIMS,
+        lambda t: t + "#" * 1_000_000 + "\n",
+        None,
+        ["config/claims.yaml", "bytes", "limit"],
+    ),
+    (
+        "figure-level-budget",
+        CFG,
+        "  fig2:\n    level: 5",
+        "  fig2:\n    level: 19",
+        ["config/config.yaml", "pitolli2014.fig2.level", "19", "would produce", "memory.max_points"],
+    ),
+    (
+        "figure-byte-budget",
+        CFG,
+        "  max_points: 200000000 ",
+        "  max_points: 200000000\n  max_bytes: 1000000 ",
+        ["config/config.yaml", "level", "bytes", "memory.max_bytes"],
+    ),
+    (
+        "regularity-jobs",
+        CFG,
+        lambda t: t.replace("  points: 500 ", "  points: 100000 ").replace(
+            "  chunk_size: 250 ", "  chunk_size: 1 "
+        ),
+        None,
+        ["config/config.yaml", "chunk jobs", "limit"],
+    ),
+    (
+        "deep-nesting",
+        CFG,
+        "  fig6:\n    steps: 2\n",
+        "  fig6:\n    steps: 2\n    deep: " + "[" * 5000 + "]" * 5000 + "\n",
+        ["config/config.yaml"],
+    ),
+    (
+        "claim-grid-budget",
+        CLAIMS,
+        "    grid: {N: [1, 2, 3, 4, 5, 6, 7, 8]}",
+        "    grid: {N: [" + ", ".join(map(str, range(20000))) + "]}",
+        ["config/claims.yaml", "grid", "limit"],
+    ),
 ]
 
 
@@ -359,8 +755,17 @@ def test_default_config_passes_parse_time_checks():
 
 
 # a few of the cases through real `snakemake -n` (the whole parse, with the Snakefile's own checks)
-@pytest.mark.parametrize("case_id", ["typo-zoom", "billion-laughs", "bspline-N-100000", "sweep-4001-squared",
-                                     "claim-missing-mask", "captions-missing-figure"])
+@pytest.mark.parametrize(
+    "case_id",
+    [
+        "typo-zoom",
+        "billion-laughs",
+        "bspline-N-100000",
+        "sweep-4001-squared",
+        "claim-missing-mask",
+        "captions-missing-figure",
+    ],
+)
 def test_snakemake_dry_run_refuses_in_seconds(tmp_path, case_id):
     _, path, old, new, substrings = next(c for c in CONFIG_CASES if c[0] == case_id)
     repo = copy_repo(tmp_path / "repo")
@@ -379,12 +784,18 @@ def test_snakemake_dry_run_refuses_in_seconds(tmp_path, case_id):
 FREE_NAMES = {
     "masks": [("masks", "*")],
     "sweeps": [("sweeps", "*")],
-    "config": [("alshammari2025", "*", "curves", "*"), ("alshammari2025", "fig2", "panels", "*", "curves", "*")],
+    "config": [
+        ("alshammari2025", "*", "curves", "*"),
+        ("alshammari2025", "fig2", "panels", "*", "curves", "*"),
+    ],
 }
 
 
 def _free(name, path) -> bool:
-    return any(len(p) == len(path) and all(a == "*" or a == b for a, b in zip(p, path)) for p in FREE_NAMES.get(name, []))
+    return any(
+        len(p) == len(path) and all(a == "*" or a == b for a, b in zip(p, path))
+        for p in FREE_NAMES.get(name, [])
+    )
 
 
 def _key_paths(obj, path=()):
@@ -399,7 +810,7 @@ def _key_paths(obj, path=()):
 
 def _typo(key) -> str:
     key = str(key)
-    return key[:-1] if len(key) > 3 else key + key[-1]   # drop or double the last letter
+    return key[:-1] if len(key) > 3 else key + key[-1]  # drop or double the last letter
 
 
 def _renamed(data, path):
@@ -450,8 +861,14 @@ def test_every_key_typo_is_a_parse_time_error(name):
             schema_data = {"tables": mutated["tables"], "claims": [mutated["claims"][path[1]]]}
         try:
             rc.validate_schema(schema_data, ROOT / rc.CONFIG_FILES[name], f"config/{name}.yaml")
-            rv.check_workflow(check["config"], check["masks"], check["claims"], check["findings"], check["sweeps"],
-                              check["captions"])
+            rv.check_workflow(
+                check["config"],
+                check["masks"],
+                check["claims"],
+                check["findings"],
+                check["sweeps"],
+                check["captions"],
+            )
         except rc.ConfigError as err:
             msg = str(err)
             assert "\n" not in msg and msg.startswith("config/"), msg
@@ -463,7 +880,9 @@ def test_every_key_typo_is_a_parse_time_error(name):
 def test_typo_message_names_file_path_and_nearest_key():
     data = _all_data()
     mutated = _renamed(data["config"], ("pitolli2014", "fig4", "zoom"))
-    with pytest.raises(rc.ConfigError, match=r"^config/config.yaml: pitolli2014.fig4.zoo: unknown key; did you mean `zoom`\?"):
+    with pytest.raises(
+        rc.ConfigError, match=r"^config/config.yaml: pitolli2014.fig4.zoo: unknown key; did you mean `zoom`\?"
+    ):
         rc.validate_schema(mutated, ROOT / rc.CONFIG_FILES["config"], "config/config.yaml")
 
 
@@ -476,6 +895,7 @@ def test_fig3_fig4_written_out_are_the_anchor_expansion():
 
 def test_schemas_close_every_mapping():
     """Every object of every schema is closed (additionalProperties false or typed) or names its keys."""
+
     def walk(node, where):
         if isinstance(node, dict):
             if node.get("type") == "object":
@@ -485,6 +905,7 @@ def test_schemas_close_every_mapping():
         elif isinstance(node, list):
             for i, v in enumerate(node):
                 walk(v, f"{where}[{i}]")
+
     for _name, schema in rc.CONFIG_FILES.items():
         walk(rc.load_yaml(ROOT / schema, allow_aliases=True), schema)
 
@@ -496,32 +917,88 @@ CLI_CASES = [
     ("exponent-999999999", ["analyse", "--mask", "1e999999999 1 1"], ["exponent 999999999", "limit"]),
     ("5001-digits", ["analyse", "--mask", "7" * 5001 + " 1 1"], ["5,001 characters", "limit"]),
     ("5001-digit-denominator", ["analyse", "--mask", "1/" + "7" * 5001], ["5,003 characters", "limit"]),
-    ("bspline-arity-zero", ["analyse", "--family", "bspline", "--param", "N=3", "--param", "arity=0"], ["arity=0", ">= 2"]),
-    ("dd-arity-zero", ["analyse", "--family", "deslauriers_dubuc", "--param", "points=4", "--param", "arity=0"], ["arity=0"]),
-    ("dd-points-odd", ["analyse", "--family", "deslauriers_dubuc", "--param", "points=3", "--param", "arity=3"], ["points=3"]),
-    ("bspline-N-huge", ["analyse", "--family", "bspline", "--param", "N=100000"], ["N=100000", "limit of 128"]),
-    ("bspline-N-digits", ["analyse", "--family", "bspline", "--param", "N=" + "9" * 5000], ["digits", "limit"]),
+    (
+        "bspline-arity-zero",
+        ["analyse", "--family", "bspline", "--param", "N=3", "--param", "arity=0"],
+        ["arity=0", ">= 2"],
+    ),
+    (
+        "dd-arity-zero",
+        ["analyse", "--family", "deslauriers_dubuc", "--param", "points=4", "--param", "arity=0"],
+        ["arity=0"],
+    ),
+    (
+        "dd-points-odd",
+        ["analyse", "--family", "deslauriers_dubuc", "--param", "points=3", "--param", "arity=3"],
+        ["points=3"],
+    ),
+    (
+        "bspline-N-huge",
+        ["analyse", "--family", "bspline", "--param", "N=100000"],
+        ["N=100000", "limit of 128"],
+    ),
+    (
+        "bspline-N-digits",
+        ["analyse", "--family", "bspline", "--param", "N=" + "9" * 5000],
+        ["digits", "limit"],
+    ),
     ("bspline-N-text", ["analyse", "--family", "bspline", "--param", "N=three"], ["N='three'", "integer"]),
     ("arity-100", ["analyse", "--arity", "100", "--mask", "1 1 1"], ["--arity: 100", "limit of 16"]),
     ("mask-300", ["analyse", "--mask", " ".join(["1/100"] * 300)], ["300 coefficients", "limit of 128"]),
-    ("mask-digits", ["analyse", "--mask", " ".join([f"1/{3 ** 100}"] * 100)], ["digits", "limit"]),
+    ("mask-digits", ["analyse", "--mask", " ".join([f"1/{3**100}"] * 100)], ["digits", "limit"]),
     ("max-L-huge", ["analyse", "--mask", VALID, "--max-L", "1000"], ["--max-L: 1000", "limit of 16"]),
     ("offset-huge", ["analyse", "--mask", VALID, "--offset", "10" * 20], ["offset"]),
-    ("regularity-max-length", ["regularity", "--mask", VALID, "--max-length", "100"], ["--max-length", "limit"]),
-    ("regularity-max-vertices", ["regularity", "--mask", VALID, "--max-vertices", "10000000"], ["--max-vertices", "limit"]),
+    (
+        "regularity-max-length",
+        ["regularity", "--mask", VALID, "--max-length", "100"],
+        ["--max-length", "limit"],
+    ),
+    (
+        "regularity-max-vertices",
+        ["regularity", "--mask", VALID, "--max-vertices", "10000000"],
+        ["--max-vertices", "limit"],
+    ),
     ("plot-txt", ["plot", "--mask", VALID, "-o", "phi.txt"], ["phi.txt", "suffix", ".png, .pdf or .svg"]),
     ("plot-empty-name", ["plot", "--mask", VALID, "-o", ""], ["--output ''"]),
     ("plot-directory", ["plot", "--mask", VALID, "-o", "."], ["directory"]),
     ("plot-directory-slash", ["plot", "--mask", VALID, "-o", "sub/"], ["directory"]),
     ("plot-missing-directory", ["plot", "--mask", VALID, "-o", "nope/phi.png"], ["does not exist"]),
-    ("plot-level-14", ["plot", "--mask", VALID, "--level", "14", "-o", "phi.png"], ["--level 14", "bytes", "limit"]),
-    ("plot-level-negative", ["plot", "--mask", VALID, "--level", "-1", "-o", "phi.png"], ["--level: -1", "minimum of 0"]),
-    ("plot-level-100", ["plot", "--mask", VALID, "--level", "100", "-o", "phi.png"], ["--level", "limit of 20"]),
-    ("plot-max-bytes", ["plot", "--mask", VALID, "--level", "8", "--max-bytes", "1000", "-o", "phi.png"], ["bytes", "--max-bytes"]),
-    ("plot-not-convergent", ["plot", "--mask", "-1 0 2 2 1 -1", "-o", "phi.png"], ["not certified convergent", "--force"]),
-    ("plot-derivative-not-smooth", ["plot", "--mask", VALID, "--derivative", "1", "-o", "phi.png"], ["not certified C^1"]),
+    (
+        "plot-level-14",
+        ["plot", "--mask", VALID, "--level", "14", "-o", "phi.png"],
+        ["--level 14", "bytes", "limit"],
+    ),
+    (
+        "plot-level-negative",
+        ["plot", "--mask", VALID, "--level", "-1", "-o", "phi.png"],
+        ["--level: -1", "minimum of 0"],
+    ),
+    (
+        "plot-level-100",
+        ["plot", "--mask", VALID, "--level", "100", "-o", "phi.png"],
+        ["--level", "limit of 20"],
+    ),
+    (
+        "plot-max-bytes",
+        ["plot", "--mask", VALID, "--level", "8", "--max-bytes", "1000", "-o", "phi.png"],
+        ["bytes", "--max-bytes"],
+    ),
+    (
+        "plot-not-convergent",
+        ["plot", "--mask", "-1 0 2 2 1 -1", "-o", "phi.png"],
+        ["not certified convergent", "--force"],
+    ),
+    (
+        "plot-derivative-not-smooth",
+        ["plot", "--mask", VALID, "--derivative", "1", "-o", "phi.png"],
+        ["not certified C^1"],
+    ),
     ("plot-sum-rules", ["plot", "--mask", "1 2 3", "-o", "phi.png"], ["sum rules", "cannot converge"]),
-    ("plot-arity-100", ["plot", "--mask", "1 1 1", "--arity", "100", "-o", "phi.png"], ["--arity: 100", "limit of 16"]),
+    (
+        "plot-arity-100",
+        ["plot", "--mask", "1 1 1", "--arity", "100", "-o", "phi.png"],
+        ["--arity: 100", "limit of 16"],
+    ),
     ("plot-bad-mask-before-output", ["plot", "--mask", "1/0", "-o", "phi.png"], ["1/0"]),
 ]
 
@@ -543,7 +1020,10 @@ def test_cli_refuses_in_one_line_bounded(tmp_path, case):
 
 
 def test_cli_plot_force_draws_and_says_so(tmp_path):
-    res, _ = _run_bounded([sys.executable, "-m", "subdiv.cli", "plot", "--mask", "-1 0 2 2 1 -1", "--force", "-o", "phi.png"], tmp_path)
+    res, _ = _run_bounded(
+        [sys.executable, "-m", "subdiv.cli", "plot", "--mask", "-1 0 2 2 1 -1", "--force", "-o", "phi.png"],
+        tmp_path,
+    )
     assert res.returncode == 0 and "warning: the scheme is not certified convergent" in res.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["phi.png"]
 
@@ -561,7 +1041,9 @@ def test_cli_plot_failure_leaves_no_temporary(tmp_path, monkeypatch):
 
 
 def test_cli_plot_valid_writes_only_the_file(tmp_path):
-    res, seconds = _run_bounded([sys.executable, "-m", "subdiv.cli", "plot", "--mask", VALID, "-o", "phi.pdf"], tmp_path)
+    res, seconds = _run_bounded(
+        [sys.executable, "-m", "subdiv.cli", "plot", "--mask", VALID, "-o", "phi.pdf"], tmp_path
+    )
     assert res.returncode == 0, res.stderr
     assert [p.name for p in tmp_path.iterdir()] == ["phi.pdf"]
 
@@ -592,6 +1074,7 @@ ENV_HERE = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "SOURCE_DATE_EPOCH": 
 def _file_size_limit(limit):
     def apply():
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
     return apply
 
 
@@ -607,7 +1090,7 @@ class _FullDisk:
 
     def write(self, data):
         if len(data) > self.room:
-            self.real.write(data[:self.room])
+            self.real.write(data[: self.room])
             self.real.flush()
             raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
         self.room -= len(data)
@@ -633,10 +1116,19 @@ def test_atomic_write_disk_full_is_one_line_naming_the_file_and_leaves_no_tempor
 
 
 def test_atomic_write_file_too_large_from_the_kernel_leaves_no_temporary(tmp_path):
-    code = ("from subdiv.errors import SubdivError\nfrom subdiv.repro.io import atomic_write\n"
-            "try:\n    atomic_write('out/t.csv', 'x' * 100000)\nexcept SubdivError as err:\n    print(err)\n")
-    res = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120,
-                         env=ENV_HERE, preexec_fn=_file_size_limit(4096))
+    code = (
+        "from subdiv.errors import SubdivError\nfrom subdiv.repro.io import atomic_write\n"
+        "try:\n    atomic_write('out/t.csv', 'x' * 100000)\nexcept SubdivError as err:\n    print(err)\n"
+    )
+    res = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=ENV_HERE,
+        preexec_fn=_file_size_limit(4096),
+    )
     assert res.stdout == "cannot write out/t.csv: File too large\n", res.stderr[-2000:]
     assert _everything(tmp_path) == ["out"]
 
@@ -673,9 +1165,15 @@ def test_cli_plot_disk_full_names_the_file_and_leaves_no_temporary(tmp_path, mon
 
 @pytest.mark.parametrize("suffix", [".png", ".pdf"])
 def test_cli_plot_file_size_limit_one_line_no_temporary(tmp_path, suffix):
-    res = subprocess.run([sys.executable, "-m", "subdiv.cli", "plot", "--mask", VALID, "-o", f"phi{suffix}"],
-                         cwd=tmp_path, capture_output=True, text=True, timeout=120, env=ENV_HERE,
-                         preexec_fn=_file_size_limit(2000))
+    res = subprocess.run(
+        [sys.executable, "-m", "subdiv.cli", "plot", "--mask", VALID, "-o", f"phi{suffix}"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=ENV_HERE,
+        preexec_fn=_file_size_limit(2000),
+    )
     assert res.returncode == 2
     assert res.stderr == f"subdiv: error: cannot write phi{suffix}: File too large\n", res.stderr[-2000:]
     assert _everything(tmp_path) == []
@@ -704,8 +1202,14 @@ def test_workflow_job_disk_full_is_one_line_and_leaves_no_temporary(tmp_path):
     `'_idat' object has no attribute 'fileno'`), no output and no temporary file."""
     repo = copy_repo(tmp_path / "repo")
     target = "results/pitolli2014/fig1.png"
-    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target], cwd=repo, capture_output=True,
-                         text=True, timeout=600, env=_inject(tmp_path, _JOB_FILE_SIZE_LIMIT.format(limit=4000)))
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "1", target],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=_inject(tmp_path, _JOB_FILE_SIZE_LIMIT.format(limit=4000)),
+    )
     _check_one_line(res, ["cannot write results/pitolli2014/fig1.", "File too large"])
     assert "_idat" not in res.stdout + res.stderr and "Errno" not in res.stdout + res.stderr
     assert not list((repo / "results" / "pitolli2014").glob("fig1*"))
@@ -744,8 +1248,14 @@ def test_unwritable_results_subfolder_is_one_line(tmp_path):
     else:
         (repo / "results" / "sweeps").chmod(0o555)
     try:
-        res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "results/sweeps/four_point_mu/chunk_0.csv"],
-                             cwd=repo, capture_output=True, text=True, timeout=300, env=env)
+        res = subprocess.run(
+            [sys.executable, "-m", "snakemake", "--cores", "1", "results/sweeps/four_point_mu/chunk_0.csv"],
+            cwd=repo,
+            capture_output=True,
+            text=True,
+            timeout=300,
+            env=env,
+        )
     finally:
         (repo / "results" / "sweeps").chmod(0o755)
     _check_one_line(res, ["results/sweeps", "not writable"])
@@ -757,7 +1267,7 @@ def test_job_refuses_another_checkouts_subdiv(tmp_path):
     another (different) subdiv refuses in one line; an identical copy (the tests' copies) passes."""
     src = tmp_path / "checkout" / "src"
     shutil.copytree(ROOT / "src" / "subdiv", src / "subdiv", ignore=shutil.ignore_patterns("__pycache__"))
-    check_imported_subdiv(src.parent, ROOT / "src" / "subdiv")     # identical: fine
+    check_imported_subdiv(src.parent, ROOT / "src" / "subdiv")  # identical: fine
     sweeps = src / "subdiv" / "repro" / "sweeps.py"
     sweeps.write_text(sweeps.read_text() + "\n_EDITED = 1\n")
     with pytest.raises(SubdivError) as info:
@@ -773,12 +1283,24 @@ def test_workflow_with_another_checkouts_subdiv_refuses_one_line(tmp_path):
     sweeps = repo / "src" / "subdiv" / "repro" / "sweeps.py"
     sweeps.write_text(sweeps.read_text() + "\n_EDITED = 1\n")
     target = "results/sweeps/four_point_mu/chunk_0.csv"
-    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target], cwd=repo, capture_output=True,
-                         text=True, timeout=600, env=ENV_HERE)      # PYTHONPATH: this checkout's src, not the copy's
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "1", target],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=ENV_HERE,
+    )  # PYTHONPATH: this checkout's src, not the copy's
     _check_one_line(res, ["imports subdiv from", "repro/sweeps.py", f"PYTHONPATH={repo.resolve() / 'src'}"])
     assert not (repo / target).exists()
-    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target], cwd=repo, capture_output=True,
-                         text=True, timeout=600, env={**ENV_HERE, "PYTHONPATH": str(repo / "src")})
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "1", target],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**ENV_HERE, "PYTHONPATH": str(repo / "src")},
+    )
     assert res.returncode == 0, res.stderr[-3000:]
 
 
@@ -791,7 +1313,9 @@ def test_temporaries_of_live_processes_are_never_stale(tmp_path):
         live = tmp_path / f".chunk_0.csv.tmp.{host}.{sleeper.pid}.csv"
         mine = _atomic.temporary_path(target)
         other_host = tmp_path / ".chunk_0.csv.tmp.elsewhere.1.csv"
-        done = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+        done = subprocess.run(
+            [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True
+        )
         dead = tmp_path / f".chunk_0.csv.tmp.{host}.{int(done.stdout)}.csv"
         legacy_dead = tmp_path / f".chunk_0.csv.tmp{int(done.stdout)}"
         for p in (live, mine, other_host, dead, legacy_dead):
@@ -810,9 +1334,11 @@ def test_directory_held_by_a_live_run_is_refused_and_a_dead_ones_is_free(tmp_pat
         record = json.loads((tmp_path / runlock.RUN_RECORD).read_text())
         record.update(pid=sleeper.pid, start_ticks=runlock._start_ticks(sleeper.pid))
         (tmp_path / runlock.RUN_RECORD).write_text(json.dumps(record))
-        with pytest.raises(SubdivError, match=rf"another snakemake run \(pid {sleeper.pid} .*still running.*--unlock"):
+        with pytest.raises(
+            SubdivError, match=rf"another snakemake run \(pid {sleeper.pid} .*still running.*--unlock"
+        ):
             runlock.check_directory_free(tmp_path)
-        record["start_ticks"] += 1            # the same pid, another process: not the run
+        record["start_ticks"] += 1  # the same pid, another process: not the run
         (tmp_path / runlock.RUN_RECORD).write_text(json.dumps(record))
         runlock.check_directory_free(tmp_path)
     finally:
@@ -820,7 +1346,7 @@ def test_directory_held_by_a_live_run_is_refused_and_a_dead_ones_is_free(tmp_pat
         sleeper.wait()
     record["start_ticks"] -= 1
     (tmp_path / runlock.RUN_RECORD).write_text(json.dumps(record))
-    runlock.check_directory_free(tmp_path)   # the holder is dead: free
+    runlock.check_directory_free(tmp_path)  # the holder is dead: free
 
 
 @pytest.mark.slow
@@ -830,17 +1356,31 @@ def test_second_run_beside_a_live_one_is_told_one_line_and_breaks_nothing(tmp_pa
     directory"; the first run finishes with the same results as a run alone."""
     repo = copy_repo(tmp_path / "repo")
     target, config = "results/sweeps/four_point_mu.csv", ["--config", "sweep_chunk_size=5"]
-    first = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "1", target, *config], cwd=repo,
-                             env=ENV_HERE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                             start_new_session=True)
+    first = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", "--cores", "1", target, *config],
+        cwd=repo,
+        env=ENV_HERE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
     try:
         deadline = time.monotonic() + 300
-        while not (repo / runlock.RUN_RECORD).exists() and first.poll() is None and time.monotonic() < deadline:
+        while (
+            not (repo / runlock.RUN_RECORD).exists() and first.poll() is None and time.monotonic() < deadline
+        ):
             time.sleep(0.2)
         assert first.poll() is None, "the first run ended before the second started"
         for args in (["--cores", "1", target, *config], ["--unlock"]):
-            second = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=repo, capture_output=True,
-                                    text=True, timeout=300, env=ENV_HERE)
+            second = subprocess.run(
+                [sys.executable, "-m", "snakemake", *args],
+                cwd=repo,
+                capture_output=True,
+                text=True,
+                timeout=300,
+                env=ENV_HERE,
+            )
             _check_one_line(second, ["another snakemake run", "holds this directory"])
             assert "IncompleteFilesException" not in second.stdout + second.stderr
         out, _ = first.communicate(timeout=600)

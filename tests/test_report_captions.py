@@ -24,27 +24,41 @@ CONFIG = {"_captions": CAPTIONS, "_sweeps": SWEEPS}
 
 def render(rst: str, params=None, wildcards=None) -> str:
     env = jinja2.Environment(trim_blocks=True, lstrip_blocks=True)  # as snakemake.report does
-    snakemake = SimpleNamespace(params=SimpleNamespace(**(params or {})), wildcards=SimpleNamespace(**(wildcards or {})),
-                                config=CONFIG)
+    snakemake = SimpleNamespace(
+        params=SimpleNamespace(**(params or {})),
+        wildcards=SimpleNamespace(**(wildcards or {})),
+        config=CONFIG,
+    )
     text = env.from_string((REPORT / rst).read_text()).render(snakemake=snakemake)
     # halt on any warning: a caption that breaks reStructuredText fails here
-    return publish_parts(text, writer=Writer(), settings_overrides={"report_level": 5, "halt_level": 2})["body"]
+    return publish_parts(text, writer=Writer(), settings_overrides={"report_level": 5, "halt_level": 2})[
+        "body"
+    ]
 
 
-ARTIFACTS = [("figure.rst" if a.kind == "figure" else "table.rst", p, {"paper": p, "name": n})
-             for (p, n), a in REGISTRY.items() if a.kind != "table2"]
+ARTIFACTS = [
+    ("figure.rst" if a.kind == "figure" else "table.rst", p, {"paper": p, "name": n})
+    for (p, n), a in REGISTRY.items()
+    if a.kind != "table2"
+]
 
 
-@pytest.mark.parametrize("rst, paper, wildcards", ARTIFACTS, ids=[f"{p}-{w['name']}" for _, p, w in ARTIFACTS])
+@pytest.mark.parametrize(
+    "rst, paper, wildcards", ARTIFACTS, ids=[f"{p}-{w['name']}" for _, p, w in ARTIFACTS]
+)
 def test_artifact_caption_renders(rst, paper, wildcards):
     html = render(rst, {}, wildcards)
     name = wildcards["name"]
     assert f"{paper} {name}" in html and "Paper's caption" in html
-    assert CAPTIONS[paper][name]["caption"][:12].replace("_", "").replace("*", "") in html.replace("_", "").replace("*", "")
+    assert CAPTIONS[paper][name]["caption"][:12].replace("_", "").replace("*", "") in html.replace(
+        "_", ""
+    ).replace("*", "")
 
 
 def test_table2_caption_without_wildcards():
-    html = render("table.rst", {"artifact": "alshammari2025/table2"})  # rule alshammari_table2 has no wildcards
+    html = render(
+        "table.rst", {"artifact": "alshammari2025/table2"}
+    )  # rule alshammari_table2 has no wildcards
     assert "alshammari2025 table2" in html and "Table 2." in html
 
 
@@ -61,4 +75,8 @@ def test_static_captions_render(rst):
 
 def test_unescaped_markup_would_be_caught():
     with pytest.raises(SystemMessage):
-        publish_parts("curves of S_{a_{gamma,2}} and `x", writer=Writer(), settings_overrides={"report_level": 5, "halt_level": 2})
+        publish_parts(
+            "curves of S_{a_{gamma,2}} and `x",
+            writer=Writer(),
+            settings_overrides={"report_level": 5, "halt_level": 2},
+        )

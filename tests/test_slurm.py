@@ -23,7 +23,7 @@ from .test_workflow import copy_repo
 
 SWEEP = "four_point_mu"
 TARGET = f"results/sweeps/{SWEEP}.csv"
-CONFIG = ["--config", "sweep_chunk_size=10"]   # 4 chunks, 2 group jobs, whatever the default chunk size
+CONFIG = ["--config", "sweep_chunk_size=10"]  # 4 chunks, 2 group jobs, whatever the default chunk size
 # (--config takes every later word as a config value: it goes after the target, or before "--")
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
@@ -68,7 +68,9 @@ def run_hard(args, cwd: Path, timeout: float, stop_when=None) -> subprocess.Comp
     """Run Snakemake in its own process group; SIGKILL the group on timeout or when stop_when() is true."""
     log = cwd.parent / f"snakemake-{time.monotonic_ns()}.log"
     with open(log, "w") as out:
-        proc = subprocess.Popen(SNAKEMAKE + args, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        proc = subprocess.Popen(
+            SNAKEMAKE + args, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True
+        )
         deadline = time.monotonic() + timeout
         while proc.poll() is None:
             if time.monotonic() > deadline or (stop_when is not None and stop_when()):
@@ -76,7 +78,9 @@ def run_hard(args, cwd: Path, timeout: float, stop_when=None) -> subprocess.Comp
                 proc.wait()
                 if stop_when is not None and time.monotonic() <= deadline:
                     return None
-                raise AssertionError(f"snakemake {' '.join(args)} timed out after {timeout} s: {log.read_text()[-2000:]}")
+                raise AssertionError(
+                    f"snakemake {' '.join(args)} timed out after {timeout} s: {log.read_text()[-2000:]}"
+                )
             time.sleep(0.5)
     return subprocess.CompletedProcess(args, proc.returncode, log.read_text(), "")
 
@@ -111,12 +115,16 @@ class JobWatch:
         self._thread.start()
 
     def live(self) -> dict[str, str]:
-        out = subprocess.run(["squeue", "-h", "-o", "%i|%j|%T|%Z"], capture_output=True, text=True, timeout=10)
+        out = subprocess.run(
+            ["squeue", "-h", "-o", "%i|%j|%T|%Z"], capture_output=True, text=True, timeout=10
+        )
         rows = [line.split("|") for line in out.stdout.splitlines()]
         return {r[0]: r[1] for r in rows if len(r) == 4 and os.path.realpath(r[3]) == self.workdir}
 
     def _chunks(self, job_id: str) -> set[str]:
-        out = subprocess.run(["scontrol", "write", "batch_script", job_id, "-"], capture_output=True, text=True, timeout=10)
+        out = subprocess.run(
+            ["scontrol", "write", "batch_script", job_id, "-"], capture_output=True, text=True, timeout=10
+        )
         return set(re.findall(r"sweep_chunk:sweep=\w+,chunk=\d+", out.stdout))
 
     def _poll(self):
@@ -124,7 +132,12 @@ class JobWatch:
             now = time.monotonic()
             for job_id, name in self.live().items():
                 if job_id not in self.jobs:
-                    self.jobs[job_id] = {"name": name, "chunks": self._chunks(job_id), "first": now, "last": now}
+                    self.jobs[job_id] = {
+                        "name": name,
+                        "chunks": self._chunks(job_id),
+                        "first": now,
+                        "last": now,
+                    }
                 self.jobs[job_id]["last"] = now
             time.sleep(0.3)
 
@@ -135,8 +148,13 @@ class JobWatch:
     def overlapping_duplicates(self) -> list[tuple[str, str, str]]:
         """(chunk, job, job) for two jobs alive at the same time that compute the same chunk."""
         items = sorted(self.jobs.items())
-        return [(c, a, b) for i, (a, ja) in enumerate(items) for b, jb in items[i + 1:]
-                for c in ja["chunks"] & jb["chunks"] if ja["first"] <= jb["last"] and jb["first"] <= ja["last"]]
+        return [
+            (c, a, b)
+            for i, (a, ja) in enumerate(items)
+            for b, jb in items[i + 1 :]
+            for c in ja["chunks"] & jb["chunks"]
+            if ja["first"] <= jb["last"] and jb["first"] <= ja["last"]
+        ]
 
 
 @pytest.mark.slow
@@ -148,10 +166,16 @@ def test_killed_driver_documented_recovery_runs_no_chunk_twice(slurm_cluster, lo
     repo = copy_repo(tmp_path / "repo")
     watch = JobWatch(repo)
     try:
+
         def a_job_runs():
             return any(j["chunks"] for j in watch.jobs.values()) and bool(watch.live())
 
-        killed = run_hard(["--workflow-profile", "workflow/profiles/slurm", TARGET, *CONFIG], repo, 600, stop_when=a_job_runs)
+        killed = run_hard(
+            ["--workflow-profile", "workflow/profiles/slurm", TARGET, *CONFIG],
+            repo,
+            600,
+            stop_when=a_job_runs,
+        )
         assert killed is None, "the run finished before it could be interrupted"
         orphans = watch.live()
         assert orphans, "the killed driver's Slurm jobs should still be queued or running"
@@ -160,8 +184,13 @@ def test_killed_driver_documented_recovery_runs_no_chunk_twice(slurm_cluster, lo
         errors = [ln for ln in refused.stdout.splitlines() if ln.startswith("error:")]
         assert len(errors) == 1 and "left" in errors[0] and "recover.py" in errors[0], refused.stdout[-2000:]
         assert "Traceback" not in refused.stdout
-        recover = subprocess.run([sys.executable, "workflow/scripts/recover.py"], cwd=repo, capture_output=True,
-                                 text=True, timeout=300)
+        recover = subprocess.run(
+            [sys.executable, "workflow/scripts/recover.py"],
+            cwd=repo,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         assert recover.returncode == 0, recover.stderr
         assert not watch.live(), "recover.py left jobs of the dead run in the queue"
         dead_runs = {j["name"] for j in watch.jobs.values()}
@@ -172,8 +201,9 @@ def test_killed_driver_documented_recovery_runs_no_chunk_twice(slurm_cluster, lo
         _cancel(set(watch.live()))
     assert (repo / TARGET).read_bytes() == local_csv
     rerun_jobs = [j for j in watch.jobs.values() if j["name"] not in dead_runs]
-    assert rerun_jobs and all(j["first"] > max(o["last"] for o in watch.jobs.values() if o["name"] in dead_runs)
-                              for j in rerun_jobs), "a job of the rerun ran beside one of the dead run"
+    assert rerun_jobs and all(
+        j["first"] > max(o["last"] for o in watch.jobs.values() if o["name"] in dead_runs) for j in rerun_jobs
+    ), "a job of the rerun ran beside one of the dead run"
     assert not watch.overlapping_duplicates(), watch.overlapping_duplicates()
     assert not list((repo / "results").rglob(".*.tmp*")), "temporary files left behind"
 
@@ -183,9 +213,20 @@ def test_killed_driver_documented_recovery_runs_no_chunk_twice(slurm_cluster, lo
 def test_rejected_submission_shows_slurms_message(slurm_cluster, tmp_path):
     """A group job Slurm refuses (impossible memory) fails with sbatch's own message, not `message: None`."""
     repo = copy_repo(tmp_path / "repo")
-    res = run_hard(["--workflow-profile", "workflow/profiles/slurm", "--retries", "0",
-                    "--set-resources", "sweep_chunk:mem_mb=100000000", "--", f"results/sweeps/{SWEEP}/chunk_0.csv"],
-                   repo, 300)
+    res = run_hard(
+        [
+            "--workflow-profile",
+            "workflow/profiles/slurm",
+            "--retries",
+            "0",
+            "--set-resources",
+            "sweep_chunk:mem_mb=100000000",
+            "--",
+            f"results/sweeps/{SWEEP}/chunk_0.csv",
+        ],
+        repo,
+        300,
+    )
     assert res.returncode != 0
     assert "Error in group sweeps: SLURM sbatch failed" in res.stdout, res.stdout[-3000:]
     assert "Memory specification can not be satisfied" in res.stdout, res.stdout[-3000:]

@@ -45,10 +45,10 @@ def test_bspline_smoothness_is_bracketed_exactly(n):
 
 
 def test_pitolli_smoothness_claims():
-    assert certify_smoothness(a_tilde_2()).certified_k == 2          # (5.1) C^2
-    assert certify_smoothness(a_tilde_4()).certified_k == 4          # (5.2) C^4
-    assert certify_smoothness(a_gamma_n_symbol(F(3, 128), 6)).certified_k == 5   # a_{gamma,6} C^5
-    assert certify_smoothness(four_point_ternary(F(7, 81))).certified_k == 2     # (5.5) C^2
+    assert certify_smoothness(a_tilde_2()).certified_k == 2  # (5.1) C^2
+    assert certify_smoothness(a_tilde_4()).certified_k == 4  # (5.2) C^4
+    assert certify_smoothness(a_gamma_n_symbol(F(3, 128), 6)).certified_k == 5  # a_{gamma,6} C^5
+    assert certify_smoothness(four_point_ternary(F(7, 81))).certified_k == 2  # (5.5) C^2
 
 
 def test_deslauriers_dubuc_ternary_is_c1_not_c2():

@@ -21,7 +21,7 @@ from subdiv.supremum import lebesgue_bound, max_limit_error, power_function, sha
 def test_cubic_reproduced_by_the_four_point_scheme_has_zero_error():
     # R_A(0) is the interpolatory 4-point scheme R_D, which reproduces cubics (Alshammari Sect. 3)
     res = max_limit_error(alshammari_rules(0), power_function(3), F(1, 3), (F(0), F(1, 3)), max_levels=8)
-    assert res.lower == 0                                   # every exactly computed value is exact
+    assert res.lower == 0  # every exactly computed value is exact
     assert res.status == "proven" and res.upper < F(1, 10**50)
     assert res.describe().startswith("proven to be at most")
 
@@ -29,8 +29,8 @@ def test_cubic_reproduced_by_the_four_point_scheme_has_zero_error():
 def test_cubic_bspline_error_of_a_quadratic_is_the_constant_from_exact_polynomial_limits():
     # f = S^inf(x^2 samples) is exactly x^2 + c; c from subdiv.polynomials (an independent exact path)
     mask = bspline(3)
-    coeffs = limit_of_polynomial(mask, [0, 0, 1])        # f(x) for data n^2, coefficients low to high
-    tau = mask.moment_centre()                           # data n^2 sit at x = n - tau: f - g = f(tau)
+    coeffs = limit_of_polynomial(mask, [0, 0, 1])  # f(x) for data n^2, coefficients low to high
+    tau = mask.moment_centre()  # data n^2 sit at x = n - tau: f - g = f(tau)
     constant = sum(c * tau**k for k, c in enumerate(coeffs))
     res = max_limit_error(mask, power_function(2), F(1), (F(0), F(4)))
     assert res.status == "proven"
@@ -40,6 +40,7 @@ def test_cubic_bspline_error_of_a_quadratic_is_the_constant_from_exact_polynomia
 
 def _quadratic_bspline_cubic_error_by_calculus(x_hi: int) -> mpmath.mpf:
     """sup_[0, x_hi] |sum_n n^3 B(t - n) - (t - 3/2)^3|, B the cardinal quadratic B-spline, t = x + 3/2."""
+
     def piece(u, k):  # B on [k, k+1], u in [0, 1]
         return [u**2 / 2, (-2 * (u + 1) ** 2 + 6 * (u + 1) - 3) / 2, (1 - u) ** 2 / 2][k]
 
@@ -49,7 +50,11 @@ def _quadratic_bspline_cubic_error_by_calculus(x_hi: int) -> mpmath.mpf:
         # on t in [k, k+1]: f(t) = sum_(n=k-2..k) n^3 B(t - n), with t - n in [k - n, k - n + 1]
         def err(t, k=k):
             u = t - k
-            return sum(mpmath.mpf(n) ** 3 * piece(u, k - n) for n in range(k - 2, k + 1)) - (t - mpmath.mpf(3) / 2) ** 3
+            return (
+                sum(mpmath.mpf(n) ** 3 * piece(u, k - n) for n in range(k - 2, k + 1))
+                - (t - mpmath.mpf(3) / 2) ** 3
+            )
+
         a, b = max(mpmath.mpf(k), t_lo), min(mpmath.mpf(k + 1), t_hi)
         if a >= b:
             continue
@@ -92,7 +97,9 @@ def test_lower_end_never_decreases_and_digits_survive_one_more_level():
     res = max_limit_error(mask, x4_cos(), h, (F(0), F(1, 10)))
     lowers = [entry[1] for entry in res.history]
     assert lowers == sorted(lowers)
-    more = max_limit_error(mask, x4_cos(), h, (F(0), F(1, 10)), max_levels=res.levels + 1, digits=res.digits + 1)
+    more = max_limit_error(
+        mask, x4_cos(), h, (F(0), F(1, 10)), max_levels=res.levels + 1, digits=res.digits + 1
+    )
     assert more.lower >= res.lower
     assert shared_digits(res.lower, more.lower) >= res.digits
     if more.upper is not None and res.upper is not None:
@@ -117,7 +124,7 @@ def test_lebesgue_bound_is_at_least_the_sum_at_the_nodes():
     for psi in (F(0), F(1, 9), F(5, 7)):
         mask = alshammari_rules(psi)
         bound = lebesgue_bound(mask)
-        assert bound >= power_norm(mask, 4)      # the sum of |phi(. - n)| at level-4 nodes is <= Lambda
+        assert bound >= power_norm(mask, 4)  # the sum of |phi(. - n)| at level-4 nodes is <= Lambda
     with pytest.raises(SubdivError, match="not contractive"):
         lebesgue_bound(alshammari_rules(F(-10)))
 
@@ -161,11 +168,12 @@ def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
             exact = sup._Search.full_bound(self, b) - self.data_err_q
             assert b.floor().lower() <= exact <= b.cheap
             checked.append(exact)
-        batch = sup._float_bounds([leaf.bound for leaf in leaves])   # the numpy form of the replay
-        assert all(v >= float(e) for v, e in zip(batch, checked[-len(leaves):]))
+        batch = sup._float_bounds([leaf.bound for leaf in leaves])  # the numpy form of the replay
+        assert all(v >= float(e) for v, e in zip(batch, checked[-len(leaves) :]))
         return leaves
 
     monkeypatch.setattr(sup._Search, "evaluate", checking)
-    res = max_limit_error(alshammari_rules(psi), func, h, (F(0), F(1, 10)), digits=4, prec=230,
-                          margin=F(1, 4))
+    res = max_limit_error(
+        alshammari_rules(psi), func, h, (F(0), F(1, 10)), digits=4, prec=230, margin=F(1, 4)
+    )
     assert res.status == "proven" and len(checked) == res.cells and all(isinstance(v, fmpq) for v in checked)

@@ -16,9 +16,19 @@ ROOT = Path(__file__).resolve().parents[1]
 SPEC = {
     "family": "pitolli_abc",
     "fixed": {"zeta": "1/8"},
-    "grid": {"gamma": {"from": "1/64", "to": "7/64", "step": "1/32"}, "eta": {"from": "9/64", "to": "31/64", "step": "1/16"}},
+    "grid": {
+        "gamma": {"from": "1/64", "to": "7/64", "step": "1/32"},
+        "eta": {"from": "9/64", "to": "31/64", "step": "1/16"},
+    },
     "region": "bell_shaped",
-    "compute": ["sum_rules", "bell_shaped", "factor_power", "smoothness", "shape_order", {"keeps": ["convex"]}],
+    "compute": [
+        "sum_rules",
+        "bell_shaped",
+        "factor_power",
+        "smoothness",
+        "shape_order",
+        {"keeps": ["convex"]},
+    ],
     "max_L": 2,
 }
 TEST_DATA = {"convex": {"order": 2, "steps": 2, "values": [9, 4, 1, 0, 1, 4, 9]}}
@@ -26,7 +36,11 @@ TEST_DATA = {"convex": {"order": 2, "steps": 2, "values": [9, 4, 1, 0, 1, 4, 9]}
 
 def test_index_to_point_is_the_cartesian_product_order():
     grid = Grid("t", SPEC, 2)
-    combos = list(itertools.product(*[list(a) if isinstance(a, list) else [a[i] for i in range(len(a))] for a in grid.axes]))
+    combos = list(
+        itertools.product(
+            *[list(a) if isinstance(a, list) else [a[i] for i in range(len(a))] for a in grid.axes]
+        )
+    )
     assert grid.size == len(combos) == grid_size("t", SPEC, 2)
     for i, combo in enumerate(combos):
         assert grid.params(i) == {"zeta": "1/8", "gamma": combo[0], "eta": combo[1]}
@@ -46,7 +60,9 @@ def test_chunks_aggregate_to_the_same_table_for_any_chunk_size(chunk_size):
     rows = list(csv.DictReader(io.StringIO(table)))
     points = sweep_points("t", SPEC)
     assert [r["point"] for r in rows] == [str(p["id"]) for p in points]
-    assert [(r["gamma"], r["eta"]) for r in rows] == [(str(p["params"]["gamma"]), str(p["params"]["eta"])) for p in points]
+    assert [(r["gamma"], r["eta"]) for r in rows] == [
+        (str(p["params"]["gamma"]), str(p["params"]["eta"])) for p in points
+    ]
     assert all(r["bell_shaped"] == "true" for r in rows)
     if chunk_size == 100:
         assert table == aggregate([run_chunk("t", SPEC, 0, 100, 1, TEST_DATA)])
@@ -94,7 +110,10 @@ def test_large_scale_and_an_explicit_chunk_size_fan_out_as_configured(tmp_path):
     assert large["sweep_chunks"] == {name: -(-size // chunk) for name, size in large["sweep_sizes"].items()}
     assert max(large["sweep_chunks"].values()) > 1
     reg = large["regularity"]
-    assert (large["regularity_chunk_size"], large["regularity_chunks"]) == (reg["chunk_size"], -(-reg["points"] // reg["chunk_size"]))
-    small = _planned(tmp_path / "small", sweep_chunk_size=10)   # the Slurm test's setting, default scale
+    assert (large["regularity_chunk_size"], large["regularity_chunks"]) == (
+        reg["chunk_size"],
+        -(-reg["points"] // reg["chunk_size"]),
+    )
+    small = _planned(tmp_path / "small", sweep_chunk_size=10)  # the Slurm test's setting, default scale
     assert small["sweep_chunks"] == {name: -(-size // 10) for name, size in small["sweep_sizes"].items()}
     assert small["regularity_chunks"] == 1

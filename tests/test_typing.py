@@ -14,8 +14,23 @@ import pytest
 import subdiv
 
 ROOT = Path(__file__).resolve().parents[1]
-CORE = ["laurent", "mask", "families", "refine", "limit", "smoothness", "regularity", "supremum", "polynomials",
-        "shape", "analysis", "plotting", "cli", "rational", "errors"]
+CORE = [
+    "laurent",
+    "mask",
+    "families",
+    "refine",
+    "limit",
+    "smoothness",
+    "regularity",
+    "supremum",
+    "polynomials",
+    "shape",
+    "analysis",
+    "plotting",
+    "cli",
+    "rational",
+    "errors",
+]
 
 
 def _public_callables():
@@ -30,7 +45,9 @@ def _public_callables():
                     if attr.startswith("_") and attr not in ("__init__", "__call__"):
                         continue
                     func = value.fget if isinstance(value, property) else getattr(value, "__func__", value)
-                    if inspect.isfunction(func) and "dataclass" not in (func.__qualname__ + str(func.__code__.co_filename)):
+                    if inspect.isfunction(func) and "dataclass" not in (
+                        func.__qualname__ + str(func.__code__.co_filename)
+                    ):
                         yield f"{name}.{public}.{attr}", func
 
 
@@ -38,7 +55,11 @@ def test_every_public_callable_is_fully_annotated():
     incomplete = []
     for label, func in _public_callables():
         sig = inspect.signature(func)
-        missing = [p for p, par in sig.parameters.items() if p not in ("self", "cls") and par.annotation is inspect._empty]
+        missing = [
+            p
+            for p, par in sig.parameters.items()
+            if p not in ("self", "cls") and par.annotation is inspect._empty
+        ]
         if missing or (sig.return_annotation is inspect._empty and func.__name__ != "__init__"):
             incomplete.append(f"{label}{sig}")
     assert not incomplete, "\n".join(incomplete)
@@ -53,8 +74,12 @@ def test_mypy_strict_is_clean_on_the_core():
     """``mypy --strict src/subdiv`` (the core; ``subdiv.repro`` is excluded in
     pyproject.toml) finds nothing."""
     pytest.importorskip("mypy", reason="mypy is in the 'test' extra and requirements.lock")
-    res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "src/subdiv"], cwd=ROOT,
-                         capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-m", "mypy", "--strict", "--no-incremental", "src/subdiv"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-1000:]
     assert "no issues found" in res.stdout
 
@@ -94,17 +119,36 @@ def test_lazy_top_level_names_are_typed(tmp_path):
     """``reveal_type(subdiv.certify_smoothness)`` is the function's signature, not ``Any``."""
     pytest.importorskip("mypy", reason="mypy is in the 'test' extra and requirements.lock")
     probe = tmp_path / "probe.py"
-    probe.write_text("import subdiv\n"
-                     "reveal_type(subdiv.certify_smoothness)\n"
-                     "reveal_type(subdiv.max_limit_error)\n"
-                     "reveal_type(subdiv.plot_limit_curve)\n"
-                     "k: int = subdiv.certify_smoothness(subdiv.bspline(2)).certified_k\n")
+    probe.write_text(
+        "import subdiv\n"
+        "reveal_type(subdiv.certify_smoothness)\n"
+        "reveal_type(subdiv.max_limit_error)\n"
+        "reveal_type(subdiv.plot_limit_curve)\n"
+        "k: int = subdiv.certify_smoothness(subdiv.bspline(2)).certified_k\n"
+    )
     env = {**__import__("os").environ, "MYPYPATH": str(ROOT / "src")}
-    res = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", "--config-file",
-                          str(ROOT / "pyproject.toml"), "--cache-dir", str(tmp_path / "cache"), str(probe)],
-                         cwd=tmp_path, capture_output=True, text=True, env=env)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mypy",
+            "--strict",
+            "--no-incremental",
+            "--config-file",
+            str(ROOT / "pyproject.toml"),
+            "--cache-dir",
+            str(tmp_path / "cache"),
+            str(probe),
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     notes = [line for line in res.stdout.splitlines() if "Revealed type" in line]
     assert len(notes) == 3, res.stdout[-3000:] + res.stderr[-1000:]
-    assert all(line.split("Revealed type is", 1)[1].strip().startswith('"def (') for line in notes), "\n".join(notes)
+    assert all(line.split("Revealed type is", 1)[1].strip().startswith('"def (') for line in notes), (
+        "\n".join(notes)
+    )
     assert "def (mask: subdiv.mask.Mask" in notes[0] and "SmoothnessCertificate" in notes[0], notes[0]
     assert res.returncode == 0 and "error:" not in res.stdout, res.stdout[-3000:]

@@ -14,8 +14,19 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-IGNORE = shutil.ignore_patterns("results", ".snakemake", "logs", ".venv", "venv", "__pycache__", ".git",
-                                ".pytest_cache", ".hypothesis", "*.egg-info", "benchmarks")
+IGNORE = shutil.ignore_patterns(
+    "results",
+    ".snakemake",
+    "logs",
+    ".venv",
+    "venv",
+    "__pycache__",
+    ".git",
+    ".pytest_cache",
+    ".hypothesis",
+    "*.egg-info",
+    "benchmarks",
+)
 
 
 def copy_repo(dest: Path) -> Path:
@@ -25,7 +36,9 @@ def copy_repo(dest: Path) -> Path:
 
 def smk(cwd: Path, *args, timeout=900):
     env = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000"}
-    return subprocess.run(SNAKEMAKE + list(args), cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+    return subprocess.run(
+        SNAKEMAKE + list(args), cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env
+    )
 
 
 def test_lint_is_clean(tmp_path):
@@ -56,10 +69,26 @@ def test_default_profile_sets_cores(tmp_path):
         (("config/config.yaml", "papers: [pitolli2014, alshammari2025]", "papers: [nobody2099]"), "papers"),
         (("config/config.yaml", "  dps: 50 ", "  dps: 5 "), "dps"),
         (("config/config.yaml", "max_L: 8", "max_L: 8\nunknown_key: 1"), "unknown_key"),
-        (("config/masks.yaml", 'a_tilde_2:  {family: a_tilde_2, params: {}, source: "Pitolli eq. (5.1)"}',
-          'a_tilde_2:  {family: nosuchfamily, params: {}, source: "x"}'), "nosuchfamily"),
-        (("config/claims.yaml", "  - id: pitolli2014:table1:d1_b3", "  - id: pitolli2014:table1:d1_a_tilde"), "duplicate"),
-        (("config/config.yaml", "masks: [b3, a_tilde], data", "masks: [b3, missing_mask], data"), "missing_mask"),
+        (
+            (
+                "config/masks.yaml",
+                'a_tilde_2:  {family: a_tilde_2, params: {}, source: "Pitolli eq. (5.1)"}',
+                'a_tilde_2:  {family: nosuchfamily, params: {}, source: "x"}',
+            ),
+            "nosuchfamily",
+        ),
+        (
+            (
+                "config/claims.yaml",
+                "  - id: pitolli2014:table1:d1_b3",
+                "  - id: pitolli2014:table1:d1_a_tilde",
+            ),
+            "duplicate",
+        ),
+        (
+            ("config/config.yaml", "masks: [b3, a_tilde], data", "masks: [b3, missing_mask], data"),
+            "missing_mask",
+        ),
         (("config/config.yaml", "formats: [pdf, png]", "formats: [pdf, png"), "malformed YAML"),
     ],
 )
@@ -94,7 +123,10 @@ def test_end_to_end_every_target_exists(built):
     n_regularity = len(list((built / "results" / "regularity").glob("*.png")))
     from subdiv.repro.regularity_curves import CURVES
 
-    assert n_regularity == len(CURVES) and (built / "results" / "regularity" / "exact_ranges.json").stat().st_size > 0
+    assert (
+        n_regularity == len(CURVES)
+        and (built / "results" / "regularity" / "exact_ranges.json").stat().st_size > 0
+    )
     assert (built / "results" / "alshammari2025" / "table2.png").stat().st_size > 0
     # 12 figures of the papers, the Table 2 plot, the sweeps and the regularity curves
     assert html.count("data:image/png;base64,") == 12 + 1 + n_sweeps + n_regularity
@@ -115,8 +147,20 @@ def _same(published: str, computed: str) -> bool | None:
 def test_ledger_parses_and_every_match_matches(built):
     with open(built / "results" / "claims.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
-    assert rows and list(rows[0]) == ["id", "paper", "location", "quote", "quantity", "published", "computed", "verdict",
-                                      "class", "erratum", "evidence", "note"]
+    assert rows and list(rows[0]) == [
+        "id",
+        "paper",
+        "location",
+        "quote",
+        "quantity",
+        "published",
+        "computed",
+        "verdict",
+        "class",
+        "erratum",
+        "evidence",
+        "note",
+    ]
     assert {r["verdict"] for r in rows} <= {"match", "mismatch", "unverifiable"}
     assert all(r["computed"] for r in rows)
     ids = [r["id"] for r in rows]
@@ -140,12 +184,16 @@ def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     shutil.copytree(built / "results", repo / "results")
     shutil.copytree(built / ".snakemake", repo / ".snakemake", ignore=shutil.ignore_patterns("log", "locks"))
     masks = repo / "config" / "masks.yaml"
-    masks.write_text(masks.read_text().replace('source: "Alshammari Remark 1, R_B mask as printed (10 entries)"',
-                                               'source: "Alshammari Remark 1 (edited)"'))
+    masks.write_text(
+        masks.read_text().replace(
+            'source: "Alshammari Remark 1, R_B mask as printed (10 entries)"',
+            'source: "Alshammari Remark 1 (edited)"',
+        )
+    )
     res = smk(repo, "-n", "--quiet", "rules")
     assert res.returncode == 0, res.stderr
     out = res.stdout
-    rules = {line.split()[0] for line in out.splitlines() if line.strip()}   # the job-stats table
+    rules = {line.split()[0] for line in out.splitlines() if line.strip()}  # the job-stats table
     # R_B's export job reruns, and of the consumers only those that use R_B
     assert {"export_mask", "claims"} <= rules, out
     assert "figure" not in rules and "alshammari_table2_reading" not in rules, out
@@ -177,11 +225,21 @@ def test_default_scale_runs_one_process_per_sweep_and_curve_and_none_per_mask(tm
     profile = load_yaml(repo / "workflow" / "profiles" / "default" / "config.yaml")
     assert profile["force-use-threads"] is True
     assert "sweep_chunk" not in small and "regularity_chunk" not in small, small
-    assert small["sweep_aggregate"] == len(plan["sweep_names"]) and small["regularity_curve"] == len(plan["regularity_curves"])
+    assert small["sweep_aggregate"] == len(plan["sweep_names"]) and small["regularity_curve"] == len(
+        plan["regularity_curves"]
+    )
     large = _job_counts(smk(repo, "-n", "--quiet", "rules", "--config", "sweep_scale=large").stdout)
     plan = load_workflow_config(repo, {**load_yaml(repo / "config" / "config.yaml"), "sweep_scale": "large"})
-    assert large["sweep_chunk"] == sum(plan["sweep_chunks"][n] for n in plan["sweep_names"]) > len(plan["sweep_names"])
-    assert large["regularity_chunk"] == plan["regularity_chunks"] * len(plan["regularity_curves"]) > len(plan["regularity_curves"])
+    assert (
+        large["sweep_chunk"]
+        == sum(plan["sweep_chunks"][n] for n in plan["sweep_names"])
+        > len(plan["sweep_names"])
+    )
+    assert (
+        large["regularity_chunk"]
+        == plan["regularity_chunks"] * len(plan["regularity_curves"])
+        > len(plan["regularity_curves"])
+    )
 
 
 def _readme_steps(text: str):
@@ -192,7 +250,7 @@ def _readme_steps(text: str):
     section = text.split("## Adding a figure or table", 1)[1].split("\n## ", 1)[0]
     pattern = re.compile(r"\*\*Step \d+\.\*\*(?P<say>.*?)```\w*\n(?P<code>.*?)```", re.S)
     for match in pattern.finditer(section):
-        say = match["say"]   # anchors keep their indentation: not whitespace-collapsed
+        say = match["say"]  # anchors keep their indentation: not whitespace-collapsed
         path = re.search(r"`((?:src|config)/[^`]+)`", say)[1]
         anchor = re.search(r"(after|before) the line `([^`\n]+)`", say)
         if anchor:
@@ -209,7 +267,9 @@ def _apply(repo: Path, action: str, path: str, anchor: str | None, code: str) ->
         lines.append("\n\n" + code)
     else:
         where = [i for i, line in enumerate(lines) if line.rstrip("\n") == anchor]
-        assert len(where) == 1, f"{path}: the line {anchor!r} is not unique (or missing): {len(where)} matches"
+        assert len(where) == 1, (
+            f"{path}: the line {anchor!r} is not unique (or missing): {len(where)} matches"
+        )
         lines.insert(where[0] + (1 if action == "after" else 0), code)
     target.write_text("".join(lines), encoding="utf-8")
 
@@ -225,20 +285,39 @@ def test_newcomer_adds_a_figure_from_the_readme(tmp_path):
     assert len(steps) == 5
     for step in steps:
         _apply(repo, *step)
-    env_path = {"PYTHONPATH": str(repo / "src")}   # the copy's subdiv, with the new function
-    res = subprocess.run(SNAKEMAKE + ["results/pitolli2014/fig7.png", "results/pitolli2014/fig7.json", "--cores", "1"],
-                         cwd=repo, capture_output=True, text=True, timeout=600,
-                         env={**os.environ, **env_path, "SOURCE_DATE_EPOCH": "1700000000"})
+    env_path = {"PYTHONPATH": str(repo / "src")}  # the copy's subdiv, with the new function
+    res = subprocess.run(
+        SNAKEMAKE + ["results/pitolli2014/fig7.png", "results/pitolli2014/fig7.json", "--cores", "1"],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**os.environ, **env_path, "SOURCE_DATE_EPOCH": "1700000000"},
+    )
     assert res.returncode == 0, res.stderr[-3000:]
     assert (repo / "results" / "pitolli2014" / "fig7.png").stat().st_size > 1000
     summary = (repo / "results" / "pitolli2014" / "fig7.json").read_text()
     assert '"b2"' in summary and '"b3"' in summary
-    res = subprocess.run(SNAKEMAKE + ["-n", "all", "--quiet", "host"], cwd=repo, capture_output=True, text=True, timeout=600,
-                         env={**os.environ, **env_path})
+    res = subprocess.run(
+        SNAKEMAKE + ["-n", "all", "--quiet", "host"],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**os.environ, **env_path},
+    )
     assert res.returncode == 0 and "results/pitolli2014/fig7.pdf" in res.stdout, res.stderr[-2000:]
     # and a mistake the README names is one line at parse time: drop the caption again
     captions = repo / "config" / "captions.yaml"
     captions.write_text(captions.read_text().replace("  fig7:\n    caption:", "  fig77:\n    caption:"))
-    res = subprocess.run(SNAKEMAKE + ["-n"], cwd=repo, capture_output=True, text=True, timeout=600,
-                         env={**os.environ, **env_path})
-    assert res.returncode != 0 and "config/captions.yaml: pitolli2014.fig7: missing" in res.stderr, res.stderr[-2000:]
+    res = subprocess.run(
+        SNAKEMAKE + ["-n"],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**os.environ, **env_path},
+    )
+    assert res.returncode != 0 and "config/captions.yaml: pitolli2014.fig7: missing" in res.stderr, (
+        res.stderr[-2000:]
+    )

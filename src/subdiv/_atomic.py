@@ -164,7 +164,7 @@ def stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
     except OSError:
         return []
     for tmp in candidates:
-        match = _OWNER.match(tmp.name[len(prefix) - len(".tmp"):])
+        match = _OWNER.match(tmp.name[len(prefix) - len(".tmp") :])
         if match is None or match.group("host") not in (None, _host()):
             continue
         if not _alive(int(match.group("pid"))):

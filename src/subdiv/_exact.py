@@ -43,8 +43,17 @@ try:  # python-flint: fast exact polynomials and matrices (a dependency; pure-Py
 except ImportError:  # pragma: no cover - depends on the environment
     _flint = None  # type: ignore[assignment]  # no python-flint: every caller takes its pure-Python path
 
-__all__ = ["int_form", "first_contractive_level", "spectral_lower_bound_coeffs", "spectral_excludes",
-           "constant_sign", "sign_pattern", "backward_differences", "power_residue_sums", "refine_keep_sign"]
+__all__ = [
+    "int_form",
+    "first_contractive_level",
+    "spectral_lower_bound_coeffs",
+    "spectral_excludes",
+    "constant_sign",
+    "sign_pattern",
+    "backward_differences",
+    "power_residue_sums",
+    "refine_keep_sign",
+]
 
 #: a 1-D run of numbers: a list (ints, Fractions, ...) or a numpy array
 Values = TypeVar("Values", list[Any], "npt.NDArray[Any]")
@@ -162,8 +171,9 @@ def power_residue_sums(ints: list[int], low: int, arity: int, steps: int) -> Ite
         yield level, int(max(sum(map(abs, prev[(r - shift) % period :: period])) for r in range(period)))
 
 
-def first_contractive_level(ints: list[int], den: int, low: int, arity: int,
-                            max_L: int) -> tuple[int, Fraction] | None:
+def first_contractive_level(
+    ints: list[int], den: int, low: int, arity: int, max_L: int
+) -> tuple[int, Fraction] | None:
     """First ``L <= max_L`` with ``||S_c^L||_inf < 1`` and the exact norm, or ``None``
     (``c = ints / den``; the norms of :func:`power_residue_sums`)."""
     for level, value in power_residue_sums(ints, low, arity, max_L):
@@ -213,7 +223,9 @@ def spectral_lower_bound_coeffs(coeffs: list[float], m: int, max_length: int) ->
     return _best(stacks, rhos)
 
 
-def spectral_excludes(coeffs: list[float], m: int, max_length: int, tol: float, value: bool = True) -> float | None:
+def spectral_excludes(
+    coeffs: list[float], m: int, max_length: int, tol: float, value: bool = True
+) -> float | None:
     """The spectral bound if it is ``>= 1 - tol`` (the bit-identical value of
     :func:`spectral_lower_bound_coeffs`), else ``None``.
 
@@ -281,8 +293,9 @@ def _first_against(diffs: Values, sign: int) -> int | None:
     return next((i for i, v in enumerate(diffs) if v * sign < 0), None)
 
 
-def _track_signs(step: _Step[Values], values: Values, start: int, order: int, steps: int,
-                 stop_early: bool) -> SignReport | None:
+def _track_signs(
+    step: _Step[Values], values: Values, start: int, order: int, steps: int, stop_early: bool
+) -> SignReport | None:
     """Sign patterns of ``Delta^order`` over ``steps`` refinement steps (the loop shared by the
     int64 and the Python-int paths); ``stop_early``: only ``{"kept"}``, at the first violation."""
     d0 = backward_differences(values, order)
@@ -307,12 +320,24 @@ def _track_signs(step: _Step[Values], values: Values, start: int, order: int, st
             first_bad = (level, start + order + bad)
     if stop_early:
         return {"kept": True}
-    return {"initial_sign": sign, "kept": sign != 0 and first_bad is None, "first_violation": first_bad,
-            "patterns": patterns}
+    return {
+        "initial_sign": sign,
+        "kept": sign != 0 and first_bad is None,
+        "first_violation": first_bad,
+        "patterns": patterns,
+    }
 
 
-def _keep_sign_int64(cur: list[int], s: int, nums: list[int], m: int, low: int, order: int, steps: int,
-                     decision_only: bool = False) -> SignReport | None | Literal[False]:
+def _keep_sign_int64(
+    cur: list[int],
+    s: int,
+    nums: list[int],
+    m: int,
+    low: int,
+    order: int,
+    steps: int,
+    decision_only: bool = False,
+) -> SignReport | None | Literal[False]:
     """:func:`refine_keep_sign` in int64 numpy arrays when every value provably fits (the bound
     ``sum |A| * max |values| * 2^order`` is checked before each step; ``np.convolve`` of int64
     arrays is exact integer arithmetic).  ``False`` if the bound fails."""
@@ -336,8 +361,9 @@ def _keep_sign_int64(cur: list[int], s: int, nums: list[int], m: int, low: int, 
     return _track_signs(step, np.array(cur, dtype=np.int64), s, order, steps, stop_early)
 
 
-def refine_keep_sign(mask: Mask, values: list[Fraction], start: int, order: int, steps: int,
-                     decision_only: bool = False) -> SignReport | None:
+def refine_keep_sign(
+    mask: Mask, values: list[Fraction], start: int, order: int, steps: int, decision_only: bool = False
+) -> SignReport | None:
     """:func:`subdiv.shape.differences_keep_sign` on exact data, in integers (data over their
     common denominator, the mask over ``D``: all scales are positive, so signs are unchanged).
 

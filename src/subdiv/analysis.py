@@ -33,8 +33,15 @@ from .rational import format_rational, over_common_denominator
 from .shape import shape_preservation_order
 from .smoothness import SmoothnessCertificate, UpperBound, certify_smoothness, smoothness_upper_bound, upper_k
 
-__all__ = ["MaskProperties", "mask_properties", "SymbolFactorisation", "symbol_factorisation", "holder_exponent",
-           "analyse", "format_report"]
+__all__ = [
+    "MaskProperties",
+    "mask_properties",
+    "SymbolFactorisation",
+    "symbol_factorisation",
+    "holder_exponent",
+    "analyse",
+    "format_report",
+]
 
 
 T = TypeVar("T")
@@ -184,10 +191,21 @@ class SymbolFactorisation:
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready form (exact rationals and integers as text)."""
-        return {"text": str(self), "scalar": format_rational(self.scalar), "shift": self.shift,
-                "box": str(box(self.arity)), "box_power": self.box_power,
-                "factors": [{"coefficients": [str(c) for c in coeffs], "power": power,
-                             "text": str(Laurent(list(coeffs), 0))} for coeffs, power in self.factors]}
+        return {
+            "text": str(self),
+            "scalar": format_rational(self.scalar),
+            "shift": self.shift,
+            "box": str(box(self.arity)),
+            "box_power": self.box_power,
+            "factors": [
+                {
+                    "coefficients": [str(c) for c in coeffs],
+                    "power": power,
+                    "text": str(Laurent(list(coeffs), 0)),
+                }
+                for coeffs, power in self.factors
+            ],
+        }
 
 
 def symbol_factorisation(mask: Mask) -> SymbolFactorisation:
@@ -256,8 +274,14 @@ def holder_exponent(mask: Mask, *, max_length: int = 8, max_vertices: int = 200)
     return {"status": "exact" if reg.exact is not None else "bracket", **out}
 
 
-def analyse(mask: Mask, *, max_L: int = 8, spectral_length: int = 4, holder: bool = True,
-            progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+def analyse(
+    mask: Mask,
+    *,
+    max_L: int = 8,
+    spectral_length: int = 4,
+    holder: bool = True,
+    progress: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
     """All properties of ``mask`` as a JSON-ready dict (exact values as strings).
 
     Parameters
@@ -293,8 +317,15 @@ def analyse(mask: Mask, *, max_L: int = 8, spectral_length: int = 4, holder: boo
     ddm = []
     for order in range(1, props.factor_power + 1):
         d = mask.divided_difference_mask(order)
-        ddm.append({"order": order, "offset": d.offset, "coefficients": d.coefficient_strings(),
-                    "bell_shaped": d.is_bell_shaped(), "satisfies_sum_rules": d.satisfies_sum_rules()})
+        ddm.append(
+            {
+                "order": order,
+                "offset": d.offset,
+                "coefficients": d.coefficient_strings(),
+                "bell_shaped": d.is_bell_shaped(),
+                "satisfies_sum_rules": d.satisfies_sum_rules(),
+            }
+        )
     factored = symbol_factorisation(mask).as_dict()
     step(f"smoothness certificate (L <= {max_L})")
     certificate = props.certificate.as_dict()
@@ -362,15 +393,19 @@ def _holder_lines(holder: dict[str, Any] | None, m: int) -> list[str]:
         return []
     if holder["status"] in ("none", "skipped"):
         return _line("Hölder exponent alpha", holder["status"], holder["note"])
-    meaning = (f"alpha = k - log_{m} JSR of the order-(k+1) difference scheme, k = {holder['k']}; "
-               "the limit is C^j exactly when alpha > j")
+    meaning = (
+        f"alpha = k - log_{m} JSR of the order-(k+1) difference scheme, k = {holder['k']}; "
+        "the limit is C^j exactly when alpha > j"
+    )
     if holder["status"] == "exact":
         value = f"{holder['exact']} = {holder['alpha_exact']:.6f} (exact: {holder['method']} proof"
         value += f", {holder['polytope_size']} vertices)" if holder["method"].startswith("polytope") else ")"
     else:
         low, high = _distinct_digits(holder["alpha_lower"], holder["alpha_upper"])
-        value = (f"{low} <= alpha <= {high} (a certified bracket, "
-                 f"not proven exact; JSR in [{holder['jsr_lower']:.9g}, {holder['jsr_upper']:.9g}], {holder['method']})")
+        value = (
+            f"{low} <= alpha <= {high} (a certified bracket, "
+            f"not proven exact; JSR in [{holder['jsr_lower']:.9g}, {holder['jsr_upper']:.9g}], {holder['method']})"
+        )
     return _line("Hölder exponent alpha", value, meaning)
 
 
@@ -386,12 +421,17 @@ def _distinct_digits(low: float, high: float) -> tuple[str, str]:
 def _shape_meaning(order: int, m: int) -> str:
     box_text = "+".join(["1", "z"] + [f"z^{i}" for i in range(2, m)])
     if order == 0:
-        return (f"no data-independent guarantee: a(z)/({box_text}) has a negative entry, so S_a need not keep "
-                "the sign of the first differences (monotone data may lose monotonicity)")
+        return (
+            f"no data-independent guarantee: a(z)/({box_text}) has a negative entry, so S_a need not keep "
+            "the sign of the first differences (monotone data may lose monotonicity)"
+        )
     kept = {1: "monotone data stay monotone", 2: "monotone and convex data stay so"}.get(
-        order, f"the signs of the differences of orders 1..{order} are kept (monotonicity, convexity, ...)")
-    return (f"a(z)/({box_text})^l >= 0 for l = 1..{order}: S_a keeps the sign of Delta^l of the data for "
-            f"l <= {order}: {kept}")
+        order, f"the signs of the differences of orders 1..{order} are kept (monotonicity, convexity, ...)"
+    )
+    return (
+        f"a(z)/({box_text})^l >= 0 for l = 1..{order}: S_a keeps the sign of Delta^l of the data for "
+        f"l <= {order}: {kept}"
+    )
 
 
 def format_report(report: dict[str, Any]) -> str:
@@ -410,39 +450,66 @@ def format_report(report: dict[str, Any]) -> str:
     lines = [
         f"mask (arity {m}, indices {report['support'][0]}..{report['support'][1]}):",
         "  " + " ".join(report["mask"]),
-        *_line("symbol a(z)", report["symbol_factorisation"]["text"],
-               f"over the rationals: ({box_text})^{report['symbol_factorisation']['box_power']} and the "
-               "irreducible rest"),
+        *_line(
+            "symbol a(z)",
+            report["symbol_factorisation"]["text"],
+            f"over the rationals: ({box_text})^{report['symbol_factorisation']['box_power']} and the "
+            "irreducible rest",
+        ),
         "refinement rules (g = old values, indices n; --rules reads them back):",
         *[f"  {rule}" for rule in report["rules"]],
         *_line("residue sums", ", ".join(report["residue_sums"]), f"sum of a_(m i + r) for r = 0..{m - 1}"),
-        *_line("sum rules (2.8)", _yes_no(report["satisfies_sum_rules"]),
-               "every residue sum is 1: constant data stay constant" if report["satisfies_sum_rules"] else
-               "a residue sum is not 1: the scheme cannot converge"),
-        *_line("symmetric / positive", f"{_yes_no(report['symmetric'])} / {_yes_no(report['positive'])}",
-               f"coefficients {'' if report['symmetric'] else 'not '}palindromic / "
-               f"{'every' if report['positive'] else 'not every'} entry on the support > 0"),
-        *_line("bell-shaped (2.15)", _yes_no(report["bell_shaped"]),
-               ("" if report["bell_shaped"] else "not ") + "positive, symmetric, of odd length and strictly "
-               "increasing up to the centre"),
-        *_line("interpolatory", _yes_no(report["interpolatory"]),
-               "a rule g_(mn+r) = g_(n+j) keeps the old values: the limit passes through the data"
-               if report["interpolatory"] else "no rule keeps the old values: the limit only approximates the data"),
+        *_line(
+            "sum rules (2.8)",
+            _yes_no(report["satisfies_sum_rules"]),
+            "every residue sum is 1: constant data stay constant"
+            if report["satisfies_sum_rules"]
+            else "a residue sum is not 1: the scheme cannot converge",
+        ),
+        *_line(
+            "symmetric / positive",
+            f"{_yes_no(report['symmetric'])} / {_yes_no(report['positive'])}",
+            f"coefficients {'' if report['symmetric'] else 'not '}palindromic / "
+            f"{'every' if report['positive'] else 'not every'} entry on the support > 0",
+        ),
+        *_line(
+            "bell-shaped (2.15)",
+            _yes_no(report["bell_shaped"]),
+            ("" if report["bell_shaped"] else "not ") + "positive, symmetric, of odd length and strictly "
+            "increasing up to the centre",
+        ),
+        *_line(
+            "interpolatory",
+            _yes_no(report["interpolatory"]),
+            "a rule g_(mn+r) = g_(n+j) keeps the old values: the limit passes through the data"
+            if report["interpolatory"]
+            else "no rule keeps the old values: the limit only approximates the data",
+        ),
         *_line("factor power", str(report["factor_power"]), f"largest p with ({box_text})^p dividing a(z)"),
     ]
     for d in report["divided_difference_masks"]:
-        lines.append(f"  d^{d['order']} (offset {d['offset']}): {' '.join(d['coefficients'])}"
-                     f"{'  [bell-shaped]' if d['bell_shaped'] else ''}")
+        lines.append(
+            f"  d^{d['order']} (offset {d['offset']}): {' '.join(d['coefficients'])}"
+            f"{'  [bell-shaped]' if d['bell_shaped'] else ''}"
+        )
     if report["divided_difference_masks"]:
-        lines.append(" " * (_NAME_WIDTH + 2) + f"(divided-difference masks d^l = {m}^l a / ({box_text})^l, "
-                     "Pitolli (2.14))")
+        lines.append(
+            " " * (_NAME_WIDTH + 2) + f"(divided-difference masks d^l = {m}^l a / ({box_text})^l, "
+            "Pitolli (2.14))"
+        )
     s = report["smoothness"]
     if s["certified_k"] >= 0:
-        lines += _line("certified smoothness", f"C^{s['certified_k']} (L = {s['L']}, norm {s['norm']} < 1)",
-                       "proven: the level-L norm of the difference scheme is below 1 (a sufficient test)")
+        lines += _line(
+            "certified smoothness",
+            f"C^{s['certified_k']} (L = {s['L']}, norm {s['norm']} < 1)",
+            "proven: the level-L norm of the difference scheme is below 1 (a sufficient test)",
+        )
     else:
-        lines += _line("certified smoothness", "none (not even C^0 certified)",
-                       "the sufficient norm test failed up to --max-L; this proves nothing either way")
+        lines += _line(
+            "certified smoothness",
+            "none (not even C^0 certified)",
+            "the sufficient norm test failed up to --max-L; this proves nothing either way",
+        )
     if report["smoothness_upper_bound"]:
         u = report["smoothness_upper_bound"]
         meaning = f"{u['reason']} (a necessary test)"
@@ -451,19 +518,33 @@ def format_report(report: dict[str, Any]) -> str:
         lines += _line("not smoother than", f"C^{u['upper_k']}", meaning)
     lines += _holder_lines(report.get("holder_exponent"), m)
     g, r = report["polynomial_generation_degree"], report["polynomial_reproduction_degree"]
-    lines += _line("polynomial generation", f"degree {g}",
-                   "none: the sum rules fail" if g < 0 else
-                   f"limits of polynomial data of degree <= {g} are polynomials of that degree (p - 1)")
-    lines += _line("polynomial reproduction", f"degree {r}",
-                   "none: not even constant data give their constant back" if r < 0 else
-                   f"data sampled from a polynomial of degree <= {r} give that polynomial back (shifted by the "
-                   f"moment centre): approximation order {r + 1}")
-    lines += _line("shape-preservation order", str(report["shape_preservation_order"]),
-                   _shape_meaning(report["shape_preservation_order"], m))
+    lines += _line(
+        "polynomial generation",
+        f"degree {g}",
+        "none: the sum rules fail"
+        if g < 0
+        else f"limits of polynomial data of degree <= {g} are polynomials of that degree (p - 1)",
+    )
+    lines += _line(
+        "polynomial reproduction",
+        f"degree {r}",
+        "none: not even constant data give their constant back"
+        if r < 0
+        else f"data sampled from a polynomial of degree <= {r} give that polynomial back (shifted by the "
+        f"moment centre): approximation order {r + 1}",
+    )
+    lines += _line(
+        "shape-preservation order",
+        str(report["shape_preservation_order"]),
+        _shape_meaning(report["shape_preservation_order"], m),
+    )
     if report["basic_limit_function_at_integers"] and report["basic_limit_function_at_integers"]["x"]:
         phi = report["basic_limit_function_at_integers"]
-        lines += _line("phi at integers", ", ".join(f"phi({x}) = {v}" for x, v in zip(phi["x"], phi["values"])),
-                       "exact values of the basic limit function (S_a^infinity of the unit impulse)")
+        lines += _line(
+            "phi at integers",
+            ", ".join(f"phi({x}) = {v}" for x, v in zip(phi["x"], phi["values"])),
+            "exact values of the basic limit function (S_a^infinity of the unit impulse)",
+        )
     if not report["satisfies_sum_rules"]:
         lines.append("WARNING: the mask breaks the sum rules (2.8); the scheme cannot converge.")
     return "\n".join(lines)

@@ -47,10 +47,30 @@ from .limits import DEFAULT_MAX_BYTES, MAX_MASK_DIGITS, MAX_MASK_LENGTH
 if TYPE_CHECKING:  # pragma: no cover
     from .mask import Mask
 
-__all__ = ["WORK_BUDGET", "MEMORY_BUDGET", "PROBE_WORK", "MAX_COEFFICIENT", "MAX_INPUT_BYTES",
-           "MAX_POLYGON_POINTS", "MAX_COORDINATE", "MAX_COORDINATE_DIGITS", "MAX_BYTES_OPTION", "Cost", "IntRange", "check_cost", "check_mask",
-           "family_mask_length", "certificate_cost", "spectral_test_cost", "phi_cost", "analyse_cost", "regularity_cost",
-           "refinement_cost", "affordable", "read_text_file"]
+__all__ = [
+    "WORK_BUDGET",
+    "MEMORY_BUDGET",
+    "PROBE_WORK",
+    "MAX_COEFFICIENT",
+    "MAX_INPUT_BYTES",
+    "MAX_POLYGON_POINTS",
+    "MAX_COORDINATE",
+    "MAX_COORDINATE_DIGITS",
+    "MAX_BYTES_OPTION",
+    "Cost",
+    "IntRange",
+    "check_cost",
+    "check_mask",
+    "family_mask_length",
+    "certificate_cost",
+    "spectral_test_cost",
+    "phi_cost",
+    "analyse_cost",
+    "regularity_cost",
+    "refinement_cost",
+    "affordable",
+    "read_text_file",
+]
 
 #: steps of one command (a step is about a microsecond of one core: 10 CPU-s on the shared machine);
 #: ``subdiv analyse --family alshammari --param psi0=5/7 --max-L 14`` is estimated at 7.2e6
@@ -73,13 +93,13 @@ MAX_COORDINATE_DIGITS = 40
 MAX_BYTES_OPTION = 1 << 36
 
 # calibration (python-flint 0.6, measured on the project machine; see docs/cli.rst, "Limits")
-_STEPS_PER_LIMB = 2            # one limb of one coefficient of c(z) c(z^m) ... (product and sums)
-_BYTES_PER_COEFFICIENT = 64    # a coefficient as a Python fmpz in a list, before its limbs
-_FLOPS_PER_STEP = 1000         # numpy matmul/eigvals
-_STEPS_PER_LP = 500            # one HiGHS solve of the invariant polytope (fixed part)
-_STEPS_PER_FRACTION = 3        # one exact rational multiply-add (fmpq)
+_STEPS_PER_LIMB = 2  # one limb of one coefficient of c(z) c(z^m) ... (product and sums)
+_BYTES_PER_COEFFICIENT = 64  # a coefficient as a Python fmpz in a list, before its limbs
+_FLOPS_PER_STEP = 1000  # numpy matmul/eigvals
+_STEPS_PER_LP = 500  # one HiGHS solve of the invariant polytope (fixed part)
+_STEPS_PER_FRACTION = 3  # one exact rational multiply-add (fmpq)
 _STEPS_PER_FRACTION_VALUE = 10  # one fractions.Fraction multiply-add in an object array, per limb
-_STEPS_PER_POINT = 30          # one value converted to float and drawn
+_STEPS_PER_POINT = 30  # one value converted to float and drawn
 
 
 @dataclass(frozen=True)
@@ -145,7 +165,9 @@ class IntRange:
             raise argparse.ArgumentTypeError(f"a {len(body)}-digit {sign}number is {side} {bound}")
         if not body.isascii() or not body.isdigit():
             shown = text if len(text) <= 40 else text[:37] + "..."
-            raise argparse.ArgumentTypeError(f"{shown!r} is not an integer (use {self.minimum}..{self.maximum})")
+            raise argparse.ArgumentTypeError(
+                f"{shown!r} is not an integer (use {self.minimum}..{self.maximum})"
+            )
         value = int(digits)
         if value > self.maximum:
             raise argparse.ArgumentTypeError(f"{value} is over the limit of {self.maximum}")
@@ -158,8 +180,9 @@ def _number(value: float) -> str:
     return f"{value:.2g}" if value >= 1e6 else f"{int(value):,}"
 
 
-def check_cost(cost: Cost, request: str, hint: str = "", *, work: int = WORK_BUDGET,
-               memory: int = MEMORY_BUDGET) -> None:
+def check_cost(
+    cost: Cost, request: str, hint: str = "", *, work: int = WORK_BUDGET, memory: int = MEMORY_BUDGET
+) -> None:
     """Refuse ``cost`` over the budgets: one line naming the ``request``, the estimate and the budget.
 
     Examples
@@ -173,11 +196,14 @@ def check_cost(cost: Cost, request: str, hint: str = "", *, work: int = WORK_BUD
     tail = f"; {hint}" if hint else ""
     what = f" ({cost.what})" if cost.what else ""
     if cost.steps > work:
-        raise ResourceError(f"{request}: about {_number(cost.steps)} steps{what}, over the work budget of "
-                            f"{_number(work)}{tail}")
+        raise ResourceError(
+            f"{request}: about {_number(cost.steps)} steps{what}, over the work budget of "
+            f"{_number(work)}{tail}"
+        )
     if cost.bytes > memory:
-        raise ResourceError(f"{request}: about {cost.bytes:,} bytes{what}, over the memory budget of "
-                            f"{memory:,} bytes{tail}")
+        raise ResourceError(
+            f"{request}: about {cost.bytes:,} bytes{what}, over the memory budget of {memory:,} bytes{tail}"
+        )
 
 
 def check_mask(mask: Mask, source: str) -> None:
@@ -196,15 +222,23 @@ def check_mask(mask: Mask, source: str) -> None:
     """
     values = mask.coefficients
     if len(values) > MAX_MASK_LENGTH:
-        raise ResourceError(f"{source}: mask of {len(values):,} coefficients: over the limit of {MAX_MASK_LENGTH} entries")
-    digits = sum((abs(v.numerator).bit_length() + v.denominator.bit_length()) * 30103 // 100000 + 1 for v in values)
+        raise ResourceError(
+            f"{source}: mask of {len(values):,} coefficients: over the limit of {MAX_MASK_LENGTH} entries"
+        )
+    digits = sum(
+        (abs(v.numerator).bit_length() + v.denominator.bit_length()) * 30103 // 100000 + 1 for v in values
+    )
     if digits > MAX_MASK_DIGITS:
-        raise ResourceError(f"{source}: mask of {len(values)} coefficients with about {digits:,} digits: over the "
-                            f"limit of {MAX_MASK_DIGITS:,} digits in all")
+        raise ResourceError(
+            f"{source}: mask of {len(values)} coefficients with about {digits:,} digits: over the "
+            f"limit of {MAX_MASK_DIGITS:,} digits in all"
+        )
     for index, value in enumerate(values, start=mask.offset):
         if abs(value) > MAX_COEFFICIENT:
-            raise ResourceError(f"{source}: mask entry a_{index} = {float(value):.2g} is over the limit of "
-                                f"{float(MAX_COEFFICIENT):.0e} in magnitude")
+            raise ResourceError(
+                f"{source}: mask entry a_{index} = {float(value):.2g} is over the limit of "
+                f"{float(MAX_COEFFICIENT):.0e} in magnitude"
+            )
 
 
 def family_mask_length(family: str, params: Mapping[str, object]) -> int | None:
@@ -216,6 +250,7 @@ def family_mask_length(family: str, params: Mapping[str, object]) -> int | None:
     >>> family_mask_length("bspline", {"N": 3, "arity": 3}), family_mask_length("deslauriers_dubuc", {"points": 8, "arity": 16})
     (9, 113)
     """
+
     def get(name: str, default: int) -> int:
         value = params.get(name, default)
         return value if isinstance(value, int) and not isinstance(value, bool) else default
@@ -248,8 +283,11 @@ def _certificate_k_cost(ints: list[int], m: int, levels: int, k: int) -> Cost:
         # the product and its previous level, both as flint polynomials and as Python lists
         peak = max(peak, (length + length // (m - 1) + 1) * (_BYTES_PER_COEFFICIENT + 8 * limbs))
     longest = (n - 1) * (m**levels - 1) // (m - 1) + 1
-    return Cost(steps, peak, f"{m}^{levels} residue sums, products of up to {longest:,} coefficient"
-                             f"{'s' if longest > 1 else ''}")
+    return Cost(
+        steps,
+        peak,
+        f"{m}^{levels} residue sums, products of up to {longest:,} coefficient{'s' if longest > 1 else ''}",
+    )
 
 
 def certificate_cost(mask: Mask, max_L: int, *, probe: int = PROBE_WORK) -> Cost:
@@ -294,7 +332,9 @@ def certificate_cost(mask: Mask, max_L: int, *, probe: int = PROBE_WORK) -> Cost
     if found.certified_k < 0 or found.L is None:
         return full(max_L, ks)
     above = [k for k in ks if k > found.certified_k]
-    return full(max_L, above) + _certificate_k_cost(chain[found.certified_k + 1], m, found.L, found.certified_k)
+    return full(max_L, above) + _certificate_k_cost(
+        chain[found.certified_k + 1], m, found.L, found.certified_k
+    )
 
 
 def _window(length: int, m: int) -> int:
@@ -305,8 +345,11 @@ def _products_cost(m: int, width: int, length: int, eig_share: float = 1.0) -> C
     """All ``m^p`` products ``T_w`` of ``width``-square matrices, ``p <= length``, and eigenvalues."""
     count = sum(m**p for p in range(1, length + 1))
     flops = count * width**3 * (1 + 10 * eig_share)
-    return Cost(int(flops // _FLOPS_PER_STEP) + count, 3 * (m**length) * width * width * 8 + count * 16,
-                f"{count:,} products of {width}x{width} matrices")
+    return Cost(
+        int(flops // _FLOPS_PER_STEP) + count,
+        3 * (m**length) * width * width * 8 + count * 16,
+        f"{count:,} products of {width}x{width} matrices",
+    )
 
 
 def spectral_test_cost(mask: Mask, length: int = 4) -> Cost:
@@ -345,8 +388,11 @@ def phi_cost(mask: Mask) -> Cost:
     unknowns = _window(len(mask), mask.arity) + 1
     _, den = mask.integer_form
     limbs = _limbs(4 * den.bit_length())
-    return Cost(2 * unknowns**3 // 3 * _STEPS_PER_FRACTION_VALUE * limbs, unknowns * unknowns * (64 + 8 * limbs),
-                f"exact elimination of {unknowns} unknowns")
+    return Cost(
+        2 * unknowns**3 // 3 * _STEPS_PER_FRACTION_VALUE * limbs,
+        unknowns * unknowns * (64 + 8 * limbs),
+        f"exact elimination of {unknowns} unknowns",
+    )
 
 
 def analyse_cost(mask: Mask, max_L: int) -> Cost:
@@ -381,10 +427,11 @@ def regularity_cost(mask: Mask, max_length: int, max_vertices: int) -> Cost:
     words = sum(m**p for p in range(1, max_length + 1))  # Lyndon words generated and indexed
     search = Cost(search.steps + words, search.bytes + words * 120 // max(1, max_length), search.what)
     lps = max_vertices * m
-    polytope = Cost(lps * (_STEPS_PER_LP + max_vertices * width // 10)
-                    + lps * width**3 * _STEPS_PER_FRACTION,
-                    max_vertices * width * 8 * 4 + max_vertices * max_vertices * 8 * 2,
-                    f"{lps:,} polytope LPs with up to {max_vertices:,} vertices")
+    polytope = Cost(
+        lps * (_STEPS_PER_LP + max_vertices * width // 10) + lps * width**3 * _STEPS_PER_FRACTION,
+        max_vertices * width * 8 * 4 + max_vertices * max_vertices * 8 * 2,
+        f"{lps:,} polytope LPs with up to {max_vertices:,} vertices",
+    )
     norms, count = 0, m
     for _ in range(5):
         norms += count * width**3 * _STEPS_PER_FRACTION
@@ -450,12 +497,24 @@ def read_text_file(path: str, what: str, max_bytes: int = MAX_INPUT_BYTES) -> st
     except OSError as err:
         raise SubdivError(f"{what} {path!r}: cannot read it: {err.strerror}") from None
     if not stat.S_ISREG(info.st_mode):
-        kind = ("a directory" if stat.S_ISDIR(info.st_mode) else "a FIFO" if stat.S_ISFIFO(info.st_mode)
-                else "a character device" if stat.S_ISCHR(info.st_mode) else "a socket" if stat.S_ISSOCK(info.st_mode)
-                else "a block device" if stat.S_ISBLK(info.st_mode) else "not a file")
+        kind = (
+            "a directory"
+            if stat.S_ISDIR(info.st_mode)
+            else "a FIFO"
+            if stat.S_ISFIFO(info.st_mode)
+            else "a character device"
+            if stat.S_ISCHR(info.st_mode)
+            else "a socket"
+            if stat.S_ISSOCK(info.st_mode)
+            else "a block device"
+            if stat.S_ISBLK(info.st_mode)
+            else "not a file"
+        )
         raise SubdivError(f"{what} {path!r}: not a regular file ({kind})")
     if info.st_size > max_bytes:
-        raise ResourceError(f"{what} {path!r}: {info.st_size:,} bytes is over the limit of {max_bytes:,} bytes")
+        raise ResourceError(
+            f"{what} {path!r}: {info.st_size:,} bytes is over the limit of {max_bytes:,} bytes"
+        )
     try:
         with open(path, "rb") as handle:
             data = handle.read(max_bytes + 1)
@@ -470,4 +529,3 @@ def read_text_file(path: str, what: str, max_bytes: int = MAX_INPUT_BYTES) -> st
         return data.decode("utf-8")
     except UnicodeDecodeError as err:
         raise SubdivError(f"{what} {path!r}: not UTF-8 text (byte {err.start:,}); give a text file") from None
-

@@ -50,7 +50,15 @@ from .limits import (
 )
 from .mask import MAX_OFFSET, Mask, parse_mask
 
-__all__ = ["main", "build_parser", "json_schema", "EXAMPLES", "SCHEMA_VERSION", "Progress", "DerivativeOrders"]
+__all__ = [
+    "main",
+    "build_parser",
+    "json_schema",
+    "EXAMPLES",
+    "SCHEMA_VERSION",
+    "Progress",
+    "DerivativeOrders",
+]
 
 #: version of the ``--json`` output format (``schemas/<command>.schema.json``); bump on change
 SCHEMA_VERSION = "1.1"
@@ -127,8 +135,11 @@ class Progress:
             self._timer.cancel()
         with self._lock:
             if self._shown and self._name is not None:
-                print(f"subdiv: {self._name}: done in {time.perf_counter() - self._started:.1f} s",
-                      file=self.stream, flush=True)
+                print(
+                    f"subdiv: {self._name}: done in {time.perf_counter() - self._started:.1f} s",
+                    file=self.stream,
+                    flush=True,
+                )
             self._name, self._shown, self._timer = None, False, None
 
     def __call__(self, name: str) -> None:
@@ -160,8 +171,10 @@ def _mask_from_args(args: argparse.Namespace) -> Mask:
             key, value = item.split("=", 1)
             key, value = key.strip(), value.strip()
             if key in params:
-                raise SubdivError(f"--param {key} given twice ({key}={_shown(str(params[key]))} and "
-                                  f"{key}={_shown(value)}); give each parameter once")
+                raise SubdivError(
+                    f"--param {key} given twice ({key}={_shown(str(params[key]))} and "
+                    f"{key}={_shown(value)}); give each parameter once"
+                )
             if key in ("N", "arity", "points") and value.lstrip("-").isdigit():
                 check_size(f"--param {key}", len(value), 12, "digits")
                 params[key] = int(value)
@@ -169,7 +182,9 @@ def _mask_from_args(args: argparse.Namespace) -> Mask:
                 params[key] = value
         if args.mask:
             raise SubdivError("give either --mask or --family, not both")
-        source = f"--family {_shown(args.family)}" + "".join(f" --param {k}={_shown(str(v))}" for k, v in params.items())
+        source = f"--family {_shown(args.family)}" + "".join(
+            f" --param {k}={_shown(str(v))}" for k, v in params.items()
+        )
         length = budget.family_mask_length(args.family, params)
         if length is not None:  # the mask is not built when it would be too long
             check_size(source, length, MAX_MASK_LENGTH, "mask entries")
@@ -201,17 +216,24 @@ def _check_cost(args: argparse.Namespace, mask: Mask, source: str) -> None:
         def cost(n: int) -> budget.Cost:
             return budget.analyse_cost(mask, n)
     elif args.command == "plot":  # its convergence test: certify_smoothness with L <= 8
-        budget.check_cost(budget.certificate_cost(mask, 8) + budget.phi_cost(mask),
-                          f"the convergence test (L <= 8) and phi at the integers {where}",
-                          "use a lower arity or a shorter mask")
+        budget.check_cost(
+            budget.certificate_cost(mask, 8) + budget.phi_cost(mask),
+            f"the convergence test (L <= 8) and phi at the integers {where}",
+            "use a lower arity or a shorter mask",
+        )
         return
     elif args.command == "regularity":
         option, lowest, value = "--max-length", 1, args.max_length
         least = budget.regularity_cost(mask, 1, args.max_vertices)
         if not least.fits():
-            vertices = budget.affordable(lambda v: budget.regularity_cost(mask, 1, v), 1, args.max_vertices - 1)
-            budget.check_cost(least, f"--max-vertices {args.max_vertices} {where}",
-                              f"use --max-vertices {vertices} or lower" if vertices else "use a shorter mask")
+            vertices = budget.affordable(
+                lambda v: budget.regularity_cost(mask, 1, v), 1, args.max_vertices - 1
+            )
+            budget.check_cost(
+                least,
+                f"--max-vertices {args.max_vertices} {where}",
+                f"use --max-vertices {vertices} or lower" if vertices else "use a shorter mask",
+            )
 
         def cost(n: int) -> budget.Cost:
             return budget.regularity_cost(mask, n, args.max_vertices)
@@ -241,7 +263,9 @@ def _rules_mask(args: argparse.Namespace) -> Mask:
             raise SubdivError(f"--rules-file {shown!r}: not a regular file")
         size = path.stat().st_size
         if size > 4 * MAX_RULES_CHARS:
-            raise SubdivError(f"--rules-file {shown!r}: {size:,} bytes, over the limit of {4 * MAX_RULES_CHARS:,}")
+            raise SubdivError(
+                f"--rules-file {shown!r}: {size:,} bytes, over the limit of {4 * MAX_RULES_CHARS:,}"
+            )
         try:
             with open(path, "rb") as handle:  # at most the limit, whatever the size said
                 raw = handle.read(4 * MAX_RULES_CHARS + 1)
@@ -272,15 +296,19 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
     check_size("--max-L", args.max_L, 16)
     if args.json and args.latex:
         raise SubdivError("give either --json or --latex, not both")
-    mask = _rules_mask(args) if args.rules is not None or args.rules_file is not None else _mask_from_args(args)
+    mask = (
+        _rules_mask(args) if args.rules is not None or args.rules_file is not None else _mask_from_args(args)
+    )
     report: dict[str, Any]
     if args.latex:
         from .latex import scheme_latex
         from .rational import format_rational
 
         print(scheme_latex(mask))
-        report = {"satisfies_sum_rules": mask.satisfies_sum_rules(),
-                  "residue_sums": [format_rational(v) for v in mask.residue_sums()]}
+        report = {
+            "satisfies_sum_rules": mask.satisfies_sum_rules(),
+            "residue_sums": [format_rational(v) for v in mask.residue_sums()],
+        }
     else:
         # the Hölder exponent is the one step whose work can exceed the budget on masks that are
         # otherwise affordable: then it is skipped, and the report says so and how to get it
@@ -292,16 +320,20 @@ def _cmd_analyse(args: argparse.Namespace) -> int:
             report["holder_exponent"] = {
                 "status": "skipped",
                 "note": "the joint spectral radius search (products of length <= 8, <= 200 polytope vertices) "
-                        "would exceed the work budget; 'subdiv regularity' with a lower --max-length or "
-                        "--max-vertices bounds alpha"}
+                "would exceed the work budget; 'subdiv regularity' with a lower --max-length or "
+                "--max-vertices bounds alpha",
+            }
         if args.json:
             print(json.dumps(_with_schema("analyse", report), indent=2, sort_keys=False))
         else:
             print(format_report(report))
     if not report["satisfies_sum_rules"]:
         sums = ", ".join(report["residue_sums"])
-        print(f"subdiv: error: mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
-              f"the scheme cannot converge", file=sys.stderr)
+        print(
+            f"subdiv: error: mask breaks the basic sum rules (2.8): residue sums [{sums}] must all be 1; "
+            f"the scheme cannot converge",
+            file=sys.stderr,
+        )
         return 2
     return 0
 
@@ -318,14 +350,22 @@ def _check_output(output: str) -> Path:
         raise SubdivError(f"--output {_shown(output)!r}: file name too long")
     path = Path(output)
     if path.is_dir() or output.endswith(("/", os.sep)):
-        raise SubdivError(f"--output {output!r}: is a directory; give a file name ending in .png, .pdf or .svg")
+        raise SubdivError(
+            f"--output {output!r}: is a directory; give a file name ending in .png, .pdf or .svg"
+        )
     if path.suffix.lower() not in FIGURE_SUFFIXES:
-        raise SubdivError(f"--output {output!r}: unsupported suffix {path.suffix or '(none)'!r}; use .png, .pdf or .svg")
+        raise SubdivError(
+            f"--output {output!r}: unsupported suffix {path.suffix or '(none)'!r}; use .png, .pdf or .svg"
+        )
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
-        raise SubdivError(f"--output {output!r}: cannot write there: directory {str(parent)!r} does not exist")
+        raise SubdivError(
+            f"--output {output!r}: cannot write there: directory {str(parent)!r} does not exist"
+        )
     if not os.access(parent, os.W_OK):
-        raise SubdivError(f"--output {output!r}: cannot write there: directory {str(parent)!r} is not writable")
+        raise SubdivError(
+            f"--output {output!r}: cannot write there: directory {str(parent)!r} is not writable"
+        )
     return path
 
 
@@ -358,7 +398,9 @@ class DerivativeOrders:
         items = [item.strip() for item in text.split(",")]
         if len(text) > 64 or not all(item.isascii() and item.isdigit() for item in items):
             shown = text if len(text) <= 20 else text[:17] + "..."
-            raise argparse.ArgumentTypeError(f"{shown!r}: give an order 0..{self.maximum} or distinct orders like 0,1,2")
+            raise argparse.ArgumentTypeError(
+                f"{shown!r}: give an order 0..{self.maximum} or distinct orders like 0,1,2"
+            )
         orders = [int(item) for item in items]
         if max(orders) > self.maximum:
             raise argparse.ArgumentTypeError(f"{max(orders)} is over the limit of {self.maximum}")
@@ -387,44 +429,58 @@ def _cmd_plot(args: argparse.Namespace) -> int:
         points = plotting.read_polygon(args.polygon)
         steps = args.level if args.iterates is None else args.iterates
         _check_int("--iterates", steps, 0, MAX_LEVEL)
-        n_values = 2 * (len(points) + len(mask)) * m ** steps
+        n_values = 2 * (len(points) + len(mask)) * m**steps
     else:
         if args.closed or args.iterates is not None:
             raise SubdivError("--closed and --iterates need --polygon")
-        n_values = (len(mask) // (m - 1) + 2) * m ** args.level + 1
+        n_values = (len(mask) // (m - 1) + 2) * m**args.level + 1
     digits = int((args.level + args.derivative + 1) * math.log10(m) * 2) + len(mask)
     need = estimate_bytes(n_values, digits)
     if need > args.max_bytes:
-        raise SubdivError(f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
-                          f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level")
+        raise SubdivError(
+            f"--level {args.level}: about {n_values:,} exact values, {need:,} bytes, "
+            f"over the limit of {args.max_bytes:,} bytes (--max-bytes); use a lower --level"
+        )
     steps_option = "--level" if points is None or args.iterates is None else "--iterates"
-    budget.check_cost(budget.refinement_cost(n_values, mask, digits), f"{steps_option} {steps}" if points is not None
-                      else f"--level {args.level}", f"use a lower {steps_option}")
+    budget.check_cost(
+        budget.refinement_cost(n_values, mask, digits),
+        f"{steps_option} {steps}" if points is not None else f"--level {args.level}",
+        f"use a lower {steps_option}",
+    )
     max_points = max(1000, args.max_bytes // BYTES_PER_VALUE)
     mask.require_sum_rules("the scheme cannot converge and there is no limit function to plot")
     cert = certify_smoothness(mask, max_L=8)
     if cert.certified_k < args.derivative:
         what = "convergent (C^0)" if args.derivative == 0 else f"C^{args.derivative}"
-        msg = (f"the scheme is not certified {what} (max_L = 8, certified C^{cert.certified_k}): "
-               f"the level-{args.level} values need not approximate a limit")
+        msg = (
+            f"the scheme is not certified {what} (max_L = 8, certified C^{cert.certified_k}): "
+            f"the level-{args.level} values need not approximate a limit"
+        )
         if not args.force:
             raise SubdivError(msg + "; use --force to draw them anyway")
         print(f"subdiv: warning: {msg}; drawn anyway (--force)", file=sys.stderr)
     # plotting.save_figure writes through a temporary file of this process and renames it; a failed
     # write is one line "cannot write <path>: <reason>" and removes the temporary file
     if points is None:
-        plotting.plot_basic_limit_function(mask, path, level=args.level, derivative=orders[0] if len(orders) == 1 else orders,
-                                           max_points=max_points)
+        plotting.plot_basic_limit_function(
+            mask,
+            path,
+            level=args.level,
+            derivative=orders[0] if len(orders) == 1 else orders,
+            max_points=max_points,
+        )
     else:
         with Progress(enabled=not args.quiet) as progress:
             if args.iterates is not None:
                 progress(f"{args.iterates} refinement steps")
-                plotting.plot_refinement(mask, points, args.iterates, path, closed=args.closed,
-                                         max_points=max_points)
+                plotting.plot_refinement(
+                    mask, points, args.iterates, path, closed=args.closed, max_points=max_points
+                )
             else:
                 progress(f"limit curve at level {args.level}")
-                plotting.plot_limit_curve(mask, points, path, closed=args.closed, level=args.level,
-                                          max_points=max_points)
+                plotting.plot_limit_curve(
+                    mask, points, path, closed=args.closed, level=args.level, max_points=max_points
+                )
     print(f"wrote {args.output}")
     return 0
 
@@ -445,8 +501,10 @@ def _cmd_regularity(args: argparse.Namespace) -> int:
     print(f"mask: {mask}")
     print(f"difference scheme: d_{k} = {m}^{k} a / (1+z+...+z^{m - 1})^{k + 1}, alpha = {k} - log_{m} JSR")
     print(f"JSR lower: {reg.lower!r}  (rho of product {''.join(map(str, reg.product))})")
-    print(f"JSR upper: {reg.upper!r}  ({reg.method}, {reg.polytope_size} vertices, "
-          f"{'closed' if reg.closed else 'not closed'})")
+    print(
+        f"JSR upper: {reg.upper!r}  ({reg.method}, {reg.polytope_size} vertices, "
+        f"{'closed' if reg.closed else 'not closed'})"
+    )
     print(f"alpha: {reg.alpha_lower!r} <= alpha <= {reg.alpha_upper!r}")
     print(f"exact: {reg.exact + f' = {reg.alpha_exact!r}' if reg.exact else 'not proven (bounds only)'}")
     print(f"time: {reg.seconds:.3f} s")
@@ -476,8 +534,12 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {_shown(text, 300)} (see '{self.prog} --help')\n")
 
 
-def _given_once(parser: argparse.ArgumentParser, namespace: argparse.Namespace, action: argparse.Action,
-                option_string: str | None) -> None:
+def _given_once(
+    parser: argparse.ArgumentParser,
+    namespace: argparse.Namespace,
+    action: argparse.Action,
+    option_string: str | None,
+) -> None:
     given: set[str] = namespace.__dict__.setdefault("_given", set())
     if action.dest in given:
         parser.error(f"{option_string or action.dest} given twice; give it once")
@@ -485,8 +547,13 @@ def _given_once(parser: argparse.ArgumentParser, namespace: argparse.Namespace, 
 
 
 class _StoreOnce(argparse._StoreAction):
-    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
-                 option_string: str | None = None) -> None:
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: Any,
+        option_string: str | None = None,
+    ) -> None:
         if option_string is not None:
             _given_once(parser, namespace, self, option_string)
             if isinstance(values, list):  # argparse drops a "--" value ("--level=--") and passes []
@@ -495,8 +562,13 @@ class _StoreOnce(argparse._StoreAction):
 
 
 class _StoreTrueOnce(argparse._StoreTrueAction):
-    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
-                 option_string: str | None = None) -> None:
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: Any,
+        option_string: str | None = None,
+    ) -> None:
         _given_once(parser, namespace, self, option_string)
         super().__call__(parser, namespace, values, option_string)
 
@@ -524,89 +596,161 @@ def build_parser() -> argparse.ArgumentParser:
     8
     """
     parser = _Parser(
-        prog="subdiv", description="Exact analysis of stationary subdivision schemes.",
+        prog="subdiv",
+        description="Exact analysis of stationary subdivision schemes.",
         formatter_class=_HelpFormatter,
-        epilog="examples:\n" + "\n".join(f"  {EXAMPLES[c][0]}" for c in EXAMPLES)
-               + "\n\n'subdiv COMMAND --help' shows the options and more examples of each command.")
+        epilog="examples:\n"
+        + "\n".join(f"  {EXAMPLES[c][0]}" for c in EXAMPLES)
+        + "\n\n'subdiv COMMAND --help' shows the options and more examples of each command.",
+    )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def mask_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("--mask", help='exact coefficients, low to high index, e.g. "1/27 4/27 10/27"')
-        p.add_argument("--offset", type=budget.IntRange(-MAX_OFFSET, MAX_OFFSET), default=0,
-                       help="index of the first coefficient")
+        p.add_argument(
+            "--offset",
+            type=budget.IntRange(-MAX_OFFSET, MAX_OFFSET),
+            default=0,
+            help="index of the first coefficient",
+        )
         p.add_argument("--arity", type=budget.IntRange(2, MAX_ARITY), default=3, help="dilation m >= 2")
         p.add_argument("--family", help="a named family instead of --mask (see 'subdiv families')")
-        p.add_argument("--param", action="append", metavar="NAME=VALUE",
-                       help="family parameter (repeatable)")
+        p.add_argument("--param", action="append", metavar="NAME=VALUE", help="family parameter (repeatable)")
 
     def quiet_arg(p: argparse.ArgumentParser) -> None:
         p.add_argument("--quiet", "-q", action="store_true", help="no progress messages on stderr")
 
     def json_quiet_args(p: argparse.ArgumentParser, command: str) -> None:
-        p.add_argument("--json", action="store_true",
-                       help=f"print one JSON object (schema: subdiv/schemas/{command}.schema.json)")
+        p.add_argument(
+            "--json",
+            action="store_true",
+            help=f"print one JSON object (schema: subdiv/schemas/{command}.schema.json)",
+        )
         quiet_arg(p)
 
-    a = sub.add_parser("analyse", aliases=["analyze"], help="report the properties of a mask",
-                       formatter_class=_HelpFormatter, epilog=_epilog("analyse"),
-                       description="Every property of one scheme, each with one line on what it means: the\n"
-                                   "symbol factored over the rationals, the refinement rules, sum rules, symmetry,\n"
-                                   "bell shape, factor power, certified smoothness, the Hölder exponent alpha (exact\n"
-                                   "with its proof, or a certified bracket), polynomial reproduction, shape\n"
-                                   "preservation and phi at the integers.")
+    a = sub.add_parser(
+        "analyse",
+        aliases=["analyze"],
+        help="report the properties of a mask",
+        formatter_class=_HelpFormatter,
+        epilog=_epilog("analyse"),
+        description="Every property of one scheme, each with one line on what it means: the\n"
+        "symbol factored over the rationals, the refinement rules, sum rules, symmetry,\n"
+        "bell shape, factor power, certified smoothness, the Hölder exponent alpha (exact\n"
+        "with its proof, or a certified bracket), polynomial reproduction, shape\n"
+        "preservation and phi at the integers.",
+    )
     mask_args(a)
-    a.add_argument("--rules", metavar="TEXT",
-                   help='the scheme as refinement rules, e.g. "g_{3n} = g_n; g_{3n+1} = 2/3 g_n + 1/3 g_{n+1}; '
-                        'g_{3n+2} = 1/3 g_n + 2/3 g_{n+1}" (TeX as printed also works: \\frac{1}{27}, '
-                        '\\lambda_{3\\alpha+1}^{k+1}; symbols such as \\psi_0 from --param psi0=VALUE)')
+    a.add_argument(
+        "--rules",
+        metavar="TEXT",
+        help='the scheme as refinement rules, e.g. "g_{3n} = g_n; g_{3n+1} = 2/3 g_n + 1/3 g_{n+1}; '
+        'g_{3n+2} = 1/3 g_n + 2/3 g_{n+1}" (TeX as printed also works: \\frac{1}{27}, '
+        "\\lambda_{3\\alpha+1}^{k+1}; symbols such as \\psi_0 from --param psi0=VALUE)",
+    )
     a.add_argument("--rules-file", dest="rules_file", metavar="PATH", help="read --rules from a file")
-    a.add_argument("--max-L", dest="max_L", type=budget.IntRange(1, 16), default=8, help="largest power L in the smoothness test")
+    a.add_argument(
+        "--max-L",
+        dest="max_L",
+        type=budget.IntRange(1, 16),
+        default=8,
+        help="largest power L in the smoothness test",
+    )
     a.add_argument("--latex", action="store_true", help="print the mask, factored symbol and rules as LaTeX")
-    a.add_argument("--no-holder", dest="no_holder", action="store_true",
-                   help="skip the Hölder exponent (the one step that can take seconds)")
+    a.add_argument(
+        "--no-holder",
+        dest="no_holder",
+        action="store_true",
+        help="skip the Hölder exponent (the one step that can take seconds)",
+    )
     json_quiet_args(a, "analyse")
     a.set_defaults(func=_cmd_analyse)
 
-    p = sub.add_parser("plot", help="plot the basic limit function, or the limit curve of a polygon",
-                       formatter_class=_HelpFormatter,
-                       epilog=_epilog("plot", "square.csv: one x,y row per control point (a header line is "
-                                              "allowed), e.g.\n  x,y\n  0,0\n  1,0\n  1,1\n  0,1"),
-                       description="Deterministic PNG/PDF/SVG figures: phi_a (or a derivative), or with\n"
-                                   "--polygon the limit curve of a plane control polygon.")
+    p = sub.add_parser(
+        "plot",
+        help="plot the basic limit function, or the limit curve of a polygon",
+        formatter_class=_HelpFormatter,
+        epilog=_epilog(
+            "plot",
+            "square.csv: one x,y row per control point (a header line is "
+            "allowed), e.g.\n  x,y\n  0,0\n  1,0\n  1,1\n  0,1",
+        ),
+        description="Deterministic PNG/PDF/SVG figures: phi_a (or a derivative), or with\n"
+        "--polygon the limit curve of a plane control polygon.",
+    )
     mask_args(p)
     p.add_argument("--output", "-o", required=True, help="output file (.png, .pdf or .svg)")
-    p.add_argument("--level", type=budget.IntRange(0, MAX_LEVEL), default=5, help="evaluate at points i/m^level")
-    p.add_argument("--derivative", type=DerivativeOrders(8), default="0", metavar="K[,K...]",
-                   help="plot this derivative of phi instead, or several in one figure (0,1,2: phi, phi', phi'')")
-    p.add_argument("--polygon", metavar="CSV", help="control points, one x,y row each: plot their limit curve")
+    p.add_argument(
+        "--level", type=budget.IntRange(0, MAX_LEVEL), default=5, help="evaluate at points i/m^level"
+    )
+    p.add_argument(
+        "--derivative",
+        type=DerivativeOrders(8),
+        default="0",
+        metavar="K[,K...]",
+        help="plot this derivative of phi instead, or several in one figure (0,1,2: phi, phi', phi'')",
+    )
+    p.add_argument(
+        "--polygon", metavar="CSV", help="control points, one x,y row each: plot their limit curve"
+    )
     p.add_argument("--closed", action="store_true", help="the polygon is closed (periodic)")
-    p.add_argument("--iterates", type=budget.IntRange(0, MAX_LEVEL), metavar="K", help="plot the refinement iterates 0..K instead of the limit")
-    p.add_argument("--max-bytes", dest="max_bytes", type=budget.IntRange(1, budget.MAX_BYTES_OPTION),
-                   default=DEFAULT_MAX_BYTES,
-                   help="refuse levels whose exact values would need more memory")
-    p.add_argument("--force", action="store_true",
-                   help="draw the level values even when the scheme is not certified convergent")
+    p.add_argument(
+        "--iterates",
+        type=budget.IntRange(0, MAX_LEVEL),
+        metavar="K",
+        help="plot the refinement iterates 0..K instead of the limit",
+    )
+    p.add_argument(
+        "--max-bytes",
+        dest="max_bytes",
+        type=budget.IntRange(1, budget.MAX_BYTES_OPTION),
+        default=DEFAULT_MAX_BYTES,
+        help="refuse levels whose exact values would need more memory",
+    )
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="draw the level values even when the scheme is not certified convergent",
+    )
     quiet_arg(p)
     p.set_defaults(func=_cmd_plot)
 
     r = sub.add_parser(
-        "regularity", help="Hölder exponent bounds from the joint spectral radius",
+        "regularity",
+        help="Hölder exponent bounds from the joint spectral radius",
         formatter_class=_HelpFormatter,
-        epilog=_epilog("regularity",
-                       "alpha = k - log_m JSR(T_0..T_{m-1}) of d_k = m^k a/(1+z+...+z^(m-1))^(k+1), "
-                       "k = factor power - 1;\n"
-                       "the limit is C^j exactly when alpha > j.  'exact' is printed only when proven."))
+        epilog=_epilog(
+            "regularity",
+            "alpha = k - log_m JSR(T_0..T_{m-1}) of d_k = m^k a/(1+z+...+z^(m-1))^(k+1), "
+            "k = factor power - 1;\n"
+            "the limit is C^j exactly when alpha > j.  'exact' is printed only when proven.",
+        ),
+    )
     mask_args(r)
-    r.add_argument("--max-length", dest="max_length", type=budget.IntRange(1, 16), default=8,
-                   help="longest product searched for the spectral lower bound")
-    r.add_argument("--max-vertices", dest="max_vertices", type=budget.IntRange(1, 10000), default=200,
-                   help="vertex budget of the invariant polytope")
+    r.add_argument(
+        "--max-length",
+        dest="max_length",
+        type=budget.IntRange(1, 16),
+        default=8,
+        help="longest product searched for the spectral lower bound",
+    )
+    r.add_argument(
+        "--max-vertices",
+        dest="max_vertices",
+        type=budget.IntRange(1, 10000),
+        default=200,
+        help="vertex budget of the invariant polytope",
+    )
     json_quiet_args(r, "regularity")
     r.set_defaults(func=_cmd_regularity)
 
-    f = sub.add_parser("families", help="list the named mask families", formatter_class=_HelpFormatter,
-                       epilog=_epilog("families"))
+    f = sub.add_parser(
+        "families",
+        help="list the named mask families",
+        formatter_class=_HelpFormatter,
+        epilog=_epilog("families"),
+    )
     f.set_defaults(func=_cmd_families)
     return parser
 

@@ -26,8 +26,16 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["limit_derivative"]
 
 
-def limit_derivative(mask: Mask, data: Sequence | DataLike, order: int = 1, level: int = 0, *, start: int = 0,
-                     boundary: str = "determined", max_points: int | None = None) -> Sequence:
+def limit_derivative(
+    mask: Mask,
+    data: Sequence | DataLike,
+    order: int = 1,
+    level: int = 0,
+    *,
+    start: int = 0,
+    boundary: str = "determined",
+    max_points: int | None = None,
+) -> Sequence:
     """Values of ``f_lam^(l)`` at the points ``i / m^level``.
 
     Uses Pitolli (2.13)-(2.14): ``f^(l) = sum_j (Delta^l lam)_j phi_(d^l)(. - j)`` with the

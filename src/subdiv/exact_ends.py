@@ -47,8 +47,16 @@ from .mask import Mask
 from .rational import format_rational
 from .regularity import difference_matrices, regularity_bounds, smoothness_decision
 
-__all__ = ["AlgebraicNumber", "real_roots", "affine_matrices", "generic_samples", "threshold_polynomial", "solve_end", "decide",
-           "poly_text"]
+__all__ = [
+    "AlgebraicNumber",
+    "real_roots",
+    "affine_matrices",
+    "generic_samples",
+    "threshold_polynomial",
+    "solve_end",
+    "decide",
+    "poly_text",
+]
 
 
 def _fq(x: Fraction) -> Any:
@@ -159,7 +167,7 @@ class AlgebraicNumber:
         while hi - lo > width:
             mid = (lo + hi) / 2
             s = _sign(self.poly, mid)
-            if s == 0:   # an irreducible poly of degree >= 2 has no rational root
+            if s == 0:  # an irreducible poly of degree >= 2 has no rational root
                 return AlgebraicNumber(self.poly, mid, mid)
             if s == slo:
                 lo = mid
@@ -175,8 +183,11 @@ class AlgebraicNumber:
         with localcontext() as ctx:
             ctx.prec = digits
             d = Decimal(value.numerator) / Decimal(value.denominator)
-        return format(d, f".{digits - 1}e") if d != 0 and (abs(d) >= 10**digits or abs(d) < Decimal("1e-5")) \
+        return (
+            format(d, f".{digits - 1}e")
+            if d != 0 and (abs(d) >= 10**digits or abs(d) < Decimal("1e-5"))
             else _fixed(d, digits)
+        )
 
     def text(self, var: str = "x") -> str:
         """``"p/q"``, or ``"root of <poly> in [a, b]"`` with ``a, b`` 15-digit decimals bracketing the root."""
@@ -198,9 +209,13 @@ class AlgebraicNumber:
 
     def as_dict(self, var: str = "x") -> dict[str, Any]:
         """JSON form: ``exact`` text, ``decimal``, ``polynomial`` (in ``var``), ``interval`` (exact rationals)."""
-        return {"exact": self.text(var), "decimal": self.decimal(), "polynomial": poly_text(self.poly, var),
-                "interval": [format_rational(self.lo), format_rational(self.hi)],
-                "form": "rational" if self.rational is not None else "algebraic"}
+        return {
+            "exact": self.text(var),
+            "decimal": self.decimal(),
+            "polynomial": poly_text(self.poly, var),
+            "interval": [format_rational(self.lo), format_rational(self.hi)],
+            "form": "rational" if self.rational is not None else "algebraic",
+        }
 
     def __lt__(self, other: AlgebraicNumber) -> bool:
         return self.hi < other.lo or (self.hi == other.hi and self.lo < other.lo)
@@ -238,7 +253,7 @@ def real_roots(poly: Any, lo: Fraction, hi: Fraction) -> list[AlgebraicNumber]:
         stack = [(lo, hi)]
         while stack:
             a, b = stack.pop()
-            count = _variations(seq, a) - _variations(seq, b)     # roots in (a, b]
+            count = _variations(seq, a) - _variations(seq, b)  # roots in (a, b]
             if count == 0:
                 continue
             if count == 1:
@@ -249,8 +264,9 @@ def real_roots(poly: Any, lo: Fraction, hi: Fraction) -> list[AlgebraicNumber]:
     return sorted(out)
 
 
-def affine_matrices(build: Callable[[Fraction], Mask], K: int,
-                    samples: tuple[Fraction, Fraction, Fraction]) -> tuple[list[Any], list[Any]]:
+def affine_matrices(
+    build: Callable[[Fraction], Mask], K: int, samples: tuple[Fraction, Fraction, Fraction]
+) -> tuple[list[Any], list[Any]]:
     """``(A, B)``: ``T_eps(d_K)(p) = A_eps + p B_eps`` (python-flint ``fmpq_mat``), read off two parameter values
     and checked at a third (all three must share the mask's support and factor power ``>= K + 1``).
 
@@ -283,8 +299,9 @@ def affine_matrices(build: Callable[[Fraction], Mask], K: int,
     return A, B
 
 
-def generic_samples(build: Callable[[Fraction], Mask],
-                    candidates: list[Fraction]) -> tuple[Fraction, Fraction, Fraction] | None:
+def generic_samples(
+    build: Callable[[Fraction], Mask], candidates: list[Fraction]
+) -> tuple[Fraction, Fraction, Fraction] | None:
     """Three of ``candidates`` whose masks share the most common support (generic parameters: the
     special ones, where end coefficients vanish, are finitely many), or None.
 
@@ -360,11 +377,21 @@ def decide(build: Callable[[Fraction], Mask], value: Fraction, k: int) -> tuple[
     if verdict is False:
         tail = f" (alpha = {k} exactly)" if reg.lower_q == reg.upper_q == thr else ""
         return False, f"excluded at {at}: {name} >= {format_rational(reg.lower_q)} >= {m}^({K}-{k}){tail}"
-    return None, f"undecided at {at}: {format_rational(reg.lower_q)} <= {name} <= {format_rational(reg.upper_q)}"
+    return (
+        None,
+        f"undecided at {at}: {format_rational(reg.lower_q)} <= {name} <= {format_rational(reg.upper_q)}",
+    )
 
 
-def solve_end(build: Callable[[Fraction], Mask], k: int, good: Fraction, bad: Fraction, *,
-              words: tuple[tuple[int, ...], ...] = (), step: Fraction = Fraction(1, 10**12)) -> dict[str, Any] | None:
+def solve_end(
+    build: Callable[[Fraction], Mask],
+    k: int,
+    good: Fraction,
+    bad: Fraction,
+    *,
+    words: tuple[tuple[int, ...], ...] = (),
+    step: Fraction = Fraction(1, 10**12),
+) -> dict[str, Any] | None:
     """The end of a run of ``C^k`` between ``good`` (``C^k`` proven) and ``bad`` (not proven), exactly.
 
     Candidate ends are the real roots of :func:`threshold_polynomial` for every single matrix and the
@@ -435,8 +462,16 @@ def solve_end(build: Callable[[Fraction], Mask], k: int, good: Fraction, bad: Fr
                     break
         ok_out, proof_out = decide(build, outside, k)
         if ok_in is True and ok_out is False:
-            return {"end": num, "word": w, "sign": sign, "inside": inside, "outside": outside,
-                    "inside_proof": proof_in, "outside_proof": proof_out, "K": K,
-                    "closed_form": "identity" if scalar else "sides"}
-        break   # the nearest candidate failed: report a bracket instead of a farther root
+            return {
+                "end": num,
+                "word": w,
+                "sign": sign,
+                "inside": inside,
+                "outside": outside,
+                "inside_proof": proof_in,
+                "outside_proof": proof_out,
+                "K": K,
+                "closed_form": "identity" if scalar else "sides",
+            }
+        break  # the nearest candidate failed: report a bracket instead of a farther root
     return None

@@ -69,6 +69,7 @@ __all__ = [
     "make_mask",
 ]
 
+
 def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
     """Mask of the scheme ``lam^(k+1)_(m n + r) = sum_j rules[r][j] * lam^k_(n + j)``.
 
@@ -94,7 +95,9 @@ def mask_from_rules(rules: dict[int, dict[int, Fraction]], arity: int) -> Mask:
     coeffs: dict[int, Fraction] = {}
     for r, rule in rules.items():
         if not 0 <= r < arity:
-            raise SubdivError(f"rule residue r={r} is invalid: use 0..{arity - 1} (lam_(m n + r), m = {arity})")
+            raise SubdivError(
+                f"rule residue r={r} is invalid: use 0..{arity - 1} (lam_(m n + r), m = {arity})"
+            )
         for j, w in rule.items():
             index = r - arity * j
             if index in coeffs:
@@ -155,7 +158,9 @@ def _explicit_b(degree: int, lower: Callable[[int], int]) -> Mask:
     n = require_int(degree, "N", minimum=0)
     coeffs = []
     for alpha in range(0, 2 * (n + 1) + 1):
-        total = sum(math.comb(n + 1, beta) * math.comb(beta, alpha - beta) for beta in range(lower(alpha), alpha + 1))
+        total = sum(
+            math.comb(n + 1, beta) * math.comb(beta, alpha - beta) for beta in range(lower(alpha), alpha + 1)
+        )
         coeffs.append(Fraction(total, 3**n))
     return Mask(Laurent(coeffs, 0), 3)
 
@@ -236,7 +241,10 @@ def a_gamma_n_coefficients(gamma: RationalLike, box_power: int) -> Mask:
     n = require_int(box_power, "N", minimum=1)
     b = bspline(n - 1).symbol
     combo = Laurent([g / 3, (3 - 2 * g) / 3, g / 3], 0)
-    coeffs = [sum((combo.coefficient(s) * b.coefficient(alpha - s) for s in range(3)), Fraction(0)) for alpha in range(2 * (n + 1) + 1)]
+    coeffs = [
+        sum((combo.coefficient(s) * b.coefficient(alpha - s) for s in range(3)), Fraction(0))
+        for alpha in range(2 * (n + 1) + 1)
+    ]
     return Mask(Laurent(coeffs, 0), 3)
 
 
@@ -365,8 +373,15 @@ def deslauriers_dubuc(points: int = 4, arity: int = 3) -> Mask:
 class Family:
     """A named mask family: ``build(**params) -> Mask`` and its parameter names/source."""
 
-    def __init__(self, name: str, build: Callable[..., Mask], params: tuple[str, ...], source: str,
-                 integer_params: tuple[str, ...] = (), defaults: dict[str, RationalLike] | None = None) -> None:
+    def __init__(
+        self,
+        name: str,
+        build: Callable[..., Mask],
+        params: tuple[str, ...],
+        source: str,
+        integer_params: tuple[str, ...] = (),
+        defaults: dict[str, RationalLike] | None = None,
+    ) -> None:
         self.name = name
         self.defaults = dict(defaults or {})
         self.build = build
@@ -387,9 +402,12 @@ class Family:
         for key, value in params.items():
             if key in self.integer_params:
                 # N's lower end depends on the family (b_N: N >= 0, a_{gamma,N}: N >= 1): its builder checks it
-                values[key] = require_int(value, f"family {self.name!r}: {key}",
-                                          minimum=None if key == "N" else MIN_FAMILY_INT.get(key, 0),
-                                          limit=MAX_FAMILY_INT.get(key, 40))
+                values[key] = require_int(
+                    value,
+                    f"family {self.name!r}: {key}",
+                    minimum=None if key == "N" else MIN_FAMILY_INT.get(key, 0),
+                    limit=MAX_FAMILY_INT.get(key, 40),
+                )
             else:
                 values[key] = parse_rational(value, what=f"{self.name} parameter {key}")
         return self.build(**values)
@@ -398,20 +416,61 @@ class Family:
 FAMILIES: dict[str, Family] = {
     f.name: f
     for f in [
-        Family("bspline", lambda N, arity=3: bspline(N, arity), ("N", "arity"), "Pitolli eq. (2.16)", ("N", "arity"), {"arity": 3}),
-        Family("bspline_explicit_as_printed", lambda N: bspline_explicit_as_printed(N), ("N",), "Pitolli eq. (2.17) as printed", ("N",)),
+        Family(
+            "bspline",
+            lambda N, arity=3: bspline(N, arity),
+            ("N", "arity"),
+            "Pitolli eq. (2.16)",
+            ("N", "arity"),
+            {"arity": 3},
+        ),
+        Family(
+            "bspline_explicit_as_printed",
+            lambda N: bspline_explicit_as_printed(N),
+            ("N",),
+            "Pitolli eq. (2.17) as printed",
+            ("N",),
+        ),
         Family("pitolli_abc", pitolli_abc, ("gamma", "zeta", "eta"), "Pitolli Sect. 3"),
         Family("a_tilde", lambda: a_tilde(), (), "Pitolli Sect. 3"),
         Family("a_tilde_2", lambda: a_tilde_2(), (), "Pitolli eq. (5.1)"),
         Family("a_tilde_4", lambda: a_tilde_4(), (), "Pitolli eq. (5.2)"),
-        Family("a_gamma_n", lambda gamma, N: a_gamma_n_symbol(gamma, N), ("gamma", "N"), "Pitolli eq. (5.4)", ("N",)),
-        Family("a_gamma_n_coefficients", lambda gamma, N: a_gamma_n_coefficients(gamma, N), ("gamma", "N"), "Pitolli eq. (5.3)", ("N",)),
+        Family(
+            "a_gamma_n",
+            lambda gamma, N: a_gamma_n_symbol(gamma, N),
+            ("gamma", "N"),
+            "Pitolli eq. (5.4)",
+            ("N",),
+        ),
+        Family(
+            "a_gamma_n_coefficients",
+            lambda gamma, N: a_gamma_n_coefficients(gamma, N),
+            ("gamma", "N"),
+            "Pitolli eq. (5.3)",
+            ("N",),
+        ),
         Family("four_point_ternary", four_point_ternary, ("mu",), "Pitolli eq. (5.5)"),
-        Family("binary_analogue_a_gamma", lambda gamma, N: binary_analogue_a_gamma(gamma, N), ("gamma", "N"), "Pitolli Fig. 6 (binary analogue of (5.3))", ("N",), {"N": 3}),
+        Family(
+            "binary_analogue_a_gamma",
+            lambda gamma, N: binary_analogue_a_gamma(gamma, N),
+            ("gamma", "N"),
+            "Pitolli Fig. 6 (binary analogue of (5.3))",
+            ("N",),
+            {"N": 3},
+        ),
         Family("alshammari", alshammari_rules, ("psi0",), "Alshammari eq. (4)"),
         Family("alshammari_symbol", alshammari_symbol, ("psi0",), "Alshammari eq. (8)"),
-        Family("alshammari_b_mask_sect5", lambda: alshammari_b_mask_sect5(), (), "Alshammari Sect. 5, eq. (15)"),
-        Family("deslauriers_dubuc", lambda points, arity: deslauriers_dubuc(points, arity), ("points", "arity"), "Alshammari ref. [6]", ("points", "arity"), {"points": 4, "arity": 3}),
+        Family(
+            "alshammari_b_mask_sect5", lambda: alshammari_b_mask_sect5(), (), "Alshammari Sect. 5, eq. (15)"
+        ),
+        Family(
+            "deslauriers_dubuc",
+            lambda points, arity: deslauriers_dubuc(points, arity),
+            ("points", "arity"),
+            "Alshammari ref. [6]",
+            ("points", "arity"),
+            {"points": 4, "arity": 3},
+        ),
     ]
 }
 

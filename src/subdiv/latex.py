@@ -97,9 +97,15 @@ def symbol_latex(mask: Mask, name: str = "a") -> str:
     if f.shift:
         parts.append(_monomial(f.shift, "z"))
     if f.box_power:
-        parts.append(rf"\left({polynomial_latex(box(f.arity))}\right)" + (f"^{{{f.box_power}}}" if f.box_power > 1 else ""))
+        parts.append(
+            rf"\left({polynomial_latex(box(f.arity))}\right)"
+            + (f"^{{{f.box_power}}}" if f.box_power > 1 else "")
+        )
     for coeffs, power in f.factors:
-        parts.append(rf"\left({polynomial_latex(Laurent(list(coeffs), 0))}\right)" + (f"^{{{power}}}" if power > 1 else ""))
+        parts.append(
+            rf"\left({polynomial_latex(Laurent(list(coeffs), 0))}\right)"
+            + (f"^{{{power}}}" if power > 1 else "")
+        )
     body = " ".join(parts)
     if body in ("", "-"):
         body += "1"
@@ -134,5 +140,6 @@ def scheme_latex(mask: Mask) -> str:
     >>> print(scheme_latex(bspline(0)).splitlines()[0])
     \[ \{a_\alpha\}_{\alpha=0}^{2} = \left\{1, 1, 1\right\} \]
     """
-    return "\n".join([rf"\[ {mask_latex(mask)} \]", rf"\[ {symbol_latex(mask)} \]",
-                      rf"\[ {rules_latex(mask)} \]"])
+    return "\n".join(
+        [rf"\[ {mask_latex(mask)} \]", rf"\[ {symbol_latex(mask)} \]", rf"\[ {rules_latex(mask)} \]"]
+    )

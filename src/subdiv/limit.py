@@ -138,8 +138,16 @@ def _phi_like(phi: Sequence, data: Sequence) -> Sequence:
     return Sequence(np.array([float(v) for v in phi.values]), phi.start)
 
 
-def limit_values(mask: Mask, data: Sequence | DataLike, level: int = 0, *, start: int = 0, boundary: str = "determined",
-                 phi: Sequence | None = None, max_points: int | None = None) -> Sequence:
+def limit_values(
+    mask: Mask,
+    data: Sequence | DataLike,
+    level: int = 0,
+    *,
+    start: int = 0,
+    boundary: str = "determined",
+    phi: Sequence | None = None,
+    max_points: int | None = None,
+) -> Sequence:
     """Values of the limit ``f = S_a^inf lam`` at the points ``i / m^level``.
 
     ``f(i/m^k) = sum_j (S_a^k lam)_j phi_a(i - j)`` (from (2.6)-(2.7)).  With
@@ -241,7 +249,9 @@ def basic_limit_ints(mask: Mask) -> PhiInts | None:
     else:
         aug = _flint.fmpq_mat(n + 1, n + 1, rows)
         red, rank_aug = aug.rref()
-        rank_a = _flint.fmpq_mat(n + 1, n, [rows[r * (n + 1) + c] for r in range(n + 1) for c in range(n)]).rank()
+        rank_a = _flint.fmpq_mat(
+            n + 1, n, [rows[r * (n + 1) + c] for r in range(n + 1) for c in range(n)]
+        ).rank()
         if rank_a != n or rank_aug != n:
             cache["phi"] = None
             return None

@@ -21,8 +21,19 @@ from numbers import Integral
 
 from .errors import ResourceError, SubdivError
 
-__all__ = ["MAX_NUMBER_CHARS", "MAX_EXPONENT", "MAX_MASK_LENGTH", "MAX_MASK_DIGITS", "MAX_ARITY", "MAX_FAMILY_INT",
-           "BYTES_PER_VALUE", "DEFAULT_MAX_BYTES", "check_size", "estimate_bytes", "require_int"]
+__all__ = [
+    "MAX_NUMBER_CHARS",
+    "MAX_EXPONENT",
+    "MAX_MASK_LENGTH",
+    "MAX_MASK_DIGITS",
+    "MAX_ARITY",
+    "MAX_FAMILY_INT",
+    "BYTES_PER_VALUE",
+    "DEFAULT_MAX_BYTES",
+    "check_size",
+    "estimate_bytes",
+    "require_int",
+]
 
 MAX_NUMBER_CHARS = 400
 MAX_EXPONENT = 400
@@ -50,8 +61,15 @@ def estimate_bytes(n_values: int, digits: int = 0) -> int:
     return n_values * (BYTES_PER_VALUE + (digits * 7) // 8)
 
 
-def require_int(value: object, name: str, *, minimum: int | None = None, maximum: int | None = None,
-                limit: int | None = None, sep: str = "=") -> int:
+def require_int(
+    value: object,
+    name: str,
+    *,
+    minimum: int | None = None,
+    maximum: int | None = None,
+    limit: int | None = None,
+    sep: str = "=",
+) -> int:
     """``value`` as an ``int``, checked: an integer (``bool`` is not one) with ``minimum <= value <= maximum``.
 
     Parameters

@@ -93,10 +93,14 @@ class Mask:
         _require_arity(arity)
         require_int(offset, "offset", minimum=-MAX_OFFSET, maximum=MAX_OFFSET, sep=" ")
         values = parse_rational_list(coefficients)
-        digits = sum((abs(v.numerator).bit_length() + v.denominator.bit_length()) * 30103 // 100000 + 1 for v in values)
+        digits = sum(
+            (abs(v.numerator).bit_length() + v.denominator.bit_length()) * 30103 // 100000 + 1 for v in values
+        )
         if digits > MAX_MASK_DIGITS:
-            raise ResourceError(f"mask of {len(values)} coefficients with about {digits:,} digits: over the limit of "
-                                f"{MAX_MASK_DIGITS:,} digits in all")
+            raise ResourceError(
+                f"mask of {len(values)} coefficients with about {digits:,} digits: over the limit of "
+                f"{MAX_MASK_DIGITS:,} digits in all"
+            )
         return cls(Laurent(values, offset), arity)
 
     # -- views -----------------------------------------------------------------------

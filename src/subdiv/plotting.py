@@ -37,14 +37,30 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from .mask import Mask
 
-__all__ = ["new_figure", "save_figure", "plot_basic_limit_function", "plot_limit_curve", "plot_refinement",
-           "read_polygon", "tex_label", "mask_tex", "STYLE", "CURVE_COLOR", "POLYGON_STYLE"]
+__all__ = [
+    "new_figure",
+    "save_figure",
+    "plot_basic_limit_function",
+    "plot_limit_curve",
+    "plot_refinement",
+    "read_polygon",
+    "tex_label",
+    "mask_tex",
+    "STYLE",
+    "CURVE_COLOR",
+    "POLYGON_STYLE",
+]
 
 #: colour of limit curves and refined points (the papers' figures are black on white)
 CURVE_COLOR = "black"
 #: how control points and polygons are drawn (as in Pitolli Fig. 1 and Alshammari Fig. 2)
-POLYGON_STYLE: dict[str, Any] = {"color": "red", "linewidth": 0.6, "marker": "o", "markersize": 3.5,
-                                 "markerfacecolor": "none"}
+POLYGON_STYLE: dict[str, Any] = {
+    "color": "red",
+    "linewidth": 0.6,
+    "marker": "o",
+    "markersize": 3.5,
+    "markerfacecolor": "none",
+}
 
 STYLE: dict[str, Any] = {
     "figure.dpi": 100,
@@ -71,8 +87,9 @@ def _pyplot() -> Any:
     return plt
 
 
-def new_figure(ncols: int = 1, nrows: int = 1, *, width: float = 6.4, height: float = 3.6,
-               **kwargs: Any) -> tuple[Figure, Any]:
+def new_figure(
+    ncols: int = 1, nrows: int = 1, *, width: float = 6.4, height: float = 3.6, **kwargs: Any
+) -> tuple[Figure, Any]:
     """``plt.subplots`` under the project style; returns ``(fig, axes)`` (axes always 2-D).
 
     Examples
@@ -99,8 +116,11 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, close: bool = True
     """
     path = Path(path)
     suffix = path.suffix.lower()
-    metadata = {"pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
-                "png": {"Software": None}, "svg": {"Date": None, "Creator": None}}.get(suffix[1:], None)
+    metadata = {
+        "pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
+        "png": {"Software": None},
+        "svg": {"Date": None, "Creator": None},
+    }.get(suffix[1:], None)
     if metadata is None:
         raise ValueError(f"unsupported figure format {suffix!r}: use .png, .pdf or .svg")
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -114,8 +134,31 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, close: bool = True
     return path
 
 
-_GREEK = ("alpha", "beta", "gamma", "delta", "Delta", "epsilon", "zeta", "eta", "theta", "lambda", "mu", "nu",
-          "xi", "pi", "rho", "sigma", "tau", "phi", "varphi", "chi", "psi", "omega", "nabla")
+_GREEK = (
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "Delta",
+    "epsilon",
+    "zeta",
+    "eta",
+    "theta",
+    "lambda",
+    "mu",
+    "nu",
+    "xi",
+    "pi",
+    "rho",
+    "sigma",
+    "tau",
+    "phi",
+    "varphi",
+    "chi",
+    "psi",
+    "omega",
+    "nabla",
+)
 _GREEK_WORD = re.compile(r"(?<![A-Za-z\\])(" + "|".join(_GREEK) + r")(\d*)(?![A-Za-z])")
 _OPERATORS = {"=": "=", "<": "<", ">": ">", "<=": r"\leq", ">=": r"\geq", "!=": r"\neq", "->": r"\to"}
 _NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:/\d+)?")
@@ -124,8 +167,14 @@ _LETTER = re.compile(r"[A-Za-z]")
 
 def _math_word(word: str) -> str:
     """One word of a label in mathtext: Greek names, ``x0`` subscripts, ``^(..)`` and ``^-i0`` groups."""
-    word = _GREEK_WORD.sub(lambda m: "\\" + m.group(1) + (f"_{{{m.group(2)}}}" if len(m.group(2)) > 1
-                                                          else f"_{m.group(2)}" if m.group(2) else ""), word)
+    word = _GREEK_WORD.sub(
+        lambda m: (
+            "\\"
+            + m.group(1)
+            + (f"_{{{m.group(2)}}}" if len(m.group(2)) > 1 else f"_{m.group(2)}" if m.group(2) else "")
+        ),
+        word,
+    )
     word = re.sub(r"(?<![A-Za-z\\])([a-z])(\d)(?![\d}])", r"\1_\2", word)  # i0 -> i_0
     word = re.sub(r"([\^_])\(([^()]*)\)", r"\1{\2}", word)  # C^(N-1) -> C^{N-1}
     return re.sub(r"([\^_])(-[A-Za-z0-9]+(?:_\d)?)", r"\1{\2}", word)  # 3^-i_0 -> 3^{-i_0}
@@ -173,8 +222,9 @@ def tex_label(text: str) -> str:
             while chain and chain[-1] in _OPERATORS.values():  # a trailing relation is text
                 pending.insert(0, chain.pop())
             formula = " ".join(chain)
-            if any(_is_math_word(c) or c.startswith("\\") or "^" in c or "_" in c for c in chain) \
-                    or any(c in _OPERATORS.values() for c in chain):
+            if any(_is_math_word(c) or c.startswith("\\") or "^" in c or "_" in c for c in chain) or any(
+                c in _OPERATORS.values() for c in chain
+            ):
                 out.append(f"${formula}$")
             else:
                 out.append(formula)
@@ -185,15 +235,20 @@ def tex_label(text: str) -> str:
             pending.append(token)
             continue
         lead = re.match(r"^\(*", token).group()  # type: ignore[union-attr]
-        core = token[len(lead):]
+        core = token[len(lead) :]
         trail = ""
         while core and core[-1] in ",:;)" and (core[-1] != ")" or core.count("(") < core.count(")")):
             trail, core = core[-1] + trail, core[:-1]
         if core in _OPERATORS and chain and not lead:
             chain.append(_OPERATORS[core])
             pending.clear()
-        elif core and (_is_math_word(core) or ((_NUMBER.fullmatch(core) or len(core) == 1 and _LETTER.match(core))
-                                              and (not chain or chain[-1] in _OPERATORS.values() or lead))):
+        elif core and (
+            _is_math_word(core)
+            or (
+                (_NUMBER.fullmatch(core) or len(core) == 1 and _LETTER.match(core))
+                and (not chain or chain[-1] in _OPERATORS.values() or lead)
+            )
+        ):
             if chain and (lead or chain[-1] not in _OPERATORS.values()):
                 close()
             if not chain:
@@ -248,7 +303,9 @@ def _finish(fig: Figure, output: str | os.PathLike[str] | None) -> Figure | Path
     return fig if output is None else save_figure(fig, output)
 
 
-def _finish_with_legend(fig: Figure, ax: Any, title: str, output: str | os.PathLike[str] | None) -> Figure | Path:
+def _finish_with_legend(
+    fig: Figure, ax: Any, title: str, output: str | os.PathLike[str] | None
+) -> Figure | Path:
     """Small title and legend of a curve/iterates plot, then save (or return) the figure."""
     ax.set_title(title, fontsize=8)
     ax.legend(loc="best", fontsize=7, frameon=False)
@@ -263,21 +320,30 @@ def _derivative_label(order: int) -> str:
     return r"$\varphi" + ("'" * order if order <= 2 else f"^{{({order})}}") + "$"
 
 
-def _basic_limit_values(mask: Mask, level: int, derivative: int, max_points: int | None) -> tuple[list[float], list[float]]:
+def _basic_limit_values(
+    mask: Mask, level: int, derivative: int, max_points: int | None
+) -> tuple[list[float], list[float]]:
     from .derivative import limit_derivative
     from .limit import basic_limit_function
     from .refine import Sequence
 
     if derivative:
-        seq = limit_derivative(mask, Sequence.from_values([1]), derivative, level, boundary="full",
-                               max_points=max_points)
+        seq = limit_derivative(
+            mask, Sequence.from_values([1]), derivative, level, boundary="full", max_points=max_points
+        )
     else:
         seq = basic_limit_function(mask, level, max_points=max_points)
     return [float(x) for x in seq.points(level, mask.arity)], [float(v) for v in seq.values]
 
 
-def plot_basic_limit_function(mask: Mask, output: str | os.PathLike[str] | None = None, *, level: int = 5,
-                              derivative: int | list[int] | tuple[int, ...] = 0, max_points: int | None = None) -> Figure | Path:
+def plot_basic_limit_function(
+    mask: Mask,
+    output: str | os.PathLike[str] | None = None,
+    *,
+    level: int = 5,
+    derivative: int | list[int] | tuple[int, ...] = 0,
+    max_points: int | None = None,
+) -> Figure | Path:
     """Plot ``phi_a`` (``derivative=0``) or ``phi_a^(l)`` at the level-``level`` points; a list
     of orders (``[0, 1, 2]``) draws ``phi_a`` and its derivatives in one figure, one panel each
     (shared ``x`` axis).
@@ -355,9 +421,16 @@ def _draw_polygon(ax: Any, arr: Any, closed: bool) -> None:
     ax.plot(xs, ys, label="control polygon", **POLYGON_STYLE)
 
 
-def plot_limit_curve(mask: Mask, points: Any, output: str | os.PathLike[str] | None = None, *,
-                     closed: bool = False, level: int = 5, show_polygon: bool = True,
-                     max_points: int | None = None) -> Figure | Path:
+def plot_limit_curve(
+    mask: Mask,
+    points: Any,
+    output: str | os.PathLike[str] | None = None,
+    *,
+    closed: bool = False,
+    level: int = 5,
+    show_polygon: bool = True,
+    max_points: int | None = None,
+) -> Figure | Path:
     """Plot the limit curve of a plane control polygon (points of the limit, exactly computed).
 
     Parameters
@@ -391,7 +464,9 @@ def plot_limit_curve(mask: Mask, points: Any, output: str | os.PathLike[str] | N
     from .limit import limit_values
 
     arr = _polygon_array(points)
-    curve = limit_values(mask, arr, level, boundary="periodic" if closed else "determined", max_points=max_points)
+    curve = limit_values(
+        mask, arr, level, boundary="periodic" if closed else "determined", max_points=max_points
+    )
     xs, ys = _plane_xy(curve.values, closed)
     fig, axes = new_figure(width=4.8, height=4.8)
     ax = axes[0][0]
@@ -402,8 +477,15 @@ def plot_limit_curve(mask: Mask, points: Any, output: str | os.PathLike[str] | N
     return _finish_with_legend(fig, ax, f"limit curve of {_mask_label(mask)}", output)
 
 
-def plot_refinement(mask: Mask, data: Any, steps: int = 3, output: str | os.PathLike[str] | None = None, *,
-                    closed: bool = False, max_points: int | None = None) -> Figure | Path:
+def plot_refinement(
+    mask: Mask,
+    data: Any,
+    steps: int = 3,
+    output: str | os.PathLike[str] | None = None,
+    *,
+    closed: bool = False,
+    max_points: int | None = None,
+) -> Figure | Path:
     """Plot the iterates ``lam^0, ..., lam^steps`` of ``S_a`` (as in Pitolli Fig. 1).
 
     1-D data are drawn against their parameters ``alpha / m^k - tau`` (``tau`` the centre of
@@ -434,8 +516,9 @@ def plot_refinement(mask: Mask, data: Any, steps: int = 3, output: str | os.Path
     current = seq
     for k in range(steps + 1):
         if k:
-            current = refine(mask, current, 1, boundary="periodic" if closed else "determined",
-                             max_points=max_points)
+            current = refine(
+                mask, current, 1, boundary="periodic" if closed else "determined", max_points=max_points
+            )
         if plane:
             xs, ys = _plane_xy(current.values, closed)
         else:
@@ -445,8 +528,15 @@ def plot_refinement(mask: Mask, data: Any, steps: int = 3, output: str | os.Path
         if k == 0:
             ax.plot(xs, ys, label="data", **POLYGON_STYLE)
         else:
-            ax.plot(xs, ys, ".-" if plane else ".", color=str(greys[k - 1]), markersize=2, linewidth=0.4,
-                    label=f"$k = {k}$")
+            ax.plot(
+                xs,
+                ys,
+                ".-" if plane else ".",
+                color=str(greys[k - 1]),
+                markersize=2,
+                linewidth=0.4,
+                label=f"$k = {k}$",
+            )
     if plane:
         ax.set_aspect("equal", adjustable="datalim")
     return _finish_with_legend(fig, ax, f"refinement of {_mask_label(mask)}", output)
@@ -489,12 +579,16 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
             except SubdivError:
                 if not rows and number == 1:
                     continue  # header line
-                raise SubdivError(f"{path}: line {number}: {_short(repr(row))} is not a pair of numbers") from None
+                raise SubdivError(
+                    f"{path}: line {number}: {_short(repr(row))} is not a pair of numbers"
+                ) from None
             for value in rows[-1]:
                 digits = len(str(abs(value.numerator))) + len(str(value.denominator))
                 if abs(value) > MAX_COORDINATE or digits > MAX_COORDINATE_DIGITS:
-                    raise ResourceError(f"{path}: line {number}: coordinate {_short(str(value), 30)} is over the limit "
-                                        f"(|x| <= {MAX_COORDINATE:.0e}, {MAX_COORDINATE_DIGITS} digits)")
+                    raise ResourceError(
+                        f"{path}: line {number}: coordinate {_short(str(value), 30)} is over the limit "
+                        f"(|x| <= {MAX_COORDINATE:.0e}, {MAX_COORDINATE_DIGITS} digits)"
+                    )
     except csv.Error as err:
         raise SubdivError(f"{path}: not a CSV file of x,y rows ({err})") from None
     if len(rows) < 2:

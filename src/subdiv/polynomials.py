@@ -25,8 +25,14 @@ from .refine import Sequence
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import RationalLike
 
-__all__ = ["generation_degree", "limit_of_polynomial", "reproduces", "reproduction_degree",
-           "approximation_order", "poly_eval"]
+__all__ = [
+    "generation_degree",
+    "limit_of_polynomial",
+    "reproduces",
+    "reproduction_degree",
+    "approximation_order",
+    "poly_eval",
+]
 
 
 def poly_eval(coeffs: Iterable[RationalLike], point: Fraction | int) -> Fraction:

@@ -23,7 +23,13 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from ._typing import RationalLike, RationalsLike
 
-__all__ = ["parse_rational", "parse_rational_list", "format_rational", "over_common_denominator", "printed_digits"]
+__all__ = [
+    "parse_rational",
+    "parse_rational_list",
+    "format_rational",
+    "over_common_denominator",
+    "printed_digits",
+]
 
 _DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 _RATIO = re.compile(r"^[+-]?\d+\s*/\s*[+-]?\d+$")
@@ -63,15 +69,15 @@ def parse_rational(value: RationalLike | Rational, *, what: str = "coefficient")
     if isinstance(value, Rational):
         return Fraction(value)
     if isinstance(value, float):
-        raise MaskSyntaxError(
-            f"{what} {value!r} is a float; write it as exact text, e.g. \"1/3\" or \"0.25\""
-        )
+        raise MaskSyntaxError(f'{what} {value!r} is a float; write it as exact text, e.g. "1/3" or "0.25"')
     if not isinstance(value, str):
         raise MaskSyntaxError(f"{what} {value!r} is not a number")
     text = value.strip()
     if len(text) > MAX_NUMBER_CHARS:
-        raise MaskSyntaxError(f"{what} {text[:12]!r}...: {len(text):,} characters is over the limit of "
-                              f"{MAX_NUMBER_CHARS:,} for one exact number")
+        raise MaskSyntaxError(
+            f"{what} {text[:12]!r}...: {len(text):,} characters is over the limit of "
+            f"{MAX_NUMBER_CHARS:,} for one exact number"
+        )
     if _RATIO.match(text):
         num, den = (int(part) for part in text.replace(" ", "").split("/"))
         if den == 0:
@@ -80,10 +86,12 @@ def parse_rational(value: RationalLike | Rational, *, what: str = "coefficient")
     match = _DECIMAL.match(text)
     if match:
         if match.group(3) and abs(int(match.group(3)[1:])) > MAX_EXPONENT:
-            raise MaskSyntaxError(f"{what} {value!r}: exponent {match.group(3)[1:]} is over the limit of "
-                                  f"{MAX_EXPONENT} (|e| <= {MAX_EXPONENT})")
+            raise MaskSyntaxError(
+                f"{what} {value!r}: exponent {match.group(3)[1:]} is over the limit of "
+                f"{MAX_EXPONENT} (|e| <= {MAX_EXPONENT})"
+            )
         return Fraction(text)
-    raise MaskSyntaxError(f"{what} {value!r} is not an exact rational number (e.g. \"1/27\", \"0.25\")")
+    raise MaskSyntaxError(f'{what} {value!r} is not an exact rational number (e.g. "1/27", "0.25")')
 
 
 def parse_rational_list(text: RationalsLike, *, what: str = "mask") -> list[Fraction]:
@@ -153,5 +161,7 @@ def printed_digits(printed: str) -> int:
     >>> printed_digits("1.17e-6"), printed_digits("0.0067"), printed_digits("4.0"), printed_digits("0")
     (3, 2, 2, 1)
     """
-    mantissa = str(printed).lower().split("e")[0].replace("-", "").replace("+", "").replace(".", "").lstrip("0")
+    mantissa = (
+        str(printed).lower().split("e")[0].replace("-", "").replace("+", "").replace(".", "").lstrip("0")
+    )
     return max(1, len(mantissa))

@@ -48,8 +48,17 @@ from .mask import Mask
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
 
-__all__ = ["Sequence", "refine", "refine_integer", "refine_polygon", "convolve", "as_exact", "as_mpf",
-           "is_high_precision", "DEFAULT_MAX_POINTS"]
+__all__ = [
+    "Sequence",
+    "refine",
+    "refine_integer",
+    "refine_polygon",
+    "convolve",
+    "as_exact",
+    "as_mpf",
+    "is_high_precision",
+    "DEFAULT_MAX_POINTS",
+]
 
 #: values of a sequence: float64, or objects (Fractions, Python ints, mpmath numbers)
 Array = npt.NDArray[Any]
@@ -107,7 +116,9 @@ class Sequence:
         elif arr.dtype.kind in "iub":
             arr = as_exact(arr)
         if arr.ndim not in (1, 2) or arr.shape[0] == 0:
-            raise SubdivError(f"data must be a non-empty 1-D sequence or an (n, d) polygon, got shape {arr.shape}")
+            raise SubdivError(
+                f"data must be a non-empty 1-D sequence or an (n, d) polygon, got shape {arr.shape}"
+            )
         return cls(arr, int(start))
 
     def __len__(self) -> int:
@@ -316,8 +327,12 @@ def set_memory_budget(max_points: int) -> None:
     functions that call it) instead.  There is no process-wide budget any more; the argument is
     still checked so that a bad configuration fails as before."""
     require_int(max_points, "max_points", minimum=1)
-    warnings.warn("subdiv.refine.set_memory_budget() has no effect: pass max_points= to refine(), "
-                  "refine_polygon(), limit_values() ... instead", DeprecationWarning, stacklevel=2)
+    warnings.warn(
+        "subdiv.refine.set_memory_budget() has no effect: pass max_points= to refine(), "
+        "refine_polygon(), limit_values() ... instead",
+        DeprecationWarning,
+        stacklevel=2,
+    )
 
 
 def _check_budget(n_out: int, width: int, max_points: int | None) -> None:
@@ -329,8 +344,15 @@ def _check_budget(n_out: int, width: int, max_points: int | None) -> None:
         )
 
 
-def refine(mask: Mask, data: Sequence | DataLike, steps: int = 1, *, start: int = 0, boundary: str = "determined",
-           max_points: int | None = None) -> Sequence:
+def refine(
+    mask: Mask,
+    data: Sequence | DataLike,
+    steps: int = 1,
+    *,
+    start: int = 0,
+    boundary: str = "determined",
+    max_points: int | None = None,
+) -> Sequence:
     """Apply ``S_a`` ``steps`` times (Pitolli (2.1)-(2.2)).
 
     Parameters
@@ -369,7 +391,9 @@ def refine(mask: Mask, data: Sequence | DataLike, steps: int = 1, *, start: int 
     seq = data if isinstance(data, Sequence) else Sequence.from_values(data, start)
     width = int(np.prod(seq.values.shape[1:])) if seq.values.ndim > 1 else 1
     _check_budget(len(seq) * mask.arity**steps, width, max_points)
-    out = _refine_with(coefficients_like(seq.values, mask.coefficients), mask.arity, mask.offset, seq, steps, boundary)
+    out = _refine_with(
+        coefficients_like(seq.values, mask.coefficients), mask.arity, mask.offset, seq, steps, boundary
+    )
     return _placed(out, seq, mask.arity, steps)
 
 
@@ -379,7 +403,9 @@ def _placed(out: Sequence, source: Sequence, arity: int, steps: int) -> Sequence
     return Sequence(out.values, out.start, arity, level)
 
 
-def _refine_with(coeffs: list[Any], arity: int, offset: int, seq: Sequence, steps: int, boundary: str) -> Sequence:
+def _refine_with(
+    coeffs: list[Any], arity: int, offset: int, seq: Sequence, steps: int, boundary: str
+) -> Sequence:
     m, o = arity, offset
     length = len(coeffs)
     values, s = seq.values, seq.start
@@ -409,8 +435,9 @@ def _refine_with(coeffs: list[Any], arity: int, offset: int, seq: Sequence, step
     return Sequence(values, s)
 
 
-def refine_integer(mask: Mask, data: Sequence, steps: int = 1, *, boundary: str = "determined",
-                   max_points: int | None = None) -> tuple[Sequence, int]:
+def refine_integer(
+    mask: Mask, data: Sequence, steps: int = 1, *, boundary: str = "determined", max_points: int | None = None
+) -> tuple[Sequence, int]:
     """Exact refinement of integer data with the integer mask ``D a`` (``D`` = common denominator).
 
     Returns ``(S, D)`` where the true ``lam^k`` is ``S.values / D**steps``: the same result as
@@ -433,8 +460,9 @@ def refine_integer(mask: Mask, data: Sequence, steps: int = 1, *, boundary: str 
     return _placed(out, data, mask.arity, steps), den
 
 
-def refine_polygon(mask: Mask, points: DataLike, steps: int = 1, *, closed: bool = False,
-                   max_points: int | None = None) -> Sequence:
+def refine_polygon(
+    mask: Mask, points: DataLike, steps: int = 1, *, closed: bool = False, max_points: int | None = None
+) -> Sequence:
     """Refine a control polygon given as an ``(n, d)`` array of vertices.
 
     Open polygons keep only the determined points; closed polygons are treated as periodic.
@@ -449,8 +477,13 @@ def refine_polygon(mask: Mask, points: DataLike, steps: int = 1, *, closed: bool
     arr = np.asarray(points)
     if arr.ndim != 2:
         raise SubdivError(f"a polygon must be an (n, d) array of vertices, got shape {arr.shape}")
-    return refine(mask, Sequence.from_values(arr), steps, boundary="periodic" if closed else "determined",
-                  max_points=max_points)
+    return refine(
+        mask,
+        Sequence.from_values(arr),
+        steps,
+        boundary="periodic" if closed else "determined",
+        max_points=max_points,
+    )
 
 
 def convolve(data: Sequence, kernel: Sequence, *, mode: str = "valid") -> Sequence:

@@ -178,19 +178,20 @@ def spectral_lower(mats_float: list[np.ndarray], max_length: int = 8) -> tuple[f
     return best, arg
 
 
-def _spectral_search(mats_float: list[np.ndarray], max_length: int,
-                     ties: int = 6) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
+def _spectral_search(
+    mats_float: list[np.ndarray], max_length: int, ties: int = 6
+) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
     """The search of :func:`spectral_lower`, also returning up to ``ties`` other words within ``1e-10``."""
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]
     m = len(mats_float)
-    stack = np.stack(mats_float)                       # (m, W, W)
+    stack = np.stack(mats_float)  # (m, W, W)
     words_by_len: dict[int, list[tuple[int, ...]]] = {}
     for word in lyndon_words(m, max_length):
         words_by_len.setdefault(len(word), []).append(word)
     best = -1.0
     arg: tuple[int, ...] = (0,)
     found: list[tuple[float, tuple[int, ...]]] = []
-    level = stack                                       # products of all words of this length
+    level = stack  # products of all words of this length
     for length in range(1, max_length + 1):
         if length > 1:
             level = np.einsum("aij,bjk->abik", level, stack).reshape(-1, *stack.shape[1:])
@@ -207,7 +208,9 @@ def _spectral_search(mats_float: list[np.ndarray], max_length: int,
     return best, arg, near
 
 
-def _rigorous_rho(mats_fmpq: list[fmpq_mat], word: tuple[int, ...]) -> tuple[Fraction, Fraction | None, Fraction | None]:
+def _rigorous_rho(
+    mats_fmpq: list[fmpq_mat], word: tuple[int, ...]
+) -> tuple[Fraction, Fraction | None, Fraction | None]:
     """``(lower, exact_or_None, leading_eigenvalue)`` of ``rho(T_w)^(1/|w|)``, exact product.
 
     ``lower`` is a rational ``<= rho^(1/n)``; ``exact`` is ``rho^(1/n)`` when it is rational and the
@@ -294,8 +297,10 @@ def norm_upper(mats: list[RationalMatrix], max_length: int = 5) -> tuple[Fractio
     for length in range(1, max_length + 1):
         if length > 1:
             level = [p * t for p in level for t in mq]
-        top = max(max(sum((abs(_to_fraction(p[i, j])) for j in range(width)), Fraction(0)) for i in range(width))
-                  for p in level)
+        top = max(
+            max(sum((abs(_to_fraction(p[i, j])) for j in range(width)), Fraction(0)) for i in range(width))
+            for p in level
+        )
         bound = _root_up(top, length)
         if best is None or bound < best:
             best, best_l = bound, length
@@ -311,8 +316,14 @@ def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | 
     from scipy.optimize import linprog
 
     n = vertices.shape[1]
-    res = linprog(np.ones(2 * n), A_eq=np.hstack([vertices, -vertices]), b_eq=w, bounds=(0, None), method="highs",
-                  options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10})
+    res = linprog(
+        np.ones(2 * n),
+        A_eq=np.hstack([vertices, -vertices]),
+        b_eq=w,
+        bounds=(0, None),
+        method="highs",
+        options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
+    )
     if res.status != 0:
         return math.inf, None
     return float(res.fun), res.x[:n] - res.x[n:]
@@ -320,10 +331,10 @@ def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | 
 
 @dataclass
 class _Polytope:
-    vertices: list[np.ndarray]      # float vectors
-    exact: list[list[Fraction]]     # Fraction vectors (exact vertices)
+    vertices: list[np.ndarray]  # float vectors
+    exact: list[list[Fraction]]  # Fraction vectors (exact vertices)
     rho: float
-    r: Fraction             # the rational scaling used in the exact check
+    r: Fraction  # the rational scaling used in the exact check
     closed: bool
     records: Hints = field(default_factory=dict)  # (vertex, i) -> float coefficients over vertices[:len]
 
@@ -332,9 +343,16 @@ def _rational_vector(v: np.ndarray, bits: int = 60) -> list[Fraction]:
     return [Fraction(round(float(x) * 2**bits), 2**bits) for x in v]
 
 
-def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max_vertices: int = 200,
-                       tol: float = 1e-10, exact_rho: Fraction | None = None, exact_lead: Any = None,
-                       extra_words: Iterable[tuple[tuple[int, ...], Any]] = ()) -> _Polytope | None:
+def invariant_polytope(
+    mats: list[RationalMatrix],
+    word: tuple[int, ...],
+    *,
+    max_vertices: int = 200,
+    tol: float = 1e-10,
+    exact_rho: Fraction | None = None,
+    exact_lead: Any = None,
+    extra_words: Iterable[tuple[tuple[int, ...], Any]] = (),
+) -> _Polytope | None:
     """Grow ``absconv(V)`` from the leading eigenvector of ``T_w`` (Guglielmi--Protasov).
 
     ``V`` starts as ``{v}``, ``v`` the real leading eigenvector of ``T_w`` (max-norm 1); each new vertex
@@ -371,13 +389,20 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
     rho_n = abs(lead)
     if rho_n == 0:
         return None
-    if abs(lead.imag) > 1e-12 * rho_n or (len(vals) > 1 and abs(abs(vals[order[1]]) - rho_n) <= 1e-9 * rho_n
-                                          and abs(vals[order[1]] - lead) > 1e-9 * rho_n):
+    if abs(lead.imag) > 1e-12 * rho_n or (
+        len(vals) > 1
+        and abs(abs(vals[order[1]]) - rho_n) <= 1e-9 * rho_n
+        and abs(vals[order[1]] - lead) > 1e-9 * rho_n
+    ):
         return None
     rho = rho_n ** (1.0 / n)
     v = np.real(vecs[:, order[0]])
     v = v / np.max(np.abs(v))
-    v_exact = _exact_eigenvector(mats, word, exact_lead) if exact_rho is not None and exact_lead is not None else None
+    v_exact = (
+        _exact_eigenvector(mats, word, exact_lead)
+        if exact_rho is not None and exact_lead is not None
+        else None
+    )
     exact_mode = v_exact is not None
     if v_exact is not None:
         v = np.array([float(x) for x in v_exact])
@@ -391,7 +416,12 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
         u = np.real(ovecs[:, top])
         u = u / np.max(np.abs(u))
         u_exact = None
-        if exact_mode and exact_rho is not None and other_lead is not None and abs(other_lead) == exact_rho ** len(other):
+        if (
+            exact_mode
+            and exact_rho is not None
+            and other_lead is not None
+            and abs(other_lead) == exact_rho ** len(other)
+        ):
             u_exact = _exact_eigenvector(mats, other, other_lead)
         if u_exact is not None:
             u = np.array([float(x) for x in u_exact])
@@ -413,8 +443,13 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
                         return False
                     poly.vertices.append(w)
                     if exact_mode:
-                        poly.exact.append([sum((mats[i][a][b] * poly.exact[vi][b] for b in range(width)), Fraction(0)) / r
-                                           for a in range(width)])
+                        poly.exact.append(
+                            [
+                                sum((mats[i][a][b] * poly.exact[vi][b] for b in range(width)), Fraction(0))
+                                / r
+                                for a in range(width)
+                            ]
+                        )
                     else:
                         poly.exact.append(_rational_vector(w))
                     poly.records[(vi, i)] = ("vertex", len(poly.vertices) - 1)
@@ -443,7 +478,9 @@ def invariant_polytope(mats: list[RationalMatrix], word: tuple[int, ...], *, max
     return poly
 
 
-def _exact_eigenvector(mats: list[RationalMatrix], word: tuple[int, ...], lead: Fraction) -> list[Fraction] | None:
+def _exact_eigenvector(
+    mats: list[RationalMatrix], word: tuple[int, ...], lead: Fraction
+) -> list[Fraction] | None:
     from flint import fmpq, fmpq_mat
 
     mq = _fmpq_mats(mats)
@@ -451,8 +488,12 @@ def _exact_eigenvector(mats: list[RationalMatrix], word: tuple[int, ...], lead: 
     for e in word[1:]:
         prod = prod * mq[e]
     width = prod.nrows()
-    shifted = prod - fmpq_mat([[fmpq(lead.numerator, lead.denominator) if i == j else 0 for j in range(width)]
-                               for i in range(width)])
+    shifted = prod - fmpq_mat(
+        [
+            [fmpq(lead.numerator, lead.denominator) if i == j else 0 for j in range(width)]
+            for i in range(width)
+        ]
+    )
     rref, rank = shifted.rref()
     if rank != width - 1:
         return None
@@ -496,8 +537,13 @@ def _exact_coefficients(columns: list[list[Fraction]], w: list[Fraction]) -> lis
 
     width = len(w)
     q = len(columns)
-    aug = fmpq_mat([[fmpq(columns[j][i].numerator, columns[j][i].denominator) for j in range(q)]
-                    + [fmpq(w[i].numerator, w[i].denominator)] for i in range(width)])
+    aug = fmpq_mat(
+        [
+            [fmpq(columns[j][i].numerator, columns[j][i].denominator) for j in range(q)]
+            + [fmpq(w[i].numerator, w[i].denominator)]
+            for i in range(width)
+        ]
+    )
     rref, rank = aug.rref()
     mu = [Fraction(0)] * q
     row = 0
@@ -522,7 +568,9 @@ def _support(lam: np.ndarray | None, count: int) -> list[int]:
     return [int(j) for j in np.argsort(-np.abs(lam)) if abs(lam[j]) > 1e-12 * big]
 
 
-def _representation(verts: list[list[Fraction]], order: list[int], w: list[Fraction]) -> list[Fraction] | None:
+def _representation(
+    verts: list[list[Fraction]], order: list[int], w: list[Fraction]
+) -> list[Fraction] | None:
     """Exact coefficients of ``w`` over the vertices ``order`` (completed by others if needed)."""
     chosen = list(order)
     rest = [j for j in range(len(verts)) if j not in set(chosen)]
@@ -538,8 +586,9 @@ def _representation(verts: list[list[Fraction]], order: list[int], w: list[Fract
         chosen.append(rest.pop(0))
 
 
-def verify_invariant_polytope(mats: list[RationalMatrix], vertices: list[list[Fraction]], r: Fraction,
-                              hints: Any = None) -> PolytopeCheck:
+def verify_invariant_polytope(
+    mats: list[RationalMatrix], vertices: list[list[Fraction]], r: Fraction, hints: Any = None
+) -> PolytopeCheck:
     """Prove with exact rationals that ``T_i (absconv V) subset r s absconv(V)`` and return ``s``.
 
     For each vertex ``v`` and matrix ``T_i``, ``w = T_i v / r`` is written exactly as
@@ -563,8 +612,12 @@ def verify_invariant_polytope(mats: list[RationalMatrix], vertices: list[list[Fr
     r = Fraction(r)
     width = len(mats[0])
     verts = [[Fraction(x) for x in v] for v in vertices]
-    full = fmpq_mat([[fmpq(verts[j][i].numerator, verts[j][i].denominator) for j in range(len(verts))]
-                     for i in range(width)])
+    full = fmpq_mat(
+        [
+            [fmpq(verts[j][i].numerator, verts[j][i].denominator) for j in range(len(verts))]
+            for i in range(width)
+        ]
+    )
     spans = full.rank() == width
     fl_vertices = np.array([[float(x) for x in v] for v in verts]).T
     hints = hints or {}
@@ -613,7 +666,9 @@ class JSRBounds:
     seconds: float
 
 
-def jsr_bounds(mats: list[RationalMatrix], *, max_length: int = 8, max_vertices: int = 200, norm_length: int = 5) -> JSRBounds:
+def jsr_bounds(
+    mats: list[RationalMatrix], *, max_length: int = 8, max_vertices: int = 200, norm_length: int = 5
+) -> JSRBounds:
     """Bounds of ``JSR(T_0, ..., T_(m-1))`` for exact rational matrices (lists of lists of Fractions).
 
     0. ``1 x 1`` matrices (three-tap ``d_k`` for ``m = 3``): ``JSR = max |t_i|`` exactly (method ``"scalar"``);
@@ -630,8 +685,11 @@ def jsr_bounds(mats: list[RationalMatrix], *, max_length: int = 8, max_vertices:
     >>> b.method, b.exact, b.product, b.closed          # proven: JSR = 11/27, attained by T_1
     ('polytope', Fraction(11, 27), (1,), True)
     """
-    for name, value, low in (("max_length", max_length, 1), ("max_vertices", max_vertices, 1),
-                             ("norm_length", norm_length, 1)):
+    for name, value, low in (
+        ("max_length", max_length, 1),
+        ("max_vertices", max_vertices, 1),
+        ("norm_length", norm_length, 1),
+    ):
         if isinstance(value, bool) or not isinstance(value, int) or value < low:
             raise SubdivError(f"{name}={value!r} is invalid: use an integer >= {low}")
     start = time.perf_counter()
@@ -643,13 +701,16 @@ def jsr_bounds(mats: list[RationalMatrix], *, max_length: int = 8, max_vertices:
     if fl[0].shape == (1, 1):  # scalars: ||T_w|| = prod |t| <= rho^n with rho = max |t_i|, attained by T_i
         top = max(range(len(mats)), key=lambda i: (abs(mats[i][0][0]), -i))
         rho = abs(mats[top][0][0])
-        return JSRBounds(float(rho), float(rho), rho, rho, rho, (top,), 1, True, "scalar", time.perf_counter() - start)
+        return JSRBounds(
+            float(rho), float(rho), rho, rho, rho, (top,), 1, True, "scalar", time.perf_counter() - start
+        )
     _, word, near = _spectral_search(fl, max_length)
     lower_q, exact_rho, lead = _rigorous_rho(mq, word)
     extra = [(w, _rigorous_rho(mq, w)[2] if exact_rho is not None else None) for w in near]
     upper_q, method, size, closed, exact = None, "norms", 0, False, None
-    poly = invariant_polytope(mats, word, max_vertices=max_vertices, exact_rho=exact_rho, exact_lead=lead,
-                              extra_words=extra)
+    poly = invariant_polytope(
+        mats, word, max_vertices=max_vertices, exact_rho=exact_rho, exact_lead=lead, extra_words=extra
+    )
     if poly is not None:
         size = len(poly.vertices)
         closed = poly.closed
@@ -668,8 +729,18 @@ def jsr_bounds(mats: list[RationalMatrix], *, max_length: int = 8, max_vertices:
         lower_q, upper_q = _round(lower_q, math.floor), _round(upper_q, math.ceil)
     if upper_q < lower_q:  # impossible for proven bounds; guard against a bug, never hide it
         raise AssertionError(f"proven upper bound {upper_q} below lower bound {lower_q}")
-    return JSRBounds(float(lower_q), float(upper_q), lower_q, upper_q, exact, word, size, closed, method,
-                     time.perf_counter() - start)
+    return JSRBounds(
+        float(lower_q),
+        float(upper_q),
+        lower_q,
+        upper_q,
+        exact,
+        word,
+        size,
+        closed,
+        method,
+        time.perf_counter() - start,
+    )
 
 
 def _round(q: Fraction, direction: Callable[[Fraction], int]) -> Fraction:
@@ -705,20 +776,33 @@ class Regularity:
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready form (exact rationals as text)."""
-        return {"alpha_lower": self.alpha_lower, "alpha_upper": self.alpha_upper, "exact": self.exact,
-                "alpha_exact": self.alpha_exact, "jsr_lower": self.lower, "jsr_upper": self.upper,
-                "jsr_lower_exact": format_rational(self.lower_q), "jsr_upper_exact": format_rational(self.upper_q),
-                "k": self.k, "arity": self.arity, "product": list(self.product), "polytope_size": self.polytope_size,
-                "closed": self.closed, "method": self.method, "factor_power": self.factor_power,
-                "seconds": round(self.seconds, 4)}
+        return {
+            "alpha_lower": self.alpha_lower,
+            "alpha_upper": self.alpha_upper,
+            "exact": self.exact,
+            "alpha_exact": self.alpha_exact,
+            "jsr_lower": self.lower,
+            "jsr_upper": self.upper,
+            "jsr_lower_exact": format_rational(self.lower_q),
+            "jsr_upper_exact": format_rational(self.upper_q),
+            "k": self.k,
+            "arity": self.arity,
+            "product": list(self.product),
+            "polytope_size": self.polytope_size,
+            "closed": self.closed,
+            "method": self.method,
+            "factor_power": self.factor_power,
+            "seconds": round(self.seconds, 4),
+        }
 
 
 def _alpha(k: int, m: int, jsr: float) -> float:
     return math.inf if jsr <= 0 else k - math.log(jsr) / math.log(m)
 
 
-def regularity_bounds(mask: Mask, *, k: int | None = None, max_length: int = 8, max_vertices: int = 200,
-                      norm_length: int = 5) -> Regularity:
+def regularity_bounds(
+    mask: Mask, *, k: int | None = None, max_length: int = 8, max_vertices: int = 200, norm_length: int = 5
+) -> Regularity:
     """Bounds of the Hölder exponent of the limit of ``S_a`` from ``T_eps(d_k)`` (module docstring).
 
     Examples
@@ -734,9 +818,24 @@ def regularity_bounds(mask: Mask, *, k: int | None = None, max_length: int = 8, 
     b = jsr_bounds(mats, max_length=max_length, max_vertices=max_vertices, norm_length=norm_length)
     m = mask.arity
     exact = None if b.exact is None else f"{k} - log_{m}({format_rational(b.exact)})"
-    return Regularity(b.lower, b.upper, exact, b.product, b.polytope_size, b.seconds,
-                      _alpha(k, m, b.upper), _alpha(k, m, b.lower), b.method, k, m, b.closed, b.lower_q, b.upper_q,
-                      None if b.exact is None else _alpha(k, m, float(b.exact)), mask.factor_power())
+    return Regularity(
+        b.lower,
+        b.upper,
+        exact,
+        b.product,
+        b.polytope_size,
+        b.seconds,
+        _alpha(k, m, b.upper),
+        _alpha(k, m, b.lower),
+        b.method,
+        k,
+        m,
+        b.closed,
+        b.lower_q,
+        b.upper_q,
+        None if b.exact is None else _alpha(k, m, float(b.exact)),
+        mask.factor_power(),
+    )
 
 
 def holder_regularity(mask: Mask, **kwargs: Any) -> Regularity:

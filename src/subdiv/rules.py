@@ -44,12 +44,16 @@ MAX_NUMBER_CHARS = 400
 #: deepest nesting of parentheses, braces and fractions in a rule
 MAX_NESTING = 50
 
-_IGNORED = re.compile(r"\\begin\{(cases|array|aligned)\}(\{[a-z]*\})?|\\end\{(cases|array|aligned)\}"
-                      r"|\\left\\\{|\\left\.|\\right\\\}|\\right\.|\\left|\\right|\\tag\{[^}]*\}"
-                      r"|\\q?quad\s*\(\s*\d+(\.\d+)*\s*\)|\\q?quad|\\[,;:! ]|\$|&")
+_IGNORED = re.compile(
+    r"\\begin\{(cases|array|aligned)\}(\{[a-z]*\})?|\\end\{(cases|array|aligned)\}"
+    r"|\\left\\\{|\\left\.|\\right\\\}|\\right\.|\\left|\\right|\\tag\{[^}]*\}"
+    r"|\\q?quad\s*\(\s*\d+(\.\d+)*\s*\)|\\q?quad|\\[,;:! ]|\$|&"
+)
 _SEPARATORS = re.compile(r";|\n")
-_TOKEN = re.compile(r"\s*(?:(?P<number>\d+(?:\.\d*)?|\.\d+)|(?P<frac>\\[dt]?frac)|(?P<name>\\?[A-Za-z]+)"
-                    r"|(?P<op>\\cdot|\\times|[-+*/^_(){}\[\]]))")
+_TOKEN = re.compile(
+    r"\s*(?:(?P<number>\d+(?:\.\d*)?|\.\d+)|(?P<frac>\\[dt]?frac)|(?P<name>\\?[A-Za-z]+)"
+    r"|(?P<op>\\cdot|\\times|[-+*/^_(){}\[\]]))"
+)
 
 
 @dataclass(frozen=True)
@@ -72,7 +76,9 @@ def _tokens(text: str) -> list[_Token]:
         kind = match.lastgroup
         assert kind is not None
         if kind == "number" and len(match.group(kind)) > MAX_NUMBER_CHARS:
-            raise _RuleError(f"a number of {len(match.group(kind))} digits, over the limit of {MAX_NUMBER_CHARS}")
+            raise _RuleError(
+                f"a number of {len(match.group(kind))} digits, over the limit of {MAX_NUMBER_CHARS}"
+            )
         tokens.append(_Token(kind, match.group(kind)))
         pos = match.end()
     return tokens
@@ -114,7 +120,9 @@ def _mul(a: _Linear, b: _Linear) -> _Linear:
 class _Parser:
     """Recursive descent over the tokens of one right-hand side."""
 
-    def __init__(self, tokens: list[_Token], sequence: str, index: str, values: Mapping[str, Fraction]) -> None:
+    def __init__(
+        self, tokens: list[_Token], sequence: str, index: str, values: Mapping[str, Fraction]
+    ) -> None:
         self.tokens, self.pos, self.depth = tokens, 0, 0
         self.sequence, self.index, self.values = sequence, index, values
 
@@ -154,7 +162,9 @@ class _Parser:
         return value
 
     def _starts_factor(self, token: _Token | None) -> bool:
-        return token is not None and (token.kind in ("number", "frac", "name") or token.text in ("(", "[", "{"))
+        return token is not None and (
+            token.kind in ("number", "frac", "name") or token.text in ("(", "[", "{")
+        )
 
     def term(self) -> _Linear:
         value = self.power()
@@ -262,8 +272,10 @@ class _Parser:
         if key not in self.values:
             shown = name + (f"_{{{subscript}}}" if subscript else "")
             given = ", ".join(sorted(self.values)) or "none"
-            raise _RuleError(f"unknown symbol {shown!r} (not the sequence {self.sequence!r}; "
-                             f"give its value with --param {key}=VALUE; values given: {given})")
+            raise _RuleError(
+                f"unknown symbol {shown!r} (not the sequence {self.sequence!r}; "
+                f"give its value with --param {key}=VALUE; values given: {given})"
+            )
         return self.values[key]
 
 
@@ -280,8 +292,10 @@ def _shift(subscript: str, index: str) -> int:
     return 0 if match.group(1) is None else int(match.group(1) + match.group(2))
 
 
-_LEFT = re.compile(r"\s*(?P<name>\\?[A-Za-z]+)\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*_\s*\{\s*(?P<m>\d{1,6})\s*(?:\\cdot\s*)?"
-                   r"(?P<index>\\?[A-Za-z]+)\s*(?:(?P<sign>[-+])\s*(?P<r>\d{1,6}))?\s*\}\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*")
+_LEFT = re.compile(
+    r"\s*(?P<name>\\?[A-Za-z]+)\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*_\s*\{\s*(?P<m>\d{1,6})\s*(?:\\cdot\s*)?"
+    r"(?P<index>\\?[A-Za-z]+)\s*(?:(?P<sign>[-+])\s*(?P<r>\d{1,6}))?\s*\}\s*(?:\^\s*(?:\{[^{}]*\}|\S))?\s*"
+)
 
 
 def _split_rules(text: str) -> list[str]:
@@ -290,8 +304,9 @@ def _split_rules(text: str) -> list[str]:
     return [piece for piece in pieces if piece]
 
 
-def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
-                arity: int | None = None) -> tuple[dict[int, dict[int, Fraction]], int]:
+def parse_rules(
+    text: str, *, values: Mapping[str, RationalLike] | None = None, arity: int | None = None
+) -> tuple[dict[int, dict[int, Fraction]], int]:
     r"""Read refinement rules ``g_{mn+r} = sum_j w_j g_{n+j}`` into ``({r: {j: w_j}}, m)``.
 
     Parameters
@@ -323,7 +338,10 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
         raise SubdivError(f"rules must be text, not {type(text).__name__}")
     if len(text) > MAX_RULES_CHARS:
         raise SubdivError(f"rules text has {len(text):,} characters, over the limit of {MAX_RULES_CHARS:,}")
-    known = {_symbol_key(key): parse_rational(value, what=f"value of {key}") for key, value in (values or {}).items()}
+    known = {
+        _symbol_key(key): parse_rational(value, what=f"value of {key}")
+        for key, value in (values or {}).items()
+    }
     pieces = _split_rules(text)
     if not pieces:
         raise SubdivError("rules text is empty: give one rule g_{mn+r} = ... per residue r, separated by ';'")
@@ -338,7 +356,9 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
             left, right = piece.split("=")
             match = _LEFT.fullmatch(left)
             if match is None:
-                raise _RuleError(f"left side {left.strip()!r} must read g_{{mn+r}} with integers m >= 2 and r")
+                raise _RuleError(
+                    f"left side {left.strip()!r} must read g_{{mn+r}} with integers m >= 2 and r"
+                )
             m = int(match["m"])
             r = 0 if match["r"] is None else int((match["sign"] or "+") + match["r"])
             if not 2 <= m <= MAX_ARITY:
@@ -346,13 +366,17 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
             if found_arity is not None and m != found_arity:
                 raise _RuleError(f"arity {m} differs from the arity {found_arity} of the other rules")
             if sequence is not None and (match["name"], match["index"]) != (sequence, index):
-                raise _RuleError(f"left side names {match['name']}_{{..{match['index']}..}}, the other rules "
-                                 f"{sequence}_{{..{index}..}}")
+                raise _RuleError(
+                    f"left side names {match['name']}_{{..{match['index']}..}}, the other rules "
+                    f"{sequence}_{{..{index}..}}"
+                )
             found_arity, sequence, index = m, match["name"], match["index"]
             form = _Parser(_tokens(right), sequence, index, known).parse()
             constant = form.pop(None, Fraction(0))
             if constant:
-                raise _RuleError(f"has a constant term {format_rational(constant)} (every term must be w {sequence}_{{{index}+j}})")
+                raise _RuleError(
+                    f"has a constant term {format_rational(constant)} (every term must be w {sequence}_{{{index}+j}})"
+                )
             # g_(m n + r) with r = m q + r0 is g_(m n' + r0) for n' = n + q: shifts j become j - q
             q, r0 = divmod(r, m)
             if r0 in rules:
@@ -360,7 +384,9 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
             rules[r0] = {j - q: w for j, w in sorted((j, w) for j, w in form.items() if j is not None)}
             indices = [r0 - m * j for j in rules[r0]] + list(span)
             if indices and max(indices) - min(indices) + 1 > MAX_MASK_LENGTH:
-                raise _RuleError(f"the rules span more than {MAX_MASK_LENGTH} mask entries (the limit of a mask)")
+                raise _RuleError(
+                    f"the rules span more than {MAX_MASK_LENGTH} mask entries (the limit of a mask)"
+                )
             span = (min(indices), max(indices)) if indices else span
         except _RuleError as err:
             raise SubdivError(f"{label}: {err}") from None
@@ -372,8 +398,9 @@ def parse_rules(text: str, *, values: Mapping[str, RationalLike] | None = None,
     return dict(sorted(rules.items())), found_arity
 
 
-def mask_from_rule_text(text: str, *, values: Mapping[str, RationalLike] | None = None,
-                        arity: int | None = None) -> Mask:
+def mask_from_rule_text(
+    text: str, *, values: Mapping[str, RationalLike] | None = None, arity: int | None = None
+) -> Mask:
     r"""The mask of the rules ``text`` (:func:`parse_rules`, then
     :func:`~subdiv.families.mask_from_rules`).
 

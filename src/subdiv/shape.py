@@ -22,8 +22,13 @@ from .refine import Sequence, refine
 if TYPE_CHECKING:  # pragma: no cover
     from ._typing import DataLike
 
-__all__ = ["sign_pattern", "difference_mask_nonnegative", "shape_preservation_order", "differences_keep_sign",
-           "keeps_sign"]
+__all__ = [
+    "sign_pattern",
+    "difference_mask_nonnegative",
+    "shape_preservation_order",
+    "differences_keep_sign",
+    "keeps_sign",
+]
 
 
 def difference_mask_nonnegative(mask: Mask, order: int) -> bool:
@@ -56,7 +61,9 @@ def shape_preservation_order(mask: Mask) -> int:
 
 def _shape_preservation_order_fraction(mask: Mask) -> int:
     order = 0
-    while order + 1 <= mask._factor_power_fraction() and _difference_mask_nonnegative_fraction(mask, order + 1):
+    while order + 1 <= mask._factor_power_fraction() and _difference_mask_nonnegative_fraction(
+        mask, order + 1
+    ):
         order += 1
     return order
 
@@ -67,8 +74,9 @@ def _difference_mask_nonnegative_fraction(mask: Mask, order: int) -> bool:
     return Mask(mask._quotient_by_box_fraction(order), mask.arity).is_nonnegative()
 
 
-def differences_keep_sign(mask: Mask, data: Sequence | DataLike, order: int, steps: int, *,
-                          start: int = 0) -> dict[str, Any]:
+def differences_keep_sign(
+    mask: Mask, data: Sequence | DataLike, order: int, steps: int, *, start: int = 0
+) -> dict[str, Any]:
     """Refine exact ``data`` ``steps`` times and compare signs of ``Delta^order``.
 
     Returns ``{"initial_sign": +1|-1|0, "kept": bool, "first_violation": (level, index) | None,
@@ -100,18 +108,24 @@ def _exact_data(data: Sequence | DataLike, start: int) -> Sequence:
     return data if isinstance(data, Sequence) else Sequence.from_values([Fraction(v) for v in data], start)
 
 
-def _integer_keep_sign(mask: Mask, seq: Sequence, order: int, steps: int, *,
-                       decision_only: bool) -> dict[str, Any] | None:
+def _integer_keep_sign(
+    mask: Mask, seq: Sequence, order: int, steps: int, *, decision_only: bool
+) -> dict[str, Any] | None:
     """The integer kernel :func:`subdiv._exact.refine_keep_sign` where it applies (1-D Fraction
     data, kernels enabled), else ``None``."""
-    if _arith.ENABLED and seq.values.ndim == 1 and seq.values.dtype == object and all(
-            isinstance(v, Fraction) for v in seq.values):
+    if (
+        _arith.ENABLED
+        and seq.values.ndim == 1
+        and seq.values.dtype == object
+        and all(isinstance(v, Fraction) for v in seq.values)
+    ):
         return _exact.refine_keep_sign(mask, list(seq.values), seq.start, order, steps, decision_only)
     return None
 
 
-def _differences_keep_sign_fraction(mask: Mask, data: Sequence | DataLike, order: int, steps: int, *,
-                                    start: int = 0) -> dict[str, Any]:
+def _differences_keep_sign_fraction(
+    mask: Mask, data: Sequence | DataLike, order: int, steps: int, *, start: int = 0
+) -> dict[str, Any]:
     seq = _exact_data(data, start)
     d0 = differences(seq, order).values
     sign = _exact.constant_sign(d0)
@@ -127,4 +141,9 @@ def _differences_keep_sign_fraction(mask: Mask, data: Sequence | DataLike, order
                 if v * sign < 0:
                     first = (level, int(idx))
                     break
-    return {"initial_sign": sign, "kept": sign != 0 and first is None, "first_violation": first, "patterns": patterns}
+    return {
+        "initial_sign": sign,
+        "kept": sign != 0 and first is None,
+        "first_violation": first,
+        "patterns": patterns,
+    }

@@ -117,8 +117,11 @@ class SmoothnessCertificate:
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready form ``{"certified_k", "L", "norm"}`` (norm as exact text)."""
-        return {"certified_k": self.certified_k, "L": self.L,
-                "norm": None if self.norm is None else f"{self.norm.numerator}/{self.norm.denominator}"}
+        return {
+            "certified_k": self.certified_k,
+            "L": self.L,
+            "norm": None if self.norm is None else f"{self.norm.numerator}/{self.norm.denominator}",
+        }
 
 
 def _first_contractive_level(c: Mask, max_L: int) -> tuple[int, Fraction] | None:
@@ -181,7 +184,9 @@ def _certify_smoothness_fraction(mask: Mask, max_L: int = 8) -> SmoothnessCertif
     return SmoothnessCertificate(-1, None, None)
 
 
-def _affine_parts(family: Callable[[Fraction], Mask], k: int) -> tuple[int, list[Fraction], list[Fraction], int]:
+def _affine_parts(
+    family: Callable[[Fraction], Mask], k: int
+) -> tuple[int, list[Fraction], list[Fraction], int]:
     c0 = difference_scheme_for_smoothness(family(Fraction(0)), k)
     c1 = difference_scheme_for_smoothness(family(Fraction(1)), k)
     c2 = difference_scheme_for_smoothness(family(Fraction(2)), k)
@@ -194,8 +199,9 @@ def _affine_parts(family: Callable[[Fraction], Mask], k: int) -> tuple[int, list
     return low, u, v, c0.arity
 
 
-def contractivity_interval_l1(family: Callable[[Fraction], Mask], smoothness: int
-                              ) -> tuple[Fraction | None, Fraction | None] | None:
+def contractivity_interval_l1(
+    family: Callable[[Fraction], Mask], smoothness: int
+) -> tuple[Fraction | None, Fraction | None] | None:
     """Exact open interval of ``t`` where ``||(1/m) S_(d^(k+1))(t)||_inf < 1`` (``L = 1``), i.e.
     where ``C^k`` (``k = smoothness``) is certified with ``L = 1``.
 
@@ -236,8 +242,10 @@ def contractivity_interval_l1(family: Callable[[Fraction], Mask], smoothness: in
         return None
     finite_lo = [p[0] for p in pieces if p[0] is not None]
     finite_hi = [p[1] for p in pieces if p[1] is not None]
-    return (min(finite_lo) if len(finite_lo) == len(pieces) else None,
-            max(finite_hi) if len(finite_hi) == len(pieces) else None)
+    return (
+        min(finite_lo) if len(finite_lo) == len(pieces) else None,
+        max(finite_hi) if len(finite_hi) == len(pieces) else None,
+    )
 
 
 def _point_inside(lo: Fraction | None, hi: Fraction | None) -> Fraction:
@@ -254,9 +262,16 @@ def _certifies(family: Callable[[Fraction], Mask], t: Fraction, k: int, max_L: i
     return _first_contractive_level(difference_scheme_for_smoothness(mask, k), max_L) is not None
 
 
-def certified_interval(family: Callable[[Fraction], Mask], smoothness: int, lo: RationalLike, hi: RationalLike, *,
-                       max_L: int = 4, grid: int = 24, tol: RationalLike = Fraction(1, 1000)
-                       ) -> tuple[Fraction, Fraction, Fraction | None, Fraction | None] | None:
+def certified_interval(
+    family: Callable[[Fraction], Mask],
+    smoothness: int,
+    lo: RationalLike,
+    hi: RationalLike,
+    *,
+    max_L: int = 4,
+    grid: int = 24,
+    tol: RationalLike = Fraction(1, 1000),
+) -> tuple[Fraction, Fraction, Fraction | None, Fraction | None] | None:
     """Numerical interval of parameters in ``[lo, hi]`` where ``C^k`` (``k = smoothness``) is
     certified with ``L <= max_L``.
 
@@ -328,7 +343,10 @@ def subdivision_matrices_exact(mask: Mask) -> list[list[list[Fraction]]]:
 
 def subdivision_matrices(mask: Mask) -> list[npt.NDArray[np.float64]]:
     """:func:`subdivision_matrices_exact` in float64 (for spectral radii)."""
-    return [np.array([[float(x) for x in row] for row in t], dtype=np.float64) for t in subdivision_matrices_exact(mask)]
+    return [
+        np.array([[float(x) for x in row] for row in t], dtype=np.float64)
+        for t in subdivision_matrices_exact(mask)
+    ]
 
 
 def spectral_lower_bound(mask: Mask, max_length: int = 4) -> float:
@@ -401,11 +419,18 @@ def smoothness_upper_bound(mask: Mask, max_length: int = 4, tol: float = 1e-9) -
         return {"upper_k": -1, "excluded_k": 0, "reason": "sum rules (2.8) fail", "spectral_bound": None}
     k, rho = _first_excluded(mask, max_length, tol)
     if rho is not None:
-        return {"upper_k": k - 1, "excluded_k": k,
-                "reason": f"spectral radius bound {rho:.6g} >= 1 for m^{k} a/(1+z+...)^{k + 1}",
-                "spectral_bound": rho}
-    return {"upper_k": k - 1, "excluded_k": k,
-            "reason": f"symbol has only {k} factors (1+z+...+z^{mask.arity - 1})", "spectral_bound": None}
+        return {
+            "upper_k": k - 1,
+            "excluded_k": k,
+            "reason": f"spectral radius bound {rho:.6g} >= 1 for m^{k} a/(1+z+...)^{k + 1}",
+            "spectral_bound": rho,
+        }
+    return {
+        "upper_k": k - 1,
+        "excluded_k": k,
+        "reason": f"symbol has only {k} factors (1+z+...+z^{mask.arity - 1})",
+        "spectral_bound": None,
+    }
 
 
 def upper_k(mask: Mask, max_length: int = 4, tol: float = 1e-9) -> int:

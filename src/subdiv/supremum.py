@@ -193,8 +193,9 @@ def power_function(p: int) -> SampledFunction:
     def taylor(x: arb, step: arb, n: int) -> list[arb]:  # (x + step u)^p as a power series
         return _series_coeffs(_series_power(flint.arb_series([x, step], prec=n + 1), p), n)
 
-    return SampledFunction(name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative,
-                           taylor=taylor)
+    return SampledFunction(
+        name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative, taylor=taylor
+    )
 
 
 def _leibniz_x4_cos(k: int, powers: list[arb], cos_d: list[arb]) -> arb:
@@ -233,8 +234,12 @@ def x4_cos() -> SampledFunction:
     >>> g.ball(flint.arb(0)).is_zero(), g.exact is None, float(g.derivatives(flint.arb(0), 4)[4])
     (True, True, 24.0)
     """
-    return SampledFunction(name="x^4 cos x", derivatives=_x4_cos_derivatives, derivative=_x4_cos_derivative,
-                           taylor=_x4_cos_taylor)
+    return SampledFunction(
+        name="x^4 cos x",
+        derivatives=_x4_cos_derivatives,
+        derivative=_x4_cos_derivative,
+        taylor=_x4_cos_taylor,
+    )
 
 
 def _x4_cos_taylor(x: arb, step: arb, n: int) -> list[arb]:
@@ -257,7 +262,7 @@ def _series_power(s: flint.arb_series, p: int) -> flint.arb_series:
 
 def _series_coeffs(s: flint.arb_series, n: int) -> list[arb]:
     coeffs = s.coeffs()[: n + 1]
-    return coeffs + [arb(0)] * (n + 1 - len(coeffs))   # coeffs() drops trailing zeros
+    return coeffs + [arb(0)] * (n + 1 - len(coeffs))  # coeffs() drops trailing zeros
 
 
 def _arb(q: Fraction) -> arb:
@@ -355,14 +360,18 @@ def _lebesgue_bound(mask: Mask, level: int, max_L: int) -> Fraction:
     norms = [Fraction(1)]
     mu = None
     d_ints, d_den = _int_form(d)
-    for L, scaled in _exact.power_residue_sums(d_ints, d.offset, m, max_L):  # ||S_d^L||_inf = scaled / d_den^L
+    for L, scaled in _exact.power_residue_sums(
+        d_ints, d.offset, m, max_L
+    ):  # ||S_d^L||_inf = scaled / d_den^L
         nL = Fraction(int(scaled), d_den**L)
         if nL < 1:
             mu = nL
             break
         norms.append(nL)
     if mu is None:
-        raise SubdivError(f"difference scheme not contractive within L <= {max_L}: phi_a not certified continuous")
+        raise SubdivError(
+            f"difference scheme not contractive within L <= {max_L}: phi_a not certified continuous"
+        )
     sigma = sum(norms, Fraction(0))
     kappa = _kappa(mask)
     # u = S^level delta, exactly (integers over den**level)
@@ -401,7 +410,9 @@ def significant_digits(value: Fraction, digits: int) -> str:
     import mpmath
 
     with mpmath.workdps(60):
-        return str(mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0))
+        return str(
+            mpmath.nstr(mpmath.mpf(value.numerator) / value.denominator, digits, min_fixed=1, max_fixed=0)
+        )
 
 
 def shared_digits(lower: Real, upper: Real, max_digits: int = 30) -> int:
@@ -521,7 +532,6 @@ class _Scheme:
     steps: tuple[fmpz_mat, ...]
 
 
-
 def clear_caches() -> None:
     """Forget the per-mask data kept between searches (for timing a search from cold)."""
     _scheme.cache_clear()
@@ -537,7 +547,7 @@ def _phi_ints(mask: Mask) -> tuple[list[int], int, int]:
     Fraction solve of :func:`~subdiv.limit.basic_limit_at_integers` only to raise its error)."""
     fast = _basic_limit_ints(mask)
     if fast is None:
-        basic_limit_at_integers(mask)   # raises the reason
+        basic_limit_at_integers(mask)  # raises the reason
         raise SubdivError("phi_a at the integers: no unique solution")  # pragma: no cover
     ints, den, start = fast
     return list(ints), start, den
@@ -568,8 +578,19 @@ def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
         phi1, phi1_lo, d1_lo, d1_hi = [0], 0, 0, 0
     phi1_hi = phi1_lo + len(phi1) - 1
     # window radius: covers phi, phi_d1 (with the difference), and one refinement step
-    wr = max(_ceil_div(a_hi, 2), _ceil_div(-a_lo, 2), phi_hi + 2, 1 - phi_lo + 1,
-             _ceil_div(d1_hi, 2) + 2, _ceil_div(-d1_lo, 2) + 2, phi1_hi + 2, 1 - phi1_lo + 1) + 1
+    wr = (
+        max(
+            _ceil_div(a_hi, 2),
+            _ceil_div(-a_lo, 2),
+            phi_hi + 2,
+            1 - phi_lo + 1,
+            _ceil_div(d1_hi, 2) + 2,
+            _ceil_div(-d1_lo, 2) + 2,
+            phi1_hi + 2,
+            1 - phi1_lo + 1,
+        )
+        + 1
+    )
     # polynomial-generation bound: the generation degree d (Strang-Fix) gives
     # sum_n P(n) phi(s - n) = sum_k mu_k P^(k)(s)/k! exactly for deg P <= d; the sum rules give
     # d >= 0 for every mask that reaches here
@@ -580,8 +601,12 @@ def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
     width = 2 * wr + 2
     columns: list[list[int]] = []
     for node in (0, 1):  # f(j + node) = sum_n values[n - start] phi(j + node - n)
-        columns.append([phi[wr + node - p - phi_lo] if 0 <= wr + node - p - phi_lo < len(phi) else 0
-                        for p in range(width)])
+        columns.append(
+            [
+                phi[wr + node - p - phi_lo] if 0 <= wr + node - p - phi_lo < len(phi) else 0
+                for p in range(width)
+            ]
+        )
     for row in res_rows + q_rows:  # window values v_(j + o) sit at position wr + o
         col = [0] * width
         for o, c in zip(offsets, row):
@@ -598,20 +623,36 @@ def _scheme(mask: Mask, lebesgue_level: int) -> _Scheme:
             t = r + (m - 1) * wr + pc - a_lo
             for pp in range(-((a_hi - a_lo - t) // m), t // m + 1):  # every tap of output pc
                 if not 0 <= pp < width:
-                    raise SubdivError("supremum: a refined window is not determined by its parent (window too small)")
+                    raise SubdivError(
+                        "supremum: a refined window is not determined by its parent (window too small)"
+                    )
                 step[pp][pc] = ints[t - m * pp]
         steps.append(fmpz_mat(step))
     # one product per level gives each child's functionals and window
     tables = [(step * functionals).table() for step in steps]
     children = fmpz_mat([[v for t in tables for v in t[pp]] for pp in range(width)])
-    return _Scheme(arity=m, tau=mask.moment_centre(), den=dm, support=(a_lo, a_hi),
-                   phi_den=dphi, lam_a=lam_a, lam_d1=lam_d1, wr=wr, deg=deg, n_res=len(res_rows), res_den=res_den,
-                   q_dens=tuple(q_dens), functionals=functionals, children=children,
-                   steps=tuple(steps))
+    return _Scheme(
+        arity=m,
+        tau=mask.moment_centre(),
+        den=dm,
+        support=(a_lo, a_hi),
+        phi_den=dphi,
+        lam_a=lam_a,
+        lam_d1=lam_d1,
+        wr=wr,
+        deg=deg,
+        n_res=len(res_rows),
+        res_den=res_den,
+        q_dens=tuple(q_dens),
+        functionals=functionals,
+        children=children,
+        steps=tuple(steps),
+    )
 
 
-def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi: int,
-                  prec: int) -> tuple[list[int], int, Fraction]:
+def _initial_data(
+    g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi: int, prec: int
+) -> tuple[list[int], int, Fraction]:
     """Level-0 data ``g(x0 + n h)``, ``n = n_lo..n_hi``, as integers over ``s0``, and the rounding error.
 
     Exact rationals over their common denominator (error 0) when ``g`` is exact; otherwise
@@ -630,7 +671,7 @@ def _initial_data(g: SampledFunction, x0: Fraction, h: Fraction, n_lo: int, n_hi
     for n in range(n_lo, n_hi + 1):
         ball = g.ball(x0_arb + n * h_arb) * two_p
         q = _dyadic(ball.mid())
-        r = round(q)   # half to even, as round(Fraction)
+        r = round(q)  # half to even, as round(Fraction)
         data.append(int(r))
         worst = max(worst, abs(q - r) + _dyadic(ball.rad().upper()))
     return data, s0, _fraction(worst) / s0
@@ -649,8 +690,10 @@ _HALF_WIDTH = arb(1) / (2 * _PIECES)
 _MIDS = [arb(2 * i + 1 - _PIECES) / (2 * _PIECES) for i in range(_PIECES)]
 _SPANS = [(mid - _HALF_WIDTH).union(mid + _HALF_WIDTH) for mid in _MIDS]
 # sup over the pieces of |mid|^k + w k (|mid| + w)^(k-1) (the outer pieces, |mid| = 7/16, w = 1/16)
-_OMEGA = [arb(fmpq(_PIECES - 1, 2 * _PIECES) ** k + (fmpq(k, 2 * _PIECES) * fmpq(1, 2) ** (k - 1) if k else 0))
-          for k in range(8)]
+_OMEGA = [
+    arb(fmpq(_PIECES - 1, 2 * _PIECES) ** k + (fmpq(k, 2 * _PIECES) * fmpq(1, 2) ** (k - 1) if k else 0))
+    for k in range(8)
+]
 _OUTER_MIDS = (_MIDS[0], _MIDS[-1])
 
 
@@ -683,17 +726,17 @@ class _Level:
     """Constants of one level of the search (scales of the exact integers, powers of the step)."""
 
     level: int
-    node_den_arb: arb          # f~(node) = integer / node_den (exact ball)
-    node_step: fmpq            # node i is at x = c0 + i node_step
-    res_den: arb               # r = integer / res_den (exact ball)
-    q_dens: list[int]          # Q^(k)(1/2) = integer / q_dens[k]
-    c_dens: list[arb]          # Q^(k)(1/2) / k! = integer / c_dens[k] (exact balls)
-    hd_pows: list[arb]         # (h m^-K)^k, k = 0..deg+1, as the bound multiplies them
-    centre0: fmpq              # x of the centre of cell 0; cell j: centre0 + j step
+    node_den_arb: arb  # f~(node) = integer / node_den (exact ball)
+    node_step: fmpq  # node i is at x = c0 + i node_step
+    res_den: arb  # r = integer / res_den (exact ball)
+    q_dens: list[int]  # Q^(k)(1/2) = integer / q_dens[k]
+    c_dens: list[arb]  # Q^(k)(1/2) / k! = integer / c_dens[k] (exact balls)
+    hd_pows: list[arb]  # (h m^-K)^k, k = 0..deg+1, as the bound multiplies them
+    centre0: fmpq  # x of the centre of cell 0; cell j: centre0 + j step
     step: fmpq
-    centre0_arb: arb           # the same as balls (the enclosures need no exact centre)
+    centre0_arb: arb  # the same as balls (the enclosures need no exact centre)
     step_arb: arb
-    extra: arb                 # >= remainder + radii of the bound's coefficients, every cell of the level
+    extra: arb  # >= remainder + radii of the bound's coefficients, every cell of the level
 
 
 class _Bound:
@@ -708,8 +751,18 @@ class _Bound:
 
     __slots__ = ("search", "lv", "j", "row", "xa", "xb", "lam_r", "cheap", "coeffs", "_value")
 
-    def __init__(self, search: _Search, lv: _Level, j: int, row: list[fmpz], xa: fmpq, xb: fmpq,
-                 lam_r: arb, cheap: arb, coeffs: list[arb]) -> None:
+    def __init__(
+        self,
+        search: _Search,
+        lv: _Level,
+        j: int,
+        row: list[fmpz],
+        xa: fmpq,
+        xb: fmpq,
+        lam_r: arb,
+        cheap: arb,
+        coeffs: list[arb],
+    ) -> None:
         self.search, self.lv, self.j, self.row = search, lv, j, row
         self.xa, self.xb, self.lam_r, self.cheap, self.coeffs = xa, xb, lam_r, cheap, coeffs
         self._value: fmpq | None = None
@@ -730,7 +783,7 @@ class _Bound:
             return False
         if self.floor() >= threshold:
             return True
-        return self.value() >= lower   # decided by the exact bound: a float estimate never prunes a cell
+        return self.value() >= lower  # decided by the exact bound: a float estimate never prunes a cell
 
 
 _DOWN_SLACK = arb(1 - fmpq(1, 2**60))
@@ -772,15 +825,15 @@ def _float_bounds(bounds: list[_Bound]) -> np.ndarray:
 def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
     best = start
-    skip = arb(best - data_err)   # the same ball as before, made once per value of best
-    open_ = [b for b in bounds if not b.cheap <= skip]   # value() <= cheap + data_err
+    skip = arb(best - data_err)  # the same ball as before, made once per value of best
+    open_ = [b for b in bounds if not b.cheap <= skip]  # value() <= cheap + data_err
     if not open_:
         return best
-    estimates = _float_bounds(open_)   # only the order: the likely largest first, so that ...
+    estimates = _float_bounds(open_)  # only the order: the likely largest first, so that ...
     for i in np.argsort(-estimates, kind="stable"):
         bound = open_[i]
-        if bound.cheap <= skip:   # ... most are then skipped by a proven test
-            continue              # (value() <= cheap + data_err <= best)
+        if bound.cheap <= skip:  # ... most are then skipped by a proven test
+            continue  # (value() <= cheap + data_err <= best)
         v = bound.value()
         if v > best:
             best = v
@@ -827,28 +880,39 @@ class _Leaf:
 
     def __init__(self, cell: _Cell, bound: _Bound, lows: list[tuple[fmpq, fmpq]], low: fmpq | None) -> None:
         self.j, self.window, self.row, self.rank = cell
-        self.bound, self.lows, self.low = bound, lows, low   # low: the largest of lows (None if none)
+        self.bound, self.lows, self.low = bound, lows, low  # low: the largest of lows (None if none)
 
 
 class _Search:
     """The state of one :func:`max_limit_error` search: exact values, node cache, cell bounds."""
 
-    def __init__(self, scheme: _Scheme, g: SampledFunction, h: Fraction, x0: Fraction,
-                 interval: tuple[Fraction, Fraction], s0: int, data_err: Fraction, prec: int,
-                 cells_x: tuple[fmpq, fmpq]) -> None:
+    def __init__(
+        self,
+        scheme: _Scheme,
+        g: SampledFunction,
+        h: Fraction,
+        x0: Fraction,
+        interval: tuple[Fraction, Fraction],
+        s0: int,
+        data_err: Fraction,
+        prec: int,
+        cells_x: tuple[fmpq, fmpq],
+    ) -> None:
         self.scheme, self.g, self.s0 = scheme, g, s0
         self.h_q = _fmpq(h)
-        self.c0 = _fmpq(x0) - self.h_q * _fmpq(scheme.tau)   # x(t) = c0 + h t
+        self.c0 = _fmpq(x0) - self.h_q * _fmpq(scheme.tau)  # x(t) = c0 + h t
         self.xa_q, self.xb_q = _fmpq(interval[0]), _fmpq(interval[1])
         self.data_err_q = _fmpq(data_err)
         self.lam_a_arb = _arb(scheme.lam_a)
         self.tail_factor = 2 ** (scheme.deg + 1) * math.factorial(scheme.deg + 1)
-        self.nodes: dict[int, _Node] = {}      # this level's nodes, by index
-        self.previous: dict[int, _Node] = {}   # the level above: node i there is node m i here
+        self.nodes: dict[int, _Node] = {}  # this level's nodes, by index
+        self.previous: dict[int, _Node] = {}  # the level above: node i there is node m i here
         # |g^(k)|, k = 0..d+1, on every cell of every level (they all lie in the level-0 cells)
         everywhere = g.derivatives(arb(cells_x[0]).union(arb(cells_x[1])), scheme.deg + 1)
         self.sup_g = [abs(v).upper() * arb(1 + fmpq(1, 2**10)) for v in everywhere]
-        self.eps = arb(fmpq(1, 2 ** (prec // 2)))   # relative size of the radii of the full bound's coefficients
+        self.eps = arb(
+            fmpq(1, 2 ** (prec // 2))
+        )  # relative size of the radii of the full bound's coefficients
 
     def xq(self, i: int, den: int) -> fmpq:
         """``x`` of the level-0 index ``t = i / den``."""
@@ -871,7 +935,9 @@ class _Search:
             for r in range(m):
                 child = m * leaf.j + r
                 if c_lo <= child <= c_hi:
-                    out.append((child, (window, r), ents[base + r * n_cols: base + (r + 1) * n_cols], (position, r)))
+                    out.append(
+                        (child, (window, r), ents[base + r * n_cols : base + (r + 1) * n_cols], (position, r))
+                    )
         return out
 
     def windows(self, cells: list[_Window]) -> list[list[fmpz]]:
@@ -885,7 +951,7 @@ class _Search:
                 parents = [v for i in todo for v in cast(tuple[list[fmpz], int], cells[i])[0]]
                 ents = (fmpz_mat(len(todo), width, parents) * step).entries()
                 for k, i in enumerate(todo):
-                    out[i] = ents[k * width: (k + 1) * width]
+                    out[i] = ents[k * width : (k + 1) * width]
         return [w for w in out if w is not None]
 
     def next_level(self) -> None:
@@ -895,12 +961,12 @@ class _Search:
         """The node ``t = i / m^K`` with ``f~ = f_num / node_den`` there (cached, also across levels)."""
         hit = self.nodes.get(i)
         if hit is None and i % self.scheme.arity == 0:
-            hit = self.previous.get(i // self.scheme.arity)   # the same point, one level up
+            hit = self.previous.get(i // self.scheme.arity)  # the same point, one level up
         if hit is not None:
             self.nodes[i] = hit
             return hit
         x = self.c0 + lv.node_step * i
-        f_val = arb(f_num) / lv.node_den_arb   # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
+        f_val = arb(f_num) / lv.node_den_arb  # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
         g = self.g
         err_ball = abs(f_val - arb(g.exact(x))) if g.exact is not None else abs(f_val - g.ball(arb(x)))
         out = (x, _fmpq_lower(err_ball) - self.data_err_q if self.xa_q <= x <= self.xb_q else None)
@@ -923,11 +989,20 @@ class _Search:
         for k in range(deg + 1):
             extra = extra + 2 * self.eps * _OMEGA[k] * hd_abs[k] * self.sup_g[k] / math.factorial(k)
         centre0 = self.c0 + half_step
-        return _Level(level=level, node_den_arb=arb(scale * sch.phi_den), node_step=self.h_q / m**level,
-                      res_den=arb(sch.res_den * scale), q_dens=q_dens,
-                      c_dens=[arb(qd * math.factorial(k)) for k, qd in enumerate(q_dens)], hd_pows=hd_pows,
-                      centre0=centre0, step=2 * half_step, centre0_arb=arb(centre0), step_arb=arb(2 * half_step),
-                      extra=extra)
+        return _Level(
+            level=level,
+            node_den_arb=arb(scale * sch.phi_den),
+            node_step=self.h_q / m**level,
+            res_den=arb(sch.res_den * scale),
+            q_dens=q_dens,
+            c_dens=[arb(qd * math.factorial(k)) for k, qd in enumerate(q_dens)],
+            hd_pows=hd_pows,
+            centre0=centre0,
+            step=2 * half_step,
+            centre0_arb=arb(centre0),
+            step_arb=arb(2 * half_step),
+            extra=extra,
+        )
 
     def evaluate(self, level: int, cells: list[_Cell]) -> list[_Leaf]:
         """Each cell with the enclosures of its bound and the lower ends of its nodes in the interval.
@@ -970,9 +1045,9 @@ class _Search:
                 lows, low = [(low_a, xa)], low_a
             else:
                 lows, low = [(low_a, xa), (low_b, xb)], (low_b if low_b > low_a else low_a)
-            lam_r = lam_a_arb * (arb(max(map(abs, row[2: qb]))) / res_den)
+            lam_r = lam_a_arb * (arb(max(map(abs, row[2:qb]))) / res_den)
             series = taylor(centre0 + step * j, hd, deg)
-            total = extra + lam_r.upper()   # lam_r >= 0
+            total = extra + lam_r.upper()  # lam_r >= 0
             coeffs = []
             for k in ks:
                 ck = arb(row[qb + k]) / c_dens[k] - series[k]
@@ -1008,10 +1083,21 @@ def _update_lower(leaves: list[_Leaf], lower: fmpq, argmax: fmpq) -> tuple[fmpq,
     return best_val, min(best, key=lambda t: (t[0], t[1]))[2]
 
 
-def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
-                    x0: Fraction = Fraction(0), digits: int = 4, prec: int = 256, margin: Fraction = Fraction(1, 20),
-                    stable_levels: int = 3, max_levels: int = 30, max_cells: int = 8000,
-                    lebesgue_level: int = 4) -> SupremumResult:
+def max_limit_error(
+    mask: Mask,
+    g: SampledFunction,
+    h: Fraction,
+    interval: tuple[Fraction, Fraction],
+    *,
+    x0: Fraction = Fraction(0),
+    digits: int = 4,
+    prec: int = 256,
+    margin: Fraction = Fraction(1, 20),
+    stable_levels: int = 3,
+    max_levels: int = 30,
+    max_cells: int = 8000,
+    lebesgue_level: int = 4,
+) -> SupremumResult:
     """``sup_(x in [xa, xb]) |S_a^inf lam - g|`` for ``lam_n = g(x0 + n h)``, bracketed.
 
     Parameters
@@ -1047,17 +1133,40 @@ def max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return _max_limit_error(mask, g, h, interval, x0=x0, digits=digits, prec=prec, margin=margin,
-                                stable_levels=stable_levels, max_levels=max_levels, max_cells=max_cells,
-                                lebesgue_level=lebesgue_level)
+        return _max_limit_error(
+            mask,
+            g,
+            h,
+            interval,
+            x0=x0,
+            digits=digits,
+            prec=prec,
+            margin=margin,
+            stable_levels=stable_levels,
+            max_levels=max_levels,
+            max_cells=max_cells,
+            lebesgue_level=lebesgue_level,
+        )
     finally:
         if was_enabled:
             gc.enable()
 
 
-def _max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tuple[Fraction, Fraction], *,
-                     x0: Fraction, digits: int, prec: int, margin: Fraction, stable_levels: int, max_levels: int,
-                     max_cells: int, lebesgue_level: int) -> SupremumResult:
+def _max_limit_error(
+    mask: Mask,
+    g: SampledFunction,
+    h: Fraction,
+    interval: tuple[Fraction, Fraction],
+    *,
+    x0: Fraction,
+    digits: int,
+    prec: int,
+    margin: Fraction,
+    stable_levels: int,
+    max_levels: int,
+    max_cells: int,
+    lebesgue_level: int,
+) -> SupremumResult:
     started = time.perf_counter()
     if h <= 0:
         raise SubdivError(f"sampling step h = {h} must be > 0")
@@ -1078,17 +1187,28 @@ def _max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tupl
     n_lo, n_hi = j_first - wr, j_last + 1 + wr
     data, s0, delta = _initial_data(g, x0, h, n_lo, n_hi, prec)
     x_of = _fmpq(x0 - h * sch.tau)
-    search = _Search(sch, g, h, x0, (xa, xb), s0, delta * sch.lam_a,  # |f - f~| <= delta Lambda_a everywhere
-                     prec, (x_of + _fmpq(h) * j_first, x_of + _fmpq(h) * (j_last + 1)))
+    search = _Search(
+        sch,
+        g,
+        h,
+        x0,
+        (xa, xb),
+        s0,
+        delta * sch.lam_a,  # |f - f~| <= delta Lambda_a everywhere
+        prec,
+        (x_of + _fmpq(h) * j_first, x_of + _fmpq(h) * (j_last + 1)),
+    )
     zero = fmpq(0)
 
     # level 0 cells, in order of j
     level = 0
-    windows = [data[j - wr - n_lo: j + 2 + wr - n_lo] for j in range(j_first, j_last + 1)]
+    windows = [data[j - wr - n_lo : j + 2 + wr - n_lo] for j in range(j_first, j_last + 1)]
     n_cols = sch.functionals.ncols()
     rows = (fmpz_mat(len(windows), 2 * wr + 2, [v for w in windows for v in w]) * sch.functionals).entries()
-    cells: list[_Cell] = [(j, [fmpz(v) for v in w], rows[idx * n_cols: (idx + 1) * n_cols], (_Position(0, (j, j)), 0))
-                          for idx, (j, w) in enumerate(zip(range(j_first, j_last + 1), windows))]
+    cells: list[_Cell] = [
+        (j, [fmpz(v) for v in w], rows[idx * n_cols : (idx + 1) * n_cols], (_Position(0, (j, j)), 0))
+        for idx, (j, w) in enumerate(zip(range(j_first, j_last + 1), windows))
+    ]
     lower, argmax = fmpq(-1), search.xq(j_first, 1)
     margin_q = _fmpq(margin)
     frozen_upper = zero  # largest bound of cells dropped by the budget (not by proof)
@@ -1107,14 +1227,16 @@ def _max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tupl
         threshold = arb(lower - search.data_err_q)
         alive = [leaf for leaf in leaves if leaf.bound.at_least(lower, threshold)]
         if sch.lam_d1 is not None:
-            upper = _lazy_max([leaf.bound for leaf in alive], max(frozen_upper, max(lower, zero)), search.data_err_q)
+            upper = _lazy_max(
+                [leaf.bound for leaf in alive], max(frozen_upper, max(lower, zero)), search.data_err_q
+            )
         lower_f = _fraction(lower)
         history.append((level, lower_f, None if upper is None else _fraction(upper), len(leaves)))
         text = significant_digits(lower_f, digits)
         stable = stable + 1 if text == last_text else 0
         last_text = text
         if upper is not None and lower <= 0 and upper <= fmpq(1, 2 ** (prec // 2)):
-            status, n_digits, conv = "proven", 0, None   # zero up to the working precision
+            status, n_digits, conv = "proven", 0, None  # zero up to the working precision
             break
         if upper is not None and lower > 0:
             shared = shared_digits(lower_f, _fraction(upper), 30)
@@ -1133,19 +1255,30 @@ def _max_limit_error(mask: Mask, g: SampledFunction, h: Fraction, interval: tupl
         chosen, others = _choose(alive, lower, margin_q / m**level, hopeless, budget)
         frozen_upper = _lazy_max([leaf.bound for leaf in others], frozen_upper, search.data_err_q)
         # children [c, c + 1] / m^(K+1) that meet [ta, tb]: c + 1 >= ta m^(K+1) and c <= tb m^(K+1)
-        cells = search.children(chosen, math.ceil(ta * m ** (level + 1)) - 1, math.floor(tb * m ** (level + 1)))
+        cells = search.children(
+            chosen, math.ceil(ta * m ** (level + 1)) - 1, math.floor(tb * m ** (level + 1))
+        )
         level += 1
         if not cells:
             status, n_digits = "proven" if upper is not None else "converged", digits
             break
-    return SupremumResult(lower=max(_fraction(lower), Fraction(0)), upper=None if upper is None else _fraction(upper),
-                          argmax=_fraction(argmax), status=status,
-                          digits=n_digits, converged_levels=conv, levels=level, cells=total_cells,
-                          history=tuple(history), seconds=time.perf_counter() - started)
+    return SupremumResult(
+        lower=max(_fraction(lower), Fraction(0)),
+        upper=None if upper is None else _fraction(upper),
+        argmax=_fraction(argmax),
+        status=status,
+        digits=n_digits,
+        converged_levels=conv,
+        levels=level,
+        cells=total_cells,
+        history=tuple(history),
+        seconds=time.perf_counter() - started,
+    )
 
 
-def _choose(alive: list[_Leaf], lower: fmpq, margin: fmpq, hopeless: bool,
-            budget: int) -> tuple[list[tuple[_Leaf, _Position]], list[_Leaf]]:
+def _choose(
+    alive: list[_Leaf], lower: fmpq, margin: fmpq, hopeless: bool, budget: int
+) -> tuple[list[tuple[_Leaf, _Position]], list[_Leaf]]:
     """The cells to refine (with their positions in that list), and the others (whose bounds stay).
 
     Candidates first (point values within the relative ``margin``, which shrinks with the cell
@@ -1154,7 +1287,9 @@ def _choose(alive: list[_Leaf], lower: fmpq, margin: fmpq, hopeless: bool,
     """
     threshold = lower * (1 - margin)
     is_cand = [leaf.low is not None and leaf.low > 0 and leaf.low >= threshold for leaf in alive]
-    cand = sorted((leaf for leaf, flag in zip(alive, is_cand) if flag), key=lambda leaf: (-_low(leaf), leaf.j))
+    cand = sorted(
+        (leaf for leaf, flag in zip(alive, is_cand) if flag), key=lambda leaf: (-_low(leaf), leaf.j)
+    )
     if len(cand) > budget:  # keep the best candidates; the others keep their bounds
         kept = {leaf.j for leaf in cand[:budget]}
         is_cand = [flag and leaf.j in kept for leaf, flag in zip(alive, is_cand)]
@@ -1176,8 +1311,9 @@ def _low(leaf: _Leaf) -> fmpq:
     return leaf.low if leaf.low is not None else fmpq(-1)
 
 
-def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo: int,
-                            dphi: int) -> tuple[list[list[int]], int, list[list[int]], list[int]]:
+def _generation_functionals(
+    offsets: list[int], deg: int, phi: list[int], phi_lo: int, dphi: int
+) -> tuple[list[list[int]], int, list[list[int]], list[int]]:
     """Linear maps of the window values (offsets from the cell start ``j``) for the generation bound.
 
     A least-squares polynomial ``P`` of degree ``deg`` is fitted to the window; returned are the
@@ -1186,16 +1322,26 @@ def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo
     its own denominator.  Exact rational linear algebra (python-flint ``fmpq_mat``).
     """
     n = len(offsets)
-    vander = flint.fmpq_mat([[o**i for i in range(deg + 1)] for o in offsets])      # n x (deg + 1)
-    coef = (vander.transpose() * vander).solve(vander.transpose())                 # P's coefficients
+    vander = flint.fmpq_mat([[o**i for i in range(deg + 1)] for o in offsets])  # n x (deg + 1)
+    coef = (vander.transpose() * vander).solve(vander.transpose())  # P's coefficients
     residual = flint.fmpq_mat([[int(r == c) for c in range(n)] for r in range(n)]) - vander * coef
     # P^(l)(1/2) = sum_i coef_i perm(i, l) (1/2)^(i - l)
     half = fmpq(1, 2)
-    p_rows = [[sum((coef[i, r] * math.perm(i, j) * half ** (i - j) for i in range(j, deg + 1)), fmpq(0))
-               for r in range(n)] for j in range(deg + 1)]
+    p_rows = [
+        [
+            sum((coef[i, r] * math.perm(i, j) * half ** (i - j) for i in range(j, deg + 1)), fmpq(0))
+            for r in range(n)
+        ]
+        for j in range(deg + 1)
+    ]
     mu = [fmpq(sum((-(phi_lo + idx)) ** k * v for idx, v in enumerate(phi)), dphi) for k in range(deg + 1)]
-    q_rows = [[sum((mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k)), fmpq(0))
-               for r in range(n)] for k in range(deg + 1)]
+    q_rows = [
+        [
+            sum((mu[i] / math.factorial(i) * p_rows[k + i][r] for i in range(deg + 1 - k)), fmpq(0))
+            for r in range(n)
+        ]
+        for k in range(deg + 1)
+    ]
     residual_rows = [[residual[r, c] for c in range(n)] for r in range(n)]
     res_den = _lcm([int(v.q) for row in residual_rows for v in row])
     res_ints = [[int(v.p) * (res_den // int(v.q)) for v in row] for row in residual_rows]
@@ -1210,7 +1356,7 @@ def _generation_functionals(offsets: list[int], deg: int, phi: list[int], phi_lo
 def _stable_digits(history: list[tuple[int, Fraction, Fraction | None, int]], levels: int) -> int:
     if len(history) <= levels:
         return 0
-    tail = [h[1] for h in history[-(levels + 1):]]
+    tail = [h[1] for h in history[-(levels + 1) :]]
     for n in range(30, 0, -1):
         if len({significant_digits(v, n) for v in tail}) == 1:
             return n

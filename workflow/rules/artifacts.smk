@@ -8,22 +8,27 @@ rule figure:
         masks=artifact_masks,
     output:
         pdf="results/{paper}/{name}.pdf",
-        png=report("results/{paper}/{name}.png", category="{paper}", subcategory="figures", caption="../report/figure.rst"),
+        png=report(
+            "results/{paper}/{name}.png",
+            category="{paper}",
+            subcategory="figures",
+            caption="../report/figure.rst",
+        ),
         json="results/{paper}/{name}.json",
+    log:
+        "logs/{paper}/{name}.log",
+    benchmark:
+        "logs/benchmarks/{paper}/{name}.tsv"
+    wildcard_constraints:
+        paper=PAPER_PATTERN,
+        name=artifact_pattern("figure"),
+    conda:
+        "../envs/subdiv.yaml"
     params:
         code=artifact_code,
         spec=artifact_spec,
         max_L=config["max_L"],
         max_points=config["memory"]["max_points"],
-    wildcard_constraints:
-        paper=PAPER_PATTERN,
-        name=artifact_pattern("figure"),
-    log:
-        "logs/{paper}/{name}.log",
-    benchmark:
-        "logs/benchmarks/{paper}/{name}.tsv"
-    conda:
-        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"
 
@@ -32,24 +37,29 @@ rule table:
     input:
         masks=artifact_masks,
     output:
-        csv=report("results/{paper}/{name}.csv", category="{paper}", subcategory="tables", caption="../report/table.rst"),
+        csv=report(
+            "results/{paper}/{name}.csv",
+            category="{paper}",
+            subcategory="tables",
+            caption="../report/table.rst",
+        ),
         md="results/{paper}/{name}.md",
         tex="results/{paper}/{name}.tex",
+    log:
+        "logs/{paper}/{name}.log",
+    benchmark:
+        "logs/benchmarks/{paper}/{name}.tsv"
+    wildcard_constraints:
+        paper=PAPER_PATTERN,
+        name=artifact_pattern("table"),
+    conda:
+        "../envs/subdiv.yaml"
     params:
         code=artifact_code,
         spec=artifact_spec,
         published=artifact_published,
         max_L=config["max_L"],
         max_points=config["memory"]["max_points"],
-    wildcard_constraints:
-        paper=PAPER_PATTERN,
-        name=artifact_pattern("table"),
-    log:
-        "logs/{paper}/{name}.log",
-    benchmark:
-        "logs/benchmarks/{paper}/{name}.tsv"
-    conda:
-        "../envs/subdiv.yaml"
     script:
         "../scripts/run_artifact.py"
 
@@ -57,7 +67,12 @@ rule table:
 # a table that also writes a JSON summary of what it shows
 use rule table as table_with_summary with:
     output:
-        csv=report("results/{paper}/{name}.csv", category="{paper}", subcategory="tables", caption="../report/table.rst"),
+        csv=report(
+            "results/{paper}/{name}.csv",
+            category="{paper}",
+            subcategory="tables",
+            caption="../report/table.rst",
+        ),
         md="results/{paper}/{name}.md",
         tex="results/{paper}/{name}.tex",
         json="results/{paper}/{name}.json",

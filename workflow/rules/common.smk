@@ -11,9 +11,12 @@ from subdiv.repro.codehash import package_hash, source_hash
 from subdiv.repro.config import ConfigError
 from subdiv.repro.validate import load_workflow_config
 
-
 # The subdiv sources of this checkout (src/subdiv), else those of the installed package.
-SUBDIV_SRC = os.path.join(workflow.basedir, "src") if os.path.isfile(os.path.join(workflow.basedir, "src", "subdiv", "__init__.py")) else None
+SUBDIV_SRC = (
+    os.path.join(workflow.basedir, "src")
+    if os.path.isfile(os.path.join(workflow.basedir, "src", "subdiv", "__init__.py"))
+    else None
+)
 
 
 def code_hash(script):
@@ -72,10 +75,12 @@ def mask_inputs(names):
 
 def _artifact(wildcards):
     key = (wildcards.paper, wildcards.name)
-    if key not in REGISTRY:   # the name is an artifact of the other paper
+    if key not in REGISTRY:  # the name is an artifact of the other paper
         known = ", ".join(a.name for a in artifacts_of(wildcards.paper))
-        raise ValueError(f"results/{wildcards.paper}/{wildcards.name}.*: {wildcards.paper} has no artifact "
-                         f"{wildcards.name!r} (subdiv.repro.artifacts.REGISTRY: {known})")
+        raise ValueError(
+            f"results/{wildcards.paper}/{wildcards.name}.*: {wildcards.paper} has no artifact "
+            f"{wildcards.name!r} (subdiv.repro.artifacts.REGISTRY: {known})"
+        )
     return REGISTRY[key]
 
 
@@ -138,9 +143,13 @@ def table2_variant(wildcards):
 
 def regularity_targets():
     out = [f"results/regularity/{c}.{ext}" for c in REGULARITY_CURVES for ext in ["csv"] + FORMATS]
-    return out + ["results/regularity/exact_ranges.json", "results/regularity/exact_ranges.csv",
-                  "results/regularity/closed_form.json", "results/regularity/closed_form.csv",
-                  "results/regularity/closed_form.md"]
+    return out + [
+        "results/regularity/exact_ranges.json",
+        "results/regularity/exact_ranges.csv",
+        "results/regularity/closed_form.json",
+        "results/regularity/closed_form.csv",
+        "results/regularity/closed_form.md",
+    ]
 
 
 def sweep_targets():
@@ -160,7 +169,9 @@ LEDGER_RESULTS = {
 def ledger_inputs(wildcards):
     """Mask files and the results files that the claims of the selected papers read."""
     inputs = {"masks": mask_inputs(MASK_NAMES)}
-    inputs.update({key: path for key, (paper, path) in LEDGER_RESULTS.items() if paper is None or paper in PAPERS})
+    inputs.update(
+        {key: path for key, (paper, path) in LEDGER_RESULTS.items() if paper is None or paper in PAPERS}
+    )
     return inputs
 
 
@@ -175,5 +186,12 @@ def all_targets():
         out += paper_targets(paper)
     out += sweep_targets()
     out += regularity_targets()
-    out += ["results/claims.csv", "results/errata.csv", "results/findings.csv", "results/errata.md", "results/provenance.json", "results/report.html"]
+    out += [
+        "results/claims.csv",
+        "results/errata.csv",
+        "results/findings.csv",
+        "results/errata.md",
+        "results/provenance.json",
+        "results/report.html",
+    ]
     return out

@@ -9,17 +9,17 @@ rule claims:
         errata_csv="results/errata.csv",
         errata=report("results/errata.md", category="Ledger", caption="../report/errata.rst"),
         findings="results/findings.csv",
-    params:
-        code=code_hash("claims.py"),
-        claims=[c for c in CLAIMS_CONFIG["claims"] if c["id"].split(":")[0] in PAPERS],
-        findings=FINDINGS_CONFIG["findings"],
-        referee={k: REFEREE[k] for k in ("errata", "notes")},
-        max_L=config["max_L"],
     log:
         "logs/claims.log",
     benchmark:
         "logs/benchmarks/claims.tsv"
     conda:
         "../envs/subdiv.yaml"
+    params:
+        code=code_hash("claims.py"),
+        claims=[c for c in CLAIMS_CONFIG["claims"] if c["id"].split(":")[0] in PAPERS],
+        findings=FINDINGS_CONFIG["findings"],
+        referee={k: REFEREE[k] for k in ("errata", "notes")},
+        max_L=config["max_L"],
     script:
         "../scripts/claims.py"

@@ -5,7 +5,8 @@
 import importlib.util
 
 _EXPORT_SPEC = importlib.util.spec_from_file_location(
-    "ternary_export_mask", os.path.join(workflow.basedir, "workflow", "scripts", "export_mask.py"))
+    "ternary_export_mask", os.path.join(workflow.basedir, "workflow", "scripts", "export_mask.py")
+)
 EXPORT_MASK = importlib.util.module_from_spec(_EXPORT_SPEC)
 _EXPORT_SPEC.loader.exec_module(EXPORT_MASK)
 
@@ -13,13 +14,13 @@ _EXPORT_SPEC.loader.exec_module(EXPORT_MASK)
 rule export_mask:
     output:
         "results/masks/{mask}.json",
-    params:
-        code=code_hash("export_mask.py"),
-        spec=lambda wildcards: MASKS_CONFIG["masks"][wildcards.mask],
     log:
         "logs/masks/{mask}.log",
     wildcard_constraints:
         mask="[A-Za-z0-9_]+",
     localrule: True
+    params:
+        code=code_hash("export_mask.py"),
+        spec=lambda wildcards: MASKS_CONFIG["masks"][wildcards.mask],
     run:
         EXPORT_MASK.export_mask(wildcards.mask, params.spec, output[0], log[0])

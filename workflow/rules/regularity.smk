@@ -5,24 +5,24 @@
 rule regularity_chunk:
     output:
         "results/regularity/{curve}/chunk_{chunk}.csv",
-    params:
-        code=code_hash("regularity_chunk.py"),
-        points=REGULARITY["points"],
-        chunk_size=REGULARITY_CHUNK_SIZE,
-    wildcard_constraints:
-        curve=REGULARITY_PATTERN,
-        chunk="[0-9]+",
-    resources:
-        runtime=15,
-        mem_mb=1000,
-    group:
-        "regularity"
     log:
         "logs/regularity/{curve}/chunk_{chunk}.log",
     benchmark:
         "logs/benchmarks/regularity/{curve}/chunk_{chunk}.tsv"
+    wildcard_constraints:
+        curve=REGULARITY_PATTERN,
+        chunk="[0-9]+",
+    group:
+        "regularity"
     conda:
         "../envs/subdiv.yaml"
+    resources:
+        runtime=15,
+        mem_mb=1000,
+    params:
+        code=code_hash("regularity_chunk.py"),
+        points=REGULARITY["points"],
+        chunk_size=REGULARITY_CHUNK_SIZE,
     script:
         "../scripts/regularity_chunk.py"
 
@@ -31,27 +31,29 @@ rule regularity_curve:
     input:
         regularity_chunk_files,
     output:
-        csv=report("results/regularity/{curve}.csv", category="Regularity", caption="../report/regularity.rst"),
+        csv=report(
+            "results/regularity/{curve}.csv", category="Regularity", caption="../report/regularity.rst"
+        ),
         pdf="results/regularity/{curve}.pdf",
         png="results/regularity/{curve}.png",
         ranges="results/regularity/{curve}.ranges.json",
+    log:
+        "logs/regularity/{curve}.log",
+    benchmark:
+        "logs/benchmarks/regularity/{curve}.tsv"
+    wildcard_constraints:
+        curve=REGULARITY_PATTERN,
+    conda:
+        "../envs/subdiv.yaml"
+    resources:
+        runtime=15,
+        mem_mb=1000,
     params:
         code=code_hash("regularity_curve.py"),
         tables=CLAIMS_CONFIG["tables"],
         # what the single chunk needs when this job computes it (regularity_chunk_files is empty)
         points=REGULARITY["points"],
         chunk_size=REGULARITY_CHUNK_SIZE,
-    wildcard_constraints:
-        curve=REGULARITY_PATTERN,
-    resources:
-        runtime=15,
-        mem_mb=1000,
-    log:
-        "logs/regularity/{curve}.log",
-    benchmark:
-        "logs/benchmarks/regularity/{curve}.tsv"
-    conda:
-        "../envs/subdiv.yaml"
     script:
         "../scripts/regularity_curve.py"
 
@@ -62,17 +64,17 @@ rule regularity_ranges:
     output:
         json="results/regularity/exact_ranges.json",
         csv="results/regularity/exact_ranges.csv",
-    params:
-        code=code_hash("regularity_ranges.py"),
-    resources:
-        runtime=5,
-        mem_mb=500,
     log:
         "logs/regularity/exact_ranges.log",
     benchmark:
         "logs/benchmarks/regularity/exact_ranges.tsv"
     conda:
         "../envs/subdiv.yaml"
+    resources:
+        runtime=5,
+        mem_mb=500,
+    params:
+        code=code_hash("regularity_ranges.py"),
     script:
         "../scripts/regularity_ranges.py"
 
@@ -86,15 +88,15 @@ rule regularity_closed_form:
         json="results/regularity/closed_form.json",
         csv="results/regularity/closed_form.csv",
         md="results/regularity/closed_form.md",
-    params:
-        code=code_hash("regularity_closed_form.py"),
-        curves=REGULARITY_CURVES,
-    resources:
-        runtime=10,
-        mem_mb=1000,
     log:
         "logs/regularity/closed_form.log",
     conda:
         "../envs/subdiv.yaml"
+    resources:
+        runtime=10,
+        mem_mb=1000,
+    params:
+        code=code_hash("regularity_closed_form.py"),
+        curves=REGULARITY_CURVES,
     script:
         "../scripts/regularity_closed_form.py"

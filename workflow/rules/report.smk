@@ -7,18 +7,18 @@ rule provenance:
         lock="requirements.lock",
     output:
         "results/provenance.json",
+    log:
+        "logs/provenance.log",
+    benchmark:
+        "logs/benchmarks/provenance.tsv"
+    localrule: True
+    conda:
+        "../envs/subdiv.yaml"
     params:
         code=code_hash("provenance.py"),
         # every module of subdiv: the provenance describes the code of every job
         code_all=package_hash(SUBDIV_SRC),
         precision=config["precision"],
-    log:
-        "logs/provenance.log",
-    benchmark:
-        "logs/benchmarks/provenance.tsv"
-    conda:
-        "../envs/subdiv.yaml"
-    localrule: True
     script:
         "../scripts/provenance.py"
 
@@ -28,6 +28,12 @@ rule report_html:
         targets=[t for t in all_targets() if t not in ("results/report.html",)],
     output:
         report("results/report.html", category="Report", caption="../report/report.rst"),
+    log:
+        "logs/report.log",
+    benchmark:
+        "logs/benchmarks/report.tsv"
+    conda:
+        "../envs/subdiv.yaml"
     params:
         code=code_hash("report.py"),
         config={
@@ -37,12 +43,6 @@ rule report_html:
                 for c in CLAIMS_CONFIG["claims"]
             },
         },
-    log:
-        "logs/report.log",
-    benchmark:
-        "logs/benchmarks/report.tsv"
-    conda:
-        "../envs/subdiv.yaml"
     script:
         "../scripts/report.py"
 
@@ -54,14 +54,14 @@ rule report_screenshot:
         "results/report.html",
     output:
         "results/report.png",
-    params:
-        code=code_hash("report_screenshot.py"),
-        width=1280,
-        height=1600,
     log:
         "logs/report_screenshot.log",
     localrule: True
     conda:
         "../envs/subdiv.yaml"
+    params:
+        code=code_hash("report_screenshot.py"),
+        width=1280,
+        height=1600,
     script:
         "../scripts/report_screenshot.py"

@@ -5,26 +5,26 @@
 rule sweep_chunk:
     output:
         "results/sweeps/{sweep}/chunk_{chunk}.csv",
+    log:
+        "logs/sweeps/{sweep}/chunk_{chunk}.log",
+    benchmark:
+        "logs/benchmarks/sweeps/{sweep}/chunk_{chunk}.tsv"
+    wildcard_constraints:
+        sweep="[A-Za-z0-9_]+",
+        chunk="[0-9]+",
+    group:
+        "sweeps"
+    conda:
+        "../envs/subdiv.yaml"
+    resources:
+        runtime=15,
+        mem_mb=1000,
     params:
         code=code_hash("sweep_chunk.py"),
         spec=sweep_spec,
         chunk_size=lambda wildcards: SWEEP_CHUNK_SIZES[wildcards.sweep],
         scale=SWEEP_SCALE,
         test_data=SWEEPS["test_data"],
-    wildcard_constraints:
-        sweep="[A-Za-z0-9_]+",
-        chunk="[0-9]+",
-    resources:
-        runtime=15,
-        mem_mb=1000,
-    group:
-        "sweeps"
-    log:
-        "logs/sweeps/{sweep}/chunk_{chunk}.log",
-    benchmark:
-        "logs/benchmarks/sweeps/{sweep}/chunk_{chunk}.tsv"
-    conda:
-        "../envs/subdiv.yaml"
     script:
         "../scripts/sweep_chunk.py"
 
@@ -36,6 +36,17 @@ rule sweep_aggregate:
         csv=report("results/sweeps/{sweep}.csv", category="Sweeps", caption="../report/sweep.rst"),
         pdf="results/sweeps/{sweep}.pdf",
         png=report("results/sweeps/{sweep}.png", category="Sweeps", caption="../report/sweep.rst"),
+    log:
+        "logs/sweeps/{sweep}.log",
+    benchmark:
+        "logs/benchmarks/sweeps/{sweep}.tsv"
+    wildcard_constraints:
+        sweep="[A-Za-z0-9_]+",
+    conda:
+        "../envs/subdiv.yaml"
+    resources:
+        runtime=10,
+        mem_mb=1000,
     params:
         code=code_hash("sweep_aggregate.py"),
         spec=sweep_spec,
@@ -43,16 +54,5 @@ rule sweep_aggregate:
         chunk_size=lambda wildcards: SWEEP_CHUNK_SIZES[wildcards.sweep],
         scale=SWEEP_SCALE,
         test_data=SWEEPS["test_data"],
-    wildcard_constraints:
-        sweep="[A-Za-z0-9_]+",
-    resources:
-        runtime=10,
-        mem_mb=1000,
-    log:
-        "logs/sweeps/{sweep}.log",
-    benchmark:
-        "logs/benchmarks/sweeps/{sweep}.tsv"
-    conda:
-        "../envs/subdiv.yaml"
     script:
         "../scripts/sweep_aggregate.py"

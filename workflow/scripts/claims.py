@@ -1,4 +1,5 @@
 """The claims ledger, the distinct errata and our findings (subdiv.repro.ledger, subdiv.repro.referee)."""
+
 from subdiv.repro.config import load_mask_file
 from subdiv.repro.errata import errata_markdown
 from subdiv.repro.io import atomic_write, csv_table
@@ -12,8 +13,12 @@ def body(log):
     results = {k: v for k, v in snakemake.input.items() if k != "masks"}
     ctx = {"masks": masks, "results": results, "max_L": snakemake.params.max_L}
     referee = dict(snakemake.params.referee)
-    rows = evaluate_claims(snakemake.params.claims, ctx, progress=lambda i, n, cid: log(f"claim {i + 1}/{n}: {cid}"),
-                           referee=referee)
+    rows = evaluate_claims(
+        snakemake.params.claims,
+        ctx,
+        progress=lambda i, n, cid: log(f"claim {i + 1}/{n}: {cid}"),
+        referee=referee,
+    )
     findings = evaluate_findings(snakemake.params.findings, ctx)
     errata = errata_rows(referee, [dict(zip(LEDGER_COLUMNS, r)) for r in rows])
     atomic_write(snakemake.output.ledger, csv_table(LEDGER_COLUMNS, rows))

@@ -5,6 +5,7 @@ from its ``run:`` block, in the Snakemake process itself (``force-use-threads`` 
 profile; a remote executor runs local jobs in threads anyway), so 35 masks cost no process
 start-up while each mask stays its own job (editing one mask reruns only what uses it).
 """
+
 from subdiv.repro.config import build_mask, mask_to_record
 from subdiv.repro.io import write_json
 

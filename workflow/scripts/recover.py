@@ -32,12 +32,20 @@ def main() -> int:
     except SubdivError as err:
         print(f"recover: error: {err}", file=sys.stderr)
         return 2
-    print(f"recover: cancelled {len(cancelled)} Slurm job(s) of the dead run" + (f": {' '.join(cancelled)}" if cancelled else ""))
+    print(
+        f"recover: cancelled {len(cancelled)} Slurm job(s) of the dead run"
+        + (f": {' '.join(cancelled)}" if cancelled else "")
+    )
     (workdir / RUN_RECORD).unlink(missing_ok=True)
-    unlock = subprocess.run([sys.executable, "-m", "snakemake", "--unlock"], cwd=workdir, capture_output=True, text=True)
+    unlock = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--unlock"], cwd=workdir, capture_output=True, text=True
+    )
     if unlock.returncode != 0:
         lines = (unlock.stderr or unlock.stdout).strip().splitlines()
-        print(f"recover: error: snakemake --unlock failed: {lines[-1] if lines else unlock.returncode}", file=sys.stderr)
+        print(
+            f"recover: error: snakemake --unlock failed: {lines[-1] if lines else unlock.returncode}",
+            file=sys.stderr,
+        )
         return 2
     print("recover: unlocked; now rerun the same command with --rerun-incomplete")
     return 0

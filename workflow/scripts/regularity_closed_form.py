@@ -1,4 +1,5 @@
 """The closed-form regularity table results/regularity/closed_form.{json,csv,md} (subdiv.repro.regularity_table)."""
+
 import json
 from pathlib import Path
 
@@ -11,8 +12,12 @@ def body(log):
     ranges = json.loads(Path(snakemake.input.ranges).read_text(encoding="utf-8"))
     tables = []
     for curve, path in zip(snakemake.params.curves, snakemake.input.curves):
-        table = closed_form(curve, Path(path).read_text(encoding="utf-8"), [e for e in ranges if e["curve"] == curve])
-        log(f"{curve}: {len(table['pieces'])} piece(s), closed form within the proven bounds at {table['checked']} points")
+        table = closed_form(
+            curve, Path(path).read_text(encoding="utf-8"), [e for e in ranges if e["curve"] == curve]
+        )
+        log(
+            f"{curve}: {len(table['pieces'])} piece(s), closed form within the proven bounds at {table['checked']} points"
+        )
         tables.append(table)
     write_json(snakemake.output.json, tables)
     atomic_write(snakemake.output.csv, closed_form_csv(tables))

@@ -1,4 +1,5 @@
 """Merge the curves' C^k ranges into results/regularity/exact_ranges.{json,csv}."""
+
 import json
 from pathlib import Path
 

@@ -1,4 +1,5 @@
 """results/report.html (subdiv.repro.report)."""
+
 from subdiv.repro.io import atomic_write
 from subdiv.repro.report import build_report
 from subdiv.repro.script import run_job

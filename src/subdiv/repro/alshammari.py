@@ -40,8 +40,18 @@ from .table2 import orders
 if TYPE_CHECKING:
     from .artifacts import Job
 
-__all__ = ["fig1", "fig2", "fig3", "fig4", "fig_shape", "table1", "table2", "table_theorem4", "table_examples",
-           "affine_vectors"]
+__all__ = [
+    "fig1",
+    "fig2",
+    "fig3",
+    "fig4",
+    "fig_shape",
+    "table1",
+    "table2",
+    "table_theorem4",
+    "table_examples",
+    "affine_vectors",
+]
 
 COLORS = ["tab:blue", "tab:red", "tab:green", "tab:gray", "tab:purple", "tab:orange"]
 
@@ -56,9 +66,14 @@ def fig1(job: Job) -> None:
         xs = [float(x) for x in phi.points(job.spec["level"])]
         ys = [float(v) for v in phi.values]
         ax.plot(xs, ys, color=color, label=f"$\\psi_0 = {label}$")
-        summary["curves"][label] = {"max": format_rational(max(phi.values)), "min": format_rational(min(phi.values)),
-                                    "support_points": [format_rational(Fraction(phi.start, 3 ** job.spec["level"])),
-                                                       format_rational(Fraction(phi.stop - 1, 3 ** job.spec["level"]))]}
+        summary["curves"][label] = {
+            "max": format_rational(max(phi.values)),
+            "min": format_rational(min(phi.values)),
+            "support_points": [
+                format_rational(Fraction(phi.start, 3 ** job.spec["level"])),
+                format_rational(Fraction(phi.stop - 1, 3 ** job.spec["level"])),
+            ],
+        }
     lows, highs = zip(*(support_of_basic_limit_function(job.masks[n]) for n in job.spec["curves"].values()))
     ax.set_xlim(float(min(lows)), float(max(highs)))
     ax.legend(fontsize=7)
@@ -92,17 +107,28 @@ def fig3(job: Job) -> None:
     h = xs[1] - xs[0]
     fig, axes = new_figure(1, 1)
     ax = axes[0][0]
-    ax.plot([float(x) for x in xs], [float(y) for y in ys], "s:", color="black", markersize=4, markerfacecolor="none",
-            label="data")
+    ax.plot(
+        [float(x) for x in xs],
+        [float(y) for y in ys],
+        "s:",
+        color="black",
+        markersize=4,
+        markerfacecolor="none",
+        label="data",
+    )
     summary = {"data": [format_rational(y) for y in ys], "curves": {}}
     for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
-        f = limit_values(job.masks[name], Sequence.from_values(ys), job.spec["level"], max_points=job.max_points)
+        f = limit_values(
+            job.masks[name], Sequence.from_values(ys), job.spec["level"], max_points=job.max_points
+        )
         px = [float(p * h) for p in f.points(job.spec["level"])]
         py = [float(v) for v in f.values]
         ax.plot(px, py, color=color, label=tex_label(label))
         diffs = [b - a for a, b in zip(f.values[:-1], f.values[1:])]
-        summary["curves"][label] = {"monotone": all(d >= 0 for d in diffs),
-                                    "overshoot_above_max": format_rational(max(f.values) - max(ys))}
+        summary["curves"][label] = {
+            "monotone": all(d >= 0 for d in diffs),
+            "overshoot_above_max": format_rational(max(f.values) - max(ys)),
+        }
     ax.legend(fontsize=7)
     ax.set_title("Example 3: discontinuous data")
     job.write_figure(fig, summary)
@@ -132,9 +158,20 @@ def fig_shape(job: Job) -> None:
     order = job.spec["derivative"]
     h = xs[1] - xs[0]
     fig, axes = new_figure(2, 1, width=9, height=3.8)
-    axes[0][0].plot([float(x) for x in xs], [float(y) for y in ys], "s:", color="black", markersize=4,
-                    markerfacecolor="none", label="data")
-    summary = {"verdicts": {}, "derivative": order, "note": "limit values on the determined part of the data only"}
+    axes[0][0].plot(
+        [float(x) for x in xs],
+        [float(y) for y in ys],
+        "s:",
+        color="black",
+        markersize=4,
+        markerfacecolor="none",
+        label="data",
+    )
+    summary = {
+        "verdicts": {},
+        "derivative": order,
+        "note": "limit values on the determined part of the data only",
+    }
     for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
         seq = Sequence.from_values(ys, 0)
         f = limit_values(job.masks[name], seq, job.spec["level"], max_points=job.max_points)
@@ -151,8 +188,13 @@ def fig_shape(job: Job) -> None:
         summary["verdicts"][label] = {"kept": kept, "min_derivative": format_rational(min(d.values) / scale)}
     axes[0][0].legend(fontsize=6)
     axes[0][0].set_title("limit curves")
-    axes[0][1].set_title(f"derivative of order {order}: $f^{{({order})}}$" if order > 2 else
-                         "derivative of order 1: $f'$" if order == 1 else "derivative of order 2: $f''$")
+    axes[0][1].set_title(
+        f"derivative of order {order}: $f^{{({order})}}$"
+        if order > 2
+        else "derivative of order 1: $f'$"
+        if order == 1
+        else "derivative of order 2: $f''$"
+    )
     job.write_figure(fig, summary)
 
 
@@ -173,18 +215,50 @@ def table1(job: Job) -> None:
     rows = []
     for i in range(11):
         same = rc[i] == sc[i] == pc[i] and rs[i] == ss[i] == ps[i]
-        rows.append([i - 5, format_rational(pc[i]), format_rational(ps[i]), format_rational(rc[i]), format_rational(rs[i]),
-                     format_rational(sc[i]), format_rational(ss[i]), "match" if same else "MISMATCH"])
+        rows.append(
+            [
+                i - 5,
+                format_rational(pc[i]),
+                format_rational(ps[i]),
+                format_rational(rc[i]),
+                format_rational(rs[i]),
+                format_rational(sc[i]),
+                format_rational(ss[i]),
+                "match" if same else "MISMATCH",
+            ]
+        )
     for key, psi in (("psi0", "0"), ("psi1", "1")):
         printed = fractions_of(job.published[key], f"table1.{key}")
         computed = list(alshammari_rules(psi).coefficients)
         ok = printed == computed
         note = "" if ok else f" ({len(printed)} entries printed, {len(computed)} computed)"
-        rows.append([f"psi0={psi}", " ".join(format_rational(v) for v in printed), "", " ".join(format_rational(v) for v in computed),
-                     "", "", "", ("match" if ok else "MISMATCH") + note])
-    write_table(job.stem, ["index", "printed const", "printed psi-coef", "rules (4) const", "rules (4) psi-coef",
-                       "symbol (8) const", "symbol (8) psi-coef", "verdict"], rows,
-                "Alshammari Table 1: mask entries c + s psi0 (index -5..5)")
+        rows.append(
+            [
+                f"psi0={psi}",
+                " ".join(format_rational(v) for v in printed),
+                "",
+                " ".join(format_rational(v) for v in computed),
+                "",
+                "",
+                "",
+                ("match" if ok else "MISMATCH") + note,
+            ]
+        )
+    write_table(
+        job.stem,
+        [
+            "index",
+            "printed const",
+            "printed psi-coef",
+            "rules (4) const",
+            "rules (4) psi-coef",
+            "symbol (8) const",
+            "symbol (8) psi-coef",
+            "verdict",
+        ],
+        rows,
+        "Alshammari Table 1: mask entries c + s psi0 (index -5..5)",
+    )
 
 
 def table2(job: Job) -> None:
@@ -202,40 +276,79 @@ def table2(job: Job) -> None:
         for func, pub in (("g1", pub_g1), ("g2", pub_g2)):
             logs = [mpmath.log10(mpmath.mpf(v) * mpmath.mpf(81) ** (i + 1)) for i, v in enumerate(pub)]
             c = mpmath.mpf(10) ** (sum(logs) / len(logs))
-            fits[func] = {"C": mpmath.nstr(c, 4), "max_ratio_deviation": mpmath.nstr(
-                max(abs(mpmath.mpf(v) / (c * mpmath.mpf(81) ** -(i + 1)) - 1) for i, v in enumerate(pub)), 3)}
+            fits[func] = {
+                "C": mpmath.nstr(c, 4),
+                "max_ratio_deviation": mpmath.nstr(
+                    max(abs(mpmath.mpf(v) / (c * mpmath.mpf(81) ** -(i + 1)) - 1) for i, v in enumerate(pub)),
+                    3,
+                ),
+            }
         for var in variants:
             o1 = orders([r["g1"] for r in var["rows"]])
             o2 = orders([r["g2"] for r in var["rows"]])
             for idx, r in enumerate(var["rows"]):
                 row = [var["name"], r["i0"], r["h"], r["psi0"]]
                 for func, pub, pub_o, comp_o in (("g1", pub_g1, pub_o1, o1), ("g2", pub_g2, pub_o2, o2)):
-                    pos = int(r["i0"]) - 1   # published rows are i0 = 1..7
+                    pos = int(r["i0"]) - 1  # published rows are i0 = 1..7
                     ratio = mpmath.nstr(mpmath.mpf(r[func]) / mpmath.mpf(pub[pos]), 4)
-                    x_max = mpmath.nstr(mpmath.mpf(Fraction(r[f"{func}_argmax"]).numerator)
-                                        / Fraction(r[f"{func}_argmax"]).denominator, 6)
-                    row += [pub[pos], r[func], r[f"{func}_lower"], r[f"{func}_upper"] or "none",
-                            r[f"{func}_describe"], x_max, ratio, pub_o[pos], comp_o[idx]]
+                    x_max = mpmath.nstr(
+                        mpmath.mpf(Fraction(r[f"{func}_argmax"]).numerator)
+                        / Fraction(r[f"{func}_argmax"]).denominator,
+                        6,
+                    )
+                    row += [
+                        pub[pos],
+                        r[func],
+                        r[f"{func}_lower"],
+                        r[f"{func}_upper"] or "none",
+                        r[f"{func}_describe"],
+                        x_max,
+                        ratio,
+                        pub_o[pos],
+                        comp_o[idx],
+                    ]
                 rows.append(row)
     columns = ["reading", "i0", "h", "psi0"]
     for func in ("g1", "g2"):
-        columns += [f"published {func}", f"computed {func}", f"lower {func} (proven)", f"upper {func} (proven)",
-                    f"status {func}", f"argmax x {func}", f"ratio {func}", f"published order {func}",
-                    f"computed order {func}"]
-    write_table(job.stem, columns, rows,
-                "Alshammari Table 2: sup over [0, 1/10] of |limit - g| (adaptive search, proven lower end; "
-                "proven upper end where the cells close, else converged over the levels shown), every reading "
-                "vs published")
+        columns += [
+            f"published {func}",
+            f"computed {func}",
+            f"lower {func} (proven)",
+            f"upper {func} (proven)",
+            f"status {func}",
+            f"argmax x {func}",
+            f"ratio {func}",
+            f"published order {func}",
+            f"computed order {func}",
+        ]
+    write_table(
+        job.stem,
+        columns,
+        rows,
+        "Alshammari Table 2: sup over [0, 1/10] of |limit - g| (adaptive search, proven lower end; "
+        "proven upper end where the cells close, else converged over the levels shown), every reading "
+        "vs published",
+    )
     if job.figures:
         _table2_figure(variants, pub_g1, pub_g2, job.figures)
-    write_json(job.outputs["fit"], {"fit_published_to_C_81^-i0": fits,
-                          "readings": {v["name"]: {"orders_g1": orders([r["g1"] for r in v["rows"]]),
-                                                    "orders_g2": orders([r["g2"] for r in v["rows"]]),
-                                                    "values_g1": [r["g1"] for r in v["rows"]],
-                                                    "values_g2": [r["g2"] for r in v["rows"]],
-                                                    "status_g1": [r["g1_describe"] for r in v["rows"]],
-                                                    "status_g2": [r["g2_describe"] for r in v["rows"]],
-                                                    "variant": v["variant"]} for v in variants}})
+    write_json(
+        job.outputs["fit"],
+        {
+            "fit_published_to_C_81^-i0": fits,
+            "readings": {
+                v["name"]: {
+                    "orders_g1": orders([r["g1"] for r in v["rows"]]),
+                    "orders_g2": orders([r["g2"] for r in v["rows"]]),
+                    "values_g1": [r["g1"] for r in v["rows"]],
+                    "values_g2": [r["g2"] for r in v["rows"]],
+                    "status_g1": [r["g1_describe"] for r in v["rows"]],
+                    "status_g2": [r["g2_describe"] for r in v["rows"]],
+                    "variant": v["variant"],
+                }
+                for v in variants
+            },
+        },
+    )
 
 
 def _table2_figure(variants, pub_g1, pub_g2, figures):
@@ -250,11 +363,14 @@ def _table2_figure(variants, pub_g1, pub_g2, figures):
             label = var["name"] + (" (reference)" if var["variant"].get("reference") else "")
             line = ax.semilogy(i0, lower, style, markersize=4, linewidth=1, label=label)[0]
             ax.fill_between(i0, lower, upper, color=line.get_color(), alpha=0.25, linewidth=0)
-        ax.semilogy(range(1, len(pub) + 1), [float(v) for v in pub], "k*", markersize=9, label="published (Table 2)")
+        ax.semilogy(
+            range(1, len(pub) + 1), [float(v) for v in pub], "k*", markersize=9, label="published (Table 2)"
+        )
         ax.set_xlabel(r"$i_0$ (density $3^{-i_0}$)")
         formula = r"x^4" if func == "g1" else r"x^4 \cos x"
-        ax.set_title(f"${func[0]}_{func[1]}(x) = {formula}$: " + r"$\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$",
-                     fontsize=9)
+        ax.set_title(
+            f"${func[0]}_{func[1]}(x) = {formula}$: " + r"$\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$", fontsize=9
+        )
         ax.grid(True, which="major", linewidth=0.3)
     axes[0].set_ylabel("maximum error")
     axes[1].legend(fontsize=6, loc="lower left")
@@ -273,24 +389,50 @@ def table_theorem4(job: Job) -> None:
         k = item["k"]
         printed = [parse_rational(v) for v in item["printed"]]
         l1 = contractivity_interval_l1(alshammari_rules, k)
-        wide = certified_interval(alshammari_rules, k, lo_scan, hi_scan, max_L=job.spec["max_L"], grid=grid,
-                                  tol=parse_rational(job.spec["tol"]))
+        wide = certified_interval(
+            alshammari_rules,
+            k,
+            lo_scan,
+            hi_scan,
+            max_L=job.spec["max_L"],
+            grid=grid,
+            tol=parse_rational(job.spec["tol"]),
+        )
         allowed_idx = [i for i, u in enumerate(uppers) if u >= k]
         outer = None
         if allowed_idx:
             i_lo, i_hi = allowed_idx[0], allowed_idx[-1]
             outer = (pts[i_lo - 1] if i_lo > 0 else None, pts[i_hi + 1] if i_hi < grid else None)
-        rows.append([f"C^{k}", f"({format_rational(printed[0])}, {format_rational(printed[1])})",
-                     f"({format_rational(l1[0])}, {format_rational(l1[1])})" if l1 else "empty",
-                     "match" if l1 and list(l1) == printed else "MISMATCH",
-                     f"[{float(wide[0]):.4f}, {float(wide[1]):.4f}]" if wide else "none",
-                     _open_bracket(outer)])
-        summary[str(k)] = {"l1": [format_rational(v) for v in l1] if l1 else None,
-                           "larger_L_inner": [format_rational(wide[0]), format_rational(wide[1])] if wide else None,
-                           "not_excluded_within": [None if v is None else format_rational(v) for v in outer] if outer else None}
-    write_table(job.stem, ["smoothness", "printed range", "exact L=1 range", "verdict",
-                       f"certified with L<={job.spec['max_L']} (grid+bisection)", "true range lies (spectral bound, grid)"],
-                rows, "Alshammari Theorem 4: ranges of psi0 for C^k")
+        rows.append(
+            [
+                f"C^{k}",
+                f"({format_rational(printed[0])}, {format_rational(printed[1])})",
+                f"({format_rational(l1[0])}, {format_rational(l1[1])})" if l1 else "empty",
+                "match" if l1 and list(l1) == printed else "MISMATCH",
+                f"[{float(wide[0]):.4f}, {float(wide[1]):.4f}]" if wide else "none",
+                _open_bracket(outer),
+            ]
+        )
+        summary[str(k)] = {
+            "l1": [format_rational(v) for v in l1] if l1 else None,
+            "larger_L_inner": [format_rational(wide[0]), format_rational(wide[1])] if wide else None,
+            "not_excluded_within": [None if v is None else format_rational(v) for v in outer]
+            if outer
+            else None,
+        }
+    write_table(
+        job.stem,
+        [
+            "smoothness",
+            "printed range",
+            "exact L=1 range",
+            "verdict",
+            f"certified with L<={job.spec['max_L']} (grid+bisection)",
+            "true range lies (spectral bound, grid)",
+        ],
+        rows,
+        "Alshammari Theorem 4: ranges of psi0 for C^k",
+    )
     write_json(job.summary, summary)
 
 
@@ -318,15 +460,30 @@ def table_examples(job: Job) -> None:
         for i in range(n):
             p = printed[i] if i < len(printed) else "(none)"
             c = f"{float(diff[i]):.4g}" if i < len(diff) else "(none)"
-            ok = i < len(diff) and i < len(printed) and abs(float(diff[i]) - float(Fraction(p))) <= 0.5 * 10 ** (
-                -len(p.split(".")[1]) if "." in p else 0) + 1e-12
+            ok = (
+                i < len(diff)
+                and i < len(printed)
+                and abs(float(diff[i]) - float(Fraction(p)))
+                <= 0.5 * 10 ** (-len(p.split(".")[1]) if "." in p else 0) + 1e-12
+            )
             rows.append([ex["name"], i, p, c, "match" if ok else "MISMATCH"])
         with mpmath.workdps(30):
-            f = {"logistic": lambda x: 1 / (1 + mpmath.exp(-x)), "exp_sq": lambda x: mpmath.exp((x - 2) ** 2)}[ex["candidate"]]
+            f = {
+                "logistic": lambda x: 1 / (1 + mpmath.exp(-x)),
+                "exp_sq": lambda x: mpmath.exp((x - 2) ** 2),
+            }[ex["candidate"]]
             dev = [abs(float(y) - float(f(mpmath.mpf(x.numerator) / x.denominator))) for x, y in zip(xs, ys)]
-        summary[ex["name"]] = {"candidate": ex["candidate"], "max_abs_deviation": round(max(dev), 6),
-                               "deviations": [round(d, 4) for d in dev],
-                               "printed_count": len(printed), "recomputed_count": len(diff)}
-    write_table(job.stem, ["example", "index", "printed difference", "recomputed from printed data", "verdict"], rows,
-                "Alshammari Examples 5 and 6: differences of the printed data")
+        summary[ex["name"]] = {
+            "candidate": ex["candidate"],
+            "max_abs_deviation": round(max(dev), 6),
+            "deviations": [round(d, 4) for d in dev],
+            "printed_count": len(printed),
+            "recomputed_count": len(diff),
+        }
+    write_table(
+        job.stem,
+        ["example", "index", "printed difference", "recomputed from printed data", "verdict"],
+        rows,
+        "Alshammari Examples 5 and 6: differences of the printed data",
+    )
     write_json(job.summary, summary)

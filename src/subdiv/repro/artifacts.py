@@ -31,8 +31,17 @@ from .config import ConfigError, did_you_mean, load_mask_file
 
 REGISTRY_SOURCE = "src/subdiv/repro/artifacts.py"
 
-__all__ = ["Artifact", "Job", "REGISTRY", "KIND_OUTPUTS", "artifacts_of", "check_registry", "masks_used", "names_of_kind",
-           "run_artifact"]
+__all__ = [
+    "Artifact",
+    "Job",
+    "REGISTRY",
+    "KIND_OUTPUTS",
+    "artifacts_of",
+    "check_registry",
+    "masks_used",
+    "names_of_kind",
+    "run_artifact",
+]
 
 #: output extensions of each kind (figures add the formats of ``config.yaml: formats``)
 KIND_OUTPUTS: dict[str, tuple[str, ...]] = {
@@ -131,7 +140,9 @@ class Artifact:
 
     def __post_init__(self) -> None:
         if self.kind not in KIND_OUTPUTS:
-            raise ValueError(f"{self.paper}/{self.name}: kind {self.kind!r}: not one of {sorted(KIND_OUTPUTS)}")
+            raise ValueError(
+                f"{self.paper}/{self.name}: kind {self.kind!r}: not one of {sorted(KIND_OUTPUTS)}"
+            )
         if self.section == "":
             object.__setattr__(self, "section", self.name)
 
@@ -143,7 +154,10 @@ class Artifact:
     def outputs(self, formats: list[str] | tuple[str, ...] = ("pdf", "png")) -> list[str]:
         """Every output path, figure formats first (``formats`` of ``config.yaml``)."""
         exts = [*formats, *KIND_OUTPUTS["figure"]] if self.kind == "figure" else list(KIND_OUTPUTS[self.kind])
-        return [f"results/{self.key}.{ext}" if ext != "fit.json" else f"results/{self.key}_fit.json" for ext in exts]
+        return [
+            f"results/{self.key}.{ext}" if ext != "fit.json" else f"results/{self.key}_fit.json"
+            for ext in exts
+        ]
 
     def spec(self, config: Mapping[str, Any]) -> Mapping[str, Any]:
         """The config section the artifact reads (``{}`` if it reads none)."""
@@ -157,32 +171,57 @@ class Artifact:
 
 
 _P, _A, _C = "subdiv.repro.pitolli", "subdiv.repro.alshammari", "subdiv.repro.common"
-REGISTRY: dict[tuple[str, str], Artifact] = {(a.paper, a.name): a for a in [
-    Artifact("pitolli2014", "fig1", "figure", f"{_P}:fig1"),
-    Artifact("pitolli2014", "fig2", "figure", f"{_P}:fig_gamma_curves"),
-    Artifact("pitolli2014", "fig3", "figure", f"{_P}:fig_gamma_curves"),
-    Artifact("pitolli2014", "fig4", "figure", f"{_P}:fig_gamma_curves"),
-    Artifact("pitolli2014", "fig5", "figure", f"{_P}:fig5"),
-    Artifact("pitolli2014", "fig6", "figure", f"{_P}:fig6"),
-    Artifact("pitolli2014", "table1", "table", f"{_P}:table1", section=None, published="pitolli2014_table1"),
-    Artifact("pitolli2014", "table_fig1_signs", "table", f"{_P}:table_fig1_signs", section="fig1"),
-    Artifact("pitolli2014", "table_bspline_formulas", "table", f"{_P}:table_bspline_formulas"),
-    Artifact("pitolli2014", "table_a_tilde_4_vs_a_gamma_6", "table", f"{_P}:table_a_tilde_4_vs_a_gamma_6"),
-    Artifact("pitolli2014", "table_properties", "table", f"{_C}:table_properties"),
-    Artifact("alshammari2025", "fig1", "figure", f"{_A}:fig1"),
-    Artifact("alshammari2025", "fig2", "figure", f"{_A}:fig2"),
-    Artifact("alshammari2025", "fig3", "figure", f"{_A}:fig3"),
-    Artifact("alshammari2025", "fig4", "figure", f"{_A}:fig4"),
-    Artifact("alshammari2025", "fig5", "figure", f"{_A}:fig_shape"),
-    Artifact("alshammari2025", "fig6", "figure", f"{_A}:fig_shape"),
-    Artifact("alshammari2025", "table2", "table2", f"{_A}:table2", published="alshammari2025_table2"),
-    Artifact("alshammari2025", "table1", "table", f"{_A}:table1", section=None, published="alshammari2025_table1"),
-    Artifact("alshammari2025", "table_theorem4", "table_with_summary", f"{_A}:table_theorem4",
-             published="alshammari2025_theorem4"),
-    Artifact("alshammari2025", "table_examples", "table_with_summary", f"{_A}:table_examples", section=None,
-             published="alshammari2025_examples"),
-    Artifact("alshammari2025", "table_properties", "table", f"{_C}:table_properties"),
-]}
+REGISTRY: dict[tuple[str, str], Artifact] = {
+    (a.paper, a.name): a
+    for a in [
+        Artifact("pitolli2014", "fig1", "figure", f"{_P}:fig1"),
+        Artifact("pitolli2014", "fig2", "figure", f"{_P}:fig_gamma_curves"),
+        Artifact("pitolli2014", "fig3", "figure", f"{_P}:fig_gamma_curves"),
+        Artifact("pitolli2014", "fig4", "figure", f"{_P}:fig_gamma_curves"),
+        Artifact("pitolli2014", "fig5", "figure", f"{_P}:fig5"),
+        Artifact("pitolli2014", "fig6", "figure", f"{_P}:fig6"),
+        Artifact(
+            "pitolli2014", "table1", "table", f"{_P}:table1", section=None, published="pitolli2014_table1"
+        ),
+        Artifact("pitolli2014", "table_fig1_signs", "table", f"{_P}:table_fig1_signs", section="fig1"),
+        Artifact("pitolli2014", "table_bspline_formulas", "table", f"{_P}:table_bspline_formulas"),
+        Artifact(
+            "pitolli2014", "table_a_tilde_4_vs_a_gamma_6", "table", f"{_P}:table_a_tilde_4_vs_a_gamma_6"
+        ),
+        Artifact("pitolli2014", "table_properties", "table", f"{_C}:table_properties"),
+        Artifact("alshammari2025", "fig1", "figure", f"{_A}:fig1"),
+        Artifact("alshammari2025", "fig2", "figure", f"{_A}:fig2"),
+        Artifact("alshammari2025", "fig3", "figure", f"{_A}:fig3"),
+        Artifact("alshammari2025", "fig4", "figure", f"{_A}:fig4"),
+        Artifact("alshammari2025", "fig5", "figure", f"{_A}:fig_shape"),
+        Artifact("alshammari2025", "fig6", "figure", f"{_A}:fig_shape"),
+        Artifact("alshammari2025", "table2", "table2", f"{_A}:table2", published="alshammari2025_table2"),
+        Artifact(
+            "alshammari2025",
+            "table1",
+            "table",
+            f"{_A}:table1",
+            section=None,
+            published="alshammari2025_table1",
+        ),
+        Artifact(
+            "alshammari2025",
+            "table_theorem4",
+            "table_with_summary",
+            f"{_A}:table_theorem4",
+            published="alshammari2025_theorem4",
+        ),
+        Artifact(
+            "alshammari2025",
+            "table_examples",
+            "table_with_summary",
+            f"{_A}:table_examples",
+            section=None,
+            published="alshammari2025_examples",
+        ),
+        Artifact("alshammari2025", "table_properties", "table", f"{_C}:table_properties"),
+    ]
+}
 
 
 def artifacts_of(paper: str, *kinds: str) -> list[Artifact]:
@@ -205,8 +244,10 @@ def names_of_kind(*kinds: str) -> list[str]:
     kind_of: dict[str, str] = {}
     for artifact in REGISTRY.values():
         if kind_of.setdefault(artifact.name, artifact.kind) != artifact.kind:
-            raise ConfigError(f"{REGISTRY_SOURCE}: artifact name {artifact.name!r} is a {kind_of[artifact.name]} in "
-                              f"one paper and a {artifact.kind} in another: give one of them another name")
+            raise ConfigError(
+                f"{REGISTRY_SOURCE}: artifact name {artifact.name!r} is a {kind_of[artifact.name]} in "
+                f"one paper and a {artifact.kind} in another: give one of them another name"
+            )
     return sorted(name for name, kind in kind_of.items() if kind in kinds)
 
 
@@ -229,17 +270,23 @@ def check_registry(config: Mapping[str, Any], published_tables: Mapping[str, Any
         module, _, func = artifact.build.partition(":")
         spec = importlib.util.find_spec(module) if module.startswith("subdiv.") else None
         if spec is None or not spec.origin or not func:
-            raise ConfigError(f"{where}: build {artifact.build!r}: no such module (write 'subdiv.repro.<module>:<function>')")
+            raise ConfigError(
+                f"{where}: build {artifact.build!r}: no such module (write 'subdiv.repro.<module>:<function>')"
+            )
         with open(spec.origin, encoding="utf-8") as fh:
             defined = {node.name for node in ast.parse(fh.read()).body if isinstance(node, ast.FunctionDef)}
         if func not in defined:
             raise ConfigError(f"{where}: build {artifact.build!r}: {module} defines no function {func!r}")
         if artifact.section and artifact.section not in config.get(artifact.paper, {}):
-            raise ConfigError(f"config/config.yaml: {artifact.paper}.{artifact.section}: missing: the artifact "
-                              f"{artifact.key} reads this section (see config/README.md, 'Adding a figure or table')")
+            raise ConfigError(
+                f"config/config.yaml: {artifact.paper}.{artifact.section}: missing: the artifact "
+                f"{artifact.key} reads this section (see config/README.md, 'Adding a figure or table')"
+            )
         if artifact.published and artifact.published not in published_tables:
-            raise ConfigError(f"{where}: published {artifact.published!r}: no such table in config/claims.yaml: tables"
-                              f"{did_you_mean(artifact.published, sorted(published_tables))}")
+            raise ConfigError(
+                f"{where}: published {artifact.published!r}: no such table in config/claims.yaml: tables"
+                f"{did_you_mean(artifact.published, sorted(published_tables))}"
+            )
 
 
 def masks_used(spec: object, known: set[str], published: object = None) -> list[str]:
@@ -268,9 +315,17 @@ def masks_used(spec: object, known: set[str], published: object = None) -> list[
     return sorted(found)
 
 
-def run_artifact(paper: str, name: str, spec: Mapping[str, Any], mask_files: list[str], outputs: Mapping[str, str],
-                 published: object = None, max_L: int = 8, inputs: tuple[str, ...] = (),
-                 max_points: int | None = None) -> None:
+def run_artifact(
+    paper: str,
+    name: str,
+    spec: Mapping[str, Any],
+    mask_files: list[str],
+    outputs: Mapping[str, str],
+    published: object = None,
+    max_L: int = 8,
+    inputs: tuple[str, ...] = (),
+    max_points: int | None = None,
+) -> None:
     """Build one artifact of :data:`REGISTRY`.
 
     Parameters
@@ -315,6 +370,14 @@ def run_artifact(paper: str, name: str, spec: Mapping[str, Any], mask_files: lis
                 mask.require_sum_rules()
             except SumRuleError as err:
                 raise SumRuleError(f"mask {mask_name!r} (config/masks.yaml): {err}") from None
-    job = Job(spec=spec, outputs=dict(outputs), masks=masks, sources=sources, published=published,
-              inputs=tuple(inputs), max_L=max_L, max_points=max_points)
+    job = Job(
+        spec=spec,
+        outputs=dict(outputs),
+        masks=masks,
+        sources=sources,
+        published=published,
+        inputs=tuple(inputs),
+        max_L=max_L,
+        max_points=max_points,
+    )
     artifact.function()(job)

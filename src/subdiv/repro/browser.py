@@ -24,7 +24,14 @@ from pathlib import Path
 
 __all__ = ["find_browser", "check_report", "screenshot", "CANDIDATES"]
 
-CANDIDATES = ["chromium", "chromium-browser", "google-chrome", "google-chrome-stable", "chrome", "headless_shell"]
+CANDIDATES = [
+    "chromium",
+    "chromium-browser",
+    "google-chrome",
+    "google-chrome-stable",
+    "chrome",
+    "headless_shell",
+]
 
 # collects errors from the very start of the page
 _HEAD = """<script>
@@ -127,9 +134,21 @@ def find_browser() -> str | None:
 
 
 def _flags(profile: str) -> list[str]:
-    flags = ["--headless", "--disable-gpu", "--no-first-run", "--no-default-browser-check", "--disable-extensions",
-             "--disable-dev-shm-usage", "--hide-scrollbars", "--mute-audio", f"--user-data-dir={profile}",
-             "--disable-background-networking", "--disable-sync", "--metrics-recording-only", "--font-render-hinting=none"]
+    flags = [
+        "--headless",
+        "--disable-gpu",
+        "--no-first-run",
+        "--no-default-browser-check",
+        "--disable-extensions",
+        "--disable-dev-shm-usage",
+        "--hide-scrollbars",
+        "--mute-audio",
+        f"--user-data-dir={profile}",
+        "--disable-background-networking",
+        "--disable-sync",
+        "--metrics-recording-only",
+        "--font-render-hinting=none",
+    ]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         flags.append("--no-sandbox")  # Chromium refuses to run as root with its sandbox
     return flags
@@ -138,8 +157,9 @@ def _flags(profile: str) -> list[str]:
 def _run(browser: str, args: list[str], timeout: int) -> subprocess.CompletedProcess:
     with tempfile.TemporaryDirectory(prefix="report-browser-") as profile:
         env = {**os.environ, "HOME": profile}
-        return subprocess.run([browser] + _flags(profile) + args, capture_output=True, text=True, timeout=timeout,
-                              env=env)
+        return subprocess.run(
+            [browser] + _flags(profile) + args, capture_output=True, text=True, timeout=timeout, env=env
+        )
 
 
 def check_report(html_path: str | Path, browser: str | None = None, timeout: int = 60) -> dict:
@@ -182,20 +202,35 @@ def check_report(html_path: str | Path, browser: str | None = None, timeout: int
     with tempfile.TemporaryDirectory(prefix="report-check-") as tmp:
         page = Path(tmp) / "report-check.html"
         page.write_text(text, encoding="utf-8")
-        res = _run(browser, ["--enable-logging=stderr", "--v=0", "--virtual-time-budget=10000", "--dump-dom",
-                             page.as_uri()], timeout)
+        res = _run(
+            browser,
+            ["--enable-logging=stderr", "--v=0", "--virtual-time-budget=10000", "--dump-dom", page.as_uri()],
+            timeout,
+        )
     m = re.search(r'<pre id="report-check">(.*?)</pre>', res.stdout, re.S)
     if not m:
-        raise RuntimeError(f"the browser did not run the checks (exit {res.returncode}): {res.stderr[-2000:]}")
+        raise RuntimeError(
+            f"the browser did not run the checks (exit {res.returncode}): {res.stderr[-2000:]}"
+        )
     import html as _html
+
     result = json.loads(_html.unescape(m.group(1)))
-    result["console"] = [line for line in res.stderr.splitlines()
-                         if "CONSOLE" in line and ("Uncaught" in line or "ERROR" in line.upper().split("CONSOLE")[0])]
+    result["console"] = [
+        line
+        for line in res.stderr.splitlines()
+        if "CONSOLE" in line and ("Uncaught" in line or "ERROR" in line.upper().split("CONSOLE")[0])
+    ]
     return result
 
 
-def screenshot(html_path: str | Path, png_path: str | Path, browser: str | None = None, width: int = 1280, height: int = 1600,
-               timeout: int = 60) -> Path:
+def screenshot(
+    html_path: str | Path,
+    png_path: str | Path,
+    browser: str | None = None,
+    width: int = 1280,
+    height: int = 1600,
+    timeout: int = 60,
+) -> Path:
     """A PNG screenshot of the top ``width`` x ``height`` pixels of the report.
 
     Parameters
@@ -226,8 +261,16 @@ def screenshot(html_path: str | Path, png_path: str | Path, browser: str | None 
         raise FileNotFoundError("no Chromium/Chrome executable found")
     png_path = Path(png_path).resolve()
     png_path.parent.mkdir(parents=True, exist_ok=True)
-    res = _run(browser, [f"--window-size={width},{height}", f"--screenshot={png_path}", "--virtual-time-budget=5000",
-                         Path(html_path).resolve().as_uri()], timeout)
+    res = _run(
+        browser,
+        [
+            f"--window-size={width},{height}",
+            f"--screenshot={png_path}",
+            "--virtual-time-budget=5000",
+            Path(html_path).resolve().as_uri(),
+        ],
+        timeout,
+    )
     if not png_path.is_file() or png_path.stat().st_size == 0:
         raise RuntimeError(f"no screenshot written (exit {res.returncode}): {res.stderr[-2000:]}")
     return png_path

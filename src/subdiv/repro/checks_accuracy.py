@@ -68,7 +68,7 @@ def k_d2_cubic_factor(claim, ctx):
     scaled = []
     factors = set()
     for level in range(4):
-        h = Fraction(1, 3 ** level)
+        h = Fraction(1, 3**level)
         values = {n: poly_eval(q, n * h) for n in range(-8, 10)}
         worst = Fraction(0)
         for n in range(-6, 7):
@@ -77,12 +77,16 @@ def k_d2_cubic_factor(claim, ctx):
                 worst = max(worst, abs(d - c * poly_eval(ddq, n * h)))
                 if r == 0 and poly_eval(ddq, n * h) != 0:
                     factors.add(d / poly_eval(ddq, n * h))
-        scaled.append(worst * 3 ** level)
+        scaled.append(worst * 3**level)
     bounded = all(b <= a for a, b in zip(scaled[:-1], scaled[1:]))
     fac = ", ".join(sorted(format_rational(f) for f in factors))
-    return (f"D_2(q^i)_3n / q''(n 3^-i) = {fac}; max |D_2(q^i) - {format_rational(c)} q''| 3^i = "
-            + ", ".join(format_rational(s) for s in scaled) + " for i = 0..3", bounded,
-            "q^(2),i+1 := D_2(q^i), D_2 of (7) with D^2 of (2)")
+    return (
+        f"D_2(q^i)_3n / q''(n 3^-i) = {fac}; max |D_2(q^i) - {format_rational(c)} q''| 3^i = "
+        + ", ".join(format_rational(s) for s in scaled)
+        + " for i = 0..3",
+        bounded,
+        "q^(2),i+1 := D_2(q^i), D_2 of (7) with D^2 of (2)",
+    )
 
 
 def k_lemma1_scaling(claim, ctx):
@@ -99,13 +103,13 @@ def k_lemma1_scaling(claim, ctx):
     p_pub = _int(claim)
     i0 = int(claim.get("i0", [1])[0])
     tau = parse_rational(str(claim.get("tau", "1")), what=f"{claim['id']} tau")
-    psi = tau / 9 ** i0
+    psi = tau / 9**i0
     variant = claim["variant"]
     ra, rd = alshammari_rules(psi), alshammari_rules(0)
     if variant == "eq13":
         ratios = []
         for level in range(4):
-            h = Fraction(1, 3 ** level)
+            h = Fraction(1, 3**level)
             data = [(n * h) ** 2 for n in range(-6, 7)]
             values = dict(zip(range(-6, 7), data))
             a = refine(ra, Sequence.from_values(data, -6), 1)
@@ -113,28 +117,46 @@ def k_lemma1_scaling(claim, ctx):
             av = {a.start + k: v for k, v in enumerate(a.values)}
             bv = {b.start + k: v for k, v in enumerate(b.values)}
             n = 0
-            printed_term = tau / 81 / 9 ** i0 * _d2(values, n, 1, level)
+            printed_term = tau / 81 / 9**i0 * _d2(values, n, 1, level)
             ratios.append((av[3 * n + 1] - bv[3 * n + 1]) / printed_term)
         ok = all(r == Fraction(1, 3 ** (p_pub * i)) for i, r in enumerate(ratios))
-        return ("(R_A - R_D)_(3n+1) / (tau/81 3^-2i0 D_2(g^i)_(3n+1)) = " + ", ".join(format_rational(r) for r in ratios)
-                + " for i = 0..3 (i.e. 3^-2i, the factor of (6))"), ok, f"g = x^2, i0 = {i0}, psi0 = tau 3^-2i0 of (5)"
+        return (
+            (
+                "(R_A - R_D)_(3n+1) / (tau/81 3^-2i0 D_2(g^i)_(3n+1)) = "
+                + ", ".join(format_rational(r) for r in ratios)
+                + " for i = 0..3 (i.e. 3^-2i, the factor of (6))"
+            ),
+            ok,
+            f"g = x^2, i0 = {i0}, psi0 = tau 3^-2i0 of (5)",
+        )
     if variant == "d2_order":
         sizes = []
         for level in range(4):
-            h = Fraction(1, 3 ** level)
+            h = Fraction(1, 3**level)
             values = {n: (n * h) ** 2 for n in range(-8, 10)}
             sizes.append(max(abs(_d2(values, n, 1, level)) for n in range(-6, 7)))
-        order = max(p for p in range(5)
-                    if all(b * 3 ** (p * (i + 1)) <= a * 3 ** (p * i) for i, (a, b) in enumerate(zip(sizes[:-1], sizes[1:]))))
-        return (f"max_n |D_2(g^i)_(3n+1)| = {', '.join(format_rational(s) for s in sizes)} for i = 0..3: O(3^-{order}i)",
-                order == p_pub, "g = x^2; D_2 of (7) with the scaled D^2 of (2)")
+        order = max(
+            p
+            for p in range(5)
+            if all(
+                b * 3 ** (p * (i + 1)) <= a * 3 ** (p * i)
+                for i, (a, b) in enumerate(zip(sizes[:-1], sizes[1:]))
+            )
+        )
+        return (
+            f"max_n |D_2(g^i)_(3n+1)| = {', '.join(format_rational(s) for s in sizes)} for i = 0..3: O(3^-{order}i)",
+            order == p_pub,
+            "g = x^2; D_2 of (7) with the scaled D^2 of (2)",
+        )
     raise _err(claim, "variant", variant, "use eq13 or d2_order")
 
 
 def _table2_fit(ctx) -> dict:
     path = ctx.get("results", {}).get("alshammari2025_table2_fit")
     if not path or not Path(path).is_file():
-        raise ConfigError(f"table2 kinds: results/{_TABLE2_FIT} of this run is missing (run the alshammari2025 table2 jobs first)")
+        raise ConfigError(
+            f"table2 kinds: results/{_TABLE2_FIT} of this run is missing (run the alshammari2025 table2 jobs first)"
+        )
     return json.loads(Path(path).read_text(encoding="utf-8"))
 
 
@@ -186,8 +208,16 @@ def k_table2_stated(claim, ctx):
             continue
         got = _table2_entries(reading, func, measure, printed)
         others.append(f"{name}{' (reproduces the printed column)' if got == want else ''}: {' '.join(got)}")
-    note = ("stated setup reproduced by " + ", ".join(hits) if hits else "no stated reading reproduces the printed column")
-    return "; ".join(parts), bool(hits), note + "; other readings (not the stated setup): " + "; ".join(others)
+    note = (
+        "stated setup reproduced by " + ", ".join(hits)
+        if hits
+        else "no stated reading reproduces the printed column"
+    )
+    return (
+        "; ".join(parts),
+        bool(hits),
+        note + "; other readings (not the stated setup): " + "; ".join(others),
+    )
 
 
 def k_table2_closest(claim, ctx):
@@ -213,9 +243,11 @@ def k_table2_closest(claim, ctx):
             scores.append((worst, name, min(ratios), max(ratios), all(o == "4.0" for o in orders)))
         scores.sort()
         worst, name, lo, hi, fourth = scores[0]
-        computed = (f"closest: {name} (printed/computed {mpmath.nstr(lo, 3)}..{mpmath.nstr(hi, 3)}, orders "
-                    f"{'all 4.0' if fourth else 'not all 4.0'}); next: "
-                    + "; ".join(f"{n} (max |log10 ratio| {mpmath.nstr(w, 3)})" for w, n, *_ in scores[1:]))
+        computed = (
+            f"closest: {name} (printed/computed {mpmath.nstr(lo, 3)}..{mpmath.nstr(hi, 3)}, orders "
+            f"{'all 4.0' if fourth else 'not all 4.0'}); next: "
+            + "; ".join(f"{n} (max |log10 ratio| {mpmath.nstr(w, 3)})" for w, n, *_ in scores[1:])
+        )
     return computed, name == str(claim["published"]), "readings of results/alshammari2025/table2_fit.json"
 
 

@@ -65,7 +65,28 @@ from .claim_args import (
 )
 from .config import ConfigError
 
-__all__ = ["CHECKS", "k_coefficients", "k_property", "k_masks_equal", "k_bell_difference_masks", "k_formulas_equal", "k_coefficient_at", "k_families_equal", "k_family_property", "k_factor_power", "k_generation_degree", "k_generation_from_factor", "k_b0_unique", "k_relative_difference", "k_difference_factor", "k_alshammari_identity", "k_divided_symbol", "k_eq11", "k_quotient_factor", "k_bell_shaped_literal"]
+__all__ = [
+    "CHECKS",
+    "k_coefficients",
+    "k_property",
+    "k_masks_equal",
+    "k_bell_difference_masks",
+    "k_formulas_equal",
+    "k_coefficient_at",
+    "k_families_equal",
+    "k_family_property",
+    "k_factor_power",
+    "k_generation_degree",
+    "k_generation_from_factor",
+    "k_b0_unique",
+    "k_relative_difference",
+    "k_difference_factor",
+    "k_alshammari_identity",
+    "k_divided_symbol",
+    "k_eq11",
+    "k_quotient_factor",
+    "k_bell_shaped_literal",
+]
 
 
 def k_coefficients(claim, ctx):
@@ -81,8 +102,11 @@ def k_coefficients(claim, ctx):
         mask = mask.divided_difference_mask(claim["divided_difference"])
     computed = list(mask.coefficients)
     printed = [parse_rational(v, what=f"{claim['id']} published") for v in claim["published"]]
-    diff = [i for i in range(max(len(printed), len(computed)))
-            if i >= len(printed) or i >= len(computed) or printed[i] != computed[i]]
+    diff = [
+        i
+        for i in range(max(len(printed), len(computed)))
+        if i >= len(printed) or i >= len(computed) or printed[i] != computed[i]
+    ]
     note = "" if not diff else f"differs at positions {diff}"
     return _fmt_list(computed), printed == computed, note
 
@@ -151,11 +175,20 @@ def k_property(claim, ctx):
     """
     prop = claim["property"]
     if prop not in PROPERTIES:
-        raise ConfigError(f"config/claims.yaml: {claim['id']}: property {prop!r} unknown; known: {', '.join(PROPERTIES)}")
+        raise ConfigError(
+            f"config/claims.yaml: {claim['id']}: property {prop!r} unknown; known: {', '.join(PROPERTIES)}"
+        )
     values = [PROPERTIES[prop](_named_mask(ctx, name, claim)) for name in claim["masks"]]
     computed = all(values) if len(values) > 1 else values[0]
-    return str(computed).lower(), computed == bool(claim["published"]), (
-        "" if len(values) == 1 else "per mask: " + ", ".join(f"{n}={str(v).lower()}" for n, v in zip(claim["masks"], values)))
+    return (
+        str(computed).lower(),
+        computed == bool(claim["published"]),
+        (
+            ""
+            if len(values) == 1
+            else "per mask: " + ", ".join(f"{n}={str(v).lower()}" for n, v in zip(claim["masks"], values))
+        ),
+    )
 
 
 def k_masks_equal(claim, ctx):
@@ -171,7 +204,11 @@ def k_masks_equal(claim, ctx):
         same = a.coefficients == b.coefficients and a.arity == b.arity
     else:
         same = a == b
-    note = "" if same else f"{claim['a']} = {_fmt_list(a.coefficients)}; {claim['b']} = {_fmt_list(b.coefficients)}"
+    note = (
+        ""
+        if same
+        else f"{claim['a']} = {_fmt_list(a.coefficients)}; {claim['b']} = {_fmt_list(b.coefficients)}"
+    )
     return str(same).lower(), same == bool(claim["published"]), note
 
 
@@ -203,7 +240,11 @@ def k_formulas_equal(claim, ctx):
     """
     diffs = [n for n in range(1, int(claim["max_N"]) + 1) if bspline(n) != bspline_explicit_as_printed(n)]
     computed = "equal for all N" if not diffs else f"differ for N in {diffs}"
-    return computed, (not diffs) == bool(claim["published"]), "(2.17) lower limit should be ceil(alpha/2)" if diffs else ""
+    return (
+        computed,
+        (not diffs) == bool(claim["published"]),
+        "(2.17) lower limit should be ceil(alpha/2)" if diffs else "",
+    )
 
 
 # ------------------------------------------------------------------ masks and tables
@@ -221,6 +262,7 @@ def k_coefficient_at(claim, ctx):
 
 def k_families_equal(claim, ctx):
     """Two constructions agree on every grid point, e.g. Pitolli (5.3) = (5.4), b_N = a_{1,N}."""
+
     def same(params):
         a = _family_mask(claim, claim["a"]["family"], dict(params, **claim["a"].get("fixed", {})))
         b = _family_mask(claim, claim["b"]["family"], dict(params, **claim["b"].get("fixed", {})))
@@ -239,8 +281,10 @@ def _at_every_grid_point(claim, test, all_text: str, some_text: str):
 
 def _d_bell_1_to_n_minus_1(m, params):
     """Pitolli Sect. 5: the divided-difference masks ``d^l`` (2.14), ``l = 1..N-1``, are all bell-shaped."""
-    return all(m.factor_power() >= order and m.divided_difference_mask(order).is_bell_shaped()
-               for order in range(1, int(params["N"])))
+    return all(
+        m.factor_power() >= order and m.divided_difference_mask(order).is_bell_shaped()
+        for order in range(1, int(params["N"]))
+    )
 
 
 #: property name (the ``property`` of a family_property claim) -> its test at one grid point
@@ -261,9 +305,14 @@ def k_family_property(claim, ctx):
     prop = claim["property"]
     if prop not in PROPS:
         raise _err(claim, "property", prop, f"unknown; known: {', '.join(PROPS)}")
+
     def holds(params):
         m = _family_mask(claim, claim["family"], params)
-        return certify_smoothness(m, ctx["max_L"]).certified_k >= 0 if prop == "converges" else PROPS[prop](m, params)
+        return (
+            certify_smoothness(m, ctx["max_L"]).certified_k >= 0
+            if prop == "converges"
+            else PROPS[prop](m, params)
+        )
 
     return _at_every_grid_point(claim, holds, "holds at all", "fails at")
 
@@ -286,7 +335,11 @@ def k_generation_from_factor(claim, ctx):
     rows = [(label, m.factor_power(), generation_degree(m)) for label, m in _masks_of(claim, ctx)]
     offset = _int(claim)  # printed: degree = delta + offset
     ok = all(d == p + offset for _, p, d in rows)
-    return "; ".join(f"{label}: delta={p}, degree={d}" for label, p, d in rows), ok, "published: degree - delta"
+    return (
+        "; ".join(f"{label}: delta={p}, degree={d}" for label, p, d in rows),
+        ok,
+        "published: degree - delta",
+    )
 
 
 def k_b0_unique(claim, ctx):
@@ -298,8 +351,10 @@ def k_b0_unique(claim, ctx):
     unique = all(len(v) == 1 for v in classes.values())
     mask = Mask(Laurent([Fraction(1)] * 3, 0), 3)
     none_bell = unique and not mask.is_bell_shaped()
-    computed = (f"solutions of (2.8) on [0, 2]: {'unique, {1, 1, 1}' if unique else 'not unique'}; "
-                f"bell-shaped: {str(mask.is_bell_shaped()).lower()}")
+    computed = (
+        f"solutions of (2.8) on [0, 2]: {'unique, {1, 1, 1}' if unique else 'not unique'}; "
+        f"bell-shaped: {str(mask.is_bell_shaped()).lower()}"
+    )
     return computed, none_bell == _bool(claim), ""
 
 
@@ -312,8 +367,11 @@ def k_relative_difference(claim, ctx):
     pct = round(float(rel) * 100)
     want = _q(claim["published"], claim)
     entry = max(abs(x - y) / x for x, y in zip(a.coefficients, b.coefficients))
-    return (f"max|diff|/max = {float(rel) * 100:.2f}% (rounds to {pct}%)", pct == round(float(want) * 100),
-            f"entrywise relative difference up to {float(entry) * 100:.0f}%")
+    return (
+        f"max|diff|/max = {float(rel) * 100:.2f}% (rounds to {pct}%)",
+        pct == round(float(want) * 100),
+        f"entrywise relative difference up to {float(entry) * 100:.0f}%",
+    )
 
 
 def k_difference_factor(claim, ctx):
@@ -328,8 +386,10 @@ def k_difference_factor(claim, ctx):
         lam = _random_exact(rng, 14)
         lhs = refine(m, Sequence.from_values(lam), 1)
         lhs_d = _diff(list(lhs.values), order)
-        if claim.get("divided"):   # divided differences: D^l lam^(k+1) = 3^l Delta^l lam^(k+1) relative to level k
-            lhs_d = [v * 3 ** order for v in lhs_d]
+        if claim.get(
+            "divided"
+        ):  # divided differences: D^l lam^(k+1) = 3^l Delta^l lam^(k+1) relative to level k
+            lhs_d = [v * 3**order for v in lhs_d]
         lhs_start = lhs.start + order
         reference = Fraction(3) ** order if claim.get("divided") else Fraction(1)
         for test_kappa in (kappa, reference):
@@ -337,12 +397,15 @@ def k_difference_factor(claim, ctx):
             rhs = refine(c, Sequence.from_values(_diff(lam, order), order), 1)
             common = [i for i in range(len(rhs.values)) if 0 <= rhs.start + i - lhs_start < len(lhs_d)]
             results[(label, test_kappa)] = bool(common) and all(
-                rhs.values[i] == lhs_d[rhs.start + i - lhs_start] for i in common)
+                rhs.values[i] == lhs_d[rhs.start + i - lhs_start] for i in common
+            )
     reference = Fraction(3) ** order if claim.get("divided") else Fraction(1)
     holds = all(v for (label, k), v in results.items() if k == kappa)
     ref_ok = all(v for (label, k), v in results.items() if k == reference)
-    computed = (f"factor {format_rational(kappa)}: {'holds' if holds else 'fails'}; "
-                f"factor {format_rational(reference)}: {'holds' if ref_ok else 'fails'}")
+    computed = (
+        f"factor {format_rational(kappa)}: {'holds' if holds else 'fails'}; "
+        f"factor {format_rational(reference)}: {'holds' if ref_ok else 'fails'}"
+    )
     return computed, holds, ""
 
 
@@ -373,9 +436,13 @@ def k_alshammari_identity(claim, ctx):
             raise _err(claim, "equation", which, "use eq6, eq7, eq9 or eq15")
         if not (ra.symbol - other.symbol).is_zero:
             bad.append(p)
-    return _search_verdict(claim, bad, f"holds for psi0 in {claim['grid']['psi0']}",
-                           lambda b: f"fails for psi0 = {', '.join(map(str, b))}",
-                           "D_2 assembled from (7) with D^2 of (2); R_D as printed before (6)")
+    return _search_verdict(
+        claim,
+        bad,
+        f"holds for psi0 in {claim['grid']['psi0']}",
+        lambda b: f"fails for psi0 = {', '.join(map(str, b))}",
+        "D_2 assembled from (7) with D^2 of (2); R_D as printed before (6)",
+    )
 
 
 def k_divided_symbol(claim, ctx):
@@ -385,11 +452,14 @@ def k_divided_symbol(claim, ctx):
     p, e = (int(v) for v in claim["published"])
     mask = _mask(ctx, claim, claim["mask"])
     bracket = mask.quotient_by_box(4) * Fraction(3) ** 4
-    printed = box(3) ** p * bracket * Fraction(1, 3 ** e)
+    printed = box(3) ** p * bracket * Fraction(1, 3**e)
     true = mask.divided_difference_mask(beta)
     same = tuple(printed.coeffs) == true.coefficients
-    return (f"m^[{beta}] = (1+a+a^2)^{4 - beta}/3^{4 - beta} (...), i.e. [{4 - beta}, {4 - beta}]", same,
-            "the (...) bracket is that of (8)")
+    return (
+        f"m^[{beta}] = (1+a+a^2)^{4 - beta}/3^{4 - beta} (...), i.e. [{4 - beta}, {4 - beta}]",
+        same,
+        "the (...) bracket is that of (8)",
+    )
 
 
 def k_eq11(claim, ctx):
@@ -398,8 +468,11 @@ def k_eq11(claim, ctx):
     m = _mask(ctx, claim, claim["mask"]).divided_difference_mask(beta)
     total = sum(m.coefficients, Fraction(0))
     equal = len(m.coefficients) == 1 and m.coefficients[0] == total
-    return (f"sum_n m_n^[{beta}] = {format_rational(total)}; L_{beta} has {len(m.coefficients)} coefficients",
-            equal == _bool(claim), "with a^n the definition is the symbol of m^[beta]")
+    return (
+        f"sum_n m_n^[{beta}] = {format_rational(total)}; L_{beta} has {len(m.coefficients)} coefficients",
+        equal == _bool(claim),
+        "with a^n the definition is the symbol of m^[beta]",
+    )
 
 
 def _masks(claim, ctx):
@@ -434,7 +507,11 @@ def k_quotient_factor(claim, ctx):
         r = ratios.pop()
         parts.append(f"{name}: {format_rational(r)}")
         ok = ok and r == want
-    return "; ".join(parts), ok, f"d^{order} of (2.14) divided by (1+z+z^2)^{extra} over a/(1+z+z^2)^{order + extra}"
+    return (
+        "; ".join(parts),
+        ok,
+        f"d^{order} of (2.14) divided by (1+z+z^2)^{extra} over a/(1+z+z^2)^{order + extra}",
+    )
 
 
 def _grid(claim):

@@ -41,7 +41,21 @@ from ..rational import format_rational, parse_rational
 from ..refine import Sequence, refine
 from .claim_args import _bool, _err, _masks_of, _named_mask, _q, _search_verdict
 
-__all__ = ["CHECKS", "k_support", "k_reproduction_degree", "k_result_value", "k_support_within", "k_support_length", "k_derivative_identity", "k_eq10", "k_theorem1_psi", "k_one_step_error", "k_limit_error", "k_eq5_tau", "k_basic_limit_positive"]
+__all__ = [
+    "CHECKS",
+    "k_support",
+    "k_reproduction_degree",
+    "k_result_value",
+    "k_support_within",
+    "k_support_length",
+    "k_derivative_identity",
+    "k_eq10",
+    "k_theorem1_psi",
+    "k_one_step_error",
+    "k_limit_error",
+    "k_eq5_tau",
+    "k_basic_limit_positive",
+]
 
 
 def k_support(claim, ctx):
@@ -113,7 +127,7 @@ def k_support_length(claim, ctx):
         a, b = support_of_basic_limit_function(m)
         lengths.append((label, b - a))
     computed = "; ".join(f"{label}: {format_rational(v)}" for label, v in lengths)
-    if isinstance(claim["published"], bool):   # "the same support length"
+    if isinstance(claim["published"], bool):  # "the same support length"
         return computed, (len({v for _, v in lengths}) == 1) == claim["published"], ""
     want = _q(claim["published"], claim)
     return computed, all(v == want for _, v in lengths), ""
@@ -135,8 +149,10 @@ def k_derivative_identity(claim, ctx):
         keys = sorted(set(dv) | set(pv) | set(nab))
         literal = literal and all(dv.get(j, 0) == pv.get(j, 0) for j in keys)
         corrected = corrected and all(dv.get(j, 0) == nab.get(j, 0) for j in keys)
-        parts.append(f"{label}: phi^({order}) at integers = [{', '.join(format_rational(dv.get(j, Fraction(0))) for j in keys)}], "
-                     f"phi_(d^{order}) = [{', '.join(format_rational(pv.get(j, Fraction(0))) for j in keys)}]")
+        parts.append(
+            f"{label}: phi^({order}) at integers = [{', '.join(format_rational(dv.get(j, Fraction(0))) for j in keys)}], "
+            f"phi_(d^{order}) = [{', '.join(format_rational(pv.get(j, Fraction(0))) for j in keys)}]"
+        )
     computed = "; ".join(parts) + f"; phi^(l) = nabla^l phi_(d^l): {str(corrected).lower()}"
     return computed, literal == _bool(claim), ""
 
@@ -152,13 +168,15 @@ def k_eq10(claim, ctx):
         for qc in claim["q"]:
             q = [Fraction(c) for c in qc]
             radius = 40
-            data = Sequence.from_values([poly_eval(q, Fraction(j)) for j in range(-radius, radius + 1)], -radius)
+            data = Sequence.from_values(
+                [poly_eval(q, Fraction(j)) for j in range(-radius, radius + 1)], -radius
+            )
             cur = data
             for i in range(3):
                 cur = refine(ra, cur, 1)
                 h = Fraction(1, 3 ** (i + 1))
                 # psi0/81 * 21 * q'' * sum 3^-2n : D_2(q^i)_m = 21 q''(m 3^-(i+1)) * 3^-2i * 3^2i (scaled D^2)
-                total = sum((Fraction(1, 9 ** n) for n in range(i + 1)), Fraction(0))
+                total = sum((Fraction(1, 9**n) for n in range(i + 1)), Fraction(0))
                 ok = True
                 for j, v in zip(range(cur.start, cur.start + len(cur.values)), cur.values):
                     x = j * h
@@ -183,7 +201,11 @@ def k_theorem1_psi(claim, ctx):
     coef = Fraction(int(m.group(1) or 1), int(m.group(2)))
     psi = _q(claim["psi0"], claim, "psi0")
     c = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0] / 2
-    return f"C = {format_rational(c)} (= {format_rational(c / psi) if psi else '-'} psi0)", c == coef * psi, ""
+    return (
+        f"C = {format_rational(c)} (= {format_rational(c / psi) if psi else '-'} psi0)",
+        c == coef * psi,
+        "",
+    )
 
 
 def k_one_step_error(claim, ctx):
@@ -193,8 +215,8 @@ def k_one_step_error(claim, ctx):
     rule = claim["psi_rule"]
     ratios = []
     for i0 in claim["i0"]:
-        psi = tau * Fraction(1, 3 ** i0) if rule == "lemma1" else tau * Fraction(1, 9 ** i0)
-        h = Fraction(1, 3 ** i0)
+        psi = tau * Fraction(1, 3**i0) if rule == "lemma1" else tau * Fraction(1, 9**i0)
+        h = Fraction(1, 3**i0)
         data = [(n * h) ** 2 for n in range(-6, 7)]
         out = refine(alshammari_rules(psi), Sequence.from_values(data, -6), 1)
         err = max(abs(v - ((out.start + k) * h / 3) ** 2) for k, v in enumerate(out.values))
@@ -210,23 +232,26 @@ def k_limit_error(claim, ctx):
     tau = _q(claim.get("tau", "1"), claim, "tau")
     ratios = []
     for i0 in claim["i0"]:
-        h = Fraction(1, 3 ** i0)
+        h = Fraction(1, 3**i0)
         psi = tau * h if claim["psi_rule"] == "theorem5" else tau * h * h
-        c = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0]   # limit of n^2 samples minus n^2
+        c = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0]  # limit of n^2 samples minus n^2
         err = c * h * h
-        ratios.append(err / h ** 4)
+        ratios.append(err / h**4)
     bounded = all(b <= a for a, b in zip(ratios[:-1], ratios[1:]))
-    return ("error / 3^-4i0 = " + ", ".join(format_rational(r) for r in ratios) + f" for i0 = {claim['i0']}",
-            bounded == _bool(claim), "exact for g = x^2")
+    return (
+        "error / 3^-4i0 = " + ", ".join(format_rational(r) for r in ratios) + f" for i0 = {claim['i0']}",
+        bounded == _bool(claim),
+        "exact for g = x^2",
+    )
 
 
 def k_eq5_tau(claim, ctx):
     """Alshammari Example 1: "psi0 = 3^-i0 which correspond to tau = 1 in (5)"; (5) is psi0 = tau 3^-2i0."""
-    taus = [Fraction(1, 3 ** i) * 9 ** i for i in claim["i0"]]
+    taus = [Fraction(1, 3**i) * 9**i for i in claim["i0"]]
     text = str(claim["published"]).replace(" ", "")
     if text.endswith("^i0"):
         base = _q(text[:-3], claim)
-        ok = all(t == base ** i for t, i in zip(taus, claim["i0"]))
+        ok = all(t == base**i for t, i in zip(taus, claim["i0"]))
     else:
         want = _q(text, claim)
         ok = all(t == want for t in taus)
@@ -245,8 +270,13 @@ def k_basic_limit_positive(claim, ctx):
         inner = list(phi.values)
         if not all(v > 0 for v in inner[1:-1]):
             bad.append(label)
-    return _search_verdict(claim, bad, f"positive at all level-{level} points inside the support",
-                           lambda b: f"not positive for {', '.join(b)}", "sampled at i/3^level (exact values)")
+    return _search_verdict(
+        claim,
+        bad,
+        f"positive at all level-{level} points inside the support",
+        lambda b: f"not positive for {', '.join(b)}",
+        "sampled at i/3^level (exact values)",
+    )
 
 
 #: kind name -> checker (registered in subdiv.repro.ledger.KINDS)

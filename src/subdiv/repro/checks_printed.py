@@ -33,7 +33,16 @@ from ..rational import format_rational, parse_rational, printed_digits
 from ..refine import Sequence, refine
 from .claim_args import _diff, _err, _q
 
-__all__ = ["CHECKS", "k_table2_orders", "k_table2_values", "k_samples_function", "k_printed_pair", "k_printed_difference", "k_unverifiable", "k_printed_label"]
+__all__ = [
+    "CHECKS",
+    "k_table2_orders",
+    "k_table2_values",
+    "k_samples_function",
+    "k_printed_pair",
+    "k_printed_difference",
+    "k_unverifiable",
+    "k_printed_label",
+]
 
 
 def k_table2_orders(claim, ctx):
@@ -55,7 +64,11 @@ def k_table2_orders(claim, ctx):
         summary.append(f"{name}{' (reference, not a reading)' if reference else ''}: {' '.join(rounded)}")
         if rounded == printed and not reference:
             matches.append(name)
-    note = ("readings reproducing the printed orders: " + ", ".join(matches)) if matches else "no reading reproduces the printed orders"
+    note = (
+        ("readings reproducing the printed orders: " + ", ".join(matches))
+        if matches
+        else "no reading reproduces the printed orders"
+    )
     return "; ".join(summary), bool(matches), note
 
 
@@ -75,16 +88,22 @@ def k_table2_values(claim, ctx):
             if reading["variant"].get("reference", False):
                 continue
             got = reading[f"values_{func}"]
-            same = all(mpmath.nstr(mpmath.mpf(g), printed_digits(p), min_fixed=1, max_fixed=0)
-                       == mpmath.nstr(mpmath.mpf(p), printed_digits(p), min_fixed=1, max_fixed=0)
-                       for g, p in zip(got, printed))
+            same = all(
+                mpmath.nstr(mpmath.mpf(g), printed_digits(p), min_fixed=1, max_fixed=0)
+                == mpmath.nstr(mpmath.mpf(p), printed_digits(p), min_fixed=1, max_fixed=0)
+                for g, p in zip(got, printed)
+            )
             if same and len(got) == len(printed):
                 matches.append(name)
             r = [mpmath.mpf(g) / mpmath.mpf(p) for g, p in zip(got, printed)]
             ratios.append(f"{name}: computed/published {mpmath.nstr(min(r), 3)}..{mpmath.nstr(max(r), 3)}")
     fit = data["fit_published_to_C_81^-i0"][func]
-    computed = ("readings matching at the printed digits: " + (", ".join(matches) if matches else "none") + "; "
-                + "; ".join(ratios))
+    computed = (
+        "readings matching at the printed digits: "
+        + (", ".join(matches) if matches else "none")
+        + "; "
+        + "; ".join(ratios)
+    )
     note = f"the printed column is C 81^-i0 with C = {fit['C']} (max relative deviation {fit['max_ratio_deviation']})"
     return computed, bool(matches), note
 
@@ -130,10 +149,18 @@ def k_samples_function(claim, ctx):
         for x, y in zip(claim["x"], claim["y"]):
             xv = parse_rational(x)
             value = f(mpmath.mpf(xv.numerator) / xv.denominator)
-            if abs(value - mpmath.mpf(str(y))) > mpmath.mpf(_decimal_half_unit(y).numerator) / _decimal_half_unit(y).denominator + mpmath.mpf(10) ** -20:
+            if (
+                abs(value - mpmath.mpf(str(y)))
+                > mpmath.mpf(_decimal_half_unit(y).numerator) / _decimal_half_unit(y).denominator
+                + mpmath.mpf(10) ** -20
+            ):
                 bad.append(f"x={x}: printed {y}, {claim['candidate']} = {mpmath.nstr(value, 4)}")
     ok = not bad
-    return ("all printed values agree to their digits" if ok else "; ".join(bad)), ok == bool(claim["published"]), ""
+    return (
+        ("all printed values agree to their digits" if ok else "; ".join(bad)),
+        ok == bool(claim["published"]),
+        "",
+    )
 
 
 def k_printed_pair(claim, ctx):
@@ -176,6 +203,7 @@ def k_unverifiable(claim, ctx):
     Statements of either paper that no computation can decide (cited in each claim's location).
     """
     return "not computable from the paper", None, claim["reason"]
+
 
 _FONT = re.compile(r"\\(?:mathcal|mathbf|mathrm|boldsymbol|mathit)\{([^{}]*)\}")
 

@@ -29,7 +29,7 @@ BASE_DEFS = {
     "D2G(n)": "3**(2*(i+1))*(G(n-1)-2*G(n)+G(n+1))",
     "DB(n)": "3**(i+1)*(B(n)-B(n-1))",
     "D2B(n)": "3**(2*(i+1))*(B(n-1)-2*B(n)+B(n+1))",
-    "nD3g(n)": "D3g(n)-D3g(n-1)",      # nabla of (1), unscaled, applied to D^3 g^i
+    "nD3g(n)": "D3g(n)-D3g(n-1)",  # nabla of (1), unscaled, applied to D^3 g^i
     "nD3G(n)": "D3G(n)-D3G(n-1)",
 }
 
@@ -38,14 +38,20 @@ READINGS = {
     # D applied to D^2 (2): 3^i (D^2 g_n - D^2 g_(n-1)) = 3^3i (g_(n+1) - 3 g_n + 3 g_(n-1) - g_(n-2))
     "D(D2)": {"D3g(n)": "3**i*(D2g(n)-D2g(n-1))", "D3G(n)": "3**(i+1)*(D2G(n)-D2G(n-1))"},
     # D^2 applied to D (2): the same sequence, written the other way round
-    "D2(D)": {"D3g(n)": "3**(2*i)*(Dg(n-1)-2*Dg(n)+Dg(n+1))",
-              "D3G(n)": "3**(2*(i+1))*(DG(n-1)-2*DG(n)+DG(n+1))"},
+    "D2(D)": {
+        "D3g(n)": "3**(2*i)*(Dg(n-1)-2*Dg(n)+Dg(n+1))",
+        "D3G(n)": "3**(2*(i+1))*(DG(n-1)-2*DG(n)+DG(n+1))",
+    },
     # forward: the four points n-1 .. n+2
-    "forward": {"D3g(n)": "3**(3*i)*(g(n+2)-3*g(n+1)+3*g(n)-g(n-1))",
-                "D3G(n)": "3**(3*(i+1))*(G(n+2)-3*G(n+1)+3*G(n)-G(n-1))"},
+    "forward": {
+        "D3g(n)": "3**(3*i)*(g(n+2)-3*g(n+1)+3*g(n)-g(n-1))",
+        "D3G(n)": "3**(3*(i+1))*(G(n+2)-3*G(n+1)+3*G(n)-G(n-1))",
+    },
     # centred third difference on n-2 .. n+2
-    "centred": {"D3g(n)": "3**(3*i)*(g(n+2)-2*g(n+1)+2*g(n-1)-g(n-2))/2",
-                "D3G(n)": "3**(3*(i+1))*(G(n+2)-2*G(n+1)+2*G(n-1)-G(n-2))/2"},
+    "centred": {
+        "D3g(n)": "3**(3*i)*(g(n+2)-2*g(n+1)+2*g(n-1)-g(n-2))/2",
+        "D3G(n)": "3**(3*(i+1))*(G(n+2)-2*G(n+1)+2*G(n-1)-G(n-2))/2",
+    },
 }
 
 # the labelling of (17)/(18): their rules 3n, 3n+1, 3n+2 hold at (4)'s indices 3n-1, 3n, 3n+1, i.e.
@@ -65,12 +71,15 @@ for _name in list(READINGS):
     READINGS[_name + "|(18)"] = _shifted
 del _name, _shifted
 
-_OPS = {ast.Eq: ("==", lambda a, b: a == b), ast.LtE: ("<=", lambda a, b: a <= b),
-        ast.GtE: (">=", lambda a, b: a >= b)}
+_OPS = {
+    ast.Eq: ("==", lambda a, b: a == b),
+    ast.LtE: ("<=", lambda a, b: a <= b),
+    ast.GtE: (">=", lambda a, b: a >= b),
+}
 _SEQUENCES = ("g", "G", "B")
 _SCALARS = ("i", "psi", "c")
-_WINDOW = 40          # random level-i data on indices -_WINDOW .. _WINDOW
-_ASSUME_RANGE = 12    # assumptions are checked on indices -12 .. 12 (where computable)
+_WINDOW = 40  # random level-i data on indices -_WINDOW .. _WINDOW
+_ASSUME_RANGE = 12  # assumptions are checked on indices -12 .. 12 (where computable)
 
 
 class _Missing(Exception):
@@ -90,7 +99,11 @@ def _compile(text: str, claim, key: str, funcs: set, scalars: set):
         raise _err(claim, key, text, f"not an expression ({err.msg})") from None
 
     def build(node):
-        if isinstance(node, ast.Constant) and isinstance(node.value, int) and not isinstance(node.value, bool):
+        if (
+            isinstance(node, ast.Constant)
+            and isinstance(node.value, int)
+            and not isinstance(node.value, bool)
+        ):
             v = Fraction(node.value)
             return lambda env: v
         if isinstance(node, ast.Name):
@@ -101,7 +114,9 @@ def _compile(text: str, claim, key: str, funcs: set, scalars: set):
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
             inner = build(node.operand)
             return (lambda env: -inner(env)) if isinstance(node.op, ast.USub) else inner
-        if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)):
+        if isinstance(node, ast.BinOp) and isinstance(
+            node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
+        ):
             a, b, op = build(node.left), build(node.right), type(node.op)
 
             def binop(env, a=a, b=b, op=op):
@@ -119,6 +134,7 @@ def _compile(text: str, claim, key: str, funcs: set, scalars: set):
                 if y.denominator != 1:
                     raise ValueError("non-integer power")
                 return x ** int(y)
+
             return binop
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and not node.keywords:
             fname = node.func.id
@@ -128,7 +144,12 @@ def _compile(text: str, claim, key: str, funcs: set, scalars: set):
             if fname == "max" and args:
                 return lambda env: max(a(env) for a in args)
             if fname not in funcs:
-                raise _err(claim, key, text, f"unknown function {fname!r} (allowed: abs, max, {', '.join(sorted(funcs))})")
+                raise _err(
+                    claim,
+                    key,
+                    text,
+                    f"unknown function {fname!r} (allowed: abs, max, {', '.join(sorted(funcs))})",
+                )
             if len(args) != 1:
                 raise _err(claim, key, text, f"{fname} takes one index")
             return lambda env: env["__call__"](fname, args[0](env), env)
@@ -181,8 +202,11 @@ def _data_tables(sample: str, seed: int, psi: Fraction) -> dict:
     """The level-i data g (seeded), g^{i+1} = R_A g (rules (4)) and R_B g, by index (shared by every reading)."""
     rng = random.Random(1000 * seed + 7)
     g = Sequence.from_values(_sample(sample, rng), start=-_WINDOW)
-    return {"g": _table(g), "G": _table(refine(alshammari_rules(psi), g, 1)),
-            "B": _table(refine(alshammari_b_mask_sect5(), g, 1))}
+    return {
+        "g": _table(g),
+        "G": _table(refine(alshammari_rules(psi), g, 1)),
+        "B": _table(refine(alshammari_b_mask_sect5(), g, 1)),
+    }
 
 
 def k_proof_step(claim, ctx):
@@ -221,7 +245,7 @@ def k_proof_step(claim, ctx):
                 raise _err(claim, "readings", r, f"unknown reading; known: {', '.join(READINGS)}")
             readings.append((r, READINGS[r]))
         elif isinstance(r, dict) and len(r) == 1:
-            (name, defs), = r.items()
+            ((name, defs),) = r.items()
             readings.append((str(name), dict(defs)))
         else:
             raise _err(claim, "readings", r, "a reading is a name or {name: {defs}}")
@@ -245,19 +269,21 @@ def k_proof_step(claim, ctx):
             name, arg = _parse_def(key, claim)
             parsed[name] = (arg, body)
         funcs = set(_SEQUENCES) | set(parsed)
-        compiled = {name: (arg, _compile(body, claim, "defs", funcs, set(_SCALARS) | {arg}))
-                    for name, (arg, body) in parsed.items()}
+        compiled = {
+            name: (arg, _compile(body, claim, "defs", funcs, set(_SCALARS) | {arg}))
+            for name, (arg, body) in parsed.items()
+        }
         scalars = set(_SCALARS) | {var}
         rel = _relation(claim["relation"], claim, "relation", funcs, scalars)
         assumes = [_relation(a, claim, "assume", funcs, scalars) for a in claim.get("assume", [])]
-        c_min = (_compile(claim["c_min"], claim, "c_min", funcs, scalars) if claim.get("c_min") else None)
+        c_min = _compile(claim["c_min"], claim, "c_min", funcs, scalars) if claim.get("c_min") else None
 
         failure, tested = None, 0
         for seed, psi, level in itertools.product(seeds, psis, levels):
             if failure:
                 break
             tables = _data_tables(sample, seed, psi)
-            memo: dict = {}   # a definition depends on its argument and the scalars i, psi, c only
+            memo: dict = {}  # a definition depends on its argument and the scalars i, psi, c only
 
             def call(fname, idx, env, tables=tables, memo=memo, compiled=compiled):
                 if idx.denominator != 1:
@@ -322,17 +348,27 @@ def k_proof_step(claim, ctx):
         tested_total += tested
         if failure:
             level, psi, c, seed, n, a, b = failure
-            results.append((rname, False, f"{rname}: fails at i = {level}, psi0 = {format_rational(psi)}, "
-                            f"c = {format_rational(c)}, seed {seed}, {var} = {n}: lhs = {format_rational(a)}, "
-                            f"rhs = {format_rational(b)}"))
+            results.append(
+                (
+                    rname,
+                    False,
+                    f"{rname}: fails at i = {level}, psi0 = {format_rational(psi)}, "
+                    f"c = {format_rational(c)}, seed {seed}, {var} = {n}: lhs = {format_rational(a)}, "
+                    f"rhs = {format_rational(b)}",
+                )
+            )
         else:
             results.append((rname, tested > 0, f"{rname}: holds at {tested} samples"))
     if tested_total == 0:
-        raise _err(claim, "relation", claim["relation"], "no sample tested it (indices outside the data, or no sample meets 'assume')")
+        raise _err(
+            claim,
+            "relation",
+            claim["relation"],
+            "no sample tested it (indices outside the data, or no sample meets 'assume')",
+        )
     holds = any(ok for _, ok, _ in results)
-    note = ("holds if it holds under one reading of D^3" if len(readings) > 1 else "")
+    note = "holds if it holds under one reading of D^3" if len(readings) > 1 else ""
     return "; ".join(text for _, _, text in results), holds == pub, note
 
 
 CHECKS: dict = {"proof_step": k_proof_step}
-

@@ -50,11 +50,21 @@ def k_exact_range_ends(claim, ctx):
         return f"C^{claim['k']} proven nowhere on the scan {entries[0]['scan']}", False, ""
     texts = [range_text(e) for e in entries]
     forms = [end["form"] for e in entries for end in (e["lower"], e["upper"])]
-    computed = (f"C^{claim['k']} on {' and '.join(texts)} (ends "
-                + "; ".join(f"{end['exact']}: {end['kind']}, {end['form']}" for e in entries
-                            for end in (e["lower"], e["upper"])) + ")")
+    computed = (
+        f"C^{claim['k']} on {' and '.join(texts)} (ends "
+        + "; ".join(
+            f"{end['exact']}: {end['kind']}, {end['form']}"
+            for e in entries
+            for end in (e["lower"], e["upper"])
+        )
+        + ")"
+    )
     ok = len(entries) == 1 and "bracket" not in forms and texts[0] == str(claim["published"])
-    return computed, ok, f"{entries[0]['points']} parameters on {entries[0]['scan']}, polytopes closed: {entries[0]['all_closed']}"
+    return (
+        computed,
+        ok,
+        f"{entries[0]['points']} parameters on {entries[0]['scan']}, polytopes closed: {entries[0]['all_closed']}",
+    )
 
 
 CHECKS = {

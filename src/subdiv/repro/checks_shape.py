@@ -52,7 +52,21 @@ from .claim_args import (
     _search_verdict,
 )
 
-__all__ = ["CHECKS", "k_shape_kept", "k_condition_m", "k_condition_a", "k_lemma5_zeros", "k_shape_order", "k_shape_order_at_least", "k_shape_unconditional", "k_data_property", "k_convexity_needs_d1_bell", "k_vertex_deviation", "k_optimal_shape_order", "k_parameter_exists_shape"]
+__all__ = [
+    "CHECKS",
+    "k_shape_kept",
+    "k_condition_m",
+    "k_condition_a",
+    "k_lemma5_zeros",
+    "k_shape_order",
+    "k_shape_order_at_least",
+    "k_shape_unconditional",
+    "k_data_property",
+    "k_convexity_needs_d1_bell",
+    "k_vertex_deviation",
+    "k_optimal_shape_order",
+    "k_parameter_exists_shape",
+]
 
 
 def k_shape_kept(claim, ctx):
@@ -67,7 +81,11 @@ def k_shape_kept(claim, ctx):
     mask = _named_mask(ctx, claim["mask"], claim)
     data = [parse_rational(v) for v in claim["data"]]
     res = differences_keep_sign(mask, data, int(claim["order"]), int(claim["steps"]))
-    return f"kept={str(res['kept']).lower()}; first violation {res['first_violation']}", res["kept"] == bool(claim["published"]), ""
+    return (
+        f"kept={str(res['kept']).lower()}; first violation {res['first_violation']}",
+        res["kept"] == bool(claim["published"]),
+        "",
+    )
 
 
 def _diffs(values, order):
@@ -93,12 +111,18 @@ def k_condition_m(claim, ctx):
     """Condition-M (Alshammari (19)) at i0 = 0: Dg_n >= (1-psi)/c |D^3 g_n| for some c > 0."""
     y = [parse_rational(v) for v in claim["y"]]
     psi = parse_rational(claim["psi0"])
-    d1 = _diffs(y, 1)   # (Dg)_n = g_n - g_(n-1), n = 1..len-1
-    d3 = _diffs(y, 3)   # backward third difference at n = 3..len-1
+    d1 = _diffs(y, 1)  # (Dg)_n = g_n - g_(n-1), n = 1..len-1
+    d3 = _diffs(y, 3)  # backward third difference at n = 3..len-1
     worst, impossible = _smallest_c((n, d1[n - 1], abs(d3[n - 3]) * (1 - psi)) for n in range(3, len(y)))
     if impossible:
-        return (f"fails for every c > 0: Dg_n = {format_rational(d1[impossible[0] - 1])} but D^3 g_n != 0 at "
-                f"n = {impossible}"), bool(claim["published"]) is False, ""
+        return (
+            (
+                f"fails for every c > 0: Dg_n = {format_rational(d1[impossible[0] - 1])} but D^3 g_n != 0 at "
+                f"n = {impossible}"
+            ),
+            bool(claim["published"]) is False,
+            "",
+        )
     return f"holds for c >= {format_rational(worst)}", bool(claim["published"]) is True, ""
 
 
@@ -109,11 +133,16 @@ def k_condition_a(claim, ctx):
     h = parse_rational(claim.get("h", "1"))
     d2 = _diffs(y, 2)  # centred: index n-1..n+1  -> d2[n-1]
     d4 = _diffs(y, 4)  # nabla D^3 at n+1: differences g_(n-2..n+2) -> d4[n-2]
-    worst, impossible = _smallest_c((n, d2[n - 1] / h**2, abs(d4[n - 2]) / h**4 * (1 - psi))
-                                    for n in range(2, len(y) - 2))
+    worst, impossible = _smallest_c(
+        (n, d2[n - 1] / h**2, abs(d4[n - 2]) / h**4 * (1 - psi)) for n in range(2, len(y) - 2)
+    )
     if impossible:
         return f"fails for every c > 0 at n = {impossible}", bool(claim["published"]) is False, ""
-    return f"holds for c >= {float(worst):.6g}", bool(claim["published"]) is True, "on the interior points, D^2 scaled by 1/h^2"
+    return (
+        f"holds for c >= {float(worst):.6g}",
+        bool(claim["published"]) is True,
+        "on the interior points, D^2 scaled by 1/h^2",
+    )
 
 
 def k_lemma5_zeros(claim, ctx):
@@ -124,7 +153,6 @@ def k_lemma5_zeros(claim, ctx):
     Scale-free check: exact fourth differences of one refinement step of random exact data,
     grouped by residue mod 3; reports which residues vanish identically."""
 
-
     mask = _named_mask(ctx, claim["mask"], claim)
     rng = random.Random(5)
     data = [Fraction(rng.randint(-9, 9), rng.randint(1, 5)) for _ in range(24)]
@@ -134,8 +162,13 @@ def k_lemma5_zeros(claim, ctx):
     zero = {r: all(v == 0 for i, v in enumerate(d4) if (start + i) % 3 == r) for r in range(3)}
     vanishing = [r for r in range(3) if zero[r]]
     ok = len(vanishing) == 2
-    return (f"residues mod 3 where the 4th difference vanishes identically: {vanishing or 'none'}"), ok == bool(claim["published"]), (
-        "the 4th divided-difference scheme has one tap per residue: (7psi0-4, 11-14psi0, 7psi0-4), so no residue vanishes unless psi0 = 4/7 or 11/14")
+    return (
+        (f"residues mod 3 where the 4th difference vanishes identically: {vanishing or 'none'}"),
+        ok == bool(claim["published"]),
+        (
+            "the 4th divided-difference scheme has one tap per residue: (7psi0-4, 11-14psi0, 7psi0-4), so no residue vanishes unless psi0 = 4/7 or 11/14"
+        ),
+    )
 
 
 def k_shape_order(claim, ctx):
@@ -148,8 +181,11 @@ def k_shape_order(claim, ctx):
             order = shape_preservation_order(_family_mask(claim, claim["family"], params))
             offsets.append(order - (int(params["N"]) - 1))
             parts.append(f"{label}: {order}")
-        return ("; ".join(parts) + f"; smallest order - (N-1) = {min(offsets)}", min(offsets) == k,
-                "published: the order guaranteed for every grid point, as an offset from N-1 (0: order N-1 as printed)")
+        return (
+            "; ".join(parts) + f"; smallest order - (N-1) = {min(offsets)}",
+            min(offsets) == k,
+            "published: the order guaranteed for every grid point, as an offset from N-1 (0: order N-1 as printed)",
+        )
     orders = [(label, shape_preservation_order(m)) for label, m in _masks_of(claim, ctx)]
     computed = "; ".join(f"{label}: {o}" for label, o in orders)
     return computed, all(o == k for _, o in orders), ""
@@ -173,8 +209,9 @@ def k_shape_unconditional(claim, ctx):
     """
     order = int(claim["order"])
     bad = [label for label, m in _masks_of(claim, ctx) if shape_preservation_order(m) < order]
-    return _search_verdict(claim, bad, "nonnegative difference masks for all grid points",
-                           lambda b: f"fails at {', '.join(b)}")
+    return _search_verdict(
+        claim, bad, "nonnegative difference masks for all grid points", lambda b: f"fails at {', '.join(b)}"
+    )
 
 
 def k_data_property(claim, ctx):
@@ -182,24 +219,44 @@ def k_data_property(claim, ctx):
     y = [_q(v, claim, "y") for v in claim["y"]]
     prop = claim["property"]
     d1, d2 = _diff(y, 1), _diff(y, 2)
-    tests = {"strictly_increasing": all(v > 0 for v in d1), "nondecreasing": all(v >= 0 for v in d1),
-             "strictly_convex": all(v > 0 for v in d2), "convex": all(v >= 0 for v in d2),
-             "concave": all(v <= 0 for v in d2), "symmetric": y == y[::-1]}
+    tests = {
+        "strictly_increasing": all(v > 0 for v in d1),
+        "nondecreasing": all(v >= 0 for v in d1),
+        "strictly_convex": all(v > 0 for v in d2),
+        "convex": all(v >= 0 for v in d2),
+        "concave": all(v <= 0 for v in d2),
+        "symmetric": y == y[::-1],
+    }
     if prop not in tests:
         raise _err(claim, "property", prop, f"unknown; known: {', '.join(tests)}")
-    return (f"first differences {[format_rational(v) for v in d1]}" if "incr" in prop or "decr" in prop
-            else f"second differences {[format_rational(v) for v in d2]}"), tests[prop] == _bool(claim), ""
+    return (
+        (
+            f"first differences {[format_rational(v) for v in d1]}"
+            if "incr" in prop or "decr" in prop
+            else f"second differences {[format_rational(v) for v in d2]}"
+        ),
+        tests[prop] == _bool(claim),
+        "",
+    )
 
 
 def k_convexity_needs_d1_bell(claim, ctx):
     """Pitolli Sect. 4/6: "to preserve convexity the first order divided difference mask have to be
     bell-shaped": a bell-shaped mask with nonnegative second difference mask (so convexity preserving
     for all data) whose d^1 is not bell-shaped refutes the necessity."""
-    counter = [label for label, m in _masks_of(claim, ctx)
-               if m.is_bell_shaped() and shape_preservation_order(m) >= 2
-               and not (m.factor_power() >= 1 and m.divided_difference_mask(1).is_bell_shaped())]
-    return _search_verdict(claim, counter, "no counterexample among the masks",
-                           lambda c: f"{', '.join(c)}: bell-shaped, convexity preserving (c >= 0), d^1 not bell-shaped")
+    counter = [
+        label
+        for label, m in _masks_of(claim, ctx)
+        if m.is_bell_shaped()
+        and shape_preservation_order(m) >= 2
+        and not (m.factor_power() >= 1 and m.divided_difference_mask(1).is_bell_shaped())
+    ]
+    return _search_verdict(
+        claim,
+        counter,
+        "no counterexample among the masks",
+        lambda c: f"{', '.join(c)}: bell-shaped, convexity preserving (c >= 0), d^1 not bell-shaped",
+    )
 
 
 def k_vertex_deviation(claim, ctx):
@@ -211,8 +268,11 @@ def k_vertex_deviation(claim, ctx):
         phi = basic_limit_at_integers(alshammari_rules(psi))
         gaps.append(1 - phi.values[-phi.start])
     increasing = all(b > a for a, b in zip(gaps[:-1], gaps[1:]))
-    return ("1 - xi(0) = " + ", ".join(format_rational(g) for g in gaps) + f" for psi0 = {claim['psi0']}",
-            increasing == _bool(claim), "")
+    return (
+        "1 - xi(0) = " + ", ".join(format_rational(g) for g in gaps) + f" for psi0 = {claim['psi0']}",
+        increasing == _bool(claim),
+        "",
+    )
 
 
 def k_optimal_shape_order(claim, ctx):
@@ -226,12 +286,16 @@ def k_optimal_shape_order(claim, ctx):
         order = shape_preservation_order(m)
         if order < best:
             short.append(f"{label} (order {order} of {best})")
-    return _search_verdict(claim, short, "every mask reaches the largest order",
-                           lambda s: "below the largest order: " + ", ".join(s))
+    return _search_verdict(
+        claim,
+        short,
+        "every mask reaches the largest order",
+        lambda s: "below the largest order: " + ", ".join(s),
+    )
 
 
 def k_parameter_exists_shape(claim, ctx):
-    """"For suitable values of the parameter the scheme preserves the sign of Delta^l for every
+    """ "For suitable values of the parameter the scheme preserves the sign of Delta^l for every
     starting sequence" (Pitolli Definitions 1-2 with (3.2), (4.3): iff the order-l difference mask
     ``a/(1+z+z^2)^l`` is nonnegative).  The one-parameter ``family`` (parameter ``var``) must enter
     the mask affinely (checked exactly at three values); the exact set of parameter values with a
@@ -266,7 +330,7 @@ def k_parameter_exists_shape(claim, ctx):
         raise _err(claim, "family", claim["family"], f"the difference mask is not affine in {var}")
     low, high, empty_by = None, None, []
     for j, (p, q1) in enumerate(zip(v0, v1)):
-        q = q1 - p                                   # entry = p + t q >= 0
+        q = q1 - p  # entry = p + t q >= 0
         if q == 0:
             if p < 0:
                 empty_by.append(f"entry {lo + j} = {format_rational(p)} < 0 for every {var}")
@@ -281,8 +345,11 @@ def k_parameter_exists_shape(claim, ctx):
         computed = "empty"
     else:
         computed = f"[{'-inf' if low is None else format_rational(low)}, {'inf' if high is None else format_rational(high)}]"
-    note = "; ".join(empty_by) or (f"entries need {var} >= {format_rational(low)} and {var} <= {format_rational(high)}"
-                                   if low is not None and high is not None else "")
+    note = "; ".join(empty_by) or (
+        f"entries need {var} >= {format_rational(low)} and {var} <= {format_rational(high)}"
+        if low is not None and high is not None
+        else ""
+    )
     return f"{var} with a nonnegative order-{order} difference mask: {computed}", (not empty) == pub, note
 
 

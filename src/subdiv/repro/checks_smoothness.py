@@ -31,7 +31,14 @@ from ..rational import format_rational, parse_rational
 from ..smoothness import certify_smoothness, contractivity_interval_l1, smoothness_upper_bound
 from .claim_args import _family_mask, _grid_points, _int, _masks_of, _named_mask, _search_verdict
 
-__all__ = ["CHECKS", "k_smoothness", "k_interval_l1", "k_smoothness_grid", "k_same_smoothness_as_bspline", "k_exact_range"]
+__all__ = [
+    "CHECKS",
+    "k_smoothness",
+    "k_interval_l1",
+    "k_smoothness_grid",
+    "k_same_smoothness_as_bspline",
+    "k_exact_range",
+]
 
 
 def k_smoothness(claim, ctx):
@@ -69,7 +76,9 @@ def k_interval_l1(claim, ctx):
     family = {"alshammari": alshammari_rules}[claim["family"]]
     interval = contractivity_interval_l1(family, int(claim["k"]))
     printed = [parse_rational(v) for v in claim["published"]]
-    computed = "empty" if interval is None else f"({format_rational(interval[0])}, {format_rational(interval[1])})"
+    computed = (
+        "empty" if interval is None else f"({format_rational(interval[0])}, {format_rational(interval[1])})"
+    )
     return computed, interval is not None and list(interval) == printed, "exact L = 1 contractivity interval"
 
 
@@ -97,7 +106,11 @@ def k_smoothness_grid(claim, ctx):
             ok = False
         elif ok is not False and (cert < k or (exact and upper > k)):
             ok = None
-    return "; ".join(parts), ok, "certified = proven by the exact norm test; 'not C^j' = excluded by the spectral bound"
+    return (
+        "; ".join(parts),
+        ok,
+        "certified = proven by the exact norm test; 'not C^j' = excluded by the spectral bound",
+    )
 
 
 def k_same_smoothness_as_bspline(claim, ctx):
@@ -108,14 +121,18 @@ def k_same_smoothness_as_bspline(claim, ctx):
         bc, bu = _smooth(bspline(int(params["N"])), ctx["max_L"])
         if cert != bc or upper != bu:
             bad.append(f"{label} (C^{cert}, B-spline C^{bc})")
-    return _search_verdict(claim, bad, "same certified and excluded orders at every grid point",
-                           lambda b: "differs at " + ", ".join(b))
+    return _search_verdict(
+        claim,
+        bad,
+        "same certified and excluded orders at every grid point",
+        lambda b: "differs at " + ", ".join(b),
+    )
 
 
 def _exact_end_status(value: Fraction, paper_closed: bool, end: dict, side: str) -> str:
     """``same`` / ``short`` / ``beyond`` / ``unknown`` of a paper's end against a proven end of
     ``exact_ranges.json`` (its exact value, or its bracket when ``form`` is ``bracket``)."""
-    inward = 1 if side == "lower" else -1        # the direction into the range
+    inward = 1 if side == "lower" else -1  # the direction into the range
     if end["form"] == "bracket":
         inside = Fraction(end["inside"])
         outside = None if end["outside"] is None else Fraction(end["outside"])
@@ -131,7 +148,7 @@ def _exact_end_status(value: Fraction, paper_closed: bool, end: dict, side: str)
                 return "same"
             return "beyond" if paper_closed else "short"
         return "short" if (value - lo) * inward > 0 else "beyond"
-    if lo <= value <= hi:                        # an irrational end cannot equal the printed rational
+    if lo <= value <= hi:  # an irrational end cannot equal the printed rational
         return "unknown"
     return "short" if (value - (lo if inward > 0 else hi)) * inward > 0 else "beyond"
 
@@ -154,13 +171,17 @@ def k_exact_range(claim, ctx):
     data = json.loads(Path(ctx["results"]["regularity_exact_ranges"]).read_text(encoding="utf-8"))
     entry = next((e for e in data if e["curve"] == claim["curve"] and int(e["k"]) == int(claim["k"])), None)
     if entry is None or not (entry.get("paper") or {}).get("range"):
-        raise SubdivError(f"no exact range of curve {claim['curve']!r} for k = {claim['k']} with a paper range")
+        raise SubdivError(
+            f"no exact range of curve {claim['curve']!r} for k = {claim['k']} with a paper range"
+        )
     if entry["lower"] is None or entry["upper"] is None:
         raise SubdivError(f"curve {claim['curve']!r}: C^{claim['k']} is proven nowhere on the scan")
     lo_pub, hi_pub = (Fraction(v) for v in entry["paper"]["range"])
     closed = bool(entry["paper"]["closed"])
-    ends = (_exact_end_status(lo_pub, closed, entry["lower"], "lower"),
-            _exact_end_status(hi_pub, closed, entry["upper"], "upper"))
+    ends = (
+        _exact_end_status(lo_pub, closed, entry["lower"], "lower"),
+        _exact_end_status(hi_pub, closed, entry["upper"], "upper"),
+    )
     if "beyond" in ends:
         relation = "narrower"
     elif "unknown" in ends:
@@ -174,11 +195,17 @@ def k_exact_range(claim, ctx):
         b = entry[side]
         shown.append(f"{side} end {b['exact']} ({b['kind']}, {'closed' if b['closed'] else 'open'})")
     brackets = "[]" if closed else "()"
-    computed = (f"paper {brackets[0]}{entry['paper']['range'][0]}, {entry['paper']['range'][1]}{brackets[1]}: "
-                f"{ends[0]}/{ends[1]}; proven: " + "; ".join(shown) + f" -> {relation}")
+    computed = (
+        f"paper {brackets[0]}{entry['paper']['range'][0]}, {entry['paper']['range'][1]}{brackets[1]}: "
+        f"{ends[0]}/{ends[1]}; proven: " + "; ".join(shown) + f" -> {relation}"
+    )
     if relation == "unknown":
         return computed, None, "a printed end lies inside the isolating interval of an irrational end"
-    return computed, relation == claim["published"], f"{entry['points']} parameters, polytopes closed: {entry['all_closed']}"
+    return (
+        computed,
+        relation == claim["published"],
+        f"{entry['points']} parameters, polytopes closed: {entry['all_closed']}",
+    )
 
 
 #: kind name -> checker (registered in subdiv.repro.ledger.KINDS)

@@ -36,7 +36,16 @@ from ..smoothness import smoothness_upper_bound
 from .claim_args import _bool, _coef, _diff, _err, _masks_of, _q, _random_exact, _search_verdict
 from .theorems import random_bell_masks
 
-__all__ = ["CHECKS", "k_random_theorem", "k_random_bell", "k_random_family", "k_eq18", "k_random_alshammari", "k_random_shape", "k_random_bell_step"]
+__all__ = [
+    "CHECKS",
+    "k_random_theorem",
+    "k_random_bell",
+    "k_random_family",
+    "k_eq18",
+    "k_random_alshammari",
+    "k_random_shape",
+    "k_random_bell_step",
+]
 
 
 def k_random_theorem(claim, ctx):
@@ -48,10 +57,18 @@ def k_random_theorem(claim, ctx):
     """
     from .theorems import test_theorem
 
-    res = test_theorem(int(claim["theorem"]), masks=int(claim.get("masks", 40)), seed=int(claim.get("seed", 2014)))
+    res = test_theorem(
+        int(claim["theorem"]), masks=int(claim.get("masks", 40)), seed=int(claim.get("seed", 2014))
+    )
     holds = res["counterexamples"] == 0
-    computed = f"{res['counterexamples']} counterexamples in {res['cases']} cases over {res['masks_tested']} masks"
-    note = "" if holds else f"counterexample: mask {res['first']['mask']}, data {res['first']['data']}, violation at {res['first']['violation']}"
+    computed = (
+        f"{res['counterexamples']} counterexamples in {res['cases']} cases over {res['masks_tested']} masks"
+    )
+    note = (
+        ""
+        if holds
+        else f"counterexample: mask {res['first']['mask']}, data {res['first']['data']}, violation at {res['first']['violation']}"
+    )
     return computed, holds == bool(claim["published"]), note
 
 
@@ -71,7 +88,10 @@ def _prefix_identity(a, d):
     ok = True
     for j in range(d.offset, d.support[1] + 1):
         r = (j - lo) % 3
-        total = sum((a0.get(lo + 3 * b + r, 0) - a0.get(lo + 3 * b + r - 1, 0) for b in range((j - lo) // 3 + 1)), Fraction(0))
+        total = sum(
+            (a0.get(lo + 3 * b + r, 0) - a0.get(lo + 3 * b + r - 1, 0) for b in range((j - lo) // 3 + 1)),
+            Fraction(0),
+        )
         ok = ok and total == d.symbol.coefficient(j)
     return ok
 
@@ -94,8 +114,10 @@ def _d_positive(a):
 
 def _eq3_4(a):
     """Pitolli (3.4): ``a_j = d_j + d_(j-1) + d_(j-2)`` for every ``j`` of the support."""
-    return all(a.symbol.coefficient(j) == sum((_d_mask(a).symbol.coefficient(j - s) for s in range(3)), Fraction(0))
-               for j in range(a.offset, a.support[1] + 1))
+    return all(
+        a.symbol.coefficient(j) == sum((_d_mask(a).symbol.coefficient(j - s) for s in range(3)), Fraction(0))
+        for j in range(a.offset, a.support[1] + 1)
+    )
 
 
 def _eq3_5(a):
@@ -121,7 +143,9 @@ def _c_degree_2n_minus_2(a):
 
 def _eq4_7(a):
     """Pitolli (4.7): (3.5) for ``d^1`` and ``c = d^1/(1+z+z^2)``."""
-    return _prefix_identity(a.divided_difference_mask(1), Mask(a.divided_difference_mask(1).quotient_by_box(1), 3))
+    return _prefix_identity(
+        a.divided_difference_mask(1), Mask(a.divided_difference_mask(1).quotient_by_box(1), 3)
+    )
 
 
 def _d_at_1_is_1(a):
@@ -131,8 +155,10 @@ def _d_at_1_is_1(a):
 
 def _eq4_6(a):
     """Pitolli (4.6): ``d^1(z) = (1+z+z^2) c(z)`` with ``c = d^1/(1+z+z^2)``."""
-    return (Mask(a.divided_difference_mask(1).quotient_by_box(1), 3).symbol * box(3)
-            - a.divided_difference_mask(1).symbol).is_zero
+    return (
+        Mask(a.divided_difference_mask(1).quotient_by_box(1), 3).symbol * box(3)
+        - a.divided_difference_mask(1).symbol
+    ).is_zero
 
 
 def _c_positive_if_d1_bell(a):
@@ -167,7 +193,9 @@ def k_random_bell(claim, ctx):
     Pitolli Theorem 1 (Sect. 3) and its Sect. 4 analogue, and the displays (3.4)-(3.5), (4.6)-(4.7) of their proofs.
     """
     prop = claim["property"]
-    pool = random_bell_masks(int(claim.get("factor", 1)), int(claim.get("count", 30)), int(claim.get("seed", 11)))
+    pool = random_bell_masks(
+        int(claim.get("factor", 1)), int(claim.get("count", 30)), int(claim.get("seed", 11))
+    )
     bad = None
     for m in pool:
         if prop == "c2":
@@ -179,9 +207,14 @@ def k_random_bell(claim, ctx):
         if not value:
             bad = m
             break
-    return _search_verdict(claim, bad, f"holds for all {len(pool)} random bell-shaped masks",
-                           lambda m: f"fails for the mask {{{', '.join(m.coefficient_strings())}}} "
-                                     f"(factor power {m.factor_power()})")
+    return _search_verdict(
+        claim,
+        bad,
+        f"holds for all {len(pool)} random bell-shaped masks",
+        lambda m: (
+            f"fails for the mask {{{', '.join(m.coefficient_strings())}}} (factor power {m.factor_power()})"
+        ),
+    )
 
 
 def k_random_family(claim, ctx):
@@ -196,13 +229,21 @@ def k_random_family(claim, ctx):
         if prop == "bell_if_inequalities" and not inside:
             continue
         m = make_mask("pitolli_abc", gamma=g, zeta=z, eta=e)
-        value = m.satisfies_sum_rules() if prop == "sum_rules" else (m.is_bell_shaped() and m.satisfies_sum_rules())
+        value = (
+            m.satisfies_sum_rules()
+            if prop == "sum_rules"
+            else (m.is_bell_shaped() and m.satisfies_sum_rules())
+        )
         tested += 1
         if not value:
             bad = (g, z, e)
             break
-    return _search_verdict(claim, bad, f"holds for {tested} random parameter triples",
-                           lambda b: f"fails at (gamma, zeta, eta) = {tuple(map(_fmt, b))}")
+    return _search_verdict(
+        claim,
+        bad,
+        f"holds for {tested} random parameter triples",
+        lambda b: f"fails at (gamma, zeta, eta) = {tuple(map(_fmt, b))}",
+    )
 
 
 def k_eq18(claim, ctx):
@@ -228,7 +269,7 @@ def k_eq18(claim, ctx):
             for n in range(4, len(g) - 4):
                 j = 3 * n + r
                 if j in val and j - 1 in val and j in valb and j - 1 in valb and n + s in d3:
-                    resid = 3 * ((val[j] - val[j - 1]) - (valb[j] - valb[j - 1]))   # D at level 1 minus D R_B
+                    resid = 3 * ((val[j] - val[j - 1]) - (valb[j] - valb[j - 1]))  # D at level 1 minus D R_B
                     base = -(1 - psi) / 81 * 21 * d3[n + s]
                     if base != 0:
                         factors.add(resid / base)
@@ -237,8 +278,11 @@ def k_eq18(claim, ctx):
                 break
         found.append(result)
     ok = all(f is not None and f[0] == want_factor and f[1] == s for f, s in zip(found, want_shift))
-    computed = "; ".join(f"rule 3n+{r}: " + ("no consistent factor" if f is None else f"factor {format_rational(f[0])}, (D^3 g)_(n+{f[1]})")
-                         for r, f in enumerate(found))
+    computed = "; ".join(
+        f"rule 3n+{r}: "
+        + ("no consistent factor" if f is None else f"factor {format_rational(f[0])}, (D^3 g)_(n+{f[1]})")
+        for r, f in enumerate(found)
+    )
     return computed, ok, "published factor 1 means the printed 3^-2i (1-psi0)/81 [21 D^3 g]"
 
 
@@ -271,7 +315,7 @@ def k_random_alshammari(claim, ctx):
         psi = lo + (hi - lo) * Fraction(rng.randint(1, 99), 100)
         incr = [Fraction(rng.randint(1, 12), rng.randint(1, 3)) for _ in range(14)]
         if which in ("theorem7", "eq26"):
-            incr = list(itertools.accumulate(incr))   # increasing first differences: strictly convex
+            incr = list(itertools.accumulate(incr))  # increasing first differences: strictly convex
         g = list(itertools.accumulate(incr))
         seq = Sequence.from_values(g)
         if which not in ("theorem6", "lemma2", "theorem7", "eq26"):
@@ -283,7 +327,9 @@ def k_random_alshammari(claim, ctx):
             c = _condition_c(([d1[n] for n in keys], [d3[n] for n in keys]), psi)
         else:
             d2 = {n: g[n - 1] - 2 * g[n] + g[n + 1] for n in range(1, len(g) - 1)}
-            d4 = {n: g[n + 2] - 4 * g[n + 1] + 6 * g[n] - 4 * g[n - 1] + g[n - 2] for n in range(2, len(g) - 2)}
+            d4 = {
+                n: g[n + 2] - 4 * g[n + 1] + 6 * g[n] - 4 * g[n - 1] + g[n - 2] for n in range(2, len(g) - 2)
+            }
             keys = sorted(set(d2) & set(d4))
             c = _condition_c(([d2[n] for n in keys], [d4[n] for n in keys]), psi)
         if c is None:
@@ -295,7 +341,7 @@ def k_random_alshammari(claim, ctx):
             v = list(cur.values)
             if which == "theorem6":
                 fail = any(b < a for a, b in zip(v[:-1], v[1:]))
-            elif which == "eq26":   # 3^2i Delta^2 g >= (1-psi)/c 3^-i 3^3i |Delta^4 g|
+            elif which == "eq26":  # 3^2i Delta^2 g >= (1-psi)/c 3^-i 3^3i |Delta^4 g|
                 d2 = _diff(v, 2)
                 d4 = _diff(v, 4)
                 fail = any(d2[n + 1] < (1 - psi) / c * abs(d4[n]) for n in range(len(d4)))
@@ -304,17 +350,25 @@ def k_random_alshammari(claim, ctx):
             else:  # (20): 3^i Delta g >= 3^-2i (1-psi)/c 3^3i |nabla Delta^2 g|
                 d1 = {n: v[n] - v[n - 1] for n in range(1, len(v))}
                 d3 = _d3(v)
-                fail = any(3 ** level * d1[n] < Fraction(1, 9 ** level) * (1 - psi) / c * 27 ** level * abs(d3[n])
-                           for n in set(d1) & set(d3))
+                fail = any(
+                    3**level * d1[n] < Fraction(1, 9**level) * (1 - psi) / c * 27**level * abs(d3[n])
+                    for n in set(d1) & set(d3)
+                )
             if fail:
                 bad = (psi, g, level)
                 break
         if bad:
             break
-    return _search_verdict(claim, bad, f"no counterexample in {cases} random cases",
-                           lambda b: f"counterexample: psi0 = {format_rational(b[0])}, data "
-                                     f"{[format_rational(x) for x in b[1]]}, fails at level {b[2]}",
-                           "i0 = 0; c = the smallest constant for which the condition holds")
+    return _search_verdict(
+        claim,
+        bad,
+        f"no counterexample in {cases} random cases",
+        lambda b: (
+            f"counterexample: psi0 = {format_rational(b[0])}, data "
+            f"{[format_rational(x) for x in b[1]]}, fails at level {b[2]}"
+        ),
+        "i0 = 0; c = the smallest constant for which the condition holds",
+    )
 
 
 def k_random_shape(claim, ctx):
@@ -364,16 +418,22 @@ def _step_d_positive_0_n(a):
 def _step_symmetry(a):
     """Theorem 1 proof: a_alpha = a_(2(N+1)-alpha) = d_(2N-alpha+2) + d_(2N-alpha+1) + d_(2N-alpha), 0 <= alpha <= 2(N+1)."""
     c, d, n = _coef(a), _d(a), _n_of(a)
-    return all(c.get(al, 0) == c.get(2 * (n + 1) - al, 0) == sum((d.get(2 * n - al + s, 0) for s in (0, 1, 2)), Fraction(0))
-               for al in range(0, 2 * (n + 1) + 1))
+    return all(
+        c.get(al, 0)
+        == c.get(2 * (n + 1) - al, 0)
+        == sum((d.get(2 * n - al + s, 0) for s in (0, 1, 2)), Fraction(0))
+        for al in range(0, 2 * (n + 1) + 1)
+    )
 
 
 def _step_recursion(a):
     """Theorem 1 proof: d_(2N-alpha) = a_alpha - d_(2N-alpha+2) - d_(2N-alpha+1), 0 <= alpha <= 2N,
     and, applied for alpha = 0..N, d_(2N-alpha) = d_alpha."""
     c, d, n = _coef(a), _d(a), _n_of(a)
-    rec = all(d.get(2 * n - al, 0) == c.get(al, 0) - d.get(2 * n - al + 2, 0) - d.get(2 * n - al + 1, 0)
-              for al in range(0, 2 * n + 1))
+    rec = all(
+        d.get(2 * n - al, 0) == c.get(al, 0) - d.get(2 * n - al + 2, 0) - d.get(2 * n - al + 1, 0)
+        for al in range(0, 2 * n + 1)
+    )
     return rec and all(d.get(2 * n - al, 0) == d.get(al, 0) for al in range(0, n + 1))
 
 
@@ -414,11 +474,16 @@ def k_random_bell_step(claim, ctx):
     pub = claim["published"]
     if not isinstance(pub, bool):
         raise _err(claim, "published", pub, "true or false")
-    pool = random_bell_masks(int(claim.get("factor", 1)), int(claim.get("count", 30)), int(claim.get("seed", 11)))
+    pool = random_bell_masks(
+        int(claim.get("factor", 1)), int(claim.get("count", 30)), int(claim.get("seed", 11))
+    )
     pool = [m if m.offset == 0 else Mask(Laurent(list(m.coefficients), 0), m.arity) for m in pool]
     bad = next((m for m in pool if not STEPS[step](m)), None)
-    computed = (f"holds for all {len(pool)} random bell-shaped masks" if bad is None
-                else f"fails for the mask {{{', '.join(bad.coefficient_strings())}}}")
+    computed = (
+        f"holds for all {len(pool)} random bell-shaped masks"
+        if bad is None
+        else f"fails for the mask {{{', '.join(bad.coefficient_strings())}}}"
+    )
     return computed, (bad is None) == pub, " ".join(STEPS[step].__doc__.split())
 
 

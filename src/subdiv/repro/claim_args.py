@@ -31,7 +31,24 @@ from ..mask import Mask
 from ..rational import format_rational, parse_rational
 from .config import ConfigError
 
-__all__ = ["_fmt_list", "_named_mask", "_err", "_q", "_bool", "_search_verdict", "_int", "_mask", "_grid_points", "_family_mask", "_masks_of", "_random_exact", "_diff", "_d2_operator", "_family", "_coef"]
+__all__ = [
+    "_fmt_list",
+    "_named_mask",
+    "_err",
+    "_q",
+    "_bool",
+    "_search_verdict",
+    "_int",
+    "_mask",
+    "_grid_points",
+    "_family_mask",
+    "_masks_of",
+    "_random_exact",
+    "_diff",
+    "_d2_operator",
+    "_family",
+    "_coef",
+]
 
 
 def _fmt_list(values) -> str:
@@ -40,7 +57,9 @@ def _fmt_list(values) -> str:
 
 def _named_mask(ctx, name, claim):
     if name not in ctx["masks"]:
-        raise ConfigError(f"config/claims.yaml: {claim['id']}: mask {name!r} is not defined in config/masks.yaml")
+        raise ConfigError(
+            f"config/claims.yaml: {claim['id']}: mask {name!r} is not defined in config/masks.yaml"
+        )
     return ctx["masks"][name]
 
 

@@ -31,8 +31,20 @@ from ..refine import Sequence
 if TYPE_CHECKING:
     from .artifacts import Job
 
-__all__ = ["fractions_of", "polygon_of", "polygon_spec", "limit_curve", "distance_to_polygon", "plot_polygon", "save_all", "apply_zoom",
-           "GAMMA_STYLES", "PROPERTY_COLUMNS", "properties_rows", "table_properties"]
+__all__ = [
+    "fractions_of",
+    "polygon_of",
+    "polygon_spec",
+    "limit_curve",
+    "distance_to_polygon",
+    "plot_polygon",
+    "save_all",
+    "apply_zoom",
+    "GAMMA_STYLES",
+    "PROPERTY_COLUMNS",
+    "properties_rows",
+    "table_properties",
+]
 
 GAMMA_STYLES = {
     "3/4": {"color": "tab:blue", "linestyle": "--"},
@@ -68,7 +80,10 @@ def fractions_of(values: list, what: str) -> list[Fraction]:
     """
     if not isinstance(values, list) or not values:
         raise SubdivError(f"{what}: {values!r}: must be a non-empty list of exact numbers")
-    return [parse_rational(v if not isinstance(v, float) else v, what=f"{what}[{i}]") for i, v in enumerate(values)]
+    return [
+        parse_rational(v if not isinstance(v, float) else v, what=f"{what}[{i}]")
+        for i, v in enumerate(values)
+    ]
 
 
 def polygon_of(points: list, what: str) -> np.ndarray:
@@ -123,8 +138,9 @@ def polygon_spec(spec: dict) -> tuple[np.ndarray, bool]:
     return polygon_of(spec["polygon"], "polygon"), bool(spec.get("closed", False))
 
 
-def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False, *,
-                max_points: int | None = None) -> np.ndarray:
+def limit_curve(
+    mask, polygon: np.ndarray, level: int, closed: bool = False, *, max_points: int | None = None
+) -> np.ndarray:
     """Exact limit points of an open or closed control polygon, returned as floats.
 
     Parameters
@@ -148,7 +164,9 @@ def limit_curve(mask, polygon: np.ndarray, level: int, closed: bool = False, *,
         ``(k, 2)`` float64 array of curve points.
     """
     seq = Sequence(polygon, 0)
-    out = limit_values(mask, seq, level, boundary="periodic" if closed else "determined", max_points=max_points)
+    out = limit_values(
+        mask, seq, level, boundary="periodic" if closed else "determined", max_points=max_points
+    )
     pts = np.array([[float(v) for v in row] for row in out.values])
     if closed:
         pts = np.vstack([pts, pts[:1]])
@@ -190,8 +208,12 @@ def distance_to_polygon(curve: np.ndarray, polygon: np.ndarray, closed: bool = F
 
 
 #: the mask families of the sweeps and regularity curves in the papers' notation (figure titles)
-FAMILY_TEX = {"a_gamma_n": r"$a_{\gamma,N}$", "alshammari": r"$R_A$ ($\psi_0$)",
-              "four_point_ternary": r"the ternary 4-point scheme ($\mu$)", "pitolli_abc": r"$a(\gamma, \zeta, \eta)$"}
+FAMILY_TEX = {
+    "a_gamma_n": r"$a_{\gamma,N}$",
+    "alshammari": r"$R_A$ ($\psi_0$)",
+    "four_point_ternary": r"the ternary 4-point scheme ($\mu$)",
+    "pitolli_abc": r"$a(\gamma, \zeta, \eta)$",
+}
 
 
 def plot_polygon(ax, polygon, closed: bool = False, label: str = "control polygon") -> None:
@@ -244,9 +266,24 @@ def save_all(fig, outputs) -> None:
         save_figure(fig, path, close=i == len(outputs) - 1)
 
 
-PROPERTY_COLUMNS = ["mask", "source", "arity", "support", "sum rules", "symmetric", "bell-shaped", "interpolatory",
-                    "factor power", "certified C^k", "L", "not C^(k+1) proof", "upper k",
-                    "shape-preservation order", "generation degree", "reproduction degree"]
+PROPERTY_COLUMNS = [
+    "mask",
+    "source",
+    "arity",
+    "support",
+    "sum rules",
+    "symmetric",
+    "bell-shaped",
+    "interpolatory",
+    "factor power",
+    "certified C^k",
+    "L",
+    "not C^(k+1) proof",
+    "upper k",
+    "shape-preservation order",
+    "generation degree",
+    "reproduction degree",
+]
 
 
 def properties_rows(names: list[str], masks: dict, sources: dict, max_L: int) -> list[list]:
@@ -259,11 +296,26 @@ def properties_rows(names: list[str], masks: dict, sources: dict, max_L: int) ->
         mask = masks[name]
         props = mask_properties(mask, max_L=max_L, spectral_length=4)
         cert, bound = props.certificate, props.upper_bound
-        rows.append([name, sources.get(name, ""), mask.arity, f"[{mask.support[0]}, {mask.support[1]}]",
-                     props.sum_rules, props.symmetric, props.bell_shaped, props.interpolatory,
-                     props.factor_power, cert.certified_k, cert.L if cert.L is not None else "",
-                     bound["reason"] if bound is not None else "sum rules fail",
-                     props.upper_k, props.shape_order, props.generation_degree, props.reproduction_degree])
+        rows.append(
+            [
+                name,
+                sources.get(name, ""),
+                mask.arity,
+                f"[{mask.support[0]}, {mask.support[1]}]",
+                props.sum_rules,
+                props.symmetric,
+                props.bell_shaped,
+                props.interpolatory,
+                props.factor_power,
+                cert.certified_k,
+                cert.L if cert.L is not None else "",
+                bound["reason"] if bound is not None else "sum rules fail",
+                props.upper_k,
+                props.shape_order,
+                props.generation_degree,
+                props.reproduction_degree,
+            ]
+        )
     return rows
 
 
@@ -271,5 +323,9 @@ def table_properties(job: Job) -> None:
     """The properties table of every mask a paper uses (both papers: ``table_properties``)."""
     from .io import write_table
 
-    write_table(job.stem, PROPERTY_COLUMNS, properties_rows(job.spec["masks"], job.masks, job.sources, job.max_L),
-                "Properties of every mask (computed exactly; 'upper k' from necessary conditions)")
+    write_table(
+        job.stem,
+        PROPERTY_COLUMNS,
+        properties_rows(job.spec["masks"], job.masks, job.sources, job.max_L),
+        "Properties of every mask (computed exactly; 'upper k' from necessary conditions)",
+    )

@@ -27,9 +27,19 @@ from ..errors import SubdivError
 from ..families import FAMILIES, make_mask
 from ..mask import Mask, parse_mask
 
-__all__ = ["ConfigError", "load_yaml", "validate_schema", "build_mask", "load_masks",
-           "mask_to_record", "mask_from_record", "load_mask_file", "require_keys", "did_you_mean",
-           "CONFIG_FILES"]
+__all__ = [
+    "ConfigError",
+    "load_yaml",
+    "validate_schema",
+    "build_mask",
+    "load_masks",
+    "mask_to_record",
+    "mask_from_record",
+    "load_mask_file",
+    "require_keys",
+    "did_you_mean",
+    "CONFIG_FILES",
+]
 
 
 class ConfigError(SubdivError):
@@ -45,8 +55,8 @@ _BaseLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 # budgets of a configuration file: checked before parsing, and while constructing
-MAX_CONFIG_BYTES = 1_000_000   # claims.yaml, the largest, is about 105 kB
-MAX_CONFIG_NODES = 200_000     # scalars, sequences and mappings of one file
+MAX_CONFIG_BYTES = 1_000_000  # claims.yaml, the largest, is about 105 kB
+MAX_CONFIG_NODES = 200_000  # scalars, sequences and mappings of one file
 
 
 class _UniqueKeyLoader(_BaseLoader):
@@ -60,12 +70,16 @@ class _UniqueKeyLoader(_BaseLoader):
     def construct_object(self, node, deep=False):
         if node in self.constructed_objects or node in self.recursive_objects:
             if not self.allow_aliases:
-                raise ConfigError(f"line {node.start_mark.line + 1}: YAML alias of the anchored value here: "
-                                  f"anchors (&name) and aliases (*name) are not allowed in config files; write the value out")
+                raise ConfigError(
+                    f"line {node.start_mark.line + 1}: YAML alias of the anchored value here: "
+                    f"anchors (&name) and aliases (*name) are not allowed in config files; write the value out"
+                )
             return super().construct_object(node, deep=deep)
         self._nodes = getattr(self, "_nodes", 0) + 1
         if self._nodes > MAX_CONFIG_NODES:
-            raise ConfigError(f"line {node.start_mark.line + 1}: more than {MAX_CONFIG_NODES:,} YAML values: over the limit")
+            raise ConfigError(
+                f"line {node.start_mark.line + 1}: more than {MAX_CONFIG_NODES:,} YAML values: over the limit"
+            )
         return super().construct_object(node, deep=deep)
 
 
@@ -77,8 +91,10 @@ def _construct_mapping(loader, node, deep=False):
     if any(k.tag == "tag:yaml.org,2002:merge" for k, _ in node.value):
         if not loader.allow_aliases:
             key_node = next(k for k, _ in node.value if k.tag == "tag:yaml.org,2002:merge")
-            raise ConfigError(f"line {key_node.start_mark.line + 1}: YAML merge key '<<': not allowed in config files; "
-                              f"write the keys out")
+            raise ConfigError(
+                f"line {key_node.start_mark.line + 1}: YAML merge key '<<': not allowed in config files; "
+                f"write the keys out"
+            )
         loader.flatten_mapping(node)  # YAML merge keys (<<: *anchor); explicit keys override merged ones
     out = {}
     for key_node, value_node in node.value:
@@ -86,7 +102,9 @@ def _construct_mapping(loader, node, deep=False):
         try:
             hash(key)
         except TypeError:
-            raise ConfigError(f"line {key_node.start_mark.line + 1}: a mapping key must be a plain value") from None
+            raise ConfigError(
+                f"line {key_node.start_mark.line + 1}: a mapping key must be a plain value"
+            ) from None
         if key in out:
             raise ConfigError(f"line {key_node.start_mark.line + 1}: duplicate key {key!r}")
         out[key] = loader.construct_object(value_node, deep=deep)
@@ -124,7 +142,9 @@ def load_yaml(path: str | Path, *, allow_aliases: bool = False) -> object:
     try:
         size = path.stat().st_size
         if size > MAX_CONFIG_BYTES:
-            raise ConfigError(f"{path}: {size:,} bytes: over the limit of {MAX_CONFIG_BYTES:,} bytes for a config file")
+            raise ConfigError(
+                f"{path}: {size:,} bytes: over the limit of {MAX_CONFIG_BYTES:,} bytes for a config file"
+            )
         raw = path.read_bytes()
     except OSError as err:
         raise ConfigError(f"{path}: cannot read: {err.strerror}") from None
@@ -132,7 +152,9 @@ def load_yaml(path: str | Path, *, allow_aliases: bool = False) -> object:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as err:
         line = raw[: err.start].count(b"\n") + 1
-        raise ConfigError(f"{path}: line {line}: byte 0x{raw[err.start]:02x} is not UTF-8; save the file as UTF-8") from None
+        raise ConfigError(
+            f"{path}: line {line}: byte 0x{raw[err.start]:02x} is not UTF-8; save the file as UTF-8"
+        ) from None
     try:
         return yaml.load(text, Loader=_SchemaLoader if allow_aliases else _UniqueKeyLoader)
     except ConfigError as err:
@@ -205,7 +227,9 @@ def unknown_key(source: str | Path, where: str, key: object, allowed) -> ConfigE
     config.yaml: figures.zom: unknown key; did you mean `zoom`? (allowed: grid, zoom)
     """
     path = f"{where}.{key}" if where else str(key)
-    return ConfigError(f"{source}: {path}: unknown key{did_you_mean(key, allowed)} (allowed: {', '.join(sorted(map(str, allowed)))})")
+    return ConfigError(
+        f"{source}: {path}: unknown key{did_you_mean(key, allowed)} (allowed: {', '.join(sorted(map(str, allowed)))})"
+    )
 
 
 @functools.cache
@@ -241,7 +265,10 @@ def validate_schema(data: object, schema_path: str | Path, source: str | Path) -
         valid key (``did you mean `zoom`?``).
     """
     validator = _validator(str(schema_path))
-    errors = sorted(validator.iter_errors(data), key=lambda e: (len(list(e.absolute_path)), list(map(str, e.absolute_path))))
+    errors = sorted(
+        validator.iter_errors(data),
+        key=lambda e: (len(list(e.absolute_path)), list(map(str, e.absolute_path))),
+    )
     if not errors:
         return
     # the deepest error of a oneOf/anyOf is the one that names the bad key
@@ -323,11 +350,15 @@ def build_mask(name: str, spec: dict, source: str | Path = "config/masks.yaml") 
         if "family" in spec:
             fam = spec["family"]
             if fam not in FAMILIES:
-                raise ConfigError(f"{where}.family: {fam!r}: unknown family; known: {', '.join(sorted(FAMILIES))}")
+                raise ConfigError(
+                    f"{where}.family: {fam!r}: unknown family; known: {', '.join(sorted(FAMILIES))}"
+                )
             params = spec.get("params") or {}
             for key, value in params.items():
                 if isinstance(value, float):
-                    raise ConfigError(f"{where}.params.{key}: {value!r}: write exact numbers as quoted text, e.g. \"1/4\"")
+                    raise ConfigError(
+                        f'{where}.params.{key}: {value!r}: write exact numbers as quoted text, e.g. "1/4"'
+                    )
             return make_mask(fam, **params)
         if "coefficients" in spec:
             return parse_mask(spec["coefficients"], offset=spec.get("offset", 0), arity=spec.get("arity", 3))
@@ -392,8 +423,14 @@ def mask_to_record(name: str, mask: Mask, spec: dict) -> dict:
     >>> mask_from_record(record) == b1
     True
     """
-    return {"name": name, "arity": mask.arity, "offset": mask.offset, "coefficients": mask.coefficient_strings(),
-            "source": spec.get("source", ""), "spec": spec}
+    return {
+        "name": name,
+        "arity": mask.arity,
+        "offset": mask.offset,
+        "coefficients": mask.coefficient_strings(),
+        "source": spec.get("source", ""),
+        "spec": spec,
+    }
 
 
 def mask_from_record(record: dict) -> Mask:
@@ -434,10 +471,24 @@ def load_mask_file(path: str | Path) -> tuple[str, Mask, dict]:
 # cross-reference resolved, every size bounded -- before Snakemake builds a DAG.
 
 # config file -> its schema (every config file of the workflow has one)
-CONFIG_FILES = {name: f"config/schemas/{name}.schema.yaml"
-                for name in ("config", "masks", "claims", "findings", "sweeps", "captions")}
+CONFIG_FILES = {
+    name: f"config/schemas/{name}.schema.yaml"
+    for name in ("config", "masks", "claims", "findings", "sweeps", "captions")
+}
 
 # keys of a claim (config/claims.yaml) or a finding (config/findings.yaml) that every kind takes
-CLAIM_COMMON_KEYS = ("id", "location", "quote", "quantity", "published", "kind", "corrected",
-                     "perturbed", "explain", "note", "evidence", "reason")
+CLAIM_COMMON_KEYS = (
+    "id",
+    "location",
+    "quote",
+    "quantity",
+    "published",
+    "kind",
+    "corrected",
+    "perturbed",
+    "explain",
+    "note",
+    "evidence",
+    "reason",
+)
 FINDING_COMMON_KEYS = ("id", "topic", "statement", "kind", "expected", "evidence", "note")

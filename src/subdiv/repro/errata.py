@@ -13,18 +13,30 @@ Kept apart from :mod:`subdiv.repro.report` so that editing the HTML report does 
 
 from __future__ import annotations
 
-__all__ = ["errata_markdown", "errata_headline", "readme_findings", "README_START", "README_END", "PAPER_NAMES",
-           "CLASS_TEXT", "SEVERITY_TEXT"]
+__all__ = [
+    "errata_markdown",
+    "errata_headline",
+    "readme_findings",
+    "README_START",
+    "README_END",
+    "PAPER_NAMES",
+    "CLASS_TEXT",
+    "SEVERITY_TEXT",
+]
 
 PAPER_NAMES = {"pitolli2014": "Pitolli (2014)", "alshammari2025": "Alshammari et al. (2025)"}
-CLASS_TEXT = {"false": "does not hold under the paper's own definitions",
-              "inconsistent": "two places of the paper disagree",
-              "typo": "a printed symbol or number is off; the paper's own method gives the correction",
-              "understated": "true, and more holds"}
-SEVERITY_TEXT = {"statement": "a theorem, lemma or stated property",
-                 "proof": "a step of a proof",
-                 "value": "a printed value, table entry, example datum or caption",
-                 "notation": "a misprinted symbol, name, cross-reference or count"}
+CLASS_TEXT = {
+    "false": "does not hold under the paper's own definitions",
+    "inconsistent": "two places of the paper disagree",
+    "typo": "a printed symbol or number is off; the paper's own method gives the correction",
+    "understated": "true, and more holds",
+}
+SEVERITY_TEXT = {
+    "statement": "a theorem, lemma or stated property",
+    "proof": "a step of a proof",
+    "value": "a printed value, table entry, example datum or caption",
+    "notation": "a misprinted symbol, name, cross-reference or count",
+}
 
 
 def _dicts(rows, columns):
@@ -68,8 +80,12 @@ def _paper_order(papers):
     return sorted(papers, key=lambda p: list(PAPER_NAMES).index(p) if p in PAPER_NAMES else 9)
 
 
-def errata_markdown(rows: list[list], findings: list[list] | None = None, errata: list[list] | None = None,
-                    notes: dict | None = None) -> str:
+def errata_markdown(
+    rows: list[list],
+    findings: list[list] | None = None,
+    errata: list[list] | None = None,
+    notes: dict | None = None,
+) -> str:
     """Markdown of every erratum, grouped by paper and severity, then the unverifiable rows and our findings.
 
     Parameters
@@ -100,12 +116,18 @@ def errata_markdown(rows: list[list], findings: list[list] | None = None, errata
     by_id = {r["id"]: r for r in ledger}
     errs = _dicts(errata or [], ERRATA_COLUMNS)
     notes = notes or {}
-    lines = ["# Errata found by ternary-repro", "",
-             "One entry per distinct defect of a paper, most serious first (a false theorem before a misprinted "
-             "digit). Each rests on ledger rows (`results/claims.csv`) that recompute it exactly or with a proof; "
-             "`python -m subdiv.repro.claims <id>` recomputes one row. Classes: "
-             + "; ".join(f"*{c}*: {t}" for c, t in CLASS_TEXT.items()) + ".", "",
-             errata_headline(errs, ledger), ""]
+    lines = [
+        "# Errata found by ternary-repro",
+        "",
+        "One entry per distinct defect of a paper, most serious first (a false theorem before a misprinted "
+        "digit). Each rests on ledger rows (`results/claims.csv`) that recompute it exactly or with a proof; "
+        "`python -m subdiv.repro.claims <id>` recomputes one row. Classes: "
+        + "; ".join(f"*{c}*: {t}" for c, t in CLASS_TEXT.items())
+        + ".",
+        "",
+        errata_headline(errs, ledger),
+        "",
+    ]
     for paper in _paper_order({e["paper"] for e in errs}):
         mine = [e for e in errs if e["paper"] == paper]
         lines += [f"## {PAPER_NAMES.get(paper, paper)}: {len(mine)} errata ({_count_text(mine)})", ""]
@@ -115,15 +137,22 @@ def errata_markdown(rows: list[list], findings: list[list] | None = None, errata
                 continue
             lines += [f"### {sev.capitalize()} ({SEVERITY_TEXT[sev]}): {len(group)}", ""]
             for e in group:
-                lines += [f"#### `{e['id']}` ({e['class']}): {e['title']}", "",
-                          f"- **Where**: {e['locations']}", f"- **As printed**: {e['statement']}",
-                          f"- **Correction**: {e['correction']}", f"- **Evidence**: {e['evidence']}",
-                          "- **Ledger rows**:"]
+                lines += [
+                    f"#### `{e['id']}` ({e['class']}): {e['title']}",
+                    "",
+                    f"- **Where**: {e['locations']}",
+                    f"- **As printed**: {e['statement']}",
+                    f"- **Correction**: {e['correction']}",
+                    f"- **Evidence**: {e['evidence']}",
+                    "- **Ledger rows**:",
+                ]
                 for cid in e["claims"].split():
                     r = by_id[cid]
                     where = f"; output `results/{r['evidence']}`" if r["evidence"] else ""
-                    lines.append(f"  - `{cid}` ({r['location']}): published `{r['published']}`, computed "
-                                 f"`{r['computed']}`{where}; `python -m subdiv.repro.claims {cid}`")
+                    lines.append(
+                        f"  - `{cid}` ({r['location']}): published `{r['published']}`, computed "
+                        f"`{r['computed']}`{where}; `python -m subdiv.repro.claims {cid}`"
+                    )
                     note = notes.get(cid)
                     if note:
                         lines.append(f"    - *Referee*: rebuttal: {note['rebuttal']} -- {note['outcome']}")
@@ -137,8 +166,11 @@ def errata_markdown(rows: list[list], findings: list[list] | None = None, errata
     if findings:
         lines += ["## Findings (our own discoveries, not claims of the papers)", ""]
         for f in _dicts(findings, FINDING_COLUMNS):
-            lines += [f"- **{f['id']}** ({f['topic']}): {f['statement']}. Computed: `{f['computed']}`"
-                      + (f"; output `results/{f['evidence']}`" if f["evidence"] else "") + "."]
+            lines += [
+                f"- **{f['id']}** ({f['topic']}): {f['statement']}. Computed: `{f['computed']}`"
+                + (f"; output `results/{f['evidence']}`" if f["evidence"] else "")
+                + "."
+            ]
         lines.append("")
     return "\n".join(lines).rstrip("\n") + "\n"
 
@@ -170,16 +202,31 @@ def readme_findings(rows: list[list], findings: list[list], errata: list[list]) 
     ledger = _dicts(rows, LEDGER_COLUMNS)
     errs = _dicts(errata, ERRATA_COLUMNS)
     counts = {v: sum(r["verdict"] == v for r in ledger) for v in ("match", "mismatch", "unverifiable")}
-    out = [README_START, "",
-           errata_headline(errs, ledger) + f" The ledger has {counts['match']} matches and {counts['unverifiable']} "
-           f"unverifiable rows besides, and we report {len(findings)} findings of our own (`results/findings.csv`). "
-           "`results/errata.md` and the report give each erratum with its evidence.", ""]
+    out = [
+        README_START,
+        "",
+        errata_headline(errs, ledger)
+        + f" The ledger has {counts['match']} matches and {counts['unverifiable']} "
+        f"unverifiable rows besides, and we report {len(findings)} findings of our own (`results/findings.csv`). "
+        "`results/errata.md` and the report give each erratum with its evidence.",
+        "",
+    ]
     for paper in _paper_order({e["paper"] for e in errs}):
         mine = [e for e in errs if e["paper"] == paper]
-        by_sev = ", ".join(f"{sum(e['severity'] == s for e in mine)} {s}" for s in SEVERITIES
-                           if any(e["severity"] == s for e in mine))
-        out += [f"- **{PAPER_NAMES.get(paper, paper)}**: {len(mine)} errata ({_count_text(mine)}; {by_sev}). "
-                "False statements: " + "; ".join(f"{e['title']} (`{e['id'].split(':', 1)[1]}`)" for e in mine
-                                                 if e["severity"] == "statement" and e["class"] == "false") + "."]
+        by_sev = ", ".join(
+            f"{sum(e['severity'] == s for e in mine)} {s}"
+            for s in SEVERITIES
+            if any(e["severity"] == s for e in mine)
+        )
+        out += [
+            f"- **{PAPER_NAMES.get(paper, paper)}**: {len(mine)} errata ({_count_text(mine)}; {by_sev}). "
+            "False statements: "
+            + "; ".join(
+                f"{e['title']} (`{e['id'].split(':', 1)[1]}`)"
+                for e in mine
+                if e["severity"] == "statement" and e["class"] == "false"
+            )
+            + "."
+        ]
     out += ["", README_END]
     return "\n".join(out) + "\n"

@@ -19,8 +19,16 @@ from pathlib import Path
 from .._atomic import replaced_atomically
 from ..rational import format_rational
 
-__all__ = ["atomic_write", "write_json", "write_table", "markdown_table", "latex_table", "csv_table", "format_cell",
-           "merge_csv_chunks"]
+__all__ = [
+    "atomic_write",
+    "write_json",
+    "write_table",
+    "markdown_table",
+    "latex_table",
+    "csv_table",
+    "format_cell",
+    "merge_csv_chunks",
+]
 
 
 def atomic_write(path: str | Path, data: str | bytes) -> Path:
@@ -103,7 +111,6 @@ def format_cell(value: object, booleans: tuple[str, str] = ("yes", "no")) -> str
     return str(value)
 
 
-
 def csv_table(columns: list[str], rows: list[list]) -> str:
     """RFC-4180 CSV text of a table, with ``\\n`` line ends.
 
@@ -135,8 +142,9 @@ def csv_table(columns: list[str], rows: list[list]) -> str:
     return buf.getvalue()
 
 
-def merge_csv_chunks(chunk_texts: list[str], what: str = "chunks", first: str | None = None
-                     ) -> tuple[list[str], list[list[str]]]:
+def merge_csv_chunks(
+    chunk_texts: list[str], what: str = "chunks", first: str | None = None
+) -> tuple[list[str], list[list[str]]]:
     """Header and rows of CSV chunks (one header each), sorted by the integer first column.
 
     Parameters
@@ -207,8 +215,18 @@ def markdown_table(columns: list[str], rows: list[list]) -> str:
     return "\n".join(lines)
 
 
-_TEX = {"&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_", "{": r"\{", "}": r"\}",
-        "~": r"\textasciitilde{}", "^": r"\textasciicircum{}", "\\": r"\textbackslash{}"}
+_TEX = {
+    "&": r"\&",
+    "%": r"\%",
+    "$": r"\$",
+    "#": r"\#",
+    "_": r"\_",
+    "{": r"\{",
+    "}": r"\}",
+    "~": r"\textasciitilde{}",
+    "^": r"\textasciicircum{}",
+    "\\": r"\textbackslash{}",
+}
 
 
 def _tex(value) -> str:
@@ -230,8 +248,13 @@ def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
     str
         The LaTeX text, without a trailing newline.
     """
-    lines = [f"% {caption}" if caption else "% table", r"\begin{tabular}{" + "l" * len(columns) + "}", r"\toprule",
-             " & ".join(_tex(c) for c in columns) + r" \\", r"\midrule"]
+    lines = [
+        f"% {caption}" if caption else "% table",
+        r"\begin{tabular}{" + "l" * len(columns) + "}",
+        r"\toprule",
+        " & ".join(_tex(c) for c in columns) + r" \\",
+        r"\midrule",
+    ]
     lines += [" & ".join(_tex(v) for v in row) + r" \\" for row in rows]
     lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines)

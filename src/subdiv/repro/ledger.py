@@ -55,11 +55,38 @@ from . import (
 from .claim_args import _fmt_list
 from .config import ConfigError
 
-__all__ = ["LEDGER_COLUMNS", "FINDING_COLUMNS", "MISMATCH_CLASSES", "KINDS", "CHECKER_MODULES", "RESULT_FILES", "kinds_of",
-           "evaluate_claims", "evaluate_findings", "check_claim_ids", "perturb", "run_checker", "evidence_of", "sort_key", "main"]
+__all__ = [
+    "LEDGER_COLUMNS",
+    "FINDING_COLUMNS",
+    "MISMATCH_CLASSES",
+    "KINDS",
+    "CHECKER_MODULES",
+    "RESULT_FILES",
+    "kinds_of",
+    "evaluate_claims",
+    "evaluate_findings",
+    "check_claim_ids",
+    "perturb",
+    "run_checker",
+    "evidence_of",
+    "sort_key",
+    "main",
+]
 
-LEDGER_COLUMNS = ["id", "paper", "location", "quote", "quantity", "published", "computed", "verdict", "class",
-                  "erratum", "evidence", "note"]
+LEDGER_COLUMNS = [
+    "id",
+    "paper",
+    "location",
+    "quote",
+    "quantity",
+    "published",
+    "computed",
+    "verdict",
+    "class",
+    "erratum",
+    "evidence",
+    "note",
+]
 FINDING_COLUMNS = ["id", "topic", "statement", "computed", "evidence", "note"]
 MISMATCH_CLASSES = ("typo", "false", "inconsistent", "understated")
 VERDICT_ORDER = {"mismatch": 0, "unverifiable": 1, "match": 2}
@@ -71,8 +98,17 @@ def _verdict(ok: bool | None) -> str:
 
 
 #: the checker modules, each with a ``CHECKS`` dict (kind name -> checker); one entry per group
-CHECKER_MODULES = (checks_algebra, checks_smoothness, checks_shape, checks_limits, checks_printed,
-                   checks_theorems, checks_proofs, checks_accuracy, checks_regularity)
+CHECKER_MODULES = (
+    checks_algebra,
+    checks_smoothness,
+    checks_shape,
+    checks_limits,
+    checks_printed,
+    checks_theorems,
+    checks_proofs,
+    checks_accuracy,
+    checks_regularity,
+)
 
 
 def kinds_of(modules) -> dict:
@@ -103,7 +139,9 @@ def kinds_of(modules) -> dict:
     for module in modules:
         for kind, checker in module.CHECKS.items():
             if kind in kinds:
-                raise ValueError(f"claim kind {kind!r} is defined twice (in {getattr(module, '__name__', module)})")
+                raise ValueError(
+                    f"claim kind {kind!r} is defined twice (in {getattr(module, '__name__', module)})"
+                )
             kinds[kind] = checker
     return kinds
 
@@ -169,15 +207,25 @@ def check_claim_ids(claims: list[dict], source: str = "config/claims.yaml") -> N
     seen = set()
     for i, claim in enumerate(claims):
         cid = claim.get("id")
-        if not isinstance(cid, str) or cid.count(":") != 2 or cid.split(":")[0] not in ("pitolli2014", "alshammari2025"):
-            raise ConfigError(f"{source}: claims[{i}].id: {cid!r}: must be '<paper>:<location>:<item>' with paper pitolli2014 or alshammari2025")
+        if (
+            not isinstance(cid, str)
+            or cid.count(":") != 2
+            or cid.split(":")[0] not in ("pitolli2014", "alshammari2025")
+        ):
+            raise ConfigError(
+                f"{source}: claims[{i}].id: {cid!r}: must be '<paper>:<location>:<item>' with paper pitolli2014 or alshammari2025"
+            )
         if cid in seen:
             raise ConfigError(f"{source}: claims[{i}].id: {cid!r}: duplicate claim id")
         seen.add(cid)
         if claim.get("kind") not in KINDS:
-            raise ConfigError(f"{source}: claims[{i}].kind: {claim.get('kind')!r}: unknown; known: {', '.join(sorted(KINDS))}")
+            raise ConfigError(
+                f"{source}: claims[{i}].kind: {claim.get('kind')!r}: unknown; known: {', '.join(sorted(KINDS))}"
+            )
         if not isinstance(claim.get("quote"), str) or not claim["quote"].strip():
-            raise ConfigError(f"{source}: claims[{i}] ({cid}).quote: {claim.get('quote')!r}: every claim needs the paper's own words")
+            raise ConfigError(
+                f"{source}: claims[{i}] ({cid}).quote: {claim.get('quote')!r}: every claim needs the paper's own words"
+            )
 
 
 def run_checker(claim: dict, ctx: dict) -> tuple[str, bool | None, str]:
@@ -274,9 +322,27 @@ def evaluate_claims(claims: list[dict], ctx: dict, progress=None, referee: dict 
         note = "; ".join(x for x in (note, claim.get("note", "")) if x)
         if ok is False and claim.get("explain"):
             note = f"{claim['explain']} ({note})" if note else claim["explain"]
-        rows.append(dict(zip(LEDGER_COLUMNS, [
-            claim["id"], claim["id"].split(":")[0], claim["location"], claim["quote"], claim["quantity"],
-            _format_published(claim["published"]), computed, _verdict(ok), "", "", evidence_of(claim), note])))
+        rows.append(
+            dict(
+                zip(
+                    LEDGER_COLUMNS,
+                    [
+                        claim["id"],
+                        claim["id"].split(":")[0],
+                        claim["location"],
+                        claim["quote"],
+                        claim["quantity"],
+                        _format_published(claim["published"]),
+                        computed,
+                        _verdict(ok),
+                        "",
+                        "",
+                        evidence_of(claim),
+                        note,
+                    ],
+                )
+            )
+        )
     if referee is not None:
         from .referee import assign_errata
 
@@ -322,7 +388,9 @@ def evaluate_findings(findings: list[dict], ctx: dict, source: str = "config/fin
         claim = dict(f, published=f["expected"], location="finding", quantity=f["statement"])
         computed, ok, note = run_checker(claim, ctx)
         if ok is not True:
-            raise ConfigError(f"{source}: findings[{i}] ({f['id']}): the computation does not confirm it: {computed}")
+            raise ConfigError(
+                f"{source}: findings[{i}] ({f['id']}): the computation does not confirm it: {computed}"
+            )
         note = "; ".join(x for x in (note, f.get("note", "")) if x)
         rows.append([f["id"], f["topic"], f["statement"], computed, f.get("evidence", ""), note])
     return sorted(rows, key=lambda r: r[0])
@@ -361,10 +429,14 @@ def perturb(claim: dict) -> object:
     if "perturbed" in claim:
         return claim["perturbed"]
     pub = claim["published"]
-    if claim["kind"] == "printed_difference":   # two units of the last printed digit
+    if claim["kind"] == "printed_difference":  # two units of the last printed digit
         text = str(pub)
         places = len(text.split(".")[1]) if "." in text else 0
-        return f"{float(parse_rational(text) + Fraction(2, 10 ** places)):.{places}f}" if places else str(parse_rational(text) + 2)
+        return (
+            f"{float(parse_rational(text) + Fraction(2, 10**places)):.{places}f}"
+            if places
+            else str(parse_rational(text) + 2)
+        )
     if isinstance(pub, bool):
         return not pub
     if isinstance(pub, int):
@@ -376,7 +448,9 @@ def perturb(claim: dict) -> object:
         return out
     if isinstance(pub, str):
         return _shift_text(pub)
-    raise ConfigError(f"config/claims.yaml: {claim['id']}: published: {pub!r}: no generic perturbation; give 'perturbed'")
+    raise ConfigError(
+        f"config/claims.yaml: {claim['id']}: published: {pub!r}: no generic perturbation; give 'perturbed'"
+    )
 
 
 def _shift_text(text):
@@ -422,8 +496,13 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     referee = load_referee(root)
     if ids:
-        referee = {**referee, "errata": [{**e, "claims": [c for c in e["claims"] if c in ids]} for e in referee["errata"]]}
-    for row in evaluate_claims(claims, {"masks": masks, "results": results, "max_L": cfg["max_L"]}, referee=referee):
+        referee = {
+            **referee,
+            "errata": [{**e, "claims": [c for c in e["claims"] if c in ids]} for e in referee["errata"]],
+        }
+    for row in evaluate_claims(
+        claims, {"masks": masks, "results": results, "max_L": cfg["max_L"]}, referee=referee
+    ):
         for col, value in zip(LEDGER_COLUMNS, row):
             print(f"{col:9s} {value}")
         print()

@@ -147,9 +147,11 @@ def _braces_balanced(tex: str) -> bool:
 
 def _strip_left_right(tex: str) -> str:
     r"""``\left(`` ... ``\right)`` as plain ``(`` ... ``)`` (``\left.`` dropped): for cut formulas."""
+
     def plain(m: re.Match[str]) -> str:
         delim = m.group(1) or ""
         return "" if delim == "." else delim + (" " if delim[1:].isalpha() else "")
+
     return _LEFT_RIGHT.sub(plain, tex)
 
 
@@ -263,8 +265,8 @@ def _split_part(part: str) -> list[Segment]:
     pos = 0
     # a part that starts inside a display formula: text before an odd first '$$' that is TeX
     n_display = sum(1 for t in tokens if t[2] == "$$")
-    if tokens[0][2] == "$$" and n_display % 2 and _looks_like_tex(part[:tokens[0][0]]):
-        segments.append(Segment(part[:tokens[0][0]], True, True, True))
+    if tokens[0][2] == "$$" and n_display % 2 and _looks_like_tex(part[: tokens[0][0]]):
+        segments.append(Segment(part[: tokens[0][0]], True, True, True))
         pos = tokens[0][1]
         tokens = tokens[1:]
     open_at: tuple[int, str] | None = None  # (index after the opening delimiter, the delimiter)
@@ -274,11 +276,11 @@ def _split_part(part: str) -> list[Segment]:
                 segments.append(Segment(part[pos:start]))
             open_at, pos = (end, delim), end
         elif delim == open_at[1]:
-            segments.append(Segment(part[open_at[0]:start], True, delim == "$$"))
+            segments.append(Segment(part[open_at[0] : start], True, delim == "$$"))
             open_at, pos = None, end
         # a '$' inside '$$...$$' (or '$$' inside '$...$') is left to the formula
     if open_at is not None:  # the part ends inside a formula
-        segments.append(Segment(part[open_at[0]:], True, open_at[1] == "$$", True))
+        segments.append(Segment(part[open_at[0] :], True, open_at[1] == "$$", True))
     elif pos < len(part):
         segments.append(Segment(part[pos:]))
     return segments
@@ -325,8 +327,9 @@ def _escape(text: str) -> str:
     return _html.escape(text.replace(r"\$", "$"))
 
 
-def to_html(text: str, *, text_html: Callable[[str], str] | None = None,
-            warn: bool = True) -> tuple[str, list[TexFailure]]:
+def to_html(
+    text: str, *, text_html: Callable[[str], str] | None = None, warn: bool = True
+) -> tuple[str, list[TexFailure]]:
     r"""A text with TeX formulas as HTML with MathML.
 
     Prose goes through ``text_html`` (default: HTML-escaped, ``\$`` as ``$``); each formula of
@@ -374,8 +377,10 @@ def to_html(text: str, *, text_html: Callable[[str], str] | None = None,
             failure = TexFailure(seg.text, seg.display, str(exc))
             failures.append(failure)
             delim = "" if seg.fragment else "$$" if seg.display else "$"  # a cut formula: as quoted
-            out.append(f'<code class="tex-failed" title="{_html.escape(failure.reason)}">'
-                       f"{_html.escape(delim + seg.text + delim)}</code>")
+            out.append(
+                f'<code class="tex-failed" title="{_html.escape(failure.reason)}">'
+                f"{_html.escape(delim + seg.text + delim)}</code>"
+            )
             if warn:
                 warnings.warn(f"formula shown as source: {failure}", TexConversionWarning, stacklevel=2)
     return "".join(out), failures
@@ -383,6 +388,7 @@ def to_html(text: str, *, text_html: Callable[[str], str] | None = None,
 
 # ---------------------------------------------------------------------------------------------
 # the survey of the configs
+
 
 def _texts(paths: Iterable[Path]) -> list[tuple[str, str]]:
     """``(where, text)`` of every ``quote``, ``statement``, ``correction`` and ``evidence`` string in the YAML files."""

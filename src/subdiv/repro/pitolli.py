@@ -43,13 +43,25 @@ from .io import write_table
 if TYPE_CHECKING:
     from .artifacts import Job
 
-__all__ = ["fig1", "fig_gamma_curves", "fig5", "fig6", "table1", "table_fig1_signs", "table_bspline_formulas",
-           "table_a_tilde_4_vs_a_gamma_6"]
+__all__ = [
+    "fig1",
+    "fig_gamma_curves",
+    "fig5",
+    "fig6",
+    "table1",
+    "table_fig1_signs",
+    "table_bspline_formulas",
+    "table_a_tilde_4_vs_a_gamma_6",
+]
 
 
 #: the schemes of Figs. 1 and 6 in the paper's notation (figure titles); other names are shown as they are
-SCHEME_TEX = {"b3": r"$S_{b_3}$", "a_tilde": r"$S_{\tilde{a}}$", "a_g025_n3": r"$S_{a_{1/4,3}}$",
-              "binary_analogue_g025": r"binary $S_{a_{1/4,3}}$"}
+SCHEME_TEX = {
+    "b3": r"$S_{b_3}$",
+    "a_tilde": r"$S_{\tilde{a}}$",
+    "a_g025_n3": r"$S_{a_{1/4,3}}$",
+    "binary_analogue_g025": r"binary $S_{a_{1/4,3}}$",
+}
 
 
 def fig1(job: Job) -> None:
@@ -65,13 +77,25 @@ def fig1(job: Job) -> None:
         xs = [float(p - tau) for p in seq.points(steps)]
         ys = [float(v) for v in seq.values]
         ax.plot(xs, ys, ".", color="black", markersize=2)
-        ax.plot(range(len(data)), [float(v) for v in data], "o-", color="red", linewidth=0.6, markersize=3.5,
-                markerfacecolor="none")
+        ax.plot(
+            range(len(data)),
+            [float(v) for v in data],
+            "o-",
+            color="red",
+            linewidth=0.6,
+            markersize=3.5,
+            markerfacecolor="none",
+        )
         keep = differences_keep_sign(mask, data, 2, steps)
-        ax.set_title(f"{SCHEME_TEX.get(name, name)}: $\\lambda^{{{steps}}}$ "
-                     f"({'convexity kept' if keep['kept'] else 'convexity NOT kept'})")
-        summary["schemes"][name] = {"convexity_kept": keep["kept"], "first_violation": keep["first_violation"],
-                                    "points": len(ys)}
+        ax.set_title(
+            f"{SCHEME_TEX.get(name, name)}: $\\lambda^{{{steps}}}$ "
+            f"({'convexity kept' if keep['kept'] else 'convexity NOT kept'})"
+        )
+        summary["schemes"][name] = {
+            "convexity_kept": keep["kept"],
+            "first_violation": keep["first_violation"],
+            "points": len(ys),
+        }
     job.write_figure(fig, summary)
 
 
@@ -83,10 +107,24 @@ def table_fig1_signs(job: Job) -> None:
         res = differences_keep_sign(job.masks[name], data, 2, job.spec["steps"])
         for k, pattern in enumerate(res["patterns"]):
             neg, zero, pos = pattern.count("-"), pattern.count("0"), pattern.count("+")
-            rows.append([name, k, len(pattern), neg, zero, pos, "yes" if "+" not in pattern else "no",
-                         pattern if len(pattern) <= 80 else pattern[:77] + "..."])
-    write_table(job.stem, ["scheme", "k", "n", "negative", "zero", "positive", "Delta^2 <= 0 (concave kept)", "pattern"], rows,
-                "Sign pattern of Delta^2 lambda^k (Pitolli Fig. 1 data; determined points only)")
+            rows.append(
+                [
+                    name,
+                    k,
+                    len(pattern),
+                    neg,
+                    zero,
+                    pos,
+                    "yes" if "+" not in pattern else "no",
+                    pattern if len(pattern) <= 80 else pattern[:77] + "...",
+                ]
+            )
+    write_table(
+        job.stem,
+        ["scheme", "k", "n", "negative", "zero", "positive", "Delta^2 <= 0 (concave kept)", "pattern"],
+        rows,
+        "Sign pattern of Delta^2 lambda^k (Pitolli Fig. 1 data; determined points only)",
+    )
 
 
 def fig_gamma_curves(job: Job) -> None:
@@ -121,12 +159,22 @@ def fig5(job: Job) -> None:
     for idx, ax in enumerate(axes[0]):
         plot_polygon(ax, polygon, closed)
         for curve in job.spec["curves"]:
-            pts = limit_curve(job.masks[curve["mask"]], polygon, job.spec["level"], closed, max_points=job.max_points)
-            ax.plot(pts[:, 0], pts[:, 1], label=tex_label(curve["label"]), color=curve["color"],
-                    linestyle=curve["linestyle"])
+            pts = limit_curve(
+                job.masks[curve["mask"]], polygon, job.spec["level"], closed, max_points=job.max_points
+            )
+            ax.plot(
+                pts[:, 0],
+                pts[:, 1],
+                label=tex_label(curve["label"]),
+                color=curve["color"],
+                linestyle=curve["linestyle"],
+            )
             if idx == 0:
                 dmax, dmean = distance_to_polygon(pts, polygon, closed)
-                summary["distances"][curve["mask"]] = {"max_distance": round(dmax, 12), "mean_distance": round(dmean, 12)}
+                summary["distances"][curve["mask"]] = {
+                    "max_distance": round(dmax, 12),
+                    "mean_distance": round(dmean, 12),
+                }
         if idx == 1:
             apply_zoom(ax, job.spec["zoom"])
             ax.set_title("detail")
@@ -147,8 +195,10 @@ def fig6(job: Job) -> None:
         pts = np.array([[float(v) for v in row] for row in seq.values])
         plot_polygon(ax, polygon)
         ax.plot(pts[:, 0], pts[:, 1], ".", color="black", markersize=3)
-        ax.set_title(f"{SCHEME_TEX.get(name, name)} (arity {job.masks[name].arity})\n"
-                     f"$\\lambda^{{{steps}}}$: {len(pts)} points")
+        ax.set_title(
+            f"{SCHEME_TEX.get(name, name)} (arity {job.masks[name].arity})\n"
+            f"$\\lambda^{{{steps}}}$: {len(pts)} points"
+        )
         ax.set_aspect("equal", adjustable="datalim")
         summary["points"][name] = len(pts)
     job.write_figure(fig, summary)
@@ -165,8 +215,12 @@ def table1(job: Job) -> None:
             p = printed[alpha] if alpha < len(printed) else ""
             same = Fraction(c) == Fraction(p) if c and p else False
             rows.append([row_spec["mask"], alpha, p, c, "match" if same else "MISMATCH"])
-    write_table(job.stem, ["mask", "alpha", "published", "computed", "verdict"], rows,
-                "Pitolli Table 1: d^1 = 3 a / (1+z+z^2), published vs computed")
+    write_table(
+        job.stem,
+        ["mask", "alpha", "published", "computed", "verdict"],
+        rows,
+        "Pitolli Table 1: d^1 = 3 a / (1+z+z^2), published vs computed",
+    )
 
 
 def table_bspline_formulas(job: Job) -> None:
@@ -175,12 +229,26 @@ def table_bspline_formulas(job: Job) -> None:
     for n in range(1, job.spec["max_N"] + 1):
         by_symbol = bspline(n)
         printed = bspline_explicit_as_printed(n)
-        diff = [a for a in range(0, 2 * (n + 1) + 1) if by_symbol.symbol.coefficient(a) != printed.symbol.coefficient(a)]
-        rows.append([n, " ".join(format_rational(by_symbol.symbol.coefficient(a)) for a in range(2 * n + 3)),
-                     " ".join(format_rational(printed.symbol.coefficient(a)) for a in range(2 * n + 3)),
-                     "yes" if not diff else "no", " ".join(map(str, diff))])
-    write_table(job.stem, ["N", "b_N by (2.16)", "b_N by (2.17) as printed", "equal", "differing alpha"], rows,
-                "Pitolli (2.16) vs (2.17): the printed lower limit ceil((alpha+1)/2) drops the beta = alpha/2 term")
+        diff = [
+            a
+            for a in range(0, 2 * (n + 1) + 1)
+            if by_symbol.symbol.coefficient(a) != printed.symbol.coefficient(a)
+        ]
+        rows.append(
+            [
+                n,
+                " ".join(format_rational(by_symbol.symbol.coefficient(a)) for a in range(2 * n + 3)),
+                " ".join(format_rational(printed.symbol.coefficient(a)) for a in range(2 * n + 3)),
+                "yes" if not diff else "no",
+                " ".join(map(str, diff)),
+            ]
+        )
+    write_table(
+        job.stem,
+        ["N", "b_N by (2.16)", "b_N by (2.17) as printed", "equal", "differing alpha"],
+        rows,
+        "Pitolli (2.16) vs (2.17): the printed lower limit ceil((alpha+1)/2) drops the beta = alpha/2 term",
+    )
 
 
 def table_a_tilde_4_vs_a_gamma_6(job: Job) -> None:
@@ -193,7 +261,15 @@ def table_a_tilde_4_vs_a_gamma_6(job: Job) -> None:
         rel = (y - x) / x
         diffs.append(y - x)
         rels.append(rel)
-        rows.append([alpha, format_rational(x), format_rational(y), format_rational(y - x), f"{float(rel) * 100:.3f}%"])
+        rows.append(
+            [
+                alpha,
+                format_rational(x),
+                format_rational(y),
+                format_rational(y - x),
+                f"{float(rel) * 100:.3f}%",
+            ]
+        )
     max_abs = max(abs(d) for d in diffs)
     l2 = (float(sum(d * d for d in diffs)) / float(sum(c * c for c in a4.coefficients))) ** 0.5
     norms = {
@@ -204,5 +280,9 @@ def table_a_tilde_4_vs_a_gamma_6(job: Job) -> None:
     }
     for name, value in norms.items():
         rows.append([name, "", "", "", f"{value * 100:.3f}%"])
-    write_table(job.stem, ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"], rows,
-                "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7")
+    write_table(
+        job.stem,
+        ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"],
+        rows,
+        "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7",
+    )

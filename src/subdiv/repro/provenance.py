@@ -23,8 +23,21 @@ from pathlib import Path
 
 __all__ = ["provenance", "PACKAGES"]
 
-PACKAGES = ["subdiv", "numpy", "pandas", "matplotlib", "mpmath", "snakemake", "snakemake-executor-plugin-slurm", "PyYAML",
-            "jsonschema", "Jinja2", "numba", "scipy", "python-flint"]
+PACKAGES = [
+    "subdiv",
+    "numpy",
+    "pandas",
+    "matplotlib",
+    "mpmath",
+    "snakemake",
+    "snakemake-executor-plugin-slurm",
+    "PyYAML",
+    "jsonschema",
+    "Jinja2",
+    "numba",
+    "scipy",
+    "python-flint",
+]
 
 
 def _git_state(cwd=None) -> tuple[str, list[str]]:
@@ -32,10 +45,16 @@ def _git_state(cwd=None) -> tuple[str, list[str]]:
     (untracked files, e.g. the ``src/subdiv.egg-info`` that ``pip install -e`` writes, or
     ``results/``, do not count)."""
     try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True, timeout=10,
-                             cwd=cwd)
-        status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                                text=True, timeout=10, cwd=cwd).stdout
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True, timeout=10, cwd=cwd
+        )
+        status = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            cwd=cwd,
+        ).stdout
         paths = sorted(line[3:].strip() for line in status.splitlines() if line.strip())
         return out.stdout.strip() + ("-dirty" if paths else ""), paths
     except (OSError, subprocess.SubprocessError):
@@ -81,10 +100,15 @@ def compiled_kernel() -> dict:
         ok = np.array_equal(_kernels.full_step_float(values, coeffs, 3), np.convolve(up, coeffs))
     except Exception as err:  # noqa: BLE001 - recorded, not raised: provenance must be written
         return {"version": version, "compiled_kernel": f"failed: {type(err).__name__}: {err}"}
-    return {"version": version, "compiled_kernel": "ran" + (" (agrees with numpy)" if ok else " (DISAGREES with numpy)")}
+    return {
+        "version": version,
+        "compiled_kernel": "ran" + (" (agrees with numpy)" if ok else " (DISAGREES with numpy)"),
+    }
 
 
-def provenance(config_files, precision: dict, lock_file: str | Path | None = None, code_hash: str = "") -> dict:
+def provenance(
+    config_files, precision: dict, lock_file: str | Path | None = None, code_hash: str = ""
+) -> dict:
     """Everything needed to say which code, inputs and settings produced the results.
 
     Parameters
@@ -122,11 +146,16 @@ def provenance(config_files, precision: dict, lock_file: str | Path | None = Non
         "git_dirty_paths": dirty_paths,
         "code_hash": code_hash or "not recorded",
         "python": f"{platform.python_implementation()} {platform.python_version()}",
-        "platform": {"system": platform.system(), "release": platform.release(), "machine": platform.machine(),
-                     "libc": " ".join(platform.libc_ver()).strip() or "unknown"},
+        "platform": {
+            "system": platform.system(),
+            "release": platform.release(),
+            "machine": platform.machine(),
+            "libc": " ".join(platform.libc_ver()).strip() or "unknown",
+        },
         "packages": versions,
         "numba": compiled_kernel(),
-        "lock_file": {"path": str(lock_file), "sha256": _sha256(lock_file)} if lock_file and Path(lock_file).is_file()
+        "lock_file": {"path": str(lock_file), "sha256": _sha256(lock_file)}
+        if lock_file and Path(lock_file).is_file()
         else {"path": str(lock_file) if lock_file else "", "sha256": "not found"},
         "config_sha256": digest.hexdigest(),
         "config_files": {str(p): _sha256(p) for p in sorted(config_files)},

@@ -43,7 +43,9 @@ def section_from_results(results: Path) -> str:
     OSError
         If either CSV file cannot be read.
     """
-    return readme_findings(_rows(results / "claims.csv"), _rows(results / "findings.csv"), _rows(results / "errata.csv"))
+    return readme_findings(
+        _rows(results / "claims.csv"), _rows(results / "findings.csv"), _rows(results / "errata.csv")
+    )
 
 
 def replace_section(text: str, section: str) -> str:
@@ -101,7 +103,9 @@ def main(argv: list[str] | None = None) -> int:
     new = replace_section(text, section_from_results(results))
     if check:
         if new != text:
-            print("README.md: the Findings section differs from the ledger; run python -m subdiv.repro.readme")
+            print(
+                "README.md: the Findings section differs from the ledger; run python -m subdiv.repro.readme"
+            )
             return 1
         return 0
     readme.write_text(new, encoding="utf-8")

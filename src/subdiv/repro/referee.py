@@ -27,11 +27,28 @@ from pathlib import Path
 
 from .config import ConfigError, load_yaml, validate_schema
 
-__all__ = ["ERRATA_COLUMNS", "SEVERITIES", "CLASSES", "load_referee", "check_referee", "assign_errata",
-           "errata_rows"]
+__all__ = [
+    "ERRATA_COLUMNS",
+    "SEVERITIES",
+    "CLASSES",
+    "load_referee",
+    "check_referee",
+    "assign_errata",
+    "errata_rows",
+]
 
-ERRATA_COLUMNS = ["id", "paper", "class", "severity", "title", "locations", "statement", "correction", "evidence",
-                  "claims"]
+ERRATA_COLUMNS = [
+    "id",
+    "paper",
+    "class",
+    "severity",
+    "title",
+    "locations",
+    "statement",
+    "correction",
+    "evidence",
+    "claims",
+]
 #: most serious first: a false theorem, a wrong proof step, a wrong printed value, a misprint
 SEVERITIES = ("statement", "proof", "value", "notation")
 CLASSES = ("false", "inconsistent", "typo", "understated")
@@ -71,7 +88,9 @@ def load_referee(root: str | Path = ".") -> dict:
         for i, err in enumerate(data["errata"]):
             full = f"{paper}:{err['id']}"
             if full in seen:
-                raise ConfigError(f"{rel}: errata[{i}].id: {err['id']!r}: duplicate erratum id (also in {seen[full]})")
+                raise ConfigError(
+                    f"{rel}: errata[{i}].id: {err['id']!r}: duplicate erratum id (also in {seen[full]})"
+                )
             seen[full] = rel
             out["errata"].append({**err, "id": full, "paper": paper, "source": rel})
         for cid, note in data["notes"].items():
@@ -105,11 +124,17 @@ def check_referee(referee: dict, claims: list[dict]) -> None:
     for err in referee["errata"]:
         for cid in err["claims"]:
             if cid not in ids:
-                raise ConfigError(f"{err['source']}: errata {err['id']}: claims: {cid!r}: no such row in config/claims.yaml")
+                raise ConfigError(
+                    f"{err['source']}: errata {err['id']}: claims: {cid!r}: no such row in config/claims.yaml"
+                )
             if cid.split(":")[0] != err["paper"]:
-                raise ConfigError(f"{err['source']}: errata {err['id']}: claims: {cid!r}: a row of another paper")
+                raise ConfigError(
+                    f"{err['source']}: errata {err['id']}: claims: {cid!r}: a row of another paper"
+                )
             if cid in owner:
-                raise ConfigError(f"{err['source']}: errata {err['id']}: claims: {cid!r}: already under erratum {owner[cid]}")
+                raise ConfigError(
+                    f"{err['source']}: errata {err['id']}: claims: {cid!r}: already under erratum {owner[cid]}"
+                )
             owner[cid] = err["id"]
     for cid in referee["notes"]:
         if cid not in ids:
@@ -117,7 +142,9 @@ def check_referee(referee: dict, claims: list[dict]) -> None:
     for entry in referee["coverage"]:
         for cid in entry.get("claims", []):
             if cid not in ids:
-                raise ConfigError(f"{entry['source']}: coverage {entry['section']!r}: claims: {cid!r}: no such row")
+                raise ConfigError(
+                    f"{entry['source']}: coverage {entry['section']!r}: claims: {cid!r}: no such row"
+                )
 
 
 def assign_errata(rows: list[dict], referee: dict) -> None:
@@ -148,14 +175,18 @@ def assign_errata(rows: list[dict], referee: dict) -> None:
         for cid in err["claims"]:
             row = by_id.get(cid)
             if row is not None and row["verdict"] != "mismatch":
-                raise ConfigError(f"{err['source']}: errata {err['id']}: claims: {cid}: the computed verdict is "
-                                  f"{row['verdict']} ({row.get('computed', '')}); an erratum rests on mismatches only")
+                raise ConfigError(
+                    f"{err['source']}: errata {err['id']}: claims: {cid}: the computed verdict is "
+                    f"{row['verdict']} ({row.get('computed', '')}); an erratum rests on mismatches only"
+                )
     for row in rows:
         err = owner.get(row["id"])
         if row["verdict"] == "mismatch":
             if err is None:
-                raise ConfigError(f"config/referee: {row['id']}: the computed verdict is mismatch "
-                                  f"({row.get('computed', '')}) but no erratum lists it; add it to the erratum it shows")
+                raise ConfigError(
+                    f"config/referee: {row['id']}: the computed verdict is mismatch "
+                    f"({row.get('computed', '')}) but no erratum lists it; add it to the erratum it shows"
+                )
             row["class"], row["erratum"] = err["class"], err["id"]
         else:
             row["class"], row["erratum"] = "", ""
@@ -188,6 +219,18 @@ def errata_rows(referee: dict, rows: list[dict]) -> list[list[str]]:
         claims = [c for c in err["claims"] if c in present]
         if not claims:
             continue
-        out.append([err["id"], err["paper"], err["class"], err["severity"], err["title"], "; ".join(err["locations"]),
-                    err["statement"], err["correction"], err["evidence"], " ".join(claims)])
+        out.append(
+            [
+                err["id"],
+                err["paper"],
+                err["class"],
+                err["severity"],
+                err["title"],
+                "; ".join(err["locations"]),
+                err["statement"],
+                err["correction"],
+                err["evidence"],
+                " ".join(claims),
+            ]
+        )
     return out

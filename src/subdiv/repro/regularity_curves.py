@@ -76,30 +76,77 @@ from ..rational import format_rational
 from ..regularity import regularity_bounds, smoothness_decision
 from .io import merge_csv_chunks
 
-__all__ = ["CURVES", "scan_interval", "claimed_ranges", "curve_points", "n_chunks", "evaluate", "run_chunk", "aggregate",
-           "exact_ranges", "special_points", "add_points", "ranges_csv", "plot_curve", "COLUMNS"]
+__all__ = [
+    "CURVES",
+    "scan_interval",
+    "claimed_ranges",
+    "curve_points",
+    "n_chunks",
+    "evaluate",
+    "run_chunk",
+    "aggregate",
+    "exact_ranges",
+    "special_points",
+    "add_points",
+    "ranges_csv",
+    "plot_curve",
+    "COLUMNS",
+]
 
 
 CURVES: dict[str, dict] = {
     "alshammari": {
-        "family": "alshammari", "param": "psi0", "fixed": {}, "domain": (None, None), "start": (Fraction(-2), Fraction(4)),
-        "ks": [0, 1, 2, 3], "claimed": "alshammari2025_theorem4",
+        "family": "alshammari",
+        "param": "psi0",
+        "fixed": {},
+        "domain": (None, None),
+        "start": (Fraction(-2), Fraction(4)),
+        "ks": [0, 1, 2, 3],
+        "claimed": "alshammari2025_theorem4",
     },
-    **{f"a_gamma_n_N{n}": {
-        "family": "a_gamma_n", "param": "gamma", "fixed": {"N": n}, "domain": (Fraction(0), Fraction(3, 2)),
-        "start": (Fraction(0), Fraction(3, 2)), "ks": list(range(n)), "claimed": "pitolli2014_a_gamma_range",
-    } for n in (2, 3, 4, 5, 6)},
+    **{
+        f"a_gamma_n_N{n}": {
+            "family": "a_gamma_n",
+            "param": "gamma",
+            "fixed": {"N": n},
+            "domain": (Fraction(0), Fraction(3, 2)),
+            "start": (Fraction(0), Fraction(3, 2)),
+            "ks": list(range(n)),
+            "claimed": "pitolli2014_a_gamma_range",
+        }
+        for n in (2, 3, 4, 5, 6)
+    },
     "four_point": {
-        "family": "four_point_ternary", "param": "mu", "fixed": {}, "domain": (None, None),
-        "start": (Fraction(-1, 3), Fraction(1, 3)), "ks": [0, 1, 2], "claimed": None,
-        "unclaimed": {2: "Pitolli Sect. 5, after (5.5): 'The linear 4-point scheme is C^2 and convexity preserving "
-                         "for suitable values of the parameter mu [4]' (no range printed; Fig. 5 uses mu = 7/81)"},
+        "family": "four_point_ternary",
+        "param": "mu",
+        "fixed": {},
+        "domain": (None, None),
+        "start": (Fraction(-1, 3), Fraction(1, 3)),
+        "ks": [0, 1, 2],
+        "claimed": None,
+        "unclaimed": {
+            2: "Pitolli Sect. 5, after (5.5): 'The linear 4-point scheme is C^2 and convexity preserving "
+            "for suitable values of the parameter mu [4]' (no range printed; Fig. 5 uses mu = 7/81)"
+        },
     },
 }
 
 
-COLUMNS = ["point", "param", "factor_power", "k_used", "alpha_lower", "alpha_upper", "jsr_lower", "jsr_upper",
-           "exact", "product", "polytope_size", "closed", "method"]
+COLUMNS = [
+    "point",
+    "param",
+    "factor_power",
+    "k_used",
+    "alpha_lower",
+    "alpha_upper",
+    "jsr_lower",
+    "jsr_upper",
+    "exact",
+    "product",
+    "polytope_size",
+    "closed",
+    "method",
+]
 
 
 def claimed_ranges(curve: str, tables: dict) -> dict[int, dict]:
@@ -137,10 +184,18 @@ def claimed_ranges(curve: str, tables: dict) -> dict[int, dict]:
         return {}
     table = tables.get(spec["claimed"])
     if table is None:
-        raise SubdivError(f"config/claims.yaml: tables.{spec['claimed']}: missing (the claimed ranges of curve {curve!r})")
+        raise SubdivError(
+            f"config/claims.yaml: tables.{spec['claimed']}: missing (the claimed ranges of curve {curve!r})"
+        )
     if spec["claimed"] == "alshammari2025_theorem4":
-        return {int(r["k"]): {"range": [str(v) for v in r["printed"]], "closed": False, "source": table["location"]}
-                for r in table["ranges"]}
+        return {
+            int(r["k"]): {
+                "range": [str(v) for v in r["printed"]],
+                "closed": False,
+                "source": table["location"],
+            }
+            for r in table["ranges"]
+        }
     n = int(spec["fixed"]["N"])
     return {n - 1: {"range": [str(v) for v in table["gamma"]], "closed": True, "source": table["location"]}}
 
@@ -156,6 +211,7 @@ def _builder(curve: str):
 
     def build(value):
         return FAMILIES[spec["family"]](**{**spec["fixed"], spec["param"]: value})
+
     return build
 
 
@@ -208,7 +264,9 @@ def scan_interval(curve: str) -> tuple[Fraction, Fraction]:
                 break
             end += sign * step
         else:
-            raise SubdivError(f"regularity curve {curve}: alpha > 0 over 200 steps of {step} from {spec['start']}")
+            raise SubdivError(
+                f"regularity curve {curve}: alpha > 0 over 200 steps of {step} from {spec['start']}"
+            )
         ends.append(end)
     return ends[0], ends[1]
 
@@ -290,11 +348,20 @@ def evaluate(curve: str, value: Fraction) -> tuple:
     """
     mask = _mask(curve, value)
     reg = regularity_bounds(mask)
-    row = {"param": format_rational(value), "factor_power": mask.factor_power(), "k_used": reg.k,
-           "alpha_lower": repr(reg.alpha_lower), "alpha_upper": repr(reg.alpha_upper),
-           "jsr_lower": format_rational(reg.lower_q), "jsr_upper": format_rational(reg.upper_q),
-           "exact": reg.exact or "", "product": " ".join(map(str, reg.product)),
-           "polytope_size": reg.polytope_size, "closed": "true" if reg.closed else "false", "method": reg.method}
+    row = {
+        "param": format_rational(value),
+        "factor_power": mask.factor_power(),
+        "k_used": reg.k,
+        "alpha_lower": repr(reg.alpha_lower),
+        "alpha_upper": repr(reg.alpha_upper),
+        "jsr_lower": format_rational(reg.lower_q),
+        "jsr_upper": format_rational(reg.upper_q),
+        "exact": reg.exact or "",
+        "product": " ".join(map(str, reg.product)),
+        "polytope_size": reg.polytope_size,
+        "closed": "true" if reg.closed else "false",
+        "method": reg.method,
+    }
     return row, reg, mask.factor_power()
 
 
@@ -325,9 +392,11 @@ def run_chunk(curve: str, chunk: int, chunk_size: int, points: int, progress=Non
         If the chunk is empty, the curve unknown or ``points`` invalid.
     """
     values = curve_points(curve, points)
-    todo = list(enumerate(values))[chunk * chunk_size:(chunk + 1) * chunk_size]
+    todo = list(enumerate(values))[chunk * chunk_size : (chunk + 1) * chunk_size]
     if not todo:
-        raise SubdivError(f"regularity curve {curve}: chunk {chunk} is empty ({points} points, chunk size {chunk_size})")
+        raise SubdivError(
+            f"regularity curve {curve}: chunk {chunk} is empty ({points} points, chunk size {chunk_size})"
+        )
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(COLUMNS)
@@ -374,8 +443,12 @@ def aggregate(chunk_texts: list[str]) -> str:
 def _decide_row(row: dict, k: int, arity: int):
     from types import SimpleNamespace
 
-    reg = SimpleNamespace(k=int(row["k_used"]), arity=arity, lower_q=Fraction(row["jsr_lower"]),
-                          upper_q=Fraction(row["jsr_upper"]))
+    reg = SimpleNamespace(
+        k=int(row["k_used"]),
+        arity=arity,
+        lower_q=Fraction(row["jsr_lower"]),
+        upper_q=Fraction(row["jsr_upper"]),
+    )
     return smoothness_decision(reg, k, int(row["factor_power"]))
 
 
@@ -395,11 +468,22 @@ def _bisect_end(curve: str, k: int, good: Fraction, bad: Fraction, tol: Fraction
     if proof_out is None:
         proof_out = decide(build, bad, k)[1]
     lo, hi = min(good, bad), max(good, bad)
-    return {"kind": "proven end", "exact": f"in [{format_rational(lo)}, {format_rational(hi)}]",
-            "decimal": AlgebraicNumber(None, (lo + hi) / 2, (lo + hi) / 2).decimal(), "form": "bracket",
-            "polynomial": None, "interval": [format_rational(lo), format_rational(hi)], "closed": False,
-            "inside": format_rational(good), "inside_proof": proof_in, "outside": format_rational(bad),
-            "outside_proof": proof_out, "width": float(abs(bad - good)), "closed_form": None, "product": None}
+    return {
+        "kind": "proven end",
+        "exact": f"in [{format_rational(lo)}, {format_rational(hi)}]",
+        "decimal": AlgebraicNumber(None, (lo + hi) / 2, (lo + hi) / 2).decimal(),
+        "form": "bracket",
+        "polynomial": None,
+        "interval": [format_rational(lo), format_rational(hi)],
+        "closed": False,
+        "inside": format_rational(good),
+        "inside_proof": proof_in,
+        "outside": format_rational(bad),
+        "outside_proof": proof_out,
+        "width": float(abs(bad - good)),
+        "closed_form": None,
+        "product": None,
+    }
 
 
 def _end(curve: str, k: int, good: Fraction, bad: Fraction, words: tuple, tol: Fraction, state: dict) -> dict:
@@ -412,28 +496,54 @@ def _end(curve: str, k: int, good: Fraction, bad: Fraction, words: tuple, tol: F
     data = num.as_dict(spec["param"])
     domain = [d for d in spec["domain"] if d is not None]
     kind = "domain end" if num.rational is not None and num.rational in domain else "proven end"
-    return {"kind": kind, **data, "closed": False,
-            "inside": format_rational(found["inside"]), "inside_proof": found["inside_proof"],
-            "outside": format_rational(found["outside"]), "outside_proof": found["outside_proof"],
-            "width": float(abs(found["outside"] - found["inside"])), "closed_form": found["closed_form"],
-            "product": list(found["word"])}
+    return {
+        "kind": kind,
+        **data,
+        "closed": False,
+        "inside": format_rational(found["inside"]),
+        "inside_proof": found["inside_proof"],
+        "outside": format_rational(found["outside"]),
+        "outside_proof": found["outside_proof"],
+        "width": float(abs(found["outside"] - found["inside"])),
+        "closed_form": found["closed_form"],
+        "product": list(found["word"]),
+    }
 
 
 def _domain_end(curve: str, k: int, value: Fraction) -> dict:
     """A run reaching a grid end: it must be a domain end, where ``C^k`` is proven."""
     spec = _spec(curve)
     if value not in spec["domain"]:
-        raise SubdivError(f"regularity curve {curve}: C^{k} proven at the scan end {value}, which is not a domain "
-                          "end; a scan end is never a range end (extend the scan)")
+        raise SubdivError(
+            f"regularity curve {curve}: C^{k} proven at the scan end {value}, which is not a domain "
+            "end; a scan end is never a range end (extend the scan)"
+        )
     num = AlgebraicNumber(None, value, value)
-    return {"kind": "domain end", "exact": format_rational(value), "decimal": num.decimal(), "form": "rational",
-            "polynomial": None, "interval": [format_rational(value)] * 2, "closed": True,
-            "inside": format_rational(value), "inside_proof": decide(_builder(curve), value, k)[1],
-            "outside": None, "outside_proof": None, "width": None, "closed_form": None, "product": None}
+    return {
+        "kind": "domain end",
+        "exact": format_rational(value),
+        "decimal": num.decimal(),
+        "form": "rational",
+        "polynomial": None,
+        "interval": [format_rational(value)] * 2,
+        "closed": True,
+        "inside": format_rational(value),
+        "inside_proof": decide(_builder(curve), value, k)[1],
+        "outside": None,
+        "outside_proof": None,
+        "width": None,
+        "closed_form": None,
+        "product": None,
+    }
 
 
-def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = None, tol: Fraction = Fraction(1, 10**6),
-                 progress=None) -> list[dict]:
+def exact_ranges(
+    curve: str,
+    csv_text: str,
+    claimed: dict[int, dict] | None = None,
+    tol: Fraction = Fraction(1, 10**6),
+    progress=None,
+) -> list[dict]:
     """The entries of ``exact_ranges.json`` for one curve (format in the module docstring).
 
     For every ``k`` of the curve, each maximal run of grid points where ``C^k`` is proven is
@@ -483,7 +593,10 @@ def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = No
     out = []
     for k in spec["ks"]:
         flags = [_decide_row(r, k, arity) for r in rows]
-        state = {"closed": all(r["closed"] == "true" for r in rows), "undecided": sum(f is None for f in flags)}
+        state = {
+            "closed": all(r["closed"] == "true" for r in rows),
+            "undecided": sum(f is None for f in flags),
+        }
         runs, i = [], 0
         while i < len(flags):
             if flags[i] is True:
@@ -495,23 +608,56 @@ def exact_ranges(curve: str, csv_text: str, claimed: dict[int, dict] | None = No
             else:
                 i += 1
         claim = claimed.get(k)
-        paper = None if claim is None else {"range": [format_rational(Fraction(v)) for v in claim["range"]],
-                                            "closed": bool(claim["closed"]), "source": claim["source"]}
-        base = {"curve": curve, "family": spec["family"], "param": spec["param"], "k": k,
-                "scan": [format_rational(v) for v in scan_interval(curve)],
-                "domain": [None if d is None else format_rational(d) for d in spec["domain"]],
-                "points": len(rows), "paper": paper}
+        paper = (
+            None
+            if claim is None
+            else {
+                "range": [format_rational(Fraction(v)) for v in claim["range"]],
+                "closed": bool(claim["closed"]),
+                "source": claim["source"],
+            }
+        )
+        base = {
+            "curve": curve,
+            "family": spec["family"],
+            "param": spec["param"],
+            "k": k,
+            "scan": [format_rational(v) for v in scan_interval(curve)],
+            "domain": [None if d is None else format_rational(d) for d in spec["domain"]],
+            "points": len(rows),
+            "paper": paper,
+        }
         if not runs:
-            out.append({**base, "lower": None, "upper": None, "all_closed": state["closed"],
-                        "undecided": state["undecided"]})
+            out.append(
+                {
+                    **base,
+                    "lower": None,
+                    "upper": None,
+                    "all_closed": state["closed"],
+                    "undecided": state["undecided"],
+                }
+            )
             continue
         for a, b in runs:
-            lower = (_end(curve, k, values[a], values[a - 1], (words[a], words[a - 1]), tol, state) if a > 0
-                     else _domain_end(curve, k, values[a]))
-            upper = (_end(curve, k, values[b], values[b + 1], (words[b], words[b + 1]), tol, state)
-                     if b + 1 < len(values) else _domain_end(curve, k, values[b]))
-            out.append({**base, "lower": lower, "upper": upper, "all_closed": state["closed"],
-                        "undecided": state["undecided"]})
+            lower = (
+                _end(curve, k, values[a], values[a - 1], (words[a], words[a - 1]), tol, state)
+                if a > 0
+                else _domain_end(curve, k, values[a])
+            )
+            upper = (
+                _end(curve, k, values[b], values[b + 1], (words[b], words[b + 1]), tol, state)
+                if b + 1 < len(values)
+                else _domain_end(curve, k, values[b])
+            )
+            out.append(
+                {
+                    **base,
+                    "lower": lower,
+                    "upper": upper,
+                    "all_closed": state["closed"],
+                    "undecided": state["undecided"],
+                }
+            )
         if progress:
             progress(f"{curve}: C^{k} range ends solved ({len(runs)} run(s))")
     return out
@@ -569,7 +715,10 @@ def special_points(curve: str, csv_text: str, entries: list[dict]) -> list[Fract
         K = build(samples[0]).factor_power() - 1
         A, B = affine_matrices(build, K, samples)
     if A is not None and A[0].nrows() == 1:
-        lines = [(Fraction(int(a[0, 0].p), int(a[0, 0].q)), Fraction(int(b[0, 0].p), int(b[0, 0].q))) for a, b in zip(A, B)]
+        lines = [
+            (Fraction(int(a[0, 0].p), int(a[0, 0].q)), Fraction(int(b[0, 0].p), int(b[0, 0].q)))
+            for a, b in zip(A, B)
+        ]
 
         def dominant(p):
             vals = [a + b * p for a, b in lines]
@@ -623,10 +772,32 @@ def add_points(curve: str, csv_text: str, extra: list[Fraction]) -> str:
     return buf.getvalue()
 
 
-RANGE_COLUMNS = ["curve", "family", "param", "k", "lower_kind", "lower_exact", "lower_decimal", "lower_closed",
-                 "lower_inside", "lower_outside", "lower_proof", "upper_kind", "upper_exact", "upper_decimal",
-                 "upper_closed", "upper_inside", "upper_outside", "upper_proof", "paper_lower", "paper_upper",
-                 "paper_closed", "paper_source", "all_closed", "undecided"]
+RANGE_COLUMNS = [
+    "curve",
+    "family",
+    "param",
+    "k",
+    "lower_kind",
+    "lower_exact",
+    "lower_decimal",
+    "lower_closed",
+    "lower_inside",
+    "lower_outside",
+    "lower_proof",
+    "upper_kind",
+    "upper_exact",
+    "upper_decimal",
+    "upper_closed",
+    "upper_inside",
+    "upper_outside",
+    "upper_proof",
+    "paper_lower",
+    "paper_upper",
+    "paper_closed",
+    "paper_source",
+    "all_closed",
+    "undecided",
+]
 
 
 def _proof_text(end: dict) -> str:
@@ -661,16 +832,30 @@ def ranges_csv(entries: list[dict]) -> str:
         cells = [e["curve"], e["family"], e["param"], e["k"]]
         for side in ("lower", "upper"):
             end = e[side] or {}
-            cells += [end.get("kind", ""), end.get("exact", ""), end.get("decimal", ""),
-                      "" if not end else str(end["closed"]).lower(), end.get("inside") or "",
-                      end.get("outside") or "", _proof_text(end) if end else ""]
-        cells += [rng[0], rng[1], "" if not paper else str(paper["closed"]).lower(), paper.get("source", ""),
-                  str(e["all_closed"]).lower(), e["undecided"]]
+            cells += [
+                end.get("kind", ""),
+                end.get("exact", ""),
+                end.get("decimal", ""),
+                "" if not end else str(end["closed"]).lower(),
+                end.get("inside") or "",
+                end.get("outside") or "",
+                _proof_text(end) if end else "",
+            ]
+        cells += [
+            rng[0],
+            rng[1],
+            "" if not paper else str(paper["closed"]).lower(),
+            paper.get("source", ""),
+            str(e["all_closed"]).lower(),
+            e["undecided"],
+        ]
         writer.writerow(cells)
     return buf.getvalue()
 
 
-def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list, special: list | None = None) -> None:
+def plot_curve(
+    curve: str, csv_text: str, entries: list[dict], figures: list, special: list | None = None
+) -> None:
     """Plot ``alpha(param)`` of one curve with the integers ``k``, the claimed and the proven ranges.
 
     ``alpha`` is one line labelled "exact: lower = upper" where the proven bounds coincide and a
@@ -709,23 +894,51 @@ def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list, sp
     if equal.all():
         ax.plot(xs, lo, color="tab:blue", linewidth=1.1, label=r"$\alpha$ (exact: lower = upper)")
     else:
-        ax.fill_between(xs, lo, hi, where=~equal, color="tab:blue", alpha=0.35, linewidth=0,
-                        label=r"proven bounds of $\alpha$ (lower < upper)")
-        ax.plot(xs, np.where(equal, lo, np.nan), color="tab:blue", linewidth=1.1,
-                label=r"$\alpha$ (exact: lower = upper)")
+        ax.fill_between(
+            xs,
+            lo,
+            hi,
+            where=~equal,
+            color="tab:blue",
+            alpha=0.35,
+            linewidth=0,
+            label=r"proven bounds of $\alpha$ (lower < upper)",
+        )
+        ax.plot(
+            xs,
+            np.where(equal, lo, np.nan),
+            color="tab:blue",
+            linewidth=1.1,
+            label=r"$\alpha$ (exact: lower = upper)",
+        )
     special = set(special_points(curve, csv_text, entries) if special is None else special)
-    marks = [i for i, r in enumerate(rows) if Fraction(r["param"]) in special and Fraction(r["param"]).denominator < 10**6]
+    marks = [
+        i
+        for i, r in enumerate(rows)
+        if Fraction(r["param"]) in special and Fraction(r["param"]).denominator < 10**6
+    ]
     if marks:
-        ax.plot(xs[marks], lo[marks], "o", color="tab:blue", markersize=3,
-                label="special parameters (range ends, maxima of $\\alpha$)")
+        ax.plot(
+            xs[marks],
+            lo[marks],
+            "o",
+            color="tab:blue",
+            markersize=3,
+            label="special parameters (range ends, maxima of $\\alpha$)",
+        )
     for k in spec["ks"]:
         ax.axhline(k, color="grey", linewidth=0.4, linestyle=":")
     for e in sorted((e for e in entries if e["paper"]), key=lambda e: e["k"]):
         k, (a, b) = e["k"], (Fraction(v) for v in e["paper"]["range"])
         ax.hlines(k - 0.12, float(a), float(b), colors="red", linewidth=3, alpha=0.6)
         brackets = "[]" if e["paper"]["closed"] else "()"
-        ax.text(float(a), k - 0.38, f"paper: $C^{k}$ on ${brackets[0]}{format_rational(a)}, {format_rational(b)}{brackets[1]}$",
-                color="red", fontsize=6)
+        ax.text(
+            float(a),
+            k - 0.38,
+            f"paper: $C^{k}$ on ${brackets[0]}{format_rational(a)}, {format_rational(b)}{brackets[1]}$",
+            color="red",
+            fontsize=6,
+        )
     for e in entries:
         if e["lower"] is None:
             continue
@@ -733,17 +946,41 @@ def plot_curve(curve: str, csv_text: str, entries: list[dict], figures: list, sp
         a, b = float(e["lower"]["decimal"]), float(e["upper"]["decimal"])
         ax.hlines(k + 0.12, a, b, colors="green", linewidth=2, alpha=0.8)
         for x, end in ((a, e["lower"]), (b, e["upper"])):
-            ax.plot([x], [k + 0.12], "o", markersize=4, color="green",
-                    markerfacecolor="green" if end["closed"] else "white")
+            ax.plot(
+                [x],
+                [k + 0.12],
+                "o",
+                markersize=4,
+                color="green",
+                markerfacecolor="green" if end["closed"] else "white",
+            )
     ax.plot([], [], color="red", linewidth=3, alpha=0.6, label="claimed $C^k$ range (at height $k$)")
-    ax.plot([], [], color="green", linewidth=2, marker="o", markersize=4,
-            label=r"proven $C^k$ range: $\alpha > k$ (exact ends)")
-    ax.plot([], [], "o", color="green", markerfacecolor="white", markersize=4, linestyle="none",
-            label=r"open end ($\alpha = k$ there)")
+    ax.plot(
+        [],
+        [],
+        color="green",
+        linewidth=2,
+        marker="o",
+        markersize=4,
+        label=r"proven $C^k$ range: $\alpha > k$ (exact ends)",
+    )
+    ax.plot(
+        [],
+        [],
+        "o",
+        color="green",
+        markerfacecolor="white",
+        markersize=4,
+        linestyle="none",
+        label=r"open end ($\alpha = k$ there)",
+    )
     fixed = ", ".join(f"${k} = {v}$" for k, v in spec["fixed"].items())
-    ax.set_title(f"Hölder exponent of {FAMILY_TEX.get(spec['family'], spec['family'])}"
-                 f"{' (' + fixed + ')' if fixed else ''}: "
-                 r"$\alpha = K - \log_3 \rho(T_\varepsilon(d_K))$, $K$ = factor power $- 1$", fontsize=8)
+    ax.set_title(
+        f"Hölder exponent of {FAMILY_TEX.get(spec['family'], spec['family'])}"
+        f"{' (' + fixed + ')' if fixed else ''}: "
+        r"$\alpha = K - \log_3 \rho(T_\varepsilon(d_K))$, $K$ = factor power $- 1$",
+        fontsize=8,
+    )
     ax.set_ylim(bottom=min(-0.6, float(np.nanmin(lo)) - 0.2))
     ax.set_xlabel(tex_label(spec["param"]))
     ax.set_ylabel(r"$\alpha$")

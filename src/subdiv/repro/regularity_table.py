@@ -56,15 +56,37 @@ from ..exact_ends import affine_matrices, generic_samples, real_roots
 from ..rational import format_rational
 from .regularity_curves import CURVES, scan_interval
 
-__all__ = ["charpoly_factors", "closed_form", "switch_points", "closed_form_csv", "closed_form_md", "poly_tex", "poly_plain",
-           "end_tex",
-           "CSV_COLUMNS"]
+__all__ = [
+    "charpoly_factors",
+    "closed_form",
+    "switch_points",
+    "closed_form_csv",
+    "closed_form_md",
+    "poly_tex",
+    "poly_plain",
+    "end_tex",
+    "CSV_COLUMNS",
+]
 
 #: TeX of the curves' parameters.
 PARAM_TEX = {"psi0": r"\psi_0", "gamma": r"\gamma", "mu": r"\mu"}
 
-CSV_COLUMNS = ["curve", "family", "param", "row", "k", "from", "to", "product", "factor", "formula", "formula_tex",
-               "paper", "paper_source", "status"]
+CSV_COLUMNS = [
+    "curve",
+    "family",
+    "param",
+    "row",
+    "k",
+    "from",
+    "to",
+    "product",
+    "factor",
+    "formula",
+    "formula_tex",
+    "paper",
+    "paper_source",
+    "status",
+]
 
 
 def _fq(x: Fraction) -> Any:
@@ -117,7 +139,7 @@ def charpoly_factors(A: list[Any], B: list[Any], word: tuple[int, ...], param: s
         prod = A[word[0]] + B[word[0]] * q
         for e in word[1:]:
             prod = prod * (A[e] + B[e] * q)
-        coeffs = [_fr(c) for c in prod.charpoly().coeffs()]   # constant term first, monic
+        coeffs = [_fr(c) for c in prod.charpoly().coeffs()]  # constant term first, monic
         table.append(coeffs)
     ctx = fmpq_mpoly_ctx.get(("x", param), "lex")
     terms: dict[tuple[int, int], Any] = {}
@@ -223,11 +245,23 @@ def _mpoly_tex(factor: Any, var: str) -> str:
     parts = []
     for (ex, ep), c in sorted(factor.terms(), key=lambda t: (-t[0][0], -t[0][1])):
         q = _fr(c)
-        mono = "".join(s for s in ("" if ex == 0 else "x" if ex == 1 else f"x^{{{ex}}}",
-                                   "" if ep == 0 else var if ep == 1 else f"{var}^{{{ep}}}"))
+        mono = "".join(
+            s
+            for s in (
+                "" if ex == 0 else "x" if ex == 1 else f"x^{{{ex}}}",
+                "" if ep == 0 else var if ep == 1 else f"{var}^{{{ep}}}",
+            )
+        )
         mag = abs(q)
-        coef = "" if mag == 1 and mono else (format_rational(mag) if mag.denominator == 1
-                                               else f"\\frac{{{mag.numerator}}}{{{mag.denominator}}}")
+        coef = (
+            ""
+            if mag == 1 and mono
+            else (
+                format_rational(mag)
+                if mag.denominator == 1
+                else f"\\frac{{{mag.numerator}}}{{{mag.denominator}}}"
+            )
+        )
         parts.append(("-" if q < 0 else "+", coef + mono))
     text = ("-" if parts[0][0] == "-" else "") + parts[0][1]
     return text + "".join(f" {s} {b}" for s, b in parts[1:])
@@ -326,16 +360,26 @@ def _switch(prev: dict, nxt: dict, lo: Fraction, hi: Fraction, var: str) -> dict
                 data = num.as_dict(var)
                 return {**data, "kind": "switch", "tex": end_tex(data)}
     mid = AlgebraicNumber(None, (lo + hi) / 2, (lo + hi) / 2)
-    data = {"exact": f"in [{format_rational(lo)}, {format_rational(hi)}]", "decimal": mid.decimal(),
-            "form": "bracket", "interval": [format_rational(lo), format_rational(hi)], "polynomial": None}
+    data = {
+        "exact": f"in [{format_rational(lo)}, {format_rational(hi)}]",
+        "decimal": mid.decimal(),
+        "form": "bracket",
+        "interval": [format_rational(lo), format_rational(hi)],
+        "polynomial": None,
+    }
     return {**data, "kind": "switch (bracket)", "tex": end_tex(data)}
 
 
 def _scan_end(value: Fraction) -> dict:
     from ..exact_ends import AlgebraicNumber
 
-    data = {"exact": format_rational(value), "decimal": AlgebraicNumber(None, value, value).decimal(),
-            "form": "rational", "interval": [format_rational(value)] * 2, "polynomial": None}
+    data = {
+        "exact": format_rational(value),
+        "decimal": AlgebraicNumber(None, value, value).decimal(),
+        "form": "rational",
+        "interval": [format_rational(value)] * 2,
+        "polynomial": None,
+    }
     return {**data, "kind": "scan end", "tex": end_tex(data)}
 
 
@@ -349,13 +393,16 @@ def _alpha_texts(K: int, word: tuple[int, ...], t_poly: Any, factor: Any, param:
         tex = f"$\\alpha({var}) = {K} - {scale}\\log_3 \\left|{poly_tex(t_poly, var)}\\right|$"
         return text, tex
     text = f"{K} - {scale_text}log_3 rho, rho the largest |root| in x of {factor}"
-    tex = (f"$\\alpha({var}) = {K} - {scale}\\log_3 \\rho({var})$, $\\rho({var})$ the largest modulus of a root "
-           f"of ${_mpoly_tex(factor, var)}$")
+    tex = (
+        f"$\\alpha({var}) = {K} - {scale}\\log_3 \\rho({var})$, $\\rho({var})$ the largest modulus of a root "
+        f"of ${_mpoly_tex(factor, var)}$"
+    )
     return text, tex
 
 
-def _candidates(curve: str, rows: list[dict], build: Any, support: Any, K: int, A: list[Any], B: list[Any],
-                param: str) -> list[dict]:
+def _candidates(
+    curve: str, rows: list[dict], build: Any, support: Any, K: int, A: list[Any], B: list[Any], param: str
+) -> list[dict]:
     """The attaining factors: of every single matrix and of every product the grid's JSR search chose
     (generic grid points), deduplicated, in order of first appearance."""
     words = [(i,) for i in range(len(A))]
@@ -369,7 +416,7 @@ def _candidates(curve: str, rows: list[dict], build: Any, support: Any, K: int, 
     for word in words:
         for factor in charpoly_factors(A, B, word, param):
             t_poly = _linear_root(factor)
-            key = (len(word), str(factor) if t_poly is None else str(t_poly * t_poly))   # |t| identifies it
+            key = (len(word), str(factor) if t_poly is None else str(t_poly * t_poly))  # |t| identifies it
             if key in seen:
                 continue
             seen.add(key)
@@ -388,21 +435,25 @@ def _exact_abs_power(c: dict, value: Fraction, power: int) -> Fraction:
     return abs(_fr(c["t_poly"](_fq(value)))) ** power
 
 
-def _envelope(candidates: list[dict], lo: Fraction, hi: Fraction, param: str) -> tuple[list[dict], list[dict]]:
+def _envelope(
+    candidates: list[dict], lo: Fraction, hi: Fraction, param: str
+) -> tuple[list[dict], list[dict]]:
     """Pieces of ``max_c |t_c(p)|^(1/|w_c|)`` on ``[lo, hi]``, exactly: the breakpoints are the real roots of
     ``t_i^(2|w_j|) - t_j^(2|w_i|)``; between two of them the maximiser is decided at the midpoint with
     exact rationals (``|t_i|^(|w_j|)`` against ``|t_j|^(|w_i|)``)."""
     roots = []
     for i, a in enumerate(candidates):
-        for b in candidates[i + 1:]:
+        for b in candidates[i + 1 :]:
             la, lb = len(a["product"]), len(b["product"])
             equation = a["t_poly"] ** (2 * lb) - b["t_poly"] ** (2 * la)
             if not equation.is_zero():
-                roots += [r for r in real_roots(equation, lo, hi) if (r.rational is None or lo < r.rational < hi)]
+                roots += [
+                    r for r in real_roots(equation, lo, hi) if (r.rational is None or lo < r.rational < hi)
+                ]
     uniq: list[Any] = []
     for r in sorted(roots):
         if uniq and str(uniq[-1].poly) == str(r.poly) and uniq[-1].lo <= r.hi and r.lo <= uniq[-1].hi:
-            continue                                   # the same number from another pair
+            continue  # the same number from another pair
         uniq.append(r)
     span = 1
     for c in candidates:
@@ -440,14 +491,25 @@ def _inside(value: Fraction, lo: dict, hi: dict) -> bool:
     return Fraction(lo["interval"][0]) <= value <= Fraction(hi["interval"][1])
 
 
-def _grid_pieces(candidates: list[dict], rows: list[dict], build: Any, support: Any, K: int, lo: Fraction,
-                 hi: Fraction, param: str) -> tuple[list[dict], list[dict]]:
+def _grid_pieces(
+    candidates: list[dict],
+    rows: list[dict],
+    build: Any,
+    support: Any,
+    K: int,
+    lo: Fraction,
+    hi: Fraction,
+    param: str,
+) -> tuple[list[dict], list[dict]]:
     """Pieces from the grid (a factor of degree >= 2 in ``x``): the maximiser per generic grid point, a
     tie kept with the current piece; switches solved where both factors are linear, else bracketed."""
     pieces: list[dict] = []
     spans: list[list[Fraction]] = []
-    values = [Fraction(r["param"]) for r in rows
-              if int(r["k_used"]) == K and build(Fraction(r["param"])).support == support]
+    values = [
+        Fraction(r["param"])
+        for r in rows
+        if int(r["k_used"]) == K and build(Fraction(r["param"])).support == support
+    ]
     radii_at = [[_radius(c, value) for c in candidates] for value in values]
     for i, (value, radii) in enumerate(zip(values, radii_at)):
         top = max(radii)
@@ -459,8 +521,11 @@ def _grid_pieces(candidates: list[dict], rows: list[dict], build: Any, support: 
         after = radii_at[i + 1] if i + 1 < len(values) else radii
         pieces.append(candidates[max(tied, key=lambda j: (after[j], -j))])
         spans.append([value, value])
-    ends = [_scan_end(lo)] + [_switch(a, b, sa[1], sb[0], param) for a, b, sa, sb
-                              in zip(pieces, pieces[1:], spans, spans[1:])] + [_scan_end(hi)]
+    ends = (
+        [_scan_end(lo)]
+        + [_switch(a, b, sa[1], sb[0], param) for a, b, sa, sb in zip(pieces, pieces[1:], spans, spans[1:])]
+        + [_scan_end(hi)]
+    )
     return pieces, ends
 
 
@@ -511,25 +576,53 @@ def closed_form(curve: str, csv_text: str, entries: list[dict]) -> dict:
         text, tex = _alpha_texts(K, tuple(p["product"]), p["t_poly"], p["factor_obj"], param)
         inside = [r for r in rows if _inside(Fraction(r["param"]), ends[i], ends[i + 1])]
         exact = sum(r["jsr_lower"] == r["jsr_upper"] for r in inside)
-        status = (f"JSR exact (lower = upper) at all {len(inside)} grid points" if exact == len(inside)
-                  else f"JSR exact (lower = upper) at {exact} of {len(inside)} grid points, "
-                       "the formula within the proven bounds at all")
-        out_pieces.append({"from": ends[i], "to": ends[i + 1], "product": p["product"],
-                           "product_tex": "$" + " ".join(f"T_{{{e}}}" for e in p["product"]) + "$",
-                           "factor": str(p["factor_obj"]),
-                           "t": None if p["t_poly"] is None else poly_plain(p["t_poly"], param),
-                           "alpha": text, "alpha_tex": tex, "grid_points": len(inside),
-                           "exact_points": exact, "status": status})
+        status = (
+            f"JSR exact (lower = upper) at all {len(inside)} grid points"
+            if exact == len(inside)
+            else f"JSR exact (lower = upper) at {exact} of {len(inside)} grid points, "
+            "the formula within the proven bounds at all"
+        )
+        out_pieces.append(
+            {
+                "from": ends[i],
+                "to": ends[i + 1],
+                "product": p["product"],
+                "product_tex": "$" + " ".join(f"T_{{{e}}}" for e in p["product"]) + "$",
+                "factor": str(p["factor_obj"]),
+                "t": None if p["t_poly"] is None else poly_plain(p["t_poly"], param),
+                "alpha": text,
+                "alpha_tex": tex,
+                "grid_points": len(inside),
+                "exact_points": exact,
+                "status": status,
+            }
+        )
     checked = _check_rows(curve, rows, K, pieces, ends)
     ranges = []
     for e in entries:
         rng, rng_tex = _range_text(e)
         paper, paper_tex, source = _paper_cells(e, spec)
-        ranges.append({"k": e["k"], "range": rng, "range_tex": f"${rng_tex}$", "paper": paper,
-                       "paper_tex": f"${paper_tex}$", "paper_source": source, "status": _range_status(e)})
-    return {"curve": curve, "family": spec["family"], "param": param, "K": K,
-            "scan": [format_rational(lo), format_rational(hi)], "pieces": out_pieces, "ranges": ranges,
-            "checked": checked}
+        ranges.append(
+            {
+                "k": e["k"],
+                "range": rng,
+                "range_tex": f"${rng_tex}$",
+                "paper": paper,
+                "paper_tex": f"${paper_tex}$",
+                "paper_source": source,
+                "status": _range_status(e),
+            }
+        )
+    return {
+        "curve": curve,
+        "family": spec["family"],
+        "param": param,
+        "K": K,
+        "scan": [format_rational(lo), format_rational(hi)],
+        "pieces": out_pieces,
+        "ranges": ranges,
+        "checked": checked,
+    }
 
 
 def switch_points(curve: str, csv_text: str) -> list[Fraction]:
@@ -582,8 +675,10 @@ def _check_rows(curve: str, rows: list[dict], K: int, pieces: list[dict], ends: 
         alpha = min(_alpha_of(K, p, value) for p in pieces)
         lo, hi = float(r["alpha_lower"]), float(r["alpha_upper"])
         if not lo - 1e-9 <= alpha <= hi + 1e-9:
-            raise SubdivError(f"regularity curve {curve}: the closed form gives alpha = {alpha!r} at "
-                              f"{r['param']}, outside the proven [{lo!r}, {hi!r}]")
+            raise SubdivError(
+                f"regularity curve {curve}: the closed form gives alpha = {alpha!r} at "
+                f"{r['param']}, outside the proven [{lo!r}, {hi!r}]"
+            )
         checked += 1
     return checked
 
@@ -606,12 +701,43 @@ def closed_form_csv(tables: list[dict]) -> str:
     writer.writerow(CSV_COLUMNS)
     for t in tables:
         for p in t["pieces"]:
-            writer.writerow([t["curve"], t["family"], t["param"], "alpha", "", p["from"]["exact"], p["to"]["exact"],
-                             " ".join(map(str, p["product"])), p["factor"], p["alpha"], p["alpha_tex"], "", "",
-                             p["status"]])
+            writer.writerow(
+                [
+                    t["curve"],
+                    t["family"],
+                    t["param"],
+                    "alpha",
+                    "",
+                    p["from"]["exact"],
+                    p["to"]["exact"],
+                    " ".join(map(str, p["product"])),
+                    p["factor"],
+                    p["alpha"],
+                    p["alpha_tex"],
+                    "",
+                    "",
+                    p["status"],
+                ]
+            )
         for g in t["ranges"]:
-            writer.writerow([t["curve"], t["family"], t["param"], "C^k", g["k"], "", "", "", "", g["range"],
-                             g["range_tex"], g["paper"], g["paper_source"], g["status"]])
+            writer.writerow(
+                [
+                    t["curve"],
+                    t["family"],
+                    t["param"],
+                    "C^k",
+                    g["k"],
+                    "",
+                    "",
+                    "",
+                    "",
+                    g["range"],
+                    g["range_tex"],
+                    g["paper"],
+                    g["paper_source"],
+                    g["status"],
+                ]
+            )
     return buf.getvalue()
 
 
@@ -633,17 +759,27 @@ def closed_form_md(tables: list[dict]) -> str:
     str
         Markdown with TeX ``$...$`` formulas.
     """
-    lines = ["# Closed-form Hölder regularity", "",
-             "alpha(p) = K - (1/|w|) log_3 |t(p)| on each piece, t(p) the eigenvalue of the product T_w(p) of the "
-             "difference matrices that attains the joint spectral radius; the exact C^k ranges beside the "
-             "paper's (sufficient) ranges.", ""]
+    lines = [
+        "# Closed-form Hölder regularity",
+        "",
+        "alpha(p) = K - (1/|w|) log_3 |t(p)| on each piece, t(p) the eigenvalue of the product T_w(p) of the "
+        "difference matrices that attains the joint spectral radius; the exact C^k ranges beside the "
+        "paper's (sufficient) ranges.",
+        "",
+    ]
     for t in tables:
         var = PARAM_TEX.get(t["param"], t["param"])
-        lines += [f"## {t['curve']} (`{t['family']}`, ${var}$ in [{t['scan'][0]}, {t['scan'][1]}], K = {t['K']})", "",
-                  "| piece | product | alpha | status |", "|---|---|---|---|"]
+        lines += [
+            f"## {t['curve']} (`{t['family']}`, ${var}$ in [{t['scan'][0]}, {t['scan'][1]}], K = {t['K']})",
+            "",
+            "| piece | product | alpha | status |",
+            "|---|---|---|---|",
+        ]
         for p in t["pieces"]:
-            lines.append(f"| ${var} \\in [{p['from']['tex']}, {p['to']['tex']}]$ | {p['product_tex']} | "
-                         f"{_cell(p['alpha_tex'])} | {p['status']} |")
+            lines.append(
+                f"| ${var} \\in [{p['from']['tex']}, {p['to']['tex']}]$ | {p['product_tex']} | "
+                f"{_cell(p['alpha_tex'])} | {p['status']} |"
+            )
         lines += ["", "| k | exact C^k range | paper | status |", "|---|---|---|---|"]
         for g in t["ranges"]:
             paper = g["paper_tex"] + (f" ({g['paper_source']})" if g["paper_source"] else "")

@@ -40,9 +40,11 @@ from .referee import SEVERITIES
 __all__ = ["build_report", "markdown_html", "anchor", "read_csv", "evidence_anchor"]
 
 
-PAPER_NAMES = {"pitolli2014": "Pitolli, Ternary shape-preserving subdivision schemes (2014)",
-               "alshammari2025": "Alshammari et al., A ternary shape-preserving refinement algorithm "
-                                 "with fourth order accuracy (2025)"}
+PAPER_NAMES = {
+    "pitolli2014": "Pitolli, Ternary shape-preserving subdivision schemes (2014)",
+    "alshammari2025": "Alshammari et al., A ternary shape-preserving refinement algorithm "
+    "with fourth order accuracy (2025)",
+}
 VERDICTS = ("mismatch", "unverifiable", "match")
 CLASSES = ("typo", "false", "inconsistent", "understated")
 
@@ -72,7 +74,7 @@ def shorten_tex(text: str, n: int) -> str:
         return text
     cut, inside = 0, False
     for i, ch in enumerate(text):
-        if ch == "$" and text[i - 1: i] != "\\":
+        if ch == "$" and text[i - 1 : i] != "\\":
             inside = not inside
             if not inside and i + 1 >= n:
                 cut = i + 1
@@ -136,10 +138,12 @@ def read_csv(path: str | Path) -> tuple[list[str], list[dict]]:
         return list(reader.fieldnames or []), rows
 
 
-_INLINE = [(re.compile(r"`([^`]+)`"), r"<code>\1</code>"),
-           (re.compile(r"\*\*([^*]+)\*\*"), r"<strong>\1</strong>"),
-           (re.compile(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])"), r"<em>\1</em>"),
-           (re.compile(r"\[([^\]]+)\]\((#[A-Za-z0-9_\-]+)\)"), r'<a href="\2">\1</a>')]
+_INLINE = [
+    (re.compile(r"`([^`]+)`"), r"<code>\1</code>"),
+    (re.compile(r"\*\*([^*]+)\*\*"), r"<strong>\1</strong>"),
+    (re.compile(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])"), r"<em>\1</em>"),
+    (re.compile(r"\[([^\]]+)\]\((#[A-Za-z0-9_\-]+)\)"), r'<a href="\2">\1</a>'),
+]
 
 
 def _inline(text: str) -> str:
@@ -376,9 +380,13 @@ def evidence_anchor(claim: dict, artifacts: dict[str, str]) -> tuple[str, str]:
 
 
 # claim kinds (config/claims.yaml) whose computed value is a column of the paper's table_properties
-PROPERTY_COLUMNS = {("property", "bell_shaped"): "bell-shaped", ("property", "satisfies_sum_rules"): "sum rules",
-                    ("smoothness", None): "certified C^k", ("support", None): "support",
-                    ("reproduction_degree", None): "reproduction degree"}
+PROPERTY_COLUMNS = {
+    ("property", "bell_shaped"): "bell-shaped",
+    ("property", "satisfies_sum_rules"): "sum rules",
+    ("smoothness", None): "certified C^k",
+    ("support", None): "support",
+    ("reproduction_degree", None): "reproduction degree",
+}
 
 
 def _properties_anchor(spec: dict, paper: str, properties: dict) -> str:
@@ -415,7 +423,9 @@ def _sweep_caption(spec: dict) -> str:
             axes.append(f"{name} from {g['from']} to {g['to']} step {g['step']}")
         elif isinstance(g, dict) and "values" in g:
             axes.append(f"{name} in {{{', '.join(str(v) for v in g['values'])}}}")
-    compute = [c if isinstance(c, str) else "keeps " + ", ".join(c.get("keeps", [])) for c in spec.get("compute", [])]
+    compute = [
+        c if isinstance(c, str) else "keeps " + ", ".join(c.get("keeps", [])) for c in spec.get("compute", [])
+    ]
     text = f"Family {spec.get('family', '?')}; " + "; ".join(axes)
     if compute:
         text += f". Computed per point: {', '.join(compute)}."
@@ -423,6 +433,7 @@ def _sweep_caption(spec: dict) -> str:
 
 
 # ---------------------------------------------------------------------------------------- report
+
 
 def _evidence_file(row: dict, results: Path, evidence_files: dict[str, str]) -> str:
     """Anchor of the row's ``evidence`` file shown in the report's appendix (JSON/CSV/MD below
@@ -441,8 +452,9 @@ def _link(artifacts: dict[str, str], aid: str, stem: str, exts=("", ".csv", ".pn
     return aid
 
 
-def build_report(results_dir: str | Path, config: dict, tables: dict | None = None,
-                 tex_failures: list | None = None) -> str:
+def build_report(
+    results_dir: str | Path, config: dict, tables: dict | None = None, tex_failures: list | None = None
+) -> str:
     """The HTML text of the reviewer's report (deterministic: sorted inputs, no timestamps).
 
     Parameters
@@ -492,11 +504,21 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
             aid = anchor("fig", paper, fig)
             for key in (f"{paper}/{fig}", f"{paper}/{fig}.png", f"{paper}/{fig}.pdf", f"{paper}/{fig}.json"):
                 artifacts[key] = aid
-            figs.append({"id": aid, "key": f"{paper}/{fig}", "name": fig, "paper": paper, "cap": _cap(caps, fig),
-                         "png": _b64(png) if png.is_file() else "", "png_name": f"{paper}/{fig}.png",
-                         "json": json.dumps(json.loads(js.read_text(encoding="utf-8")), indent=1, sort_keys=True)
-                         if js.is_file() else ""})
-        tables = artifacts_of(paper, "table", "table_with_summary", "table2")   # Table 2 first: registry order
+            figs.append(
+                {
+                    "id": aid,
+                    "key": f"{paper}/{fig}",
+                    "name": fig,
+                    "paper": paper,
+                    "cap": _cap(caps, fig),
+                    "png": _b64(png) if png.is_file() else "",
+                    "png_name": f"{paper}/{fig}.png",
+                    "json": json.dumps(json.loads(js.read_text(encoding="utf-8")), indent=1, sort_keys=True)
+                    if js.is_file()
+                    else "",
+                }
+            )
+        tables = artifacts_of(paper, "table", "table_with_summary", "table2")  # Table 2 first: registry order
         for artifact in tables:
             table = artifact.name
             path = results / paper / f"{table}.csv"
@@ -504,7 +526,7 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
                 continue
             aid = anchor("table", paper, table)
             for out in [f"results/{artifact.key}", *artifact.outputs(), f"results/{artifact.key}.json"]:
-                artifacts[out[len("results/"):]] = aid
+                artifacts[out[len("results/") :]] = aid
             columns, rows = read_csv(path)
             if table == "table_properties":
                 properties[paper] = (columns, {r.get("mask", "") for r in rows}, aid)
@@ -514,33 +536,70 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
             for extra in extras:
                 data = json.loads(extra.read_text(encoding="utf-8"))
                 artifacts[f"{paper}/{extra.name}"] = aid
-                jsons.append({"name": f"{paper}/{extra.name}", "text": json.dumps(data, indent=1, sort_keys=True)})
+                jsons.append(
+                    {"name": f"{paper}/{extra.name}", "text": json.dumps(data, indent=1, sort_keys=True)}
+                )
                 cfit = data.get("fit_published_to_C_81^-i0") if isinstance(data, dict) else None
                 for k, v in sorted((cfit or {}).items()):
                     if isinstance(v, dict):
-                        fit.append(f"{k}: C = {v.get('C')} (max relative deviation {v.get('max_ratio_deviation')})")
+                        fit.append(
+                            f"{k}: C = {v.get('C')} (max relative deviation {v.get('max_ratio_deviation')})"
+                        )
             plot = results / paper / f"{table}.png"
-            tabs.append({"id": aid, "key": f"{paper}/{table}", "name": table, "paper": paper,
-                         "cap": _cap(caps, table), "view": table_view(columns, rows), "fit": fit,
-                         "csv_name": f"{paper}/{table}.csv", "jsons": jsons,
-                         "png": _b64(plot) if plot.is_file() else "", "png_name": f"{paper}/{table}.png"})
-        paper_sections.append({"paper": paper, "id": anchor("paper", paper), "title": PAPER_NAMES.get(paper, paper),
-                               "figures": figs, "tables": tabs})
+            tabs.append(
+                {
+                    "id": aid,
+                    "key": f"{paper}/{table}",
+                    "name": table,
+                    "paper": paper,
+                    "cap": _cap(caps, table),
+                    "view": table_view(columns, rows),
+                    "fit": fit,
+                    "csv_name": f"{paper}/{table}.csv",
+                    "jsons": jsons,
+                    "png": _b64(plot) if plot.is_file() else "",
+                    "png_name": f"{paper}/{table}.png",
+                }
+            )
+        paper_sections.append(
+            {
+                "paper": paper,
+                "id": anchor("paper", paper),
+                "title": PAPER_NAMES.get(paper, paper),
+                "figures": figs,
+                "tables": tabs,
+            }
+        )
     sweeps = []
-    for csv_path in sorted((results / "sweeps").glob("*.csv")):   # nothing if the folder is absent
+    for csv_path in sorted((results / "sweeps").glob("*.csv")):  # nothing if the folder is absent
         name = csv_path.stem
         aid = _link(artifacts, anchor("sweep", name), f"sweeps/{name}")
         png = csv_path.with_suffix(".png")
         columns, rows = read_csv(csv_path)
         spec = sweep_specs.get(name, {}) or {}
-        sweeps.append({"id": aid, "key": f"sweeps/{name}", "name": name, "png": _b64(png) if png.is_file() else "",
-                       "png_name": f"sweeps/{name}.png", "caption": _sweep_caption(spec) if spec else "",
-                       "claims": [c.get("label", "") for c in spec.get("claims", [])],
-                       "view": table_view(columns, rows)})
+        sweeps.append(
+            {
+                "id": aid,
+                "key": f"sweeps/{name}",
+                "name": name,
+                "png": _b64(png) if png.is_file() else "",
+                "png_name": f"sweeps/{name}.png",
+                "caption": _sweep_caption(spec) if spec else "",
+                "claims": [c.get("label", "") for c in spec.get("claims", [])],
+                "view": table_view(columns, rows),
+            }
+        )
 
     reg_dir = results / "regularity"
-    regularity = [{"id": _link(artifacts, anchor("regularity", png.stem), f"regularity/{png.stem}"), "name": png.stem,
-                   "png": _b64(png), "png_name": f"regularity/{png.name}"} for png in sorted(reg_dir.glob("*.png"))]
+    regularity = [
+        {
+            "id": _link(artifacts, anchor("regularity", png.stem), f"regularity/{png.stem}"),
+            "name": png.stem,
+            "png": _b64(png),
+            "png_name": f"regularity/{png.name}",
+        }
+        for png in sorted(reg_dir.glob("*.png"))
+    ]
     regularity_ranges = None
     if (reg_dir / "exact_ranges.csv").is_file():
         columns, rows = read_csv(reg_dir / "exact_ranges.csv")
@@ -549,8 +608,10 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
             artifacts[f"regularity/exact_ranges{ext}"] = regularity_ranges["id"]
     regularity_closed_form = None
     if (reg_dir / "closed_form.json").is_file():
-        regularity_closed_form = {"id": anchor("regularity", "closed_form"),
-                                  "tables": json.loads((reg_dir / "closed_form.json").read_text(encoding="utf-8"))}
+        regularity_closed_form = {
+            "id": anchor("regularity", "closed_form"),
+            "tables": json.loads((reg_dir / "closed_form.json").read_text(encoding="utf-8")),
+        }
         for ext in (".csv", ".json", ".md"):
             artifacts[f"regularity/closed_form{ext}"] = regularity_closed_form["id"]
 
@@ -562,9 +623,15 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
     if (results / "errata.csv").is_file():
         _, errata_rows = read_csv(results / "errata.csv")
         for e in errata_rows:
-            errata.append({**e, "anchor": anchor("erratum", e["id"]), "rows": e["claims"].split(),
-                           "paper_title": PAPER_NAMES.get(e["paper"], e["paper"]),
-                           "locations_list": [x for x in e["locations"].split("; ") if x]})
+            errata.append(
+                {
+                    **e,
+                    "anchor": anchor("erratum", e["id"]),
+                    "rows": e["claims"].split(),
+                    "paper_title": PAPER_NAMES.get(e["paper"], e["paper"]),
+                    "locations_list": [x for x in e["locations"].split("; ") if x],
+                }
+            )
     erratum_anchor = {e["id"]: e["anchor"] for e in errata}
     evidence_files = {}
     supports: dict[str, list[dict]] = {}
@@ -586,10 +653,18 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
                     target, label = artifacts[key], key
                     break
         target = target or _evidence_file(row, results, evidence_files)
-        claim = {**{k: row.get(k, "") for k in ("id", "location", "quantity", "published", "computed", "note")},
-                 "paper": paper, "verdict": verdict, "class": cls, "quote": row.get("quote", "") if has_quote else "",
-                 "anchor": anchor("claim", row.get("id", "")), "evidence": target, "evidence_label": label,
-                 "erratum_id": row.get("erratum", ""), "erratum": erratum_anchor.get(row.get("erratum", ""), "")}
+        claim = {
+            **{k: row.get(k, "") for k in ("id", "location", "quantity", "published", "computed", "note")},
+            "paper": paper,
+            "verdict": verdict,
+            "class": cls,
+            "quote": row.get("quote", "") if has_quote else "",
+            "anchor": anchor("claim", row.get("id", "")),
+            "evidence": target,
+            "evidence_label": label,
+            "erratum_id": row.get("erratum", ""),
+            "erratum": erratum_anchor.get(row.get("erratum", ""), ""),
+        }
         claims.append(claim)
         if target:
             supports.setdefault(target, []).append(claim)
@@ -599,20 +674,34 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
         target, label = evidence_anchor(row, artifacts) if row.get("evidence") else ("", "")
         ev = (row.get("evidence") or "").strip()
         target = target or _evidence_file(row, results, evidence_files)
-        findings.append({**{k: row.get(k, "") for k in ("id", "topic", "statement", "computed", "note")},
-                         "anchor": anchor("finding", row.get("id", "")), "evidence": target,
-                         "evidence_label": label or ev})
-    files = [{"name": ev, "id": aid, "text": (results / ev).read_text(encoding="utf-8")}
-             for ev, aid in sorted(evidence_files.items())]
+        findings.append(
+            {
+                **{k: row.get(k, "") for k in ("id", "topic", "statement", "computed", "note")},
+                "anchor": anchor("finding", row.get("id", "")),
+                "evidence": target,
+                "evidence_label": label or ev,
+            }
+        )
+    files = [
+        {"name": ev, "id": aid, "text": (results / ev).read_text(encoding="utf-8")}
+        for ev, aid in sorted(evidence_files.items())
+    ]
 
     # ----- counts and grouping
     count_rows = []
     for paper in papers + sorted({c["paper"] for c in claims} - set(papers)):
         mine = [c for c in claims if c["paper"] == paper]
-        count_rows.append({"paper": paper, "title": PAPER_NAMES.get(paper, paper),
-                           "counts": {v: sum(c["verdict"] == v for c in mine) for v in VERDICTS},
-                           "classes": {k: sum(c["class"] == k for c in mine if c["verdict"] == "mismatch")
-                                       for k in CLASSES}, "total": len(mine)})
+        count_rows.append(
+            {
+                "paper": paper,
+                "title": PAPER_NAMES.get(paper, paper),
+                "counts": {v: sum(c["verdict"] == v for c in mine) for v in VERDICTS},
+                "classes": {
+                    k: sum(c["class"] == k for c in mine if c["verdict"] == "mismatch") for k in CLASSES
+                },
+                "total": len(mine),
+            }
+        )
     totals = {v: sum(c["verdict"] == v for c in claims) for v in VERDICTS}
     # the ledger in groups: mismatches first (by paper, then class), then unverifiable, then matches
     all_papers = [r["paper"] for r in count_rows]
@@ -623,7 +712,9 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
         for k in order:
             group = [c for c in mis if c["class"] == k]
             if group:
-                title = f"mismatch ({k})" if k else ("mismatch" if not has_class else "mismatch (unclassified)")
+                title = (
+                    f"mismatch ({k})" if k else ("mismatch" if not has_class else "mismatch (unclassified)")
+                )
                 ledger_groups.append({"paper": paper, "verdict": "mismatch", "title": title, "claims": group})
     for verdict in ("unverifiable", "match"):
         for paper in all_papers:
@@ -640,22 +731,42 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
     errata_counts = []
     for paper in all_papers:
         mine = [e for e in errata if e["paper"] == paper]
-        errata_counts.append({"paper": paper, "title": PAPER_NAMES.get(paper, paper), "total": len(mine),
-                              "rows": sum(len(e["rows"]) for e in mine),
-                              "classes": {k: sum(e["class"] == k for e in mine) for k in ERRATA_CLASSES},
-                              "severities": {k: sum(e["severity"] == k for e in mine) for k in SEVERITIES}})
-    errata_groups = [{"paper": paper, "title": PAPER_NAMES.get(paper, paper), "severity": sev,
-                      "severity_text": SEVERITY_TEXT[sev],
-                      "errata": [e for e in errata if e["paper"] == paper and e["severity"] == sev]}
-                     for paper in all_papers for sev in SEVERITIES]
+        errata_counts.append(
+            {
+                "paper": paper,
+                "title": PAPER_NAMES.get(paper, paper),
+                "total": len(mine),
+                "rows": sum(len(e["rows"]) for e in mine),
+                "classes": {k: sum(e["class"] == k for e in mine) for k in ERRATA_CLASSES},
+                "severities": {k: sum(e["severity"] == k for e in mine) for k in SEVERITIES},
+            }
+        )
+    errata_groups = [
+        {
+            "paper": paper,
+            "title": PAPER_NAMES.get(paper, paper),
+            "severity": sev,
+            "severity_text": SEVERITY_TEXT[sev],
+            "errata": [e for e in errata if e["paper"] == paper and e["severity"] == sev],
+        }
+        for paper in all_papers
+        for sev in SEVERITIES
+    ]
     errata_groups = [g for g in errata_groups if g["errata"]]
     prov_path = results / "provenance.json"
-    provenance = list(_flatten(json.loads(prov_path.read_text(encoding="utf-8")))) if prov_path.is_file() else []
+    provenance = (
+        list(_flatten(json.loads(prov_path.read_text(encoding="utf-8")))) if prov_path.is_file() else []
+    )
 
     tpl_dir = resources.files("subdiv.repro") / "templates"
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(tpl_dir)), autoescape=True,
-                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                             undefined=jinja2.StrictUndefined)
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(tpl_dir)),
+        autoescape=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+    )
     env.filters["anchor"] = lambda s, kind: anchor(kind, s)
     failures = tex_failures if tex_failures is not None else []
 
@@ -668,11 +779,32 @@ def build_report(results_dir: str | Path, config: dict, tables: dict | None = No
     env.filters["tex"] = tex
     env.filters["short_tex"] = lambda text, n: tex(shorten_tex(str(text or ""), n))
     return env.get_template("report.html.j2").render(
-        style=(tpl_dir / "report.css").read_text(encoding="utf-8"), papers=paper_sections, sweeps=sweeps,
-        regularity=regularity, regularity_ranges=regularity_ranges, regularity_closed_form=regularity_closed_form,
-        table2_anchor=next((t["id"] for sec in paper_sections for t in sec["tables"] if t["name"] == "table2"), ""),
-        ledger_groups=ledger_groups, count_rows=count_rows, totals=totals, has_class=has_class,
-        has_quote=has_quote, classes=CLASSES, findings=findings, provenance=provenance,
-        files=files, supports=supports, paper_ids=[r["paper"] for r in count_rows], paper_names=PAPER_NAMES,
-        errata=errata, errata_counts=errata_counts, errata_groups=errata_groups, errata_classes=ERRATA_CLASSES,
-        severities=SEVERITIES, class_text=CLASS_TEXT, errata_headline=errata_headline(errata, claims))
+        style=(tpl_dir / "report.css").read_text(encoding="utf-8"),
+        papers=paper_sections,
+        sweeps=sweeps,
+        regularity=regularity,
+        regularity_ranges=regularity_ranges,
+        regularity_closed_form=regularity_closed_form,
+        table2_anchor=next(
+            (t["id"] for sec in paper_sections for t in sec["tables"] if t["name"] == "table2"), ""
+        ),
+        ledger_groups=ledger_groups,
+        count_rows=count_rows,
+        totals=totals,
+        has_class=has_class,
+        has_quote=has_quote,
+        classes=CLASSES,
+        findings=findings,
+        provenance=provenance,
+        files=files,
+        supports=supports,
+        paper_ids=[r["paper"] for r in count_rows],
+        paper_names=PAPER_NAMES,
+        errata=errata,
+        errata_counts=errata_counts,
+        errata_groups=errata_groups,
+        errata_classes=ERRATA_CLASSES,
+        severities=SEVERITIES,
+        class_text=CLASS_TEXT,
+        errata_headline=errata_headline(errata, claims),
+    )

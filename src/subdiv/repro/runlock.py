@@ -28,8 +28,17 @@ from pathlib import Path
 
 from ..errors import SubdivError
 
-__all__ = ["RUN_RECORD", "JOBNAME_PREFIX", "record_run", "release_run", "read_record", "holder_alive",
-           "check_directory_free", "slurm_jobs_of", "cancel_slurm_jobs"]
+__all__ = [
+    "RUN_RECORD",
+    "JOBNAME_PREFIX",
+    "record_run",
+    "release_run",
+    "read_record",
+    "holder_alive",
+    "check_directory_free",
+    "slurm_jobs_of",
+    "cancel_slurm_jobs",
+]
 
 RUN_RECORD = Path(".snakemake") / "subdiv-run.json"
 #: the ``slurm-jobname-prefix`` of ``workflow/profiles/slurm``: Slurm names every job of a run
@@ -76,11 +85,17 @@ def record_run(workdir: str | Path, executor: str) -> Path:
     from .io import write_json
 
     pid = os.getpid()
-    return write_json(Path(workdir) / RUN_RECORD, {
-        "host": _host(), "pid": pid, "start_ticks": _start_ticks(pid), "executor": executor,
-        "slurm_jobname_prefix": JOBNAME_PREFIX if executor == "slurm" else None,
-        "started": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
-    })
+    return write_json(
+        Path(workdir) / RUN_RECORD,
+        {
+            "host": _host(),
+            "pid": pid,
+            "start_ticks": _start_ticks(pid),
+            "executor": executor,
+            "slurm_jobname_prefix": JOBNAME_PREFIX if executor == "slurm" else None,
+            "started": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
+        },
+    )
 
 
 def read_record(workdir: str | Path) -> dict | None:
@@ -145,14 +160,20 @@ def slurm_jobs_of(workdir: str | Path, prefix: str = JOBNAME_PREFIX) -> list[dic
     """
     here = os.path.realpath(workdir)
     try:
-        out = subprocess.run(["squeue", "-h", "-u", str(os.getuid()), "-o", "%i|%j|%T|%Z|%k"],
-                             capture_output=True, text=True, timeout=30)
+        out = subprocess.run(
+            ["squeue", "-h", "-u", str(os.getuid()), "-o", "%i|%j|%T|%Z|%k"],
+            capture_output=True,
+            text=True,
+            timeout=30,
+        )
     except FileNotFoundError:
         return []
     except (OSError, subprocess.TimeoutExpired) as err:
         raise SubdivError(f"squeue does not answer ({err}); cannot check the Slurm jobs of {here}") from err
     if out.returncode != 0:
-        raise SubdivError(f"squeue failed: {out.stderr.strip() or out.returncode}; cannot check the Slurm jobs of {here}")
+        raise SubdivError(
+            f"squeue failed: {out.stderr.strip() or out.returncode}; cannot check the Slurm jobs of {here}"
+        )
     jobs = []
     for line in out.stdout.splitlines():
         parts = line.split("|", 4)
@@ -186,14 +207,18 @@ def check_directory_free(workdir: str | Path) -> None:
         return
     where = f"pid {record.get('pid')} on {record.get('host')}, started {record.get('started')}"
     if holder_alive(record):
-        raise SubdivError(f"another snakemake run ({where}) holds this directory and is still running; wait for it "
-                          f"or stop it (do not --unlock: that breaks it){'' if record.get('host') == _host() else f'; if it is dead, remove {RUN_RECORD}'}")
+        raise SubdivError(
+            f"another snakemake run ({where}) holds this directory and is still running; wait for it "
+            f"or stop it (do not --unlock: that breaks it){'' if record.get('host') == _host() else f'; if it is dead, remove {RUN_RECORD}'}"
+        )
     if record.get("executor") == "slurm":
         jobs = slurm_jobs_of(workdir, record.get("slurm_jobname_prefix") or JOBNAME_PREFIX)
         if jobs:
             ids = " ".join(job["id"] for job in jobs)
-            raise SubdivError(f"the killed snakemake run ({where}) left {len(jobs)} Slurm job(s) running ({ids}); "
-                              f"run `python workflow/scripts/recover.py` to cancel them, then rerun with --rerun-incomplete")
+            raise SubdivError(
+                f"the killed snakemake run ({where}) left {len(jobs)} Slurm job(s) running ({ids}); "
+                f"run `python workflow/scripts/recover.py` to cancel them, then rerun with --rerun-incomplete"
+            )
 
 
 def cancel_slurm_jobs(workdir: str | Path, timeout: float = 120) -> list[str]:
@@ -219,8 +244,10 @@ def cancel_slurm_jobs(workdir: str | Path, timeout: float = 120) -> list[str]:
     """
     record = read_record(workdir) or {}
     if holder_alive(record):
-        raise SubdivError(f"the snakemake run that holds this directory (pid {record.get('pid')} on "
-                          f"{record.get('host')}) is still running; stop it first")
+        raise SubdivError(
+            f"the snakemake run that holds this directory (pid {record.get('pid')} on "
+            f"{record.get('host')}) is still running; stop it first"
+        )
     prefix = record.get("slurm_jobname_prefix") or JOBNAME_PREFIX
     jobs = slurm_jobs_of(workdir, prefix)
     ids = [job["id"] for job in jobs]
@@ -231,6 +258,8 @@ def cancel_slurm_jobs(workdir: str | Path, timeout: float = 120) -> list[str]:
     deadline = time.monotonic() + timeout
     while slurm_jobs_of(workdir, prefix):
         if time.monotonic() > deadline:
-            raise SubdivError(f"the cancelled Slurm jobs {' '.join(ids)} are still in the queue after {timeout:.0f} s")
+            raise SubdivError(
+                f"the cancelled Slurm jobs {' '.join(ids)} are still in the queue after {timeout:.0f} s"
+            )
         time.sleep(1)
     return ids

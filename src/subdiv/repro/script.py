@@ -26,8 +26,11 @@ __all__ = ["run_job", "check_imported_subdiv"]
 
 
 def _package_files(package: Path) -> dict[str, Path]:
-    return {p.relative_to(package).as_posix(): p for p in package.rglob("*")
-            if p.is_file() and "__pycache__" not in p.parts and not p.name.startswith(".")}
+    return {
+        p.relative_to(package).as_posix(): p
+        for p in package.rglob("*")
+        if p.is_file() and "__pycache__" not in p.parts and not p.name.startswith(".")
+    }
 
 
 def check_imported_subdiv(checkout: str | Path, imported: str | Path | None = None) -> None:
@@ -63,13 +66,18 @@ def check_imported_subdiv(checkout: str | Path, imported: str | Path | None = No
     if imported == expected:
         return
     ours, theirs = _package_files(expected), _package_files(imported)
-    differ = sorted(name for name in ours.keys() | theirs.keys()
-                    if name not in ours or name not in theirs or ours[name].read_bytes() != theirs[name].read_bytes())
+    differ = sorted(
+        name
+        for name in ours.keys() | theirs.keys()
+        if name not in ours or name not in theirs or ours[name].read_bytes() != theirs[name].read_bytes()
+    )
     if not differ:
         return
     shown = ", ".join(differ[:3]) + (f" and {len(differ) - 3} more" if len(differ) > 3 else "")
-    raise SubdivError(f"this job imports subdiv from {imported}, not this checkout's {expected} ({shown} differ), "
-                      f"so the rules' code hashes describe other code; run with PYTHONPATH={expected.parent}")
+    raise SubdivError(
+        f"this job imports subdiv from {imported}, not this checkout's {expected} ({shown} differ), "
+        f"so the rules' code hashes describe other code; run with PYTHONPATH={expected.parent}"
+    )
 
 
 def run_job(snakemake, body) -> None:

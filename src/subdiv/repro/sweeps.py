@@ -32,10 +32,29 @@ from ..families import FAMILIES
 from ..rational import format_rational, parse_rational
 from .io import format_cell, merge_csv_chunks
 
-__all__ = ["Grid", "grid_size", "sweep_points", "n_chunks", "chunk_plan", "analyse_point", "run_chunk", "aggregate", "plot_sweep", "COMPUTE_KEYS"]
+__all__ = [
+    "Grid",
+    "grid_size",
+    "sweep_points",
+    "n_chunks",
+    "chunk_plan",
+    "analyse_point",
+    "run_chunk",
+    "aggregate",
+    "plot_sweep",
+    "COMPUTE_KEYS",
+]
 
-COMPUTE_KEYS = ("sum_rules", "bell_shaped", "factor_power", "smoothness", "upper_bound", "shape_order",
-                "reproduction_degree", "keeps")
+COMPUTE_KEYS = (
+    "sum_rules",
+    "bell_shaped",
+    "factor_power",
+    "smoothness",
+    "upper_bound",
+    "shape_order",
+    "reproduction_degree",
+    "keeps",
+)
 
 
 class _Range:
@@ -53,7 +72,9 @@ class _Range:
 
 def _axis(name: str, spec, scale: int, where: str):
     if isinstance(spec, dict) and "values" in spec:
-        return [v if isinstance(v, int) else parse_rational(v, what=f"{where}.{name}") for v in spec["values"]]
+        return [
+            v if isinstance(v, int) else parse_rational(v, what=f"{where}.{name}") for v in spec["values"]
+        ]
     if isinstance(spec, dict) and {"from", "to", "step"} <= set(spec):
         lo, hi, step = (parse_rational(spec[k], what=f"{where}.{name}.{k}") for k in ("from", "to", "step"))
         if step <= 0 or hi < lo:
@@ -109,15 +130,21 @@ class Grid:
         where = f"config/sweeps.yaml: sweeps.{name}"
         family = spec.get("family")
         if family not in FAMILIES:
-            raise SubdivError(f"{where}.family: {family!r}: unknown family; known: {', '.join(sorted(FAMILIES))}")
+            raise SubdivError(
+                f"{where}.family: {family!r}: unknown family; known: {', '.join(sorted(FAMILIES))}"
+            )
         axes = spec.get("grid") or {}
         self.name, self.spec, self.family, self.where = name, spec, family, where
         self.names = list(axes)
-        self.axes = [_axis(n, axes[n], scale if axes[n].get("scale", True) else 1, f"{where}.grid") for n in self.names]
+        self.axes = [
+            _axis(n, axes[n], scale if axes[n].get("scale", True) else 1, f"{where}.grid") for n in self.names
+        ]
         for n, vals in zip(self.names, self.axes):
             if isinstance(vals, list) and len(set(vals)) != len(vals):
                 dup = next(v for v in vals if vals.count(v) > 1)
-                raise SubdivError(f"{where}.grid.{n}: {_text(dup)!r}: duplicate value, so two sweep points would share it")
+                raise SubdivError(
+                    f"{where}.grid.{n}: {_text(dup)!r}: duplicate value, so two sweep points would share it"
+                )
         self.fixed = spec.get("fixed", {})
         self.region = spec.get("region")
         size = 1
@@ -307,9 +334,14 @@ def analyse_point(family: str, params: dict, compute: list, test_data: dict, max
     mask = FAMILIES[family](**params)
     props = mask_properties(mask, max_L=max_L, spectral_length=3)
     row = {}
-    for key, attribute in (("sum_rules", "sum_rules"), ("bell_shaped", "bell_shaped"),
-                           ("factor_power", "factor_power"), ("upper_bound", "upper_k"),
-                           ("shape_order", "shape_order"), ("reproduction_degree", "reproduction_degree")):
+    for key, attribute in (
+        ("sum_rules", "sum_rules"),
+        ("bell_shaped", "bell_shaped"),
+        ("factor_power", "factor_power"),
+        ("upper_bound", "upper_k"),
+        ("shape_order", "shape_order"),
+        ("reproduction_degree", "reproduction_degree"),
+    ):
         if key in compute:
             row["upper_k" if key == "upper_bound" else key] = getattr(props, attribute)
     if "smoothness" in compute:
@@ -358,13 +390,18 @@ def _columns(spec: dict) -> list[str]:
     cols += [c for c in ("sum_rules", "bell_shaped", "factor_power") if c in compute]
     if "smoothness" in compute:
         cols += ["certified_k", "L"]
-    cols += [c for c in ("upper_k", "shape_order", "reproduction_degree")
-             if (c == "upper_k" and "upper_bound" in compute) or (c != "upper_k" and c in compute)]
+    cols += [
+        c
+        for c in ("upper_k", "shape_order", "reproduction_degree")
+        if (c == "upper_k" and "upper_bound" in compute) or (c != "upper_k" and c in compute)
+    ]
     cols += [f"keeps_{n}" for n in compute_keeps(compute)]
     return cols
 
 
-def run_chunk(name: str, spec: dict, chunk: int, chunk_size: int, scale: int, test_data: dict, progress=None) -> str:
+def run_chunk(
+    name: str, spec: dict, chunk: int, chunk_size: int, scale: int, test_data: dict, progress=None
+) -> str:
     """The CSV text of one chunk of a sweep.
 
     The chunk's slice of the unfiltered grid is analysed point by point
@@ -410,7 +447,9 @@ def run_chunk(name: str, spec: dict, chunk: int, chunk_size: int, scale: int, te
     grid = Grid(name, spec, scale)
     todo = grid.chunk_indices(chunk, chunk_size)
     if not todo:
-        raise SubdivError(f"sweep {name}: chunk {chunk} is empty ({grid.size} grid points, chunk size {chunk_size})")
+        raise SubdivError(
+            f"sweep {name}: chunk {chunk} is empty ({grid.size} grid points, chunk size {chunk_size})"
+        )
     cols = _columns(spec)
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
@@ -509,8 +548,13 @@ def plot_sweep(name: str, spec: dict, csv_text: str, figures: list) -> None:
             suffix = f" ({tex_label(f'{group} = {g}')})" if group else ""
             ax.step(xs, [int(r["certified_k"]) for r in sel], where="mid", label=f"certified $C^k${suffix}")
             if "upper_k" in sel[0]:
-                ax.step(xs, [int(r["upper_k"]) + 0.08 for r in sel], where="mid", linestyle=":",
-                        label=f"not excluded up to $C^k${suffix}")
+                ax.step(
+                    xs,
+                    [int(r["upper_k"]) + 0.08 for r in sel],
+                    where="mid",
+                    linestyle=":",
+                    label=f"not excluded up to $C^k${suffix}",
+                )
         for claim in spec.get("claims", []):
             lo, hi = (float(parse_rational(v)) for v in claim["range"])
             ax.hlines(claim["k"] - 0.15, lo, hi, colors="red", linewidth=3, alpha=0.6)

@@ -37,8 +37,16 @@ from ..rational import format_rational, over_common_denominator, parse_rational
 from ..refine import Sequence, convolve, refine_integer
 from ..supremum import agreeing_digits, max_limit_error, power_function, significant_digits, x4_cos
 
-__all__ = ["variant_psi", "variant_h", "table2_errors", "error_g1", "error_g2", "certified_digits", "orders",
-           "SEARCH_DEFAULTS"]
+__all__ = [
+    "variant_psi",
+    "variant_h",
+    "table2_errors",
+    "error_g1",
+    "error_g2",
+    "certified_digits",
+    "orders",
+    "SEARCH_DEFAULTS",
+]
 
 SEARCH_DEFAULTS = {"digits": 4, "margin": "1/4", "stable_levels": 3, "max_levels": 30, "max_cells": 8000}
 FUNCTIONS = {"g1": power_function(4), "g2": x4_cos()}
@@ -57,7 +65,9 @@ def variant_psi(variant: dict, i0: int) -> Fraction:
         return tau / 9**i0
     if rule == "fixed":
         return parse_rational(variant["value"], what="value")
-    raise SubdivError(f"table2 variant {variant.get('name')!r}: psi_rule {rule!r} is not example1, eq5 or fixed")
+    raise SubdivError(
+        f"table2 variant {variant.get('name')!r}: psi_rule {rule!r} is not example1, eq5 or fixed"
+    )
 
 
 def variant_h(variant: dict, i0: int) -> Fraction:
@@ -172,24 +182,41 @@ def table2_errors(variant: dict, *, i0_values, dps: int, report_digits: int, sea
         mask = alshammari_rules(psi)
         row = {"i0": i0, "h": str(h), "psi0": str(psi)}
         for name, func in FUNCTIONS.items():
-            res = max_limit_error(mask, func, h, (Fraction(0), INTERVAL), digits=int(opts["digits"]), prec=prec,
-                                  margin=parse_rational(opts["margin"], what="table2.search.margin"),
-                                  stable_levels=int(opts["stable_levels"]), max_levels=int(opts["max_levels"]),
-                                  max_cells=int(opts["max_cells"]))
+            res = max_limit_error(
+                mask,
+                func,
+                h,
+                (Fraction(0), INTERVAL),
+                digits=int(opts["digits"]),
+                prec=prec,
+                margin=parse_rational(opts["margin"], what="table2.search.margin"),
+                stable_levels=int(opts["stable_levels"]),
+                max_levels=int(opts["max_levels"]),
+                max_cells=int(opts["max_cells"]),
+            )
             shown = max(1, min(report_digits, res.digits))
-            row.update({
-                name: significant_digits(res.lower, shown),
-                f"{name}_lower": significant_digits(res.lower, 12),
-                f"{name}_upper": None if res.upper is None else significant_digits(res.upper, 12),
-                f"{name}_status": res.status,
-                f"{name}_describe": res.describe(),
-                f"{name}_digits": res.digits,
-                f"{name}_argmax": format_rational(res.argmax),
-                f"{name}_levels": res.levels,
-                f"{name}_cells": res.cells,
-                f"{name}_history": [[lvl, significant_digits(lo, 12), None if up is None else significant_digits(up, 12), n]
-                                    for lvl, lo, up, n in res.history],
-            })
+            row.update(
+                {
+                    name: significant_digits(res.lower, shown),
+                    f"{name}_lower": significant_digits(res.lower, 12),
+                    f"{name}_upper": None if res.upper is None else significant_digits(res.upper, 12),
+                    f"{name}_status": res.status,
+                    f"{name}_describe": res.describe(),
+                    f"{name}_digits": res.digits,
+                    f"{name}_argmax": format_rational(res.argmax),
+                    f"{name}_levels": res.levels,
+                    f"{name}_cells": res.cells,
+                    f"{name}_history": [
+                        [
+                            lvl,
+                            significant_digits(lo, 12),
+                            None if up is None else significant_digits(up, 12),
+                            n,
+                        ]
+                        for lvl, lo, up, n in res.history
+                    ],
+                }
+            )
         rows.append(row)
     return rows
 
@@ -200,5 +227,11 @@ def orders(values: list[str]) -> list[str]:
     with mpmath.workdps(30):
         for a, b in zip(values[:-1], values[1:]):
             ea, eb = mpmath.mpf(a), mpmath.mpf(b)
-            out.append("inf" if eb == 0 else mpmath.nstr(mpmath.log(ea / eb, 3), 4, min_fixed=-1, max_fixed=3) if ea > 0 else "nan")
+            out.append(
+                "inf"
+                if eb == 0
+                else mpmath.nstr(mpmath.log(ea / eb, 3), 4, min_fixed=-1, max_fixed=3)
+                if ea > 0
+                else "nan"
+            )
     return out

@@ -78,7 +78,9 @@ def _random_data(rng, order: int, n: int):
     return seq
 
 
-def test_theorem(theorem: int, *, masks: int = 40, data_per_mask: int = 6, steps: int = 3, seed: int = 2014) -> dict:
+def test_theorem(
+    theorem: int, *, masks: int = 40, data_per_mask: int = 6, steps: int = 3, seed: int = 2014
+) -> dict:
     """Check Pitolli's Theorem 1 (monotonicity) or 2 (convexity), as literally stated, on random exact cases.
 
     For each random bell-shaped mask with factor power ``theorem`` (:func:`random_bell_masks`),
@@ -116,13 +118,22 @@ def test_theorem(theorem: int, *, masks: int = 40, data_per_mask: int = 6, steps
             res = differences_keep_sign(mask, data, order, steps)
             cases += 1
             if res["initial_sign"] == 1 and not res["kept"]:
-                counter.append({"mask": mask.coefficient_strings(), "data": [format_rational(v) for v in data],
-                                "violation": res["first_violation"],
-                                "difference_mask_nonnegative": mask.difference_mask(order).is_nonnegative(),
-                                "d1_bell_shaped": mask.divided_difference_mask(1).is_bell_shaped()})
+                counter.append(
+                    {
+                        "mask": mask.coefficient_strings(),
+                        "data": [format_rational(v) for v in data],
+                        "violation": res["first_violation"],
+                        "difference_mask_nonnegative": mask.difference_mask(order).is_nonnegative(),
+                        "d1_bell_shaped": mask.divided_difference_mask(1).is_bell_shaped(),
+                    }
+                )
                 break
-    return {"masks_tested": len(pool), "cases": cases, "counterexamples": len(counter),
-            "first": counter[0] if counter else None}
+    return {
+        "masks_tested": len(pool),
+        "cases": cases,
+        "counterexamples": len(counter),
+        "first": counter[0] if counter else None,
+    }
 
 
 test_theorem.__test__ = False  # a library function, not a pytest test

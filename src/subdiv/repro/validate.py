@@ -32,80 +32,120 @@ from .config import (
     validate_schema,
 )
 
-__all__ = ["KIND_ARGS", "check_claim_args", "check_output_directory", "check_workflow", "load_workflow_config"]
+__all__ = [
+    "KIND_ARGS",
+    "check_claim_args",
+    "check_output_directory",
+    "check_workflow",
+    "load_workflow_config",
+]
 
 # kind -> (required arguments, optional arguments): what each checker of the subdiv.repro.checks_*
 # modules reads (``claim[...]`` required, ``claim.get(...)`` optional)
 KIND_ARGS = {
-    'alshammari_identity': (('equation', 'grid'), ()),
-    'b0_unique': ((), ()),
-    'basic_limit_positive': ((), ('level', 'masks')),
-    'bell_difference_masks': (('mask', 'orders'), ()),
-    'coefficients': (('mask',), ('divided_difference',)),
-    'condition_a': (('h', 'psi0', 'y'), ()),
-    'condition_m': (('psi0', 'y'), ()),
-    'convexity_needs_d1_bell': ((), ('masks',)),
-    'data_property': (('property', 'y'), ()),
-    'derivative_identity': (('order',), ('masks',)),
-    'difference_factor': (('order',), ('divided', 'masks')),
-    'divided_symbol': (('beta', 'mask'), ()),
-    'eq10': (('psi0', 'q'), ()),
-    'eq11': (('beta', 'mask'), ()),
-    'eq18': (('psi0',), ()),
-    'eq5_tau': (('i0',), ()),
-    'factor_power': ((), ('at_least', 'family', 'grid')),
-    'exact_range': (('curve', 'k'), ()),
-    'exact_range_ends': (('curve', 'k'), ()),
-    'families_equal': (('a', 'b', 'grid'), ()),
-    'family_property': (('family', 'grid', 'property'), ()),
-    'formulas_equal': (('max_N',), ()),
-    'generation_degree': ((), ('family', 'grid', 'masks')),
-    'generation_from_factor': ((), ('masks',)),
-    'interval_l1': (('family', 'k'), ()),
-    'lemma5_zeros': (('mask',), ()),
-    'limit_error': (('i0', 'psi_rule'), ('tau',)),
-    'masks_equal': (('a', 'b'), ('up_to_shift',)),
-    'one_step_error': (('i0', 'psi_rule'), ('tau',)),
-    'optimal_shape_order': ((), ('family', 'grid')),
-    'printed_difference': (('index', 'order', 'y'), ()),
-    'printed_pair': ((), ('data',)),
-    'proof_step': (('relation',), ('assume', 'c', 'c_min', 'count', 'defs', 'indices', 'levels', 'psi0', 'readings', 'sample', 'seed', 'var')),
-    'printed_label': (('labels',), ()),
-    'quotient_factor': (('box_power', 'masks', 'order'), ()),
-    'bell_shaped_literal': (('family', 'grid'), ('fixed', 'order')),
-    'parameter_exists_shape': (('family', 'order', 'var'), ('fixed',)),
-    'random_bell_step': (('step',), ('count', 'factor', 'seed')),
-    'property': (('masks', 'property'), ()),
-    'random_alshammari': (('psi_range', 'statement'), ('count', 'seed', 'steps')),
-    'random_bell': (('property',), ('count', 'factor', 'seed')),
-    'random_family': (('property',), ('count', 'seed')),
-    'random_shape': (('order',), ('count', 'masks', 'seed', 'steps')),
-    'random_theorem': (('theorem',), ('masks', 'seed')),
-    'relative_difference': (('a', 'b'), ()),
-    'reproduction_degree': (('masks',), ()),
-    'result_value': (('compare', 'result'), ('left', 'path', 'right')),
-    'same_smoothness_as_bspline': (('family', 'grid'), ()),
-    'samples_function': (('candidate', 'x', 'y'), ()),
-    'shape_kept': (('mask', 'order', 'steps'), ('data',)),
-    'shape_order': ((), ('family', 'grid', 'masks', 'per_point_N_minus_1')),
-    'shape_order_at_least': ((), ('family', 'grid', 'masks')),
-    'shape_unconditional': (('order',), ('family', 'grid')),
-    'smoothness': (('mask',), ()),
-    'smoothness_grid': ((), ('family', 'fixed', 'grid', 'masks', 'mode')),
-    'support_length': ((), ('masks',)),
-    'support_within': ((), ('equal', 'masks')),
-    'table2_orders': (('function',), ()),
-    'table2_stated': (('function', 'measure', 'readings'), ()),
-    'table2_closest': (('function', 'y'), ()),
-    'd2_cubic_factor': (('q',), ()),
-    'lemma1_scaling': (('variant',), ('i0', 'tau')),
-    'table2_values': (('function',), ()),
-    'theorem1_psi': (('psi0',), ()),
-    'unverifiable': ((), ()),
-    'vertex_deviation': (('psi0',), ()),
+    "alshammari_identity": (("equation", "grid"), ()),
+    "b0_unique": ((), ()),
+    "basic_limit_positive": ((), ("level", "masks")),
+    "bell_difference_masks": (("mask", "orders"), ()),
+    "coefficients": (("mask",), ("divided_difference",)),
+    "condition_a": (("h", "psi0", "y"), ()),
+    "condition_m": (("psi0", "y"), ()),
+    "convexity_needs_d1_bell": ((), ("masks",)),
+    "data_property": (("property", "y"), ()),
+    "derivative_identity": (("order",), ("masks",)),
+    "difference_factor": (("order",), ("divided", "masks")),
+    "divided_symbol": (("beta", "mask"), ()),
+    "eq10": (("psi0", "q"), ()),
+    "eq11": (("beta", "mask"), ()),
+    "eq18": (("psi0",), ()),
+    "eq5_tau": (("i0",), ()),
+    "factor_power": ((), ("at_least", "family", "grid")),
+    "exact_range": (("curve", "k"), ()),
+    "exact_range_ends": (("curve", "k"), ()),
+    "families_equal": (("a", "b", "grid"), ()),
+    "family_property": (("family", "grid", "property"), ()),
+    "formulas_equal": (("max_N",), ()),
+    "generation_degree": ((), ("family", "grid", "masks")),
+    "generation_from_factor": ((), ("masks",)),
+    "interval_l1": (("family", "k"), ()),
+    "lemma5_zeros": (("mask",), ()),
+    "limit_error": (("i0", "psi_rule"), ("tau",)),
+    "masks_equal": (("a", "b"), ("up_to_shift",)),
+    "one_step_error": (("i0", "psi_rule"), ("tau",)),
+    "optimal_shape_order": ((), ("family", "grid")),
+    "printed_difference": (("index", "order", "y"), ()),
+    "printed_pair": ((), ("data",)),
+    "proof_step": (
+        ("relation",),
+        (
+            "assume",
+            "c",
+            "c_min",
+            "count",
+            "defs",
+            "indices",
+            "levels",
+            "psi0",
+            "readings",
+            "sample",
+            "seed",
+            "var",
+        ),
+    ),
+    "printed_label": (("labels",), ()),
+    "quotient_factor": (("box_power", "masks", "order"), ()),
+    "bell_shaped_literal": (("family", "grid"), ("fixed", "order")),
+    "parameter_exists_shape": (("family", "order", "var"), ("fixed",)),
+    "random_bell_step": (("step",), ("count", "factor", "seed")),
+    "property": (("masks", "property"), ()),
+    "random_alshammari": (("psi_range", "statement"), ("count", "seed", "steps")),
+    "random_bell": (("property",), ("count", "factor", "seed")),
+    "random_family": (("property",), ("count", "seed")),
+    "random_shape": (("order",), ("count", "masks", "seed", "steps")),
+    "random_theorem": (("theorem",), ("masks", "seed")),
+    "relative_difference": (("a", "b"), ()),
+    "reproduction_degree": (("masks",), ()),
+    "result_value": (("compare", "result"), ("left", "path", "right")),
+    "same_smoothness_as_bspline": (("family", "grid"), ()),
+    "samples_function": (("candidate", "x", "y"), ()),
+    "shape_kept": (("mask", "order", "steps"), ("data",)),
+    "shape_order": ((), ("family", "grid", "masks", "per_point_N_minus_1")),
+    "shape_order_at_least": ((), ("family", "grid", "masks")),
+    "shape_unconditional": (("order",), ("family", "grid")),
+    "smoothness": (("mask",), ()),
+    "smoothness_grid": ((), ("family", "fixed", "grid", "masks", "mode")),
+    "support_length": ((), ("masks",)),
+    "support_within": ((), ("equal", "masks")),
+    "table2_orders": (("function",), ()),
+    "table2_stated": (("function", "measure", "readings"), ()),
+    "table2_closest": (("function", "y"), ()),
+    "d2_cubic_factor": (("q",), ()),
+    "lemma1_scaling": (("variant",), ("i0", "tau")),
+    "table2_values": (("function",), ()),
+    "theorem1_psi": (("psi0",), ()),
+    "unverifiable": ((), ()),
+    "vertex_deviation": (("psi0",), ()),
 }
 # kinds that read their masks from `masks`, `mask` or `family` (+ `grid`): one of them is needed
-MASKS_OF_KINDS = frozenset(['basic_limit_positive', 'convexity_needs_d1_bell', 'derivative_identity', 'difference_factor', 'factor_power', 'generation_degree', 'generation_from_factor', 'optimal_shape_order', 'random_shape', 'shape_order', 'shape_order_at_least', 'shape_unconditional', 'smoothness_grid', 'support_length', 'support_within'])
+MASKS_OF_KINDS = frozenset(
+    [
+        "basic_limit_positive",
+        "convexity_needs_d1_bell",
+        "derivative_identity",
+        "difference_factor",
+        "factor_power",
+        "generation_degree",
+        "generation_from_factor",
+        "optimal_shape_order",
+        "random_shape",
+        "shape_order",
+        "shape_order_at_least",
+        "shape_unconditional",
+        "smoothness_grid",
+        "support_length",
+        "support_within",
+    ]
+)
 
 # kinds whose published value is a mapping: its keys
 PUBLISHED_KEYS = {"printed_pair": ("first", "second"), "eq18": ("factor", "shift")}
@@ -114,12 +154,14 @@ PUBLISHED_KEYS = {"printed_pair": ("first", "second"), "eq18": ("factor", "shift
 _MASK_SOURCE_KEYS = ("mask", "masks", "family", "grid", "fixed")
 
 # budgets of the workflow (parse time)
-MAX_SWEEP_POINTS = 100_000     # points of all sweeps together (a point is one exact analysis)
-MAX_CHUNK_JOBS = 5_000         # chunk jobs of sweeps and regularity curves (the DAG Snakemake builds)
-DEFAULT_MAX_BYTES = 4 << 30    # memory.max_bytes: bytes of exact values one figure may need
+MAX_SWEEP_POINTS = 100_000  # points of all sweeps together (a point is one exact analysis)
+MAX_CHUNK_JOBS = 5_000  # chunk jobs of sweeps and regularity curves (the DAG Snakemake builds)
+DEFAULT_MAX_BYTES = 4 << 30  # memory.max_bytes: bytes of exact values one figure may need
 
 
-def check_claim_args(items: list, source: str, list_key: str = "claims", common: tuple = CLAIM_COMMON_KEYS) -> None:
+def check_claim_args(
+    items: list, source: str, list_key: str = "claims", common: tuple = CLAIM_COMMON_KEYS
+) -> None:
     """Check that every claim (or finding) has exactly the arguments of its kind.
 
     An unknown key (a typo) is an error naming the nearest valid key; a missing required key,
@@ -169,10 +211,20 @@ def check_claim_args(items: list, source: str, list_key: str = "claims", common:
                 raise unknown_key(source, where, key, sorted(allowed))
         for key in required:
             if key not in item:
-                raise ConfigError(f"{source}: {where}: missing key {key!r} (kind {kind!r} needs {', '.join(required)})")
+                raise ConfigError(
+                    f"{source}: {where}: missing key {key!r} (kind {kind!r} needs {', '.join(required)})"
+                )
         if kind in MASKS_OF_KINDS and not any(k in item for k in ("mask", "masks", "family")):
-            raise ConfigError(f"{source}: {where}: kind {kind!r} needs its masks: give 'masks', 'mask' or 'family' with 'grid'")
-        if "family" in item and "masks" not in item and "mask" not in item and kind in MASKS_OF_KINDS and "grid" not in item:
+            raise ConfigError(
+                f"{source}: {where}: kind {kind!r} needs its masks: give 'masks', 'mask' or 'family' with 'grid'"
+            )
+        if (
+            "family" in item
+            and "masks" not in item
+            and "mask" not in item
+            and kind in MASKS_OF_KINDS
+            and "grid" not in item
+        ):
             raise ConfigError(f"{source}: {where}: kind {kind!r} with 'family' needs 'grid'")
         for field in ("published", "corrected", "perturbed", "expected"):
             value = item.get(field)
@@ -195,7 +247,9 @@ def check_claim_args(items: list, source: str, list_key: str = "claims", common:
             need = ("left", "right") if item.get("compare") == "less" else ("path",)
             for key in need:
                 if key not in item:
-                    raise ConfigError(f"{source}: {where}: missing key {key!r} (result_value with compare {item.get('compare')!r})")
+                    raise ConfigError(
+                        f"{source}: {where}: missing key {key!r} (result_value with compare {item.get('compare')!r})"
+                    )
 
 
 def _known(source, where, value, known, what) -> None:
@@ -233,7 +287,9 @@ def _figure_values(spec: dict) -> int:
     n = len(spec.get("polygon") or spec.get("data") or spec.get("x") or [0])
     width = 2 if "polygon" in spec else 1
     curves = spec.get("curves") or {}
-    count = max(1, len(curves)) + sum(len(p.get("curves", [])) for p in spec.get("panels", []) if isinstance(p, dict))
+    count = max(1, len(curves)) + sum(
+        len(p.get("curves", [])) for p in spec.get("panels", []) if isinstance(p, dict)
+    )
     # a limit at level L of n points with a mask of support < 40 has at most (n + 40) 3^L points
     return (n + 40) * 3 ** min(level, 60) * width * max(1, count)
 
@@ -274,14 +330,27 @@ def _check_claim_families(src: str, where: str, claim: dict) -> None:
                 raise unknown_key(src, f"{where}.{part}", key, params)
             if part == "grid":
                 if not isinstance(values, list) or not values:
-                    raise ConfigError(f"{src}: {where}.grid.{key}: {values!r}: must be a non-empty list of values")
+                    raise ConfigError(
+                        f"{src}: {where}.grid.{key}: {values!r}: must be a non-empty list of values"
+                    )
                 size *= len(values)
     if size > MAX_CLAIM_GRID_POINTS:
-        raise ConfigError(f"{src}: {where}.grid: {size:,} points: over the limit of {MAX_CLAIM_GRID_POINTS:,}")
+        raise ConfigError(
+            f"{src}: {where}.grid: {size:,} points: over the limit of {MAX_CLAIM_GRID_POINTS:,}"
+        )
 
 
-def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg: dict, sweeps_cfg: dict,
-                   captions: dict, *, scale: int = 1, chunk_size: int | None = None) -> dict:
+def check_workflow(
+    config: dict,
+    masks_cfg: dict,
+    claims_cfg: dict,
+    findings_cfg: dict,
+    sweeps_cfg: dict,
+    captions: dict,
+    *,
+    scale: int = 1,
+    chunk_size: int | None = None,
+) -> dict:
     """Check every cross-reference and budget of the configuration, at parse time.
 
     Parameters
@@ -320,11 +389,16 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
     check_claim_ids(claims_cfg["claims"])
     check_claim_args(claims_cfg["claims"], claims_src)
     check_claim_args(findings_cfg["findings"], "config/findings.yaml", "findings", FINDING_COMMON_KEYS)
-    for src, key, items in ((claims_src, "claims", claims_cfg["claims"]), ("config/findings.yaml", "findings", findings_cfg["findings"])):
+    for src, key, items in (
+        (claims_src, "claims", claims_cfg["claims"]),
+        ("config/findings.yaml", "findings", findings_cfg["findings"]),
+    ):
         for i, claim in enumerate(items):
             where = f"{key}[{i}] ({claim.get('id')})"
             if claim.get("kind") not in KINDS:
-                raise ConfigError(f"{src}: {where}.kind: {claim.get('kind')!r}: unknown kind{did_you_mean(claim.get('kind'), KINDS)}")
+                raise ConfigError(
+                    f"{src}: {where}.kind: {claim.get('kind')!r}: unknown kind{did_you_mean(claim.get('kind'), KINDS)}"
+                )
             for k in ("mask", "a", "b"):
                 if isinstance(claim.get(k), str):
                     _known(src, f"{where}.{k}", claim[k], known, "mask in config/masks.yaml")
@@ -338,20 +412,30 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
 
                 _known(src, f"{where}.curve", claim.get("curve"), CURVES, "regularity curve")
     for row_i, row in enumerate(claims_cfg["tables"]["pitolli2014_table1"]["rows"]):
-        _known(claims_src, f"tables.pitolli2014_table1.rows[{row_i}].mask", row["mask"], known, "mask in config/masks.yaml")
+        _known(
+            claims_src,
+            f"tables.pitolli2014_table1.rows[{row_i}].mask",
+            row["mask"],
+            known,
+            "mask in config/masks.yaml",
+        )
 
     # config.yaml: precision, masks of every artifact, budgets of every figure
     prec = config["precision"]
     if prec["min_certified_digits"] > prec["dps"]:
-        raise ConfigError(f"{cfg_src}: precision.min_certified_digits: {prec['min_certified_digits']}: "
-                          f"cannot exceed precision.dps ({prec['dps']})")
+        raise ConfigError(
+            f"{cfg_src}: precision.min_certified_digits: {prec['min_certified_digits']}: "
+            f"cannot exceed precision.dps ({prec['dps']})"
+        )
     if prec["report_digits"] > prec["min_certified_digits"]:
-        raise ConfigError(f"{cfg_src}: precision.report_digits: {prec['report_digits']}: "
-                          f"must not exceed precision.min_certified_digits ({prec['min_certified_digits']}): "
-                          f"only certified digits are reported")
+        raise ConfigError(
+            f"{cfg_src}: precision.report_digits: {prec['report_digits']}: "
+            f"must not exceed precision.min_certified_digits ({prec['min_certified_digits']}): "
+            f"only certified digits are reported"
+        )
     max_points = config["memory"]["max_points"]
     max_bytes = config["memory"].get("max_bytes", DEFAULT_MAX_BYTES)
-    check_registry(config, claims_cfg["tables"])   # build functions, sections, published tables
+    check_registry(config, claims_cfg["tables"])  # build functions, sections, published tables
     for paper in config["papers"]:
         for artifact in artifacts_of(paper):
             if artifact.section is None:
@@ -360,26 +444,34 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
             for path, name in _mask_names_in(spec, f"{paper}.{artifact.section}"):
                 _known(cfg_src, path, name, known, "mask in config/masks.yaml")
             if artifact.kind == "figure":
-                for _, name in _mask_names_in(spec, ""):   # every figure draws limits: convergence is needed
+                for _, name in _mask_names_in(spec, ""):  # every figure draws limits: convergence is needed
                     try:
                         built[name].require_sum_rules()
                     except SubdivError as err:
-                        raise ConfigError(f"{cfg_src}: {artifact.key.replace('/', '.')}: mask {name!r} "
-                                          f"(config/masks.yaml): {err}") from None
+                        raise ConfigError(
+                            f"{cfg_src}: {artifact.key.replace('/', '.')}: mask {name!r} "
+                            f"(config/masks.yaml): {err}"
+                        ) from None
                 values = _figure_values(spec)
                 what = "level" if "level" in spec else "steps"
                 if values > max_points:
-                    raise ConfigError(f"{cfg_src}: {paper}.{artifact.name}.{what}: {spec.get(what)}: would produce about "
-                                      f"{values:,} values, over the budget of {max_points:,} (memory.max_points)")
+                    raise ConfigError(
+                        f"{cfg_src}: {paper}.{artifact.name}.{what}: {spec.get(what)}: would produce about "
+                        f"{values:,} values, over the budget of {max_points:,} (memory.max_points)"
+                    )
                 if values * BYTES_PER_VALUE > max_bytes:
-                    raise ConfigError(f"{cfg_src}: {paper}.{artifact.name}.{what}: {spec.get(what)}: would need about "
-                                      f"{values * BYTES_PER_VALUE:,} bytes, over the limit of {max_bytes:,} (memory.max_bytes)")
+                    raise ConfigError(
+                        f"{cfg_src}: {paper}.{artifact.name}.{what}: {spec.get(what)}: would need about "
+                        f"{values * BYTES_PER_VALUE:,} bytes, over the limit of {max_bytes:,} (memory.max_bytes)"
+                    )
     for paper in ("pitolli2014", "alshammari2025"):
         used = {a.section for a in artifacts_of(paper) if a.section}
         for section in config[paper]:
             if section not in used:
-                raise ConfigError(f"{cfg_src}: {paper}.{section}: no artifact reads this section"
-                                  f"{did_you_mean(section, sorted(used))}")
+                raise ConfigError(
+                    f"{cfg_src}: {paper}.{section}: no artifact reads this section"
+                    f"{did_you_mean(section, sorted(used))}"
+                )
 
     # captions: one per artifact, none for an artifact that does not exist
     for paper in ("pitolli2014", "alshammari2025"):
@@ -387,11 +479,15 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
         have = captions.get(paper) or {}
         for name in names:
             if name not in have:
-                raise ConfigError(f"config/captions.yaml: {paper}.{name}: missing: every figure and table needs "
-                                  f"'caption' and 'computed'")
+                raise ConfigError(
+                    f"config/captions.yaml: {paper}.{name}: missing: every figure and table needs "
+                    f"'caption' and 'computed'"
+                )
         for name in have:
             if name not in names:
-                raise ConfigError(f"config/captions.yaml: {paper}.{name}: no such figure or table{did_you_mean(name, names)}")
+                raise ConfigError(
+                    f"config/captions.yaml: {paper}.{name}: no such figure or table{did_you_mean(name, names)}"
+                )
 
     # sweeps: families, compute names, test data, plot axes, enabled names, total points, jobs
     sw_src = "config/sweeps.yaml"
@@ -410,10 +506,22 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
         where = f"sweeps.{name}"
         for j, item in enumerate(spec["compute"]):
             if isinstance(item, str):
-                _known(sw_src, f"{where}.compute[{j}]", item, [k for k in COMPUTE_KEYS if k != "keeps"], "compute key")
+                _known(
+                    sw_src,
+                    f"{where}.compute[{j}]",
+                    item,
+                    [k for k in COMPUTE_KEYS if k != "keeps"],
+                    "compute key",
+                )
             else:
                 for t, data_name in enumerate(item.get("keeps", [])):
-                    _known(sw_src, f"{where}.compute[{j}].keeps[{t}]", data_name, test_data, "data set in test_data")
+                    _known(
+                        sw_src,
+                        f"{where}.compute[{j}].keeps[{t}]",
+                        data_name,
+                        test_data,
+                        "data set in test_data",
+                    )
         axes = list(spec["grid"])
         for key in ("x", "y", "group"):
             if key in spec.get("plot", {}):
@@ -427,8 +535,10 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
         sizes[name] = grid.size
         total += grid.size
         if total > MAX_SWEEP_POINTS:
-            raise ConfigError(f"{sw_src}: {where}.grid: {grid.size:,} points ({total:,} in all sweeps so far): over the "
-                              f"limit of {MAX_SWEEP_POINTS:,} sweep points")
+            raise ConfigError(
+                f"{sw_src}: {where}.grid: {grid.size:,} points ({total:,} in all sweeps so far): over the "
+                f"limit of {MAX_SWEEP_POINTS:,} sweep points"
+            )
         # one point of every axis must build a mask (parameter names and values of the family)
         try:
             from ..families import make_mask
@@ -444,12 +554,16 @@ def check_workflow(config: dict, masks_cfg: dict, claims_cfg: dict, findings_cfg
 
     jobs += len(CURVES) * -(-reg["points"] // reg["chunk_size"])
     if jobs > MAX_CHUNK_JOBS:
-        raise ConfigError(f"{cfg_src}: sweep_chunk_size/regularity.chunk_size: {jobs:,} chunk jobs: over the limit "
-                          f"of {MAX_CHUNK_JOBS:,}; use larger chunks")
+        raise ConfigError(
+            f"{cfg_src}: sweep_chunk_size/regularity.chunk_size: {jobs:,} chunk jobs: over the limit "
+            f"of {MAX_CHUNK_JOBS:,}; use larger chunks"
+        )
     return sizes
 
 
-def load_workflow_config(root: str | Path = ".", config: dict | None = None, results: str = "results") -> dict:
+def load_workflow_config(
+    root: str | Path = ".", config: dict | None = None, results: str = "results"
+) -> dict:
     """Load and check every config file under ``root`` once (the workflow's parse-time entry point).
 
     Parameters
@@ -495,8 +609,16 @@ def load_workflow_config(root: str | Path = ".", config: dict | None = None, res
     cfg, sweeps = data["config"], data["sweeps"]
     scale = sweeps["large_factor"] if cfg.get("sweep_scale", sweeps["sweep_scale"]) == "large" else 1
     chunk = int(cfg.get("sweep_chunk_size", sweeps["chunk_size"]))
-    data["sweep_sizes"] = check_workflow(cfg, data["masks"], data["claims"], data["findings"], sweeps,
-                                         data["captions"], scale=scale, chunk_size=chunk)
+    data["sweep_sizes"] = check_workflow(
+        cfg,
+        data["masks"],
+        data["claims"],
+        data["findings"],
+        sweeps,
+        data["captions"],
+        scale=scale,
+        chunk_size=chunk,
+    )
     data["sweep_scale"] = scale
     sweeps["chunk_size"] = chunk
     # one chunk job per sweep and curve at the default scale, the configured chunks at `large`
@@ -508,7 +630,9 @@ def load_workflow_config(root: str | Path = ".", config: dict | None = None, res
     enabled = cfg.get("sweeps_enabled", list(sweeps["sweeps"]))
     data["sweep_names"] = [name for name in sweeps["sweeps"] if name in enabled]
     data["regularity"] = {"points": 500, "chunk_size": 250, **cfg.get("regularity", {})}
-    reg_size, reg_chunks = chunk_plan(data["regularity"]["points"], data["regularity"]["chunk_size"] if scale > 1 else None)
+    reg_size, reg_chunks = chunk_plan(
+        data["regularity"]["points"], data["regularity"]["chunk_size"] if scale > 1 else None
+    )
     data["regularity_chunk_size"], data["regularity_chunks"] = reg_size, reg_chunks
     data["regularity_curves"] = list(CURVES)
     data["referee"] = load_referee(root)
@@ -548,8 +672,10 @@ def check_output_directory(path: str | Path, shown: str = "results") -> None:
     if path.is_dir():  # a job would fail writing into (or creating a folder in) one of its folders
         for sub in sorted(p for p in path.rglob("*") if p.is_dir()):
             if not os.access(sub, os.W_OK | os.X_OK):
-                raise ConfigError(f"{shown}/{sub.relative_to(path).as_posix()}: a results folder is not writable "
-                                  f"(fix its permissions or remove it)")
+                raise ConfigError(
+                    f"{shown}/{sub.relative_to(path).as_posix()}: a results folder is not writable "
+                    f"(fix its permissions or remove it)"
+                )
     parent = path.absolute().parent
     if not path.exists() and not os.access(parent, os.W_OK):
         raise ConfigError(f"{parent}: cannot create the output directory {shown}/ here (not writable)")
