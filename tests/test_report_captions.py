@@ -47,12 +47,16 @@ ARTIFACTS = [
     "rst, paper, wildcards", ARTIFACTS, ids=[f"{p}-{w['name']}" for _, p, w in ARTIFACTS]
 )
 def test_artifact_caption_renders(rst, paper, wildcards):
+    """The paper's caption is shown, its ``$...$`` formulas typeset by docutils' math role (no raw TeX)."""
     html = render(rst, {}, wildcards)
     name = wildcards["name"]
+    caption = CAPTIONS[paper][name]["caption"]
     assert f"{paper} {name}" in html and "Paper's caption" in html
-    assert CAPTIONS[paper][name]["caption"][:12].replace("_", "").replace("*", "") in html.replace(
-        "_", ""
-    ).replace("*", "")
+    plain = caption.split("$")[0][:12]
+    assert plain.replace("_", "").replace("*", "") in html.replace("_", "").replace("*", "")
+    assert "$" not in html
+    if "$" in caption:
+        assert 'class="formula"' in html
 
 
 def test_table2_caption_without_wildcards():
