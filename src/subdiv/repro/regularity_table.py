@@ -407,11 +407,12 @@ def _candidates(
     (generic grid points), deduplicated, in order of first appearance."""
     words = [(i,) for i in range(len(A))]
     for r in rows:
-        value = Fraction(r["param"])
-        if r["product"] and int(r["k_used"]) == K and build(value).support == support:
-            word = tuple(int(x) for x in r["product"].split())
-            if word not in words:
-                words.append(word)
+        if not r["product"] or int(r["k_used"]) != K:
+            continue
+        word = tuple(int(x) for x in r["product"].split())
+        # the mask is built (the costly test) only for a product not seen yet
+        if word not in words and build(Fraction(r["param"])).support == support:
+            words.append(word)
     out, seen = [], set()
     for word in words:
         for factor in charpoly_factors(A, B, word, param):
@@ -487,10 +488,6 @@ def _just_right(root: Any) -> Fraction:
     return root.rational if root.rational is not None else root.narrowed(Fraction(1, 10**30)).hi
 
 
-def _inside(value: Fraction, lo: dict, hi: dict) -> bool:
-    return Fraction(lo["interval"][0]) <= value <= Fraction(hi["interval"][1])
-
-
 def _grid_pieces(
     candidates: list[dict],
     rows: list[dict],
@@ -529,6 +526,19 @@ def _grid_pieces(
     return pieces, ends
 
 
+def _scan(curve: str, entries: list[dict]) -> tuple[Fraction, Fraction]:
+    """The scan interval of a curve: the one its entries of ``exact_ranges.json`` record (the exact JSR
+    decisions of :func:`subdiv.repro.regularity_curves.scan_interval` made once, by that job), else
+    computed; entries that disagree are an error."""
+    scans = {tuple(e["scan"]) for e in entries}
+    if not scans:
+        return scan_interval(curve)
+    if len(scans) > 1:
+        raise SubdivError(f"regularity curve {curve}: its entries record different scans {sorted(scans)}")
+    ((lo, hi),) = scans
+    return Fraction(lo), Fraction(hi)
+
+
 def closed_form(curve: str, csv_text: str, entries: list[dict]) -> dict:
     """One curve's closed-form table: the pieces of ``alpha(p)`` and the exact ``C^k`` ranges.
 
@@ -539,7 +549,8 @@ def closed_form(curve: str, csv_text: str, entries: list[dict]) -> dict:
     csv_text : str
         Its CSV (grid rows with the special points, :func:`subdiv.repro.regularity_curves.add_points`).
     entries : list of dict
-        Its entries of ``exact_ranges.json`` (:func:`subdiv.repro.regularity_curves.exact_ranges`).
+        Its entries of ``exact_ranges.json`` (:func:`subdiv.repro.regularity_curves.exact_ranges`);
+        their ``scan`` is the scan interval (computed when there are none).
 
     Returns
     -------
@@ -566,15 +577,17 @@ def closed_form(curve: str, csv_text: str, entries: list[dict]) -> dict:
     rows = sorted(csv.DictReader(io.StringIO(csv_text)), key=lambda r: Fraction(r["param"]))
     build, K, A, B, support = _generic(curve, rows)
     candidates = _candidates(curve, rows, build, support, K, A, B, param)
-    lo, hi = scan_interval(curve)
+    lo, hi = _scan(curve, entries)
     if all(c["t_poly"] is not None for c in candidates):
         pieces, ends = _envelope(candidates, lo, hi, param)
     else:
         pieces, ends = _grid_pieces(candidates, rows, build, support, K, lo, hi, param)
+    values = [Fraction(r["param"]) for r in rows]
     out_pieces = []
     for i, p in enumerate(pieces):
         text, tex = _alpha_texts(K, tuple(p["product"]), p["t_poly"], p["factor_obj"], param)
-        inside = [r for r in rows if _inside(Fraction(r["param"]), ends[i], ends[i + 1])]
+        start, stop = Fraction(ends[i]["interval"][0]), Fraction(ends[i + 1]["interval"][1])
+        inside = [r for r, value in zip(rows, values) if start <= value <= stop]
         exact = sum(r["jsr_lower"] == r["jsr_upper"] for r in inside)
         status = (
             f"JSR exact (lower = upper) at all {len(inside)} grid points"
