@@ -5,6 +5,9 @@
 sample of a grid of levels ``i``, parameters ``psi0``, constants ``c``, random seeds and indices.
 It is written for Alshammari et al. (2025), Sect. 5, whose proofs manipulate the divided
 differences (2) of the level-i data ``g^i`` and of ``g^{i+1} = R_A g^i`` (rules (4)).
+
+Each expression is compiled once to a Python function over exact ``fmpq`` rationals (python-flint);
+a definition's values are memoised per sample, ``c`` and index.
 """
 
 from __future__ import annotations
@@ -14,6 +17,8 @@ import itertools
 import random
 from fractions import Fraction
 from functools import lru_cache
+
+from flint import fmpq
 
 from ..families import alshammari_b_mask_sect5, alshammari_rules
 from ..rational import format_rational, parse_rational
@@ -76,6 +81,7 @@ _OPS = {
     ast.LtE: ("<=", lambda a, b: a <= b),
     ast.GtE: (">=", lambda a, b: a >= b),
 }
+_INFIX = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}
 _SEQUENCES = ("g", "G", "B")
 _SCALARS = ("i", "psi", "c")
 _WINDOW = 40  # random level-i data on indices -_WINDOW .. _WINDOW
@@ -90,59 +96,65 @@ def _err(claim, key, value, what):
     return ConfigError(f"config/claims.yaml: {claim['id']}.{key}: {value!r}: {what}")
 
 
+_COMPILED: dict = {}  # (text, funcs, scalars) -> evaluator: every reading of every claim shares its defs
+
+
 def _compile(text: str, claim, key: str, funcs: set, scalars: set):
-    """Parse ``text`` into an evaluator ``f(env) -> Fraction``; only numbers, + - * / **, unary minus,
-    abs(), calls of ``funcs`` and the names ``scalars`` are allowed."""
+    """:func:`_compile_expression`, once per expression, function names and scalars (errors are not kept)."""
+    cache_key = (str(text), frozenset(funcs), frozenset(scalars))
+    if cache_key not in _COMPILED:
+        if len(_COMPILED) > 4096:
+            _COMPILED.clear()
+        _COMPILED[cache_key] = _compile_expression(text, claim, key, funcs, scalars)
+    return _COMPILED[cache_key]
+
+
+def _compile_expression(text: str, claim, key: str, funcs: set, scalars: set):
+    """Parse ``text`` into an evaluator ``f(x, i, psi, c, F) -> fmpq``; only numbers, + - * / **, unary
+    minus, abs(), calls of ``funcs`` and the names ``scalars`` are allowed.
+
+    The expression is compiled once to one Python function (exact ``fmpq`` arithmetic, left operand
+    first, as written): ``x`` is the value of the free name (the one of ``scalars`` that is not in
+    :data:`_SCALARS`), ``F`` maps a name of ``funcs`` to its function of one index."""
     try:
         tree = ast.parse(str(text), mode="eval").body
     except SyntaxError as err:
         raise _err(claim, key, text, f"not an expression ({err.msg})") from None
+    consts: dict = {}
+    local = {name: f"s_{name}" for name in _SCALARS}
 
-    def build(node):
+    def build(node) -> str:
         if (
             isinstance(node, ast.Constant)
             and isinstance(node.value, int)
             and not isinstance(node.value, bool)
         ):
-            v = Fraction(node.value)
-            return lambda env: v
+            name = f"k{len(consts)}"
+            consts[name] = fmpq(node.value)
+            return name
         if isinstance(node, ast.Name):
             if node.id not in scalars:
                 raise _err(claim, key, text, f"unknown name {node.id!r} (allowed: {sorted(scalars)})")
-            name = node.id
-            return lambda env: env[name]
+            return local.get(node.id, "x")
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
             inner = build(node.operand)
-            return (lambda env: -inner(env)) if isinstance(node.op, ast.USub) else inner
+            return f"(-{inner})" if isinstance(node.op, ast.USub) else inner
         if isinstance(node, ast.BinOp) and isinstance(
             node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
         ):
-            a, b, op = build(node.left), build(node.right), type(node.op)
-
-            def binop(env, a=a, b=b, op=op):
-                x, y = a(env), b(env)
-                if op is ast.Add:
-                    return x + y
-                if op is ast.Sub:
-                    return x - y
-                if op is ast.Mult:
-                    return x * y
-                if op is ast.Div:
-                    if y == 0:
-                        raise _Missing("division by zero")
-                    return x / y
-                if y.denominator != 1:
-                    raise ValueError("non-integer power")
-                return x ** int(y)
-
-            return binop
+            a, b = build(node.left), build(node.right)
+            if isinstance(node.op, ast.Div):
+                return f"_div({a}, {b})"
+            if isinstance(node.op, ast.Pow):
+                return f"_pow({a}, {b})"
+            return f"({a} {_INFIX[type(node.op)]} {b})"
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and not node.keywords:
             fname = node.func.id
             args = [build(a) for a in node.args]
             if fname == "abs" and len(args) == 1:
-                return lambda env: abs(args[0](env))
+                return f"abs({args[0]})"
             if fname == "max" and args:
-                return lambda env: max(a(env) for a in args)
+                return f"max(({', '.join(args)},))"
             if fname not in funcs:
                 raise _err(
                     claim,
@@ -152,10 +164,25 @@ def _compile(text: str, claim, key: str, funcs: set, scalars: set):
                 )
             if len(args) != 1:
                 raise _err(claim, key, text, f"{fname} takes one index")
-            return lambda env: env["__call__"](fname, args[0](env), env)
+            return f"F[{fname!r}]({args[0]})"
         raise _err(claim, key, text, f"{ast.dump(node)[:40]}...: not allowed in the expression language")
 
-    return build(tree)
+    body = build(tree)
+    namespace = dict(consts, _div=_div, _pow=_pow)
+    exec(f"def evaluate(x, s_i, s_psi, s_c, F):\n    return {body}\n", namespace)  # noqa: S102
+    return namespace["evaluate"]
+
+
+def _div(x, y):
+    if y == 0:
+        raise _Missing("division by zero")
+    return x / y
+
+
+def _pow(x, y):
+    if y.denominator != 1:
+        raise ValueError("non-integer power")
+    return x ** int(y)
 
 
 def _parse_def(key: str, claim):
@@ -165,6 +192,8 @@ def _parse_def(key: str, claim):
     name, arg = head[:-1].split("(", 1)
     if not name.isidentifier() or not arg.strip().isidentifier():
         raise _err(claim, "defs", key, "a definition is named like 'D3g(n)'")
+    if arg.strip() in _SCALARS:
+        raise _err(claim, "defs", key, f"the argument must not be one of the scalars {', '.join(_SCALARS)}")
     return name.strip(), arg.strip()
 
 
@@ -207,6 +236,71 @@ def _data_tables(sample: str, seed: int, psi: Fraction) -> dict:
         "G": _table(refine(alshammari_rules(psi), g, 1)),
         "B": _table(refine(alshammari_b_mask_sect5(), g, 1)),
     }
+
+
+def _to_fmpq(value: Fraction) -> fmpq:
+    return fmpq(value.numerator, value.denominator)
+
+
+def _to_fraction(value: fmpq) -> Fraction:
+    return Fraction(int(value.p), int(value.q))
+
+
+@lru_cache(maxsize=256)
+def _exact_tables(sample: str, seed: int, psi: Fraction) -> dict:
+    """:func:`_data_tables` in ``fmpq`` (exact, and much faster to compute with than Fraction)."""
+    return {
+        name: {k: _to_fmpq(v) for k, v in table.items()}
+        for name, table in _data_tables(sample, seed, psi).items()
+    }
+
+
+def _lookup(name: str, table: dict):
+    """The function of one index of a sequence (``g``, ``G``, ``B``): its value, _Missing outside the data."""
+
+    def value(idx):
+        if idx.denominator != 1:
+            raise ValueError(f"non-integer index {idx}")
+        try:
+            return table[int(idx)]
+        except KeyError:
+            raise _Missing(name) from None
+
+    return value
+
+
+def _memoised(evaluate, level: fmpq, psi: fmpq, c: fmpq, functions: dict):
+    """The function of one index of a definition at fixed ``i``, ``psi``, ``c``: evaluated once per index
+    (a value outside the data is remembered as its _Missing)."""
+    memo: dict = {}
+
+    def value(idx):
+        if idx.denominator != 1:
+            raise ValueError(f"non-integer index {idx}")
+        n = int(idx)
+        try:
+            result = memo[n]
+        except KeyError:
+            try:
+                result = evaluate(idx, level, psi, c, functions)
+            except _Missing as err:
+                result = err
+            memo[n] = result
+        if type(result) is _Missing:
+            raise result
+        return result
+
+    return value
+
+
+def _functions(tables: dict, compiled: dict, level: fmpq, psi: fmpq, c: fmpq) -> dict:
+    """Every callable name of a sample at one ``c``: the sequences (they win over a definition of the same
+    name), then the definitions."""
+    functions: dict = {name: _lookup(name, table) for name, table in tables.items()}
+    for name, (_arg, evaluate) in compiled.items():
+        if name not in functions:
+            functions[name] = _memoised(evaluate, level, psi, c, functions)
+    return functions
 
 
 def k_proof_step(claim, ctx):
@@ -258,6 +352,9 @@ def k_proof_step(claim, ctx):
     if sample not in ("random", "increasing", "convex"):
         raise _err(claim, "sample", sample, "use random, increasing or convex")
 
+    if var in _SCALARS:
+        raise _err(claim, "var", var, f"must not be one of the scalars {', '.join(_SCALARS)}")
+    assume_indices = [fmpq(n) for n in range(-_ASSUME_RANGE, _ASSUME_RANGE + 1)]
     results = []
     tested_total = 0
     for rname, rdefs in readings:
@@ -282,47 +379,33 @@ def k_proof_step(claim, ctx):
         for seed, psi, level in itertools.product(seeds, psis, levels):
             if failure:
                 break
-            tables = _data_tables(sample, seed, psi)
-            memo: dict = {}  # a definition depends on its argument and the scalars i, psi, c only
+            tables = _exact_tables(sample, seed, psi)
+            level_q, psi_q = fmpq(level), _to_fmpq(psi)
+            by_c: dict = {}  # c -> the functions of every name (a definition's values memoised by index)
 
-            def call(fname, idx, env, tables=tables, memo=memo, compiled=compiled):
-                if idx.denominator != 1:
-                    raise ValueError(f"non-integer index {idx}")
-                if fname in tables:
-                    try:
-                        return tables[fname][int(idx)]
-                    except KeyError:
-                        raise _Missing(fname) from None
-                key = (fname, idx, env["c"])
-                if key not in memo:
-                    arg, fn = compiled[fname]
-                    try:
-                        memo[key] = fn(dict(env, **{arg: idx}))
-                    except _Missing as err:
-                        memo[key] = err
-                value = memo[key]
-                if isinstance(value, _Missing):
-                    raise value
-                return value
+            def functions(c, tables=tables, level_q=level_q, psi_q=psi_q, by_c=by_c, compiled=compiled):
+                if c not in by_c:
+                    by_c[c] = _functions(tables, compiled, level_q, psi_q, c)
+                return by_c[c]
 
-            base = {"i": Fraction(level), "psi": psi, "__call__": call}
-            c_values = cs
+            c_values = [_to_fmpq(c) for c in cs]
             if c_min is not None:
+                one = fmpq(1)
+                funcs_one = functions(one)
                 vals = []
-                for n in range(-_ASSUME_RANGE, _ASSUME_RANGE + 1):
+                for n in assume_indices:
                     try:
-                        vals.append(c_min(dict(base, c=Fraction(1), **{var: Fraction(n)})))
+                        vals.append(c_min(n, level_q, psi_q, one, funcs_one))
                     except _Missing:
                         continue
                 c_values = [max(vals)] if vals and max(vals) > 0 else []
             for c in c_values:
-                env0 = dict(base, c=c)
+                funcs_c = functions(c)
                 ok_assume = True
                 for _sym, fn, lhs, rhs in assumes:
-                    for n in range(-_ASSUME_RANGE, _ASSUME_RANGE + 1):
-                        env = dict(env0, **{var: Fraction(n)})
+                    for n in assume_indices:
                         try:
-                            a, b = lhs(env), rhs(env)
+                            a, b = lhs(n, level_q, psi_q, c, funcs_c), rhs(n, level_q, psi_q, c, funcs_c)
                         except _Missing:
                             continue
                         if not fn(a, b):
@@ -334,14 +417,14 @@ def k_proof_step(claim, ctx):
                     continue
                 sym, fn, lhs, rhs = rel
                 for n in range(lo, hi + 1):
-                    env = dict(env0, **{var: Fraction(n)})
+                    n_q = fmpq(n)
                     try:
-                        a, b = lhs(env), rhs(env)
+                        a, b = lhs(n_q, level_q, psi_q, c, funcs_c), rhs(n_q, level_q, psi_q, c, funcs_c)
                     except _Missing:
                         continue
                     tested += 1
                     if not fn(a, b):
-                        failure = (level, psi, c, seed, n, a, b)
+                        failure = (level, psi, _to_fraction(c), seed, n, _to_fraction(a), _to_fraction(b))
                         break
                 if failure:
                     break
