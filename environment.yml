@@ -20,6 +20,8 @@ dependencies:
   - snakemake-executor-plugin-slurm>=1
   - jinja2>=3.1
   - latex2mathml>=3.81
+  - pandas>=2.1
+  - tabulate>=0.9
   # tests and formatters
   - pytest>=8
   - hypothesis>=6

@@ -5,7 +5,9 @@
   line ``cannot write <path>: <reason>`` and leaves no temporary file).
 - :func:`write_json` -- sorted keys, fixed indentation, trailing newline.
 - :func:`write_table` -- one table as ``.csv``, ``.md`` and ``.tex`` (same rows, same order).
-- :func:`csv_table`, :func:`markdown_table`, :func:`latex_table` -- the text forms.
+- :func:`csv_table`, :func:`markdown_table`, :func:`latex_table` -- the text forms, written by pandas
+  (``DataFrame.to_csv``, ``DataFrame.to_markdown`` through tabulate, ``Styler.to_latex``) from a
+  frame of text cells (:func:`format_cell`), so pandas never infers or formats a number.
 - :func:`merge_csv_chunks` -- the rows of chunked CSV outputs (sweeps, regularity curves), in order.
 - :func:`format_cell` -- the text of one table cell (booleans, exact rationals, lists).
 """
@@ -111,6 +113,13 @@ def format_cell(value: object, booleans: tuple[str, str] = ("yes", "no")) -> str
     return str(value)
 
 
+def _text_frame(columns: list[str], rows: list[list]):
+    """A :class:`pandas.DataFrame` of the cells' texts (:func:`format_cell`), dtype ``object``."""
+    import pandas as pd
+
+    return pd.DataFrame([[format_cell(v) for v in row] for row in rows], columns=list(columns), dtype=object)
+
+
 def csv_table(columns: list[str], rows: list[list]) -> str:
     """RFC-4180 CSV text of a table, with ``\\n`` line ends.
 
@@ -131,15 +140,7 @@ def csv_table(columns: list[str], rows: list[list]) -> str:
     >>> csv_table(["a", "b"], [[True, "x,y"]])
     'a,b\\nyes,"x,y"\\n'
     """
-    import csv
-    import io as _io
-
-    buf = _io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(columns)
-    for row in rows:
-        writer.writerow([format_cell(v) for v in row])
-    return buf.getvalue()
+    return _text_frame(columns, rows).to_csv(index=False, lineterminator="\n")
 
 
 def merge_csv_chunks(
@@ -190,12 +191,13 @@ def merge_csv_chunks(
 
 
 def markdown_table(columns: list[str], rows: list[list]) -> str:
-    """A GitHub-flavoured Markdown table.
+    """A GitHub-flavoured Markdown table (``DataFrame.to_markdown``: tabulate's ``pipe`` format).
 
     Parameters
     ----------
     columns, rows
-        The table, as for :func:`csv_table`; ``|`` in a cell is escaped.
+        The table, as for :func:`csv_table`; ``|`` in a header or cell is escaped. The cells are
+        shown as their text (no number parsing), left-aligned, the columns padded to one width.
 
     Returns
     -------
@@ -205,41 +207,28 @@ def markdown_table(columns: list[str], rows: list[list]) -> str:
     Examples
     --------
     >>> print(markdown_table(["a", "b"], [[1, "x|y"]]))
-    | a | b |
-    |---|---|
-    | 1 | x\\|y |
+    | a   | b    |
+    |:----|:-----|
+    | 1   | x\\|y |
     """
-    esc = lambda s: format_cell(s).replace("|", "\\|")  # noqa: E731
-    lines = ["| " + " | ".join(columns) + " |", "|" + "|".join("---" for _ in columns) + "|"]
-    lines += ["| " + " | ".join(esc(v) for v in row) + " |" for row in rows]
-    return "\n".join(lines)
 
+    def escape(text: str) -> str:
+        return text.replace("|", "\\|")
 
-_TEX = {
-    "&": r"\&",
-    "%": r"\%",
-    "$": r"\$",
-    "#": r"\#",
-    "_": r"\_",
-    "{": r"\{",
-    "}": r"\}",
-    "~": r"\textasciitilde{}",
-    "^": r"\textasciicircum{}",
-    "\\": r"\textbackslash{}",
-}
-
-
-def _tex(value) -> str:
-    return "".join(_TEX.get(ch, ch) for ch in format_cell(value))
+    frame = _text_frame(columns, rows).map(escape)
+    frame.columns = [escape(c) for c in frame.columns]
+    # disable_numparse: the cells are the text to show (tabulate would reformat "1e5" or "0.10")
+    return frame.to_markdown(index=False, disable_numparse=True)
 
 
 def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
-    """A booktabs ``tabular`` of a table, with the caption as a leading comment.
+    """A booktabs ``tabular`` of a table (``Styler.to_latex``), with the caption as a leading comment.
 
     Parameters
     ----------
     columns, rows
-        The table, as for :func:`csv_table`; TeX specials in a cell are escaped.
+        The table, as for :func:`csv_table`; TeX specials in a header or cell are escaped
+        (pandas' ``escape="latex"``: ``\\&``, ``\\_``, ..., ``~`` as ``\\textasciitilde``).
     caption : str, optional
         Written as the first line ``% caption`` (``% table`` if empty).
 
@@ -247,17 +236,23 @@ def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
     -------
     str
         The LaTeX text, without a trailing newline.
+
+    Examples
+    --------
+    >>> print(latex_table(["mask", "k_max"], [["b3", Fraction(1, 2)]], "demo"))
+    % demo
+    \\begin{tabular}{ll}
+    \\toprule
+    mask & k\\_max \\\\
+    \\midrule
+    b3 & 1/2 \\\\
+    \\bottomrule
+    \\end{tabular}
     """
-    lines = [
-        f"% {caption}" if caption else "% table",
-        r"\begin{tabular}{" + "l" * len(columns) + "}",
-        r"\toprule",
-        " & ".join(_tex(c) for c in columns) + r" \\",
-        r"\midrule",
-    ]
-    lines += [" & ".join(_tex(v) for v in row) + r" \\" for row in rows]
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+    frame = _text_frame(columns, rows)
+    styler = frame.style.hide(axis="index").format(escape="latex").format_index(escape="latex", axis=1)
+    tabular = styler.to_latex(hrules=True, column_format="l" * len(columns))
+    return (f"% {caption}" if caption else "% table") + "\n" + tabular.rstrip("\n")
 
 
 def write_table(stem: str | Path, columns: list[str], rows: list[list], caption: str = "") -> list[Path]:

@@ -1,0 +1,70 @@
+"""The result tables' text forms (subdiv.repro.io, written by pandas) against independent readers.
+
+- CSV: byte-identical to the standard library's ``csv.writer`` (the project's CSV bytes).
+- Markdown: every row splits back, at the unescaped ``|``, into the cells' texts.
+- LaTeX: every row has one field per column and no TeX special character left unescaped.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import re
+from fractions import Fraction
+
+from subdiv.repro.io import csv_table, format_cell, latex_table, markdown_table
+
+#: cells that need quoting, escaping or exact text: commas, quotes, newlines, pipes, TeX specials,
+#: numbers tabulate or pandas would reformat, empty cells, a lone empty cell (CSV writes "")
+COLUMNS = ["name", "k_max", "note"]
+ROWS = [
+    ["b3", Fraction(1, 3), 'a "quoted", comma'],
+    ["x|y", "1e5", "0.10"],
+    ["", None, "50% of $a_{1}$ & #2 ~ b^c \\ d"],
+    [True, False, [Fraction(6, 81), None, 1]],
+]
+
+
+def _stdlib_csv(columns, rows) -> str:
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(columns)
+    writer.writerows([format_cell(v) for v in row] for row in rows)
+    return buf.getvalue()
+
+
+def test_csv_table_bytes_equal_the_csv_module():
+    assert csv_table(COLUMNS, ROWS) == _stdlib_csv(COLUMNS, ROWS)
+    assert csv_table(["only"], [[""], [None]]) == _stdlib_csv(["only"], [[""], [None]]) == 'only\n""\n""\n'
+    assert csv_table(["a", "b"], []) == "a,b\n"
+    assert csv_table(["a", "b"], [["line\nbreak", "x"]]) == _stdlib_csv(["a", "b"], [["line\nbreak", "x"]])
+
+
+def test_markdown_table_rows_split_back_into_the_cells():
+    lines = markdown_table(COLUMNS, ROWS).split("\n")
+    assert len(lines) == 2 + len(ROWS)
+    assert re.fullmatch(r"\|(:-+\|)+", lines[1])
+
+    def cells(line: str) -> list[str]:
+        inner = line.strip()[1:-1]
+        return [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", inner)]
+
+    assert cells(lines[0]) == COLUMNS
+    assert [cells(line) for line in lines[2:]] == [[format_cell(v).strip() for v in row] for row in ROWS]
+
+
+def test_latex_table_escapes_every_tex_special():
+    lines = latex_table(COLUMNS, ROWS, "caption").split("\n")
+    assert lines[:3] == ["% caption", r"\begin{tabular}{lll}", r"\toprule"]
+    assert lines[4] == r"\midrule" and lines[-2:] == [r"\bottomrule", r"\end{tabular}"]
+    body = [lines[3], *lines[5:-2]]
+    assert len(body) == 1 + len(ROWS)
+    for line in body:
+        assert line.endswith(r" \\")
+        fields = line[: -len(r" \\")].split(" & ")
+        assert len(fields) == len(COLUMNS)
+        for field in fields:
+            # once the escapes (control words, backslash + special) are removed, no special is left
+            bare = re.sub(r"\\[A-Za-z]+(\{\})? ?|\\[&%$#_{}]", "", field)
+            assert not re.search(r"[&%$#_{}~^\\]", bare), field
+    assert r"k\_max" in lines[3] and r"50\% of \$a\_\{1\}\$ \& \#2" in lines[7]
