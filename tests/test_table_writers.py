@@ -3,6 +3,7 @@
 - CSV: byte-identical to the standard library's ``csv.writer`` (the project's CSV bytes).
 - Markdown: every row splits back, at the unescaped ``|``, into the cells' texts.
 - LaTeX: every row has one field per column and no TeX special character left unescaped.
+- Chunk merging (sweeps, regularity curves): the cells' text kept as written, rows in order.
 """
 
 from __future__ import annotations
@@ -12,7 +13,8 @@ import io
 import re
 from fractions import Fraction
 
-from subdiv.repro.io import csv_table, format_cell, latex_table, markdown_table
+from subdiv.repro.io import csv_table, format_cell, latex_table, markdown_table, merge_csv_chunks
+from subdiv.repro.regularity_curves import aggregate
 
 #: cells that need quoting, escaping or exact text: commas, quotes, newlines, pipes, TeX specials,
 #: numbers tabulate or pandas would reformat, empty cells, a lone empty cell (CSV writes "")
@@ -68,3 +70,12 @@ def test_latex_table_escapes_every_tex_special():
             bare = re.sub(r"\\[A-Za-z]+(\{\})? ?|\\[&%$#_{}]", "", field)
             assert not re.search(r"[&%$#_{}~^\\]", bare), field
     assert r"k\_max" in lines[3] and r"50\% of \$a\_\{1\}\$ \& \#2" in lines[7]
+
+
+def test_merged_chunks_keep_every_cell_as_text_and_sort_by_point():
+    """Cells pandas would parse (NA, nan, 1e5, 0.10, quoted commas, empty) come back as written."""
+    rows = [["3", "NA", "1e5"], ["0", "", 'x, "y"'], ["12", "nan", "0.10"], ["1", "true", "-0"]]
+    chunks = [_stdlib_csv(["point", "a", "b"], rows[:2]), "", _stdlib_csv(["point", "a", "b"], rows[2:])]
+    ordered = sorted(rows, key=lambda r: int(r[0]))
+    assert merge_csv_chunks(chunks).values.tolist() == ordered
+    assert aggregate(chunks[::-1]) == _stdlib_csv(["point", "a", "b"], ordered)

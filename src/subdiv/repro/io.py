@@ -8,7 +8,8 @@
 - :func:`csv_table`, :func:`markdown_table`, :func:`latex_table` -- the text forms, written by pandas
   (``DataFrame.to_csv``, ``DataFrame.to_markdown`` through tabulate, ``Styler.to_latex``) from a
   frame of text cells (:func:`format_cell`), so pandas never infers or formats a number.
-- :func:`merge_csv_chunks` -- the rows of chunked CSV outputs (sweeps, regularity curves), in order.
+- :func:`merge_csv_chunks` -- the rows of chunked CSV outputs (sweeps, regularity curves), in order, as
+  one ``pd.concat`` frame of text.
 - :func:`format_cell` -- the text of one table cell (booleans, exact rationals, lists).
 """
 
@@ -143,10 +144,8 @@ def csv_table(columns: list[str], rows: list[list]) -> str:
     return _text_frame(columns, rows).to_csv(index=False, lineterminator="\n")
 
 
-def merge_csv_chunks(
-    chunk_texts: list[str], what: str = "chunks", first: str | None = None
-) -> tuple[list[str], list[list[str]]]:
-    """Header and rows of CSV chunks (one header each), sorted by the integer first column.
+def merge_csv_chunks(chunk_texts: list[str], what: str = "chunks", first: str | None = None):
+    """The rows of CSV chunks (one header each) as one frame of text, sorted by the integer first column.
 
     Parameters
     ----------
@@ -159,8 +158,10 @@ def merge_csv_chunks(
 
     Returns
     -------
-    tuple of (list of str, list of list of str)
-        The common header (``[]`` if there are no rows at all) and all rows, as text.
+    pandas.DataFrame
+        The chunks' rows (``pd.concat``), every cell the text read (no number or NA parsing), in
+        the order of the first column (stable: equal numbers keep the chunks' order); no columns
+        if there is no chunk at all.
 
     Raises
     ------
@@ -169,25 +170,30 @@ def merge_csv_chunks(
 
     Examples
     --------
-    >>> merge_csv_chunks(["i,v\\n2,b\\n", "i,v\\n1,a\\n"])
-    (['i', 'v'], [['1', 'a'], ['2', 'b']])
+    >>> merge_csv_chunks(["i,v\\n2,b\\n", "i,v\\n1,\\n"]).values.tolist()
+    [['1', ''], ['2', 'b']]
     """
-    import csv
     import io
+
+    import pandas as pd
 
     from ..errors import SubdivError
 
-    header, rows = None, []
+    frames: list[pd.DataFrame] = []
     for text in chunk_texts:
-        lines = list(csv.reader(io.StringIO(text)))
-        if not lines:
+        if not text.strip():
             continue
-        header = header or lines[0]
-        if lines[0] != header or (first is not None and header[0] != first):
+        frame = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False, na_filter=False)
+        header = list(frame.columns)
+        if (frames and header != list(frames[0].columns)) or (first is not None and header[0] != first):
             raise SubdivError(f"{what} have different columns; rerun from scratch")
-        rows += lines[1:]
-    rows.sort(key=lambda r: int(r[0]))
-    return header or [], rows
+        frames.append(frame)
+    if not frames:
+        return pd.DataFrame()
+    merged = pd.concat(frames, ignore_index=True)
+    return merged.sort_values(
+        merged.columns[0], key=lambda c: c.astype(int), kind="stable", ignore_index=True
+    )
 
 
 def markdown_table(columns: list[str], rows: list[list]) -> str:

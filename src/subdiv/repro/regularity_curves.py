@@ -432,12 +432,7 @@ def aggregate(chunk_texts: list[str]) -> str:
     >>> aggregate(["point,alpha\n1,b\n", "point,alpha\n0,a\n"])
     'point,alpha\n0,a\n1,b\n'
     """
-    header, rows = merge_csv_chunks(chunk_texts, "regularity chunks")
-    buf = io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(header)
-    writer.writerows(rows)
-    return buf.getvalue()
+    return merge_csv_chunks(chunk_texts, "regularity chunks").to_csv(index=False, lineterminator="\n")
 
 
 def _decide_row(row: dict, k: int, arity: int):

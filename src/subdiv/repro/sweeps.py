@@ -494,15 +494,13 @@ def aggregate(chunk_texts: list[str], name: str = "") -> str:
     0,a
     1,b
     """
-    header, rows = merge_csv_chunks(chunk_texts, "sweep chunks", first="grid_index")
-    if not rows:
+    merged = merge_csv_chunks(chunk_texts, "sweep chunks", first="grid_index")
+    if merged.empty:
         where = f"config/sweeps.yaml: sweeps.{name}" if name else "sweep"
         raise SubdivError(f"{where}: the grid has no point (check ranges and region)")
-    buf = io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(["point", *header[1:]])
-    writer.writerows([str(i), *r[1:]] for i, r in enumerate(rows))
-    return buf.getvalue()
+    merged = merged.rename(columns={"grid_index": "point"})
+    merged["point"] = [str(i) for i in range(len(merged))]
+    return merged.to_csv(index=False, lineterminator="\n")
 
 
 def plot_sweep(name: str, spec: dict, csv_text: str, figures: list) -> None:
