@@ -46,6 +46,7 @@ from subdiv import _kernels, supremum  # noqa: E402
 from subdiv.families import alshammari_rules, bspline  # noqa: E402
 from subdiv.limit import basic_limit_at_integers, limit_values  # noqa: E402
 from subdiv.refine import Sequence, _full_step_numpy, refine  # noqa: E402
+from subdiv.repro.checkout import copy_checkout  # noqa: E402
 from subdiv.repro.table2 import certified_digits, error_g1, error_g2, table2_errors, variant_h, variant_psi  # noqa: E402
 
 
@@ -557,22 +558,7 @@ def section3():
     print(load_note())
     tmp = Path(tempfile.mkdtemp(prefix="ternary-bench-"))
     repo = tmp / "repo"
-    shutil.copytree(
-        ROOT,
-        repo,
-        symlinks=True,
-        ignore=shutil.ignore_patterns(
-            "results",
-            ".snakemake",
-            "logs",
-            ".venv",
-            "venv",
-            ".git",
-            "__pycache__",
-            ".pytest_cache",
-            ".hypothesis",
-        ),
-    )
+    copy_checkout(ROOT, repo)
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "all", "all"]
     load_before = os.getloadavg()[0]
     clean = _counted_run(cmd, repo, tmp)
@@ -787,22 +773,7 @@ def _workflow_sweep(cfg: dict, points: int = _BIG_POINTS, chunk_size: int = _BIG
     tmp = Path(tempfile.mkdtemp(prefix="ternary-bench-sweep-"))
     repo = tmp / "repo"
     try:
-        shutil.copytree(
-            ROOT,
-            repo,
-            symlinks=True,
-            ignore=shutil.ignore_patterns(
-                "results",
-                ".snakemake",
-                "logs",
-                ".venv",
-                "venv",
-                ".git",
-                "__pycache__",
-                ".pytest_cache",
-                ".hypothesis",
-            ),
-        )
+        copy_checkout(ROOT, repo)
         spec = _fine_spec(cfg["sweeps"][_LINEAR_SWEEP], points)
         sweeps = {k: v for k, v in cfg.items() if k != "sweeps"}
         sweeps.update(chunk_size=chunk_size, sweeps={_LINEAR_SWEEP: spec})

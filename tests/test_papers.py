@@ -26,6 +26,8 @@ from subdiv.repro.table2 import certified_digits, error_g1, error_g2, orders, ta
 from subdiv.repro.theorems import test_theorem as run_theorem_test
 from subdiv.smoothness import contractivity_interval_l1
 
+from .test_ledger import RESULT_KINDS
+
 ROOT = Path(__file__).resolve().parents[1]
 CLAIMS = load_yaml(ROOT / "config" / "claims.yaml")
 TABLES = CLAIMS["tables"]
@@ -151,20 +153,7 @@ def test_table2_g2_digits_certified_as_strings(mp_precision):
 def test_claims_ledger_on_config_without_results():
     """Every claim that needs no results file is computed and has a verdict."""
     ctx = {"masks": MASKS, "results": {}, "max_L": 4}
-    offline = [
-        c
-        for c in CLAIMS["claims"]
-        if c["kind"]
-        not in (
-            "result_value",
-            "table2_orders",
-            "table2_values",
-            "table2_stated",
-            "table2_closest",
-            "exact_range",
-            "random_theorem",
-        )
-    ]
+    offline = [c for c in CLAIMS["claims"] if c["kind"] not in (*RESULT_KINDS, "random_theorem")]
     rows = evaluate_claims(offline, ctx)
     verdicts = {r[0]: r[LEDGER_COLUMNS.index("verdict")] for r in rows}
     assert verdicts["pitolli2014:table1:d1_a_tilde"] == "mismatch"

@@ -19,23 +19,11 @@ import pytest
 
 from subdiv.repro.artifacts import REGISTRY, artifacts_of
 from subdiv.repro.browser import check_report, find_browser, screenshot
+from subdiv.repro.ledger import LEDGER_COLUMNS
 from subdiv.repro.report import build_report, markdown_html
 
 OLD_COLUMNS = ["id", "paper", "location", "quantity", "published", "computed", "verdict", "note"]
-NEW_COLUMNS = [
-    "id",
-    "paper",
-    "location",
-    "quote",
-    "quantity",
-    "published",
-    "computed",
-    "verdict",
-    "class",
-    "erratum",
-    "evidence",
-    "note",
-]
+NEW_COLUMNS = LEDGER_COLUMNS
 ERRATA = [
     {
         "id": "alshammari2025:thm1-constant",

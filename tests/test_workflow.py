@@ -12,30 +12,20 @@ from pathlib import Path
 
 import pytest
 
+from subdiv.repro.checkout import copy_checkout
+from subdiv.repro.ledger import LEDGER_COLUMNS
+
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-IGNORE = shutil.ignore_patterns(
-    "results",
-    ".snakemake",
-    "logs",
-    ".venv",
-    "venv",
-    "__pycache__",
-    ".git",
-    ".pytest_cache",
-    ".hypothesis",
-    "*.egg-info",
-    "benchmarks",
-)
 
 
 def copy_repo(dest: Path) -> Path:
-    shutil.copytree(ROOT, dest, ignore=IGNORE, symlinks=True)
-    return dest
+    return copy_checkout(ROOT, dest)
 
 
-def smk(cwd: Path, *args, timeout=900):
-    env = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000"}
+def smk(cwd: Path, *args, timeout=900, env=None):
+    """``snakemake *args`` in ``cwd`` (fixed ``SOURCE_DATE_EPOCH``; ``env`` adds variables)."""
+    env = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000", **(env or {})}
     return subprocess.run(
         SNAKEMAKE + list(args), cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env
     )
@@ -147,20 +137,7 @@ def _same(published: str, computed: str) -> bool | None:
 def test_ledger_parses_and_every_match_matches(built):
     with open(built / "results" / "claims.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
-    assert rows and list(rows[0]) == [
-        "id",
-        "paper",
-        "location",
-        "quote",
-        "quantity",
-        "published",
-        "computed",
-        "verdict",
-        "class",
-        "erratum",
-        "evidence",
-        "note",
-    ]
+    assert rows and list(rows[0]) == LEDGER_COLUMNS
     assert {r["verdict"] for r in rows} <= {"match", "mismatch", "unverifiable"}
     assert all(r["computed"] for r in rows)
     ids = [r["id"] for r in rows]
@@ -286,38 +263,22 @@ def test_newcomer_adds_a_figure_from_the_readme(tmp_path):
     for step in steps:
         _apply(repo, *step)
     env_path = {"PYTHONPATH": str(repo / "src")}  # the copy's subdiv, with the new function
-    res = subprocess.run(
-        SNAKEMAKE + ["results/pitolli2014/fig7.png", "results/pitolli2014/fig7.json", "--cores", "1"],
-        cwd=repo,
-        capture_output=True,
-        text=True,
+    res = smk(
+        repo,
+        *["results/pitolli2014/fig7.png", "results/pitolli2014/fig7.json", "--cores", "1"],
         timeout=600,
-        env={**os.environ, **env_path, "SOURCE_DATE_EPOCH": "1700000000"},
+        env=env_path,
     )
     assert res.returncode == 0, res.stderr[-3000:]
     assert (repo / "results" / "pitolli2014" / "fig7.png").stat().st_size > 1000
     summary = (repo / "results" / "pitolli2014" / "fig7.json").read_text()
     assert '"b2"' in summary and '"b3"' in summary
-    res = subprocess.run(
-        SNAKEMAKE + ["-n", "all", "--quiet", "host"],
-        cwd=repo,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        env={**os.environ, **env_path},
-    )
+    res = smk(repo, *["-n", "all", "--quiet", "host"], timeout=600, env=env_path)
     assert res.returncode == 0 and "results/pitolli2014/fig7.pdf" in res.stdout, res.stderr[-2000:]
     # and a mistake the README names is one line at parse time: drop the caption again
     captions = repo / "config" / "captions.yaml"
     captions.write_text(captions.read_text().replace("  fig7:\n    caption:", "  fig77:\n    caption:"))
-    res = subprocess.run(
-        SNAKEMAKE + ["-n"],
-        cwd=repo,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        env={**os.environ, **env_path},
-    )
+    res = smk(repo, *["-n"], timeout=600, env=env_path)
     assert res.returncode != 0 and "config/captions.yaml: pitolli2014.fig7: missing" in res.stderr, (
         res.stderr[-2000:]
     )

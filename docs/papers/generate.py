@@ -42,6 +42,11 @@ def _escape_prose(text: str) -> str:
     return text
 
 
+def _csv_row(cells) -> str:
+    """One row of a ``csv-table`` directive's body: the cells escaped and quoted."""
+    return "   " + ", ".join(f'"{_escape(c)}"' for c in cells)
+
+
 def _escape(text: str) -> str:
     """A reST table cell (quotes doubled for csv-table): prose escaped, ``$...$`` as ``:math:``."""
     text = " ".join(str(text).split()).replace("$$", "$")
@@ -105,7 +110,7 @@ def page(paper: str) -> str:
             code,
             _outputs(record),
         ]
-        lines.append("   " + ", ".join(f'"{_escape(c)}"' for c in cells))
+        lines.append(_csv_row(cells))
     lines += [
         "",
         "Claims",
@@ -123,7 +128,7 @@ def page(paper: str) -> str:
     ]
     for claim in claims:
         cells = [claim["id"], claim.get("location", ""), claim.get("quantity", "")]
-        lines.append("   " + ", ".join(f'"{_escape(c)}"' for c in cells))
+        lines.append(_csv_row(cells))
     referee = load_referee(ROOT)
     errata = [e for e in referee["errata"] if e["paper"] == paper]
     lines += [
@@ -149,7 +154,7 @@ def page(paper: str) -> str:
             e["correction"],
             " ".join(e["claims"]),
         ]
-        lines.append("   " + ", ".join(f'"{_escape(c)}"' for c in cells))
+        lines.append(_csv_row(cells))
     coverage = [c for c in referee["coverage"] if c["paper"] == paper]
     lines += [
         "",
@@ -216,7 +221,7 @@ def regularity_page(tables: list[dict]) -> str:
                 p["alpha_tex"],
                 p["status"],
             ]
-            lines.append("   " + ", ".join(f'"{_escape(c)}"' for c in cells))
+            lines.append(_csv_row(cells))
         lines += [
             "",
             ".. csv-table::",
@@ -227,7 +232,7 @@ def regularity_page(tables: list[dict]) -> str:
         for g in t["ranges"]:
             paper = g["paper_tex"] + (f" ({g['paper_source']})" if g["paper_source"] else "")
             cells = [str(g["k"]), g["range_tex"], paper, g["status"]]
-            lines.append("   " + ", ".join(f'"{_escape(c)}"' for c in cells))
+            lines.append(_csv_row(cells))
         lines.append("")
     return "\n".join(lines)
 

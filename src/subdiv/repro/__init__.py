@@ -42,4 +42,5 @@ codehash           which ``subdiv`` sources a workflow script runs, hashed (rule
 script             glue for ``workflow/scripts``: logging, one-line errors, no partial outputs
 runlock            which run holds a workflow directory; the Slurm jobs a killed run left behind
 snakemake_fixes    workarounds for Snakemake behaviours (the message of a failed group job)
+checkout           a copy of the repository without its generated state (tests and benchmarks)
 """

@@ -100,13 +100,8 @@ def fig2(job: Job) -> None:
     job.write_figure(fig, {"level": job.spec["level"], "polygon_is_a_choice": True})
 
 
-def fig3(job: Job) -> None:
-    """Alshammari Fig. 3: Example 3 step data, nine samples on ``[0, 2]``, for both ``psi0``."""
-    xs = [Fraction(2 * i, job.spec["samples"] - 1) for i in range(job.spec["samples"])]
-    ys = [x if x < 1 else x + 1 for x in xs]
-    h = xs[1] - xs[0]
-    fig, axes = new_figure(1, 1)
-    ax = axes[0][0]
+def _plot_data(ax, xs, ys) -> None:
+    """The tabulated data of Examples 3-6: open squares joined by a dotted line."""
     ax.plot(
         [float(x) for x in xs],
         [float(y) for y in ys],
@@ -116,6 +111,16 @@ def fig3(job: Job) -> None:
         markerfacecolor="none",
         label="data",
     )
+
+
+def fig3(job: Job) -> None:
+    """Alshammari Fig. 3: Example 3 step data, nine samples on ``[0, 2]``, for both ``psi0``."""
+    xs = [Fraction(2 * i, job.spec["samples"] - 1) for i in range(job.spec["samples"])]
+    ys = [x if x < 1 else x + 1 for x in xs]
+    h = xs[1] - xs[0]
+    fig, axes = new_figure(1, 1)
+    ax = axes[0][0]
+    _plot_data(ax, xs, ys)
     summary = {"data": [format_rational(y) for y in ys], "curves": {}}
     for color, (label, name) in zip(COLORS, job.spec["curves"].items()):
         f = limit_values(
@@ -158,15 +163,7 @@ def fig_shape(job: Job) -> None:
     order = job.spec["derivative"]
     h = xs[1] - xs[0]
     fig, axes = new_figure(2, 1, width=9, height=3.8)
-    axes[0][0].plot(
-        [float(x) for x in xs],
-        [float(y) for y in ys],
-        "s:",
-        color="black",
-        markersize=4,
-        markerfacecolor="none",
-        label="data",
-    )
+    _plot_data(axes[0][0], xs, ys)
     summary = {
         "verdicts": {},
         "derivative": order,

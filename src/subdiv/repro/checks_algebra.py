@@ -2,10 +2,8 @@
 properties, equal constructions, factor powers, symbols and the identities between them
 (Pitolli Sects. 2-5, Alshammari (6)-(11), Sect. 3.2).
 
-Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``; ``ok`` is ``True``
-(match), ``False`` (mismatch) or ``None`` (unverifiable).  Every checker compares the
-*published* value of the claim with a computation, so a different published value changes the
-verdict (``tests/test_ledger.py`` feeds each claim a perturbed value).
+Every checker follows the contract of :mod:`subdiv.repro.ledger` (``(claim, ctx) -> (computed,
+ok, note)``, a different published value changes the verdict).
 
 Public names:
 

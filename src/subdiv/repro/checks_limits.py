@@ -2,10 +2,8 @@
 of polynomial data, derivative identities, the errors of Alshammari's Lemma 1 and Theorems 1, 5,
 values read from the figure and table jobs (Pitolli (2.6)-(2.13); Alshammari Sect. 3, Example 1).
 
-Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``; ``ok`` is ``True``
-(match), ``False`` (mismatch) or ``None`` (unverifiable).  Every checker compares the
-*published* value of the claim with a computation, so a different published value changes the
-verdict (``tests/test_ledger.py`` feeds each claim a perturbed value).
+Every checker follows the contract of :mod:`subdiv.repro.ledger` (``(claim, ctx) -> (computed,
+ok, note)``, a different published value changes the verdict).
 
 Public names:
 

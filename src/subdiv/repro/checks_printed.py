@@ -2,10 +2,8 @@ r"""Ledger checkers of printed data, tables and text: Table 2 of Alshammari agai
 printed samples and differences, two places that state one value, printed labels, and the
 statements that cannot be checked.
 
-Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``; ``ok`` is ``True``
-(match), ``False`` (mismatch) or ``None`` (unverifiable).  Every checker compares the
-*published* value of the claim with a computation, so a different published value changes the
-verdict (``tests/test_ledger.py`` feeds each claim a perturbed value).
+Every checker follows the contract of :mod:`subdiv.repro.ledger` (``(claim, ctx) -> (computed,
+ok, note)``, a different published value changes the verdict).
 
 Public names:
 

@@ -2,10 +2,8 @@
 difference-mask orders, Conditions M and A and their lemmas, printed data sets
 (Pitolli Sects. 3-6, Definitions 1-2; Alshammari Sects. 4-5, (19)-(25)).
 
-Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``; ``ok`` is ``True``
-(match), ``False`` (mismatch) or ``None`` (unverifiable).  Every checker compares the
-*published* value of the claim with a computation, so a different published value changes the
-verdict (``tests/test_ledger.py`` feeds each claim a perturbed value).
+Every checker follows the contract of :mod:`subdiv.repro.ledger` (``(claim, ctx) -> (computed,
+ok, note)``, a different published value changes the verdict).
 
 Public names:
 

@@ -2,10 +2,8 @@
 members and data, on which a theorem or a displayed line of its proof is tested as literally
 stated (Pitolli Theorems 1-2, Sect. 3; Alshammari Theorem 6, Lemmas 2-5, (18)).
 
-Each checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``; ``ok`` is ``True``
-(match), ``False`` (mismatch) or ``None`` (unverifiable).  Every checker compares the
-*published* value of the claim with a computation, so a different published value changes the
-verdict (``tests/test_ledger.py`` feeds each claim a perturbed value).
+Every checker follows the contract of :mod:`subdiv.repro.ledger` (``(claim, ctx) -> (computed,
+ok, note)``, a different published value changes the verdict).
 
 Public names:
 

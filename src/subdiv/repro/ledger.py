@@ -18,6 +18,11 @@ Kinds: :data:`KINDS`, the registry of checker kinds, merged from the ``CHECKS`` 
 of :data:`CHECKER_MODULES` (``subdiv.repro.checks_*``, grouped by what they check); a kind
 defined twice is an error.  A new group of checkers is one module with a ``CHECKS`` dict, one
 import and one entry of :data:`CHECKER_MODULES` here.  This module holds no checker.
+
+The checker contract: a checker takes ``(claim, ctx)`` and returns ``(computed, ok, note)``;
+``ok`` is ``True`` (match), ``False`` (mismatch) or ``None`` (unverifiable).  Every checker
+compares the *published* value of the claim with a computation, so a different published value
+changes the verdict (``tests/test_ledger.py`` feeds each claim the value of :func:`perturb`).
 ``python -m subdiv.repro.ledger <id>`` (or ``python -m subdiv.repro.claims <id>``) recomputes
 single rows.
 
