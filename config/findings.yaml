@@ -100,7 +100,7 @@ findings:
     evidence: regularity/exact_ranges.csv
   - id: regularity:four_point_c0_range
     topic: "Pitolli (5.5), exact smoothness"
-    statement: "the ternary 4-point scheme (5.5) is C^0 exactly for -1 < mu < 1 (joint spectral radius of its 2 x 2 difference matrices, ends exact and proven on both sides; alpha = 0 at mu = -1 and 1)"
+    statement: "the ternary 4-point scheme (5.5) is C^0 for -1 < mu < 1 at every point of the scan of [-1, 1] inside that range and at none outside it (results/regularity/four_point.csv: exact rational joint-spectral-radius bounds of its 2 x 2 difference matrices decide every scan point; checked at those points, not for every mu); both ends exact: C^0 proven 1e-9 and 1e-12 inside, excluded at mu = -1 and 1 themselves (alpha = 0 there). Pitolli prints no C^0 range for (5.5)"
     kind: exact_range_ends
     curve: four_point
     k: 0
@@ -108,7 +108,7 @@ findings:
     evidence: regularity/exact_ranges.csv
   - id: regularity:four_point_c1_range
     topic: "Pitolli (5.5), exact smoothness"
-    statement: "the ternary 4-point scheme (5.5) is C^1 exactly for -1/5 < mu < 1/3 (ends exact and proven on both sides by the joint spectral radius)"
+    statement: "the ternary 4-point scheme (5.5) is C^1 for -1/5 < mu < 1/3 at every point of the same scan inside that range and at none outside it (exact rational joint-spectral-radius bounds at every scan point; checked at those points, not for every mu); both ends exact: C^1 proven 1e-12 inside, excluded at mu = -1/5 and 1/3 themselves (alpha = 1 there). Pitolli prints no C^1 range for (5.5)"
     kind: exact_range_ends
     curve: four_point
     k: 1
@@ -116,7 +116,7 @@ findings:
     evidence: regularity/exact_ranges.csv
   - id: regularity:four_point_c2_range
     topic: "Pitolli (5.5), exact smoothness"
-    statement: "the 'suitable values of the parameter mu' for which Pitolli states the 4-point scheme (5.5) C^2 (Sect. 5, citing [4]; no range printed) are exactly 1/15 < mu < 1/9 (ends exact and proven on both sides by the joint spectral radius; alpha(mu) = 2 - log_3 max(|3 - 15 mu|/2, 9|mu|) is largest, 2 + log_3(11/9), at mu = 1/11); the mu = 7/81 of Fig. 5 lies inside"
+    statement: "the ternary 4-point scheme (5.5) is C^2 for 1/15 < mu < 1/9 at every point of the same scan inside that range and at none outside it (exact rational joint-spectral-radius bounds at every scan point; checked at those points, not for every mu); both ends exact: C^2 proven 1e-12 inside, excluded at mu = 1/15 and 1/9 themselves (alpha = 2 there). Our range, not the paper's: Pitolli prints no range, only 'C^2 and convexity preserving for suitable values of the parameter mu [4]' (Sect. 5; ledger rows eq5.5:c2 at the mu = 7/81 of Fig. 5, which lies inside, and eq5.5:convexity), and her 'suitable values' also carry the convexity of [4], so this range is not a reading of them"
     kind: exact_range_ends
     curve: four_point
     k: 2
