@@ -13,22 +13,25 @@ errata:
   - Theorem 6
   - proof of Theorem 6
   - Definition 4 (psi0 'provided in (5)', 'where c > 0')
-  statement: If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
+  statement: Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
     |(D^3g^i)_n|, \quad \forall n \in \mathbb{Z}. \quad (20)$$ … If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n
     \geq 0$
   correction: 'Either restrict psi0 to [4/7, 1] (then R_A preserves monotonicity of every data set, thm6:unconditional_range,
-    and Condition-M is not needed) or restrict the constant c of Definition 4, which the paper leaves free: for
-    psi0 = tau 3^-2i0 with small tau, as (5) allows, Lemma 2 and Theorem 6 are false for large c and survive for
-    small c (with D^3 = D(D^2) and (4)''s indices, (20) is invariant under one step for c <= 3.5 at psi0 = 1/20,
-    c <= 4 at psi0 = 3/20, c <= 14 at psi0 = 1/2: referee''s LP, see evidence).'
+    and Condition-M is not needed) or bound the constant c of Definition 4, which the paper leaves free. The verdict
+    depends on that quantifier: it is false when c is any c > 0 (as printed, and the proof''s (21) is written for every
+    c) and also when Condition-M is read as ''(19) for some c > 0'' (the rows'' data fail Dg >= 0 at level 1, so (20)
+    fails there for every c); it is not refuted when c is a fixed small constant, a hypothesis the paper neither states
+    nor computes: with D^3 = D(D^2) and (4)''s indices a numerical LP (floating point, not a proof) finds (20) kept by
+    one step for c up to about 3.55 at psi0 = 1/20, 3.99 at 3/20, 14.8 at 1/2 and 3.38 at psi0 = 0, see evidence.'
   evidence: 'Definition 4 takes psi0 from (5) (any tau > 0) and any c > 0. Seeded exact random increasing data meeting
     Condition-M with their smallest c lose (20) and monotonicity after one step at psi0 = 3/20 (thm6:monotone, lemma2:eq20;
     c = 289/10 with D^3 = D(D^2)) and psi0 = 1/20 (lemma2:induction_step, c = 1729/20: one induction step from (20) at
     level i, every natural reading of the
     undefined D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both
     labellings of g^(i+1): that of (4) and that of (17)-(18) (one index later)). The threshold 4/7 is sharp for
-    ''any c > 0'': below it a spike (Dg = eps except one 1, c = the smallest constant) loses monotonicity after one
-    step (checked exactly at psi0 = 1/2 and 393/700 in the referee''s scratch). (5) also admits tau > 1 (psi0 > 1 at
+    ''any c > 0'' (or ''some c > 0''): below it the tap (7psi0-4)/27 of m^[1] (Theorem 4 proof) is negative, so a spike
+    (Dg = eps except one 1, strictly increasing, Condition-M with c large enough) loses monotonicity after one step for
+    small eps (checked exactly at psi0 = 1/2 and 393/700 in the referee''s scratch). (5) also admits tau > 1 (psi0 > 1 at
     i0 = 0); there (19) allows negative Dg (e.g. psi0 = 2, c = 1, one unit downward step) and the conclusion already
     fails at i = i0. The rebuttal ''psi0 <= 3^-2i0'' (Theorem 5''s proof) does not save it: 3/20 and 1/20 obey it.
     On (16) no counterexample (lemma2:induction_step_range16; also a 2,400-case adversarial search in the scratch;
@@ -36,10 +39,15 @@ errata:
     is one of the unrestricted constant, not of the idea: with D^3 = D(D^2), (20) reads nabla g_n >= (1-psi0)/c
     |nabla g_(n+1) - 2 nabla g_n + nabla g_(n-1)| at every level (the powers of 3 cancel), a cone of first
     differences; a linear program over 15 consecutive differences (scipy, maximising the violation of (20) after
-    one step of m^[1]/3) finds none for c <= 3.5 (psi0 = 1/20), 4.0 (3/20), 5.2 (3/10), 14.8 (1/2), and one step
-    keeps Dg >= 0 for every Condition-M sequence for c <= 4.8 even at psi0 = 0. So the authors'' reply ''c is a
-    suitable constant'' names the missing hypothesis but not one the paper states: as printed (c > 0 free, psi0 from
-    (5)) both statements are false.'
+    one step of m^[1]/3) finds none for c <= 3.5 (psi0 = 1/20), 5.2 (3/10), 14.8 (1/2), and one step
+    keeps Dg >= 0 for every Condition-M sequence for c <= 4.8 even at psi0 = 0. Fourth referee, an independent LP
+    (scipy HiGHS, windows of 15 and 25 first differences, Condition-M on the interior of the window only, so a
+    relaxation; bisection on c): the largest c without a violation of (20) after one step is 3.547 (psi0 = 1/20),
+    3.998 (3/20; at c = 4 a violation of 1.2e-5 of the normalised data, so the third referee''s ''4.0'' is just too
+    large), 5.254 (3/10), 14.801 (1/2), 3.377 (psi0 = 0), the same for both windows. Floating-point LPs at five psi0:
+    numerical evidence, not a proof, and not a ledger row. So the authors'' reply ''c is a suitable (small) constant''
+    names a repair but not a hypothesis the paper states: as printed (c > 0 free, psi0 from (5)) both statements are
+    false, and under ''some c > 0'' too.'
   claims:
   - alshammari2025:thm6:monotone
   - alshammari2025:lemma2:eq20
@@ -412,10 +420,8 @@ notes:
     outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
       6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
       statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
-      referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance -- with D^3 = D(D^2) the counterexamples
-      need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over 15 first differences finds (20) invariant
-      for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
-      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16))'
+      referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
+      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:lemma2:eq20:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18)); Condition-M (19) with psi0 of (5) and c > 0'
@@ -426,21 +432,16 @@ notes:
     outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
       6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
       statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
-      referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance -- with D^3 = D(D^2) the counterexamples
-      need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over 15 first differences finds (20) invariant
-      for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
-      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16))'
+      referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
+      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:lemma2:induction_step:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: Definition 4''s ''ψ_0 be provided in (5)'' and ''c > 0'' are in the quote'
     rebuttal: the induction step is only needed on (16)
     outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) it
-      survives (separate match row). Third referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance
-      -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over
-      15 first differences finds (20) invariant for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound
-      on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs
-      (bound c, or psi0 in (16))'
+      survives (separate match row). Third referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound
+      on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:eq17:rule_3n:
     definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
