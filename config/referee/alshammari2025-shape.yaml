@@ -66,7 +66,7 @@ errata:
     4/9 Dg_n + 4/9 Dg_(n+1) + 1/9 Dg_(n+2), (DR_B g^i)_(3n+2) = 2/9 Dg_n + 5/9 Dg_(n+1) + 2/9 Dg_(n+2), and (18)
     adds -3^-2i (1-psi0)/81 21 (D^3 g^i)_(n), _(n+1), _(n+1).'
   evidence: 'Exact proof_step rows at levels 0..2: every printed rule fails with (4)''s indices (eq17:rule_*, eq18:rule_*
-    under D(D^2), D^2(D), forward, centred) and holds exactly when g^(i+1) is indexed one place later (eq17:rule_*_labels18,
+    under D(D^2), D^2(D), forward, centred) and holds on every sampled exact data set (81 for (17), 405 for (18); checked, not proven) when g^(i+1) is indexed one place later (eq17:rule_*_labels18,
     eq18:rule_*_labels18, D^3 = D(D^2)); (22) and (23) hold with (4)''s indices (lemma3:eq22, lemma4:second_difference_psi).
     So (18)''s D^3 indices n, n, n+1 are right in (18)''s own labelling (the withdrawn row eq18:d3_term read them
     in (4)''s).'
@@ -453,7 +453,7 @@ notes:
       at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
       to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
       ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
       relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
       the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq17:rule_3n1:
@@ -467,7 +467,7 @@ notes:
       at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
       to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
       ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
       relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
       the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq17:rule_3n2:
@@ -481,7 +481,7 @@ notes:
       at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
       to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
       ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
       relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
       the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq18:rule_3n:
@@ -492,7 +492,7 @@ notes:
     outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
       fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
       erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
       so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
       kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
       lemma2-eq21-c-scaling)'
@@ -504,7 +504,7 @@ notes:
     outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
       fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
       erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
       so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
       kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
       lemma2-eq21-c-scaling)'
@@ -516,7 +516,7 @@ notes:
     outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
       fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
       erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
       so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
       kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
       lemma2-eq21-c-scaling)'
