@@ -772,8 +772,7 @@ coverage:
   - alshammari2025:sect3:q2_definition_symbol
 - section: Sect. 3.2
   statement: 'Theorem 1: ''\mathbb{R}_A be the refinement algorithm'' (blackboard R for R_A)'
-  reason: 'a font slip only (blackboard R for R_A): the ledger''s own label comparison (printed_label) drops font commands,
-    so it is no misprinted symbol; no verdict depends on it'
+  reason: 'a font slip only (blackboard R for R_A): the letter and the subscript are those of R_A, and no other object of the paper is written with a blackboard R and a subscript (the blackboard R alone is the real line), so no reader can take it for another symbol, unlike f^0 (def1-limit-symbol) or D_k (eq2-operator-subscript), which name symbols the paper never defines; no verdict depends on it'
 - section: Sect. 3.2
   statement: 'Theorem 1: R_A^inf q^0 = q + psi0/81 q'''''
   claims:
