@@ -260,9 +260,11 @@ errata:
   - proof of Theorem 7, case 3i+1 (both displays)
   statement: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2
     g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1}
-  correction: The psi0-term of (23), -3^-i (1-psi0)/27 21 nabla(D^3 g^i)_(n+1), is not multiplied by 1/c and cannot
+  correction: 'The psi0-term of (23), -3^-i (1-psi0)/27 21 nabla(D^3 g^i)_(n+1), is not multiplied by 1/c and cannot
     be absorbed by the induction hypothesis for every c; the second displays of the cases 3n and 3n+1 also drop
-    the 3^-(i+1) on the left. The case-3n-1 lines hold (thm7:proof_case_3n_minus_1_a/_b).
+    the 3^-(i+1) on the left. The case-3n-1 lines hold on all 972 sampled exact data sets under D(D^2) = D^2(D)
+    with (4)''s indices (thm7:proof_case_3n_minus_1_a/_b, checked on samples, not proven; both fail in the labelling
+    of (18), and the first also under the forward reading).'
   evidence: 'proof_step rows, psi0 in (16), c in 1/10 .. 1000, exact random data, every natural reading of the undefined
     D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both labellings
     of g^(i+1): that of (4) and that of (17)-(18) (one index later): thm7:proof_case_3n_a, thm7:proof_case_3n_b,
