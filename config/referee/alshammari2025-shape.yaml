@@ -138,7 +138,8 @@ errata:
   statement: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
   correction: (Dg^(i+1))_(3j+2) - 3^-2(i+1) (1-psi0)/c |(D^3 g^(i+1))_(3j+2)| >= 0
   evidence: The case is n = 3j+2 of (20); the row lemma2:proof_last_line_index (printed_label) records it. The printed
-    line itself holds under the induction hypothesis in every reading (lemma2:proof_last_line).
+    line itself holds under the induction hypothesis on every sampled exact data set in every reading (lemma2:proof_last_line,
+    270 samples per reading; checked, not proven).
   claims:
   - alshammari2025:lemma2:proof_last_line_index
 - id: induction-hypothesis-range
