@@ -2759,7 +2759,7 @@ claims:
     explain: "For psi0 = 2/7 the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16))."
   - id: alshammari2025:ex6:convex_psi_3o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 3/7"
     published: true
     kind: result_value
@@ -2771,7 +2771,7 @@ claims:
 
   - id: alshammari2025:ex6:convex_psi_4o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 4/7"
     published: true
     kind: result_value
@@ -2781,7 +2781,7 @@ claims:
 
   - id: alshammari2025:ex6:convex_psi_5o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 5/7"
     published: true
     kind: result_value
@@ -2791,7 +2791,7 @@ claims:
 
   - id: alshammari2025:ex6:convex_psi_6o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 6/7"
     published: true
     kind: result_value

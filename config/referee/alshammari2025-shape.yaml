@@ -404,7 +404,7 @@ errata:
   locations:
   - Example 6
   - Figure 6 caption
-  statement: This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.
+  statement: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data. … Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$ (a)'
   correction: convexity is kept for psi0 = 4/7, 5/7, 6/7 (ex6:convex_psi_4o7 .. _6o7), not for 3/7 or 2/7, which
     lie outside (16) where Theorem 7 applies
   evidence: 'Exact second derivative of the limit (fig6.json): negative somewhere for psi0 = 3/7 (minimum -188/25)
