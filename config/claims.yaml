@@ -448,7 +448,7 @@ claims:
     orders: [1, 2, 3, 4]
   - id: pitolli2014:sect5:a_tilde_2_order
     location: "Sect. 5, after (5.2)"
-    quote: '$S_{\tilde{\mathbf{a}}_2}$  is monotonicity and convexity preserving'
+    quote: 'but  $\tilde{\mathbf{a}}_2$  has just bell-shaped first and second order divided difference masks, while  $\tilde{\mathbf{a}}_4$  has bell-shaped difference masks till order forth. As a consequence,  $S_{\tilde{\mathbf{a}}_2}$  is monotonicity and convexity preserving'
     quantity: "highest order l with Delta^l sign-preserving for all data (nonnegative difference masks): 2"
     published: 2
     kind: shape_order
@@ -2005,7 +2005,7 @@ claims:
     explain: 'Where (18) holds, (D^3 g^(i+1))_(3j+1) involves (D^3 g^i)_(j+1), which 7 |(D^3 g^i)_j| does not bound; the bound holds only under readings in which (18) fails (lemma2:proof_3j1_bound).'
   - id: alshammari2025:eq21:inequality_3j
     location: Lemma 2 proof, (21)
-    quote: (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
+    quote: where $c > 0$ … (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
     quantity: (21) for all data and every c > 0 of Definition 4 (c in 1/10, 1, 10, 1000), every reading and labelling
     published: true
     kind: proof_step
@@ -2018,7 +2018,7 @@ claims:
     explain: '(18) leaves the term -3^-2i (1-psi0) 21/81 (D^3 g^i)_j, which is not multiplied by 1/c: for large c it dominates and (21) fails.'
   - id: alshammari2025:lemma2:proof_3j1_inequality
     location: Lemma 2 proof, case n = 3j + 1, inequality
-    quote: (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
+    quote: where $c > 0$ … (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
     quantity: the 3j+1 analogue of (21) for all data and c in 1/10, 1, 10, 1000, every reading and labelling
     published: true
     kind: proof_step
@@ -2185,7 +2185,7 @@ claims:
     count: 3
   - id: alshammari2025:thm7:proof_case_3n_a
     location: Theorem 7 proof, case 3n, first inequality
-    quote: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
     quantity: the first inequality of the case 3n (the bars read as |nabla D^3_n - 2 nabla D^3_(n+1) + nabla D^3_(n+2)|) for all data, psi0 in (16), c in 1/10 .. 1000
     published: true
     kind: proof_step
@@ -2198,7 +2198,7 @@ claims:
     explain: 'The psi0-term of (23) is not multiplied by 1/c: fails for some data and c (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_b
     location: Theorem 7 proof, case 3n, second inequality
-    quote: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
     quantity: the second inequality of the case 3n as printed (no 3^-(i+1) on the left) for all data, psi0 in (16), c in 1/10 .. 1000
     published: true
     kind: proof_step
@@ -2211,7 +2211,7 @@ claims:
     explain: Fails for some data and c (computed column).
   - id: alshammari2025:thm7:proof_case_3n_plus_1_a
     location: Theorem 7 proof, case 3n+1, first inequality
-    quote: (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
     quantity: the first inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
     published: true
     kind: proof_step
@@ -2224,7 +2224,7 @@ claims:
     explain: Fails for some data and c (computed column).
   - id: alshammari2025:thm7:proof_case_3n_plus_1_b
     location: Theorem 7 proof, case 3n+1, second inequality
-    quote: (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
     quantity: the second inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
     published: true
     kind: proof_step
