@@ -740,7 +740,7 @@ claims:
   - id: pitolli2014:eq5.5:c2
     location: "Sect. 5, (5.5)"
     quote: 'The linear 4-point scheme is  $C^2$  and convexity preserving for suitable values of the parameter  $\mu$  [4]'
-    quantity: "4-point scheme (5.5) is C^2 (mu = 7/81)"
+    quantity: "some mu makes the 4-point scheme (5.5) C^2 (the sentence's 'for suitable values of the parameter mu', an existence claim; no range printed): witness mu = 7/81, the value of Fig. 5. The exact C^2 range (1/15, 1/9) is our finding regularity:four_point_c2_range, not the paper's"
     published: 2
     kind: smoothness
     mask: four_point_7o81
@@ -792,7 +792,7 @@ claims:
   - id: pitolli2014:sect6:ternary_4pt_c2
     location: "Sect. 6"
     quote: 'the ternary 4-point scheme (5.5) is  $C^2$  while the well-known binary 4-point scheme is  $C^1$'
-    quantity: "ternary 4-point scheme (5.5), mu = 7/81, is exactly C^2"
+    quantity: "ternary 4-point scheme (5.5), mu = 7/81, is exactly C^2 (the Sect. 6 sentence drops the 'for suitable values of the parameter mu' of Sect. 5; read with it, mu = 7/81 of Fig. 5 is the witness: C^2 fails outside 1/15 < mu < 1/9, finding regularity:four_point_c2_range)"
     published: 2
     kind: smoothness_grid
     mode: exact
