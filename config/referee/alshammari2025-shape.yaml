@@ -35,7 +35,7 @@ errata:
     i0 = 0); there (19) allows negative Dg (e.g. psi0 = 2, c = 1, one unit downward step) and the conclusion already
     fails at i = i0. The rebuttal ''psi0 <= 3^-2i0'' (Theorem 5''s proof) does not save it: 3/20 and 1/20 obey it.
     On (16) no counterexample (lemma2:induction_step_range16; also a 2,400-case adversarial search in the scratch;
-    for n = 3j of (18) the step is provable). Third referee: every counterexample needs a large c, and the failure
+    for n = 3j the step is provable by hand in the labelling of (18) with D^3 = D(D^2): on (16) the rule 3j of (18) is a nonnegative combination of Dg_(j-1), Dg_j, Dg_(j+1) with centre weight >= 5/9 and (D^3 g^(i+1))_3j = (D^3 g^i)_j, so (20) at j gives (20) at 3j). Third referee: every counterexample needs a large c, and the failure
     is one of the unrestricted constant, not of the idea: with D^3 = D(D^2), (20) reads nabla g_n >= (1-psi0)/c
     |nabla g_(n+1) - 2 nabla g_n + nabla g_(n-1)| at every level (the powers of 3 cancel), a cone of first
     differences; a linear program over 15 consecutive differences (scipy, maximising the violation of (20) after
@@ -442,8 +442,7 @@ notes:
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: Definition 4''s ''ψ_0 be provided in (5)'' and ''c > 0'' are in the quote'
     rebuttal: the induction step is only needed on (16)
-    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) it
-      survives (separate match row). Third referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound
+    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) no sample breaks it (separate match row lemma2:induction_step_range16, 243 exact samples per reading; checked, not proven). Third referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound
       on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:eq17:rule_3n:
     definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
