@@ -448,7 +448,7 @@ claims:
     orders: [1, 2, 3, 4]
   - id: pitolli2014:sect5:a_tilde_2_order
     location: "Sect. 5, after (5.2)"
-    quote: '$S_{\tilde{\mathbf{a}}_2}$  is monotonicity and convexity preserving'
+    quote: 'but  $\tilde{\mathbf{a}}_2$  has just bell-shaped first and second order divided difference masks, while  $\tilde{\mathbf{a}}_4$  has bell-shaped difference masks till order forth. As a consequence,  $S_{\tilde{\mathbf{a}}_2}$  is monotonicity and convexity preserving'
     quantity: "highest order l with Delta^l sign-preserving for all data (nonnegative difference masks): 2"
     published: 2
     kind: shape_order
@@ -740,7 +740,7 @@ claims:
   - id: pitolli2014:eq5.5:c2
     location: "Sect. 5, (5.5)"
     quote: 'The linear 4-point scheme is  $C^2$  and convexity preserving for suitable values of the parameter  $\mu$  [4]'
-    quantity: "4-point scheme (5.5) is C^2 (mu = 7/81)"
+    quantity: "some mu makes the 4-point scheme (5.5) C^2 (the sentence's 'for suitable values of the parameter mu', an existence claim; no range printed): witness mu = 7/81, the value of Fig. 5. The exact C^2 range (1/15, 1/9) is our finding regularity:four_point_c2_range, not the paper's"
     published: 2
     kind: smoothness
     mask: four_point_7o81
@@ -792,7 +792,7 @@ claims:
   - id: pitolli2014:sect6:ternary_4pt_c2
     location: "Sect. 6"
     quote: 'the ternary 4-point scheme (5.5) is  $C^2$  while the well-known binary 4-point scheme is  $C^1$'
-    quantity: "ternary 4-point scheme (5.5), mu = 7/81, is exactly C^2"
+    quantity: "ternary 4-point scheme (5.5), mu = 7/81, is exactly C^2 (the Sect. 6 sentence drops the 'for suitable values of the parameter mu' of Sect. 5; read with it, mu = 7/81 of Fig. 5 is the witness: C^2 fails outside 1/15 < mu < 1/9, finding regularity:four_point_c2_range)"
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -2005,7 +2005,7 @@ claims:
     explain: 'Where (18) holds, (D^3 g^(i+1))_(3j+1) involves (D^3 g^i)_(j+1), which 7 |(D^3 g^i)_j| does not bound; the bound holds only under readings in which (18) fails (lemma2:proof_3j1_bound).'
   - id: alshammari2025:eq21:inequality_3j
     location: Lemma 2 proof, (21)
-    quote: (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
+    quote: where $c > 0$ … (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
     quantity: (21) for all data and every c > 0 of Definition 4 (c in 1/10, 1, 10, 1000), every reading and labelling
     published: true
     kind: proof_step
@@ -2018,7 +2018,7 @@ claims:
     explain: '(18) leaves the term -3^-2i (1-psi0) 21/81 (D^3 g^i)_j, which is not multiplied by 1/c: for large c it dominates and (21) fails.'
   - id: alshammari2025:lemma2:proof_3j1_inequality
     location: Lemma 2 proof, case n = 3j + 1, inequality
-    quote: (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
+    quote: where $c > 0$ … (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
     quantity: the 3j+1 analogue of (21) for all data and c in 1/10, 1, 10, 1000, every reading and labelling
     published: true
     kind: proof_step
@@ -2185,7 +2185,7 @@ claims:
     count: 3
   - id: alshammari2025:thm7:proof_case_3n_a
     location: Theorem 7 proof, case 3n, first inequality
-    quote: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
     quantity: the first inequality of the case 3n (the bars read as |nabla D^3_n - 2 nabla D^3_(n+1) + nabla D^3_(n+2)|) for all data, psi0 in (16), c in 1/10 .. 1000
     published: true
     kind: proof_step
@@ -2198,7 +2198,7 @@ claims:
     explain: 'The psi0-term of (23) is not multiplied by 1/c: fails for some data and c (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_b
     location: Theorem 7 proof, case 3n, second inequality
-    quote: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
     quantity: the second inequality of the case 3n as printed (no 3^-(i+1) on the left) for all data, psi0 in (16), c in 1/10 .. 1000
     published: true
     kind: proof_step
@@ -2211,7 +2211,7 @@ claims:
     explain: Fails for some data and c (computed column).
   - id: alshammari2025:thm7:proof_case_3n_plus_1_a
     location: Theorem 7 proof, case 3n+1, first inequality
-    quote: (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
     quantity: the first inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
     published: true
     kind: proof_step
@@ -2224,7 +2224,7 @@ claims:
     explain: Fails for some data and c (computed column).
   - id: alshammari2025:thm7:proof_case_3n_plus_1_b
     location: Theorem 7 proof, case 3n+1, second inequality
-    quote: (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
+    quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
     quantity: the second inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
     published: true
     kind: proof_step
@@ -2759,7 +2759,7 @@ claims:
     explain: "For psi0 = 2/7 the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16))."
   - id: alshammari2025:ex6:convex_psi_3o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 3/7"
     published: true
     kind: result_value
@@ -2771,7 +2771,7 @@ claims:
 
   - id: alshammari2025:ex6:convex_psi_4o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 4/7"
     published: true
     kind: result_value
@@ -2781,7 +2781,7 @@ claims:
 
   - id: alshammari2025:ex6:convex_psi_5o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 5/7"
     published: true
     kind: result_value
@@ -2791,7 +2791,7 @@ claims:
 
   - id: alshammari2025:ex6:convex_psi_6o7
     location: "Example 6 / Figure 6"
-    quote: 'This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
+    quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
     quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 6/7"
     published: true
     kind: result_value

@@ -13,33 +13,41 @@ errata:
   - Theorem 6
   - proof of Theorem 6
   - Definition 4 (psi0 'provided in (5)', 'where c > 0')
-  statement: If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
+  statement: Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
     |(D^3g^i)_n|, \quad \forall n \in \mathbb{Z}. \quad (20)$$ … If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n
     \geq 0$
   correction: 'Either restrict psi0 to [4/7, 1] (then R_A preserves monotonicity of every data set, thm6:unconditional_range,
-    and Condition-M is not needed) or restrict the constant c of Definition 4, which the paper leaves free: for
-    psi0 = tau 3^-2i0 with small tau, as (5) allows, Lemma 2 and Theorem 6 are false for large c and survive for
-    small c (with D^3 = D(D^2) and (4)''s indices, (20) is invariant under one step for c <= 3.5 at psi0 = 1/20,
-    c <= 4 at psi0 = 3/20, c <= 14 at psi0 = 1/2: referee''s LP, see evidence).'
+    and Condition-M is not needed) or bound the constant c of Definition 4, which the paper leaves free. The verdict
+    depends on that quantifier: it is false when c is any c > 0 (as printed, and the proof''s (21) is written for every
+    c) and also when Condition-M is read as ''(19) for some c > 0'' (the rows'' data fail Dg >= 0 at level 1, so (20)
+    fails there for every c); it is not refuted when c is a fixed small constant, a hypothesis the paper neither states
+    nor computes: with D^3 = D(D^2) and (4)''s indices a numerical LP (floating point, not a proof) finds (20) kept by
+    one step for c up to about 3.55 at psi0 = 1/20, 3.99 at 3/20, 14.8 at 1/2 and 3.38 at psi0 = 0, see evidence.'
   evidence: 'Definition 4 takes psi0 from (5) (any tau > 0) and any c > 0. Seeded exact random increasing data meeting
     Condition-M with their smallest c lose (20) and monotonicity after one step at psi0 = 3/20 (thm6:monotone, lemma2:eq20;
     c = 289/10 with D^3 = D(D^2)) and psi0 = 1/20 (lemma2:induction_step, c = 1729/20: one induction step from (20) at
     level i, every natural reading of the
     undefined D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both
     labellings of g^(i+1): that of (4) and that of (17)-(18) (one index later)). The threshold 4/7 is sharp for
-    ''any c > 0'': below it a spike (Dg = eps except one 1, c = the smallest constant) loses monotonicity after one
-    step (checked exactly at psi0 = 1/2 and 393/700 in the referee''s scratch). (5) also admits tau > 1 (psi0 > 1 at
+    ''any c > 0'' (or ''some c > 0''): below it the tap (7psi0-4)/27 of m^[1] (Theorem 4 proof) is negative, so a spike
+    (Dg = eps except one 1, strictly increasing, Condition-M with c large enough) loses monotonicity after one step for
+    small eps (checked exactly at psi0 = 1/2 and 393/700 in the referee''s scratch). (5) also admits tau > 1 (psi0 > 1 at
     i0 = 0); there (19) allows negative Dg (e.g. psi0 = 2, c = 1, one unit downward step) and the conclusion already
     fails at i = i0. The rebuttal ''psi0 <= 3^-2i0'' (Theorem 5''s proof) does not save it: 3/20 and 1/20 obey it.
     On (16) no counterexample (lemma2:induction_step_range16; also a 2,400-case adversarial search in the scratch;
-    for n = 3j of (18) the step is provable). Third referee: every counterexample needs a large c, and the failure
+    for n = 3j the step is provable by hand in the labelling of (18) with D^3 = D(D^2): on (16) the rule 3j of (18) is a nonnegative combination of Dg_(j-1), Dg_j, Dg_(j+1) with centre weight >= 5/9 and (D^3 g^(i+1))_3j = (D^3 g^i)_j, so (20) at j gives (20) at 3j). Third referee: every counterexample needs a large c, and the failure
     is one of the unrestricted constant, not of the idea: with D^3 = D(D^2), (20) reads nabla g_n >= (1-psi0)/c
     |nabla g_(n+1) - 2 nabla g_n + nabla g_(n-1)| at every level (the powers of 3 cancel), a cone of first
     differences; a linear program over 15 consecutive differences (scipy, maximising the violation of (20) after
-    one step of m^[1]/3) finds none for c <= 3.5 (psi0 = 1/20), 4.0 (3/20), 5.2 (3/10), 14.8 (1/2), and one step
-    keeps Dg >= 0 for every Condition-M sequence for c <= 4.8 even at psi0 = 0. So the authors'' reply ''c is a
-    suitable constant'' names the missing hypothesis but not one the paper states: as printed (c > 0 free, psi0 from
-    (5)) both statements are false.'
+    one step of m^[1]/3) finds none for c <= 3.5 (psi0 = 1/20), 5.2 (3/10), 14.8 (1/2), and one step
+    keeps Dg >= 0 for every Condition-M sequence for c <= 4.8 even at psi0 = 0. Fourth referee, an independent LP
+    (scipy HiGHS, windows of 15 and 25 first differences, Condition-M on the interior of the window only, so a
+    relaxation; bisection on c): the largest c without a violation of (20) after one step is 3.547 (psi0 = 1/20),
+    3.998 (3/20; at c = 4 a violation of 1.2e-5 of the normalised data, so the third referee''s ''4.0'' is just too
+    large), 5.254 (3/10), 14.801 (1/2), 3.377 (psi0 = 0), the same for both windows. Floating-point LPs at five psi0:
+    numerical evidence, not a proof, and not a ledger row. So the authors'' reply ''c is a suitable (small) constant''
+    names a repair but not a hypothesis the paper states: as printed (c > 0 free, psi0 from (5)) both statements are
+    false, and under ''some c > 0'' too.'
   claims:
   - alshammari2025:thm6:monotone
   - alshammari2025:lemma2:eq20
@@ -58,7 +66,7 @@ errata:
     4/9 Dg_n + 4/9 Dg_(n+1) + 1/9 Dg_(n+2), (DR_B g^i)_(3n+2) = 2/9 Dg_n + 5/9 Dg_(n+1) + 2/9 Dg_(n+2), and (18)
     adds -3^-2i (1-psi0)/81 21 (D^3 g^i)_(n), _(n+1), _(n+1).'
   evidence: 'Exact proof_step rows at levels 0..2: every printed rule fails with (4)''s indices (eq17:rule_*, eq18:rule_*
-    under D(D^2), D^2(D), forward, centred) and holds exactly when g^(i+1) is indexed one place later (eq17:rule_*_labels18,
+    under D(D^2), D^2(D), forward, centred) and holds on every sampled exact data set (81 for (17), 405 for (18); checked, not proven) when g^(i+1) is indexed one place later (eq17:rule_*_labels18,
     eq18:rule_*_labels18, D^3 = D(D^2)); (22) and (23) hold with (4)''s indices (lemma3:eq22, lemma4:second_difference_psi).
     So (18)''s D^3 indices n, n, n+1 are right in (18)''s own labelling (the withdrawn row eq18:d3_term read them
     in (4)''s).'
@@ -130,7 +138,8 @@ errata:
   statement: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
   correction: (Dg^(i+1))_(3j+2) - 3^-2(i+1) (1-psi0)/c |(D^3 g^(i+1))_(3j+2)| >= 0
   evidence: The case is n = 3j+2 of (20); the row lemma2:proof_last_line_index (printed_label) records it. The printed
-    line itself holds under the induction hypothesis in every reading (lemma2:proof_last_line).
+    line itself holds under the induction hypothesis on every sampled exact data set in every reading (lemma2:proof_last_line,
+    270 samples per reading; checked, not proven).
   claims:
   - alshammari2025:lemma2:proof_last_line_index
 - id: induction-hypothesis-range
@@ -252,9 +261,11 @@ errata:
   - proof of Theorem 7, case 3i+1 (both displays)
   statement: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2
     g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1}
-  correction: The psi0-term of (23), -3^-i (1-psi0)/27 21 nabla(D^3 g^i)_(n+1), is not multiplied by 1/c and cannot
+  correction: 'The psi0-term of (23), -3^-i (1-psi0)/27 21 nabla(D^3 g^i)_(n+1), is not multiplied by 1/c and cannot
     be absorbed by the induction hypothesis for every c; the second displays of the cases 3n and 3n+1 also drop
-    the 3^-(i+1) on the left. The case-3n-1 lines hold (thm7:proof_case_3n_minus_1_a/_b).
+    the 3^-(i+1) on the left. The case-3n-1 lines hold on all 972 sampled exact data sets under D(D^2) = D^2(D)
+    with (4)''s indices (thm7:proof_case_3n_minus_1_a/_b, checked on samples, not proven; both fail in the labelling
+    of (18), and the first also under the forward reading).'
   evidence: 'proof_step rows, psi0 in (16), c in 1/10 .. 1000, exact random data, every natural reading of the undefined
     D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both labellings
     of g^(i+1): that of (4) and that of (17)-(18) (one index later): thm7:proof_case_3n_a, thm7:proof_case_3n_b,
@@ -393,7 +404,7 @@ errata:
   locations:
   - Example 6
   - Figure 6 caption
-  statement: This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.
+  statement: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data. … Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$ (a)'
   correction: convexity is kept for psi0 = 4/7, 5/7, 6/7 (ex6:convex_psi_4o7 .. _6o7), not for 3/7 or 2/7, which
     lie outside (16) where Theorem 7 applies
   evidence: 'Exact second derivative of the limit (fig6.json): negative somewhere for psi0 = 3/7 (minimum -188/25)
@@ -412,10 +423,8 @@ notes:
     outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
       6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
       statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
-      referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance -- with D^3 = D(D^2) the counterexamples
-      need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over 15 first differences finds (20) invariant
-      for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
-      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16))'
+      referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
+      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:lemma2:eq20:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18)); Condition-M (19) with psi0 of (5) and c > 0'
@@ -426,21 +435,15 @@ notes:
     outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
       6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
       statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
-      referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance -- with D^3 = D(D^2) the counterexamples
-      need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over 15 first differences finds (20) invariant
-      for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
-      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16))'
+      referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
+      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:lemma2:induction_step:
     definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
       in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: Definition 4''s ''ψ_0 be provided in (5)'' and ''c > 0'' are in the quote'
     rebuttal: the induction step is only needed on (16)
-    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) it
-      survives (separate match row). Third referee, the rebuttal ''c is a suitable (small) constant'': it holds in substance
-      -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and an LP over
-      15 first differences finds (20) invariant for c <= 3.5 (psi0 = 1/20), 4.0 (3/20) -- but the paper states no bound
-      on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs
-      (bound c, or psi0 in (16))'
+    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) no sample breaks it (separate match row lemma2:induction_step_range16, 243 exact samples per reading; checked, not proven). Third referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound
+      on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
   alshammari2025:eq17:rule_3n:
     definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
@@ -452,7 +455,7 @@ notes:
       at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
       to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
       ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
       relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
       the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq17:rule_3n1:
@@ -466,7 +469,7 @@ notes:
       at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
       to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
       ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
       relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
       the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq17:rule_3n2:
@@ -480,7 +483,7 @@ notes:
       at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
       to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
       ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18), so no asserted
+      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
       relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
       the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
   alshammari2025:eq18:rule_3n:
@@ -491,7 +494,7 @@ notes:
     outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
       fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
       erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
       so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
       kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
       lemma2-eq21-c-scaling)'
@@ -503,7 +506,7 @@ notes:
     outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
       fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
       erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
       so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
       kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
       lemma2-eq21-c-scaling)'
@@ -515,7 +518,7 @@ notes:
     outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
       fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
       erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds exactly in its own labelling (rows *_labels18),
+      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
       so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
       kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
       lemma2-eq21-c-scaling)'
