@@ -24,9 +24,11 @@ from subdiv.repro.regularity_curves import (
     add_points,
     aggregate,
     claimed_ranges,
+    domain,
     exact_ranges,
     run_chunk,
     scan_interval,
+    scan_start,
 )
 from subdiv.repro.regularity_table import charpoly_factors, closed_form, closed_form_csv, closed_form_md
 
@@ -209,6 +211,36 @@ def test_scan_of_four_point_ends_where_c0_is_excluded():
         assert _decide("four_point", value, 0) is False
 
 
+@pytest.mark.parametrize("n", [2, 3, 6])
+def test_a_gamma_n_domain_derived_from_the_factor_is_pitollis_shape_parameter_range(n):
+    """Pitolli (5.3)/(5.4): the domain is computed from the mask (the factor gamma, 3 - 2 gamma, gamma
+    of a(z) / (1+z+z^2)^N is >= 0), and compared with the printed '0 <= gamma <= 3/2' (claims.yaml)."""
+    lo, hi = domain(f"a_gamma_n_N{n}")
+    assert [lo, hi] == [F(v) for v in TABLES["pitolli2014_a_gamma_range"]["gamma"]]
+    build = _build(f"a_gamma_n_N{n}")
+    for inside in (lo, hi, (lo + hi) / 2):
+        assert all(c >= 0 for c in build(inside).quotient_by_box(n).coeffs)
+    for outside in (lo - F(1, 10**6), hi + F(1, 10**6)):
+        assert any(c < 0 for c in build(outside).quotient_by_box(n).coeffs)
+
+
+def test_four_point_scan_starts_where_an_outer_rule_weight_of_5_5_vanishes():
+    """Pitolli (5.5): the first weight (-1 - 3 mu)/18 of the rule for 3a+1 vanishes at -1/3, the last
+    (-1 + 3 mu)/18 at 1/3: the mask has two more zero entries there than at nearby mu (where only the
+    interpolatory a_(+-3) = 0)."""
+    lo, hi = scan_start("four_point")
+    assert (-1 - 3 * lo, -1 + 3 * hi) == (0, 0)
+    build = _build("four_point")
+
+    def zeros(value):
+        return [i for i in range(-5, 6) if build(value).symbol.coefficient(i) == 0]
+
+    for value in (lo, hi):
+        assert len(zeros(value)) == 4
+        assert zeros(value + F(1, 1000)) == zeros(value - F(1, 1000)) == [-3, 3]
+    assert domain("four_point") == (None, None) and scan_start("alshammari") == (F(-2), F(4))
+
+
 def test_charpoly_factors_of_the_four_point_matrices():
     """T_0 is triangular with diagonal (3 mu - 1)/2, 9 mu; T_1 symmetric with eigenvalues (1 - 9 mu)/2, (3 - 15 mu)/2."""
     from subdiv.exact_ends import affine_matrices
@@ -229,8 +261,8 @@ def test_charpoly_factors_of_the_four_point_matrices():
 
 def test_outputs_are_deterministic_and_typeset(four_point):
     table, _ = four_point
-    again, _ = four_point
-    assert closed_form_csv([table]) == closed_form_csv([again])
+    again, _ = _table("four_point", add_points("four_point", ",".join(COLUMNS) + "\n", FOUR_POINT_GRID[::-1]))
+    assert closed_form_csv([table]) == closed_form_csv([again])  # recomputed, grid given in another order
     md = closed_form_md([table])
     assert r"$\alpha(\mu) = 2 - \log_3 \left\|\frac{3 - 15\mu}{2}\right\|$" in md
     assert r"$(\frac{1}{15}, \frac{1}{9})$" in md

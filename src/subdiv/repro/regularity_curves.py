@@ -4,9 +4,12 @@
   smoothness orders ``k`` examined, and which published table of ``config/claims.yaml`` holds the
   paper's claimed ``C^k`` ranges (Alshammari Theorem 4; Pitolli Sect. 5, ``a_{gamma,N}`` is
   ``C^(N-1)`` on the admissible ``gamma`` range; none for the 4-point scheme (5.5), whose
-  ``C^2`` Pitolli states "for suitable values of the parameter mu [4]" without a range).  The
-  4-point scan starts at ``mu = -1/3, 1/3``, where an outer weight of (5.5) vanishes; ``unclaimed``
-  quotes what a paper says about a ``k`` without printing a range.
+  ``C^2`` Pitolli states "for suitable values of the parameter mu [4]" without a range).
+  ``unclaimed`` quotes what a paper says about a ``k`` without printing a range.
+- :func:`domain` -- the family's parameter domain, computed from the mask where it is bounded
+  (``a_{gamma,N}``: the factor ``gamma, 3 - 2 gamma, gamma`` of (5.4) is ``>= 0``).
+- :func:`scan_start` -- where the scan starts: computed from the family (the 4-point scheme (5.5):
+  where an outer rule weight ``-1 -+ 3 mu`` vanishes) or a stated choice (``R_A``).
 - :func:`scan_interval` -- the scanned interval, from the family: the domain where it is bounded
   (``0 <= gamma <= 3/2``), otherwise the start extended until ``alpha <= 0`` is proven.
 - :func:`claimed_ranges` -- the paper's claimed ranges, read from the published tables.
@@ -78,6 +81,8 @@ from .io import merge_csv_chunks
 
 __all__ = [
     "CURVES",
+    "domain",
+    "scan_start",
     "scan_interval",
     "claimed_ranges",
     "curve_points",
@@ -94,6 +99,14 @@ __all__ = [
 ]
 
 
+#: The curves.  ``domain`` and ``start`` are either literals or the name of a derivation from the
+#: family (:func:`domain`, :func:`scan_start`): ``"nonnegative factor"`` -- where every coefficient
+#: of ``a(z) / (1+z+z^2)^K`` is ``>= 0`` (Pitolli (5.4): ``gamma, 3 - 2 gamma, gamma``, so
+#: ``0 <= gamma <= 3/2``, the shape parameter's range after (5.3)); ``"outer weights vanish"`` --
+#: the parameters where the first or last weight of a refinement rule vanishes (the 4-point scheme
+#: (5.5): ``-1 - 3 mu`` and ``-1 + 3 mu``).  Alshammari's start ``(-2, 4)`` is a choice of the
+#: algorithm, not a result: the scan extends outward until ``C^0`` is excluded, so only the grid
+#: depends on it.
 CURVES: dict[str, dict] = {
     "alshammari": {
         "family": "alshammari",
@@ -109,8 +122,8 @@ CURVES: dict[str, dict] = {
             "family": "a_gamma_n",
             "param": "gamma",
             "fixed": {"N": n},
-            "domain": (Fraction(0), Fraction(3, 2)),
-            "start": (Fraction(0), Fraction(3, 2)),
+            "domain": "nonnegative factor",
+            "start": "nonnegative factor",
             "ks": list(range(n)),
             "claimed": "pitolli2014_a_gamma_range",
         }
@@ -121,7 +134,7 @@ CURVES: dict[str, dict] = {
         "param": "mu",
         "fixed": {},
         "domain": (None, None),
-        "start": (Fraction(-1, 3), Fraction(1, 3)),
+        "start": "outer weights vanish",
         "ks": [0, 1, 2],
         "claimed": None,
         "unclaimed": {
@@ -215,6 +228,138 @@ def _builder(curve: str):
     return build
 
 
+def _affine_parts(
+    curve: str, laurent_of, indices: list[int] | None = None
+) -> list[tuple[Fraction, Fraction]]:
+    """``(c0, c1)`` with ``c(p) = c0 + c1 p`` for the coefficients of ``laurent_of(mask)`` at
+    ``indices`` (default: the support at a generic parameter), read at ``p = 0, 1`` and checked
+    at ``p = 2, -3`` (the families of :data:`CURVES` are affine in their parameter)."""
+    build = _builder(curve)
+    if indices is None:
+        generic = laurent_of(build(_GENERIC))
+        indices = list(range(generic.low, generic.high + 1))
+    at = {p: [laurent_of(build(Fraction(p))).coefficient(i) for i in indices] for p in (0, 1, 2, -3)}
+    parts = [(c0, c1 - c0) for c0, c1 in zip(at[0], at[1], strict=True)]
+    for p in (2, -3):
+        if [c0 + c1 * p for c0, c1 in parts] != at[p]:
+            raise SubdivError(f"regularity curve {curve}: the coefficients are not affine in the parameter")
+    return parts
+
+
+def _generic_factor_power(curve: str) -> int:
+    build = _builder(curve)
+    return min(build(Fraction(p)).factor_power() for p in (0, 1, 2, -3))
+
+
+#: A parameter value where no mask entry of the curves' families vanishes (their zeros are
+#: simple rationals with small denominators: 0, 1, 4/7, 5/14, +-1/3, 3/2, ...).
+_GENERIC = Fraction(1, 1009)
+
+
+def _outer_indices(mask) -> list[int]:
+    """The indices of the first and last weight of each refinement rule: the extreme indices of
+    each residue class modulo the arity within the mask's support."""
+    lo, hi = mask.support
+    out = []
+    for r in range(mask.arity):
+        idx = [i for i in range(lo, hi + 1) if i % mask.arity == r and mask.symbol.coefficient(i) != 0]
+        if idx:
+            out += sorted({idx[0], idx[-1]})
+    return out
+
+
+@cache
+def domain(curve: str) -> tuple[Fraction | None, Fraction | None]:
+    """The family's parameter domain of a curve (``None``: unbounded on that side).
+
+    ``"nonnegative factor"``: the interval where every coefficient of the symbol's factor
+    ``a(z) / (1+z+z^2)^K`` (``K`` the factor power at a generic parameter) is ``>= 0``, solved
+    exactly from the coefficients' affine dependence on the parameter.
+
+    Parameters
+    ----------
+    curve : str
+        The curve (a key of :data:`CURVES`).
+
+    Returns
+    -------
+    tuple
+        ``(lo, hi)``, Fractions or None.
+
+    Raises
+    ------
+    SubdivError
+        For an unknown curve, or an empty domain.
+
+    Examples
+    --------
+    >>> [str(v) for v in domain("a_gamma_n_N3")]    # Pitolli (5.4): gamma, 3 - 2 gamma, gamma >= 0
+    ['0', '3/2']
+    >>> domain("alshammari")
+    (None, None)
+    """
+    spec = _spec(curve)
+    if spec["domain"] != "nonnegative factor":
+        return tuple(spec["domain"])
+    power = _generic_factor_power(curve)
+    lo: Fraction | None = None
+    hi: Fraction | None = None
+    for c0, c1 in _affine_parts(curve, lambda m: m.quotient_by_box(power)):
+        if c1 > 0:  # c0 + c1 p >= 0  <=>  p >= -c0/c1
+            lo = -c0 / c1 if lo is None else max(lo, -c0 / c1)
+        elif c1 < 0:
+            hi = -c0 / c1 if hi is None else min(hi, -c0 / c1)
+        elif c0 < 0:
+            raise SubdivError(f"regularity curve {curve}: a coefficient of the factor is negative everywhere")
+    if lo is not None and hi is not None and lo > hi:
+        raise SubdivError(f"regularity curve {curve}: empty domain [{lo}, {hi}]")
+    return lo, hi
+
+
+@cache
+def scan_start(curve: str) -> tuple[Fraction, Fraction]:
+    """Where the scan of a curve starts (:func:`scan_interval` extends it).
+
+    A literal pair; the :func:`domain` for ``"nonnegative factor"``; for ``"outer weights
+    vanish"`` the smallest and largest parameter where the first or last weight of a
+    refinement rule is zero (each weight is affine in the parameter).
+
+    Parameters
+    ----------
+    curve : str
+        The curve (a key of :data:`CURVES`).
+
+    Returns
+    -------
+    tuple of Fraction
+        ``(lo, hi)``.
+
+    Raises
+    ------
+    SubdivError
+        For an unknown curve, or fewer than two distinct such parameters.
+
+    Examples
+    --------
+    >>> [str(v) for v in scan_start("four_point")]    # Pitolli (5.5): -1 - 3 mu = 0, -1 + 3 mu = 0
+    ['-1/3', '1/3']
+    """
+    spec = _spec(curve)
+    start = spec["start"]
+    if start == "nonnegative factor":
+        lo, hi = domain(curve)
+        if lo is None or hi is None:
+            raise SubdivError(f"regularity curve {curve}: the domain is unbounded; give a start")
+        return lo, hi
+    if start == "outer weights vanish":
+        indices = _outer_indices(_builder(curve)(_GENERIC))
+        zeros = sorted({-c0 / c1 for c0, c1 in _affine_parts(curve, lambda m: m.symbol, indices) if c1})
+        if len(zeros) < 2:
+            raise SubdivError(f"regularity curve {curve}: fewer than two outer weights vanish")
+        return zeros[0], zeros[-1]
+    return start[0], start[1]
+
+
 @cache
 def scan_interval(curve: str) -> tuple[Fraction, Fraction]:
     """The scanned interval of a curve, from its family.
@@ -252,7 +397,7 @@ def scan_interval(curve: str) -> tuple[Fraction, Fraction]:
     """
     spec = _spec(curve)
     build = _builder(curve)
-    (lo, hi), (dlo, dhi) = spec["start"], spec["domain"]
+    (lo, hi), (dlo, dhi) = scan_start(curve), domain(curve)
     step = (hi - lo) / 2
     ends = []
     for end, bound, sign in ((lo, dlo, -1), (hi, dhi, 1)):
@@ -489,8 +634,8 @@ def _end(curve: str, k: int, good: Fraction, bad: Fraction, words: tuple, tol: F
         return _bisect_end(curve, k, good, bad, tol, state)
     num = found["end"]
     data = num.as_dict(spec["param"])
-    domain = [d for d in spec["domain"] if d is not None]
-    kind = "domain end" if num.rational is not None and num.rational in domain else "proven end"
+    ends = [d for d in domain(curve) if d is not None]
+    kind = "domain end" if num.rational is not None and num.rational in ends else "proven end"
     return {
         "kind": kind,
         **data,
@@ -507,8 +652,7 @@ def _end(curve: str, k: int, good: Fraction, bad: Fraction, words: tuple, tol: F
 
 def _domain_end(curve: str, k: int, value: Fraction) -> dict:
     """A run reaching a grid end: it must be a domain end, where ``C^k`` is proven."""
-    spec = _spec(curve)
-    if value not in spec["domain"]:
+    if value not in domain(curve):
         raise SubdivError(
             f"regularity curve {curve}: C^{k} proven at the scan end {value}, which is not a domain "
             "end; a scan end is never a range end (extend the scan)"
@@ -618,7 +762,7 @@ def exact_ranges(
             "param": spec["param"],
             "k": k,
             "scan": [format_rational(v) for v in scan_interval(curve)],
-            "domain": [None if d is None else format_rational(d) for d in spec["domain"]],
+            "domain": [None if d is None else format_rational(d) for d in domain(curve)],
             "points": len(rows),
             "paper": paper,
         }
