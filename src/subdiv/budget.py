@@ -73,7 +73,8 @@ __all__ = [
 ]
 
 #: steps of one command (a step is about a microsecond of one core: 10 CPU-s on the shared machine);
-#: ``subdiv analyse --family alshammari --param psi0=5/7 --max-L 14`` is estimated at 7.2e6
+#: ``subdiv analyse --family alshammari --param psi0=5/7 --max-L 14`` fits (computed in the example
+#: of :func:`analyse_cost`)
 WORK_BUDGET = 10_000_000
 #: estimated peak bytes of the exact products (the default of ``plot --max-bytes``)
 MEMORY_BUDGET = DEFAULT_MAX_BYTES
@@ -397,7 +398,15 @@ def phi_cost(mask: Mask) -> Cost:
 
 def analyse_cost(mask: Mask, max_L: int) -> Cost:
     """``subdiv analyse``: the certificate with ``L <= max_L``, the spectral test of length 4 and
-    ``phi_a`` at the integers (the other properties are bounded by the mask's length and digits)."""
+    ``phi_a`` at the integers (the other properties are bounded by the mask's length and digits).
+
+    Examples
+    --------
+    >>> from subdiv.families import alshammari_rules
+    >>> cost = analyse_cost(alshammari_rules("5/7"), 14)     # the 3^14 residue sums dominate
+    >>> f"{cost.steps:.2g}", cost.steps < WORK_BUDGET, analyse_cost(alshammari_rules("5/7"), 16).fits()
+    ('7.2e+06', True, False)
+    """
     return certificate_cost(mask, max_L) + spectral_test_cost(mask, 4) + phi_cost(mask)
 
 
