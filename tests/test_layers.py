@@ -136,20 +136,43 @@ def test_subdiv_import_graph_has_no_cycle():
     assert cycle is None, "import cycle: " + " -> ".join(cycle)
 
 
-def test_core_never_imports_the_workflow_layer():
-    """The core (everything outside ``subdiv.repro``) imports neither ``subdiv.repro`` nor the
-    workflow stack (snakemake, jinja2, yaml, jsonschema, pandas), not even inside a function."""
-    modules = package_modules(SRC, "subdiv")
+def workflow_imports_of_core(src: Path, package: str, forbidden=FORBIDDEN_IN_CORE) -> list[str]:
+    """``"<module> imports <name>"`` for every import of a forbidden package by a module of
+    ``package`` outside ``<package>.repro`` (inside functions too)."""
     offending = []
-    for module, path in modules.items():
-        if module == "subdiv.repro" or module.startswith("subdiv.repro."):
+    for module, path in package_modules(src, package).items():
+        if module == f"{package}.repro" or module.startswith(f"{package}.repro."):
             continue
         for name in sorted(
             {base if attr is None else f"{base}.{attr}" for base, attr in imported_names(module, path)}
         ):
-            if any(name == bad or name.startswith(bad + ".") for bad in FORBIDDEN_IN_CORE):
+            if any(name == bad or name.startswith(bad + ".") for bad in forbidden):
                 offending.append(f"{module} imports {name}")
+    return offending
+
+
+def test_core_never_imports_the_workflow_layer():
+    """The core (everything outside ``subdiv.repro``) imports neither ``subdiv.repro`` nor the
+    workflow stack (snakemake, jinja2, yaml, jsonschema, pandas), not even inside a function."""
+    offending = workflow_imports_of_core(SRC, "subdiv")
     assert not offending, "\n".join(offending)
+
+
+def test_a_planted_workflow_import_in_the_core_is_found(tmp_path):
+    """The same check on a package whose core imports the layer above inside a function, relatively,
+    and pandas under a dotted name; the layer above itself may import anything."""
+    _write_package(
+        tmp_path,
+        {
+            "pkg/__init__.py": "",
+            "pkg/core.py": "def f():\n    from .repro import ledger\n    return ledger\n",
+            "pkg/other.py": "import pandas.io\nimport numpy\n",
+            "pkg/repro/__init__.py": "import yaml\n",
+            "pkg/repro/ledger.py": "import snakemake\n",
+        },
+    )
+    found = workflow_imports_of_core(tmp_path, "pkg", ("pkg.repro", "snakemake", "yaml", "pandas"))
+    assert found == ["pkg.core imports pkg.repro.ledger", "pkg.other imports pandas.io"]
 
 
 def _write_package(root: Path, files: dict[str, str]) -> None:
@@ -211,20 +234,44 @@ def documented_layers() -> list[list[str]]:
     return layers
 
 
-def test_core_imports_only_its_own_or_lower_layers():
-    """Every import of a core module goes to its own layer or one below, as the ``subdiv``
-    docstring draws them; every core module is in exactly one layer."""
-    layers = documented_layers()
-    level = {f"subdiv.{name}": i for i, names in enumerate(layers) for name in names}
-    graph = import_graph(SRC, "subdiv")
-    core = {m for m in graph if m != "subdiv" and not m.startswith("subdiv.repro")}
+def upward_imports(graph: dict[str, set[str]], layers: list[list[str]], package: str = "subdiv") -> list[str]:
+    """Every import of a core module of ``graph`` to a higher layer of ``layers`` (lowest first);
+    an AssertionError if the core modules and the layers' modules differ."""
+    level = {f"{package}.{name}": i for i, names in enumerate(layers) for name in names}
+    core = {m for m in graph if m != package and not m.startswith(f"{package}.repro")}
     assert core == set(level), (
         f"not in a layer: {sorted(core - set(level))}; no such module: {sorted(set(level) - core)}"
     )
-    upward = [
+    return [
         f"{m} (layer {level[m]}) imports {t} (layer {level[t]})"
         for m in sorted(core)
         for t in sorted(graph[m])
         if t in level and level[t] > level[m]
     ]
+
+
+def test_core_imports_only_its_own_or_lower_layers():
+    """Every import of a core module goes to its own layer or one below, as the ``subdiv``
+    docstring draws them; every core module is in exactly one layer."""
+    layers = documented_layers()
+    assert len(layers) > 2 and any("mask" in names for names in layers)  # the block was really read
+    upward = upward_imports(import_graph(SRC, "subdiv"), layers)
     assert not upward, "\n".join(upward)
+
+
+def test_a_planted_upward_import_and_an_unlisted_module_are_found(tmp_path):
+    _write_package(
+        tmp_path,
+        {
+            "pkg/__init__.py": "",
+            "pkg/low.py": "def f():\n    from . import high\n",
+            "pkg/high.py": "from .low import f\n",
+        },
+    )
+    graph = import_graph(tmp_path, "pkg")
+    assert upward_imports(graph, [["low"], ["high"]], "pkg") == [
+        "pkg.low (layer 0) imports pkg.high (layer 1)"
+    ]
+    assert upward_imports(graph, [["low", "high"]], "pkg") == []  # one layer: both ways allowed
+    with pytest.raises(AssertionError, match=r"not in a layer: \['pkg.high'\]"):
+        upward_imports(graph, [["low"]], "pkg")
