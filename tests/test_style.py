@@ -46,22 +46,27 @@ def test_tree_is_clean(tool, args):
     assert res.returncode == 0, f"{tool} {' '.join(args)}:\n{res.stdout[-3000:]}{res.stderr[-3000:]}"
 
 
-def test_style_check_fails_on_a_badly_formatted_file(tmp_path):
-    """The format check can fail: a file the formatter would change is reported."""
-    bad = tmp_path / "bad.py"
-    bad.write_text("x = { 'a':1 }\n", encoding="utf-8")
+@pytest.mark.parametrize(
+    "tool, args, name, text, expect",
+    [
+        ("ruff", ["format", "--no-cache", "--check"], "bad.py", "x = { 'a':1 }\n", "bad.py"),
+        ("ruff", ["check", "--no-cache"], "bad.py", "import os\n", "F401"),  # unused import
+        (
+            "snakefmt",
+            ["--check"],
+            "Snakefile",
+            'rule a:\n    output: "x"\n    shell: "touch {output}"\n',
+            "1 file(s) would be changed",
+        ),
+    ],
+    ids=["ruff-format", "ruff-check", "snakefmt"],
+)
+def test_style_check_fails_on_a_bad_file(tool, args, name, text, expect, tmp_path):
+    """Each check can fail: a file the tool would change or flag is reported."""
+    bad = tmp_path / name
+    bad.write_text(text, encoding="utf-8")
+    config = ["--config", str(ROOT / "pyproject.toml")]
     res = subprocess.run(
-        [
-            _tool("ruff"),
-            "format",
-            "--no-cache",
-            "--check",
-            "--config",
-            str(ROOT / "pyproject.toml"),
-            str(bad),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
+        [_tool(tool), *args, *config, str(bad)], capture_output=True, text=True, timeout=60, cwd=tmp_path
     )
-    assert res.returncode != 0 and "bad.py" in res.stdout + res.stderr
+    assert res.returncode != 0 and expect in res.stdout + res.stderr, res.stdout + res.stderr
