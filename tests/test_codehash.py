@@ -45,6 +45,18 @@ def test_source_hash_changes_with_the_code(tmp_path):
     changed = sorted(n for n in before if before[n] != after[n])
     assert changed == ["provenance.py"]
     assert package_hash(src) != package_before
+    # a core module reached only through subdiv.repro.regularity_curves: exactly the regularity scripts
+    path.write_text(text)
+    core = src / "subdiv" / "exact_ends.py"
+    core.write_text(core.read_text() + "\n_EDITED = 1\n")
+    after = {s.name: source_hash(s, src) for s in SCRIPTS.glob("*.py")}
+    expected = sorted(
+        s.name
+        for s in SCRIPTS.glob("*.py")
+        if "regularity_curves" in s.read_text() or "regularity_table" in s.read_text()
+    )
+    assert len(expected) >= 3
+    assert sorted(n for n in before if before[n] != after[n]) == expected
 
 
 @pytest.mark.slow
