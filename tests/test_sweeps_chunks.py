@@ -64,8 +64,32 @@ def test_chunks_aggregate_to_the_same_table_for_any_chunk_size(chunk_size):
         (str(p["params"]["gamma"]), str(p["params"]["eta"])) for p in points
     ]
     assert all(r["bell_shaped"] == "true" for r in rows)
-    if chunk_size == 100:
-        assert table == aggregate([run_chunk("t", SPEC, 0, 100, 1, TEST_DATA)])
+    assert table == aggregate([run_chunk("t", SPEC, 0, size, 1, TEST_DATA)])  # the one-piece sweep
+
+
+def test_sweep_rows_are_the_masks_properties_and_the_region_keeps_exactly_the_bell_shaped_points():
+    """Independently of the sweep code: every point of the unfiltered grid built with the family,
+    kept iff its mask is bell-shaped, its factor power and sum rules as the mask computes them."""
+    from subdiv.families import FAMILIES
+
+    size = grid_size("t", SPEC)
+    rows = {
+        (r["gamma"], r["eta"]): r
+        for r in csv.DictReader(io.StringIO(aggregate([run_chunk("t", SPEC, 0, size, 1, TEST_DATA)])))
+    }
+    grid = Grid("t", SPEC)
+    assert grid.size == size
+    kept = 0
+    for i in range(size):
+        params = grid.params(i)
+        mask = FAMILIES[SPEC["family"]](**params)
+        row = rows.get((str(params["gamma"]), str(params["eta"])))
+        assert (row is not None) == mask.is_bell_shaped(), params
+        if row is not None:
+            kept += 1
+            assert row["factor_power"] == str(mask.factor_power())
+            assert row["sum_rules"] == str(mask.satisfies_sum_rules()).lower()
+    assert 0 < kept == len(rows) < size
 
 
 def test_chunk_past_the_grid_and_empty_region_are_errors():
