@@ -102,6 +102,12 @@ subdiv.plot_basic_limit_function(mask, sys.argv[1], level=3)
 assert main(["analyse", "--mask", "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"]) == 0
 loaded = sorted(m for m in sys.modules if m.split(".")[0] in BLOCKED or m.startswith("subdiv.repro"))
 assert not loaded, loaded
+for name in BLOCKED:  # the hook really blocks: a library that imported one would have failed above
+    try:
+        __import__(name)
+    except ImportError:
+        continue
+    raise SystemExit(f"{{name}} was importable: the hook does not block it")
 print("ok")
 """
 
