@@ -204,6 +204,17 @@ def test_holder_exponent_is_what_subdiv_regularity_computes(capsys):
         ):
             assert holder[key] == reg[key], (family, key)
         assert "seconds" not in holder
+    # and the number itself, by hand: the 4-point difference matrices of (5.5) have the eigenvalues
+    # (3 mu - 1)/2, 9 mu (T_0) and (1 - 9 mu)/2, (3 - 15 mu)/2 (T_1); at mu = 7/81 the largest modulus
+    # 23/27 is the JSR (the polytope closes on it), so alpha = 2 - log_3(23/27)
+    mu = Fraction(7, 81)
+    rho = max(abs(3 * mu - 1) / 2, abs(9 * mu), abs(1 - 9 * mu) / 2, abs(3 - 15 * mu) / 2)
+    _, out, _ = run_cli(
+        capsys, "analyse", "--family", "four_point_ternary", "--param", "mu=7/81", "--json", "--quiet"
+    )
+    holder = json.loads(out)["holder_exponent"]
+    assert (holder["status"], holder["exact"]) == ("exact", f"2 - log_3({rho})")
+    assert holder["alpha_exact"] == pytest.approx(2 - math.log(rho) / math.log(3), abs=1e-12)
 
 
 def test_unproven_alpha_is_printed_as_a_certified_bracket():
