@@ -125,6 +125,7 @@ def test_lazy_top_level_names_are_typed(tmp_path):
         "reveal_type(subdiv.max_limit_error)\n"
         "reveal_type(subdiv.plot_limit_curve)\n"
         "k: int = subdiv.certify_smoothness(subdiv.bspline(2)).certified_k\n"
+        "wrong: str = subdiv.certify_smoothness(subdiv.bspline(2)).certified_k\n"  # line 6: must be refused
     )
     env = {**__import__("os").environ, "MYPYPATH": str(ROOT / "src")}
     res = subprocess.run(
@@ -151,4 +152,7 @@ def test_lazy_top_level_names_are_typed(tmp_path):
         "\n".join(notes)
     )
     assert "def (mask: subdiv.mask.Mask" in notes[0] and "SmoothnessCertificate" in notes[0], notes[0]
-    assert res.returncode == 0 and "error:" not in res.stdout, res.stdout[-3000:]
+    # the one error is the deliberate one (an int is not a str): the types are really checked, not Any
+    errors = [line for line in res.stdout.splitlines() if "error:" in line]
+    assert res.returncode == 1 and len(errors) == 1, res.stdout[-3000:]
+    assert errors[0].startswith("probe.py:6:") and "[assignment]" in errors[0], errors[0]
