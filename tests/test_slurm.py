@@ -204,8 +204,27 @@ def test_killed_driver_documented_recovery_runs_no_chunk_twice(slurm_cluster, lo
     assert rerun_jobs and all(
         j["first"] > max(o["last"] for o in watch.jobs.values() if o["name"] in dead_runs) for j in rerun_jobs
     ), "a job of the rerun ran beside one of the dead run"
+    assert any(j["chunks"] for j in rerun_jobs), (
+        "no chunk read from the rerun's batch scripts: nothing checked"
+    )
     assert not watch.overlapping_duplicates(), watch.overlapping_duplicates()
     assert not list((repo / "results").rglob(".*.tmp*")), "temporary files left behind"
+
+
+def test_job_watch_finds_two_live_jobs_on_one_chunk():
+    """The duplicate detector of the recovery test (no Slurm needed): overlapping lifetimes with a
+    shared chunk are reported, disjoint lifetimes or disjoint chunks are not."""
+    watch = object.__new__(JobWatch)  # no polling thread
+    a, b = "sweep_chunk:sweep=s,chunk=0", "sweep_chunk:sweep=s,chunk=1"
+    watch.jobs = {
+        "1": {"name": "dead", "chunks": {a, b}, "first": 0.0, "last": 5.0},
+        "2": {"name": "new", "chunks": {a}, "first": 4.0, "last": 9.0},
+        "3": {"name": "new", "chunks": {b}, "first": 6.0, "last": 9.0},
+        "4": {"name": "new", "chunks": {"sweep_chunk:sweep=s,chunk=2"}, "first": 1.0, "last": 2.0},
+    }
+    assert watch.overlapping_duplicates() == [(a, "1", "2")]
+    watch.jobs["2"]["first"] = 5.5
+    assert watch.overlapping_duplicates() == []
 
 
 @pytest.mark.slow
