@@ -51,7 +51,11 @@ __all__ = [
 SEARCH_DEFAULTS = {"digits": 4, "margin": "1/4", "stable_levels": 3, "max_levels": 30, "max_cells": 8000}
 FUNCTIONS = {"g1": power_function(4), "g2": x4_cos()}
 
+#: integer samples beyond each end of the interval fed to the refinement (an algorithm constant:
+#: :func:`_limit_ints` refuses a window the mask's support does not determine)
 MARGIN = 5
+#: the experiment's interval, a definition (Alshammari, text before Table 2: "sampling these
+#: functions over the interval [0, 1/10]"), not a result; the printed errors are in claims.yaml
 INTERVAL = Fraction(1, 10)
 
 
