@@ -29,6 +29,7 @@ from subdiv.repro.regularity_curves import (
     run_chunk,
     scan_interval,
     scan_start,
+    smoothness_orders,
 )
 from subdiv.repro.regularity_table import charpoly_factors, closed_form, closed_form_csv, closed_form_md
 
@@ -174,7 +175,7 @@ def test_four_point_exact_ranges_pinned_to_findings(four_point):
         for f in FINDINGS
         if f["kind"] == "exact_range_ends" and f["curve"] == "four_point"
     }
-    assert sorted(expected) == CURVES["four_point"]["ks"]
+    assert sorted(expected) == smoothness_orders("four_point") == [0, 1, 2]
     assert {g["k"]: g["range"] for g in table["ranges"]} == expected
     for g in table["ranges"]:
         assert g["status"].startswith("exact, proven both sides") and g["paper"] == "none printed"
@@ -239,6 +240,16 @@ def test_four_point_scan_starts_where_an_outer_rule_weight_of_5_5_vanishes():
         assert len(zeros(value)) == 4
         assert zeros(value + F(1, 1000)) == zeros(value - F(1, 1000)) == [-3, 3]
     assert domain("four_point") == (None, None) and scan_start("alshammari") == (F(-2), F(4))
+
+
+@pytest.mark.parametrize(("curve", "special"), [("alshammari", F(5, 7)), ("a_gamma_n_N3", F(1))])
+def test_no_c_k_beyond_the_generic_factor_power_even_where_the_mask_has_a_larger_one(curve, special):
+    """The k examined stop below the generic factor power p: at the B-spline points (Alshammari
+    psi0 = 5/7, Pitolli a_{1,N} = b_N) the factor power is p + 1 but alpha = p, so C^p fails there too."""
+    p = len(smoothness_orders(curve))
+    assert _build(curve)(special).factor_power() == p + 1
+    assert _decide(curve, special, p) is False and _decide(curve, special, p - 1) is True
+    assert _build(curve)(special + F(1, 100)).factor_power() == p
 
 
 def test_charpoly_factors_of_the_four_point_matrices():

@@ -1,13 +1,13 @@
 """Hölder-regularity curves ``alpha(param)`` of one-parameter families and their exact ``C^k`` ranges.
 
-- :data:`CURVES` -- the curves: family, parameter, its domain, the start of the scan, the
-  smoothness orders ``k`` examined, and which published table of ``config/claims.yaml`` holds the
-  paper's claimed ``C^k`` ranges (Alshammari Theorem 4; Pitolli Sect. 5, ``a_{gamma,N}`` is
+- :data:`CURVES` -- the curves: family, parameter, its domain, the start of the scan, and which
+  published table of ``config/claims.yaml`` holds the paper's claimed ``C^k`` ranges (Alshammari Theorem 4; Pitolli Sect. 5, ``a_{gamma,N}`` is
   ``C^(N-1)`` on the admissible ``gamma`` range; none for the 4-point scheme (5.5), whose
   ``C^2`` Pitolli states "for suitable values of the parameter mu [4]" without a range).
   ``unclaimed`` quotes what a paper says about a ``k`` without printing a range.
 - :func:`domain` -- the family's parameter domain, computed from the mask where it is bounded
   (``a_{gamma,N}``: the factor ``gamma, 3 - 2 gamma, gamma`` of (5.4) is ``>= 0``).
+- :func:`smoothness_orders` -- the ``k`` examined: below the factor power at a generic parameter.
 - :func:`scan_start` -- where the scan starts: computed from the family (the 4-point scheme (5.5):
   where an outer rule weight ``-1 -+ 3 mu`` vanishes) or a stated choice (``R_A``).
 - :func:`scan_interval` -- the scanned interval, from the family: the domain where it is bounded
@@ -83,6 +83,7 @@ __all__ = [
     "CURVES",
     "domain",
     "scan_start",
+    "smoothness_orders",
     "scan_interval",
     "claimed_ranges",
     "curve_points",
@@ -114,7 +115,6 @@ CURVES: dict[str, dict] = {
         "fixed": {},
         "domain": (None, None),
         "start": (Fraction(-2), Fraction(4)),
-        "ks": [0, 1, 2, 3],
         "claimed": "alshammari2025_theorem4",
     },
     **{
@@ -124,7 +124,6 @@ CURVES: dict[str, dict] = {
             "fixed": {"N": n},
             "domain": "nonnegative factor",
             "start": "nonnegative factor",
-            "ks": list(range(n)),
             "claimed": "pitolli2014_a_gamma_range",
         }
         for n in (2, 3, 4, 5, 6)
@@ -135,7 +134,6 @@ CURVES: dict[str, dict] = {
         "fixed": {},
         "domain": (None, None),
         "start": "outer weights vanish",
-        "ks": [0, 1, 2],
         "claimed": None,
         "unclaimed": {
             2: "Pitolli Sect. 5, after (5.5): 'The linear 4-point scheme is C^2 and convexity preserving "
@@ -314,6 +312,30 @@ def domain(curve: str) -> tuple[Fraction | None, Fraction | None]:
     if lo is not None and hi is not None and lo > hi:
         raise SubdivError(f"regularity curve {curve}: empty domain [{lo}, {hi}]")
     return lo, hi
+
+
+@cache
+def smoothness_orders(curve: str) -> list[int]:
+    """The orders ``k`` whose ``C^k`` ranges are solved: ``0 .. p - 1`` with ``p`` the factor power
+    at a generic parameter (``C^k`` needs ``k < p``; where ``p`` is larger -- the B-splines ``gamma =
+    1``, ``psi0 = 5/7`` -- ``alpha = p`` exactly, so ``C^p`` fails there too).
+
+    Parameters
+    ----------
+    curve : str
+        The curve (a key of :data:`CURVES`).
+
+    Returns
+    -------
+    list of int
+        ``[0, 1, ..., p - 1]``.
+
+    Examples
+    --------
+    >>> smoothness_orders("alshammari"), smoothness_orders("a_gamma_n_N3"), smoothness_orders("four_point")
+    ([0, 1, 2, 3], [0, 1, 2], [0, 1, 2])
+    """
+    return list(range(_generic_factor_power(curve)))
 
 
 @cache
@@ -730,7 +752,7 @@ def exact_ranges(
     arity = _mask(curve, values[0]).arity
     words = [tuple(int(x) for x in r["product"].split()) for r in rows]
     out = []
-    for k in spec["ks"]:
+    for k in smoothness_orders(curve):
         flags = [_decide_row(r, k, arity) for r in rows]
         state = {
             "closed": all(r["closed"] == "true" for r in rows),
@@ -1065,7 +1087,7 @@ def plot_curve(
             markersize=3,
             label="special parameters (range ends, maxima of $\\alpha$)",
         )
-    for k in spec["ks"]:
+    for k in smoothness_orders(curve):
         ax.axhline(k, color="grey", linewidth=0.4, linestyle=":")
     for e in sorted((e for e in entries if e["paper"]), key=lambda e: e["k"]):
         k, (a, b) = e["k"], (Fraction(v) for v in e["paper"]["range"])
