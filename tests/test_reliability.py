@@ -893,21 +893,26 @@ def test_fig3_fig4_written_out_are_the_anchor_expansion():
     assert fig3 == fig4
 
 
+def open_objects(node, where: str) -> list[str]:
+    """The paths of the schema's objects that are neither closed (``additionalProperties``) nor a ``$ref``."""
+    found = []
+    if isinstance(node, dict):
+        if node.get("type") == "object" and "additionalProperties" not in node and "$ref" not in node:
+            found.append(where)
+        for k, v in node.items():
+            found += open_objects(v, f"{where}.{k}")
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            found += open_objects(v, f"{where}[{i}]")
+    return found
+
+
 def test_schemas_close_every_mapping():
     """Every object of every schema is closed (additionalProperties false or typed) or names its keys."""
-
-    def walk(node, where):
-        if isinstance(node, dict):
-            if node.get("type") == "object":
-                assert "additionalProperties" in node or "$ref" in node, f"{where}: open object"
-            for k, v in node.items():
-                walk(v, f"{where}.{k}")
-        elif isinstance(node, list):
-            for i, v in enumerate(node):
-                walk(v, f"{where}[{i}]")
-
     for _name, schema in rc.CONFIG_FILES.items():
-        walk(rc.load_yaml(ROOT / schema, allow_aliases=True), schema)
+        assert open_objects(rc.load_yaml(ROOT / schema, allow_aliases=True), schema) == []
+    planted = {"type": "object", "additionalProperties": False, "properties": {"a": {"type": "object"}}}
+    assert open_objects({"items": [planted]}, "s") == ["s.items[0].properties.a"]
 
 
 # ---- the command line ---------------------------------------------------------
