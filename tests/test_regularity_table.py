@@ -30,6 +30,7 @@ from subdiv.repro.regularity_curves import (
     scan_interval,
     scan_start,
     smoothness_orders,
+    special_points,
 )
 from subdiv.repro.regularity_table import charpoly_factors, closed_form, closed_form_csv, closed_form_md
 
@@ -250,6 +251,35 @@ def test_no_c_k_beyond_the_generic_factor_power_even_where_the_mask_has_a_larger
     assert _build(curve)(special).factor_power() == p + 1
     assert _decide(curve, special, p) is False and _decide(curve, special, p - 1) is True
     assert _build(curve)(special + F(1, 100)).factor_power() == p
+
+
+def test_exact_ends_on_a_coarse_grid_are_the_nearest_roots():
+    """Five grid points only: between 1/12 and -1/2 both 1/15 ((3 - 15 mu)/2 = 1) and -1/9 ((1 - 9 mu)/2
+    = 1) are candidate roots of the 4-point scheme (5.5); the end is the nearest one, proven exactly."""
+    text = add_points("four_point", ",".join(COLUMNS) + "\n", [F(-1), F(-1, 2), F(1, 12), F(1, 2), F(1)])
+    got = {
+        e["k"]: (e["lower"]["exact"], e["lower"]["form"], e["upper"]["exact"], e["upper"]["form"])
+        for e in exact_ranges("four_point", text)
+    }
+    assert got == {
+        0: ("-1", "rational", "1", "rational"),
+        1: ("-1/5", "rational", "1/3", "rational"),
+        2: ("1/15", "rational", "1/9", "rational"),
+    }
+
+
+@pytest.mark.parametrize(
+    ("curve", "points", "expected"),
+    [
+        # Alshammari (8): 1 x 1 taps 7 psi0 - 4, 11 - 14 psi0; |7p - 4| = |11 - 14p| at p = 5/7 and 1
+        ("alshammari", 13, [F(5, 7), F(1)]),
+        # Pitolli (5.4): taps gamma, 3 - 2 gamma; |g| = |3 - 2g| at g = 1 (and 3, outside the domain)
+        ("a_gamma_n_N4", 7, [F(1)]),
+    ],
+)
+def test_special_points_are_where_the_dominant_tap_changes(curve, points, expected):
+    text = aggregate([run_chunk(curve, 0, points, points)])
+    assert special_points(curve, text, []) == expected
 
 
 def test_charpoly_factors_of_the_four_point_matrices():
