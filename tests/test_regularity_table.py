@@ -376,6 +376,10 @@ def test_pieces_from_the_grid_when_a_factor_is_not_linear():
     pieces, ends = rt._grid_pieces(candidates, rows, build, support, K, F(-1), F(1), "mu")
     assert [str(p["factor_obj"]) for p in pieces] == ["2*x + 15*mu - 3", "x - 9*mu"]
     assert ends[1]["kind"] == "switch (bracket)" and ends[1]["interval"] == ["0", "1/5"]  # 1/11 inside
+    # with the linear factors kept, the grid path solves the switch exactly: |(3 - 15 mu)/2| = |9 mu| at 1/11
+    exact = list(rt._candidates("four_point", rows, build, support, K, A, B, "mu"))
+    _, exact_ends = rt._grid_pieces(exact, rows, build, support, K, F(-1), F(1), "mu")
+    assert (exact_ends[1]["kind"], exact_ends[1]["exact"]) == ("switch", "1/11")
     _, tex = rt._alpha_texts(K, (1,), None, pieces[0]["factor_obj"], "mu")
     assert r"2x + 15\mu - 3" in tex
     for value in grid:  # the radii of the factors agree with |t(p)|
