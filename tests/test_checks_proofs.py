@@ -29,6 +29,26 @@ def test_divided_difference_matches_alshammari_eq2_computed_directly():
     assert not ok and "fails at i = 2" in computed
 
 
+def test_definitions_are_evaluated_afresh_for_every_level_psi0_and_sample():
+    """A user definition F(n) = g(n) - g(n-1) next to the built-in Dg of Alshammari (2) over several
+    levels, psi0 and samples (values memoised per index must not leak between them): Dg = 3^i F holds
+    everywhere, and Dg = 9 F -- true at level 2 only -- fails at the first level that is not 2."""
+    claim = _claim(
+        relation="Dg(j) == 3**i*F(j)",
+        defs={"F(n)": "g(n)-g(n-1)"},
+        levels=[2, 1, 3],
+        psi0=["0", "1/2"],
+        indices=[-3, 3],
+        count=3,
+    )
+    computed, ok, _ = k_proof_step(claim, {})
+    assert ok and f"holds at {3 * 2 * 3 * 7} samples" in computed, computed  # levels x psi0 x seeds x indices
+    computed, ok, _ = k_proof_step({**claim, "relation": "Dg(j) == 9*F(j)"}, {})
+    assert not ok and "fails at i = 1" in computed, computed
+    computed, ok, _ = k_proof_step({**claim, "relation": "Dg(j) == 9*F(j)", "levels": [2]}, {})
+    assert ok, computed
+
+
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
