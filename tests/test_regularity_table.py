@@ -24,9 +24,13 @@ from subdiv.repro.regularity_curves import (
     add_points,
     aggregate,
     claimed_ranges,
+    domain,
     exact_ranges,
     run_chunk,
     scan_interval,
+    scan_start,
+    smoothness_orders,
+    special_points,
 )
 from subdiv.repro.regularity_table import charpoly_factors, closed_form, closed_form_csv, closed_form_md
 
@@ -172,7 +176,7 @@ def test_four_point_exact_ranges_pinned_to_findings(four_point):
         for f in FINDINGS
         if f["kind"] == "exact_range_ends" and f["curve"] == "four_point"
     }
-    assert sorted(expected) == CURVES["four_point"]["ks"]
+    assert sorted(expected) == smoothness_orders("four_point") == [0, 1, 2]
     assert {g["k"]: g["range"] for g in table["ranges"]} == expected
     for g in table["ranges"]:
         assert g["status"].startswith("exact, proven both sides") and g["paper"] == "none printed"
@@ -209,6 +213,75 @@ def test_scan_of_four_point_ends_where_c0_is_excluded():
         assert _decide("four_point", value, 0) is False
 
 
+@pytest.mark.parametrize("n", [2, 3, 6])
+def test_a_gamma_n_domain_derived_from_the_factor_is_pitollis_shape_parameter_range(n):
+    """Pitolli (5.3)/(5.4): the domain is computed from the mask (the factor gamma, 3 - 2 gamma, gamma
+    of a(z) / (1+z+z^2)^N is >= 0), and compared with the printed '0 <= gamma <= 3/2' (claims.yaml)."""
+    lo, hi = domain(f"a_gamma_n_N{n}")
+    assert [lo, hi] == [F(v) for v in TABLES["pitolli2014_a_gamma_range"]["gamma"]]
+    build = _build(f"a_gamma_n_N{n}")
+    for inside in (lo, hi, (lo + hi) / 2):
+        assert all(c >= 0 for c in build(inside).quotient_by_box(n).coeffs)
+    for outside in (lo - F(1, 10**6), hi + F(1, 10**6)):
+        assert any(c < 0 for c in build(outside).quotient_by_box(n).coeffs)
+
+
+def test_four_point_scan_starts_where_an_outer_rule_weight_of_5_5_vanishes():
+    """Pitolli (5.5): the first weight (-1 - 3 mu)/18 of the rule for 3a+1 vanishes at -1/3, the last
+    (-1 + 3 mu)/18 at 1/3: the mask has two more zero entries there than at nearby mu (where only the
+    interpolatory a_(+-3) = 0)."""
+    lo, hi = scan_start("four_point")
+    assert (-1 - 3 * lo, -1 + 3 * hi) == (0, 0)
+    build = _build("four_point")
+
+    def zeros(value):
+        return [i for i in range(-5, 6) if build(value).symbol.coefficient(i) == 0]
+
+    for value in (lo, hi):
+        assert len(zeros(value)) == 4
+        assert zeros(value + F(1, 1000)) == zeros(value - F(1, 1000)) == [-3, 3]
+    assert domain("four_point") == (None, None) and scan_start("alshammari") == (F(-2), F(4))
+
+
+@pytest.mark.parametrize(("curve", "special"), [("alshammari", F(5, 7)), ("a_gamma_n_N3", F(1))])
+def test_no_c_k_beyond_the_generic_factor_power_even_where_the_mask_has_a_larger_one(curve, special):
+    """The k examined stop below the generic factor power p: at the B-spline points (Alshammari
+    psi0 = 5/7, Pitolli a_{1,N} = b_N) the factor power is p + 1 but alpha = p, so C^p fails there too."""
+    p = len(smoothness_orders(curve))
+    assert _build(curve)(special).factor_power() == p + 1
+    assert _decide(curve, special, p) is False and _decide(curve, special, p - 1) is True
+    assert _build(curve)(special + F(1, 100)).factor_power() == p
+
+
+def test_exact_ends_on_a_coarse_grid_are_the_nearest_roots():
+    """Five grid points only: between 1/12 and -1/2 both 1/15 ((3 - 15 mu)/2 = 1) and -1/9 ((1 - 9 mu)/2
+    = 1) are candidate roots of the 4-point scheme (5.5); the end is the nearest one, proven exactly."""
+    text = add_points("four_point", ",".join(COLUMNS) + "\n", [F(-1), F(-1, 2), F(1, 12), F(1, 2), F(1)])
+    got = {
+        e["k"]: (e["lower"]["exact"], e["lower"]["form"], e["upper"]["exact"], e["upper"]["form"])
+        for e in exact_ranges("four_point", text)
+    }
+    assert got == {
+        0: ("-1", "rational", "1", "rational"),
+        1: ("-1/5", "rational", "1/3", "rational"),
+        2: ("1/15", "rational", "1/9", "rational"),
+    }
+
+
+@pytest.mark.parametrize(
+    ("curve", "points", "expected"),
+    [
+        # Alshammari (8): 1 x 1 taps 7 psi0 - 4, 11 - 14 psi0; |7p - 4| = |11 - 14p| at p = 5/7 and 1
+        ("alshammari", 13, [F(5, 7), F(1)]),
+        # Pitolli (5.4): taps gamma, 3 - 2 gamma; |g| = |3 - 2g| at g = 1 (and 3, outside the domain)
+        ("a_gamma_n_N4", 7, [F(1)]),
+    ],
+)
+def test_special_points_are_where_the_dominant_tap_changes(curve, points, expected):
+    text = aggregate([run_chunk(curve, 0, points, points)])
+    assert special_points(curve, text, []) == expected
+
+
 def test_charpoly_factors_of_the_four_point_matrices():
     """T_0 is triangular with diagonal (3 mu - 1)/2, 9 mu; T_1 symmetric with eigenvalues (1 - 9 mu)/2, (3 - 15 mu)/2."""
     from subdiv.exact_ends import affine_matrices
@@ -229,8 +302,8 @@ def test_charpoly_factors_of_the_four_point_matrices():
 
 def test_outputs_are_deterministic_and_typeset(four_point):
     table, _ = four_point
-    again, _ = four_point
-    assert closed_form_csv([table]) == closed_form_csv([again])
+    again, _ = _table("four_point", add_points("four_point", ",".join(COLUMNS) + "\n", FOUR_POINT_GRID[::-1]))
+    assert closed_form_csv([table]) == closed_form_csv([again])  # recomputed, grid given in another order
     md = closed_form_md([table])
     assert r"$\alpha(\mu) = 2 - \log_3 \left\|\frac{3 - 15\mu}{2}\right\|$" in md
     assert r"$(\frac{1}{15}, \frac{1}{9})$" in md
@@ -303,6 +376,10 @@ def test_pieces_from_the_grid_when_a_factor_is_not_linear():
     pieces, ends = rt._grid_pieces(candidates, rows, build, support, K, F(-1), F(1), "mu")
     assert [str(p["factor_obj"]) for p in pieces] == ["2*x + 15*mu - 3", "x - 9*mu"]
     assert ends[1]["kind"] == "switch (bracket)" and ends[1]["interval"] == ["0", "1/5"]  # 1/11 inside
+    # with the linear factors kept, the grid path solves the switch exactly: |(3 - 15 mu)/2| = |9 mu| at 1/11
+    exact = list(rt._candidates("four_point", rows, build, support, K, A, B, "mu"))
+    _, exact_ends = rt._grid_pieces(exact, rows, build, support, K, F(-1), F(1), "mu")
+    assert (exact_ends[1]["kind"], exact_ends[1]["exact"]) == ("switch", "1/11")
     _, tex = rt._alpha_texts(K, (1,), None, pieces[0]["factor_obj"], "mu")
     assert r"2x + 15\mu - 3" in tex
     for value in grid:  # the radii of the factors agree with |t(p)|
