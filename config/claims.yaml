@@ -1107,6 +1107,8 @@ claims:
     published: true
     kind: alshammari_identity
     equation: eq6
+    # R_D as printed before (6): "R_D -algorithm with the mask {-4/81, -5/81, 0, 30/81, ..., -4/81}"
+    rd_printed: {coefficients: "-4/81 -5/81 0 30/81 60/81 1 60/81 30/81 0 -5/81 -4/81", offset: -5}
     grid: {psi0: ["-1/5", "0", "3/7", "5/7", "1", "2"]}
   - id: alshammari2025:eq7:d2_operator
     location: "eq. (7)"

@@ -154,6 +154,20 @@ def _assert_flips(claim, ctx, corrected=None):
             )
 
 
+def test_eq6_reads_the_printed_rd_mask():
+    """Alshammari (6) is checked against R_D as the paper prints it (claim key ``rd_printed``): one
+    changed entry of the printed mask makes the identity fail, and a missing mask is a config error."""
+    claim = next(c for c in CLAIMS if c["id"] == "alshammari2025:eq6:rd_plus_d2")
+    assert _verdict(claim, CTX) == "match"
+    entries = claim["rd_printed"]["coefficients"].split()
+    entries[3] = "31/81"
+    changed = dict(claim, rd_printed={**claim["rd_printed"], "coefficients": " ".join(entries)})
+    assert _verdict(changed, CTX) == "mismatch"
+    missing = {k: v for k, v in claim.items() if k != "rd_printed"}
+    with pytest.raises(ConfigError, match="rd_printed"):
+        run_checker(missing, CTX)
+
+
 def _a_mismatch():
     return next(
         c for c in CLAIMS if c["id"] in ERRATUM_OF and c["kind"] not in RESULT_KINDS + ("random_theorem",)

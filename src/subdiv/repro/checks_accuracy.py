@@ -225,13 +225,16 @@ def k_table2_closest(claim, ctx):
 
     Over the non-reference readings of the Table 2 jobs: the largest ``|log10(computed/printed)|``
     over ``i0 = 1..7`` (smaller is closer).  ``published`` is the name of the closest reading; the
-    computed text gives its ratio range ``printed/computed`` and whether its orders are the printed 4.0.
+    computed text gives its ratio range ``printed/computed`` and whether its orders (one decimal,
+    ``i0 = 2..7``) are the printed ``orders``.
     """
     import mpmath
 
     data = _table2_fit(ctx)
     func = claim["function"]
     printed = [str(v) for v in claim["y"]]
+    printed_orders = [str(v) for v in claim["orders"]]
+    same = f"all {printed_orders[0]}" if len(set(printed_orders)) == 1 else "as printed"
     scores = []
     with mpmath.workdps(30):
         for name, reading in sorted(data["readings"].items()):
@@ -240,12 +243,12 @@ def k_table2_closest(claim, ctx):
             ratios = [mpmath.mpf(p) / mpmath.mpf(v) for v, p in zip(reading[f"values_{func}"], printed)]
             worst = max(abs(mpmath.log10(r)) for r in ratios)
             orders = [f"{float(v):.1f}" for v in reading[f"orders_{func}"][1:]]
-            scores.append((worst, name, min(ratios), max(ratios), all(o == "4.0" for o in orders)))
+            scores.append((worst, name, min(ratios), max(ratios), orders == printed_orders))
         scores.sort()
         worst, name, lo, hi, fourth = scores[0]
         computed = (
             f"closest: {name} (printed/computed {mpmath.nstr(lo, 3)}..{mpmath.nstr(hi, 3)}, orders "
-            f"{'all 4.0' if fourth else 'not all 4.0'}); next: "
+            f"{same if fourth else 'not ' + same}); next: "
             + "; ".join(f"{n} (max |log10 ratio| {mpmath.nstr(w, 3)})" for w, n, *_ in scores[1:])
         )
     return computed, name == str(claim["published"]), "readings of results/alshammari2025/table2_fit.json"

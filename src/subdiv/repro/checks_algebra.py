@@ -418,7 +418,11 @@ def k_alshammari_identity(claim, ctx):
     (7): the psi0-part of the rules (4) equals D_2/81."""
     which = claim["equation"]
     d2 = _d2_operator()
-    rd = Mask.from_coefficients("-4/81 -5/81 0 30/81 60/81 1 60/81 30/81 0 -5/81 -4/81", offset=-5)
+    if which == "eq6":
+        printed = claim.get("rd_printed")
+        if not isinstance(printed, dict) or set(printed) != {"coefficients", "offset"}:
+            raise _err(claim, "rd_printed", printed, "give {coefficients: '...', offset: n}, R_D as printed")
+        rd = Mask.from_coefficients(printed["coefficients"], offset=int(printed["offset"]))
     rb = make_mask("alshammari_b_mask_sect5")
     bad = []
     for p in claim["grid"]["psi0"]:

@@ -43,7 +43,7 @@ __all__ = [
 # kind -> (required arguments, optional arguments): what each checker of the subdiv.repro.checks_*
 # modules reads (``claim[...]`` required, ``claim.get(...)`` optional)
 KIND_ARGS = {
-    "alshammari_identity": (("equation", "grid"), ()),
+    "alshammari_identity": (("equation", "grid"), ("rd_printed",)),
     "b0_unique": ((), ()),
     "basic_limit_positive": ((), ("level", "masks")),
     "bell_difference_masks": (("mask", "orders"), ()),
@@ -118,7 +118,7 @@ KIND_ARGS = {
     "support_within": ((), ("equal", "masks")),
     "table2_orders": (("function",), ()),
     "table2_stated": (("function", "measure", "readings"), ()),
-    "table2_closest": (("function", "y"), ()),
+    "table2_closest": (("function", "y", "orders"), ()),
     "d2_cubic_factor": (("q",), ()),
     "lemma1_scaling": (("variant",), ("i0", "tau")),
     "table2_values": (("function",), ()),
