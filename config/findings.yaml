@@ -129,7 +129,7 @@ findings:
     function: g1
     y: ["9.5e-5", "1.17e-6", "1.4e-8", "1.79e-10", "2.21e-12", "2.72e-14", "3.36e-16"]
     # the orders Table 2 prints for i0 = 2..7 (as in alshammari2025:table2:orders_g1)
-    orders: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
+    printed_orders: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
     expected: eq5_relative
     evidence: alshammari2025/table2_fit.json
   - id: table2:closest_reading_g2
@@ -139,6 +139,6 @@ findings:
     function: g2
     y: ["9.4e-5", "1.2e-6", "1.4e-8", "1.8e-10", "2.2e-12", "2.7e-14", "3.34e-16"]
     # the orders Table 2 prints for i0 = 2..7 (as in alshammari2025:table2:orders_g2)
-    orders: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
+    printed_orders: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
     expected: eq5_relative
     evidence: alshammari2025/table2_fit.json

@@ -98,6 +98,12 @@ properties:
         perturbed: {description: "a published value the checker must reject (overrides the generic perturbation)"}
         explain: {type: string}
         note: {type: string}
+        rd_printed:
+          description: "alshammari_identity eq6: R_D as printed before (6)"
+          type: object
+          additionalProperties: false
+          required: [coefficients, offset]
+          properties: {coefficients: {type: string}, offset: {type: integer}}
         evidence: {type: string, description: "results path (relative to results/) of the file that shows the computation"}
         reason: {type: string}
         # kind arguments (which ones a kind takes: subdiv.repro.config.KIND_ARGS)

@@ -39,3 +39,4 @@ properties:
         curve: {type: string, description: "exact_range: a curve of results/regularity/exact_ranges.json"}
         k: {type: integer, minimum: 0}
         function: {enum: [g1, g2], description: "table2_closest: the function of Alshammari Table 2"}
+        printed_orders: {type: array, items: {type: string}, description: "table2_closest: the orders Table 2 prints (i0 = 2..7)"}

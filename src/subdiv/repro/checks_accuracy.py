@@ -226,14 +226,14 @@ def k_table2_closest(claim, ctx):
     Over the non-reference readings of the Table 2 jobs: the largest ``|log10(computed/printed)|``
     over ``i0 = 1..7`` (smaller is closer).  ``published`` is the name of the closest reading; the
     computed text gives its ratio range ``printed/computed`` and whether its orders (one decimal,
-    ``i0 = 2..7``) are the printed ``orders``.
+    ``i0 = 2..7``) are the printed ``printed_orders``.
     """
     import mpmath
 
     data = _table2_fit(ctx)
     func = claim["function"]
     printed = [str(v) for v in claim["y"]]
-    printed_orders = [str(v) for v in claim["orders"]]
+    printed_orders = [str(v) for v in claim["printed_orders"]]
     same = f"all {printed_orders[0]}" if len(set(printed_orders)) == 1 else "as printed"
     scores = []
     with mpmath.workdps(30):
