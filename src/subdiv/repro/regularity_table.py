@@ -775,17 +775,18 @@ def closed_form_md(tables: list[dict]) -> str:
     lines = [
         "# Closed-form Hölder regularity",
         "",
-        "alpha(p) = K - (1/|w|) log_3 |t(p)| on each piece, t(p) the eigenvalue of the product T_w(p) of the "
-        "difference matrices that attains the joint spectral radius; the exact C^k ranges beside the "
-        "paper's (sufficient) ranges.",
+        r"$\alpha(p) = K - \frac{1}{|w|} \log_3 |t(p)|$ on each piece, $t(p)$ the eigenvalue of the product "
+        r"$T_w(p)$ of the difference matrices that attains the joint spectral radius; the exact $C^k$ ranges "
+        "beside the paper's (sufficient) ranges.",
         "",
     ]
     for t in tables:
         var = PARAM_TEX.get(t["param"], t["param"])
+        scan_tex = [_frac_tex(Fraction(v)) for v in t["scan"]]
         lines += [
-            f"## {t['curve']} (`{t['family']}`, ${var}$ in [{t['scan'][0]}, {t['scan'][1]}], K = {t['K']})",
+            f"## {t['curve']} (`{t['family']}`, ${var} \\in [{scan_tex[0]}, {scan_tex[1]}]$, $K = {t['K']}$)",
             "",
-            "| piece | product | alpha | status |",
+            f"| piece | product | $\\alpha({var})$ | status |",
             "|---|---|---|---|",
         ]
         for p in t["pieces"]:
@@ -793,7 +794,7 @@ def closed_form_md(tables: list[dict]) -> str:
                 f"| ${var} \\in [{p['from']['tex']}, {p['to']['tex']}]$ | {p['product_tex']} | "
                 f"{_cell(p['alpha_tex'])} | {p['status']} |"
             )
-        lines += ["", "| k | exact C^k range | paper | status |", "|---|---|---|---|"]
+        lines += ["", "| k | exact $C^k$ range | paper | status |", "|---|---|---|---|"]
         for g in t["ranges"]:
             paper = g["paper_tex"] + (f" ({g['paper_source']})" if g["paper_source"] else "")
             lines.append(f"| {g['k']} | {g['range_tex']} | {_cell(paper)} | {g['status']} |")
