@@ -236,8 +236,14 @@ def k_printed_label(claim, ctx):
         raise _err(claim, "labels", labels, "a non-empty list of the labels the paper defines")
     printed = _label(claim["published"])
     hit = next((lab for lab in labels if _label(lab) == printed), None)
-    computed = f"defined: {hit}" if hit is not None else "not among the defined labels"
-    return computed, hit is not None, "defined labels: " + ", ".join(str(x) for x in labels)
+    computed = f"defined: {_as_formula(hit)}" if hit is not None else "not among the defined labels"
+    return computed, hit is not None, "defined labels: " + ", ".join(_as_formula(x) for x in labels)
+
+
+def _as_formula(label) -> str:
+    """A transcribed label as the reader should see it: TeX source inside ``$...$``, a plain name as it is."""
+    text = str(label)
+    return f"${text}$" if "$" not in text and re.search(r"[\\_^{]", text) else text
 
 
 #: kind name -> checker (registered in subdiv.repro.ledger.KINDS)

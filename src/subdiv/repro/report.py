@@ -7,6 +7,7 @@
   (PNG embedded) and table with the paper's caption, what was computed and links back to the
   claims it supports, the sweeps, the findings and the provenance.
 - :func:`markdown_html` -- the small Markdown subset of ``errata.md``, as HTML.
+- :func:`value_tex` -- a ledger value with bare TeX source (``\\mathcal{S}``) as a formula.
 - :func:`anchor` -- the stable HTML ``id`` of a claim, figure, table, sweep, erratum or finding.
 - :func:`evidence_anchor` -- the anchor of what shows a claim.
 - :func:`read_csv` -- columns and rows of a results CSV (missing file: empty).
@@ -36,8 +37,9 @@ from .artifacts import REGISTRY, artifacts_of
 from .errata import CLASS_TEXT, SEVERITY_TEXT, errata_headline
 from .referee import CLASSES as ERRATA_CLASSES
 from .referee import SEVERITIES
+from .regularity_table import PARAM_TEX
 
-__all__ = ["build_report", "markdown_html", "anchor", "read_csv", "evidence_anchor"]
+__all__ = ["build_report", "markdown_html", "value_tex", "anchor", "read_csv", "evidence_anchor"]
 
 
 PAPER_NAMES = {
@@ -85,6 +87,36 @@ def shorten_tex(text: str, n: int) -> str:
     else:
         return text
     return text[:cut].rstrip() + "..."
+
+
+_TEX_COMMAND = re.compile(r"\\[A-Za-z]+")
+
+
+def value_tex(text: str) -> str:
+    r"""A ledger value as text for :func:`subdiv.repro.mathml.to_html`: bare TeX source becomes a formula.
+
+    A value with ``$...$`` is left as it is; one with a TeX command but no ``$`` (a printed label
+    such as ``a_{\alpha,N,\gamma}``) is one formula; any other value is prose.
+
+    Examples
+    --------
+    >>> value_tex(r"a_{\alpha,N,\gamma}")
+    '$a_{\\alpha,N,\\gamma}$'
+    >>> value_tex("3/7"), value_tex(r"C^2 at $\mu = 1$")
+    ('3/7', 'C^2 at $\\mu = 1$')
+    """
+    if "$" not in text and _TEX_COMMAND.search(text):
+        return f"${text}$"
+    return text
+
+
+def _rational_tex(value: str) -> str:
+    """A rational written ``p/q`` as TeX (``\\frac``); other text unchanged."""
+    num, slash, den = value.partition("/")
+    if not slash:
+        return value
+    sign = "-" if num.startswith("-") else ""
+    return f"{sign}\\frac{{{num.lstrip('-')}}}{{{den}}}"
 
 
 def anchor(kind: str, *parts: str) -> str:
@@ -610,7 +642,14 @@ def build_report(
     if (reg_dir / "closed_form.json").is_file():
         regularity_closed_form = {
             "id": anchor("regularity", "closed_form"),
-            "tables": json.loads((reg_dir / "closed_form.json").read_text(encoding="utf-8")),
+            "tables": [
+                dict(
+                    t,
+                    param_tex=PARAM_TEX.get(t["param"], t["param"]),
+                    scan_tex=[_rational_tex(v) for v in t["scan"]],
+                )
+                for t in json.loads((reg_dir / "closed_form.json").read_text(encoding="utf-8"))
+            ],
         }
         for ext in (".csv", ".json", ".md"):
             artifacts[f"regularity/closed_form{ext}"] = regularity_closed_form["id"]
@@ -777,6 +816,7 @@ def build_report(
         return markupsafe.Markup(out)
 
     env.filters["tex"] = tex
+    env.filters["tex_value"] = lambda text: tex(value_tex(str(text or "")))
     env.filters["short_tex"] = lambda text, n: tex(shorten_tex(str(text or ""), n))
     return env.get_template("report.html.j2").render(
         style=(tpl_dir / "report.css").read_text(encoding="utf-8"),
