@@ -392,6 +392,7 @@ def test_the_browser_check_detects_broken_pages(browser, tmp_path):
         '<a href="#nowhere">x</a><img alt="broken" src="data:image/png;base64,AAAA">'
         '<p id="d">one</p><p id="d">two</p><table id="ledger-table"><tr class="claim v-mismatch" id="c1">'
         '<td class="quote">as printed $\\frac{1}{2}$</td><td>' + "x" * 400 + "</td></tr></table>"
+        '<h5 id="e1">a title with \\psi_0 as source</h5><pre id="f1">a file: $x$ \\psi_0</pre>'
         '<script>console.error("boom"); undefinedFunction();</script></body></html>',
         encoding="utf-8",
     )
@@ -399,7 +400,7 @@ def test_the_browser_check_detects_broken_pages(browser, tmp_path):
     assert res["broken_links"] == ["#nowhere"] and res["broken_images"] == ["broken"]
     assert (
         res["duplicate_ids"] == ["d"]
-        and res["raw_tex"] == ["c1"]
+        and res["raw_tex"] == ["c1", "e1"]
         and res["mismatch_without_evidence"] == ["c1"]
     )
     assert res["print_cut_tables"] == ["ledger-table"] and res["math"] == 0
@@ -437,6 +438,30 @@ def test_quotes_are_typeset_as_mathml_and_a_broken_formula_stays_readable(tmp_pa
     )
     assert failures and all(r"\frac{1}{2" in f.tex for f in failures)  # the caption shows in the contents too
     assert '<code class="tex-failed"' in broken.split('id="fig-pitolli2014-fig1"')[1].split("</section>")[0]
+
+
+def test_titles_places_and_bare_tex_values_are_typeset(tmp_path):
+    """An erratum title and place with ``$...$``, a ledger value that is bare TeX source (a printed
+    label, Pitolli (5.3) ``a_{\\alpha,N,\\gamma}``) and a note with a formula show as MathML, no ``$``."""
+    results = make_results(tmp_path, NEW_COLUMNS)
+    errata = [dict(ERRATA[0], title="the constant $c_g$ of Theorem 1", locations="Theorem 1 ('$3^{-4i_0}$')")]
+    _csv(results / "errata.csv", list(ERRATA[0]), errata + ERRATA[1:])
+    label = dict(CLAIMS[0], published=r"a_{\alpha,N,\gamma}", note=r"defined labels: $a_{\alpha,\gamma,N}$")
+    _csv(
+        results / "claims.csv",
+        NEW_COLUMNS,
+        [{**c, "paper": c["id"].split(":")[0]} for c in [label] + CLAIMS[1:]],
+    )
+    text = build_report(results, CONFIG)
+    card = text.split('id="erratum-alshammari2025-thm1-constant"')[1].split("</article>")[0]
+    title, where = card.split("</h5>")[0], card.split("<dt>Where</dt>")[1].split("</dd>")[0]
+    row = text.split('id="claim-alshammari2025-table2-values_g1"')[1].split("</tr>")[0]
+    cells = re.findall(
+        r"<td[^>]*>(.*?)</td>", row, flags=re.S
+    )  # id, location, quantity, quote, published, ...
+    published, note = cells[4], cells[-1]
+    for html_text in (title, where, published, note):
+        assert "<math" in html_text and "$" not in html_text and "\\" not in html_text, html_text
 
 
 def test_a_mismatch_without_an_evidence_file_links_to_its_erratum(report_file):

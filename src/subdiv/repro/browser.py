@@ -85,10 +85,13 @@ window.addEventListener('load', function () {
   r.math = Array.prototype.filter.call(document.querySelectorAll('math'), function (el) {
     var b = el.getBoundingClientRect(); return b.width > 0 && b.height > 0; }).length;
   r.raw_tex = [];
-  document.querySelectorAll('.quote, p.cap').forEach(function (el) {
-    var t = Array.prototype.map.call(el.childNodes, function (n) {
-      return n.nodeType === 3 ? n.textContent : (n.tagName === 'MATH' ? '' : n.textContent); }).join('');
-    if (t.indexOf('$') >= 0 || /\\\\(frac|mathbf|psi|gamma|tag)\\b/.test(t)) r.raw_tex.push((el.closest('[id]') || el).id);
+  // every place prose is shown (not the verbatim <pre> files): a '$' or a TeX command outside <math>
+  var prose = function (el) { return Array.prototype.map.call(el.childNodes, function (n) {
+    return n.nodeType === 3 ? n.textContent : (n.tagName === 'MATH' ? '' : prose(n)); }).join(''); };
+  document.querySelectorAll('.quote, p, h1, h2, h3, h4, h5, li, dd, td, th').forEach(function (el) {
+    if (el.closest('pre')) return;
+    var t = prose(el), id = (el.closest('[id]') || el).id;
+    if ((t.indexOf('$') >= 0 || /\\\\[A-Za-z]+/.test(t)) && r.raw_tex.indexOf(id) < 0) r.raw_tex.push(id);
   });
   // every mismatch has its evidence on the page: a link to a figure, table, file or its erratum
   r.mismatch_without_evidence = [];
@@ -180,7 +183,8 @@ def check_report(html_path: str | Path, browser: str | None = None, timeout: int
         ``links``, ``broken_links``, ``images``, ``broken_images``, ``ids``, ``duplicate_ids``,
         ``external`` (resources not embedded), ``filter`` (visible claims, mismatches, figures and
         per-paper sections after each filter button), ``papers``, ``math`` (rendered MathML
-        formulas), ``raw_tex`` (quotes and captions still showing TeX source),
+        formulas), ``raw_tex`` (ids of the sections whose prose -- quotes, captions, headings, list items and
+        table cells, not ``<pre>`` -- still shows a ``$`` or a TeX command outside MathML),
         ``mismatch_without_evidence`` (mismatch rows with no evidence link),
         ``print_cut_tables`` (tables wider than an A4 page under the print stylesheet), ``errors``
         (script errors seen by the page) and ``console`` (lines the browser logged as page errors).
