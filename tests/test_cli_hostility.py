@@ -545,6 +545,10 @@ def test_issue_cases_name_the_option_and_the_budget(tmp_path, capsys):
     assert main(["analyse", "--family", "alshammari", "--param", "psi0=1e100"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "psi0=1e100" in err and "magnitude" in err
+    # an entry beyond the range of float (Pitolli (5.5) with mu = 1e400) is named the same way
+    assert main(["regularity", "--family", "four_point_ternary", "--param", "mu=1e400"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "mu=1e400" in err and "a_-5 = 1.7e+399" in err and "magnitude" in err
     polygon = tmp_path / "p.bin"
     polygon.write_bytes(b"\xff\xfe\x00\x01" * 10)
     assert (

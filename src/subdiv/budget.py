@@ -39,6 +39,8 @@ import os
 import stat
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from decimal import Decimal
+from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from .errors import ResourceError, SubdivError
@@ -236,9 +238,17 @@ def check_mask(mask: Mask, source: str) -> None:
     for index, value in enumerate(values, start=mask.offset):
         if abs(value) > MAX_COEFFICIENT:
             raise ResourceError(
-                f"{source}: mask entry a_{index} = {float(value):.2g} is over the limit of "
+                f"{source}: mask entry a_{index} = {_magnitude_text(value)} is over the limit of "
                 f"{float(MAX_COEFFICIENT):.0e} in magnitude"
             )
+
+
+def _magnitude_text(value: Fraction) -> str:
+    """``value`` to two digits, ``8.6e+07``; beyond the range of ``float`` (``mu=1e400``) as a decimal."""
+    try:
+        return f"{float(value):.2g}"
+    except OverflowError:
+        return f"{Decimal(value.numerator) / Decimal(value.denominator):.2g}"
 
 
 def family_mask_length(family: str, params: Mapping[str, object]) -> int | None:
