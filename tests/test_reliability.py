@@ -659,7 +659,7 @@ CONFIG_CASES = [
         SWEEPS,
         'mu: {from: "-1/6", to: "1/3", step: "1/72"}',
         'mu: {from: "-1/6", to: "1/3", step: "1/7200000000"}',
-        ["config/sweeps.yaml", "four_point_mu", "too many"],
+        ["config/sweeps.yaml", "four_point_mu", "3,600,000,001 points", "over the limit"],
     ),
     (
         "billion-laughs",
@@ -720,6 +720,41 @@ CONFIG_CASES = [
         "    grid: {N: [1, 2, 3, 4, 5, 6, 7, 8]}",
         "    grid: {N: [" + ", ".join(map(str, range(20000))) + "]}",
         ["config/claims.yaml", "grid", "limit"],
+    ),
+    (
+        "sweep-axis-beyond-float",
+        SWEEPS,
+        'mu: {from: "-1/6", to: "1/3", step: "1/72"}',
+        'mu: {from: "-1e400", to: "1/3", step: "1/72"}',
+        ["config/sweeps.yaml", "sweeps.four_point_mu.grid.mu", "-1e400", "about 10^401 points", "limit"],
+    ),
+    (
+        "sweep-scale-typo",
+        SWEEPS,
+        "\nsweep_scale: small",
+        "\nsweep_scale: smal",
+        ["config/sweeps.yaml", "sweep_scale", "'smal'", "small", "large"],
+    ),
+    (
+        "sweep-chunk-size-zero",
+        SWEEPS,
+        "\nchunk_size: 40 ",
+        "\nchunk_size: 0 ",
+        ["config/sweeps.yaml", "chunk_size", "0", "minimum of 1"],
+    ),
+    (
+        "regularity-chunk-size-fraction",
+        CFG,
+        "  chunk_size: 250 ",
+        "  chunk_size: 2.5 ",
+        ["config/config.yaml", "regularity.chunk_size", "2.5", "integer"],
+    ),
+    (
+        "caption-bad-tex",
+        "config/captions.yaml",
+        "after 4 iterations of $\\\\mathcal{S}_{\\\\mathbf{b}_3}$",
+        "after 4 iterations of $\\\\frac{1}{2$",
+        ["config/captions.yaml", "pitolli2014.fig1.caption", "\\frac{1}{2", "unbalanced braces"],
     ),
 ]
 

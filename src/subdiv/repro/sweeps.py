@@ -82,7 +82,10 @@ def _axis(name: str, spec, scale: int, where: str):
         step = step / scale
         count = int((hi - lo) / step)
         if count > 1_000_000:
-            raise SubdivError(f"{where}.{name}: {count + 1} points is too many for one axis")
+            points = f"{count + 1:,}" if count < 10**12 else f"about 10^{len(str(count)) - 1}"
+            raise SubdivError(
+                f"{where}.{name}: {spec!r}: {points} points, over the limit of 1,000,001 for one axis"
+            )
         return _Range(lo, step, count + 1)
     raise SubdivError(f"{where}.{name}: {spec!r}: give either values: [...] or from/to/step")
 

@@ -31,6 +31,7 @@ from .config import (
     unknown_key,
     validate_schema,
 )
+from .mathml import to_html
 
 __all__ = [
     "KIND_ARGS",
@@ -488,6 +489,14 @@ def check_workflow(
                 raise ConfigError(
                     f"config/captions.yaml: {paper}.{name}: no such figure or table{did_you_mean(name, names)}"
                 )
+        for name, fields in have.items():
+            for field, text in (fields or {}).items():
+                _, failures = to_html(str(text), warn=False)
+                if failures:
+                    raise ConfigError(
+                        f"config/captions.yaml: {paper}.{name}.{field}: formula {failures[0]} "
+                        "(the report would show it as TeX source)"
+                    )
 
     # sweeps: families, compute names, test data, plot axes, enabled names, total points, jobs
     sw_src = "config/sweeps.yaml"
