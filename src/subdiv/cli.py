@@ -546,7 +546,9 @@ def _given_once(
     given.add(action.dest)
 
 
-class _StoreOnce(argparse._StoreAction):
+class _GivenOnce(argparse.Action):
+    """An option that may be given once: a second use is a one-line error (mixed into a store action)."""
+
     def __call__(
         self,
         parser: argparse.ArgumentParser,
@@ -556,21 +558,18 @@ class _StoreOnce(argparse._StoreAction):
     ) -> None:
         if option_string is not None:
             _given_once(parser, namespace, self, option_string)
-            if isinstance(values, list):  # argparse drops a "--" value ("--level=--") and passes []
+            # argparse drops a "--" value ("--level=--") and passes [] to an option taking one value
+            if self.nargs is None and isinstance(values, list):
                 parser.error(f"argument {option_string}: expected one value")
         super().__call__(parser, namespace, values, option_string)
 
 
-class _StoreTrueOnce(argparse._StoreTrueAction):
-    def __call__(
-        self,
-        parser: argparse.ArgumentParser,
-        namespace: argparse.Namespace,
-        values: Any,
-        option_string: str | None = None,
-    ) -> None:
-        _given_once(parser, namespace, self, option_string)
-        super().__call__(parser, namespace, values, option_string)
+class _StoreOnce(_GivenOnce, argparse._StoreAction):
+    pass
+
+
+class _StoreTrueOnce(_GivenOnce, argparse._StoreTrueAction):
+    pass
 
 
 class _HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
