@@ -549,28 +549,6 @@ def test_issue_cases_name_the_option_and_the_budget(tmp_path, capsys):
     assert main(["regularity", "--family", "four_point_ternary", "--param", "mu=1e400"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "mu=1e400" in err and "a_-5 = 1.7e+399" in err and "magnitude" in err
-    polygon = tmp_path / "p.bin"
-    polygon.write_bytes(b"\xff\xfe\x00\x01" * 10)
-    assert (
-        main(
-            [
-                "plot",
-                "--family",
-                "bspline",
-                "--param",
-                "N=2",
-                "--polygon",
-                str(polygon),
-                "-o",
-                str(tmp_path / "x.png"),
-            ]
-        )
-        == 2
-    )
-    err = capsys.readouterr().err
-    assert (
-        err.count("\n") == 1 and "--polygon" in err and "binary" in err and not (tmp_path / "x.png").exists()
-    )
 
 
 def test_budgets_admit_the_paper_scale_requests():

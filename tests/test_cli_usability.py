@@ -141,28 +141,29 @@ def test_slow_analyse_reports_on_stderr_not_in_json():
     assert loud.stderr.startswith("subdiv: ")
 
 
+def _plot_polygon(polygon, out, *extra: str, N: str = "2") -> int:
+    """``subdiv plot`` of the B-spline b_N limit curve of the control polygon in ``polygon``."""
+    return main(
+        [
+            "plot",
+            "--family",
+            "bspline",
+            "--param",
+            f"N={N}",
+            "--polygon",
+            str(polygon),
+            "-o",
+            str(out),
+            *extra,
+        ]
+    )
+
+
 def test_plot_polygon_curve_is_deterministic(tmp_path, capsys):
     (tmp_path / "p.csv").write_text("0,0\n1,2\n3,3\n4,1\n5,0\n6,2\n")
     outs = [tmp_path / "a.png", tmp_path / "b.png"]
     for out in outs:
-        assert (
-            main(
-                [
-                    "plot",
-                    "--family",
-                    "bspline",
-                    "--param",
-                    "N=3",
-                    "--polygon",
-                    str(tmp_path / "p.csv"),
-                    "-o",
-                    str(out),
-                    "--level",
-                    "3",
-                ]
-            )
-            == 0
-        )
+        assert _plot_polygon(tmp_path / "p.csv", out, "--level", "3", N="3") == 0
     assert outs[0].read_bytes() == outs[1].read_bytes()
 
 
@@ -172,26 +173,17 @@ def test_polygon_options_need_a_polygon(args, tmp_path, capsys):
     assert "--polygon" in capsys.readouterr().err
 
 
-def test_bad_polygon_file_is_one_line_error(tmp_path, capsys):
+@pytest.mark.parametrize(
+    ("content", "says"),
+    [(b"x,y\n0,0\n1,zz\n", "line 3"), (b"\xff\xfe\x00\x01" * 10, "binary")],
+    ids=["bad-number", "binary"],
+)
+def test_bad_polygon_file_is_one_line_error(tmp_path, capsys, content, says):
     bad = tmp_path / "bad.csv"
-    bad.write_text("x,y\n0,0\n1,zz\n")
-    assert (
-        main(
-            [
-                "plot",
-                "--family",
-                "bspline",
-                "--param",
-                "N=2",
-                "--polygon",
-                str(bad),
-                "-o",
-                str(tmp_path / "x.png"),
-            ]
-        )
-        == 2
-    )
-    assert "line 3" in capsys.readouterr().err
+    bad.write_bytes(content)
+    assert _plot_polygon(bad, tmp_path / "x.png") == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--polygon" in err and says in err and not (tmp_path / "x.png").exists()
 
 
 def test_limit_curve_points_are_exact_limit_values():

@@ -564,6 +564,9 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
     from .rational import parse_rational
 
     text = read_text_file(os.fspath(path), "--polygon")
+    where = (
+        f"--polygon {os.fspath(path)!r}"  # every error names the option and the file, as read_text_file does
+    )
     rows: list[list[Fraction]] = []
     try:
         for number, row in enumerate(csv.reader(text.splitlines()), start=1):
@@ -571,28 +574,28 @@ def read_polygon(path: str | os.PathLike[str]) -> list[list[Fraction]]:
             if not cells or cells[0].startswith("#"):
                 continue
             if len(cells) != 2:
-                raise SubdivError(f"{path}: line {number}: expected two values x,y, got {len(cells)}")
+                raise SubdivError(f"{where}: line {number}: expected two values x,y, got {len(cells)}")
             if len(rows) == MAX_POLYGON_POINTS:
-                raise ResourceError(f"{path}: more than {MAX_POLYGON_POINTS:,} points (the limit)")
+                raise ResourceError(f"{where}: more than {MAX_POLYGON_POINTS:,} points (the limit)")
             try:
                 rows.append([parse_rational(cells[0], what="x"), parse_rational(cells[1], what="y")])
             except SubdivError:
                 if not rows and number == 1:
                     continue  # header line
                 raise SubdivError(
-                    f"{path}: line {number}: {_short(repr(row))} is not a pair of numbers"
+                    f"{where}: line {number}: {_short(repr(row))} is not a pair of numbers"
                 ) from None
             for value in rows[-1]:
                 digits = len(str(abs(value.numerator))) + len(str(value.denominator))
                 if abs(value) > MAX_COORDINATE or digits > MAX_COORDINATE_DIGITS:
                     raise ResourceError(
-                        f"{path}: line {number}: coordinate {_short(str(value), 30)} is over the limit "
+                        f"{where}: line {number}: coordinate {_short(str(value), 30)} is over the limit "
                         f"(|x| <= {MAX_COORDINATE:.0e}, {MAX_COORDINATE_DIGITS} digits)"
                     )
     except csv.Error as err:
-        raise SubdivError(f"{path}: not a CSV file of x,y rows ({err})") from None
+        raise SubdivError(f"{where}: not a CSV file of x,y rows ({err})") from None
     if len(rows) < 2:
-        raise SubdivError(f"{path}: a polygon needs at least 2 points, found {len(rows)}")
+        raise SubdivError(f"{where}: a polygon needs at least 2 points, found {len(rows)}")
     return rows
 
 
