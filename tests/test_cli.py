@@ -9,6 +9,8 @@ import pytest
 from subdiv.cli import main
 from subdiv.families import FAMILIES
 
+from .test_families import FAMILY_SAMPLES
+
 B3 = "1/27 4/27 10/27 16/27 19/27 16/27 10/27 4/27 1/27"
 REQUIRED_KEYS = {
     "arity",
@@ -55,20 +57,10 @@ def test_analyse_json_b3(capsys):
 
 
 def test_analyse_every_named_family(capsys):
-    samples = {
-        "gamma": "1/4",
-        "zeta": "1/5",
-        "eta": "1/3",
-        "mu": "7/81",
-        "psi0": "5/7",
-        "N": "3",
-        "arity": "3",
-        "points": "4",
-    }
     for name, fam in FAMILIES.items():
         args = ["analyse", "--family", name, "--json", "--max-L", "3"]
         for p in fam.params:
-            args += ["--param", f"{p}={samples[p]}"]
+            args += ["--param", f"{p}={FAMILY_SAMPLES[p]}"]
         code, out, err = run_cli(capsys, *args)
         report = json.loads(out)
         assert REQUIRED_KEYS <= set(report), name

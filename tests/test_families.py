@@ -130,19 +130,22 @@ def test_binary_analogue():
     assert m.arity == 2 and len(m) == 6 and m.satisfies_sum_rules()
 
 
+# one admissible value of every family parameter (also the CLI's test of every named family)
+FAMILY_SAMPLES = {
+    "gamma": "1/4",
+    "zeta": "1/5",
+    "eta": "1/3",
+    "mu": "7/81",
+    "psi0": "5/7",
+    "N": 3,
+    "arity": 3,
+    "points": 4,
+}
+
+
 def test_registry_builds_every_family():
-    samples = {
-        "gamma": "1/4",
-        "zeta": "1/5",
-        "eta": "1/3",
-        "mu": "7/81",
-        "psi0": "5/7",
-        "N": 3,
-        "arity": 3,
-        "points": 4,
-    }
     for name, fam in FAMILIES.items():
-        mask = fam(**{p: samples[p] for p in fam.params})
+        mask = fam(**{p: FAMILY_SAMPLES[p] for p in fam.params})
         assert len(mask) >= 1, name
 
 
