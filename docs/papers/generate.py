@@ -205,7 +205,7 @@ def regularity_page(tables: list[dict]) -> str:
             f"lies within the proven bounds of :math:`\\alpha` at all {t['checked']} grid points.",
             "",
             ".. csv-table::",
-            '   :header: "piece", "product", "alpha", "status"',
+            f'   :header: "piece", "product", ":math:`\\alpha({var})`", "status"',
             "   :widths: 24, 10, 40, 26",
             "",
         ]
@@ -220,7 +220,7 @@ def regularity_page(tables: list[dict]) -> str:
         lines += [
             "",
             ".. csv-table::",
-            '   :header: "k", "exact range", "paper", "status"',
+            '   :header: "k", "exact :math:`C^k` range", "paper", "status"',
             "   :widths: 6, 24, 40, 30",
             "",
         ]
