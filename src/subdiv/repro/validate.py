@@ -3,8 +3,8 @@
 
 Every key closed (JSON schemas in ``config/schemas``, and per claim kind here), every
 cross-reference resolved (masks, result files, compute names, data sets, captions, families and
-their parameters) and every size bounded (sweep points, chunk jobs, figure values and bytes),
-before Snakemake builds a DAG; each problem is one :class:`~subdiv.repro.config.ConfigError`
+their parameters), every caption formula typeset (:func:`subdiv.repro.mathml.to_html`) and every
+size bounded (sweep points, chunk jobs, figure values and bytes), before Snakemake builds a DAG; each problem is one :class:`~subdiv.repro.config.ConfigError`
 line naming file, key path and value.
 
 - :func:`load_workflow_config` -- load and check every config file once (the Snakefile's entry point).
