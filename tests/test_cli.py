@@ -102,3 +102,23 @@ def test_console_script_runs_as_module():
         check=False,
     )
     assert res.returncode == 0 and "factor power" in res.stdout
+
+
+def test_bad_rules_name_the_option_or_file_they_came_from(tmp_path, capsys, monkeypatch):
+    """A rule error names where the rules were given (``--rules`` or the ``--rules-file`` path), the rule and its text."""
+    monkeypatch.chdir(tmp_path)  # a short path: long ones are shortened in messages
+    path = "rules.txt"
+    (tmp_path / path).write_text("g_{3n} = g_n; g_{3n+1} = x g_n; g_{3n+2} = g_n\n", encoding="utf-8")
+    code, out, err = run_cli(capsys, "analyse", "--rules-file", path)
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert (
+        err.startswith(f"subdiv: error: --rules-file '{path}': rule 2 'g_{{3n+1}} = x g_n': ")
+        and "x=VALUE" in err
+    )
+    code, out, err = run_cli(capsys, "analyse", "--rules", "g_{3n} = g_n")
+    assert (
+        code == 2
+        and out == ""
+        and err
+        == ("subdiv: error: --rules: no rule for g_{3n+1}, g_{3n+2} (need one rule per residue r = 0..2)\n")
+    )

@@ -284,8 +284,11 @@ def _rules_mask(args: argparse.Namespace) -> Mask:
         if key in values:
             raise SubdivError(f"--param {key} given twice; give each parameter once")
         values[key] = value
-    source = "--rules-file" if args.rules_file is not None else "--rules"
-    mask = mask_from_rule_text(text, values=values)
+    source = f"--rules-file {_shown(args.rules_file)!r}" if args.rules_file is not None else "--rules"
+    try:
+        mask = mask_from_rule_text(text, values=values)
+    except SubdivError as err:  # the rule and its value are named; say where the rules came from
+        raise type(err)(f"{source}: {str(err).removeprefix('rules: ')}") from None
     _check_cost(args, mask, source)
     return mask
 
