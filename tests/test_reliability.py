@@ -789,6 +789,23 @@ def test_default_config_passes_parse_time_checks():
     assert set(data["sweep_sizes"]) == set(data["sweeps"]["sweeps"])
 
 
+@pytest.mark.parametrize(
+    ("override", "says"),
+    [
+        ({"sweep_chunk_size": 0}, "sweep_chunk_size: 0: 0 is less than the minimum of 1"),
+        ({"sweep_scale": "larg"}, "sweep_scale: 'larg': 'larg' is not one of ['small', 'large']"),
+    ],
+    ids=["sweep-chunk-size-0", "sweep-scale-typo"],
+)
+def test_a_bad_config_override_is_named_as_the_override(override, says):
+    """``snakemake --config KEY=VALUE`` with a bad value: the error names ``--config``, the key and the
+    value (not config/config.yaml, which is fine)."""
+    file_config = rc.load_yaml(ROOT / "config" / "config.yaml")
+    with pytest.raises(rc.ConfigError) as err:
+        rv.load_workflow_config(ROOT, config={**file_config, **override})
+    assert str(err.value) == f"--config (over config/config.yaml): {says}"
+
+
 # a few of the cases through real `snakemake -n` (the whole parse, with the Snakefile's own checks)
 @pytest.mark.parametrize(
     "case_id",

@@ -612,7 +612,9 @@ def load_workflow_config(
         rel = f"config/{name}.yaml"
         loaded = load_yaml(root / rel)
         if name == "config" and config is not None:
+            validate_schema(loaded, root / schema, rel)  # the file alone: a problem here is the file's
             loaded = {k: v for k, v in config.items() if not str(k).startswith("_")}
+            rel = f"--config (over {rel})"  # what still fails came from a --config override
         validate_schema(loaded, root / schema, rel)
         data[name] = loaded
     cfg, sweeps = data["config"], data["sweeps"]
