@@ -37,6 +37,8 @@ from subdiv.cli import EXAMPLES, build_parser
 from subdiv.families import FAMILIES
 from subdiv.limits import MAX_FAMILY_INT, MIN_FAMILY_INT
 
+from .test_families import FAMILY_SAMPLES
+
 pytestmark = pytest.mark.slow
 
 #: CPU seconds of one case (the issue's 10 s, measured as CPU time: the machine may be shared)
@@ -193,18 +195,8 @@ RATIONAL_BOUNDED = ["1e-100", "1/" + "7" * 300]
 def _param_cases() -> list[tuple[str, list[str], str]]:
     cases = []
     for name, fam in sorted(FAMILIES.items()):
-        valid = {
-            "gamma": "1/4",
-            "zeta": "3/16",
-            "eta": "3/8",
-            "N": "3",
-            "psi0": "5/7",
-            "mu": "7/81",
-            "points": "4",
-            "arity": "3",
-        }
         for param in fam.params:
-            others = [f"--param={p}={valid[p]}" for p in fam.params if p != param]
+            others = [f"--param={p}={FAMILY_SAMPLES[p]}" for p in fam.params if p != param]
             if param in fam.integer_params:
                 lo, hi = MIN_FAMILY_INT.get(param, 0), MAX_FAMILY_INT[param]
                 refused = [str(lo - 1), str(hi + 1), "9" * 13, "1/2", "nan", ""]
@@ -238,8 +230,8 @@ def _param_cases() -> list[tuple[str, list[str], str]]:
                         "--family",
                         name,
                         *others,
-                        f"--param={param}={valid[param]}",
-                        f"--param={param}={valid[param]}",
+                        f"--param={param}={FAMILY_SAMPLES[param]}",
+                        f"--param={param}={FAMILY_SAMPLES[param]}",
                     ],
                     f"{name}:{param} twice",
                 )

@@ -17,6 +17,8 @@ from subdiv import cli
 from subdiv.cli import EXAMPLES, Progress, build_parser, json_schema, main
 from subdiv.families import FAMILIES
 
+from .test_families import FAMILY_SAMPLES
+
 SQUARE = "x,y\n0,0\n1,0\n1,1\n0,1\n"
 
 
@@ -74,18 +76,8 @@ def test_every_example_runs(command, line, tmp_path, monkeypatch, capsys):
 def test_analyse_json_matches_its_schema(family, capsys):
     fam = FAMILIES[family]
     args = ["analyse", "--family", family, "--json", "--max-L", "3", "--quiet"]
-    defaults = {
-        "gamma": "1/4",
-        "zeta": "3/16",
-        "eta": "3/8",
-        "N": "3",
-        "psi0": "5/7",
-        "mu": "7/81",
-        "points": "4",
-        "arity": "3",
-    }
     for name in fam.params:
-        args += ["--param", f"{name}={defaults[name]}"]
+        args += ["--param", f"{name}={FAMILY_SAMPLES[name]}"]
     code = main(args)
     payload = json.loads(capsys.readouterr().out)
     jsonschema.validate(payload, json_schema("analyse"))
