@@ -37,6 +37,8 @@ from subdiv.cli import EXAMPLES, build_parser
 from subdiv.families import FAMILIES
 from subdiv.limits import MAX_FAMILY_INT, MIN_FAMILY_INT
 
+from .test_families import FAMILY_SAMPLES
+
 pytestmark = pytest.mark.slow
 
 #: CPU seconds of one case (the issue's 10 s, measured as CPU time: the machine may be shared)
@@ -193,18 +195,8 @@ RATIONAL_BOUNDED = ["1e-100", "1/" + "7" * 300]
 def _param_cases() -> list[tuple[str, list[str], str]]:
     cases = []
     for name, fam in sorted(FAMILIES.items()):
-        valid = {
-            "gamma": "1/4",
-            "zeta": "3/16",
-            "eta": "3/8",
-            "N": "3",
-            "psi0": "5/7",
-            "mu": "7/81",
-            "points": "4",
-            "arity": "3",
-        }
         for param in fam.params:
-            others = [f"--param={p}={valid[p]}" for p in fam.params if p != param]
+            others = [f"--param={p}={FAMILY_SAMPLES[p]}" for p in fam.params if p != param]
             if param in fam.integer_params:
                 lo, hi = MIN_FAMILY_INT.get(param, 0), MAX_FAMILY_INT[param]
                 refused = [str(lo - 1), str(hi + 1), "9" * 13, "1/2", "nan", ""]
@@ -238,8 +230,8 @@ def _param_cases() -> list[tuple[str, list[str], str]]:
                         "--family",
                         name,
                         *others,
-                        f"--param={param}={valid[param]}",
-                        f"--param={param}={valid[param]}",
+                        f"--param={param}={FAMILY_SAMPLES[param]}",
+                        f"--param={param}={FAMILY_SAMPLES[param]}",
                     ],
                     f"{name}:{param} twice",
                 )
@@ -545,28 +537,10 @@ def test_issue_cases_name_the_option_and_the_budget(tmp_path, capsys):
     assert main(["analyse", "--family", "alshammari", "--param", "psi0=1e100"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "psi0=1e100" in err and "magnitude" in err
-    polygon = tmp_path / "p.bin"
-    polygon.write_bytes(b"\xff\xfe\x00\x01" * 10)
-    assert (
-        main(
-            [
-                "plot",
-                "--family",
-                "bspline",
-                "--param",
-                "N=2",
-                "--polygon",
-                str(polygon),
-                "-o",
-                str(tmp_path / "x.png"),
-            ]
-        )
-        == 2
-    )
+    # an entry beyond the range of float (Pitolli (5.5) with mu = 1e400) is named the same way
+    assert main(["regularity", "--family", "four_point_ternary", "--param", "mu=1e400"]) == 2
     err = capsys.readouterr().err
-    assert (
-        err.count("\n") == 1 and "--polygon" in err and "binary" in err and not (tmp_path / "x.png").exists()
-    )
+    assert err.count("\n") == 1 and "mu=1e400" in err and "a_-5 = 1.7e+399" in err and "magnitude" in err
 
 
 def test_budgets_admit_the_paper_scale_requests():

@@ -659,7 +659,7 @@ CONFIG_CASES = [
         SWEEPS,
         'mu: {from: "-1/6", to: "1/3", step: "1/72"}',
         'mu: {from: "-1/6", to: "1/3", step: "1/7200000000"}',
-        ["config/sweeps.yaml", "four_point_mu", "too many"],
+        ["config/sweeps.yaml", "four_point_mu", "3,600,000,001 points", "over the limit"],
     ),
     (
         "billion-laughs",
@@ -721,6 +721,41 @@ CONFIG_CASES = [
         "    grid: {N: [" + ", ".join(map(str, range(20000))) + "]}",
         ["config/claims.yaml", "grid", "limit"],
     ),
+    (
+        "sweep-axis-beyond-float",
+        SWEEPS,
+        'mu: {from: "-1/6", to: "1/3", step: "1/72"}',
+        'mu: {from: "-1e400", to: "1/3", step: "1/72"}',
+        ["config/sweeps.yaml", "sweeps.four_point_mu.grid.mu", "-1e400", "about 10^401 points", "limit"],
+    ),
+    (
+        "sweep-scale-typo",
+        SWEEPS,
+        "\nsweep_scale: small",
+        "\nsweep_scale: smal",
+        ["config/sweeps.yaml", "sweep_scale", "'smal'", "small", "large"],
+    ),
+    (
+        "sweep-chunk-size-zero",
+        SWEEPS,
+        "\nchunk_size: 40 ",
+        "\nchunk_size: 0 ",
+        ["config/sweeps.yaml", "chunk_size", "0", "minimum of 1"],
+    ),
+    (
+        "regularity-chunk-size-fraction",
+        CFG,
+        "  chunk_size: 250 ",
+        "  chunk_size: 2.5 ",
+        ["config/config.yaml", "regularity.chunk_size", "2.5", "integer"],
+    ),
+    (
+        "caption-bad-tex",
+        "config/captions.yaml",
+        "after 4 iterations of $\\\\mathcal{S}_{\\\\mathbf{b}_3}$",
+        "after 4 iterations of $\\\\frac{1}{2$",
+        ["config/captions.yaml", "pitolli2014.fig1.caption", "\\frac{1}{2", "unbalanced braces"],
+    ),
 ]
 
 
@@ -752,6 +787,23 @@ def test_config_refused_at_parse_time_bounded(tmp_path, case):
 def test_default_config_passes_parse_time_checks():
     data = rv.load_workflow_config(ROOT)
     assert set(data["sweep_sizes"]) == set(data["sweeps"]["sweeps"])
+
+
+@pytest.mark.parametrize(
+    ("override", "says"),
+    [
+        ({"sweep_chunk_size": 0}, "sweep_chunk_size: 0: 0 is less than the minimum of 1"),
+        ({"sweep_scale": "larg"}, "sweep_scale: 'larg': 'larg' is not one of ['small', 'large']"),
+    ],
+    ids=["sweep-chunk-size-0", "sweep-scale-typo"],
+)
+def test_a_bad_config_override_is_named_as_the_override(override, says):
+    """``snakemake --config KEY=VALUE`` with a bad value: the error names ``--config``, the key and the
+    value (not config/config.yaml, which is fine)."""
+    file_config = rc.load_yaml(ROOT / "config" / "config.yaml")
+    with pytest.raises(rc.ConfigError) as err:
+        rv.load_workflow_config(ROOT, config={**file_config, **override})
+    assert str(err.value) == f"--config (over config/config.yaml): {says}"
 
 
 # a few of the cases through real `snakemake -n` (the whole parse, with the Snakefile's own checks)

@@ -284,8 +284,11 @@ def _rules_mask(args: argparse.Namespace) -> Mask:
         if key in values:
             raise SubdivError(f"--param {key} given twice; give each parameter once")
         values[key] = value
-    source = "--rules-file" if args.rules_file is not None else "--rules"
-    mask = mask_from_rule_text(text, values=values)
+    source = f"--rules-file {_shown(args.rules_file)!r}" if args.rules_file is not None else "--rules"
+    try:
+        mask = mask_from_rule_text(text, values=values)
+    except SubdivError as err:  # the rule and its value are named; say where the rules came from
+        raise type(err)(f"{source}: {str(err).removeprefix('rules: ')}") from None
     _check_cost(args, mask, source)
     return mask
 
@@ -546,7 +549,9 @@ def _given_once(
     given.add(action.dest)
 
 
-class _StoreOnce(argparse._StoreAction):
+class _GivenOnce(argparse.Action):
+    """An option that may be given once: a second use is a one-line error (mixed into a store action)."""
+
     def __call__(
         self,
         parser: argparse.ArgumentParser,
@@ -556,21 +561,18 @@ class _StoreOnce(argparse._StoreAction):
     ) -> None:
         if option_string is not None:
             _given_once(parser, namespace, self, option_string)
-            if isinstance(values, list):  # argparse drops a "--" value ("--level=--") and passes []
+            # argparse drops a "--" value ("--level=--") and passes [] to an option taking one value
+            if self.nargs is None and isinstance(values, list):
                 parser.error(f"argument {option_string}: expected one value")
         super().__call__(parser, namespace, values, option_string)
 
 
-class _StoreTrueOnce(argparse._StoreTrueAction):
-    def __call__(
-        self,
-        parser: argparse.ArgumentParser,
-        namespace: argparse.Namespace,
-        values: Any,
-        option_string: str | None = None,
-    ) -> None:
-        _given_once(parser, namespace, self, option_string)
-        super().__call__(parser, namespace, values, option_string)
+class _StoreOnce(_GivenOnce, argparse._StoreAction):
+    pass
+
+
+class _StoreTrueOnce(_GivenOnce, argparse._StoreTrueAction):
+    pass
 
 
 class _HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):

@@ -3,8 +3,8 @@
 
 Every key closed (JSON schemas in ``config/schemas``, and per claim kind here), every
 cross-reference resolved (masks, result files, compute names, data sets, captions, families and
-their parameters) and every size bounded (sweep points, chunk jobs, figure values and bytes),
-before Snakemake builds a DAG; each problem is one :class:`~subdiv.repro.config.ConfigError`
+their parameters), every caption formula typeset (:func:`subdiv.repro.mathml.to_html`) and every
+size bounded (sweep points, chunk jobs, figure values and bytes), before Snakemake builds a DAG; each problem is one :class:`~subdiv.repro.config.ConfigError`
 line naming file, key path and value.
 
 - :func:`load_workflow_config` -- load and check every config file once (the Snakefile's entry point).
@@ -31,6 +31,7 @@ from .config import (
     unknown_key,
     validate_schema,
 )
+from .mathml import to_html
 
 __all__ = [
     "KIND_ARGS",
@@ -488,6 +489,14 @@ def check_workflow(
                 raise ConfigError(
                     f"config/captions.yaml: {paper}.{name}: no such figure or table{did_you_mean(name, names)}"
                 )
+        for name, fields in have.items():
+            for field, text in (fields or {}).items():
+                _, failures = to_html(str(text), warn=False)
+                if failures:
+                    raise ConfigError(
+                        f"config/captions.yaml: {paper}.{name}.{field}: formula {failures[0]} "
+                        "(the report would show it as TeX source)"
+                    )
 
     # sweeps: families, compute names, test data, plot axes, enabled names, total points, jobs
     sw_src = "config/sweeps.yaml"
@@ -603,7 +612,9 @@ def load_workflow_config(
         rel = f"config/{name}.yaml"
         loaded = load_yaml(root / rel)
         if name == "config" and config is not None:
+            validate_schema(loaded, root / schema, rel)  # the file alone: a problem here is the file's
             loaded = {k: v for k, v in config.items() if not str(k).startswith("_")}
+            rel = f"--config (over {rel})"  # what still fails came from a --config override
         validate_schema(loaded, root / schema, rel)
         data[name] = loaded
     cfg, sweeps = data["config"], data["sweeps"]
