@@ -37,9 +37,16 @@ TITLES = {
 
 
 def _escape_prose(text: str) -> str:
-    for ch in "\\`*_|":
-        text = text.replace(ch, "\\" + ch)
-    return text
+    """reST prose: markup characters escaped, a span in single backticks as an inline literal."""
+    out = []
+    for k, part in enumerate(re.split(r"(?<!`)`([^`\s][^`]*?)`(?!`)", text)):
+        if k % 2:
+            out.append(f"\\ ``{part}``\\ ")
+            continue
+        for ch in "\\`*_|":
+            part = part.replace(ch, "\\" + ch)
+        out.append(part)
+    return "".join(out)
 
 
 def _csv_row(cells) -> str:

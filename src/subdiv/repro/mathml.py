@@ -323,8 +323,26 @@ def split_math(text: str) -> list[Segment]:
     return segments
 
 
+#: a code span of the referee's prose (an identifier such as a claim id or a file); never the TeX
+#: quotes ````like this'' `` of the papers, whose backticks come in pairs with no closing one
+_CODE_SPAN = re.compile(r"(?<!`)`([^`\s][^`]*?)`(?!`)")
+
+
 def _escape(text: str) -> str:
-    return _html.escape(text.replace(r"\$", "$"))
+    """Prose as HTML: escaped, ``\\$`` as ``$``, a span in single backticks as ``<code>``.
+
+    Examples
+    --------
+    >>> _escape("row `lemma2:proof_last_line` & ``quoted''")
+    'row <code>lemma2:proof_last_line</code> &amp; ``quoted&#x27;&#x27;'
+    """
+    out, pos = [], 0
+    for m in _CODE_SPAN.finditer(text):
+        out.append(_html.escape(text[pos : m.start()].replace(r"\$", "$")))
+        out.append(f"<code>{_html.escape(m.group(1))}</code>")
+        pos = m.end()
+    out.append(_html.escape(text[pos:].replace(r"\$", "$")))
+    return "".join(out)
 
 
 def to_html(
@@ -332,7 +350,8 @@ def to_html(
 ) -> tuple[str, list[TexFailure]]:
     r"""A text with TeX formulas as HTML with MathML.
 
-    Prose goes through ``text_html`` (default: HTML-escaped, ``\$`` as ``$``); each formula of
+    Prose goes through ``text_html`` (default: HTML-escaped, ``\$`` as ``$``, a backtick span
+    as ``<code>``); each formula of
     :func:`split_math` through :func:`formula_to_mathml`.  A formula that fails is shown as its
     escaped source, with its delimiters, in ``<code class="tex-failed" title="reason">`` and is
     returned in ``failures``.
