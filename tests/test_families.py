@@ -130,11 +130,12 @@ def test_binary_analogue():
     assert m.arity == 2 and len(m) == 6 and m.satisfies_sum_rules()
 
 
-# one admissible value of every family parameter (also the CLI's test of every named family)
+# one admissible value of every family parameter (also the CLI tests of every named family; the
+# hostile-input cases of test_cli_hostility are calibrated to their 10 CPU-s budget with these)
 FAMILY_SAMPLES = {
     "gamma": "1/4",
-    "zeta": "1/5",
-    "eta": "1/3",
+    "zeta": "3/16",
+    "eta": "3/8",
     "mu": "7/81",
     "psi0": "5/7",
     "N": 3,
