@@ -6,53 +6,60 @@ errata:
 - id: thm2-hypotheses-insufficient
   class: 'false'
   severity: statement
-  title: 'Theorem 2: bell shape and the factor (1+z+z^2)^2 do not give convexity preservation (d^1 need not be bell-shaped)'
+  title: 'Theorem 2: bell shape and the factor $(1+z+z^2)^2$ do not give convexity preservation ($d^1$ need not be
+    bell-shaped)'
   locations:
   - Theorem 2
-  - 'Sect. 4, before (4.5): ''when a(z) is bell-shaped and has a factor (1+z+z^2)^2, then d^1(z) is bell-shaped'''
+  - 'Sect. 4, before (4.5): ''when $a(z)$ is bell-shaped and has a factor $(1+z+z^2)^2$, then $d^1(z)$ is
+    bell-shaped'''
   statement: Any subdivision scheme associated with a bell-shaped mask  $\mathbf{a}$  such that its symbol  $a(z)$  has
     a factor  $(1 + z + z^2)^2$  is convexity preserving. … when  $a(z)$  is bell-shaped and has a factor  $(1 +
     z + z^2)^2$ , then  $d^1(z)$  is bell-shaped
-  correction: 'Add the hypothesis of the preceding paragraph: if a is bell-shaped, a(z) has the factor (1+z+z^2)^2
-    AND d^1 = 3a/(1+z+z^2) is bell-shaped, then S_a is convexity preserving. The step ''then d^1(z) is bell-shaped''
-    must be deleted (only ''d^1 satisfies the basic sum rules'' follows).'
-  evidence: 'Bell-shaped a = {11/138, 5/23, 19/46, 35/69, 13/23, 35/69, 19/46, 5/23, 11/138} with the factor (1+z+z^2)^2
-    has d^1 = {11/46, 19/46, 27/46, 12/23, 27/46, 19/46, 11/46}, not bell-shaped (27/46 > 12/23); the random test of
-    Theorem 2 (seed 2014) finds bell-shaped masks with the factor whose schemes lose convexity, e.g. a = {4/111, 2/37,
-    20/111, 35/111, 22/37, 71/111, 22/37, 35/111, 20/111, 2/37, 4/111} on convex data {2, 4, 8, 25/2, 18, 57/2, 79/2,
-    101/2, 123/2, 145/2} (violation at step 1) (these data have Delta^2 = (2, 1/2, 1, 5, 1/2, 0, 0, 0), convex but not
-    strictly). Third referee, for the reading of ''positive'' in Definition 2 as strict: the same mask loses the convexity
-    of the strictly convex data {0, 0, 1/10, 3/10, 3/5, 19/10, 33/10, 24/5, 32/5, 81/10} (Delta^2 = 1 at one node, 1/10
-    elsewhere) at step 1 (Delta^2 = -4/555 at two determined points; exact, fractions), since c = a/(1+z+z^2)^2 = (4,
-    -2, 12, 9, 12, -2, 4)/111 has a negative entry whose residue class sums to 10/111.'
+  correction: 'Add the hypothesis of the preceding paragraph: if $a$ is bell-shaped, $a(z)$ has the factor
+    $(1+z+z^2)^2$ AND $d^1 = 3a/(1+z+z^2)$ is bell-shaped, then $S_a$ is convexity preserving. The step ''then
+    $d^1(z)$ is bell-shaped'' must be deleted (only ''$d^1$ satisfies the basic sum rules'' follows).'
+  evidence: 'Bell-shaped $a = \{11/138, 5/23, 19/46, 35/69, 13/23, 35/69, 19/46, 5/23, 11/138\}$ with the factor
+    $(1+z+z^2)^2$ has $d^1 = \{11/46, 19/46, 27/46, 12/23, 27/46, 19/46, 11/46\}$, not bell-shaped ($27/46 > 12/23$);
+    the random test of Theorem 2 (seed 2014) finds bell-shaped masks with the factor whose schemes lose convexity,
+    e.g. $a = \{4/111, 2/37, 20/111, 35/111, 22/37, 71/111, 22/37, 35/111, 20/111, 2/37, 4/111\}$ on convex data $\{2,
+    4, 8, 25/2, 18, 57/2, 79/2, 101/2, 123/2, 145/2\}$ (violation at step 1) (these data have $\Delta^2 = (2, 1/2, 1,
+    5, 1/2, 0, 0, 0)$, convex but not strictly). Third referee, for the reading of ''positive'' in Definition 2 as
+    strict: the same mask loses the convexity of the strictly convex data $\{0, 0, 1/10, 3/10, 3/5, 19/10, 33/10,
+    24/5, 32/5, 81/10\}$ ($\Delta^2 = 1$ at one node, $1/10$ elsewhere) at step 1 ($\Delta^2 = -4/555$ at two
+    determined points; exact, fractions), since $c = a/(1+z+z^2)^2 = (4, -2, 12, 9, 12, -2, 4)/111$ has a negative
+    entry whose residue class sums to $10/111$.'
   claims:
   - pitolli2014:thm2:random
   - pitolli2014:sect4:d1_bell_if_factor2
 - id: gamma-closed-range
   class: 'false'
   severity: statement
-  title: 'the closed range 0 <= gamma <= 3/2 of (5.3): at gamma = 0 a_{0,N} = z b_{N-1} (only C^{N-2}, not bell-shaped),
-    at gamma = 3/2 equal neighbours (a_{3/2,1}, a_{3/2,2} and every d^{N-1}_{3/2,N} not bell-shaped)'
+  title: 'the closed range $0 \le \gamma \le 3/2$ of (5.3): at $\gamma = 0$, $a_{0,N} = z b_{N-1}$ (only $C^{N-2}$,
+    not bell-shaped), at $\gamma = 3/2$ equal neighbours ($a_{3/2,1}$, $a_{3/2,2}$ and every $d^{N-1}_{3/2,N}$ not
+    bell-shaped)'
   locations:
-  - 'Sect. 5, (5.3): ''They are bell-shaped compactly supported masks ... where 0 <= gamma <= 3/2 is a shape parameter'''
-  - 'Sect. 5, after (5.3): ''For any admissible gamma ... converges and generates C^{N-1}'''
-  - 'Sect. 5, after (5.4): d^l_{gamma,N}, 1 <= l <= N-1, ''are all bell-shaped'''
-  - 'Sect. 6: ''the ternary schemes S_{a_gamma,N} have the same smoothness as the B-spline schemes'''
+  - 'Sect. 5, (5.3): ''They are bell-shaped compactly supported masks ... where $0 \le \gamma \le 3/2$ is a shape
+    parameter'''
+  - 'Sect. 5, after (5.3): ''For any admissible $\gamma$ ... converges and generates $C^{N-1}$'''
+  - 'Sect. 5, after (5.4): $d^\ell_{\gamma,N}$, $1 \le \ell \le N-1$, ''are all bell-shaped'''
+  - 'Sect. 6: ''the ternary schemes $S_{a_{\gamma,N}}$ have the same smoothness as the B-spline schemes'''
   statement: They are bell-shaped compactly supported masks whose coefficients are given by … where  $0 \leq \gamma
     \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges
     and generates  $C^{N-1}$  limit function … the divided difference masks having symbol  $d_{\gamma,N}^\ell(z) =
     (1+z+z^2)^{-\ell} 3^\ell a_{\gamma,N}(z)$ ,  $1 \leq \ell \leq N-1$ , are all bell-shaped
-  correction: 'Read 0 < gamma < 3/2 in (5.3): this one corrigendum makes every statement of the family true (convergence,
-    C^{N-1} and the B-spline smoothness even hold on 0 < gamma <= 3/2). At gamma = 0, (5.4) gives a_{0,N}(z) = z(1+z+z^2)^N/3^{N-1}
-    = z b_{N-1}(z): the B-spline of degree N-1 shifted, C^{N-2} only (N = 1: not convergent), with a_{0,0,N} = 0
-    against (2.15). At gamma = 3/2 the quadratic factor of (5.4) is (3/2)(1+z^2) and the strict inequalities of (2.15)
-    fail for a_{3/2,N}, N <= 2, and for d^{N-1}_{3/2,N}, every N.'
-  evidence: 'Exact: a_{0,N} = z b_{N-1}; certified C^{N-2} and C^{N-1} excluded (the C^{N-1} difference scheme is
-    z, spectral radius 1) for N = 2..6; N = 1: z b_0, not convergent; (2.15) literally: a_0 = 0 on [0, 2(N+1)] for
-    N = 1..6; d^{N-1}_{0,N} = z(1+z+z^2). a_{3/2,1} = (1, 1, 2, 1, 1)/2, a_{3/2,2} = (1, 2, 4, 4, 4, 2, 1)/6, d^{N-1}_{3/2,N}
-    = (1+z+z^2)(1+z^2)/2 = (1, 1, 2, 1, 1)/2 for N = 2..6 (exact, recomputed independently). Every grid value 1/4..3/2
-    is certified C^{N-1}; the interior grid points are bell-shaped with bell-shaped d^l (rows eq5.3:bell_shaped_interior,
-    sect5:a_gamma_dd_bell_interior, matches).'
+  correction: 'Read $0 < \gamma < 3/2$ in (5.3): this one corrigendum makes every statement of the family true
+    (convergence, $C^{N-1}$ and the B-spline smoothness even hold on $0 < \gamma \le 3/2$). At $\gamma = 0$, (5.4)
+    gives $a_{0,N}(z) = z(1+z+z^2)^N/3^{N-1} = z b_{N-1}(z)$: the B-spline of degree $N-1$ shifted, $C^{N-2}$ only ($N
+    = 1$: not convergent), with $a_{0,0,N} = 0$ against (2.15). At $\gamma = 3/2$ the quadratic factor of (5.4) is
+    $(3/2)(1+z^2)$ and the strict inequalities of (2.15) fail for $a_{3/2,N}$, $N \le 2$, and for $d^{N-1}_{3/2,N}$,
+    every $N$.'
+  evidence: 'Exact: $a_{0,N} = z b_{N-1}$; certified $C^{N-2}$ and $C^{N-1}$ excluded (the $C^{N-1}$ difference scheme
+    is $z$, spectral radius 1) for $N = 2, \dots, 6$; $N = 1$: $z b_0$, not convergent; (2.15) literally: $a_0 = 0$ on
+    $[0, 2(N+1)]$ for $N = 1, \dots, 6$; $d^{N-1}_{0,N} = z(1+z+z^2)$. $a_{3/2,1} = (1, 1, 2, 1, 1)/2$, $a_{3/2,2} =
+    (1, 2, 4, 4, 4, 2, 1)/6$, $d^{N-1}_{3/2,N} = (1+z+z^2)(1+z^2)/2 = (1, 1, 2, 1, 1)/2$ for $N = 2, \dots, 6$ (exact,
+    recomputed independently). Every grid value $1/4, \dots, 3/2$ is certified $C^{N-1}$; the interior grid points are
+    bell-shaped with bell-shaped $d^\ell$ (rows `eq5.3:bell_shaped_interior`, `sect5:a_gamma_dd_bell_interior`,
+    matches).'
   claims:
   - pitolli2014:sect5:a_gamma_N1_smoothness
   - pitolli2014:sect5:a_gamma_N2_smoothness
@@ -68,21 +75,23 @@ errata:
 - id: shape-order-off-by-one
   class: understated
   severity: statement
-  title: bell-shaped d^l for l <= L gives sign preservation up to order L+1 (the paper's own Theorem 1 argument),
-    not L
+  title: 'bell-shaped $d^\ell$ for $\ell \le L$ gives sign preservation up to order $L+1$ (the paper''s own Theorem 1
+    argument), not $L$'
   locations:
-  - 'Sect. 5, after (5.4): ''shape-preserving properties of order N-1 ... 1 <= l <= N-1'''
-  - 'Sect. 5, after (5.2): ''S_{a~2} is monotonicity and convexity preserving'''
-  - 'Sect. 5, after (5.2): ''S_{a~4} preserves differences till order forth'''
-  - 'Sect. 5: a_{gamma,6} ''preserves the sign of the differences till order fifth'''
+  - 'Sect. 5, after (5.4): ''shape-preserving properties of order $N-1$ ... $1 \le \ell \le N-1$'''
+  - 'Sect. 5, after (5.2): ''$S_{\tilde{a}_2}$ is monotonicity and convexity preserving'''
+  - 'Sect. 5, after (5.2): ''$S_{\tilde{a}_4}$ preserves differences till order forth'''
+  - 'Sect. 5: $a_{\gamma,6}$ ''preserves the sign of the differences till order fifth'''
   statement: has shape-preserving properties of order  $N-1$ , i.e.  $S_{a_{\gamma,N}}$  preserves the sign of the  $\ell$
     -order difference  $\Delta^\ell \lambda$  for  $1 \leq \ell \leq N-1$
-  correction: 'S_{a_gamma,N} preserves the sign of Delta^l for 1 <= l <= N (N+1 for gamma = 1, with the paper''s nonnegative
-    reading of ''positive''): a_{gamma,N}/(1+z+z^2)^N = (gamma z^2 + (3-2gamma) z + gamma)/3^N >= 0 for 0 <= gamma <=
-    3/2. Hence S_{a~2} = S_{a_{3/8,3}} preserves orders 1-3, S_{a~4} orders 1-5, S_{a_{3/128,6}} orders 1-6.'
-  evidence: 'Nonnegative difference masks a/(1+z+z^2)^j for j <= N on the whole grid 0..3/2, N = 2..6 (exact); a~2:
-    a/(1+z+z^2)^3 = (3/8, 9/4, 3/8)/27; a~4: fifth difference mask nonnegative; a_{3/128,6}: sixth nonnegative.
-    The paper''s own step (Sect. 4: bell-shaped d^1 => c >= 0 => Delta^2) applied to d^{N-1} gives order N.'
+  correction: '$S_{a_{\gamma,N}}$ preserves the sign of $\Delta^\ell$ for $1 \le \ell \le N$ ($N+1$ for $\gamma = 1$,
+    with the paper''s nonnegative reading of ''positive''): $a_{\gamma,N}/(1+z+z^2)^N = (\gamma z^2 + (3-2\gamma) z +
+    \gamma)/3^N \ge 0$ for $0 \le \gamma \le 3/2$. Hence $S_{\tilde{a}_2} = S_{a_{3/8,3}}$ preserves orders 1-3,
+    $S_{\tilde{a}_4}$ orders 1-5, $S_{a_{3/128,6}}$ orders 1-6.'
+  evidence: 'Nonnegative difference masks $a/(1+z+z^2)^j$ for $j \le N$ on the whole grid $0, \dots, 3/2$, $N = 2,
+    \dots, 6$ (exact); $\tilde{a}_2$: $a/(1+z+z^2)^3 = (3/8, 9/4, 3/8)/27$; $\tilde{a}_4$: fifth difference mask
+    nonnegative; $a_{3/128,6}$: sixth nonnegative. The paper''s own step (Sect. 4: bell-shaped $d^1 \Rightarrow c \ge
+    0 \Rightarrow \Delta^2$) applied to $d^{N-1}$ gives order $N$.'
   claims:
   - pitolli2014:sect5:a_gamma_order
   - pitolli2014:sect5:a_gamma6_order
@@ -91,213 +100,217 @@ errata:
 - id: optimal-shape-order
   class: 'false'
   severity: statement
-  title: a_{gamma,N}, gamma != 1, does not reach the highest order its support allows (b_N = a_{1,N}, same support,
-    reaches N+1)
+  title: '$a_{\gamma,N}$, $\gamma \ne 1$, does not reach the highest order its support allows ($b_N = a_{1,N}$, same
+    support, reaches $N+1$)'
   locations:
   - Sect. 5, after (5.4)
   - 'Sect. 6: ''have optimal shape-preserving properties'''
   statement: The subdivision scheme  $S_{a_{\gamma,N}}$  has *optimal shape-preserving properties* in the sense
     that it preserves the highest – w.r.t. to the mask support – possible order differences.
-  correction: Only gamma = 1 (the B-spline b_N) is optimal w.r.t. the support [0, 2(N+1)] (order N+1); for gamma
-    != 1 the scheme preserves orders up to N (not N-1 as printed), one less than the support allows.
-  evidence: 'Exact orders: N = 2: 2 of 3 (gamma = 1/4, 1/2, 3/4, 3/2), 3 for gamma = 1; N = 3: 3 of 4, 4 for gamma =
-    1. A mask on [0, 2(N+1)] can carry (1+z+z^2)^(N+1) at most, which b_N attains. The verdict reads ''positive'' in
-    Definitions 1-2 as nonnegative, as the paper does for compactly supported sequences (''the mask sequence d = {d_alpha}_{alpha
-    in Z} is positive'', Sect. 3); under a strict reading no mask on [0, 2(N+1)] preserves strict positivity of Delta^{N+1}
-    (the only candidate b_N has the one-entry order-(N+1) mask 3^-N) and order N, which a_{gamma,N}, 0 < gamma < 3/2,
-    reaches, would be optimal: the erratum stands under the paper''s reading only (note of sect5:optimal_order).'
+  correction: 'Only $\gamma = 1$ (the B-spline $b_N$) is optimal w.r.t. the support $[0, 2(N+1)]$ (order $N+1$); for
+    $\gamma \ne 1$ the scheme preserves orders up to $N$ (not $N-1$ as printed), one less than the support allows.'
+  evidence: 'Exact orders: $N = 2$: 2 of 3 ($\gamma = 1/4, 1/2, 3/4, 3/2$), 3 for $\gamma = 1$; $N = 3$: 3 of 4, 4 for
+    $\gamma = 1$. A mask on $[0, 2(N+1)]$ can carry $(1+z+z^2)^{N+1}$ at most, which $b_N$ attains. The verdict reads
+    ''positive'' in Definitions 1-2 as nonnegative, as the paper does for compactly supported sequences (''the mask
+    sequence $d = \{d_\alpha\}_{\alpha \in \mathbb{Z}}$ is positive'', Sect. 3); under a strict reading no mask on
+    $[0, 2(N+1)]$ preserves strict positivity of $\Delta^{N+1}$ (the only candidate $b_N$ has the one-entry
+    order-$(N+1)$ mask $3^{-N}$) and order $N$, which $a_{\gamma,N}$, $0 < \gamma < 3/2$, reaches, would be optimal:
+    the erratum stands under the paper''s reading only (note of `sect5:optimal_order`).'
   claims:
   - pitolli2014:sect5:optimal_order
 - id: convexity-necessity
   class: 'false'
   severity: statement
-  title: bell-shaped d^1 is sufficient for convexity preservation (Sect. 4), not necessary as the abstract, Sect.
-    4 and Sect. 6 state
+  title: 'bell-shaped $d^1$ is sufficient for convexity preservation (Sect. 4), not necessary as the abstract, Sect. 4
+    and Sect. 6 state'
   locations:
   - 'Abstract: ''to reach convexity preservation the first order divided difference scheme needs to be bell-shaped,
     too'''
-  - 'Sect. 4: ''Theorem 2 allows us to conclude that ... S_a~ is not'' (a sufficient condition used as necessary;
-    the conclusion for a~ itself holds, Fig. 1)'
+  - 'Sect. 4: ''Theorem 2 allows us to conclude that ... $S_{\tilde{a}}$ is not'' (a sufficient condition used as
+    necessary; the conclusion for $\tilde{a}$ itself holds, Fig. 1)'
   - 'Sect. 6: ''to preserve convexity the first order divided difference mask have to be bell-shaped, too'''
   statement: We show that to reach convexity preservation the first order divided difference scheme needs to be bell-shaped,
     too. … We showed that bell-shaped masks always preserve the monotonicity of the starting sequence while to preserve
     convexity the first order divided difference mask have to be bell-shaped, too.
   correction: '''convexity preservation is ensured if, in addition, the first divided difference mask is bell-shaped''
-    (sufficient condition); convexity preservation for all data is equivalent to c = a/(1+z+z^2)^2 >= 0.'
-  evidence: 'a_{3/2,3} = (1,3,7,10,12,10,7,3,1)/18 is bell-shaped with c = (1+z+z^2)(1+z^2)/18 >= 0, d^1 = (1,2,4,4,4,2,1)/6
-    not bell-shaped; an interior example: {11/138, 5/23, 19/46, 35/69, 13/23, ...} (bell-shaped, order 2 preserved,
-    d^1 = {11/46, 19/46, 27/46, 12/23, ...}); also (2,5,12,16,20,16,12,5,2)/30 with c = (2,1,4,1,2)/30 > 0 and d^1
-    = (2,3,7,6,7,3,2)/10.'
+    (sufficient condition); convexity preservation for all data is equivalent to $c = a/(1+z+z^2)^2 \ge 0$.'
+  evidence: '$a_{3/2,3} = (1,3,7,10,12,10,7,3,1)/18$ is bell-shaped with $c = (1+z+z^2)(1+z^2)/18 \ge 0$, $d^1 =
+    (1,2,4,4,4,2,1)/6$ not bell-shaped; an interior example: $\{11/138, 5/23, 19/46, 35/69, 13/23, \dots\}$
+    (bell-shaped, order 2 preserved, $d^1 = \{11/46, 19/46, 27/46, 12/23, \dots\}$); also
+    $(2,5,12,16,20,16,12,5,2)/30$ with $c = (2,1,4,1,2)/30 > 0$ and $d^1 = (2,3,7,6,7,3,2)/10$.'
   claims:
   - pitolli2014:sect6:convexity_needs_d1_bell
 - id: thm2-at-least-c2
   class: 'false'
   severity: statement
-  title: '''at least C^2 (see (2.13))'' under the hypotheses of Theorem 2: C^2 is impossible with the factor (1+z+z^2)^2,
-    and even C^1 fails (b_1)'
+  title: '''at least $C^2$ (see (2.13))'' under the hypotheses of Theorem 2: $C^2$ is impossible with the factor
+    $(1+z+z^2)^2$, and even $C^1$ fails ($b_1$)'
   locations:
   - Sect. 4, after Theorem 2
   statement: We notice that in this case the limit curve is at least  $C^2$  (see (2.13)).
-  correction: 'At most C^1 (a ternary C^2 scheme needs the factor (1+z+z^2)^3). Not a misprint of C^1: (2.13) with
-    m + 1 = 2 gives C^1 only if S_d, d = 3a/(1+z+z^2)^2, is contractive, which bell shape and the factor do not give:
-    b_1 = (1+z+z^2)^2/3 satisfies Theorem 2 (and is convexity preserving) but is only C^0. True statement: the limit
-    is at most C^1, and C^1 when S_{d^1} converges (e.g. d^1 bell-shaped, Sect. 2).'
-  evidence: 'A ternary C^k scheme needs (1+z+z^2)^(k+1); the bell-shaped mask {11/138, 5/23, 19/46, 35/69, 13/23, ...}
-    has factor power exactly 2 (exact division), so C^2 is excluded (spectral bound, row thm2:c2). b_1 = (1, 2, 3, 2,
-    1)/3 is bell-shaped ((2.15) with N = 1), has the factor (1+z+z^2)^2, c = 3b_1/(1+z+z^2)^2 = 1 >= 0, and its limit
-    is the hat function: certified C^0, not C^1 (row sect2:bell_masks_converge, b1); its d^1 = b_0 = {1, 1, 1} does not
-    converge (paper, after (2.17)). Third referee, under the authors'' reading ''in this case = d^1 bell-shaped'': a_{1/4,2}
-    of (5.3) is bell-shaped, has the factor (1+z+z^2)^2 exactly and a bell-shaped d^1 = (1, 11, 12, 11, 1)/12 (exact),
-    and the paper itself calls S_{a_gamma,2} C^1 (Figs. 2-5): C^1, not C^2, so the sentence fails under that reading
-    too (as a misprint of C^1 it would hold only under that reading, which ''in this case'' after Theorem 2 does not
-    give).'
+  correction: 'At most $C^1$ (a ternary $C^2$ scheme needs the factor $(1+z+z^2)^3$). Not a misprint of $C^1$: (2.13)
+    with $m + 1 = 2$ gives $C^1$ only if $S_d$, $d = 3a/(1+z+z^2)^2$, is contractive, which bell shape and the factor
+    do not give: $b_1 = (1+z+z^2)^2/3$ satisfies Theorem 2 (and is convexity preserving) but is only $C^0$. True
+    statement: the limit is at most $C^1$, and $C^1$ when $S_{d^1}$ converges (e.g. $d^1$ bell-shaped, Sect. 2).'
+  evidence: 'A ternary $C^k$ scheme needs $(1+z+z^2)^{k+1}$; the bell-shaped mask $\{11/138, 5/23, 19/46, 35/69,
+    13/23, \dots\}$ has factor power exactly 2 (exact division), so $C^2$ is excluded (spectral bound, row `thm2:c2`).
+    $b_1 = (1, 2, 3, 2, 1)/3$ is bell-shaped ((2.15) with $N = 1$), has the factor $(1+z+z^2)^2$, $c =
+    3b_1/(1+z+z^2)^2 = 1 \ge 0$, and its limit is the hat function: certified $C^0$, not $C^1$ (row
+    `sect2:bell_masks_converge`, $b_1$); its $d^1 = b_0 = \{1, 1, 1\}$ does not converge (paper, after (2.17)). Third
+    referee, under the authors'' reading ''in this case = $d^1$ bell-shaped'': $a_{1/4,2}$ of (5.3) is bell-shaped,
+    has the factor $(1+z+z^2)^2$ exactly and a bell-shaped $d^1 = (1, 11, 12, 11, 1)/12$ (exact), and the paper itself
+    calls $S_{a_{\gamma,2}}$ $C^1$ (Figs. 2-5): $C^1$, not $C^2$, so the sentence fails under that reading too (as a
+    misprint of $C^1$ it would hold only under that reading, which ''in this case'' after Theorem 2 does not give).'
   claims:
   - pitolli2014:thm2:c2
 - id: eq5-5-convexity-convention
   class: 'false'
   severity: statement
-  title: '(5.5) ''convexity preserving for suitable mu [4]'': no mu makes (5.5) convexity preserving in the sense of
-    Definition 2 (true only in the data-dependent sense of [4], which the paper does not state)'
+  title: '(5.5) ''convexity preserving for suitable $\mu$ [4]'': no $\mu$ makes (5.5) convexity preserving in the
+    sense of Definition 2 (true only in the data-dependent sense of [4], which the paper does not state)'
   locations:
   - Sect. 5, after (5.5)
   - Definition 2 (Sect. 4), the notion the sentence uses
   statement: The linear 4-point scheme is  $C^2$  and convexity preserving for suitable values of the parameter  $\mu$  [4]
-  correction: 'State the notion: for suitable mu, (5.5) preserves the convexity of strictly convex data satisfying
-    the conditions of [4]; no mu makes it convexity preserving in the sense of Definition 2.'
-  evidence: 'c(mu) = a_mu/(1+z+z^2)^2 is affine in mu; its first two entries (-1+3mu)/18 and (1-9mu)/18 need mu >=
-    1/3 and mu <= 1/9: no mu gives c >= 0 (exact, recomputed independently), so for every mu the convex starting sequence
-    with Delta^2 lambda^0 = delta (a ramp) loses convexity at step 1 (Definition 2 with (4.3)); at mu = 7/81 (Fig. 5)
-    c = (-10/243, 1/81, 8/81, 47/243, 8/81, 1/81, -10/243).'
+  correction: 'State the notion: for suitable $\mu$, (5.5) preserves the convexity of strictly convex data satisfying
+    the conditions of [4]; no $\mu$ makes it convexity preserving in the sense of Definition 2.'
+  evidence: '$c(\mu) = a_\mu/(1+z+z^2)^2$ is affine in $\mu$; its first two entries $(-1+3\mu)/18$ and $(1-9\mu)/18$
+    need $\mu \ge 1/3$ and $\mu \le 1/9$: no $\mu$ gives $c \ge 0$ (exact, recomputed independently), so for every
+    $\mu$ the convex starting sequence with $\Delta^2 \lambda^0 = \delta$ (a ramp) loses convexity at step 1
+    (Definition 2 with (4.3)); at $\mu = 7/81$ (Fig. 5) $c = (-10/243, 1/81, 8/81, 47/243, 8/81, 1/81, -10/243)$.'
   claims:
   - pitolli2014:eq5.5:convexity
 - id: positive-mask-convergence
   class: 'false'
   severity: proof
-  title: '''a positive mask satisfying the basic sum rules converges [8,14]'': b0 = {1,1,1} (the paper''s own example)
-    does not'
+  title: '''a positive mask satisfying the basic sum rules converges [8,14]'': $b_0 = \{1,1,1\}$ (the paper''s own
+    example) does not'
   locations:
   - Sect. 2, after (2.15)
   statement: Since a subdivision scheme associated with a positive mask satisfying the basic sum rules converges
     [8,14], subdivision schemes associated with bell-shaped masks satisfying (2.8) are always convergent
   correction: '[8,14] need more than positivity (e.g. positive entries on a support longer than the dilation, which
-    holds for bell-shaped masks since N >= 1); the conclusion for bell-shaped masks stands.'
-  evidence: 'b0 is positive with (2.8); its limit is the characteristic function of [0, 1] (paper, after (2.17)),
-    not continuous: (2.3) fails (difference scheme d = 1, spectral radius 1). The named bell-shaped masks are certified
-    C^0 (row sect2:bell_masks_converge).'
+    holds for bell-shaped masks since $N \ge 1$); the conclusion for bell-shaped masks stands.'
+  evidence: '$b_0$ is positive with (2.8); its limit is the characteristic function of $[0, 1]$ (paper, after (2.17)),
+    not continuous: (2.3) fails (difference scheme $d = 1$, spectral radius 1). The named bell-shaped masks are
+    certified $C^0$ (row `sect2:bell_masks_converge`).'
   claims:
   - pitolli2014:sect2:positive_mask_converges
 - id: eq2-13-derivative
   class: typo
   severity: statement
-  title: '(2.13) drops the backward differences: phi_a^(l) = nabla^l phi_{d^l}, not the basic limit function of
-    d^l'
+  title: '(2.13) drops the backward differences: $\varphi_a^{(\ell)} = \nabla^\ell \varphi_{d^\ell}$, not the basic
+    limit function of $d^\ell$'
   locations:
   - eq. (2.13)
   statement: $$\varphi_{\mathbf{a}}^{(\ell)} = S_{\mathbf{d}}^\ell \delta, \quad 1 \leq \ell \leq m, \tag{2.13}$$
-  correction: phi_a^(l) = S_{d^l}^inf (Delta^l delta) = nabla^l phi_{d^l} (the l-th backward difference of the basic
-    limit function of d^l), as iterating (2.11) with (2.14) gives.
-  evidence: 'b2: phi'' at the integers = [1, -1] while phi_{d^1} = [1, 0]; b3: [1/2, 0, -1/2] vs [1/2, 1/2, 0];
-    nabla^l phi_{d^l} matches exactly. As printed the derivative of a compactly supported function would have integral
-    1.'
+  correction: '$\varphi_a^{(\ell)} = S_{d^\ell}^\infty (\Delta^\ell \delta) = \nabla^\ell \varphi_{d^\ell}$ (the
+    $\ell$-th backward difference of the basic limit function of $d^\ell$), as iterating (2.11) with (2.14) gives.'
+  evidence: '$b_2$: $\varphi''$ at the integers $= [1, -1]$ while $\varphi_{d^1} = [1, 0]$; $b_3$: $[1/2, 0, -1/2]$ vs
+    $[1/2, 1/2, 0]$; $\nabla^\ell \varphi_{d^\ell}$ matches exactly. As printed the derivative of a compactly
+    supported function would have integral 1.'
   claims:
   - pitolli2014:eq2.13:derivative
 - id: eq4-4-factor
   class: inconsistent
   severity: proof
-  title: 'the factor 3 of c in (4.4)-(4.5) does not fit (4.3): the plain Delta^2 scheme is a/(1+z+z^2)^2'
+  title: 'the factor 3 of $c$ in (4.4)-(4.5) does not fit (4.3): the plain $\Delta^2$ scheme is $a/(1+z+z^2)^2$'
   locations:
   - eq. (4.3)-(4.4)
-  - eq. (4.5) (c = d^1/(1+z+z^2) = 3a/(1+z+z^2)^2 with (2.14))
+  - 'eq. (4.5) ($c = d^1/(1+z+z^2) = 3a/(1+z+z^2)^2$ with (2.14))'
   statement: $$\Delta^2 \lambda^{k+1} = \Delta^2(\mathcal{S}_{\mathbf{a}} \lambda^k) = \mathcal{S}_{\mathbf{c}}(\Delta^2
     \lambda^k), \tag{4.3}$$ … $$c(z) = (1 + z + z^2)^{-2} 3a(z). \tag{4.4}$$
-  correction: 'With the plain differences of (4.2) and (3.2) (Delta applied to (3.2), as the text says): c(z) =
-    (1+z+z^2)^-2 a(z) = d(z)/(1+z+z^2). The printed c = 3a/(1+z+z^2)^2 = d^1/(1+z+z^2) is the scheme of Delta(3^k
-    Delta lambda^k) (Delta of the divided first differences); for divided second differences (2.14) gives 9a/(1+z+z^2)^2.
-    Positivity of c, the point of Sect. 4, is unaffected.'
-  evidence: 'Exact refinement of random data: factor 1 satisfies (4.3), factor 3 does not (b3, a_{1/4,3}); (4.5)
-    with (2.14) reproduces the 3 of (4.4) exactly (row eq4.5:factor, a match); (2.14) with l = 2 gives 9 (row eq2.14:divided_difference_factor).'
+  correction: 'With the plain differences of (4.2) and (3.2) ($\Delta$ applied to (3.2), as the text says): $c(z) =
+    (1+z+z^2)^{-2} a(z) = d(z)/(1+z+z^2)$. The printed $c = 3a/(1+z+z^2)^2 = d^1/(1+z+z^2)$ is the scheme of
+    $\Delta(3^k \Delta \lambda^k)$ ($\Delta$ of the divided first differences); for divided second differences (2.14)
+    gives $9a/(1+z+z^2)^2$. Positivity of $c$, the point of Sect. 4, is unaffected.'
+  evidence: 'Exact refinement of random data: factor 1 satisfies (4.3), factor 3 does not ($b_3$, $a_{1/4,3}$); (4.5)
+    with (2.14) reproduces the 3 of (4.4) exactly (row `eq4.5:factor`, a match); (2.14) with $\ell = 2$ gives 9 (row
+    `eq2.14:divided_difference_factor`).'
   claims:
   - pitolli2014:eq4.4:factor
 - id: eq2-17-lower-limit
   class: typo
   severity: value
-  title: '(2.17): lower summation limit ceil((alpha+1)/2) should be floor((alpha+1)/2) = ceil(alpha/2)'
+  title: '(2.17): lower summation limit $\lceil(\alpha+1)/2\rceil$ should be $\lfloor(\alpha+1)/2\rfloor =
+    \lceil\alpha/2\rceil$'
   locations:
   - eq. (2.17)
   statement: $$b_{\alpha,N} = \frac{1}{3^N} \sum_{\beta=\lceil(\alpha+1)/2\rceil}^{\alpha} \binom{N+1}{\beta} \binom{\beta}{\alpha-\beta},
     \quad 0 \leq \alpha \leq 2(N+1). \tag{2.17}$$
-  correction: sum from beta = floor((alpha+1)/2) (= ceil(alpha/2)); then (2.17) equals (2.16) for every N.
-  evidence: As printed the beta = alpha/2 term is lost for even alpha (b_{0,N} = 0); with ceil(alpha/2) (2.17) =
-    (2.16) for N = 1..8 (exact). The coefficient of z^alpha in (1 + z(1+z))^(N+1) is sum_beta C(N+1,beta) C(beta,
-    alpha-beta), beta >= alpha/2.
+  correction: 'sum from $\beta = \lfloor(\alpha+1)/2\rfloor$ ($= \lceil\alpha/2\rceil$); then (2.17) equals (2.16) for
+    every $N$.'
+  evidence: 'As printed the $\beta = \alpha/2$ term is lost for even $\alpha$ ($b_{0,N} = 0$); with
+    $\lceil\alpha/2\rceil$ (2.17) = (2.16) for $N = 1, \dots, 8$ (exact). The coefficient of $z^\alpha$ in $(1 +
+    z(1+z))^{N+1}$ is $\sum_\beta \binom{N+1}{\beta} \binom{\beta}{\alpha-\beta}$, $\beta \ge \alpha/2$.'
   claims:
   - pitolli2014:eq2.17:equals_eq2.16
 - id: table1-first-entry
   class: typo
   severity: value
-  title: 'Table 1, second row: d^1_0 for a~ is 3/8, printed 1/81 (one entry; the row is not shifted)'
+  title: 'Table 1, second row: $d^1_0$ for $\tilde{a}$ is $3/8$, printed $1/81$ (one entry; the row is not shifted)'
   locations:
-  - Table 1, second row, alpha = 0
+  - 'Table 1, second row, $\alpha = 0$'
   statement: "$d_\\alpha^1$ for $\\tilde{\\mathbf{a}}$\t$\\frac{1}{81}$\t$\\frac{3}{16}$\t$\\frac{9}{16}$\t$\\frac{3}{4}$\t\
     $\\frac{9}{16}$\t$\\frac{3}{16}$\t$\\frac{3}{8}$"
-  correction: 3/8 (= 3 a~_0); the row is [3/8, 3/16, 9/16, 3/4, 9/16, 3/16, 3/8].
-  evidence: 3a~/(1+z+z^2) = [3/8, 3/16, 9/16, 3/4, 9/16, 3/16, 3/8]; the printed entries alpha = 1..6 equal it exactly
-    (no shift of the row), and the symmetry d^1_0 = d^1_6 = 3/8 proved in Theorem 1 gives the same value. The conclusions
-    of Sect. 4 (not bell-shaped, no (2.8)) hold for both.
+  correction: '$3/8$ ($= 3 \tilde{a}_0$); the row is $[3/8, 3/16, 9/16, 3/4, 9/16, 3/16, 3/8]$.'
+  evidence: '$3\tilde{a}/(1+z+z^2) = [3/8, 3/16, 9/16, 3/4, 9/16, 3/16, 3/8]$; the printed entries $\alpha = 1, \dots,
+    6$ equal it exactly (no shift of the row), and the symmetry $d^1_0 = d^1_6 = 3/8$ proved in Theorem 1 gives the
+    same value. The conclusions of Sect. 4 (not bell-shaped, no (2.8)) hold for both.'
   claims:
   - pitolli2014:table1:d1_a_tilde
 - id: fig1-data-concave
   class: typo
   severity: value
-  title: the starting sequence of Fig. 1 {0,5,8,9,8,5,0} is concave (Delta^2 = -2), not convex
+  title: 'the starting sequence of Fig. 1 $\{0,5,8,9,8,5,0\}$ is concave ($\Delta^2 = -2$), not convex'
   locations:
   - Sect. 3, text on Fig. 1
   statement: when applied to the convex starting sequence  $\lambda = \{0, 5, 8, 9, 8, 5, 0\}$
-  correction: '''concave starting sequence'' (Delta^2 lambda = -2 < 0); Fig. 1 then shows the preservation of the
-    negative sign of Delta^2 (''resp. negative'', Definition 2).'
-  evidence: Delta^2 lambda = (-2, -2, -2, -2, -2) exactly (4.2).
+  correction: '''concave starting sequence'' ($\Delta^2 \lambda = -2 < 0$); Fig. 1 then shows the preservation of the
+    negative sign of $\Delta^2$ (''resp. negative'', Definition 2).'
+  evidence: '$\Delta^2 \lambda = (-2, -2, -2, -2, -2)$ exactly (4.2).'
   claims:
   - pitolli2014:fig1:data_convex
 - id: param-name-beta
   class: typo
   severity: notation
-  title: the second parameter of a(gamma, zeta, eta) is printed as beta
+  title: 'the second parameter of $a(\gamma, \zeta, \eta)$ is printed as $\beta$'
   locations:
-  - Sect. 3, 'When gamma = 1/27, beta = 4/27, eta = 10/27'
-  - Sect. 3, 'When gamma = 1/8, beta = 3/16, eta = 3/8'
+  - 'Sect. 3, ''When $\gamma = 1/27, \beta = 4/27, \eta = 10/27$'''
+  - 'Sect. 3, ''When $\gamma = 1/8, \beta = 3/16, \eta = 3/8$'''
   statement: When  $\gamma = 1/27, \beta = 4/27, \eta = 10/27$ … When  $\gamma = 1/8, \beta = 3/16, \eta = 3/8$
-  correction: zeta = 4/27 and zeta = 3/16 (the family is a(gamma, zeta, eta)).
-  evidence: The family display defines the parameters gamma, zeta, eta; the masks a(1/27, 4/27, 10/27) = b3 and
-    a(1/8, 3/16, 3/8) = a~ check with zeta in the second place.
+  correction: '$\zeta = 4/27$ and $\zeta = 3/16$ (the family is $a(\gamma, \zeta, \eta)$).'
+  evidence: 'The family display defines the parameters $\gamma$, $\zeta$, $\eta$; the masks $a(1/27, 4/27, 10/27) =
+    b_3$ and $a(1/8, 3/16, 3/8) = \tilde{a}$ check with $\zeta$ in the second place.'
   claims:
   - pitolli2014:sect3:param_name_b3
   - pitolli2014:sect3:param_name_a_tilde
 - id: index-order-a-alpha
   class: typo
   severity: notation
-  title: (5.3) defines a_{alpha,gamma,N} and then writes a_{alpha,N,gamma}
+  title: '(5.3) defines $a_{\alpha,\gamma,N}$ and then writes $a_{\alpha,N,\gamma}$'
   locations:
   - (5.3), second line
   - Sect. 5, the symbol before (5.4)
   statement: \mathbf{a}_{\gamma,N} &= \{a_{\alpha,\gamma,N}\}_{0 \leq \alpha \leq 2(N+1)}, \\ a_{\alpha,N,\gamma}
     &=
-  correction: a_{alpha,gamma,N} throughout (meaning unambiguous).
-  evidence: The first line of (5.3) names the coefficients a_{alpha,gamma,N}; its formula and the symbol sum use
-    a_{alpha,N,gamma}.
+  correction: '$a_{\alpha,\gamma,N}$ throughout (meaning unambiguous).'
+  evidence: 'The first line of (5.3) names the coefficients $a_{\alpha,\gamma,N}$; its formula and the symbol sum use
+    $a_{\alpha,N,\gamma}$.'
   claims:
   - pitolli2014:eq5.3:index_order
   - pitolli2014:eq5.4:index_order
 - id: scheme-symbol-s-a-gamma
   class: typo
   severity: notation
-  title: S_{a,gamma,2}, S_{a,gamma,3} for S_{a_{gamma,2}}, S_{a_{gamma,3}}
+  title: '$S_{a,\gamma,2}$, $S_{a,\gamma,3}$ for $S_{a_{\gamma,2}}$, $S_{a_{\gamma,3}}$'
   locations:
   - Fig. 4 caption
   - Sect. 5, text on Fig. 5
   statement: the  $C^1$  limit curves obtained by  $\mathcal{S}_{a,\gamma,2}$  (left) and the  $C^2$  limit curves
     obtained by  $\mathcal{S}_{a,\gamma,3}$  (right)
-  correction: S_{a_{gamma,2}}, S_{a_{gamma,3}} as in (5.3), Figs. 2, 3, 5 and 6.
-  evidence: (5.3) and the captions of Figs. 2, 3, 5, 6 write S_{a_{gamma,N}}.
+  correction: '$S_{a_{\gamma,2}}$, $S_{a_{\gamma,3}}$ as in (5.3), Figs. 2, 3, 5 and 6.'
+  evidence: '(5.3) and the captions of Figs. 2, 3, 5, 6 write $S_{a_{\gamma,N}}$.'
   claims:
   - pitolli2014:fig4:scheme_symbol
   - pitolli2014:sect5:scheme_symbol_fig5_text
