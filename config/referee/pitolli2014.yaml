@@ -316,212 +316,230 @@ errata:
   - pitolli2014:sect5:scheme_symbol_fig5_text
 notes:
   pitolli2014:eq2.13:derivative:
-    definition: '(2.11), (2.14): iterating Delta(S_a lam) = S_d Delta lam gives the derivative as the limit of S_{d^l}
-      applied to Delta^l delta; (2.5) phi_a = S_a^inf delta'
-    hypothesis: 're-quoted: the quote now carries the definition of S_d^l (''the subdivision operator associated with the
-      l-order divided difference symbol'') on which the verdict depends; the hypothesis ''a(z) = (1+z+z^2)^{m+1}/3^m d(z),
-      S_d contractive'' is not needed (b2, b3 satisfy it)'
-    rebuttal: S_d^l delta is shorthand for 'the scheme S_{d^l} started from the l-th differences of delta'
-    outcome: the printed symbol applies S_d^l to delta, not to Delta^l delta; as printed the l-th derivative of a compactly
-      supported phi_a would have nonzero integral. Typo (the paper's own (2.11) gives the correct form); verdict stands
+    definition: '(2.11), (2.14): iterating $\Delta(S_a \lambda) = S_d \Delta \lambda$ gives the derivative as the
+      limit of $S_{d^\ell}$ applied to $\Delta^\ell \delta$; (2.5) $\varphi_a = S_a^\infty \delta$'
+    hypothesis: 're-quoted: the quote now carries the definition of $S_d^\ell$ (''the subdivision operator associated
+      with the $\ell$-order divided difference symbol'') on which the verdict depends; the hypothesis ''$a(z) =
+      (1+z+z^2)^{m+1}/3^m d(z)$, $S_d$ contractive'' is not needed ($b_2$, $b_3$ satisfy it)'
+    rebuttal: '$S_d^\ell \delta$ is shorthand for ''the scheme $S_{d^\ell}$ started from the $\ell$-th differences of
+      $\delta$'''
+    outcome: 'the printed symbol applies $S_d^\ell$ to $\delta$, not to $\Delta^\ell \delta$; as printed the $\ell$-th
+      derivative of a compactly supported $\varphi_a$ would have nonzero integral. Typo (the paper''s own (2.11) gives
+      the correct form); verdict stands'
   pitolli2014:eq2.17:equals_eq2.16:
-    definition: (2.16) b_N(z) = (1+z+z^2)^{N+1}/3^N; (2.17) as printed
-    hypothesis: the quote is the whole display including the range 0 <= alpha <= 2(N+1)
+    definition: '(2.16) $b_N(z) = (1+z+z^2)^{N+1}/3^N$; (2.17) as printed'
+    hypothesis: 'the quote is the whole display including the range $0 \le \alpha \le 2(N+1)$'
     rebuttal: the intended bracket is floor, a common typographical confusion
-    outcome: 'agreed that it is a misprint of the bracket: ceil((alpha+1)/2) drops beta = alpha/2 for even alpha
-      (b_{0,N} = 0 != 3^-N); typo, verdict stands'
+    outcome: 'agreed that it is a misprint of the bracket: $\lceil(\alpha+1)/2\rceil$ drops $\beta = \alpha/2$ for
+      even $\alpha$ ($b_{0,N} = 0 \ne 3^{-N}$); typo, verdict stands'
   pitolli2014:sect5:optimal_order:
-    definition: (2.15) support [0, 2(N+1)]; shape-preservation order = largest l with a/(1+z+z^2)^j >= 0, j <= l ((3.2),
-      (4.3)); b_N = a_{1,N} (Sect. 5)
-    hypothesis: 're-quoted: the quote now carries the subject S_{a_{gamma,N}} and the range ''where 0 <= gamma <= 3/2 is
-      a shape parameter'' (the verdict is for gamma != 1) with ''the highest – w.r.t. to the mask support – possible order
-      differences'''
-    rebuttal: (1) 'optimal' means optimal within the one-parameter family for the order N-1 that the d^l argument gives;
-      (2, second referee) with 'positive' read strictly, b_N does not preserve strict positivity of Delta^{N+1} (its order-(N+1)
-      mask is 3^-N delta, so 2/3 of the refined differences vanish), and then order N, which a_{gamma,N}, 0 < gamma < 3/2,
-      reaches strictly, would be the maximum
-    outcome: '(1) the paper defines the yardstick as the mask support, and the same family contains b_N with that support
-      and order N+1. (2) fails: the paper reads ''positive'' as nonnegative for compactly supported sequences (''the mask
-      sequence d = {d_alpha}_{alpha in Z} is positive'', Sect. 3; refinable functions ''always positive'', Sect. 2), and
-      under that reading b_N preserves Delta^{N+1}. Verdict stands (false for gamma != 1)'
+    definition: '(2.15) support $[0, 2(N+1)]$; shape-preservation order = largest $\ell$ with $a/(1+z+z^2)^j \ge 0$,
+      $j \le \ell$ ((3.2), (4.3)); $b_N = a_{1,N}$ (Sect. 5)'
+    hypothesis: 're-quoted: the quote now carries the subject $S_{a_{\gamma,N}}$ and the range ''where $0 \le \gamma
+      \le 3/2$ is a shape parameter'' (the verdict is for $\gamma \ne 1$) with ''the highest – w.r.t. to the mask
+      support – possible order differences'''
+    rebuttal: '(1) ''optimal'' means optimal within the one-parameter family for the order $N-1$ that the $d^\ell$
+      argument gives; (2, second referee) with ''positive'' read strictly, $b_N$ does not preserve strict positivity
+      of $\Delta^{N+1}$ (its order-$(N+1)$ mask is $3^{-N} \delta$, so 2/3 of the refined differences vanish), and
+      then order $N$, which $a_{\gamma,N}$, $0 < \gamma < 3/2$, reaches strictly, would be the maximum'
+    outcome: '(1) the paper defines the yardstick as the mask support, and the same family contains $b_N$ with that
+      support and order $N+1$. (2) fails: the paper reads ''positive'' as nonnegative for compactly supported
+      sequences (''the mask sequence $d = \{d_\alpha\}_{\alpha \in \mathbb{Z}}$ is positive'', Sect. 3; refinable
+      functions ''always positive'', Sect. 2), and under that reading $b_N$ preserves $\Delta^{N+1}$. Verdict stands
+      (false for $\gamma \ne 1$)'
   pitolli2014:fig1:data_convex:
-    definition: (4.2) Delta^2 lambda_alpha = lambda_alpha - 2 lambda_{alpha-1} + lambda_{alpha-2}; convex = Delta^2
-      >= 0 (Definition 2, 'positive')
+    definition: '(4.2) $\Delta^2 \lambda_\alpha = \lambda_\alpha - 2 \lambda_{\alpha-1} + \lambda_{\alpha-2}$; convex
+      = $\Delta^2 \ge 0$ (Definition 2, ''positive'')'
     hypothesis: the quote contains the data and the adjective
-    rebuttal: Definition 2 treats both signs ('resp. negative'), so 'convex' loosely means 'with a definite sign
-      of Delta^2'; also the polygon with the axis bounds a convex region
-    outcome: the demonstration of Fig. 1 is valid (sign preservation of Delta^2 < 0), but the sequence is concave
-      (Delta^2 = -2) under the paper's Definition 2; a wrong word, class typo, severity value
+    rebuttal: 'Definition 2 treats both signs (''resp. negative''), so ''convex'' loosely means ''with a definite sign
+      of $\Delta^2$''; also the polygon with the axis bounds a convex region'
+    outcome: 'the demonstration of Fig. 1 is valid (sign preservation of $\Delta^2 < 0$), but the sequence is concave
+      ($\Delta^2 = -2$) under the paper''s Definition 2; a wrong word, class typo, severity value'
   pitolli2014:eq4.4:factor:
-    definition: (4.2) plain Delta^2, (3.2)-(3.3) d = a/(1+z+z^2); 'Applying the difference operator Delta to (3.2)'
-      gives c = d/(1+z+z^2)
-    hypothesis: 're-quoted: the quote now carries (4.3) with the plain Delta^2 as well as (4.4)'
-    rebuttal: c is meant as the scheme of Delta of the divided first differences (4.5), which is 3a/(1+z+z^2)^2
-    outcome: 'that reading is right for 3^k Delta^2 lambda^k, not for (4.3) as printed; the two places use two conventions:
-      reclassified inconsistent ((4.3) vs (4.4)-(4.5)), one erratum; the divided-difference reading row eq4.4:factor_divided
-      is withdrawn (the paper never calls c a divided-difference symbol), and eq4.5:factor is now a match ((4.5)
-      = (4.4) under (2.14))'
+    definition: '(4.2) plain $\Delta^2$, (3.2)-(3.3) $d = a/(1+z+z^2)$; ''Applying the difference operator $\Delta$ to
+      (3.2)'' gives $c = d/(1+z+z^2)$'
+    hypothesis: 're-quoted: the quote now carries (4.3) with the plain $\Delta^2$ as well as (4.4)'
+    rebuttal: '$c$ is meant as the scheme of $\Delta$ of the divided first differences (4.5), which is
+      $3a/(1+z+z^2)^2$'
+    outcome: 'that reading is right for $3^k \Delta^2 \lambda^k$, not for (4.3) as printed; the two places use two
+      conventions: reclassified inconsistent ((4.3) vs (4.4)-(4.5)), one erratum; the divided-difference reading row
+      `eq4.4:factor_divided` is withdrawn (the paper never calls $c$ a divided-difference symbol), and `eq4.5:factor`
+      is now a match ((4.5) = (4.4) under (2.14))'
   pitolli2014:sect4:d1_bell_if_factor2:
-    definition: (2.15) bell shape, (2.14) d^1 = 3a/(1+z+z^2)
-    hypothesis: 'yes: ''when a(z) is bell-shaped and has a factor (1+z+z^2)^2'''
-    rebuttal: the sentence is meant under the assumption of the previous sentence (d^1 bell-shaped)
-    outcome: the sentence says 'In fact, when ... then d^1(z) is bell-shaped' as a derivation; a bell-shaped mask
-      with the factor whose d^1 is not bell-shaped refutes it; verdict stands, same defect as Theorem 2 (the step
-      it rests on)
+    definition: '(2.15) bell shape, (2.14) $d^1 = 3a/(1+z+z^2)$'
+    hypothesis: 'yes: ''when $a(z)$ is bell-shaped and has a factor $(1+z+z^2)^2$'''
+    rebuttal: 'the sentence is meant under the assumption of the previous sentence ($d^1$ bell-shaped)'
+    outcome: 'the sentence says ''In fact, when ... then $d^1(z)$ is bell-shaped'' as a derivation; a bell-shaped mask
+      with the factor whose $d^1$ is not bell-shaped refutes it; verdict stands, same defect as Theorem 2 (the step it
+      rests on)'
   pitolli2014:thm2:random:
     definition: Definition 2 (convexity preserving for every starting sequence), (2.15)
     hypothesis: 'yes: the quote is the whole theorem'
-    rebuttal: Theorem 2 is to be read with the hypothesis 'd^1 bell-shaped' of the preceding paragraph
-    outcome: the theorem as stated has only bell shape and the factor; exact counterexamples (mask and strictly
-      convex data) exist; false, one erratum with the false step d1_bell_if_factor2
+    rebuttal: 'Theorem 2 is to be read with the hypothesis ''$d^1$ bell-shaped'' of the preceding paragraph'
+    outcome: 'the theorem as stated has only bell shape and the factor; exact counterexamples (mask and strictly
+      convex data) exist; false, one erratum with the false step `d1_bell_if_factor2`'
   pitolli2014:thm2:c2:
-    definition: '(2.13): a = (1+z+z^2)^{m+1}/3^m d, S_d contractive => C^m; a C^k ternary scheme needs (1+z+z^2)^{k+1}'
-    hypothesis: re-quoted with Theorem 2's hypothesis 'has a factor (1+z+z^2)^2' ('in this case')
-    rebuttal: '''in this case'' means the case of bell-shaped d^1 of the preceding paragraph, and the printed 2 is a misprint
-      of the 1 that (2.13) gives with m + 1 = 2'
+    definition: '(2.13): $a = (1+z+z^2)^{m+1}/3^m d$, $S_d$ contractive $\Rightarrow C^m$; a $C^k$ ternary scheme
+      needs $(1+z+z^2)^{k+1}$'
+    hypothesis: 're-quoted with Theorem 2''s hypothesis ''has a factor $(1+z+z^2)^2$'' (''in this case'')'
+    rebuttal: '''in this case'' means the case of bell-shaped $d^1$ of the preceding paragraph, and the printed 2 is a
+      misprint of the 1 that (2.13) gives with $m + 1 = 2$'
     outcome: 'second referee: ''in this case'' follows Theorem 2, whose hypotheses are bell shape and the factor only;
-      C^2 is impossible with factor power 2 whatever d^1 is, and the typo reading (C^1) is not what the paper''s method
-      gives either: (2.13) needs S_d contractive, and b_1 = (1+z+z^2)^2/3 meets Theorem 2 and is only C^0. Reclassified
-      false (was typo, before that false); verdict stands'
+      $C^2$ is impossible with factor power 2 whatever $d^1$ is, and the typo reading ($C^1$) is not what the paper''s
+      method gives either: (2.13) needs $S_d$ contractive, and $b_1 = (1+z+z^2)^2/3$ meets Theorem 2 and is only
+      $C^0$. Reclassified false (was typo, before that false); verdict stands'
   pitolli2014:table1:d1_a_tilde:
-    definition: '(2.14) d^1 = 3 a~/(1+z+z^2); Theorem 1 proof: d symmetric'
-    hypothesis: 're-quoted: the quote now joins the caption (second row = a~) to the whole printed row'
+    definition: '(2.14) $d^1 = 3 \tilde{a}/(1+z+z^2)$; Theorem 1 proof: $d$ symmetric'
+    hypothesis: 're-quoted: the quote now joins the caption (second row = $\tilde{a}$) to the whole printed row'
     rebuttal: the row may be misaligned as a whole (shifted), not one wrong entry
-    outcome: 'decided from the printed values: entries alpha = 1..6 equal 3a~/(1+z+z^2) exactly and the row is symmetric
-      except alpha = 0; a shift would move every entry. One wrong entry (1/81 for 3/8): typo, verdict stands'
+    outcome: 'decided from the printed values: entries $\alpha = 1, \dots, 6$ equal $3\tilde{a}/(1+z+z^2)$ exactly and
+      the row is symmetric except $\alpha = 0$; a shift would move every entry. One wrong entry ($1/81$ for $3/8$):
+      typo, verdict stands'
   pitolli2014:sect5:a_tilde_2_order:
-    definition: shape order via (3.2), (4.3) and their iterates; (5.1) = a_{3/8,3}
-    hypothesis: the quote is the conclusion; its premise 'has just bell-shaped first and second order divided difference
-      masks' holds (row eq5.1:bell_dd_1_2; d^l is defined only for l <= m = 2 by (2.14))
+    definition: 'shape order via (3.2), (4.3) and their iterates; (5.1) = $a_{3/8,3}$'
+    hypothesis: 'the quote is the conclusion; its premise ''has just bell-shaped first and second order divided
+      difference masks'' holds (row `eq5.1:bell_dd_1_2`; $d^\ell$ is defined only for $\ell \le m = 2$ by (2.14))'
     rebuttal: the sentence states what the scheme does, not the maximum
-    outcome: '''just'' ... ''while a~4 ... till order forth'' presents 2 as the extent; by the paper''s own argument
-      bell-shaped d^2 gives Delta^3; understated, part of the off-by-one erratum'
+    outcome: '''just'' ... ''while $\tilde{a}_4$ ... till order forth'' presents 2 as the extent; by the paper''s own
+      argument bell-shaped $d^2$ gives $\Delta^3$; understated, part of the off-by-one erratum'
   pitolli2014:sect5:a_tilde_4_order:
-    definition: as for a_tilde_2_order; (5.2)
-    hypothesis: the quote is the conclusion; the premise (bell-shaped d^1..d^4) holds (eq5.2:bell_dd_1_4)
+    definition: 'as for `a_tilde_2_order`; (5.2)'
+    hypothesis: 'the quote is the conclusion; the premise (bell-shaped $d^1, \dots, d^4$) holds (`eq5.2:bell_dd_1_4`)'
     rebuttal: '''till order forth'' is a lower bound'
-    outcome: it is presented as the extent (contrast with a~2); the fifth difference mask is nonnegative; understated,
-      off-by-one erratum
+    outcome: 'it is presented as the extent (contrast with $\tilde{a}_2$); the fifth difference mask is nonnegative;
+      understated, off-by-one erratum'
   pitolli2014:sect5:a_gamma_order:
-    definition: (5.4); shape order via the nonnegative difference masks a/(1+z+z^2)^j
-    hypothesis: 're-quoted: the quote now carries the range ''where 0 <= gamma <= 3/2'' and ''1 <= l <= N-1''; the order
-      N holds at every gamma of the range'
-    rebuttal: order N-1 is what the bell-shaped d^l, l <= N-1, give by the paper's argument
-    outcome: by the paper's own argument (bell-shaped d^l => positive d^l/(1+z+z^2) => Delta^{l+1}) the bell-shaped d^{N-1}
-      gives order N; presented as optimal; understated, one off-by-one erratum with the three other rows
+    definition: '(5.4); shape order via the nonnegative difference masks $a/(1+z+z^2)^j$'
+    hypothesis: 're-quoted: the quote now carries the range ''where $0 \le \gamma \le 3/2$'' and ''$1 \le \ell \le
+      N-1$''; the order $N$ holds at every $\gamma$ of the range'
+    rebuttal: 'order $N-1$ is what the bell-shaped $d^\ell$, $\ell \le N-1$, give by the paper''s argument'
+    outcome: 'by the paper''s own argument (bell-shaped $d^\ell \Rightarrow$ positive $d^\ell/(1+z+z^2) \Rightarrow
+      \Delta^{\ell+1}$) the bell-shaped $d^{N-1}$ gives order $N$; presented as optimal; understated, one off-by-one
+      erratum with the three other rows'
   pitolli2014:sect5:a_gamma6_order:
-    definition: as for a_gamma_order with N = 6, gamma = 3/128
-    hypothesis: 're-quoted: the quote now names the mask a_{gamma,6} (gamma = 3/2^7 in the preceding sentence) and carries
-      ''till order fifth'''
+    definition: 'as for `a_gamma_order` with $N = 6$, $\gamma = 3/128$'
+    hypothesis: 're-quoted: the quote now names the mask $a_{\gamma,6}$ ($\gamma = 3/2^7$ in the preceding sentence)
+      and carries ''till order fifth'''
     rebuttal: a lower bound
-    outcome: presented as the extent and as an advantage over a~4; order 6 holds; understated, off-by-one erratum
+    outcome: 'presented as the extent and as an advantage over $\tilde{a}_4$; order 6 holds; understated, off-by-one
+      erratum'
   pitolli2014:eq5.3:bell_shaped:
-    definition: (2.15) (strict inequalities a_alpha < a_{alpha+1}, 0 <= alpha <= N)
-    hypothesis: re-quoted with 'where 0 <= gamma <= 3/2 is a shape parameter'; the row now tests gamma = 3/2 only (the
-      gamma = 0 end point is the row bell_shaped_gamma0, the interior bell_shaped_interior, a match)
-    rebuttal: N = 2 is a small case and 3/2 an end point
-    outcome: '3/2 is admissible as printed and (2.15) is strict; verdict stands (gamma-closed-range, the gamma = 3/2 end
-      point; merged by the second referee: one corrigendum, 0 < gamma < 3/2, fixes both end points)'
+    definition: '(2.15) (strict inequalities $a_\alpha < a_{\alpha+1}$, $0 \le \alpha \le N$)'
+    hypothesis: 're-quoted with ''where $0 \le \gamma \le 3/2$ is a shape parameter''; the row now tests $\gamma =
+      3/2$ only (the $\gamma = 0$ end point is the row `bell_shaped_gamma0`, the interior `bell_shaped_interior`, a
+      match)'
+    rebuttal: '$N = 2$ is a small case and $3/2$ an end point'
+    outcome: '$3/2$ is admissible as printed and (2.15) is strict; verdict stands (`gamma-closed-range`, the $\gamma =
+      3/2$ end point; merged by the second referee: one corrigendum, $0 < \gamma < 3/2$, fixes both end points)'
   pitolli2014:eq5.3:bell_shaped_gamma0:
-    definition: '(2.15) read literally: supp(a) = [0, 2(N+1)], a_alpha > 0 there, with the indexing {a_{alpha,gamma,N}}_{0
-      <= alpha <= 2(N+1)} of (5.3)'
-    hypothesis: 'yes: the quote carries the range 0 <= gamma <= 3/2'
-    rebuttal: a_{0,N} is bell-shaped up to a shift (it is b_{N-1} shifted)
-    outcome: '(2.15) fixes the support and requires a_0 > 0; (5.3) gives a_{0,0,N} = 0; the rebuttal concedes the erratum:
-      the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline
-      of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(2.15) read literally: $\mathrm{supp}(a) = [0, 2(N+1)]$, $a_\alpha > 0$ there, with the indexing
+      $\{a_{\alpha,\gamma,N}\}_{0 \le \alpha \le 2(N+1)}$ of (5.3)'
+    hypothesis: 'yes: the quote carries the range $0 \le \gamma \le 3/2$'
+    rebuttal: '$a_{0,N}$ is bell-shaped up to a shift (it is $b_{N-1}$ shifted)'
+    outcome: '(2.15) fixes the support and requires $a_0 > 0$; (5.3) gives $a_{0,0,N} = 0$; the rebuttal concedes the
+      erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4) gives the
+      shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
   pitolli2014:sect5:a_gamma_dd_bell:
-    definition: (2.14) d^l = 3^l a/(1+z+z^2)^l and the strict inequalities of (2.15), applied to (5.4) at gamma = 3/2
-    hypothesis: re-quoted with the range; row restricted to gamma = 3/2 (gamma = 0 and the interior are separate rows)
+    definition: '(2.14) $d^\ell = 3^\ell a/(1+z+z^2)^\ell$ and the strict inequalities of (2.15), applied to (5.4) at
+      $\gamma = 3/2$'
+    hypothesis: 're-quoted with the range; row restricted to $\gamma = 3/2$ ($\gamma = 0$ and the interior are
+      separate rows)'
     rebuttal: the end point is degenerate
-    outcome: '3/2 is admissible and d^{N-1}_{3/2,N} = (1,1,2,1,1)/2 has equal neighbours for every N; verdict stands (gamma-closed-range,
-      the gamma = 3/2 end point; merged by the second referee: one corrigendum, 0 < gamma < 3/2, fixes both end points)'
+    outcome: '$3/2$ is admissible and $d^{N-1}_{3/2,N} = (1,1,2,1,1)/2$ has equal neighbours for every $N$; verdict
+      stands (`gamma-closed-range`, the $\gamma = 3/2$ end point; merged by the second referee: one corrigendum, $0 <
+      \gamma < 3/2$, fixes both end points)'
   pitolli2014:sect5:a_gamma_dd_bell_gamma0:
-    definition: (2.14) d^l = 3^l a/(1+z+z^2)^l and (2.15), applied to (5.4) at gamma = 0 (a_{0,N} = z b_{N-1})
+    definition: '(2.14) $d^\ell = 3^\ell a/(1+z+z^2)^\ell$ and (2.15), applied to (5.4) at $\gamma = 0$ ($a_{0,N} = z
+      b_{N-1}$)'
     hypothesis: 'yes: the range is in the quote'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'd^{N-1}_{0,N} = z(1+z+z^2) is not bell-shaped; the rebuttal concedes the erratum: the printed admissible
-      range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline of degree N-1; verdict
-      stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: '$d^{N-1}_{0,N} = z(1+z+z^2)$ is not bell-shaped; the rebuttal concedes the erratum: the printed
+      admissible range contains $\gamma = 0$, where the paper''s own formula (5.4) gives the shifted B-spline of
+      degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows (`gamma-closed-range`)'
   pitolli2014:sect5:a_gamma_N1_smoothness:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13); N = 1 uses b_0 of Sect. 2'
-    hypothesis: 'yes: the quote now carries ''where 0 <= gamma <= 3/2 is a shape parameter'' and ''For any admissible gamma'';
-      the paper does not restrict N (b_{alpha,0} is defined in Sect. 2)'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75); N = 1 is not meant
-    outcome: 'N = 1 is not excluded anywhere and the same end point is at fault for every N; the rebuttal concedes the
-      erratum: the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted
-      B-spline of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13); $N = 1$ uses $b_0$ of Sect. 2'
+    hypothesis: 'yes: the quote now carries ''where $0 \le \gamma \le 3/2$ is a shape parameter'' and ''For any
+      admissible $\gamma$''; the paper does not restrict $N$ ($b_{\alpha,0}$ is defined in Sect. 2)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75); $N = 1$ is not meant'
+    outcome: '$N = 1$ is not excluded anywhere and the same end point is at fault for every $N$; the rebuttal concedes
+      the erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4) gives the
+      shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
   pitolli2014:sect6:same_smoothness_as_bsplines:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13); b_N is C^{N-1}'
-    hypothesis: 're-quoted: the quote now joins the range ''where 0 <= gamma <= 3/2'' to the Sect. 6 sentence'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'the rebuttal concedes the erratum: the printed admissible range contains gamma = 0, where the paper''s own
-      formula (5.4) gives the shifted B-spline of degree N-1; verdict stands, one defect with the other gamma = 0 rows
-      (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13); $b_N$ is $C^{N-1}$'
+    hypothesis: 're-quoted: the quote now joins the range ''where $0 \le \gamma \le 3/2$'' to the Sect. 6 sentence'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: 'the rebuttal concedes the erratum: the printed admissible range contains $\gamma = 0$, where the
+      paper''s own formula (5.4) gives the shifted B-spline of degree $N-1$; verdict stands, one defect with the other
+      $\gamma = 0$ rows (`gamma-closed-range`)'
   pitolli2014:eq5.5:convexity:
-    definition: 'Definition 2 (for every starting sequence) with (4.3): convexity preserving iff c = a/(1+z+z^2)^2 >= 0'
-    hypothesis: 're-quoted: the quote now joins Definition 2 to the sentence on (5.5); ''for suitable values of mu'' is
-      an existence statement, decided exactly over all mu'
+    definition: 'Definition 2 (for every starting sequence) with (4.3): convexity preserving iff $c = a/(1+z+z^2)^2
+      \ge 0$'
+    hypothesis: 're-quoted: the quote now joins Definition 2 to the sentence on (5.5); ''for suitable values of
+      $\mu$'' is an existence statement, decided exactly over all $\mu$'
     rebuttal: '[4] proves convexity preservation of strictly convex data under data-dependent conditions; no linear interpolatory
       scheme can do more'
-    outcome: 'decidable under the paper''s own Definition 2: no mu works (exact; recomputed independently: first two entries
-      of c need mu >= 1/3 and mu <= 1/9). Second referee: the paper states no other notion of convexity preservation, so
-      the sentence does not hold under the paper''s own definitions; a definition and a false use of it are not two disagreeing
-      places. Reclassified false (was inconsistent); the data-dependent sense of [4] is the correction'
+    outcome: 'decidable under the paper''s own Definition 2: no $\mu$ works (exact; recomputed independently: first
+      two entries of $c$ need $\mu \ge 1/3$ and $\mu \le 1/9$). Second referee: the paper states no other notion of
+      convexity preservation, so the sentence does not hold under the paper''s own definitions; a definition and a
+      false use of it are not two disagreeing places. Reclassified false (was inconsistent); the data-dependent sense
+      of [4] is the correction'
   pitolli2014:sect6:convexity_needs_d1_bell:
-    definition: Definition 2 with (4.3) (c >= 0 is equivalent to convexity preservation for all data); (2.15), (2.14)
+    definition: 'Definition 2 with (4.3) ($c \ge 0$ is equivalent to convexity preservation for all data); (2.15),
+      (2.14)'
     hypothesis: 're-quoted: the quote is the whole sentence, with its domain ''bell-shaped masks'' and the necessity ''to
       preserve convexity ... have to be bell-shaped'''
-    rebuttal: the conclusion loosely summarises the sufficient condition of Sect. 4; the counterexample a_{3/2,3} sits
-      at an end point
-    outcome: the abstract and Sect. 6 state necessity ('needs to', 'have to'); besides a_{3/2,3}, interior bell-shaped
-      masks with c >= 0 and non-bell d^1 exist (evidence); verdict stands
+    rebuttal: 'the conclusion loosely summarises the sufficient condition of Sect. 4; the counterexample $a_{3/2,3}$
+      sits at an end point'
+    outcome: 'the abstract and Sect. 6 state necessity (''needs to'', ''have to''); besides $a_{3/2,3}$, interior
+      bell-shaped masks with $c \ge 0$ and non-bell $d^1$ exist (evidence); verdict stands'
   pitolli2014:sect2:positive_mask_converges:
-    definition: (2.3) convergence to a uniformly continuous limit; b0 = {1,1,1} and its limit, the characteristic
-      function of [0, 1] (Sect. 2)
-    hypothesis: 'yes: the quote joins the general statement and the paper''s own b0'
-    rebuttal: the statement is the cited theorem of [8,14], meant for masks as in the paper (N >= 1)
-    outcome: 'as printed it is a general statement that the paper''s own b0 refutes; the use for bell-shaped masks
-      survives (row bell_masks_converge): false, severity proof (a wrong premise of a correct conclusion)'
+    definition: '(2.3) convergence to a uniformly continuous limit; $b_0 = \{1,1,1\}$ and its limit, the
+      characteristic function of $[0, 1]$ (Sect. 2)'
+    hypothesis: 'yes: the quote joins the general statement and the paper''s own $b_0$'
+    rebuttal: 'the statement is the cited theorem of [8,14], meant for masks as in the paper ($N \ge 1$)'
+    outcome: 'as printed it is a general statement that the paper''s own $b_0$ refutes; the use for bell-shaped masks
+      survives (row `bell_masks_converge`): false, severity proof (a wrong premise of a correct conclusion)'
   pitolli2014:sect3:param_name_b3:
-    definition: the family display a(gamma, zeta, eta) of Sect. 3
+    definition: 'the family display $a(\gamma, \zeta, \eta)$ of Sect. 3'
     hypothesis: the quote joins the family display and the printed parameter list
-    rebuttal: beta is an obvious slip
+    rebuttal: '$\beta$ is an obvious slip'
     outcome: 'agreed: notation typo, verdict stands'
   pitolli2014:sect3:param_name_a_tilde:
-    definition: as for param_name_b3
-    hypothesis: as for param_name_b3
-    rebuttal: as for param_name_b3
-    outcome: same defect (param-name-beta)
+    definition: 'as for `param_name_b3`'
+    hypothesis: 'as for `param_name_b3`'
+    rebuttal: 'as for `param_name_b3`'
+    outcome: 'same defect (`param-name-beta`)'
   pitolli2014:eq5.3:index_order:
-    definition: '(5.3), first line: {a_{alpha,gamma,N}}'
+    definition: '(5.3), first line: $\{a_{\alpha,\gamma,N}\}$'
     hypothesis: the quote carries both index orders
     rebuttal: the meaning is unambiguous from the context, so it is no erratum
-    outcome: a notation typo; same defect as eq5.4:index_order (unambiguous, hence severity notation, but two symbols
-      for one object is a misprint)
+    outcome: 'a notation typo; same defect as `eq5.4:index_order` (unambiguous, hence severity notation, but two
+      symbols for one object is a misprint)'
   pitolli2014:eq5.4:index_order:
     definition: (5.3), first line
     hypothesis: the quote is the symbol sentence
     rebuttal: the meaning is unambiguous from the context, so it is no erratum
-    outcome: same defect (index-order-a-alpha) (unambiguous, hence severity notation, but two symbols for one object
-      is a misprint)
+    outcome: 'same defect (`index-order-a-alpha`) (unambiguous, hence severity notation, but two symbols for one
+      object is a misprint)'
   pitolli2014:fig4:scheme_symbol:
-    definition: '(5.3) and the captions of Figs. 2, 3, 5: S_{a_{gamma,N}}'
+    definition: '(5.3) and the captions of Figs. 2, 3, 5: $S_{a_{\gamma,N}}$'
     hypothesis: the quote carries both symbols of Fig. 4
     rebuttal: the meaning is unambiguous from the context, so it is no erratum
     outcome: notation typo; same defect as the Fig. 5 text (unambiguous, hence severity notation, but two symbols
       for one object is a misprint)
   pitolli2014:sect5:scheme_symbol_fig5_text:
-    definition: as for fig4:scheme_symbol
+    definition: 'as for `fig4:scheme_symbol`'
     hypothesis: the quote carries both symbols
     rebuttal: the meaning is unambiguous from the context, so it is no erratum
-    outcome: same defect (scheme-symbol-s-a-gamma) (unambiguous, hence severity notation, but two symbols for one
-      object is a misprint)
+    outcome: 'same defect (`scheme-symbol-s-a-gamma`) (unambiguous, hence severity notation, but two symbols for one
+      object is a misprint)'
   pitolli2014:fig5:closer_than_4pt:
     definition: 'none: the paper defines neither the polygon of Fig. 5 nor a distance'
     hypothesis: the quote is about 'the picture'
@@ -531,61 +549,66 @@ notes:
       only'
   pitolli2014:fig6:binary_c2:
     definition: 'none: [10]''s scheme is cited, not printed'
-    hypothesis: the quote says 'a binary 3-point approximating scheme generating C^2 limit functions (cf. [10] for
-      details)'
-    rebuttal: the cubic B-spline binary scheme is a C^2 3-point scheme, so such a scheme exists
-    outcome: existence is true but the sentence names a specific scheme (the binary analogue of S_{a_{1/4,3}} in
-      Fig. 6); the paper omits its mask and its parameter, so it stays unverifiable
+    hypothesis: 'the quote says ''a binary 3-point approximating scheme generating $C^2$ limit functions (cf. [10] for
+      details)'''
+    rebuttal: 'the cubic B-spline binary scheme is a $C^2$ 3-point scheme, so such a scheme exists'
+    outcome: 'existence is true but the sentence names a specific scheme (the binary analogue of $S_{a_{1/4,3}}$ in
+      Fig. 6); the paper omits its mask and its parameter, so it stays unverifiable'
   pitolli2014:sect5:a_gamma_N2_smoothness:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13)'
-    hypothesis: 'yes: the quote now carries ''where 0 <= gamma <= 3/2 is a shape parameter'' and ''For any admissible gamma''
-      (re-quoted; the row tests N = 2 on the grid 0, 1/4, ..., 3/2)'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'at gamma = 0, a_{0,2} = z b_1 is C^0 and C^1 is excluded (spectral bound); the rebuttal concedes the erratum:
-      the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline
-      of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13)'
+    hypothesis: 'yes: the quote now carries ''where $0 \le \gamma \le 3/2$ is a shape parameter'' and ''For any
+      admissible $\gamma$'' (re-quoted; the row tests $N = 2$ on the grid $0, 1/4, \dots, 3/2$)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: 'at $\gamma = 0$, $a_{0,2} = z b_1$ is $C^0$ and $C^1$ is excluded (spectral bound); the rebuttal
+      concedes the erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4)
+      gives the shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
   pitolli2014:sect5:a_gamma_N3_smoothness:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13)'
-    hypothesis: 'yes: the quote now carries ''where 0 <= gamma <= 3/2 is a shape parameter'' and ''For any admissible gamma''
-      (re-quoted; the row tests N = 3 on the grid 0, 1/4, ..., 3/2)'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'at gamma = 0, a_{0,3} = z b_2 is C^1 and C^2 is excluded (spectral bound); the rebuttal concedes the erratum:
-      the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline
-      of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13)'
+    hypothesis: 'yes: the quote now carries ''where $0 \le \gamma \le 3/2$ is a shape parameter'' and ''For any
+      admissible $\gamma$'' (re-quoted; the row tests $N = 3$ on the grid $0, 1/4, \dots, 3/2$)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: 'at $\gamma = 0$, $a_{0,3} = z b_2$ is $C^1$ and $C^2$ is excluded (spectral bound); the rebuttal
+      concedes the erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4)
+      gives the shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
   pitolli2014:sect5:a_gamma_N4_smoothness:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13)'
-    hypothesis: 'yes: the quote now carries ''where 0 <= gamma <= 3/2 is a shape parameter'' and ''For any admissible gamma''
-      (re-quoted; the row tests N = 4 on the grid 0, 1/4, ..., 3/2)'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'at gamma = 0, a_{0,4} = z b_3 is C^2 and C^3 is excluded (spectral bound); the rebuttal concedes the erratum:
-      the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline
-      of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13)'
+    hypothesis: 'yes: the quote now carries ''where $0 \le \gamma \le 3/2$ is a shape parameter'' and ''For any
+      admissible $\gamma$'' (re-quoted; the row tests $N = 4$ on the grid $0, 1/4, \dots, 3/2$)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: 'at $\gamma = 0$, $a_{0,4} = z b_3$ is $C^2$ and $C^3$ is excluded (spectral bound); the rebuttal
+      concedes the erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4)
+      gives the shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
   pitolli2014:sect5:a_gamma_N5_smoothness:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13)'
-    hypothesis: 'yes: the quote now carries ''where 0 <= gamma <= 3/2 is a shape parameter'' and ''For any admissible gamma''
-      (re-quoted; the row tests N = 5 on the grid 0, 1/4, ..., 3/2)'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'at gamma = 0, a_{0,5} = z b_4 is C^3 and C^4 is excluded (spectral bound); the rebuttal concedes the erratum:
-      the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline
-      of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13)'
+    hypothesis: 'yes: the quote now carries ''where $0 \le \gamma \le 3/2$ is a shape parameter'' and ''For any
+      admissible $\gamma$'' (re-quoted; the row tests $N = 5$ on the grid $0, 1/4, \dots, 3/2$)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: 'at $\gamma = 0$, $a_{0,5} = z b_4$ is $C^3$ and $C^4$ is excluded (spectral bound); the rebuttal
+      concedes the erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4)
+      gives the shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
   pitolli2014:sect5:a_gamma_N6_smoothness:
-    definition: '(5.3)-(5.4): a_{gamma,N}(z) = (1+z+z^2)^N (gamma z^2 + (3-2gamma) z + gamma)/3^N; at gamma = 0 this is
-      z b_{N-1}(z) (2.16); C^k as in (2.3), (2.13)'
-    hypothesis: 'yes: the quote now carries ''where 0 <= gamma <= 3/2 is a shape parameter'' and ''For any admissible gamma''
-      (re-quoted; the row tests N = 6 on the grid 0, 1/4, ..., 3/2)'
-    rebuttal: gamma = 0 is a degenerate limit of the shape parameter and the closed interval is a slip for 0 < gamma <=
-      3/2 (the figures use 0.25-0.75)
-    outcome: 'at gamma = 0, a_{0,6} = z b_5 is C^4 and C^5 is excluded (spectral bound); the rebuttal concedes the erratum:
-      the printed admissible range contains gamma = 0, where the paper''s own formula (5.4) gives the shifted B-spline
-      of degree N-1; verdict stands, one defect with the other gamma = 0 rows (gamma-closed-range)'
+    definition: '(5.3)-(5.4): $a_{\gamma,N}(z) = (1+z+z^2)^N (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$; at $\gamma =
+      0$ this is $z b_{N-1}(z)$ (2.16); $C^k$ as in (2.3), (2.13)'
+    hypothesis: 'yes: the quote now carries ''where $0 \le \gamma \le 3/2$ is a shape parameter'' and ''For any
+      admissible $\gamma$'' (re-quoted; the row tests $N = 6$ on the grid $0, 1/4, \dots, 3/2$)'
+    rebuttal: '$\gamma = 0$ is a degenerate limit of the shape parameter and the closed interval is a slip for $0 <
+      \gamma \le 3/2$ (the figures use 0.25-0.75)'
+    outcome: 'at $\gamma = 0$, $a_{0,6} = z b_5$ is $C^4$ and $C^5$ is excluded (spectral bound); the rebuttal
+      concedes the erratum: the printed admissible range contains $\gamma = 0$, where the paper''s own formula (5.4)
+      gives the shifted B-spline of degree $N-1$; verdict stands, one defect with the other $\gamma = 0$ rows
+      (`gamma-closed-range`)'
 coverage:
 - section: Abstract
   statement: any bell-shaped mask satisfying the basic sum rules gives a convergent monotonicity preserving scheme
