@@ -626,45 +626,45 @@ coverage:
   - pitolli2014:sect2:masks11_convexity
 - section: Sect. 1
   statement: ternary schemes converge faster / reduce the computational cost; improve smoothness with small support
-  reason: 'not checkable: informal (the point count x3 per step is (2.2) itself)'
+  reason: 'not checkable: informal (the point count $\times 3$ per step is (2.2) itself)'
 - section: Sect. 1
   statement: spline schemes are bell-shaped for any arity
-  reason: 'not checkable under the paper''s definitions: (2.15) defines bell shape for ternary masks on [0, 2(N+1)]
-    only; for the ternary B-splines see sect2:bN_bell_shaped'
+  reason: 'not checkable under the paper''s definitions: (2.15) defines bell shape for ternary masks on $[0, 2(N+1)]$
+    only; for the ternary B-splines see `sect2:bN_bell_shaped`'
 - section: Sect. 1
   statement: cross-references [1,7,9,17], [2,3,13,16,19,20], [13], [15], [21], 'as defined in Section 2', '(see
     Section 3)', 'In Section 4', 'in Section 5'
   reason: 'checked by reading: every cited entry exists in the reference list with a matching title; the sections
-    exist; the scheme-level citations have rows (ref19, ref20, ref13, ref4, ref11)'
+    exist; the scheme-level citations have rows (`ref19`, `ref20`, `ref13`, `ref4`, `ref11`)'
 - section: Sect. 2
   statement: '(2.1)-(2.7): scheme, convergence (2.3), limit notation, basic limit function, refinement equation,
     (2.7)'
-  reason: definitions; (2.3) is used by every smoothness row (certified C^0 = convergence)
+  reason: 'definitions; (2.3) is used by every smoothness row (certified $C^0$ = convergence)'
 - section: Sect. 2
-  statement: (2.8) basic sum rules necessary [12]; a(z) = (1+z+z^2) d(z), d(1) = 1 ((2.9)-(2.10))
+  statement: '(2.8) basic sum rules necessary [12]; $a(z) = (1+z+z^2) d(z)$, $d(1) = 1$ ((2.9)-(2.10))'
   claims:
   - pitolli2014:eq2.8:factor_d1
 - section: Sect. 2
-  statement: (2.11) S_d Delta lambda = Delta(S_a lambda), (2.12)
+  statement: '(2.11) $S_d \Delta \lambda = \Delta(S_a \lambda)$, (2.12)'
   claims:
   - pitolli2014:eq2.11:difference_scheme
 - section: Sect. 2
-  statement: S_a convergent if S_d contractive; a = (1+z+z^2)^{m+1}/3^m d, S_d contractive => C^m
+  statement: '$S_a$ convergent if $S_d$ contractive; $a = (1+z+z^2)^{m+1}/3^m d$, $S_d$ contractive $\Rightarrow C^m$'
   claims:
   - pitolli2014:eq5.1:c2
   - pitolli2014:eq5.2:c4
   - pitolli2014:sect5:a_gamma6_c5
 - section: Sect. 2
-  statement: (2.13) phi_a^(l) = S_d^l delta
+  statement: '(2.13) $\varphi_a^{(\ell)} = S_d^\ell \delta$'
   claims:
   - pitolli2014:eq2.13:derivative
 - section: Sect. 2
-  statement: (2.14) d^l = (1+z+z^2)^-l 3^l a
+  statement: '(2.14) $d^\ell = (1+z+z^2)^{-\ell} 3^\ell a$'
   claims:
   - pitolli2014:eq2.14:divided_difference_factor
 - section: Sect. 2
   statement: (2.15) bell-shaped masks
-  reason: definition; used literally by bell_shaped_literal rows and by Mask.is_bell_shaped
+  reason: 'definition; used literally by `bell_shaped_literal` rows and by `Mask.is_bell_shaped`'
 - section: Sect. 2
   statement: positive mask with sum rules converges [8,14]; bell-shaped masks with (2.8) always convergent
   claims:
@@ -675,18 +675,18 @@ coverage:
   claims:
   - pitolli2014:sect2:limit_functions_positive
 - section: Sect. 2
-  statement: (2.16) b_N(z) = (1+z+z^2)^{N+1}/3^N and (2.17) explicit coefficients [11]
+  statement: '(2.16) $b_N(z) = (1+z+z^2)^{N+1}/3^N$ and (2.17) explicit coefficients [11]'
   claims:
   - pitolli2014:eq2.17:equals_eq2.16
   - pitolli2014:sect3:b3_printed
 - section: Sect. 2
-  statement: b0 = {1,1,1}, characteristic function of [0,1], unique mask on [0,2] with (2.8); no bell-shaped mask
-    on [0,2] with (2.8)
+  statement: '$b_0 = \{1,1,1\}$, characteristic function of $[0,1]$, unique mask on $[0,2]$ with (2.8); no bell-shaped
+    mask on $[0,2]$ with (2.8)'
   claims:
   - pitolli2014:sect2:b0_characteristic
   - pitolli2014:sect2:b0_sum_rules_not_bell
 - section: Sect. 2
-  statement: for N >= 1 b_N bell-shaped and satisfies the sum rules
+  statement: 'for $N \ge 1$, $b_N$ bell-shaped and satisfies the sum rules'
   claims:
   - pitolli2014:sect2:bN_bell_shaped
   - pitolli2014:sect2:bN_sum_rules
@@ -700,7 +700,7 @@ coverage:
   claims:
   - pitolli2014:sect2:masks11_convexity
 - section: Sect. 3
-  statement: (3.1), Definition 1, (3.2), (3.3); S_a monotonicity preserving if d positive
+  statement: '(3.1), Definition 1, (3.2), (3.3); $S_a$ monotonicity preserving if $d$ positive'
   claims:
   - pitolli2014:eq3.2:difference_scheme
 - section: Sect. 3
@@ -708,53 +708,54 @@ coverage:
   claims:
   - pitolli2014:thm1:random
 - section: Sect. 3, proof of Theorem 1
-  statement: d(z) Laurent polynomial of degree 2N, supp d = [0, 2N]
+  statement: '$d(z)$ Laurent polynomial of degree $2N$, $\mathrm{supp}\, d = [0, 2N]$'
   claims:
   - pitolli2014:thm1:d_support
 - section: Sect. 3, proof of Theorem 1
-  statement: (3.4) a_alpha = d_alpha + d_{alpha-1} + d_{alpha-2}
+  statement: '(3.4) $a_\alpha = d_\alpha + d_{\alpha-1} + d_{\alpha-2}$'
   claims:
   - pitolli2014:eq3.4:identity
 - section: Sect. 3, proof of Theorem 1
-  statement: (3.5) d_{3alpha+r} = sum Delta a_{3beta+r}
+  statement: '(3.5) $d_{3\alpha+r} = \sum \Delta a_{3\beta+r}$'
   claims:
   - pitolli2014:eq3.5:identity
 - section: Sect. 3, proof of Theorem 1
-  statement: (Delta a)_alpha > 0 for 0 <= alpha <= N, so d_alpha > 0 for 0 <= alpha <= N
+  statement: '$(\Delta a)_\alpha > 0$ for $0 \le \alpha \le N$, so $d_\alpha > 0$ for $0 \le \alpha \le N$'
   claims:
   - pitolli2014:thm1:delta_a_positive
   - pitolli2014:thm1:d_positive_0_N
   - pitolli2014:thm1:d_positive
 - section: Sect. 3, proof of Theorem 1
-  statement: a_alpha = a_{2(N+1)-alpha} = d_{2N-alpha+2} + d_{2N-alpha+1} + d_{2N-alpha}
+  statement: '$a_\alpha = a_{2(N+1)-\alpha} = d_{2N-\alpha+2} + d_{2N-\alpha+1} + d_{2N-\alpha}$'
   claims:
   - pitolli2014:thm1:symmetry_display
 - section: Sect. 3, proof of Theorem 1
-  statement: d_{2N-alpha} = a_alpha - d_{2N-alpha+2} - d_{2N-alpha+1}; recursively d_{2N-alpha} = d_alpha, the claim
-    follows
+  statement: '$d_{2N-\alpha} = a_\alpha - d_{2N-\alpha+2} - d_{2N-\alpha+1}$; recursively $d_{2N-\alpha} = d_\alpha$,
+    the claim follows'
   claims:
   - pitolli2014:thm1:recursion_display
   - pitolli2014:thm1:d_symmetric
 - section: Sect. 3
-  statement: a(gamma, zeta, eta) satisfies (2.8); bell-shaped under 0 < gamma < zeta < eta < 1-gamma-eta < 1-2zeta
+  statement: '$a(\gamma, \zeta, \eta)$ satisfies (2.8); bell-shaped under $0 < \gamma < \zeta < \eta < 1-\gamma-\eta <
+    1-2\zeta$'
   claims:
   - pitolli2014:sect3:abc_sum_rules
   - pitolli2014:sect3:abc_bell_region
 - section: Sect. 3
-  statement: '''gamma = 1/27, beta = 4/27, eta = 10/27'' and ''gamma = 1/8, beta = 3/16, eta = 3/8'' (parameter
-    name of a(gamma, zeta, eta))'
+  statement: '''$\gamma = 1/27, \beta = 4/27, \eta = 10/27$'' and ''$\gamma = 1/8, \beta = 3/16, \eta = 3/8$''
+    (parameter name of $a(\gamma, \zeta, \eta)$)'
   claims:
   - pitolli2014:sect3:param_name_b3
   - pitolli2014:sect3:param_name_a_tilde
 - section: Sect. 3
-  statement: a(1/27, 4/27, 10/27) printed = b3; a(1/8, 3/16, 3/8) printed = a~, bell-shaped
+  statement: '$a(1/27, 4/27, 10/27)$ printed $= b_3$; $a(1/8, 3/16, 3/8)$ printed $= \tilde{a}$, bell-shaped'
   claims:
   - pitolli2014:sect3:abc_b3_member
   - pitolli2014:sect3:b3_printed
   - pitolli2014:sect3:a_tilde_printed
   - pitolli2014:sect3:a_tilde_bell_sum_rules
 - section: Sect. 3, Fig. 1
-  statement: 'caption and text: 4 iterations, starting sequence {0,5,8,9,8,5,0} (count and data agree)'
+  statement: 'caption and text: 4 iterations, starting sequence $\{0,5,8,9,8,5,0\}$ (count and data agree)'
   claims:
   - pitolli2014:fig1:iterations_caption_text
   - pitolli2014:fig1:data_caption_text
@@ -763,49 +764,50 @@ coverage:
   claims:
   - pitolli2014:fig1:data_convex
 - section: Sect. 4
-  statement: (4.1), (4.2) Delta^2 lambda_alpha = lambda_alpha - 2lambda_{alpha-1} + lambda_{alpha-2}; Definition
-    2
-  reason: definitions; (4.2) is the Delta^2 used by data_property, shape_kept and difference_factor rows (algebra
-    checked by hand)
+  statement: '(4.1), (4.2) $\Delta^2 \lambda_\alpha = \lambda_\alpha - 2\lambda_{\alpha-1} + \lambda_{\alpha-2}$;
+    Definition 2'
+  reason: 'definitions; (4.2) is the $\Delta^2$ used by `data_property`, `shape_kept` and `difference_factor` rows
+    (algebra checked by hand)'
 - section: Sect. 4
-  statement: (4.3)-(4.4) Delta^2 lambda^{k+1} = S_c Delta^2 lambda^k, c = (1+z+z^2)^-2 3a
+  statement: '(4.3)-(4.4) $\Delta^2 \lambda^{k+1} = S_c \Delta^2 \lambda^k$, $c = (1+z+z^2)^{-2} 3a$'
   claims:
   - pitolli2014:eq4.4:factor
 - section: Sect. 4
   statement: (4.4) read as the divided second-difference scheme
-  reason: 'withdrawn: pitolli2014:eq4.4:factor_divided read c as a divided-difference symbol, a labelling the paper
-    does not use ((4.3) has the plain Delta^2 of (4.2)); the factor 9 of (2.14) with l = 2 is the row eq2.14:divided_difference_factor
-    and is evidence of erratum eq4-4-factor'
+  reason: 'withdrawn: `pitolli2014:eq4.4:factor_divided` read $c$ as a divided-difference symbol, a labelling the
+    paper does not use ((4.3) has the plain $\Delta^2$ of (4.2)); the factor 9 of (2.14) with $\ell = 2$ is the row
+    `eq2.14:divided_difference_factor` and is evidence of erratum `eq4-4-factor`'
 - section: Sect. 4
-  statement: 'S_a convexity preserving if c positive; Fig. 1: S_b3 preserves convexity, S_a~ does not'
+  statement: '$S_a$ convexity preserving if $c$ positive; Fig. 1: $S_{b_3}$ preserves convexity, $S_{\tilde{a}}$ does
+    not'
   claims:
   - pitolli2014:fig1:b3_convexity
   - pitolli2014:fig1:a_tilde_convexity
 - section: Sect. 4
-  statement: convexity ensured if d^1 bell-shaped (same argument as Theorem 1)
+  statement: 'convexity ensured if $d^1$ bell-shaped (same argument as Theorem 1)'
   claims:
   - pitolli2014:sect4:c_positive_if_d1_bell
 - section: Sect. 4
-  statement: bell-shaped a with factor (1+z+z^2)^2 => d^1 bell-shaped and with the sum rules
+  statement: 'bell-shaped $a$ with factor $(1+z+z^2)^2$ $\Rightarrow$ $d^1$ bell-shaped and with the sum rules'
   claims:
   - pitolli2014:sect4:d1_bell_if_factor2
   - pitolli2014:sect4:d1_sum_rules_if_factor2
 - section: Sect. 4
-  statement: (4.5) c = (1+z+z^2)^-1 d^1, a Laurent polynomial of degree 2(N-1)
+  statement: '(4.5) $c = (1+z+z^2)^{-1} d^1$, a Laurent polynomial of degree $2(N-1)$'
   claims:
   - pitolli2014:eq4.5:factor
   - pitolli2014:eq4.5:degree
 - section: Sect. 4
-  statement: (4.6) d^1_alpha = c_alpha + c_{alpha-1} + c_{alpha-2}, 0 <= alpha <= 2N
+  statement: '(4.6) $d^1_\alpha = c_\alpha + c_{\alpha-1} + c_{\alpha-2}$, $0 \le \alpha \le 2N$'
   claims:
   - pitolli2014:eq4.6:identity
   - pitolli2014:sect4:d1_support
 - section: Sect. 4
-  statement: (4.7) c_{3alpha+r} = sum Delta d^1_{3beta+r}
+  statement: '(4.7) $c_{3\alpha+r} = \sum \Delta d^1_{3\beta+r}$'
   claims:
   - pitolli2014:eq4.7:identity
 - section: Sect. 4
-  statement: c symmetric and positive due to the bell shape of d^1
+  statement: '$c$ symmetric and positive due to the bell shape of $d^1$'
   claims:
   - pitolli2014:sect4:c_symmetric
   - pitolli2014:sect4:c_positive_if_d1_bell
@@ -814,28 +816,28 @@ coverage:
   claims:
   - pitolli2014:thm2:random
 - section: Sect. 4
-  statement: '''at least C^2 (see (2.13))'''
+  statement: '''at least $C^2$ (see (2.13))'''
   claims:
   - pitolli2014:thm2:c2
 - section: Sect. 4
-  statement: Theorem 2 allows us to conclude S_b3 is convexity preserving (theorem reference exists)
+  statement: 'Theorem 2 allows us to conclude $S_{b_3}$ is convexity preserving (theorem reference exists)'
   claims:
   - pitolli2014:sect4:b3_convexity_theorem2
   - pitolli2014:sect4:theorem_refs
 - section: Sect. 4
-  statement: '... while S_a~ is not (a sufficient condition used as necessary; location of erratum convexity-necessity,
-    the conclusion itself holds)'
+  statement: '... while $S_{\tilde{a}}$ is not (a sufficient condition used as necessary; location of erratum
+    `convexity-necessity`, the conclusion itself holds)'
   claims:
   - pitolli2014:fig1:a_tilde_convexity
 - section: Sect. 4
-  statement: d^1 of b3 bell-shaped (cf. (2.16)); d^1 of a~ neither bell-shaped nor (2.8)
+  statement: '$d^1$ of $b_3$ bell-shaped (cf. (2.16)); $d^1$ of $\tilde{a}$ neither bell-shaped nor (2.8)'
   claims:
   - pitolli2014:sect4:d1_b3_bell
   - pitolli2014:sect4:d1_a_tilde_not_bell
   - pitolli2014:sect4:d1_a_tilde_no_sum_rules
 - section: Sect. 4, Table 1
-  statement: caption (b3 first row, a~ second row), header alpha = 0..6 (7 entries = supp [0, 2N], N = 3), first
-    row
+  statement: 'caption ($b_3$ first row, $\tilde{a}$ second row), header $\alpha = 0, \dots, 6$ (7 entries =
+    $\mathrm{supp}\, [0, 2N]$, $N = 3$), first row'
   claims:
   - pitolli2014:table1:d1_b3
 - section: Sect. 4, Table 1
@@ -843,29 +845,30 @@ coverage:
   claims:
   - pitolli2014:table1:d1_a_tilde
 - section: Sect. 5
-  statement: '[19,20]: [20] is the ternary three-point C^2 scheme (5.1), [19] the ternary C^4 scheme (5.2)'
+  statement: '[19,20]: [20] is the ternary three-point $C^2$ scheme (5.1), [19] the ternary $C^4$ scheme (5.2)'
   claims:
   - pitolli2014:sect5:ref20_three_point
   - pitolli2014:sect5:ref19_c4
 - section: Sect. 5
-  statement: (5.1) printed, C^2; (5.2) printed (15 entries, alpha = 0..14), C^4
+  statement: '(5.1) printed, $C^2$; (5.2) printed (15 entries, $\alpha = 0, \dots, 14$), $C^4$'
   claims:
   - pitolli2014:eq5.1:printed
   - pitolli2014:eq5.1:c2
   - pitolli2014:eq5.2:printed
   - pitolli2014:eq5.2:c4
 - section: Sect. 5
-  statement: both masks bell-shaped; a~2 has just bell-shaped d^1, d^2; a~4 bell-shaped difference masks till order
-    'forth'
+  statement: 'both masks bell-shaped; $\tilde{a}_2$ has just bell-shaped $d^1$, $d^2$; $\tilde{a}_4$ bell-shaped
+    difference masks till order ''forth'''
   claims:
   - pitolli2014:sect5:a_tildes_bell
   - pitolli2014:eq5.1:bell_dd_1_2
   - pitolli2014:eq5.2:bell_dd_1_4
 - section: Sect. 5
   statement: '''order forth'' (spelling of fourth)'
-  reason: spelling only; the order it names is checked by eq5.2:bell_dd_1_4 and sect5:a_tilde_4_order
+  reason: 'spelling only; the order it names is checked by `eq5.2:bell_dd_1_4` and `sect5:a_tilde_4_order`'
 - section: Sect. 5
-  statement: S_a~2 monotonicity and convexity preserving; S_a~4 preserves differences till order forth
+  statement: '$S_{\tilde{a}_2}$ monotonicity and convexity preserving; $S_{\tilde{a}_4}$ preserves differences till
+    order forth'
   claims:
   - pitolli2014:sect5:a_tilde_2_order
   - pitolli2014:sect5:a_tilde_4_order
@@ -874,18 +877,18 @@ coverage:
   claims:
   - pitolli2014:sect2:ref11_ternary
 - section: Sect. 5
-  statement: (5.3) bell-shaped compactly supported masks, 0 <= gamma <= 3/2
+  statement: '(5.3) bell-shaped compactly supported masks, $0 \le \gamma \le 3/2$'
   claims:
   - pitolli2014:eq5.3:bell_shaped
   - pitolli2014:eq5.3:bell_shaped_gamma0
   - pitolli2014:eq5.3:bell_shaped_interior
 - section: Sect. 5
-  statement: (5.3) index order a_{alpha,gamma,N} vs a_{alpha,N,gamma}, also in the symbol before (5.4)
+  statement: '(5.3) index order $a_{\alpha,\gamma,N}$ vs $a_{\alpha,N,\gamma}$, also in the symbol before (5.4)'
   claims:
   - pitolli2014:eq5.3:index_order
   - pitolli2014:eq5.4:index_order
 - section: Sect. 5
-  statement: for any admissible gamma S_{a_gamma,N} converges and is C^{N-1} [11]
+  statement: 'for any admissible $\gamma$, $S_{a_{\gamma,N}}$ converges and is $C^{N-1}$ [11]'
   claims:
   - pitolli2014:sect5:a_gamma_converges
   - pitolli2014:sect5:a_gamma_N1_smoothness
@@ -899,14 +902,14 @@ coverage:
   claims:
   - pitolli2014:eq5.3:equals_eq5.4
 - section: Sect. 5
-  statement: d^l_{gamma,N}, 1 <= l <= N-1, all bell-shaped
+  statement: '$d^\ell_{\gamma,N}$, $1 \le \ell \le N-1$, all bell-shaped'
   claims:
   - pitolli2014:sect5:a_gamma_dd_bell
   - pitolli2014:sect5:a_gamma_dd_bell_gamma0
   - pitolli2014:sect5:a_gamma_dd_bell_interior
   - pitolli2014:eq5.4:bell_dd_gamma025_n3
 - section: Sect. 5
-  statement: shape-preserving properties of order N-1 (Delta^l = Delta(Delta^{l-1}))
+  statement: 'shape-preserving properties of order $N-1$ ($\Delta^\ell = \Delta(\Delta^{\ell-1})$)'
   claims:
   - pitolli2014:sect5:a_gamma_order
 - section: Sect. 5
@@ -914,24 +917,25 @@ coverage:
   claims:
   - pitolli2014:sect5:optimal_order
 - section: Sect. 5
-  statement: 'the family contains b_N and a~2: b_N = a_{1,N}; (5.1) = a_{gamma,3} at gamma = 3/2^3'
+  statement: 'the family contains $b_N$ and $\tilde{a}_2$: $b_N = a_{1,N}$; (5.1) = $a_{\gamma,3}$ at $\gamma =
+    3/2^3$'
   claims:
   - pitolli2014:sect5:bN_is_a1N
   - pitolli2014:eq5.1:is_a_gamma3
   - pitolli2014:eq5.1:printed
 - section: Sect. 5
-  statement: (5.2) approximately a_{gamma,6} at gamma = 3/2^7, difference of the order of 3%
+  statement: '(5.2) approximately $a_{\gamma,6}$ at $\gamma = 3/2^7$, difference of the order of 3%'
   claims:
   - pitolli2014:eq5.2:is_a_gamma6
 - section: Sect. 5
-  statement: a_{gamma,6} smoother (C^5 vs the C^4 of (5.2)) and preserves the sign till order fifth
+  statement: '$a_{\gamma,6}$ smoother ($C^5$ vs the $C^4$ of (5.2)) and preserves the sign till order fifth'
   claims:
   - pitolli2014:sect5:a_gamma6_c5
   - pitolli2014:eq5.2:c4
   - pitolli2014:sect5:a_gamma6_order
 - section: Sect. 5, Figs. 2-4
-  statement: 'captions: C^1 curves of S_{a_gamma,2}, C^2 of S_{a_gamma,3}, gamma = 0.75, 0.5, 0.25 (three values
-    in each caption)'
+  statement: 'captions: $C^1$ curves of $S_{a_{\gamma,2}}$, $C^2$ of $S_{a_{\gamma,3}}$, $\gamma = 0.75, 0.5, 0.25$
+    (three values in each caption)'
   claims:
   - pitolli2014:fig2:c1_n2
   - pitolli2014:fig2:c2_n3
@@ -940,43 +944,43 @@ coverage:
   - pitolli2014:fig4:c1_n2
   - pitolli2014:fig4:c2_n3
 - section: Sect. 5, Figs. 2-4
-  statement: B-spline curves of S_b2, S_b3 (Fig. 2), of S_b2 only (Figs. 3, 4); line styles and colours; 'open polygon',
-    'more realistic example'
-  reason: the figures and their control polygons are not available; the B-spline smoothness is sect2:bN_bell_shaped
-    / (2.16)
+  statement: 'B-spline curves of $S_{b_2}$, $S_{b_3}$ (Fig. 2), of $S_{b_2}$ only (Figs. 3, 4); line styles and
+    colours; ''open polygon'', ''more realistic example'''
+  reason: 'the figures and their control polygons are not available; the B-spline smoothness is `sect2:bN_bell_shaped`
+    / (2.16)'
 - section: Sect. 5, Fig. 4
-  statement: '''S_{a,gamma,2}'', ''S_{a,gamma,3}''; also in the Fig. 5 text'
+  statement: '''$S_{a,\gamma,2}$'', ''$S_{a,\gamma,3}$''; also in the Fig. 5 text'
   claims:
   - pitolli2014:fig4:scheme_symbol
   - pitolli2014:sect5:scheme_symbol_fig5_text
 - section: Sect. 5
-  statement: (5.5) the ternary 4-point scheme of [13]; C^2; convexity preserving for suitable mu [4]
+  statement: '(5.5) the ternary 4-point scheme of [13]; $C^2$; convexity preserving for suitable $\mu$ [4]'
   claims:
   - pitolli2014:eq5.5:ref13_four_point
   - pitolli2014:eq5.5:c2
   - pitolli2014:eq5.5:ref4_convexity
   - pitolli2014:eq5.5:convexity
 - section: Sect. 5, Fig. 5
-  statement: 'caption: C^2 S_{a_gamma,3}, C^1 S_{a_gamma,2}, gamma = 0.25 (caption and text agree), 4-point scheme,
-    mu = 7/81'
+  statement: 'caption: $C^2$ $S_{a_{\gamma,3}}$, $C^1$ $S_{a_{\gamma,2}}$, $\gamma = 0.25$ (caption and text agree),
+    4-point scheme, $\mu = 7/81$'
   claims:
   - pitolli2014:fig5:c2_n3
   - pitolli2014:fig5:c1_n2
   - pitolli2014:fig5:gamma_caption_text
   - pitolli2014:sect6:ternary_4pt_c2
 - section: Sect. 5, Fig. 5
-  statement: S_{a_gamma,2} curve closer to the control polygon than the 4-point curve
+  statement: '$S_{a_{\gamma,2}}$ curve closer to the control polygon than the 4-point curve'
   claims:
   - pitolli2014:fig5:closer_than_4pt
 - section: Sect. 5, Fig. 6
-  statement: 'caption: two iterations of S_{a_gamma,3}, gamma = 0.25, vs the binary analogue (cf. [10]) (counts
-    agree with Sect. 6)'
+  statement: 'caption: two iterations of $S_{a_{\gamma,3}}$, $\gamma = 0.25$, vs the binary analogue (cf. [10])
+    (counts agree with Sect. 6)'
   claims:
   - pitolli2014:fig6:iterations_caption_text
   - pitolli2014:fig6:gamma_caption_text
 - section: Sect. 6
-  statement: bell-shaped masks preserve monotonicity; convexity needs bell-shaped d^1; higher orders with bell-shaped
-    higher difference masks
+  statement: 'bell-shaped masks preserve monotonicity; convexity needs bell-shaped $d^1$; higher orders with
+    bell-shaped higher difference masks'
   claims:
   - pitolli2014:thm1:random
   - pitolli2014:sect6:convexity_needs_d1_bell
@@ -985,17 +989,18 @@ coverage:
   statement: binary combinations of B-spline masks cannot reach the B-spline smoothness (see [10,11])
   reason: 'not checkable from the paper: the class of binary combinations is defined in [10], not here'
 - section: Sect. 6
-  statement: S_{a_gamma,N} have the same smoothness as the B-spline schemes and optimal shape-preserving properties
+  statement: '$S_{a_{\gamma,N}}$ have the same smoothness as the B-spline schemes and optimal shape-preserving
+    properties'
   claims:
   - pitolli2014:sect6:same_smoothness_as_bsplines
   - pitolli2014:sect5:optimal_order
 - section: Sect. 6
-  statement: ternary 4-point scheme (5.5) C^2, binary 4-point C^1 (cf. [7])
+  statement: 'ternary 4-point scheme (5.5) $C^2$, binary 4-point $C^1$ (cf. [7])'
   claims:
   - pitolli2014:sect6:ternary_4pt_c2
   - pitolli2014:sect6:binary_4pt_c1
 - section: Sect. 6
-  statement: 'Fig. 6: binary 3-point approximating C^2 scheme (cf. [10])'
+  statement: 'Fig. 6: binary 3-point approximating $C^2$ scheme (cf. [10])'
   claims:
   - pitolli2014:fig6:binary_c2
 - section: Sect. 6
@@ -1008,11 +1013,11 @@ coverage:
   - pitolli2014:fig1:a_tilde_convexity
   - pitolli2014:sect3:a_tilde_bell_sum_rules
 - section: Sect. 5, Fig. 5
-  statement: '''even if the scheme S_{a_gamma,2} is not interpolatory'''
-  reason: 'checked by hand: an interpolatory ternary mask has a_{3alpha} = delta_{alpha,0} (up to a shift); a_{1/4,2}
-    from (5.4) is positive on [0, 6], so a_0, a_3, a_6 > 0 and it is not interpolatory'
+  statement: '''even if the scheme $S_{a_{\gamma,2}}$ is not interpolatory'''
+  reason: 'checked by hand: an interpolatory ternary mask has $a_{3\alpha} = \delta_{\alpha,0}$ (up to a shift);
+    $a_{1/4,2}$ from (5.4) is positive on $[0, 6]$, so $a_0, a_3, a_6 > 0$ and it is not interpolatory'
 - section: Sect. 5
-  statement: the coefficient letter a~_alpha used for both (5.1) and (5.2) (and the bold a~ of Sect. 3 for a third
-    mask)
-  reason: 'notation overload, not an erratum: each display binds {a~_alpha} to its own bold mask name (a~_2, a~_4),
-    so no statement is ambiguous'
+  statement: 'the coefficient letter $\tilde{a}_\alpha$ used for both (5.1) and (5.2) (and the bold
+    $\tilde{\mathbf{a}}$ of Sect. 3 for a third mask)'
+  reason: 'notation overload, not an erratum: each display binds $\{\tilde{a}_\alpha\}$ to its own bold mask name
+    ($\tilde{\mathbf{a}}_2$, $\tilde{\mathbf{a}}_4$), so no statement is ambiguous'
