@@ -6,48 +6,52 @@ errata:
 - id: condition-m-not-sufficient
   class: 'false'
   severity: statement
-  title: 'Lemma 2 and Theorem 6: with c unrestricted (Definition 4: any c > 0), Condition-M neither propagates nor
-    gives monotonicity for the psi0 of (5) below 4/7'
+  title: 'Lemma 2 and Theorem 6: with $c$ unrestricted (Definition 4: any $c > 0$), Condition-M neither propagates nor
+    gives monotonicity for the $\psi_0$ of (5) below $4/7$'
   locations:
-  - Lemma 2, (20)
-  - Theorem 6
-  - proof of Theorem 6
-  - Definition 4 (psi0 'provided in (5)', 'where c > 0')
+  - 'Lemma 2, (20)'
+  - 'Theorem 6'
+  - 'proof of Theorem 6'
+  - 'Definition 4 ($\psi_0$ ''provided in (5)'', ''where $c > 0$'')'
   statement: Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c}
     |(D^3g^i)_n|, \quad \forall n \in \mathbb{Z}. \quad (20)$$ … If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n
     \geq 0$
-  correction: 'Either restrict psi0 to [4/7, 1] (then R_A preserves monotonicity of every data set, thm6:unconditional_range,
-    and Condition-M is not needed) or bound the constant c of Definition 4, which the paper leaves free. The verdict
-    depends on that quantifier: it is false when c is any c > 0 (as printed, and the proof''s (21) is written for every
-    c) and also when Condition-M is read as ''(19) for some c > 0'' (the rows'' data fail Dg >= 0 at level 1, so (20)
-    fails there for every c); it is not refuted when c is a fixed small constant, a hypothesis the paper neither states
-    nor computes: with D^3 = D(D^2) and (4)''s indices a numerical LP (floating point, not a proof) finds (20) kept by
-    one step for c up to about 3.55 at psi0 = 1/20, 3.99 at 3/20, 14.8 at 1/2 and 3.38 at psi0 = 0, see evidence.'
-  evidence: 'Definition 4 takes psi0 from (5) (any tau > 0) and any c > 0. Seeded exact random increasing data meeting
-    Condition-M with their smallest c lose (20) and monotonicity after one step at psi0 = 3/20 (thm6:monotone, lemma2:eq20;
-    c = 289/10 with D^3 = D(D^2)) and psi0 = 1/20 (lemma2:induction_step, c = 1729/20: one induction step from (20) at
-    level i, every natural reading of the
-    undefined D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both
-    labellings of g^(i+1): that of (4) and that of (17)-(18) (one index later)). The threshold 4/7 is sharp for
-    ''any c > 0'' (or ''some c > 0''): below it the tap (7psi0-4)/27 of m^[1] (Theorem 4 proof) is negative, so a spike
-    (Dg = eps except one 1, strictly increasing, Condition-M with c large enough) loses monotonicity after one step for
-    small eps (checked exactly at psi0 = 1/2 and 393/700 in the referee''s scratch). (5) also admits tau > 1 (psi0 > 1 at
-    i0 = 0); there (19) allows negative Dg (e.g. psi0 = 2, c = 1, one unit downward step) and the conclusion already
-    fails at i = i0. The rebuttal ''psi0 <= 3^-2i0'' (Theorem 5''s proof) does not save it: 3/20 and 1/20 obey it.
-    On (16) no counterexample (lemma2:induction_step_range16; also a 2,400-case adversarial search in the scratch;
-    for n = 3j the step is provable by hand in the labelling of (18) with D^3 = D(D^2): on (16) the rule 3j of (18) is a nonnegative combination of Dg_(j-1), Dg_j, Dg_(j+1) with centre weight >= 5/9 and (D^3 g^(i+1))_3j = (D^3 g^i)_j, so (20) at j gives (20) at 3j). Third referee: every counterexample needs a large c, and the failure
-    is one of the unrestricted constant, not of the idea: with D^3 = D(D^2), (20) reads nabla g_n >= (1-psi0)/c
-    |nabla g_(n+1) - 2 nabla g_n + nabla g_(n-1)| at every level (the powers of 3 cancel), a cone of first
-    differences; a linear program over 15 consecutive differences (scipy, maximising the violation of (20) after
-    one step of m^[1]/3) finds none for c <= 3.5 (psi0 = 1/20), 5.2 (3/10), 14.8 (1/2), and one step
-    keeps Dg >= 0 for every Condition-M sequence for c <= 4.8 even at psi0 = 0. Fourth referee, an independent LP
-    (scipy HiGHS, windows of 15 and 25 first differences, Condition-M on the interior of the window only, so a
-    relaxation; bisection on c): the largest c without a violation of (20) after one step is 3.547 (psi0 = 1/20),
-    3.998 (3/20; at c = 4 a violation of 1.2e-5 of the normalised data, so the third referee''s ''4.0'' is just too
-    large), 5.254 (3/10), 14.801 (1/2), 3.377 (psi0 = 0), the same for both windows. Floating-point LPs at five psi0:
-    numerical evidence, not a proof, and not a ledger row. So the authors'' reply ''c is a suitable (small) constant''
-    names a repair but not a hypothesis the paper states: as printed (c > 0 free, psi0 from (5)) both statements are
-    false, and under ''some c > 0'' too.'
+  correction: 'Either restrict $\psi_0$ to $[4/7, 1]$ (then $R_A$ preserves monotonicity of every data set,
+    `thm6:unconditional_range`, and Condition-M is not needed) or bound the constant $c$ of Definition 4, which the
+    paper leaves free. The verdict depends on that quantifier: it is false when $c$ is any $c > 0$ (as printed, and
+    the proof''s (21) is written for every $c$) and also when Condition-M is read as ''(19) for some $c > 0$'' (the
+    rows'' data fail $Dg \ge 0$ at level 1, so (20) fails there for every $c$); it is not refuted when $c$ is a fixed
+    small constant, a hypothesis the paper neither states nor computes: with $D^3 = D(D^2)$ and (4)''s indices a
+    numerical LP (floating point, not a proof) finds (20) kept by one step for $c$ up to about 3.55 at $\psi_0 =
+    1/20$, 3.99 at $3/20$, 14.8 at $1/2$ and 3.38 at $\psi_0 = 0$, see evidence.'
+  evidence: 'Definition 4 takes $\psi_0$ from (5) (any $\tau > 0$) and any $c > 0$. Seeded exact random increasing
+    data meeting Condition-M with their smallest $c$ lose (20) and monotonicity after one step at $\psi_0 = 3/20$
+    (`thm6:monotone`, `lemma2:eq20`; $c = 289/10$ with $D^3 = D(D^2)$) and $\psi_0 = 1/20$ (`lemma2:induction_step`,
+    $c = 1729/20$: one induction step from (20) at level $i$, every natural reading of the undefined $D^3$ -- $D(D^2)
+    = D^2(D)$ (they coincide), forward ($g_{n-1}, \dots, g_{n+2}$), centred ($g_{n-2}, \dots, g_{n+2}$) -- in both
+    labellings of $g^{i+1}$: that of (4) and that of (17)-(18) (one index later)). The threshold $4/7$ is sharp for
+    ''any $c > 0$'' (or ''some $c > 0$''): below it the tap $(7\psi_0-4)/27$ of $m^{[1]}$ (Theorem 4 proof) is
+    negative, so a spike ($Dg = \varepsilon$ except one 1, strictly increasing, Condition-M with $c$ large enough)
+    loses monotonicity after one step for small $\varepsilon$ (checked exactly at $\psi_0 = 1/2$ and $393/700$ in the
+    referee''s scratch). (5) also admits $\tau > 1$ ($\psi_0 > 1$ at $i_0 = 0$); there (19) allows negative $Dg$ (e.g.
+    $\psi_0 = 2$, $c = 1$, one unit downward step) and the conclusion already fails at $i = i_0$. The rebuttal
+    ''$\psi_0 \le 3^{-2i_0}$'' (Theorem 5''s proof) does not save it: $3/20$ and $1/20$ obey it. On (16) no
+    counterexample (`lemma2:induction_step_range16`; also a 2,400-case adversarial search in the scratch; for $n = 3j$
+    the step is provable by hand in the labelling of (18) with $D^3 = D(D^2)$: on (16) the rule $3j$ of (18) is a
+    nonnegative combination of $Dg_{j-1}, Dg_j, Dg_{j+1}$ with centre weight $\ge 5/9$ and $(D^3 g^{i+1})_{3j} = (D^3
+    g^i)_j$, so (20) at $j$ gives (20) at $3j$). Third referee: every counterexample needs a large $c$, and the
+    failure is one of the unrestricted constant, not of the idea: with $D^3 = D(D^2)$, (20) reads $\nabla g_n \ge
+    \frac{1-\psi_0}{c} |\nabla g_{n+1} - 2 \nabla g_n + \nabla g_{n-1}|$ at every level (the powers of 3 cancel), a
+    cone of first differences; a linear program over 15 consecutive differences (scipy, maximising the violation of
+    (20) after one step of $m^{[1]}/3$) finds none for $c \le 3.5$ ($\psi_0 = 1/20$), 5.2 ($3/10$), 14.8 ($1/2$), and
+    one step keeps $Dg \ge 0$ for every Condition-M sequence for $c \le 4.8$ even at $\psi_0 = 0$. Fourth referee, an
+    independent LP (scipy HiGHS, windows of 15 and 25 first differences, Condition-M on the interior of the window
+    only, so a relaxation; bisection on $c$): the largest $c$ without a violation of (20) after one step is 3.547
+    ($\psi_0 = 1/20$), 3.998 ($3/20$; at $c = 4$ a violation of $1.2 \cdot 10^{-5}$ of the normalised data, so the
+    third referee''s ''4.0'' is just too large), 5.254 ($3/10$), 14.801 ($1/2$), 3.377 ($\psi_0 = 0$), the same for
+    both windows. Floating-point LPs at five $\psi_0$: numerical evidence, not a proof, and not a ledger row. So the
+    authors'' reply ''$c$ is a suitable (small) constant'' names a repair but not a hypothesis the paper states: as
+    printed ($c > 0$ free, $\psi_0$ from (5)) both statements are false, and under ''some $c > 0$'' too.'
   claims:
   - alshammari2025:thm6:monotone
   - alshammari2025:lemma2:eq20
@@ -61,15 +65,17 @@ errata:
   - eq. (18)
   - proof of Lemma 2 (uses (18))
   statement: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
-  correction: 'With g^(i+1) indexed as in (4) (R_B tied to (4) by (15)) the printed rules 3n, 3n+1, 3n+2 of (17)
-    and (18) hold at 3n-1, 3n, 3n+1: (DR_B g^i)_3n = 1/9 Dg_(n-1) + 4/9 Dg_n + 4/9 Dg_(n+1), (DR_B g^i)_(3n+1) =
-    4/9 Dg_n + 4/9 Dg_(n+1) + 1/9 Dg_(n+2), (DR_B g^i)_(3n+2) = 2/9 Dg_n + 5/9 Dg_(n+1) + 2/9 Dg_(n+2), and (18)
-    adds -3^-2i (1-psi0)/81 21 (D^3 g^i)_(n), _(n+1), _(n+1).'
-  evidence: 'Exact proof_step rows at levels 0..2: every printed rule fails with (4)''s indices (eq17:rule_*, eq18:rule_*
-    under D(D^2), D^2(D), forward, centred) and holds on every sampled exact data set (81 for (17), 405 for (18); checked, not proven) when g^(i+1) is indexed one place later (eq17:rule_*_labels18,
-    eq18:rule_*_labels18, D^3 = D(D^2)); (22) and (23) hold with (4)''s indices (lemma3:eq22, lemma4:second_difference_psi).
-    So (18)''s D^3 indices n, n, n+1 are right in (18)''s own labelling (the withdrawn row eq18:d3_term read them
-    in (4)''s).'
+  correction: 'With $g^{i+1}$ indexed as in (4) ($R_B$ tied to (4) by (15)) the printed rules $3n$, $3n+1$, $3n+2$ of
+    (17) and (18) hold at $3n-1$, $3n$, $3n+1$: $(DR_B g^i)_{3n} = \frac{1}{9} Dg_{n-1} + \frac{4}{9} Dg_n +
+    \frac{4}{9} Dg_{n+1}$, $(DR_B g^i)_{3n+1} = \frac{4}{9} Dg_n + \frac{4}{9} Dg_{n+1} + \frac{1}{9} Dg_{n+2}$,
+    $(DR_B g^i)_{3n+2} = \frac{2}{9} Dg_n + \frac{5}{9} Dg_{n+1} + \frac{2}{9} Dg_{n+2}$, and (18) adds $-3^{-2i}
+    \frac{1-\psi_0}{81} 21 (D^3 g^i)_{n}$, $(D^3 g^i)_{n+1}$, $(D^3 g^i)_{n+1}$.'
+  evidence: 'Exact `proof_step` rows at levels 0..2: every printed rule fails with (4)''s indices (`eq17:rule_*`,
+    `eq18:rule_*` under $D(D^2)$, $D^2(D)$, forward, centred) and holds on every sampled exact data set (81 for (17),
+    405 for (18); checked, not proven) when $g^{i+1}$ is indexed one place later (`eq17:rule_*_labels18`,
+    `eq18:rule_*_labels18`, $D^3 = D(D^2)$); (22) and (23) hold with (4)''s indices (`lemma3:eq22`,
+    `lemma4:second_difference_psi`). So (18)''s $D^3$ indices $n$, $n$, $n+1$ are right in (18)''s own labelling (the
+    withdrawn row `eq18:d3_term` read them in (4)''s).'
   claims:
   - alshammari2025:eq17:rule_3n
   - alshammari2025:eq17:rule_3n1
@@ -80,28 +86,30 @@ errata:
 - id: lemma2-d3-refinement
   class: 'false'
   severity: proof
-  title: 'Lemma 2 proof: the refinement relations of D^3 (factor 7, the 3j+1 line, the 49/3 and -28/3 bound) are
-    wrong or do not follow from (18)'
+  title: 'Lemma 2 proof: the refinement relations of $D^3$ (factor 7, the $3j+1$ line, the $49/3$ and $-28/3$ bound)
+    are wrong or do not follow from (18)'
   locations:
-  - proof of Lemma 2, case 3j, first and second line
-  - proof of Lemma 2, case 3j+1, first line and bound
-  - proof of Lemma 2, case 3j+2, bound
+  - 'proof of Lemma 2, case $3j$, first and second line'
+  - 'proof of Lemma 2, case $3j+1$, first line and bound'
+  - 'proof of Lemma 2, case $3j+2$, bound'
   statement: (D^3g^{i+1})_{3j} = 7 \cdot 3^{2(i+1)} ((Dg^{i+1})_{3j-1} - 2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1}) …
     = 7(D^3 g^i)_j … |(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j| … |(D^3 g^{i+1})_{3j+2}| \leq \frac{49}{3} |(D^3
     g^i)_j| + \frac{-28}{3} |(D^3 g^i)_{j+1}|
-  correction: 'In (18)''s labelling with D^3 = D(D^2): (D^3 g^(i+1))_3j = 3^2(i+1) ((Dg^(i+1))_(3j-1) - 2(Dg^(i+1))_3j
-    + (Dg^(i+1))_(3j+1)) = (D^3 g^i)_j; (D^3 g^(i+1))_(3j+1) = (7-7psi0)/3 (D^3 g^i)_j + (7psi0-4)/3 (D^3 g^i)_(j+1);
-    (D^3 g^(i+1))_(3j+2) = (7psi0-4)/3 (D^3 g^i)_j + (7-7psi0)/3 (D^3 g^i)_(j+1) (the taps of m^[3]).'
-  evidence: 'proof_step rows under every natural reading of the undefined D^3 -- D(D^2) = D^2(D) (they coincide),
-    forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both labellings of g^(i+1): that of (4) and that of (17)-(18)
-    (one index later): the factor-7 identity and its expansion fail under all eight (lemma2:proof_3j_identity, lemma2:proof_3j_expansion);
-    the 49/3, -28/3 bound has a right side that is negative for |D^3_(j+1)| > 7/4 |D^3_j| and fails under all eight
-    (lemma2:proof_3j2_bound). The case-3j+1 line and its bound hold only under readings in which (18) -- which
-    the proof says they follow from -- fails (forward with (4)''s indices, centred in (18)''s labelling: the match
-    rows lemma2:proof_3j1_expansion, _bound); under every reading in which (18) holds (D(D^2) = D^2(D) in (18)''s
-    labelling) both are false (lemma2:proof_3j1_expansion_from18, _bound_from18: (18) as an assumption). So no
-    single reading makes (18), the case-3j bound (eq21:lemma2_3j_bound: D(D^2) in (18)''s labelling, or centred)
-    and the case-3j+1 lines hold together: the derivation is invalid under every reading, not only loose.'
+  correction: 'In (18)''s labelling with $D^3 = D(D^2)$: $(D^3 g^{i+1})_{3j} = 3^{2(i+1)} ((Dg^{i+1})_{3j-1} -
+    2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1}) = (D^3 g^i)_j$; $(D^3 g^{i+1})_{3j+1} = \frac{7-7\psi_0}{3} (D^3 g^i)_j +
+    \frac{7\psi_0-4}{3} (D^3 g^i)_{j+1}$; $(D^3 g^{i+1})_{3j+2} = \frac{7\psi_0-4}{3} (D^3 g^i)_j +
+    \frac{7-7\psi_0}{3} (D^3 g^i)_{j+1}$ (the taps of $m^{[3]}$).'
+  evidence: '`proof_step` rows under every natural reading of the undefined $D^3$ -- $D(D^2) = D^2(D)$ (they
+    coincide), forward ($g_{n-1}, \dots, g_{n+2}$), centred ($g_{n-2}, \dots, g_{n+2}$) -- in both labellings of
+    $g^{i+1}$: that of (4) and that of (17)-(18) (one index later): the factor-7 identity and its expansion fail under
+    all eight (`lemma2:proof_3j_identity`, `lemma2:proof_3j_expansion`); the $49/3$, $-28/3$ bound has a right side
+    that is negative for $|D^3_{j+1}| > \frac{7}{4} |D^3_j|$ and fails under all eight (`lemma2:proof_3j2_bound`). The
+    case-$3j+1$ line and its bound hold only under readings in which (18) -- which the proof says they follow from --
+    fails (forward with (4)''s indices, centred in (18)''s labelling: the match rows `lemma2:proof_3j1_expansion`,
+    `_bound`); under every reading in which (18) holds ($D(D^2) = D^2(D)$ in (18)''s labelling) both are false
+    (`lemma2:proof_3j1_expansion_from18`, `_bound_from18`: (18) as an assumption). So no single reading makes (18),
+    the case-$3j$ bound (`eq21:lemma2_3j_bound`: $D(D^2)$ in (18)''s labelling, or centred) and the case-$3j+1$ lines
+    hold together: the derivation is invalid under every reading, not only loose.'
   claims:
   - alshammari2025:lemma2:proof_3j_identity
   - alshammari2025:lemma2:proof_3j_expansion
@@ -111,84 +119,84 @@ errata:
 - id: lemma2-eq21-c-scaling
   class: 'false'
   severity: proof
-  title: '(21) and its 3j+1 analogue: the D^3 term of (18) is not multiplied by 1/c, so the inequalities fail for
-    large c'
+  title: '(21) and its $3j+1$ analogue: the $D^3$ term of (18) is not multiplied by $1/c$, so the inequalities fail
+    for large $c$'
   locations:
-  - proof of Lemma 2, (21)
-  - proof of Lemma 2, case 3j+1, inequality
+  - 'proof of Lemma 2, (21)'
+  - 'proof of Lemma 2, case $3j+1$, inequality'
   statement: (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1}
     - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
-  correction: 'From (18): (Dg^(i+1))_3j - 3^-2(i+1) (1-psi0)/c |D^3 g^(i+1)_3j| = sum_k w_k (Dg^i)_(j+k) - 3^-2i
-    (1-psi0) [21/81 (D^3 g^i)_j + 1/(9c) |D^3 g^(i+1)_3j|]; the first bracket term does not scale with 1/c, so (21)
-    holds only if 21/81 (D^3 g^i)_j <= (1/c)(sum_k w_k |D^3 g^i_(j+k)| - |D^3 g^(i+1)_3j|/9), a condition on c the
-    proof does not impose.'
-  evidence: 'eq21:inequality_3j and lemma2:proof_3j1_inequality fail for c = 10 (and 1/10 under the centred reading)
-    under every natural reading of the undefined D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)),
-    centred (g_(n-2..n+2)) -- in both labellings of g^(i+1): that of (4) and that of (17)-(18) (one index later)
-    (exact random data, psi0 in (5)).'
+  correction: 'From (18): $(Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |D^3 g^{i+1}_{3j}| = \sum_k w_k
+    (Dg^i)_{j+k} - 3^{-2i} (1-\psi_0) [\frac{21}{81} (D^3 g^i)_j + \frac{1}{9c} |D^3 g^{i+1}_{3j}|]$; the first
+    bracket term does not scale with $1/c$, so (21) holds only if $\frac{21}{81} (D^3 g^i)_j \le \frac{1}{c} (\sum_k
+    w_k |D^3 g^i_{j+k}| - |D^3 g^{i+1}_{3j}|/9)$, a condition on $c$ the proof does not impose.'
+  evidence: '`eq21:inequality_3j` and `lemma2:proof_3j1_inequality` fail for $c = 10$ (and $1/10$ under the centred
+    reading) under every natural reading of the undefined $D^3$ -- $D(D^2) = D^2(D)$ (they coincide), forward
+    ($g_{n-1}, \dots, g_{n+2}$), centred ($g_{n-2}, \dots, g_{n+2}$) -- in both labellings of $g^{i+1}$: that of (4)
+    and that of (17)-(18) (one index later) (exact random data, $\psi_0$ in (5)).'
   claims:
   - alshammari2025:eq21:inequality_3j
   - alshammari2025:lemma2:proof_3j1_inequality
 - id: lemma2-last-line-index
   class: typo
   severity: notation
-  title: 'Lemma 2 proof, case 3j+2: the conclusion carries the index 3j+1'
+  title: 'Lemma 2 proof, case $3j+2$: the conclusion carries the index $3j+1$'
   locations:
   - proof of Lemma 2, last line
   statement: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
-  correction: (Dg^(i+1))_(3j+2) - 3^-2(i+1) (1-psi0)/c |(D^3 g^(i+1))_(3j+2)| >= 0
-  evidence: The case is n = 3j+2 of (20); the row lemma2:proof_last_line_index (printed_label) records it. The printed
-    line itself holds under the induction hypothesis on every sampled exact data set in every reading (lemma2:proof_last_line,
-    270 samples per reading; checked, not proven).
+  correction: '$(Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3 g^{i+1})_{3j+2}| \ge 0$'
+  evidence: 'The case is $n = 3j+2$ of (20); the row `lemma2:proof_last_line_index` (`printed_label`) records it. The
+    printed line itself holds under the induction hypothesis on every sampled exact data set in every reading
+    (`lemma2:proof_last_line`, 270 samples per reading; checked, not proven).'
   claims:
   - alshammari2025:lemma2:proof_last_line_index
 - id: induction-hypothesis-range
   class: typo
   severity: notation
-  title: 'Lemma 2 and Theorem 7 proofs: the induction hypothesis is assumed for i > i0 instead of i >= i0'
+  title: 'Lemma 2 and Theorem 7 proofs: the induction hypothesis is assumed for $i > i_0$ instead of $i \ge i_0$'
   locations:
   - proof of Lemma 2, induction set-up
   - proof of Theorem 7, induction set-up
   statement: Under the assumption that (20) is satisfied for $i > i_0$ … supposing the inequality (26) holds for the
     case $i > i_0$
-  correction: for i >= i0 (in both proofs)
-  evidence: 'Both proofs verify the base case i0 and claim (20) / (26) for every i >= i0; a step assumed only for
-    i > i0 never reaches i0+1. Rows lemma2:induction_range, thm7:induction_range (printed_label). The same slip in
-    the two parallel proofs is listed as one erratum (as thm7-case-labels lists three headings).'
+  correction: 'for $i \ge i_0$ (in both proofs)'
+  evidence: 'Both proofs verify the base case $i_0$ and claim (20) / (26) for every $i \ge i_0$; a step assumed only
+    for $i > i_0$ never reaches $i_0+1$. Rows `lemma2:induction_range`, `thm7:induction_range` (`printed_label`). The
+    same slip in the two parallel proofs is listed as one erratum (as `thm7-case-labels` lists three headings).'
   claims:
   - alshammari2025:lemma2:induction_range
   - alshammari2025:thm7:induction_range
 - id: lemma3-level-index
   class: typo
   severity: notation
-  title: 'Lemma 3 (22): R_B acts on g^{i+1} instead of g^i'
+  title: 'Lemma 3 (22): $R_B$ acts on $g^{i+1}$ instead of $g^i$'
   locations:
   - Lemma 3, (22), all three rules
   statement: (D^2R_B g^{i+1})_{3n} = \frac{1}{3}(D^2g^i)_{n-1}
-  correction: (D^2 R_B g^i)_3n = 1/3 (D^2 g^i)_(n-1) + ... (R_B g^i is the level-(i+1) sequence)
-  evidence: The right sides are level-i differences; with g^i in place of g^(i+1) the three rules hold exactly with
-    (4)'s indices (lemma3:eq22). Row lemma3:index_level.
+  correction: '$(D^2 R_B g^i)_{3n} = \frac{1}{3} (D^2 g^i)_{n-1} + \dots$ ($R_B g^i$ is the level-$(i+1)$ sequence)'
+  evidence: 'The right sides are level-$i$ differences; with $g^i$ in place of $g^{i+1}$ the three rules hold exactly
+    with (4)''s indices (`lemma3:eq22`). Row `lemma3:index_level`.'
   claims:
   - alshammari2025:lemma3:index_level
 - id: lemma5-false
   class: 'false'
   severity: statement
-  title: 'Lemma 5 (24) is false: one step multiplies nabla D^3 by the taps of m^[4]/3, none of them 0 or -161/27
-    on (16)'
+  title: 'Lemma 5 (24) is false: one step multiplies $\nabla D^3$ by the taps of $m^{[4]}/3$, none of them 0 or
+    $-161/27$ on (16)'
   locations:
   - Lemma 5, (24)
   - proof of Lemma 5, last display
   - Theorem 7 proof (uses it)
   statement: \nabla(D^3 g^{i+1})_{3n} = -\frac{161}{27} \nabla(D^3 g^i)_{n+1}, \\ \nabla(D^3 g^{i+1})_{3n+1} = 0,
     \\ \nabla(D^3 g^{i+1})_{3n+2} = 0.
-  correction: 'nabla(D^3 g^(i+1)) = 3^-(i+1) D^4 g^(i+1) is refined by m^[4]/3: on the three residues it is (7psi0-4)/3,
-    (11-14psi0)/3, (7psi0-4)/3 times nabla(D^3 g^i) (with D^3 = D(D^2) and (4)''s indices e.g. nabla(D^3 g^(i+1))_(3n+2)
-    = (7psi0-4)/3 nabla(D^3 g^i)_(n+1)). Two residues vanish only at psi0 = 4/7 (R_A(4/7) is the cubic B-spline),
-    the end of (16) it excludes.'
-  evidence: 'lemma5:zeros (exact fourth differences of a refined random sequence, psi0 = 5/7: no residue vanishes)
-    and lemma5:eq24_first (proof_step, every natural reading of the undefined D^3 -- D(D^2) = D^2(D) (they coincide),
-    forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both labellings of g^(i+1): that of (4) and that of (17)-(18)
-    (one index later): -161/27 fails in all eight).'
+  correction: '$\nabla(D^3 g^{i+1}) = 3^{-(i+1)} D^4 g^{i+1}$ is refined by $m^{[4]}/3$: on the three residues it is
+    $(7\psi_0-4)/3$, $(11-14\psi_0)/3$, $(7\psi_0-4)/3$ times $\nabla(D^3 g^i)$ (with $D^3 = D(D^2)$ and (4)''s
+    indices e.g. $\nabla(D^3 g^{i+1})_{3n+2} = \frac{7\psi_0-4}{3} \nabla(D^3 g^i)_{n+1}$). Two residues vanish only
+    at $\psi_0 = 4/7$ ($R_A(4/7)$ is the cubic B-spline), the end of (16) it excludes.'
+  evidence: '`lemma5:zeros` (exact fourth differences of a refined random sequence, $\psi_0 = 5/7$: no residue
+    vanishes) and `lemma5:eq24_first` (`proof_step`, every natural reading of the undefined $D^3$ -- $D(D^2) = D^2(D)$
+    (they coincide), forward ($g_{n-1}, \dots, g_{n+2}$), centred ($g_{n-2}, \dots, g_{n+2}$) -- in both labellings of
+    $g^{i+1}$: that of (4) and that of (17)-(18) (one index later): $-161/27$ fails in all eight).'
   claims:
   - alshammari2025:lemma5:zeros
   - alshammari2025:lemma5:eq24_first
@@ -201,55 +209,56 @@ errata:
   statement: 3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} &= \frac{7}{3} ((D^2 g^{i+1})_{3n-1} - 2(D^2 g^{i+1})_{3n} + (D^2
     g^{i+1})_{3n+1}) \\ &= \frac{-7}{9} 3^{-i} \nabla(D^3 g^i)_{n+1} - 3^{-i} \frac{(1-\psi_0)}{81} (98 \nabla(D^3
     g^i)_{n+1})
-  correction: 3^-(i+1) nabla(D^3 g^(i+1))_n = Delta(D^2 g^(i+1))_(n-1) (D^3 = D(D^2), nabla of (1)); with (23) this
-    is a tap of m^[4]/3 times 3^-(i+1) nabla(D^3 g^i), see lemma5-false.
-  evidence: 'lemma5:proof_line1 and lemma5:proof_line2 fail under every natural reading of the undefined D^3 --
-    D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both labellings of g^(i+1):
-    that of (4) and that of (17)-(18) (one index later).'
+  correction: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_n = \Delta(D^2 g^{i+1})_{n-1}$ ($D^3 = D(D^2)$, $\nabla$ of (1)); with
+    (23) this is a tap of $m^{[4]}/3$ times $3^{-(i+1)} \nabla(D^3 g^i)$, see `lemma5-false`.'
+  evidence: '`lemma5:proof_line1` and `lemma5:proof_line2` fail under every natural reading of the undefined $D^3$ --
+    $D(D^2) = D^2(D)$ (they coincide), forward ($g_{n-1}, \dots, g_{n+2}$), centred ($g_{n-2}, \dots, g_{n+2}$) -- in
+    both labellings of $g^{i+1}$: that of (4) and that of (17)-(18) (one index later).'
   claims:
   - alshammari2025:lemma5:proof_line1
   - alshammari2025:lemma5:proof_line2
 - id: lemma5-proof-arithmetic
   class: typo
   severity: proof
-  title: 'Lemma 5 proof: -7/9 - 98/81 is -161/81, not -161/27 (and the 3^-i and psi0 are dropped)'
+  title: 'Lemma 5 proof: $-7/9 - 98/81$ is $-161/81$, not $-161/27$ (and the $3^{-i}$ and $\psi_0$ are dropped)'
   locations:
   - proof of Lemma 5, last step
   statement: '&= -\frac{161}{27} \nabla(D^3 g^i)_{n+1},'
-  correction: At psi0 = 0 the middle line gives -161/81 3^-i nabla(D^3 g^i)_(n+1); in general -(63 + 98(1-psi0))/81
-    3^-i.
-  evidence: 'lemma5:proof_arithmetic: exact, i = 0, psi0 = 0: -161/81 != -161/27.'
+  correction: 'At $\psi_0 = 0$ the middle line gives $-\frac{161}{81} 3^{-i} \nabla(D^3 g^i)_{n+1}$; in general
+    $-\frac{63 + 98(1-\psi_0)}{81} 3^{-i}$.'
+  evidence: '`lemma5:proof_arithmetic`: exact, $i = 0$, $\psi_0 = 0$: $-161/81 \ne -161/27$.'
   claims:
   - alshammari2025:lemma5:proof_arithmetic
 - id: thm7-condition-a-superfluous
   class: understated
   severity: statement
-  title: 'Theorem 7: on (16) R_A preserves convexity of all convex data; Condition-A is not needed'
+  title: 'Theorem 7: on (16) $R_A$ preserves convexity of all convex data; Condition-A is not needed'
   locations:
   - Theorem 7
   - Sect. 5.2 ('under a moderate restriction')
   - Definition 5
   statement: Let R_A be the refinement rule in (4) with ψ_0 in (16). Assume that the initial sequence, denoted by g^{i_0}
     be attached to $3^{-i_0}\mathbb{Z}$, and satisfies the given *Condition-A*.
-  correction: For 4/7 <= psi0 <= 1, R_A preserves the convexity of every convex data set (no Condition-A).
-  evidence: The second divided-difference mask m^[2]/9 = (7psi0-4, 3, 6, 17-14psi0, 6, 3, 7psi0-4)/81 is nonnegative
-    for 4/7 <= psi0 <= 17/14 (thm7:needs_condition_a on a grid of [4/7, 1)); the theorem itself holds (thm7:convex).
+  correction: 'For $4/7 \le \psi_0 \le 1$, $R_A$ preserves the convexity of every convex data set (no Condition-A).'
+  evidence: 'The second divided-difference mask $m^{[2]}/9 = (7\psi_0-4, 3, 6, 17-14\psi_0, 6, 3, 7\psi_0-4)/81$ is
+    nonnegative for $4/7 \le \psi_0 \le 17/14$ (`thm7:needs_condition_a` on a grid of $[4/7, 1)$); the theorem itself
+    holds (`thm7:convex`).'
   claims:
   - alshammari2025:thm7:needs_condition_a
 - id: thm7-eq25-eq26-scaling
   class: inconsistent
   severity: proof
-  title: 'Condition-A (25) carries 3^-2i0, the induction hypothesis (26) 3^-i: (25) does not give (26) at i0 >=
-    1'
+  title: 'Condition-A (25) carries $3^{-2i_0}$, the induction hypothesis (26) $3^{-i}$: (25) does not give (26) at
+    $i_0 \ge 1$'
   locations:
-  - Definition 5, (25)
-  - proof of Theorem 7, (26) and 'As assumed, the initial sequence g^{i_0} clearly meets (26)'
+  - 'Definition 5, (25)'
+  - 'proof of Theorem 7, (26) and ''As assumed, the initial sequence $g^{i_0}$ clearly meets (26)'''
   statement: (D^2 g^{i_0})_n \geq 3^{-2i_0} \frac{1-\psi_0}{c} |\nabla(D^3 g^{i_0})_{n+1}| … (D^2 g^i)_n \geq \frac{1-\psi_0}{c}
     3^{-i} |\nabla(D^3 g^i)_{n+1}|
-  correction: Either (25) with 3^-i0 or (26) with 3^-2i (one scaling in both); as printed they agree only for i0
-    = 0.
-  evidence: 'thm7:eq25_implies_eq26: convex data meeting (25) with their smallest c violate (26) at the same level
-    for i0 = 2 (exact).'
+  correction: 'Either (25) with $3^{-i_0}$ or (26) with $3^{-2i}$ (one scaling in both); as printed they agree only
+    for $i_0 = 0$.'
+  evidence: '`thm7:eq25_implies_eq26`: convex data meeting (25) with their smallest $c$ violate (26) at the same level
+    for $i_0 = 2$ (exact).'
   claims:
   - alshammari2025:thm7:eq25_implies_eq26
 - id: thm7-case-inequalities
@@ -257,19 +266,20 @@ errata:
   severity: proof
   title: 'Theorem 7 proof: the case inequalities for 3n and 3n+1 do not hold'
   locations:
-  - proof of Theorem 7, case 3i (both displays)
-  - proof of Theorem 7, case 3i+1 (both displays)
+  - 'proof of Theorem 7, case $3i$ (both displays)'
+  - 'proof of Theorem 7, case $3i+1$ (both displays)'
   statement: (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2
     g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1}
-  correction: 'The psi0-term of (23), -3^-i (1-psi0)/27 21 nabla(D^3 g^i)_(n+1), is not multiplied by 1/c and cannot
-    be absorbed by the induction hypothesis for every c; the second displays of the cases 3n and 3n+1 also drop
-    the 3^-(i+1) on the left. The case-3n-1 lines hold on all 972 sampled exact data sets under D(D^2) = D^2(D)
-    with (4)''s indices (thm7:proof_case_3n_minus_1_a/_b, checked on samples, not proven; both fail in the labelling
-    of (18), and the first also under the forward reading).'
-  evidence: 'proof_step rows, psi0 in (16), c in 1/10 .. 1000, exact random data, every natural reading of the undefined
-    D^3 -- D(D^2) = D^2(D) (they coincide), forward (g_(n-1..n+2)), centred (g_(n-2..n+2)) -- in both labellings
-    of g^(i+1): that of (4) and that of (17)-(18) (one index later): thm7:proof_case_3n_a, thm7:proof_case_3n_b,
-    thm7:proof_case_3n_plus_1_a, thm7:proof_case_3n_plus_1_b fail under all eight.'
+  correction: 'The $\psi_0$-term of (23), $-3^{-i} \frac{1-\psi_0}{27} 21 \nabla(D^3 g^i)_{n+1}$, is not multiplied by
+    $1/c$ and cannot be absorbed by the induction hypothesis for every $c$; the second displays of the cases $3n$ and
+    $3n+1$ also drop the $3^{-(i+1)}$ on the left. The case-$3n-1$ lines hold on all 972 sampled exact data sets under
+    $D(D^2) = D^2(D)$ with (4)''s indices (`thm7:proof_case_3n_minus_1_a`/`_b`, checked on samples, not proven; both
+    fail in the labelling of (18), and the first also under the forward reading).'
+  evidence: '`proof_step` rows, $\psi_0$ in (16), $c$ in 1/10 .. 1000, exact random data, every natural reading of the
+    undefined $D^3$ -- $D(D^2) = D^2(D)$ (they coincide), forward ($g_{n-1}, \dots, g_{n+2}$), centred ($g_{n-2},
+    \dots, g_{n+2}$) -- in both labellings of $g^{i+1}$: that of (4) and that of (17)-(18) (one index later):
+    `thm7:proof_case_3n_a`, `thm7:proof_case_3n_b`, `thm7:proof_case_3n_plus_1_a`, `thm7:proof_case_3n_plus_1_b` fail
+    under all eight.'
   claims:
   - alshammari2025:thm7:proof_case_3n_a
   - alshammari2025:thm7:proof_case_3n_b
@@ -278,55 +288,56 @@ errata:
 - id: thm7-case-labels
   class: typo
   severity: notation
-  title: 'Theorem 7 proof: the cases are called 3i-1, 3i, 3i+1 (i is the level) for the indices 3n-1, 3n, 3n+1'
+  title: 'Theorem 7 proof: the cases are called $3i-1$, $3i$, $3i+1$ ($i$ is the level) for the indices $3n-1$, $3n$,
+    $3n+1$'
   locations:
   - proof of Theorem 7, three case headings
   statement: we consider the case of $3i - 1$ … Next consider the case $3i$ … Next consider the case $3i + 1$
-  correction: the cases 3n-1, 3n, 3n+1
-  evidence: Row thm7:proof_case_labels (printed_label against the indices of the displayed lines).
+  correction: 'the cases $3n-1$, $3n$, $3n+1$'
+  evidence: 'Row `thm7:proof_case_labels` (`printed_label` against the indices of the displayed lines).'
   claims:
   - alshammari2025:thm7:proof_case_labels
 - id: fig3-psi0
   class: inconsistent
   severity: value
-  title: Example 3 says psi0 = 5/7, the caption of Figure 3 says 6/7
+  title: 'Example 3 says $\psi_0 = 5/7$, the caption of Figure 3 says $6/7$'
   locations:
   - Example 3
   - Figure 3 caption
   statement: fixed parameter value $\psi_0 = \frac{5}{7}$ … Figure 3. Discontinuous function with R_A -algorithm
     at $\psi_0 = 6/7$
-  correction: 'one value in both places (the figure cannot be re-read; both values keep the data monotone: ex3:no_oscillation_psi_5o7,
-    _6o7)'
-  evidence: fig3:psi0_text_vs_caption; the curves for 5/7 and 6/7 differ (fig3.json).
+  correction: 'one value in both places (the figure cannot be re-read; both values keep the data monotone:
+    `ex3:no_oscillation_psi_5o7`, `_6o7`)'
+  evidence: '`fig3:psi0_text_vs_caption`; the curves for $5/7$ and $6/7$ differ (`fig3.json`).'
   claims:
   - alshammari2025:fig3:psi0_text_vs_caption
 - id: fig4-c0-label
   class: understated
   severity: value
-  title: Figure 4 labels psi0 = -1/5 'C^0'; R_A(-1/5) is C^1
+  title: 'Figure 4 labels $\psi_0 = -1/5$ ''$C^0$''; $R_A(-1/5)$ is $C^1$'
   locations:
-  - Figure 4 caption, panel (a)
-  - Example 4 ('When ψ_0 is set from C^0 continuity')
+  - 'Figure 4 caption, panel (a)'
+  - 'Example 4 (''When $\psi_0$ is set from $C^0$ continuity'')'
   statement: Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0
     = -\frac{1}{5}, 0, 1, \frac{5}{7}$
-  correction: 'R_A(-1/5) is exactly C^1 (certified C^1 by the exact norm test, not C^2): panel (a) shows the same
-    level as panel (b)'
-  evidence: 'fig4:label_psi_m1o5 (exact smoothness). -1/5 lies outside the C^1 range -1/14 < psi0 < 13/7 of Theorem
-    4''s proof, but that range is only a sufficient condition; the caption presents the levels as exact (panels
-    (b)-(d) are exact: fig4:label_psi_0, _1, _5o7).'
+  correction: '$R_A(-1/5)$ is exactly $C^1$ (certified $C^1$ by the exact norm test, not $C^2$): panel (a) shows the
+    same level as panel (b)'
+  evidence: '`fig4:label_psi_m1o5` (exact smoothness). $-1/5$ lies outside the $C^1$ range $-1/14 < \psi_0 < 13/7$ of
+    Theorem 4''s proof, but that range is only a sufficient condition; the caption presents the levels as exact
+    (panels (b)-(d) are exact: `fig4:label_psi_0`, `_1`, `_5o7`).'
   claims:
   - alshammari2025:fig4:label_psi_m1o5
 - id: fig6-psi0-count
   class: inconsistent
   severity: notation
-  title: Figure 6's caption lists five psi0 values (with 2/7), the text four
+  title: 'Figure 6''s caption lists five $\psi_0$ values (with $2/7$), the text four'
   locations:
   - Example 6
   - Figure 6 caption
   statement: $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$ … Limit functions for $\psi_0 = \frac{6}{7},
     \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$
-  correction: 'the same list in both (Figure 5 and Example 5 agree: fig5:psi0_caption_vs_text)'
-  evidence: fig6:psi0_caption_vs_text.
+  correction: 'the same list in both (Figure 5 and Example 5 agree: `fig5:psi0_caption_vs_text`)'
+  evidence: '`fig6:psi0_caption_vs_text`.'
   claims:
   - alshammari2025:fig6:psi0_caption_vs_text
 - id: ex5-difference-count
@@ -334,10 +345,11 @@ errata:
   severity: notation
   title: Example 5 prints 11 first differences of 11 data (there are 10)
   locations:
-  - Example 5, list of Dg
+  - 'Example 5, list of $Dg$'
   statement: $Dg_n^{i_0} = \{0.0113, 0.030, 0.072, 0.15, 0.23, 0.21, 0.20, 0.09, 0, 0, 0\}$
-  correction: '{0.0113, 0.030, 0.072, 0.15, 0.23, 0.21, 0.20, 0.09, 0, 0}'
-  evidence: Entries 1-10 agree to their digits (ex5:difference_1 .. _10); entry 11 has no counterpart (ex5:difference_11).
+  correction: '$\{0.0113, 0.030, 0.072, 0.15, 0.23, 0.21, 0.20, 0.09, 0, 0\}$'
+  evidence: 'Entries 1-10 agree to their digits (`ex5:difference_1` .. `_10`); entry 11 has no counterpart
+    (`ex5:difference_11`).'
   claims:
   - alshammari2025:ex5:difference_11
 - id: ex5-not-strictly-monotone
@@ -349,23 +361,23 @@ errata:
   - Table 3
   statement: Based on the monotone data set given in Table 3, the initial data is strictly monotone
   correction: 'the data are monotone (nondecreasing), not strictly: the last three values are equal'
-  evidence: 'ex5:strictly_monotone: the first differences end 0, 0.'
+  evidence: '`ex5:strictly_monotone`: the first differences end 0, 0.'
   claims:
   - alshammari2025:ex5:strictly_monotone
 - id: ex5-condition-m
   class: 'false'
   severity: value
-  title: 'Example 5: the data of Table 3 do not fulfil Condition-M for any c > 0'
+  title: 'Example 5: the data of Table 3 do not fulfil Condition-M for any $c > 0$'
   locations:
   - Example 5
   statement: and therefore fulfills Condition M for the refinement process
-  correction: 'Condition-M fails: at n = 9 (x = 4, between the equal values 1.0, 1.0) Dg_n = 0 while D^3 g_n = g_10
-    - 3g_9 + 3g_8 - g_7 = 0.09 != 0, so no c > 0 gives (19) for psi0 < 1 (every psi0 of Example 5). Monotonicity
-    of the limits still holds (ex5:monotone_psi_*).'
-  evidence: ex5:condition_m, exact, with D^3 = D(D^2) -- the reading under which (18), where D^3 first appears,
-    holds. Under the forward or centred reading the flat indices need g_11, g_12 beyond Table 3; with a constant
-    extension Condition-M then fails at the left end instead (Dg_0 = 0, forward D^3 g_0 = 0.0074); only an extension
-    chosen to fit (e.g. the unrounded logistic tail) would rescue it -- not the printed data.
+  correction: 'Condition-M fails: at $n = 9$ ($x = 4$, between the equal values 1.0, 1.0) $Dg_n = 0$ while $D^3 g_n =
+    g_{10} - 3g_9 + 3g_8 - g_7 = 0.09 \ne 0$, so no $c > 0$ gives (19) for $\psi_0 < 1$ (every $\psi_0$ of Example 5).
+    Monotonicity of the limits still holds (`ex5:monotone_psi_*`).'
+  evidence: '`ex5:condition_m`, exact, with $D^3 = D(D^2)$ -- the reading under which (18), where $D^3$ first appears,
+    holds. Under the forward or centred reading the flat indices need $g_{11}$, $g_{12}$ beyond Table 3; with a
+    constant extension Condition-M then fails at the left end instead ($Dg_0 = 0$, forward $D^3 g_0 = 0.0074$); only
+    an extension chosen to fit (e.g. the unrounded logistic tail) would rescue it -- not the printed data.'
   claims:
   - alshammari2025:ex5:condition_m
 - id: ex6-second-differences
@@ -374,20 +386,20 @@ errata:
   title: 'Example 6: the printed list of second differences is not that of the data (9 entries for 7 differences;
     only entry 2 agrees)'
   locations:
-  - Example 6, list of D^2 g
-  - Example 6, 'strictly positive except at the central point'
+  - 'Example 6, list of $D^2 g$'
+  - 'Example 6, ''strictly positive except at the central point'''
   statement: The second order differences of the data are $D^2g_n^{i_0} = \{29.34, 5.33, 1.44, 0.72, 0, 0.72, 1.44,
     5.33, 29.34\}$
-  correction: 'Delta g (1) of Table 5: {38.34, 5.33, 1.16, 0.56, 1.16, 5.33, 38.34} (7 values, all positive; the
-    centre is 0.56, not 0)'
-  evidence: 'One defect, not eight: no whole-list reading gives the printed list -- not a shift (5.33 sits at positions
-    2 and 8 of the printed list, 2 and 6 of the true one), not a scaling (printed/true = 0.77, 1, 1.24, 1.29 for
-    entries 1-4; h^-2 = 4 with h = 1/2 gives 153.36, 21.32, 4.64, 2.24), not the first differences (45.11, 6.77,
-    1.44, 0.28: only entry 3 agrees). The list has one entry per node (9) with a central 0; no difference of the
-    data reproduces it. The count (9 for 7) is part of this defect, not a second one: unlike Example 5 (entries
-    1-10 right, one extra entry: ex5-difference-count) only entry 2 agrees, so the printed list is one wrong list.
-    The sentence ''strictly positive except at the central point'' only restates that list (true centre 0.56 > 0).
-    Rows ex6:difference_1 .. _9 (entry 2 matches).'
+  correction: '$\Delta g$ (1) of Table 5: $\{38.34, 5.33, 1.16, 0.56, 1.16, 5.33, 38.34\}$ (7 values, all positive;
+    the centre is 0.56, not 0)'
+  evidence: 'One defect, not eight: no whole-list reading gives the printed list -- not a shift (5.33 sits at
+    positions 2 and 8 of the printed list, 2 and 6 of the true one), not a scaling (printed/true = 0.77, 1, 1.24, 1.29
+    for entries 1-4; $h^{-2} = 4$ with $h = 1/2$ gives 153.36, 21.32, 4.64, 2.24), not the first differences (45.11,
+    6.77, 1.44, 0.28: only entry 3 agrees). The list has one entry per node (9) with a central 0; no difference of the
+    data reproduces it. The count (9 for 7) is part of this defect, not a second one: unlike Example 5 (entries 1-10
+    right, one extra entry: `ex5-difference-count`) only entry 2 agrees, so the printed list is one wrong list. The
+    sentence ''strictly positive except at the central point'' only restates that list (true centre $0.56 > 0$). Rows
+    `ex6:difference_1` .. `_9` (entry 2 matches).'
   claims:
   - alshammari2025:ex6:difference_1
   - alshammari2025:ex6:difference_3
@@ -400,15 +412,16 @@ errata:
 - id: ex6-convex-outside-16
   class: 'false'
   severity: value
-  title: 'Example 6 / Figure 6: for psi0 = 3/7 (text) and 2/7 (caption) the limit of the Table 5 data is not convex'
+  title: 'Example 6 / Figure 6: for $\psi_0 = 3/7$ (text) and $2/7$ (caption) the limit of the Table 5 data is not
+    convex'
   locations:
   - Example 6
   - Figure 6 caption
   statement: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data. … Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$ (a)'
-  correction: convexity is kept for psi0 = 4/7, 5/7, 6/7 (ex6:convex_psi_4o7 .. _6o7), not for 3/7 or 2/7, which
-    lie outside (16) where Theorem 7 applies
-  evidence: 'Exact second derivative of the limit (fig6.json): negative somewhere for psi0 = 3/7 (minimum -188/25)
-    and 2/7.'
+  correction: 'convexity is kept for $\psi_0 = 4/7$, $5/7$, $6/7$ (`ex6:convex_psi_4o7` .. `_6o7`), not for $3/7$ or
+    $2/7$, which lie outside (16) where Theorem 7 applies'
+  evidence: 'Exact second derivative of the limit (`fig6.json`): negative somewhere for $\psi_0 = 3/7$ (minimum
+    $-188/25$) and $2/7$.'
   claims:
   - alshammari2025:ex6:convex_psi_2o7
   - alshammari2025:ex6:convex_psi_3o7
