@@ -427,271 +427,307 @@ errata:
   - alshammari2025:ex6:convex_psi_3o7
 notes:
   alshammari2025:thm6:monotone:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); Condition-M (19) with psi0 of (5) and c > 0'
-    hypothesis: 'yes: the quotes now carry ''Assume that ψ_0 be provided in (5)'', ''where c > 0'' and ''with R_A
-      -algorithm in (4)'''
-    rebuttal: Section 5 recommends (16) ('a reasonable range'), so psi0 in (16) was meant; on (16) the statements
-      hold
-    outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
-      6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
-      statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
-      referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
-      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); Condition-M (19) with $\psi_0$ of (5) and $c > 0$'
+    hypothesis: 'yes: the quotes now carry ''Assume that $\psi_0$ be provided in (5)'', ''where $c > 0$'' and ''with
+      $R_A$ -algorithm in (4)'''
+    rebuttal: 'Section 5 recommends (16) (''a reasonable range''), so $\psi_0$ in (16) was meant; on (16) the
+      statements hold'
+    outcome: 'fails as stated: Definition 4 and Theorem 6 take $\psi_0$ from (5) (any $\tau > 0$), and Theorem 7 --
+      unlike Theorem 6 -- names (16) explicitly; the counterexample $\psi_0 = 3/20$ ($\tau = 3/20$, $i_0 = 0$) is
+      admissible. Verdict stands (false, statement); the (16) case is recorded as holding (`thm6:unconditional_range`,
+      `lemma2:induction_step_range16`). Third referee, the rebuttal ''$c$ is a suitable (small) constant'': it is
+      supported numerically, not proven -- with $D^3 = D(D^2)$ the counterexamples need large $c$ ($289/10$ at $\psi_0
+      = 3/20$, $1729/20$ at $1/20$), and a floating-point LP over 15 first differences finds no violation of (20)
+      after one step for $c \le 3.5$ ($\psi_0 = 1/20$), 3.99 ($3/20$) -- but the paper states no bound on $c$
+      (Definition 4: ''where $c > 0$''), so as printed the statement is false; the erratum now names both repairs
+      (bound $c$, or $\psi_0$ in (16)). Fourth referee: read existentially (''(19) for some $c > 0$'') the statement
+      is false too -- the rows'' data lose $Dg \ge 0$ at level 1, where (20) fails for every $c$ -- so only an
+      unstated bound on $c$ saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at $\psi_0 =
+      3/20$)'
   alshammari2025:lemma2:eq20:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); Condition-M (19) with psi0 of (5) and c > 0'
-    hypothesis: 'yes: the quotes now carry ''Assume that ψ_0 be provided in (5)'', ''where c > 0'' and ''with R_A
-      -algorithm in (4)'''
-    rebuttal: Section 5 recommends (16) ('a reasonable range'), so psi0 in (16) was meant; on (16) the statements
-      hold
-    outcome: 'fails as stated: Definition 4 and Theorem 6 take psi0 from (5) (any tau > 0), and Theorem 7 -- unlike Theorem
-      6 -- names (16) explicitly; the counterexample psi0 = 3/20 (tau = 3/20, i0 = 0) is admissible. Verdict stands (false,
-      statement); the (16) case is recorded as holding (thm6:unconditional_range, lemma2:induction_step_range16). Third
-      referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound on c (Definition 4: ''where c > 0''), so
-      as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); Condition-M (19) with $\psi_0$ of (5) and $c > 0$'
+    hypothesis: 'yes: the quotes now carry ''Assume that $\psi_0$ be provided in (5)'', ''where $c > 0$'' and ''with
+      $R_A$ -algorithm in (4)'''
+    rebuttal: 'Section 5 recommends (16) (''a reasonable range''), so $\psi_0$ in (16) was meant; on (16) the
+      statements hold'
+    outcome: 'fails as stated: Definition 4 and Theorem 6 take $\psi_0$ from (5) (any $\tau > 0$), and Theorem 7 --
+      unlike Theorem 6 -- names (16) explicitly; the counterexample $\psi_0 = 3/20$ ($\tau = 3/20$, $i_0 = 0$) is
+      admissible. Verdict stands (false, statement); the (16) case is recorded as holding (`thm6:unconditional_range`,
+      `lemma2:induction_step_range16`). Third referee, the rebuttal ''$c$ is a suitable (small) constant'': it is
+      supported numerically, not proven -- with $D^3 = D(D^2)$ the counterexamples need large $c$ ($289/10$ at $\psi_0
+      = 3/20$, $1729/20$ at $1/20$), and a floating-point LP over 15 first differences finds no violation of (20)
+      after one step for $c \le 3.5$ ($\psi_0 = 1/20$), 3.99 ($3/20$) -- but the paper states no bound on $c$
+      (Definition 4: ''where $c > 0$''), so as printed the statement is false; the erratum now names both repairs
+      (bound $c$, or $\psi_0$ in (16)). Fourth referee: read existentially (''(19) for some $c > 0$'') the statement
+      is false too -- the rows'' data lose $Dg \ge 0$ at level 1, where (20) fails for every $c$ -- so only an
+      unstated bound on $c$ saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at $\psi_0 =
+      3/20$)'
   alshammari2025:lemma2:induction_step:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: 'yes: Definition 4''s ''ψ_0 be provided in (5)'' and ''c > 0'' are in the quote'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes: Definition 4''s ''$\psi_0$ be provided in (5)'' and ''$c > 0$'' are in the quote'
     rebuttal: the induction step is only needed on (16)
-    outcome: 'fails: the lemma is stated for (5); at psi0 = 1/20 the step breaks under all eight readings; on (16) no sample breaks it (separate match row lemma2:induction_step_range16, 243 exact samples per reading; checked, not proven). Third referee, the rebuttal ''c is a suitable (small) constant'': it is supported numerically, not proven -- with D^3 = D(D^2) the counterexamples need large c (289/10 at psi0 = 3/20, 1729/20 at 1/20), and a floating-point LP over 15 first differences finds no violation of (20) after one step for c <= 3.5 (psi0 = 1/20), 3.99 (3/20) -- but the paper states no bound
-      on c (Definition 4: ''where c > 0''), so as printed the statement is false; the erratum now names both repairs (bound c, or psi0 in (16)). Fourth referee: read existentially (''(19) for some c > 0'') the statement is false too -- the rows'' data lose Dg >= 0 at level 1, where (20) fails for every c -- so only an unstated bound on c saves it; the LP thresholds are recomputed in the erratum (3.998, not 4.0, at psi0 = 3/20)'
+    outcome: 'fails: the lemma is stated for (5); at $\psi_0 = 1/20$ the step breaks under all eight readings; on (16)
+      no sample breaks it (separate match row `lemma2:induction_step_range16`, 243 exact samples per reading; checked,
+      not proven). Third referee, the rebuttal ''$c$ is a suitable (small) constant'': it is supported numerically,
+      not proven -- with $D^3 = D(D^2)$ the counterexamples need large $c$ ($289/10$ at $\psi_0 = 3/20$, $1729/20$ at
+      $1/20$), and a floating-point LP over 15 first differences finds no violation of (20) after one step for $c \le
+      3.5$ ($\psi_0 = 1/20$), 3.99 ($3/20$) -- but the paper states no bound on $c$ (Definition 4: ''where $c > 0$''),
+      so as printed the statement is false; the erratum now names both repairs (bound $c$, or $\psi_0$ in (16)).
+      Fourth referee: read existentially (''(19) for some $c > 0$'') the statement is false too -- the rows'' data
+      lose $Dg \ge 0$ at level 1, where (20) fails for every $c$ -- so only an unstated bound on $c$ saves it; the LP
+      thresholds are recomputed in the erratum (3.998, not 4.0, at $\psi_0 = 3/20$)'
   alshammari2025:eq17:rule_3n:
-    definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
+    definition: '$D$ of (2); $g^{i+1}$ indexed by the rules (4); $R_B$ tied to (4) by (15) ($R_A = R_B - \dots$, $B =
+      R_A(1)$)'
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
     rebuttal: (17) is 'recalled' for the B-spline, whose indexing is a free choice
-    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but (15)
-      and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two conventions
-      in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift is confirmed
-      independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point 3n is the one
-      at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
-      to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
-      ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
-      relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
-      the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
+    outcome: 'partly succeeds: with $g^{i+1}$ indexed one place later every rule holds (rows `*_labels18`, match); but
+      (15) and (18) use $R_B$ and $R_A$ with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two
+      conventions in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift
+      is confirmed independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point
+      $3n$ is the one at $x = n 3^{-i}$ of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2);
+      severity raised from proof to statement: (17) and (18) are relations asserted in the text (''$R_B$ -algorithm
+      satisfies the following relations'', ''we can now find the following identities''), outside any proof. Third
+      referee: severity lowered from statement to notation -- each printed rule of (17)-(18) holds in its own
+      labelling on every sampled exact data set (rows `*_labels18`: 81 samples for (17), 405 for (18); checked, not
+      proven), so no asserted relation is false; what disagrees is the index convention of two displays, a label
+      defect of the kind of `lemma3-level-index`; the failures of the proof that uses (18) are errata of their own
+      (`lemma2-d3-refinement`, `lemma2-eq21-c-scaling`)'
   alshammari2025:eq17:rule_3n1:
-    definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
+    definition: '$D$ of (2); $g^{i+1}$ indexed by the rules (4); $R_B$ tied to (4) by (15) ($R_A = R_B - \dots$, $B =
+      R_A(1)$)'
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
     rebuttal: (17) is 'recalled' for the B-spline, whose indexing is a free choice
-    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but (15)
-      and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two conventions
-      in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift is confirmed
-      independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point 3n is the one
-      at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
-      to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
-      ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
-      relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
-      the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
+    outcome: 'partly succeeds: with $g^{i+1}$ indexed one place later every rule holds (rows `*_labels18`, match); but
+      (15) and (18) use $R_B$ and $R_A$ with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two
+      conventions in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift
+      is confirmed independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point
+      $3n$ is the one at $x = n 3^{-i}$ of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2);
+      severity raised from proof to statement: (17) and (18) are relations asserted in the text (''$R_B$ -algorithm
+      satisfies the following relations'', ''we can now find the following identities''), outside any proof. Third
+      referee: severity lowered from statement to notation -- each printed rule of (17)-(18) holds in its own
+      labelling on every sampled exact data set (rows `*_labels18`: 81 samples for (17), 405 for (18); checked, not
+      proven), so no asserted relation is false; what disagrees is the index convention of two displays, a label
+      defect of the kind of `lemma3-level-index`; the failures of the proof that uses (18) are errata of their own
+      (`lemma2-d3-refinement`, `lemma2-eq21-c-scaling`)'
   alshammari2025:eq17:rule_3n2:
-    definition: D of (2); g^(i+1) indexed by the rules (4); R_B tied to (4) by (15) (R_A = R_B - ..., B = R_A(1))
+    definition: '$D$ of (2); $g^{i+1}$ indexed by the rules (4); $R_B$ tied to (4) by (15) ($R_A = R_B - \dots$, $B =
+      R_A(1)$)'
     hypothesis: the rows test the rules with (4)'s indices, which (15) fixes
     rebuttal: (17) is 'recalled' for the B-spline, whose indexing is a free choice
-    outcome: 'partly succeeds: with g^(i+1) indexed one place later every rule holds (rows *_labels18, match); but (15)
-      and (18) use R_B and R_A with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two conventions
-      in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift is confirmed
-      independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point 3n is the one
-      at x = n 3^-i of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2); severity raised from proof
-      to statement: (17) and (18) are relations asserted in the text (''R_B -algorithm satisfies the following relations'',
-      ''we can now find the following identities''), outside any proof. Third referee: severity lowered from statement
-      to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven), so no asserted
-      relation is false; what disagrees is the index convention of two displays, a label defect of the kind of lemma3-level-index;
-      the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement, lemma2-eq21-c-scaling)'
+    outcome: 'partly succeeds: with $g^{i+1}$ indexed one place later every rule holds (rows `*_labels18`, match); but
+      (15) and (18) use $R_B$ and $R_A$ with the indices of (4), and (22)-(23) hold only with (4)''s indices -- two
+      conventions in one section: reclassified inconsistent (was typo for (18) only). Second referee: the index shift
+      is confirmed independently (fractions; every printed rule holds one index lower in (4)''s labelling, whose point
+      $3n$ is the one at $x = n 3^{-i}$ of Sect. 2, so the (18) labelling also contradicts the grid of Sect. 2);
+      severity raised from proof to statement: (17) and (18) are relations asserted in the text (''$R_B$ -algorithm
+      satisfies the following relations'', ''we can now find the following identities''), outside any proof. Third
+      referee: severity lowered from statement to notation -- each printed rule of (17)-(18) holds in its own
+      labelling on every sampled exact data set (rows `*_labels18`: 81 samples for (17), 405 for (18); checked, not
+      proven), so no asserted relation is false; what disagrees is the index convention of two displays, a label
+      defect of the kind of `lemma3-level-index`; the failures of the proof that uses (18) are errata of their own
+      (`lemma2-d3-refinement`, `lemma2-eq21-c-scaling`)'
   alshammari2025:eq18:rule_3n:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: 'yes: the rule is quoted with its D^3 term'
-    rebuttal: (18) follows (17)'s labelling, and there its D^3 indices n, n, n+1 are right
-    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
-      fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
-      erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
-      so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
-      kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
-      lemma2-eq21-c-scaling)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes: the rule is quoted with its $D^3$ term'
+    rebuttal: '(18) follows (17)''s labelling, and there its $D^3$ indices $n$, $n$, $n+1$ are right'
+    outcome: 'succeeds against the withdrawn row `eq18:d3_term` (which read (18)''s $D^3$ index in (4)''s labelling:
+      withdrawn); fails against (4): no reading of $D^3$ gives the printed rules with (4)''s indices. Merged with (17)
+      into one inconsistent erratum (severity statement: (18) is asserted in the text, outside any proof). Third
+      referee: severity lowered from statement to notation -- each printed rule of (17)-(18) holds in its own
+      labelling on every sampled exact data set (rows `*_labels18`: 81 samples for (17), 405 for (18); checked, not
+      proven), so no asserted relation is false; what disagrees is the index convention of two displays, a label
+      defect of the kind of `lemma3-level-index`; the failures of the proof that uses (18) are errata of their own
+      (`lemma2-d3-refinement`, `lemma2-eq21-c-scaling`)'
   alshammari2025:eq18:rule_3n1:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: 'yes: the rule is quoted with its D^3 term'
-    rebuttal: (18) follows (17)'s labelling, and there its D^3 indices n, n, n+1 are right
-    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
-      fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
-      erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
-      so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
-      kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
-      lemma2-eq21-c-scaling)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes: the rule is quoted with its $D^3$ term'
+    rebuttal: '(18) follows (17)''s labelling, and there its $D^3$ indices $n$, $n$, $n+1$ are right'
+    outcome: 'succeeds against the withdrawn row `eq18:d3_term` (which read (18)''s $D^3$ index in (4)''s labelling:
+      withdrawn); fails against (4): no reading of $D^3$ gives the printed rules with (4)''s indices. Merged with (17)
+      into one inconsistent erratum (severity statement: (18) is asserted in the text, outside any proof). Third
+      referee: severity lowered from statement to notation -- each printed rule of (17)-(18) holds in its own
+      labelling on every sampled exact data set (rows `*_labels18`: 81 samples for (17), 405 for (18); checked, not
+      proven), so no asserted relation is false; what disagrees is the index convention of two displays, a label
+      defect of the kind of `lemma3-level-index`; the failures of the proof that uses (18) are errata of their own
+      (`lemma2-d3-refinement`, `lemma2-eq21-c-scaling`)'
   alshammari2025:eq18:rule_3n2:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: 'yes: the rule is quoted with its D^3 term'
-    rebuttal: (18) follows (17)'s labelling, and there its D^3 indices n, n, n+1 are right
-    outcome: 'succeeds against the withdrawn row eq18:d3_term (which read (18)''s D^3 index in (4)''s labelling: withdrawn);
-      fails against (4): no reading of D^3 gives the printed rules with (4)''s indices. Merged with (17) into one inconsistent
-      erratum (severity statement: (18) is asserted in the text, outside any proof). Third referee: severity lowered
-      from statement to notation -- each printed rule of (17)-(18) holds in its own labelling on every sampled exact data set (rows *_labels18: 81 samples for (17), 405 for (18); checked, not proven),
-      so no asserted relation is false; what disagrees is the index convention of two displays, a label defect of the
-      kind of lemma3-level-index; the failures of the proof that uses (18) are errata of their own (lemma2-d3-refinement,
-      lemma2-eq21-c-scaling)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes: the rule is quoted with its $D^3$ term'
+    rebuttal: '(18) follows (17)''s labelling, and there its $D^3$ indices $n$, $n$, $n+1$ are right'
+    outcome: 'succeeds against the withdrawn row `eq18:d3_term` (which read (18)''s $D^3$ index in (4)''s labelling:
+      withdrawn); fails against (4): no reading of $D^3$ gives the printed rules with (4)''s indices. Merged with (17)
+      into one inconsistent erratum (severity statement: (18) is asserted in the text, outside any proof). Third
+      referee: severity lowered from statement to notation -- each printed rule of (17)-(18) holds in its own
+      labelling on every sampled exact data set (rows `*_labels18`: 81 samples for (17), 405 for (18); checked, not
+      proven), so no asserted relation is false; what disagrees is the index convention of two displays, a label
+      defect of the kind of `lemma3-level-index`; the failures of the proof that uses (18) are errata of their own
+      (`lemma2-d3-refinement`, `lemma2-eq21-c-scaling`)'
   alshammari2025:lemma2:proof_3j_identity:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: yes (proof lines, no further hypothesis; psi0 of (5) incl. (16))
-    rebuttal: D^3 is ours to define; the 7 may be part of the definition of D^3 at level i+1
-    outcome: 'fails: a D^3 scaled by 7 at every level gives (D^3 g^(i+1))_3j = (D^3 g^i)_j again, never 7 times
-      it; the 49/3, -28/3 bound has a right side that can be negative for any reading. Verdict stands'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes (proof lines, no further hypothesis; $\psi_0$ of (5) incl. (16))'
+    rebuttal: '$D^3$ is ours to define; the 7 may be part of the definition of $D^3$ at level $i+1$'
+    outcome: 'fails: a $D^3$ scaled by 7 at every level gives $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ again, never 7 times
+      it; the $49/3$, $-28/3$ bound has a right side that can be negative for any reading. Verdict stands'
   alshammari2025:lemma2:proof_3j_expansion:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: yes (proof lines, no further hypothesis; psi0 of (5) incl. (16))
-    rebuttal: D^3 is ours to define; the 7 may be part of the definition of D^3 at level i+1
-    outcome: 'fails: a D^3 scaled by 7 at every level gives (D^3 g^(i+1))_3j = (D^3 g^i)_j again, never 7 times
-      it; the 49/3, -28/3 bound has a right side that can be negative for any reading. Verdict stands'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes (proof lines, no further hypothesis; $\psi_0$ of (5) incl. (16))'
+    rebuttal: '$D^3$ is ours to define; the 7 may be part of the definition of $D^3$ at level $i+1$'
+    outcome: 'fails: a $D^3$ scaled by 7 at every level gives $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ again, never 7 times
+      it; the $49/3$, $-28/3$ bound has a right side that can be negative for any reading. Verdict stands'
   alshammari2025:lemma2:proof_3j2_bound:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: yes (proof lines, no further hypothesis; psi0 of (5) incl. (16))
-    rebuttal: D^3 is ours to define; the 7 may be part of the definition of D^3 at level i+1
-    outcome: 'fails: a D^3 scaled by 7 at every level gives (D^3 g^(i+1))_3j = (D^3 g^i)_j again, never 7 times
-      it; the 49/3, -28/3 bound has a right side that can be negative for any reading. Verdict stands'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes (proof lines, no further hypothesis; $\psi_0$ of (5) incl. (16))'
+    rebuttal: '$D^3$ is ours to define; the 7 may be part of the definition of $D^3$ at level $i+1$'
+    outcome: 'fails: a $D^3$ scaled by 7 at every level gives $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ again, never 7 times
+      it; the $49/3$, $-28/3$ bound has a right side that can be negative for any reading. Verdict stands'
   alshammari2025:lemma2:proof_3j1_expansion_from18:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)), each with the three rules of (18) as an assumption (the line is
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)), each with the three rules of (18) as an assumption (the line is
       derived ''from ... the identities in (18)'')'
     hypothesis: 'yes: the quote carries ''From the discussion above and the identities in (18), it follows that'''
-    rebuttal: D^3 is undefined; the line holds under the forward reading with (4)'s indices (row lemma2:proof_3j1_expansion,
-      match), so it is not false
-    outcome: 'fails: the reading is not fitted -- every reading is tried and (18) is only the premise the proof
-      itself cites; under the readings where the line holds (18) fails, under the only readings where (18) holds
-      (D(D^2) = D^2(D), (18)''s labelling) the line fails. The step does not follow from (18) under any reading:
-      false, proof; part of lemma2-d3-refinement (a D^3 refinement relation of the same proof)'
+    rebuttal: '$D^3$ is undefined; the line holds under the forward reading with (4)''s indices (row
+      `lemma2:proof_3j1_expansion`, match), so it is not false'
+    outcome: 'fails: the reading is not fitted -- every reading is tried and (18) is only the premise the proof itself
+      cites; under the readings where the line holds (18) fails, under the only readings where (18) holds ($D(D^2) =
+      D^2(D)$, (18)''s labelling) the line fails. The step does not follow from (18) under any reading: false, proof;
+      part of `lemma2-d3-refinement` (a $D^3$ refinement relation of the same proof)'
   alshammari2025:lemma2:proof_3j1_bound_from18:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)), each with the three rules of (18) as an assumption'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)), each with the three rules of (18) as an assumption'
     hypothesis: 'yes: the quote carries ''From the discussion above and the identities in (18), it follows that'''
-    rebuttal: the bound holds under the forward reading with (4)'s indices and the centred reading in (18)'s labelling
-      (row lemma2:proof_3j1_bound, match)
-    outcome: 'fails: under those readings (18) fails; where (18) holds (D^3 g^(i+1))_(3j+1) = (7-7psi0)/3 (D^3 g^i)_j
-      + (7psi0-4)/3 (D^3 g^i)_(j+1) is not bounded by 7 |(D^3 g^i)_j|. Same defect as the expansion row (one erratum)'
+    rebuttal: 'the bound holds under the forward reading with (4)''s indices and the centred reading in (18)''s
+      labelling (row `lemma2:proof_3j1_bound`, match)'
+    outcome: 'fails: under those readings (18) fails; where (18) holds $(D^3 g^{i+1})_{3j+1} = \frac{7-7\psi_0}{3}
+      (D^3 g^i)_j + \frac{7\psi_0-4}{3} (D^3 g^i)_{j+1}$ is not bounded by $7 |(D^3 g^i)_j|$. Same defect as the
+      expansion row (one erratum)'
   alshammari2025:eq21:inequality_3j:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); c > 0 of Definition 4'
-    hypothesis: 'yes: c ranges over 1/10 .. 1000 as Definition 4 allows any c > 0'
-    rebuttal: c may be chosen small enough
-    outcome: 'fails: Lemma 2 and (21) are stated for the c of Condition-M, any c > 0, and the proof imposes no bound
-      on c; for c = 10 (and even c = 1/10 under one reading) the inequality fails. Verdict stands'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); $c > 0$ of Definition 4'
+    hypothesis: 'yes: $c$ ranges over 1/10 .. 1000 as Definition 4 allows any $c > 0$'
+    rebuttal: '$c$ may be chosen small enough'
+    outcome: 'fails: Lemma 2 and (21) are stated for the $c$ of Condition-M, any $c > 0$, and the proof imposes no
+      bound on $c$; for $c = 10$ (and even $c = 1/10$ under one reading) the inequality fails. Verdict stands'
   alshammari2025:lemma2:proof_3j1_inequality:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); c > 0 of Definition 4'
-    hypothesis: 'yes: c ranges over 1/10 .. 1000 as Definition 4 allows any c > 0'
-    rebuttal: c may be chosen small enough
-    outcome: 'fails: Lemma 2 and (21) are stated for the c of Condition-M, any c > 0, and the proof imposes no bound
-      on c; for c = 10 (and even c = 1/10 under one reading) the inequality fails. Verdict stands'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); $c > 0$ of Definition 4'
+    hypothesis: 'yes: $c$ ranges over 1/10 .. 1000 as Definition 4 allows any $c > 0$'
+    rebuttal: '$c$ may be chosen small enough'
+    outcome: 'fails: Lemma 2 and (21) are stated for the $c$ of Condition-M, any $c > 0$, and the proof imposes no
+      bound on $c$; for $c = 10$ (and even $c = 1/10$ under one reading) the inequality fails. Verdict stands'
   alshammari2025:lemma2:proof_last_line_index:
-    definition: the case n = 3j+2 of (20)
+    definition: 'the case $n = 3j+2$ of (20)'
     hypothesis: not needed (a label)
     rebuttal: the printed line is still true
-    outcome: 'true (lemma2:proof_last_line matches), but it is not the inequality the case must prove: index slip
+    outcome: 'true (`lemma2:proof_last_line` matches), but it is not the inequality the case must prove: index slip
       (typo, notation)'
   alshammari2025:lemma2:induction_range:
-    definition: the induction of the proof (base case i0, (20)/(26) claimed for i >= i0)
+    definition: 'the induction of the proof (base case $i_0$, (20)/(26) claimed for $i \ge i_0$)'
     hypothesis: not needed (a label)
-    rebuttal: '''i > i0'' is read as ''some i already reached'', a harmless slip'
-    outcome: 'a slip, but as printed the step from i0 to i0+1 is not assumed: typo, notation (one erratum for
+    rebuttal: '''$i > i_0$'' is read as ''some $i$ already reached'', a harmless slip'
+    outcome: 'a slip, but as printed the step from $i_0$ to $i_0+1$ is not assumed: typo, notation (one erratum for
       both proofs)'
   alshammari2025:thm7:induction_range:
-    definition: the induction of the proof (base case i0, (20)/(26) claimed for i >= i0)
+    definition: 'the induction of the proof (base case $i_0$, (20)/(26) claimed for $i \ge i_0$)'
     hypothesis: not needed (a label)
-    rebuttal: '''i > i0'' is read as ''some i already reached'', a harmless slip'
-    outcome: 'a slip, but as printed the step from i0 to i0+1 is not assumed: typo, notation (one erratum for
+    rebuttal: '''$i > i_0$'' is read as ''some $i$ already reached'', a harmless slip'
+    outcome: 'a slip, but as printed the step from $i_0$ to $i_0+1$ is not assumed: typo, notation (one erratum for
       both proofs)'
   alshammari2025:lemma3:index_level:
-    definition: R_B g^i is the level-(i+1) data ((15), (17))
+    definition: '$R_B g^i$ is the level-$(i+1)$ data ((15), (17))'
     hypothesis: not needed (a label)
-    rebuttal: g^{i+1} may be read as the data on which R_B acts at step i+1
-    outcome: 'fails: the right sides are (D^2 g^i), so R_B acts on g^i; a misprint (typo, notation)'
+    rebuttal: '$g^{i+1}$ may be read as the data on which $R_B$ acts at step $i+1$'
+    outcome: 'fails: the right sides are $(D^2 g^i)$, so $R_B$ acts on $g^i$; a misprint (typo, notation)'
   alshammari2025:lemma5:zeros:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: 'yes: the quote names ''the refinement algorithm given in (4)''; no psi0 restriction is stated'
-    rebuttal: Lemma 5 is meant on (16) with psi0 of (5)
-    outcome: 'fails on (16) too: the factors (7psi0-4)/3, (11-14psi0)/3 vanish only at psi0 = 4/7 and 11/14, and
-      -161/27 is never a factor for psi0 in (16); verdict stands (false, statement). Second referee, recomputed
-      independently (fractions, (4)''s labelling, D^3 = D(D^2)): nabla(D^3 g^(i+1))_(3n+r) = t_r/3 nabla(D^3 g^i)_(n+1)
-      with t = (7psi0-4, 11-14psi0, 7psi0-4) (all 1/3 at psi0 = 5/7); zeros at both 3n+1 and 3n+2 would need 11-14psi0
-      = 7psi0-4 = 0 (the same pair in (18)''s labelling), so (24) fails for every psi0; the first relation alone holds
-      only at psi0 = -125/63, outside (5)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes: the quote names ''the refinement algorithm given in (4)''; no $\psi_0$ restriction is stated'
+    rebuttal: 'Lemma 5 is meant on (16) with $\psi_0$ of (5)'
+    outcome: 'fails on (16) too: the factors $(7\psi_0-4)/3$, $(11-14\psi_0)/3$ vanish only at $\psi_0 = 4/7$ and
+      $11/14$, and $-161/27$ is never a factor for $\psi_0$ in (16); verdict stands (false, statement). Second
+      referee, recomputed independently (fractions, (4)''s labelling, $D^3 = D(D^2)$): $\nabla(D^3 g^{i+1})_{3n+r} =
+      t_r/3 \, \nabla(D^3 g^i)_{n+1}$ with $t = (7\psi_0-4, 11-14\psi_0, 7\psi_0-4)$ (all $1/3$ at $\psi_0 = 5/7$);
+      zeros at both $3n+1$ and $3n+2$ would need $11-14\psi_0 = 7\psi_0-4 = 0$ (the same pair in (18)''s labelling),
+      so (24) fails for every $\psi_0$; the first relation alone holds only at $\psi_0 = -125/63$, outside (5)'
   alshammari2025:lemma5:eq24_first:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
-    hypothesis: 'yes: the quote names ''the refinement algorithm given in (4)''; no psi0 restriction is stated'
-    rebuttal: Lemma 5 is meant on (16) with psi0 of (5)
-    outcome: 'fails on (16) too: the factors (7psi0-4)/3, (11-14psi0)/3 vanish only at psi0 = 4/7 and 11/14, and
-      -161/27 is never a factor for psi0 in (16); verdict stands (false, statement). Second referee, recomputed
-      independently (fractions, (4)''s labelling, D^3 = D(D^2)): nabla(D^3 g^(i+1))_(3n+r) = t_r/3 nabla(D^3 g^i)_(n+1)
-      with t = (7psi0-4, 11-14psi0, 7psi0-4) (all 1/3 at psi0 = 5/7); zeros at both 3n+1 and 3n+2 would need 11-14psi0
-      = 7psi0-4 = 0 (the same pair in (18)''s labelling), so (24) fails for every psi0; the first relation alone holds
-      only at psi0 = -125/63, outside (5)'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
+    hypothesis: 'yes: the quote names ''the refinement algorithm given in (4)''; no $\psi_0$ restriction is stated'
+    rebuttal: 'Lemma 5 is meant on (16) with $\psi_0$ of (5)'
+    outcome: 'fails on (16) too: the factors $(7\psi_0-4)/3$, $(11-14\psi_0)/3$ vanish only at $\psi_0 = 4/7$ and
+      $11/14$, and $-161/27$ is never a factor for $\psi_0$ in (16); verdict stands (false, statement). Second
+      referee, recomputed independently (fractions, (4)''s labelling, $D^3 = D(D^2)$): $\nabla(D^3 g^{i+1})_{3n+r} =
+      t_r/3 \, \nabla(D^3 g^i)_{n+1}$ with $t = (7\psi_0-4, 11-14\psi_0, 7\psi_0-4)$ (all $1/3$ at $\psi_0 = 5/7$);
+      zeros at both $3n+1$ and $3n+2$ would need $11-14\psi_0 = 7\psi_0-4 = 0$ (the same pair in (18)''s labelling),
+      so (24) fails for every $\psi_0$; the first relation alone holds only at $\psi_0 = -125/63$, outside (5)'
   alshammari2025:lemma5:proof_line1:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: a proof line, no further hypothesis'
-    rebuttal: the lines use the scaling of the paper's own D^3
+    rebuttal: 'the lines use the scaling of the paper''s own $D^3$'
     outcome: fails under all eight readings; verdict stands
   alshammari2025:lemma5:proof_line2:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18))'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18))'
     hypothesis: 'yes: a proof line, no further hypothesis'
-    rebuttal: the lines use the scaling of the paper's own D^3
+    rebuttal: 'the lines use the scaling of the paper''s own $D^3$'
     outcome: fails under all eight readings; verdict stands
   alshammari2025:lemma5:proof_arithmetic:
     definition: plain arithmetic of the displayed line
     hypothesis: yes (no hypothesis)
-    rebuttal: at psi0 = 0 the constants are meant
-    outcome: 'fails even at psi0 = 0: -7/9 - 98/81 = -161/81; typo (27 for 81) plus dropped factors'
+    rebuttal: 'at $\psi_0 = 0$ the constants are meant'
+    outcome: 'fails even at $\psi_0 = 0$: $-7/9 - 98/81 = -161/81$; typo (27 for 81) plus dropped factors'
   alshammari2025:thm7:needs_condition_a:
-    definition: Delta of (1), D^2 of (2); the second divided-difference mask m^[2] (Theorem 4 proof)
-    hypothesis: 'yes: the quote carries ''with ψ_0 in (16)'' and Condition-A'
+    definition: '$\Delta$ of (1), $D^2$ of (2); the second divided-difference mask $m^{[2]}$ (Theorem 4 proof)'
+    hypothesis: 'yes: the quote carries ''with $\psi_0$ in (16)'' and Condition-A'
     rebuttal: Theorem 7 is true; a superfluous hypothesis is not an error
-    outcome: 'succeeds in part: the theorem is true (thm7:convex match), so the class is understated, not false;
-      the paper presents the restriction as needed (''under a moderate restriction''), so the understatement stands'
+    outcome: 'succeeds in part: the theorem is true (`thm7:convex` match), so the class is understated, not false; the
+      paper presents the restriction as needed (''under a moderate restriction''), so the understatement stands'
   alshammari2025:thm7:eq25_implies_eq26:
-    definition: (25) and (26) as printed; D^3 = D(D^2) of (18), nabla of (1)
-    hypothesis: 'yes: Condition-A''s 3^{-2i_0} and (26)''s 3^{-i} are both quoted'
-    rebuttal: at the start i = i0 = 0 the two coincide
-    outcome: 'fails for i0 >= 1, which (25) allows (grid 3^-i0 Z); the two places disagree: inconsistent'
+    definition: '(25) and (26) as printed; $D^3 = D(D^2)$ of (18), $\nabla$ of (1)'
+    hypothesis: 'yes: Condition-A''s $3^{-2i_0}$ and (26)''s $3^{-i}$ are both quoted'
+    rebuttal: 'at the start $i = i_0 = 0$ the two coincide'
+    outcome: 'fails for $i_0 \ge 1$, which (25) allows (grid $3^{-i_0} \mathbb{Z}$); the two places disagree:
+      inconsistent'
   alshammari2025:thm7:proof_case_3n_a:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); c > 0 of Definition 5'
-    hypothesis: 'yes: psi0 in (16) as Theorem 7 states, c over 1/10 .. 1000'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); $c > 0$ of Definition 5'
+    hypothesis: 'yes: $\psi_0$ in (16) as Theorem 7 states, $c$ over 1/10 .. 1000'
     rebuttal: the lines hold under the induction hypothesis
     outcome: the first displays are claimed for all data (the hypothesis enters only in the next sentence) and fail
       for all eight readings; verdict stands
   alshammari2025:thm7:proof_case_3n_b:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); c > 0 of Definition 5'
-    hypothesis: 'yes: psi0 in (16) as Theorem 7 states, c over 1/10 .. 1000'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); $c > 0$ of Definition 5'
+    hypothesis: 'yes: $\psi_0$ in (16) as Theorem 7 states, $c$ over 1/10 .. 1000'
     rebuttal: the lines hold under the induction hypothesis
     outcome: the first displays are claimed for all data (the hypothesis enters only in the next sentence) and fail
       for all eight readings; verdict stands
   alshammari2025:thm7:proof_case_3n_plus_1_a:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); c > 0 of Definition 5'
-    hypothesis: 'yes: psi0 in (16) as Theorem 7 states, c over 1/10 .. 1000'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); $c > 0$ of Definition 5'
+    hypothesis: 'yes: $\psi_0$ in (16) as Theorem 7 states, $c$ over 1/10 .. 1000'
     rebuttal: the lines hold under the induction hypothesis
     outcome: the first displays are claimed for all data (the hypothesis enters only in the next sentence) and fail
       for all eight readings; verdict stands
   alshammari2025:thm7:proof_case_3n_plus_1_b:
-    definition: 'D, D^2 of (2), nabla of (1); D^3 undefined: every reading tried (D(D^2) = D^2(D), forward, centred)
-      in both labellings ((4) and (17)-(18)); c > 0 of Definition 5'
-    hypothesis: 'yes: psi0 in (16) as Theorem 7 states, c over 1/10 .. 1000'
+    definition: '$D$, $D^2$ of (2), $\nabla$ of (1); $D^3$ undefined: every reading tried ($D(D^2) = D^2(D)$, forward,
+      centred) in both labellings ((4) and (17)-(18)); $c > 0$ of Definition 5'
+    hypothesis: 'yes: $\psi_0$ in (16) as Theorem 7 states, $c$ over 1/10 .. 1000'
     rebuttal: the lines hold under the induction hypothesis
     outcome: the first displays are claimed for all data (the hypothesis enters only in the next sentence) and fail
       for all eight readings; verdict stands
   alshammari2025:thm7:proof_case_labels:
-    definition: i is the level (2); the displayed cases are 3n-1, 3n, 3n+1
+    definition: '$i$ is the level (2); the displayed cases are $3n-1$, $3n$, $3n+1$'
     hypothesis: not needed (a label)
     rebuttal: a harmless slip
     outcome: a slip, recorded as typo/notation
@@ -701,91 +737,100 @@ notes:
     rebuttal: the figure was drawn for both
     outcome: 'the two places still name different values: inconsistent, value'
   alshammari2025:fig4:label_psi_m1o5:
-    definition: C^m of Definition 2; exact smoothness by the exact norm test (certificate) and the spectral bound
-    hypothesis: the caption names the level 'C^0' for psi0 = -1/5
-    rebuttal: C^0 is true (C^1 implies C^0) and Theorem 4 gives C^1 only for psi0 > -1/14
-    outcome: 'the statement holds, but strictly more (C^1) holds and the caption presents the level as exact: understated
-      (was mismatch by equality of levels)'
+    definition: '$C^m$ of Definition 2; exact smoothness by the exact norm test (certificate) and the spectral bound'
+    hypothesis: 'the caption names the level ''$C^0$'' for $\psi_0 = -1/5$'
+    rebuttal: '$C^0$ is true ($C^1$ implies $C^0$) and Theorem 4 gives $C^1$ only for $\psi_0 > -1/14$'
+    outcome: 'the statement holds, but strictly more ($C^1$) holds and the caption presents the level as exact:
+      understated (was mismatch by equality of levels)'
   alshammari2025:fig6:psi0_caption_vs_text:
     definition: the text and caption of Example 6
     hypothesis: not needed (a count)
-    rebuttal: 2/7 is an extra illustration
+    rebuttal: '$2/7$ is an extra illustration'
     outcome: 'the text names four values and claims convexity for them; the caption adds a fifth whose limit is
       not convex: inconsistent, notation'
   alshammari2025:ex5:difference_11:
-    definition: 'nabla g_n of (1) (unscaled: Table 3 is on the integers)'
+    definition: '$\nabla g_n$ of (1) (unscaled: Table 3 is on the integers)'
     hypothesis: no hypothesis is involved here
     rebuttal: the list is padded to the length of the data
     outcome: '11 entries for 10 differences; entries 1-10 agree: a count misprint (typo, notation)'
   alshammari2025:ex5:strictly_monotone:
-    definition: 'strictly monotone: nabla g_n > 0 for all n'
+    definition: 'strictly monotone: $\nabla g_n > 0$ for all $n$'
     hypothesis: no hypothesis is involved here
     rebuttal: the underlying function is strictly monotone; the 1.0 are rounded
     outcome: the quote is about 'the initial data', the printed values, which repeat 1.0 three times; verdict stands
       (false, value)
   alshammari2025:ex5:condition_m:
-    definition: (19) with D^3 = D(D^2), the reading under which (18) holds; c > 0
-    hypothesis: 'yes: the quote now carries (19) and ''where c > 0'''
-    rebuttal: D^3 undefined; under the forward reading the flat indices have no D^3 inside Table 3
-    outcome: 'fails: with the data of Table 3 alone the D(D^2) reading gives Dg_9 = 0, D^3 g_9 = 0.09; the forward/centred
-      readings need data beyond Table 3, and the constant extension fails at the left end; verdict stands'
+    definition: '(19) with $D^3 = D(D^2)$, the reading under which (18) holds; $c > 0$'
+    hypothesis: 'yes: the quote now carries (19) and ''where $c > 0$'''
+    rebuttal: '$D^3$ undefined; under the forward reading the flat indices have no $D^3$ inside Table 3'
+    outcome: 'fails: with the data of Table 3 alone the $D(D^2)$ reading gives $Dg_9 = 0$, $D^3 g_9 = 0.09$; the
+      forward/centred readings need data beyond Table 3, and the constant extension fails at the left end; verdict
+      stands'
   alshammari2025:ex6:difference_1:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_3:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_4:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_5:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_6:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_7:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_8:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:difference_9:
-    definition: Delta g_n of (1) (D^2 of (2) needs a grid 3^-i0 Z; Table 5 is on 0.5 Z)
+    definition: '$\Delta g_n$ of (1) ($D^2$ of (2) needs a grid $3^{-i_0} \mathbb{Z}$; Table 5 is on $0.5
+      \mathbb{Z}$)'
     hypothesis: 'no hypothesis: printed values of the data'
-    rebuttal: the list is the whole list misaligned or scaled (e.g. by h^-2, h = 1/2)
+    rebuttal: 'the list is the whole list misaligned or scaled (e.g. by $h^{-2}$, $h = 1/2$)'
     outcome: 'fails: no shift, no common scale factor and not the first differences reproduce it; one erratum for
       the eight entries (counted once, not eight times)'
   alshammari2025:ex6:convex_psi_2o7:
-    definition: 'convexity of the limit: nonnegative exact second derivative (fig6)'
-    hypothesis: the quote (text) names 3/7; the caption names 2/7
+    definition: 'convexity of the limit: nonnegative exact second derivative (`fig6`)'
+    hypothesis: 'the quote (text) names $3/7$; the caption names $2/7$'
     rebuttal: these values lie outside (16), where Theorem 7 is not claimed
     outcome: the example nevertheless claims convexity for them ('maintain the convexity') and shows them; verdict
       stands (false, value)
   alshammari2025:ex6:convex_psi_3o7:
-    definition: 'convexity of the limit: nonnegative exact second derivative (fig6)'
-    hypothesis: the quote (text) names 3/7; the caption names 2/7
+    definition: 'convexity of the limit: nonnegative exact second derivative (`fig6`)'
+    hypothesis: 'the quote (text) names $3/7$; the caption names $2/7$'
     rebuttal: these values lie outside (16), where Theorem 7 is not claimed
     outcome: the example nevertheless claims convexity for them ('maintain the convexity') and shows them; verdict
       stands (false, value)
