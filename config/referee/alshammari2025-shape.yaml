@@ -836,20 +836,20 @@ notes:
       stands (false, value)
 coverage:
 - section: Sect. 5
-  statement: (15) R_A g^i := R_B g^i - 3^{-2i-4}(1 - psi0) D_2(g^i)
+  statement: '(15) $R_A g^i := R_B g^i - 3^{-2i-4}(1 - \psi_0) D_2(g^i)$'
   claims:
   - alshammari2025:eq15:rb_minus_d2
 - section: Sect. 5
-  statement: (15) printed mask B (11 entries, three 13/27) equals R_A(1); Remark 1 / Table 1 print 10 entries
+  statement: '(15) printed mask $B$ (11 entries, three $13/27$) equals $R_A(1)$; Remark 1 / Table 1 print 10 entries'
   claims:
   - alshammari2025:sect5:b_mask_is_psi1
   - alshammari2025:table1:psi1_row
 - section: Sect. 5
-  statement: '''R_B denotes the cubic B-spline associated with the mask'' B'
+  statement: '''$R_B$ denotes the cubic B-spline associated with the mask'' $B$'
   claims:
   - alshammari2025:table1:psi1_is_cubic_bspline
 - section: Sect. 5
-  statement: '''If psi0 = 0, the proposed algorithm becomes the four-point refinement algorithm'''
+  statement: '''If $\psi_0 = 0$, the proposed algorithm becomes the four-point refinement algorithm'''
   claims:
   - alshammari2025:table1:psi0_is_rd
   - alshammari2025:ex2:psi0_zero_rd
@@ -857,244 +857,246 @@ coverage:
   statement: '''The interpolatory nature ... artifacts (such as self-intersection)'''
   reason: 'not checkable: informal remark on interpolatory schemes'
 - section: Sect. 5
-  statement: (16) 4/7 < psi0 < 1 'provide the best smoothness'
+  statement: '(16) $4/7 < \psi_0 < 1$ ''provide the best smoothness'''
   claims:
   - alshammari2025:eq16:best_smoothness
   - alshammari2025:thm4:c3_range
 - section: Sect. 5
   statement: 'after (16): ''as given in theorem 4.3'' (no Theorem 4.3; Theorem 4 meant)'
-  reason: recorded under the accuracy referee's erratum alshammari2025:theorem-cross-references, which lists this
-    location (row ex1:theorem_reference); no second row so that one defect stays one erratum
+  reason: 'recorded under the accuracy referee''s erratum `alshammari2025:theorem-cross-references`, which lists this
+    location (row `ex1:theorem_reference`); no second row so that one defect stays one erratum'
 - section: Sect. 5.1
-  statement: '''we prove that if ... (Dg^i)_n >= 0 ... then (Dg^{i+1})_n >= 0'' under a mild assumption'
+  statement: '''we prove that if ... $(Dg^i)_n \ge 0$ ... then $(Dg^{i+1})_n \ge 0$'' under a mild assumption'
   claims:
   - alshammari2025:thm6:monotone
   - alshammari2025:thm6:unconditional_range
 - section: Sect. 5.1, (17)
-  statement: (DR_B g^i)_{3n} rule
+  statement: '$(DR_B g^i)_{3n}$ rule'
   claims:
   - alshammari2025:eq17:rule_3n
   - alshammari2025:eq17:rule_3n_labels18
 - section: Sect. 5.1, (17)
-  statement: (DR_B g^i)_{3n+1} rule
+  statement: '$(DR_B g^i)_{3n+1}$ rule'
   claims:
   - alshammari2025:eq17:rule_3n1
   - alshammari2025:eq17:rule_3n1_labels18
 - section: Sect. 5.1, (17)
-  statement: (DR_B g^i)_{3n+2} rule
+  statement: '$(DR_B g^i)_{3n+2}$ rule'
   claims:
   - alshammari2025:eq17:rule_3n2
   - alshammari2025:eq17:rule_3n2_labels18
 - section: Sect. 5.1, (17)
-  statement: the three rules as one mask; 'R_B-algorithm preserves monotonicity'
+  statement: 'the three rules as one mask; ''$R_B$-algorithm preserves monotonicity'''
   claims:
   - alshammari2025:eq17:rb_difference_rules
   - alshammari2025:sect1:rb_shape
 - section: Sect. 5.1, (18)
-  statement: (Dg^{i+1})_{3n} rule with its D^3 term
+  statement: '$(Dg^{i+1})_{3n}$ rule with its $D^3$ term'
   claims:
   - alshammari2025:eq18:rule_3n
   - alshammari2025:eq18:rule_3n_labels18
 - section: Sect. 5.1, (18)
-  statement: (Dg^{i+1})_{3n+1} rule with its D^3 term
+  statement: '$(Dg^{i+1})_{3n+1}$ rule with its $D^3$ term'
   claims:
   - alshammari2025:eq18:rule_3n1
   - alshammari2025:eq18:rule_3n1_labels18
 - section: Sect. 5.1, (18)
-  statement: (Dg^{i+1})_{3n+2} rule with its D^3 term
+  statement: '$(Dg^{i+1})_{3n+2}$ rule with its $D^3$ term'
   claims:
   - alshammari2025:eq18:rule_3n2
   - alshammari2025:eq18:rule_3n2_labels18
 - section: Sect. 5.1, (18)
-  statement: factor and index of the D^3 term (former row eq18:d3_term)
-  reason: 'withdrawn: it read (18)''s D^3 index in the labelling of (4) while (18)''s own labelling is that of (17),
-    where the printed indices n, n, n+1 are right; replaced by eq18:rule_* (with (4)''s indices) and eq18:rule_*_labels18
-    (with (18)''s)'
+  statement: 'factor and index of the $D^3$ term (former row `eq18:d3_term`)'
+  reason: 'withdrawn: it read (18)''s $D^3$ index in the labelling of (4) while (18)''s own labelling is that of (17),
+    where the printed indices $n$, $n$, $n+1$ are right; replaced by `eq18:rule_*` (with (4)''s indices) and
+    `eq18:rule_*_labels18` (with (18)''s)'
 - section: Definition 4
-  statement: Condition-M (19) with psi0 of (5) and c > 0
+  statement: 'Condition-M (19) with $\psi_0$ of (5) and $c > 0$'
   claims:
   - alshammari2025:lemma2:eq20
   - alshammari2025:ex5:condition_m
 - section: Lemma 2
-  statement: (20) for each i >= i0 under Condition-M
+  statement: '(20) for each $i \ge i_0$ under Condition-M'
   claims:
   - alshammari2025:lemma2:eq20
   - alshammari2025:lemma2:induction_step
   - alshammari2025:lemma2:induction_step_range16
 - section: Lemma 2 proof
-  statement: '''(20) is accurate for i0'' (the hypothesis) and the induction set-up'
+  statement: '''(20) is accurate for $i_0$'' (the hypothesis) and the induction set-up'
   reason: 'not checkable beyond (20): restates the hypothesis'
 - section: Lemma 2 proof
-  statement: '''Under the assumption that (20) is satisfied for i > i0'' (range of the induction hypothesis)'
+  statement: '''Under the assumption that (20) is satisfied for $i > i_0$'' (range of the induction hypothesis)'
   claims:
   - alshammari2025:lemma2:induction_range
 - section: Theorem 7 proof
-  statement: '''supposing the inequality (26) holds for the case i > i0'' (range of the induction hypothesis)'
+  statement: '''supposing the inequality (26) holds for the case $i > i_0$'' (range of the induction hypothesis)'
   claims:
   - alshammari2025:thm7:induction_range
 - section: Lemma 2 proof
-  statement: target line (Dg^{i+1})_n >= 3^{-2(i+1)} (1-psi0)/c |(D^3 g^{i+1})_n|
+  statement: 'target line $(Dg^{i+1})_n \ge 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3 g^{i+1})_n|$'
   claims:
   - alshammari2025:lemma2:induction_step
   - alshammari2025:lemma2:induction_step_range16
 - section: Lemma 2 proof
-  statement: (D^3 g^{i+1})_{3j} = 7 . 3^{2(i+1)}((Dg^{i+1})_{3j-1} - 2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1})
+  statement: '$(D^3 g^{i+1})_{3j} = 7 \cdot 3^{2(i+1)}((Dg^{i+1})_{3j-1} - 2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1})$'
   claims:
   - alshammari2025:lemma2:proof_3j_identity
 - section: Lemma 2 proof
-  statement: = 7(D^3 g^i)_j - (1-psi0)/9 . 7(21 - 42 + 21)(D^3 g^i)_j
+  statement: '$= 7(D^3 g^i)_j - \frac{1-\psi_0}{9} \cdot 7(21 - 42 + 21)(D^3 g^i)_j$'
   claims:
   - alshammari2025:lemma2:proof_3j_expansion
 - section: Lemma 2 proof
-  statement: '|(D^3 g^{i+1})_{3j}| <= 7|(D^3 g^i)_j|'
+  statement: '$|(D^3 g^{i+1})_{3j}| \le 7|(D^3 g^i)_j|$'
   claims:
   - alshammari2025:eq21:lemma2_3j_bound
 - section: Lemma 2 proof
-  statement: (21) the case 3j inequality
+  statement: '(21) the case $3j$ inequality'
   claims:
   - alshammari2025:eq21:inequality_3j
 - section: Lemma 2 proof
-  statement: '''The induction hypothesis for i ensures that the last term does not take negative values'''
-  reason: follows from (20) at level i once (21) holds; (21) is the failing step (eq21:inequality_3j)
+  statement: '''The induction hypothesis for $i$ ensures that the last term does not take negative values'''
+  reason: 'follows from (20) at level $i$ once (21) holds; (21) is the failing step (`eq21:inequality_3j`)'
 - section: Lemma 2 proof
-  statement: (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - (1-psi0)/9 . 7(21 - 42 + 21)(D^3 g^i)_j
+  statement: '$(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1-\psi_0}{9} \cdot 7(21 - 42 + 21)(D^3 g^i)_j$'
   claims:
   - alshammari2025:lemma2:proof_3j1_expansion
   - alshammari2025:lemma2:proof_3j1_expansion_from18
 - section: Lemma 2 proof
-  statement: '|(D^3 g^{i+1})_{3j+1}| <= 7|(D^3 g^i)_j|'
+  statement: '$|(D^3 g^{i+1})_{3j+1}| \le 7|(D^3 g^i)_j|$'
   claims:
   - alshammari2025:lemma2:proof_3j1_bound
   - alshammari2025:lemma2:proof_3j1_bound_from18
 - section: Lemma 2 proof
-  statement: the case 3j+1 inequality (1/9, 4/9, 4/9)
+  statement: 'the case $3j+1$ inequality ($1/9$, $4/9$, $4/9$)'
   claims:
   - alshammari2025:lemma2:proof_3j1_inequality
 - section: Lemma 2 proof
-  statement: '|(D^3 g^{i+1})_{3j+2}| <= 49/3 |(D^3 g^i)_j| + (-28)/3 |(D^3 g^i)_{j+1}|'
+  statement: '$|(D^3 g^{i+1})_{3j+2}| \le \frac{49}{3} |(D^3 g^i)_j| + \frac{-28}{3} |(D^3 g^i)_{j+1}|$'
   claims:
   - alshammari2025:lemma2:proof_3j2_bound
 - section: Lemma 2 proof
-  statement: last line (Dg^{i+1})_{3j+2} - 3^{-2(i+1)}(1-psi0)/c |(D^3g^{i+1})_{3j+1}| >= 0
+  statement: 'last line $(Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \ge 0$'
   claims:
   - alshammari2025:lemma2:proof_last_line
 - section: Lemma 2 proof
-  statement: index 3j+1 in the last line where 3j+2 is meant
+  statement: 'index $3j+1$ in the last line where $3j+2$ is meant'
   claims:
   - alshammari2025:lemma2:proof_last_line_index
 - section: Theorem 6
-  statement: Condition-M => (Dg^i)_n >= 0 for i >= i0; 'R_A maintains monotonicity'
+  statement: 'Condition-M $\Rightarrow (Dg^i)_n \ge 0$ for $i \ge i_0$; ''$R_A$ maintains monotonicity'''
   claims:
   - alshammari2025:thm6:monotone
   - alshammari2025:thm6:unconditional_range
 - section: Theorem 6 proof
-  statement: (Dg^{i+1})_n >= 3^{-2(i+1)} (1-psi0)/c |(D^3 g^{i+1})_n| by Lemma 2, hence >= 0
+  statement: '$(Dg^{i+1})_n \ge 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3 g^{i+1})_n|$ by Lemma 2, hence $\ge 0$'
   claims:
   - alshammari2025:lemma2:induction_step
 - section: Sect. 5.2
-  statement: notation nabla g_n^i, Delta g_n^i (repeats (1))
+  statement: 'notation $\nabla g_n^i$, $\Delta g_n^i$ (repeats (1))'
   reason: a definition (used by every row of Sect. 5.2)
 - section: Sect. 5.2
   statement: '''convexity preservation property under a moderate restriction'''
   claims:
   - alshammari2025:thm7:needs_condition_a
 - section: Lemma 3
-  statement: (22) the three rules of D^2 R_B
+  statement: '(22) the three rules of $D^2 R_B$'
   claims:
   - alshammari2025:lemma3:eq22
 - section: Lemma 3
-  statement: '''D^2R_B g^{i+1}'' where R_B acts on g^i'
+  statement: '''$D^2R_B g^{i+1}$'' where $R_B$ acts on $g^i$'
   claims:
   - alshammari2025:lemma3:index_level
 - section: Lemma 4
-  statement: (23) rules 3n (with the psi0 term 3^{-i}(1-psi0)/27 21 nabla(D^3 g^i)_{n+1}), 3n+1, 3n+2
+  statement: '(23) rules $3n$ (with the $\psi_0$ term $3^{-i} \frac{1-\psi_0}{27} 21 \nabla(D^3 g^i)_{n+1}$), $3n+1$,
+    $3n+2$'
   claims:
   - alshammari2025:lemma4:second_difference_psi
 - section: Lemma 5
-  statement: (24) first relation nabla(D^3 g^{i+1})_{3n} = -161/27 nabla(D^3 g^i)_{n+1}
+  statement: '(24) first relation $\nabla(D^3 g^{i+1})_{3n} = -\frac{161}{27} \nabla(D^3 g^i)_{n+1}$'
   claims:
   - alshammari2025:lemma5:eq24_first
 - section: Lemma 5
-  statement: (24) zeros at 3n+1 and 3n+2
+  statement: '(24) zeros at $3n+1$ and $3n+2$'
   claims:
   - alshammari2025:lemma5:zeros
 - section: Lemma 5 proof
-  statement: 3^{-(i+1)} nabla(D^3 g^{i+1})_{3n} = 7/3 (Delta D^2 g^{i+1})_{3n}
+  statement: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} = \frac{7}{3} (\Delta D^2 g^{i+1})_{3n}$'
   claims:
   - alshammari2025:lemma5:proof_line1
 - section: Lemma 5 proof
-  statement: = -7/9 3^{-i} nabla(D^3 g^i)_{n+1} - 3^{-i}(1-psi0)/81 (98 nabla(D^3 g^i)_{n+1})
+  statement: '$= -\frac{7}{9} 3^{-i} \nabla(D^3 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{81} (98 \nabla(D^3 g^i)_{n+1})$'
   claims:
   - alshammari2025:lemma5:proof_line2
 - section: Lemma 5 proof
-  statement: = -161/27 nabla(D^3 g^i)_{n+1}
+  statement: '$= -\frac{161}{27} \nabla(D^3 g^i)_{n+1}$'
   claims:
   - alshammari2025:lemma5:proof_arithmetic
 - section: Lemma 5 proof
-  statement: 3^{-(i+1)} nabla(D^3 g^{i+1})_{3n+1} = 0 and _{3n+2} = 0 ('derived analogously')
+  statement: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n+1} = 0$ and $3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n+2} = 0$ (''derived
+    analogously'')'
   claims:
   - alshammari2025:lemma5:zeros
 - section: Definition 5
-  statement: Condition-A (25) with 3^{-2i0}
+  statement: 'Condition-A (25) with $3^{-2i_0}$'
   claims:
   - alshammari2025:ex6:condition_a
   - alshammari2025:thm7:eq25_implies_eq26
 - section: Theorem 7
-  statement: psi0 in (16), Condition-A => (Delta g^i)_n >= 0 for i > i0
+  statement: '$\psi_0$ in (16), Condition-A $\Rightarrow (\Delta g^i)_n \ge 0$ for $i > i_0$'
   claims:
   - alshammari2025:thm7:convex
   - alshammari2025:thm7:needs_condition_a
 - section: Theorem 7 proof
-  statement: (26) for all i >= i0 (scaling 3^{-i} against (25)'s 3^{-2i0})
+  statement: '(26) for all $i \ge i_0$ (scaling $3^{-i}$ against (25)''s $3^{-2i_0}$)'
   claims:
   - alshammari2025:eq26:induction
   - alshammari2025:eq26:induction_step
   - alshammari2025:thm7:eq25_implies_eq26
 - section: Theorem 7 proof
-  statement: '''As assumed, the initial sequence g^{i0} clearly meets (26)'''
+  statement: '''As assumed, the initial sequence $g^{i_0}$ clearly meets (26)'''
   claims:
   - alshammari2025:thm7:eq25_implies_eq26
 - section: Theorem 7 proof
-  statement: case labels 3i-1, 3i, 3i+1 (for 3n-1, 3n, 3n+1)
+  statement: 'case labels $3i-1$, $3i$, $3i+1$ (for $3n-1$, $3n$, $3n+1$)'
   claims:
   - alshammari2025:thm7:proof_case_labels
 - section: Theorem 7 proof
-  statement: case 3n-1, first display (with the factor 161/27 of Lemma 5)
+  statement: 'case $3n-1$, first display (with the factor $161/27$ of Lemma 5)'
   claims:
   - alshammari2025:thm7:proof_case_3n_minus_1_a
 - section: Theorem 7 proof
-  statement: case 3n-1, second display
+  statement: 'case $3n-1$, second display'
   claims:
   - alshammari2025:thm7:proof_case_3n_minus_1_b
 - section: Theorem 7 proof
-  statement: case 3n, first display
+  statement: 'case $3n$, first display'
   claims:
   - alshammari2025:thm7:proof_case_3n_a
 - section: Theorem 7 proof
-  statement: case 3n, second display (no 3^{-(i+1)} on the left)
+  statement: 'case $3n$, second display (no $3^{-(i+1)}$ on the left)'
   claims:
   - alshammari2025:thm7:proof_case_3n_b
 - section: Theorem 7 proof
-  statement: case 3n+1, first display
+  statement: 'case $3n+1$, first display'
   claims:
   - alshammari2025:thm7:proof_case_3n_plus_1_a
 - section: Theorem 7 proof
-  statement: case 3n+1, second display
+  statement: 'case $3n+1$, second display'
   claims:
   - alshammari2025:thm7:proof_case_3n_plus_1_b
 - section: Theorem 7 proof
-  statement: '''the final term is non-negative ... induction hypothesis for i'' (three times)'
-  reason: follows from (26) at level i once the displayed inequalities hold; those are the rows above
+  statement: '''the final term is non-negative ... induction hypothesis for $i$'' (three times)'
+  reason: 'follows from (26) at level $i$ once the displayed inequalities hold; those are the rows above'
 - section: Sect. 6
   statement: 'intro: dotted initial curve, ''□'' control points, solid refined curves'
   reason: 'not checkable: figure conventions'
 - section: Example 2
-  statement: psi0 = 0 gives R_D
+  statement: '$\psi_0 = 0$ gives $R_D$'
   claims:
   - alshammari2025:ex2:psi0_zero_rd
 - section: Example 2
-  statement: '''when psi0 increases toward 1 it becomes R_B ... the curves deviate more significantly from the control
-    polygon'''
+  statement: '''when $\psi_0$ increases toward 1 it becomes $R_B$ ... the curves deviate more significantly from the
+    control polygon'''
   claims:
   - alshammari2025:ex2:deviation_grows
 - section: Example 2
@@ -1103,14 +1105,14 @@ coverage:
   - alshammari2025:sect1:support_interval
   - alshammari2025:abstract:support_length
 - section: Example 2
-  statement: Figure 2 caption (a) vs R_B, (b) vs R_D, 'refinement step size = 3'
+  statement: 'Figure 2 caption (a) vs $R_B$, (b) vs $R_D$, ''refinement step size = 3'''
   reason: 'not checkable: the figure''s data are not given (''step size = 3'' is read as the arity)'
 - section: Example 3
-  statement: 'data: g(x) = x on [0,1), x+1 on [1,2], nine uniform samples'
+  statement: 'data: $g(x) = x$ on $[0,1)$, $x+1$ on $[1,2]$, nine uniform samples'
   claims:
   - alshammari2025:ex3:no_oscillation_psi_5o7
 - section: Example 3
-  statement: '''without introducing unwanted oscillations'' (psi0 = 5/7 and 6/7)'
+  statement: '''without introducing unwanted oscillations'' ($\psi_0 = 5/7$ and $6/7$)'
   claims:
   - alshammari2025:ex3:no_oscillation_psi_5o7
   - alshammari2025:ex3:no_oscillation_psi_6o7
@@ -1118,11 +1120,11 @@ coverage:
   statement: '''preserving local features near the jumps'', ''robustness'''
   reason: 'not checkable: informal'
 - section: Figure 3
-  statement: caption psi0 = 6/7 vs text psi0 = 5/7
+  statement: 'caption $\psi_0 = 6/7$ vs text $\psi_0 = 5/7$'
   claims:
   - alshammari2025:fig3:psi0_text_vs_caption
 - section: Figure 4
-  statement: caption levels C^0, C^1, C^2, C^3 for psi0 = -1/5, 0, 1, 5/7
+  statement: 'caption levels $C^0$, $C^1$, $C^2$, $C^3$ for $\psi_0 = -1/5, 0, 1, 5/7$'
   claims:
   - alshammari2025:fig4:label_psi_m1o5
   - alshammari2025:fig4:label_psi_0
@@ -1134,11 +1136,11 @@ coverage:
   - alshammari2025:fig4:label_psi_5o7
   - alshammari2025:thm4:c3_psi_5o7
 - section: Example 4
-  statement: '''When psi0 is set from C^0 continuity this results a non-smooth deformation'''
+  statement: '''When $\psi_0$ is set from $C^0$ continuity this results a non-smooth deformation'''
   claims:
   - alshammari2025:fig4:label_psi_m1o5
 - section: Example 4
-  statement: '''As psi0 increases towards C^3 ... moves further from the control polygon'''
+  statement: '''As $\psi_0$ increases towards $C^3$ ... moves further from the control polygon'''
   claims:
   - alshammari2025:ex4:deviation_grows
 - section: Example 5
@@ -1172,14 +1174,14 @@ coverage:
   claims:
   - alshammari2025:ex5:condition_m
 - section: Example 5
-  statement: monotone limits for psi0 = 3/7, 4/7, 5/7, 6/7 (Figure 5)
+  statement: 'monotone limits for $\psi_0 = 3/7, 4/7, 5/7, 6/7$ (Figure 5)'
   claims:
   - alshammari2025:ex5:monotone_psi_3o7
   - alshammari2025:ex5:monotone_psi_4o7
   - alshammari2025:ex5:monotone_psi_5o7
   - alshammari2025:ex5:monotone_psi_6o7
 - section: Figure 5
-  statement: caption psi0 list vs text (4 values each)
+  statement: 'caption $\psi_0$ list vs text (4 values each)'
   claims:
   - alshammari2025:fig5:psi0_caption_vs_text
 - section: Table 4
@@ -1216,7 +1218,7 @@ coverage:
   - alshammari2025:ex6:symmetric
   - alshammari2025:ex6:difference_5
 - section: Example 6
-  statement: convexity kept for psi0 = 3/7, 4/7, 5/7, 6/7 (text) and 2/7 (caption)
+  statement: 'convexity kept for $\psi_0 = 3/7, 4/7, 5/7, 6/7$ (text) and $2/7$ (caption)'
   claims:
   - alshammari2025:ex6:convex_psi_2o7
   - alshammari2025:ex6:convex_psi_3o7
@@ -1224,6 +1226,6 @@ coverage:
   - alshammari2025:ex6:convex_psi_5o7
   - alshammari2025:ex6:convex_psi_6o7
 - section: Figure 6
-  statement: caption lists 5 psi0 values, text 4
+  statement: 'caption lists 5 $\psi_0$ values, text 4'
   claims:
   - alshammari2025:fig6:psi0_caption_vs_text
