@@ -6,27 +6,29 @@ errata:
 - id: psi0-scaling
   class: inconsistent
   severity: statement
-  title: Lemma 1, Theorem 5 and Example 1 take psi0 = tau 3^-i0; eq. (5), (13) and the proof of Theorem 5 take psi0 = tau
-    3^-2i0 -- only the latter gives the stated orders
+  title: 'Lemma 1, Theorem 5 and Example 1 take $\psi_0 = \tau 3^{-i_0}$; eq. (5), (13) and the proof of Theorem 5 take
+    $\psi_0 = \tau 3^{-2i_0}$ -- only the latter gives the stated orders'
   locations:
   - eq. (5)
   - Lemma 1 (statement)
   - Lemma 1 proof, (13)
   - Lemma 1 proof, (14)
-  - Theorem 5 (statement, '0 \leq \psi_0 \leq \tau 3^{-i_0}')
-  - Theorem 5 proof ('by assumption 0 \leq \psi_0 \leq 3^{-2i_0} for some \tau > 0', tau also dropped)
-  - Example 1 ('\psi_0 = 3^{-i_0} which correspond to \tau = 1 in (5)')
+  - 'Theorem 5 (statement, ''$0 \leq \psi_0 \leq \tau 3^{-i_0}$'')'
+  - 'Theorem 5 proof (''by assumption $0 \leq \psi_0 \leq 3^{-2i_0}$ for some $\tau > 0$'', $\tau$ also dropped)'
+  - 'Example 1 (''$\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5)'')'
   - Table 2 (computed under this setup)
   statement: Suppose R_A be the proposed refinement algorithm with parameter $\psi_0 = \tau 3^{-i_0}$ [...] and $0 \leq \psi_0
     \leq \tau 3^{-i_0}$ with constant $\tau > 0$ [...] The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to
     $\tau = 1$ in (5)
-  correction: 'psi0 = tau 3^{-2 i0} throughout, as in (5), (13) and the proof of Theorem 5: Lemma 1 with psi0 = tau 3^{-2i0};
-    Theorem 5 with 0 <= psi0 <= tau 3^{-2i0}; Example 1 with psi0 = 3^{-2i0} (tau = 1). With psi0 = tau 3^{-i0} as stated,
-    Lemma 1 holds only with 3^{-(2i+i0)} and Theorem 5 only with order 3 (R_A^inf g^0 - g = (7 psi0/24) 3^{-2i0} g'''' + O(3^{-4i0}))'
-  evidence: 'Exact, g = x^2 (R_D is exact, so the whole error is the psi0 term): with psi0 = 3^-i0 the one-step ratio ||R_A
-    g^i0 - g^(i0+1)|| / 3^-4i0 is 14/9, 14/3, 14, 42 for i0 = 1..4 (Lemma 1, (14): grows like 3^i0), and the limit error /
-    3^-4i0 is 7/4, 21/4, 63/4, 189/4 (Theorem 5); with psi0 = 3^-2i0 both ratios are constant (rows thm5:limit_bound_eq5).
-    Example 1: psi0 = 3^-i0 is tau = 3^i0 in (5), not tau = 1'
+  correction: '$\psi_0 = \tau 3^{-2i_0}$ throughout, as in (5), (13) and the proof of Theorem 5: Lemma 1 with $\psi_0 =
+    \tau 3^{-2i_0}$; Theorem 5 with $0 \le \psi_0 \le \tau 3^{-2i_0}$; Example 1 with $\psi_0 = 3^{-2i_0}$ ($\tau = 1$).
+    With $\psi_0 = \tau 3^{-i_0}$ as stated, Lemma 1 holds only with $3^{-(2i+i_0)}$ and Theorem 5 only with order 3
+    ($R_A^\infty g^0 - g = (7\psi_0/24) 3^{-2i_0} g'''' + O(3^{-4i_0})$)'
+  evidence: 'Exact, $g = x^2$ ($R_D$ is exact, so the whole error is the $\psi_0$ term): with $\psi_0 = 3^{-i_0}$ the
+    one-step ratio $\|R_A g^{i_0} - g^{i_0+1}\| / 3^{-4i_0}$ is 14/9, 14/3, 14, 42 for $i_0 = 1, \dots, 4$ (Lemma 1,
+    (14): grows like $3^{i_0}$), and the limit error $/\, 3^{-4i_0}$ is 7/4, 21/4, 63/4, 189/4 (Theorem 5); with $\psi_0
+    = 3^{-2i_0}$ both ratios are constant (rows `thm5:limit_bound_eq5`). Example 1: $\psi_0 = 3^{-i_0}$ is $\tau =
+    3^{i_0}$ in (5), not $\tau = 1$'
   claims:
   - alshammari2025:lemma1:one_step_bound
   - alshammari2025:lemma1:psi_rule_vs_eq13
@@ -37,22 +39,23 @@ errata:
 - id: thm1-constant
   class: typo
   severity: statement
-  title: 'Theorem 1: the generation constant is 7 psi0/24, not psi0/81 (the proof drops the factor 21 of D_2 and the sum 9/8
-    of (10))'
+  title: 'Theorem 1: the generation constant is $7\psi_0/24$, not $\psi_0/81$ (the proof drops the factor 21 of
+    $\mathbb{D}_2$ and the sum 9/8 of (10))'
   locations:
   - Theorem 1
-  - Theorem 1 proof, last display (q^{(2),i+1}_{3n+v} = q''(n3^{-i}) + O(3^{-i}))
-  - Theorem 1 proof, (10) summed to i -> infinity
+  - 'Theorem 1 proof, last display ($q^{(2),i+1}_{3n+v} = q''''(n3^{-i}) + O(3^{-i})$)'
+  - 'Theorem 1 proof, (10) summed to $i \to \infty$'
   statement: 'For each $q \in \Pi_3$, the algorithm satisfies the following generation property: $$R_A^\infty q^0 = q
     + \frac{\psi_0}{81} q''''.$$'
   correction: '$R_A^\infty q^0 = q + \frac{7\psi_0}{24} q''''$ (that is $q + \frac{\psi_0}{81} \cdot 21 \cdot \frac{9}{8} q''''$) for $q \in \Pi_3$ sampled on $\mathbb{Z}$ (on $3^{-i_0}\mathbb{Z}$ the term is $\frac{7\psi_0}{24} 3^{-2i_0} q''''$); the last display of the proof reads $q^{(2),i+1}_{3n+v} = 21 q''''(n3^{-i}) + O(3^{-i})$'
-  evidence: 'Class typo, not false: the paper''s own (10) (exact, row eq10:induction) with D_2 of (7) gives 7 psi0/24 once
-    summed; Theorem 1 is read off from it with two factors lost (21 in the last display, 9/8 of the sum) -- one passage, one
-    defect. Second referee, independently (rules (4), fractions): at every level k = 1..4 and every point, g^k = q + c_k q''''
-    with c_k = (7 psi0/24)(1 - 9^-k) for q = x^2 and q = x^3 (psi0 = 2/7, ..., 6/7, 1, 1/9), so R_A^inf x^2 - x^2 = 7 psi0/12
-    and R_A^inf x^3 - x^3 = (7 psi0/4) x. Exact limits of x^2 samples: C = 1/12, 1/8, 1/6, 5/24, 1/4, 7/24 at psi0 = 2/7, 3/7, 4/7, 5/7, 6/7, 1, i.e. 7
-    psi0/24 each time; (10) itself holds exactly (row eq10:induction, i = 0..2) with q^{(2),i+1} = D_2(q^i), whose factor
-    in front of q'''' is 21 (row thm1:proof_last_display)'
+  evidence: 'Class typo, not false: the paper''s own (10) (exact, row `eq10:induction`) with $\mathbb{D}_2$ of (7) gives
+    $7\psi_0/24$ once summed; Theorem 1 is read off from it with two factors lost (21 in the last display, 9/8 of the
+    sum) -- one passage, one defect. Second referee, independently (rules (4), fractions): at every level $k = 1, \dots,
+    4$ and every point, $g^k = q + c_k q''''$ with $c_k = (7\psi_0/24)(1 - 9^{-k})$ for $q = x^2$ and $q = x^3$ ($\psi_0
+    = 2/7, \dots, 6/7, 1, 1/9$), so $R_A^\infty x^2 - x^2 = 7\psi_0/12$ and $R_A^\infty x^3 - x^3 = (7\psi_0/4) x$.
+    Exact limits of $x^2$ samples: $C = 1/12, 1/8, 1/6, 5/24, 1/4, 7/24$ at $\psi_0 = 2/7, 3/7, 4/7, 5/7, 6/7, 1$, i.e.
+    $7\psi_0/24$ each time; (10) itself holds exactly (row `eq10:induction`, $i = 0, 1, 2$) with $q^{(2),i+1} =
+    \mathbb{D}_2(q^i)$, whose factor in front of $q''''$ is 21 (row `thm1:proof_last_display`)'
   claims:
   - alshammari2025:thm1:constant_psi_2o7
   - alshammari2025:thm1:constant_psi_3o7
@@ -64,104 +67,109 @@ errata:
 - id: c3-with-fourth-order
   class: inconsistent
   severity: statement
-  title: 'C^3 (Theorem 4: 4/7 < psi0 < 1) and fourth order (Theorem 5 with (5): psi0 = tau 3^-2i0 -> 0) are never obtained
-    together'
+  title: '$C^3$ (Theorem 4: $4/7 < \psi_0 < 1$) and fourth order (Theorem 5 with (5): $\psi_0 = \tau 3^{-2i_0} \to 0$)
+    are never obtained together'
   locations:
   - Abstract
   - Sect. 1, contributions
-  - Sect. 2, end ('still achieves fourth-order accuracy with improved smoothness, i.e., C^3')
-  - Theorem 4 ('let the parameter ψ_0 be specified as in the same equation')
+  - 'Sect. 2, end (''still achieves fourth-order accuracy with improved smoothness, i.e., $C^3$'')'
+  - 'Theorem 4 (''let the parameter $\psi_0$ be specified as in the same equation'')'
   - Sect. 3.1, after (7) ('achieve fourth-order accuracy and improved smoothness without extending its support length')
   - Sect. 7, Conclusion
   statement: The algorithm achieves improved smoothness, reaching C^3 and fourth-order accuracy
-  correction: For a fixed psi0 in (4/7, 1) R_A is C^3 but reproduces only Pi_1 (order 2); fourth order needs psi0 = O(3^{-2i0})
-    (Theorem 5 with (5)), i.e. psi0 < 4/7 for all but finitely many i0, where R_A is C^1 (C^2 only for psi0 > 1/7). C^3 and
-    fourth order are properties of different choices of psi0
-  evidence: 'psi0 = tau 3^-2i0 with tau = 1: psi0 = 1/9, 1/81, 1/729, 1/6561 are certified C^1 and excluded from C^2 (spectral
-    bound); for any fixed tau, psi0 leaves (4/7, 1) as soon as 9^i0 > 7 tau/4. Second referee: the local 7 x 7 subdivision
-    matrix of R_A has an eigenvalue 0.1166 (psi0 = 1/9), 0.1337 (1/81), 0.1358 (0) above 1/9, equal to 1/9 at psi0 = 1/7,
-    so for every psi0 < 1/7 -- every psi0 = 3^-2i0 of (5) with tau = 1 -- R_A is not C^2: no ''improved smoothness'' over
-    R_D at all (Sect. 3.1). Separate from psi0-scaling: it holds under either psi0 rule (both tend to 0)'
+  correction: 'For a fixed $\psi_0$ in $(4/7, 1)$ $R_A$ is $C^3$ but reproduces only $\Pi_1$ (order 2); fourth order
+    needs $\psi_0 = O(3^{-2i_0})$ (Theorem 5 with (5)), i.e. $\psi_0 < 4/7$ for all but finitely many $i_0$, where $R_A$
+    is $C^1$ ($C^2$ only for $\psi_0 > 1/7$). $C^3$ and fourth order are properties of different choices of $\psi_0$'
+  evidence: '$\psi_0 = \tau 3^{-2i_0}$ with $\tau = 1$: $\psi_0 = 1/9, 1/81, 1/729, 1/6561$ are certified $C^1$ and
+    excluded from $C^2$ (spectral bound); for any fixed $\tau$, $\psi_0$ leaves $(4/7, 1)$ as soon as $9^{i_0} >
+    7\tau/4$. Second referee: the local $7 \times 7$ subdivision matrix of $R_A$ has an eigenvalue 0.1166 ($\psi_0 =
+    1/9$), 0.1337 (1/81), 0.1358 (0) above 1/9, equal to 1/9 at $\psi_0 = 1/7$, so for every $\psi_0 < 1/7$ -- every
+    $\psi_0 = 3^{-2i_0}$ of (5) with $\tau = 1$ -- $R_A$ is not $C^2$: no ''improved smoothness'' over $R_D$ at all
+    (Sect. 3.1). Separate from `psi0-scaling`: it holds under either $\psi_0$ rule (both tend to 0)'
   claims:
   - alshammari2025:abstract:c3_with_fourth_order
 - id: rb-not-cubic-bspline
   class: inconsistent
   severity: statement
-  title: 'The paper''s R_B (= R_A(1): Table 1, Remark 1, mask B of (15)) is not the cubic B-spline it is called'
+  title: 'The paper''s $R_B$ ($= R_A(1)$: Table 1, Remark 1, mask B of (15)) is not the cubic B-spline it is called'
   locations:
-  - Sect. 1 ('the cubic B-spline (R_B -algorithm)'; 'optimal smoothness with minimal support length')
+  - 'Sect. 1 (''the cubic B-spline ($R_B$ -algorithm)''; ''optimal smoothness with minimal support length'')'
   - Remark 1
-  - Table 1, row psi0 = 1
-  - Sect. 5, after (15) ('R_B denotes the cubic B-spline')
-  - 'Abstract and Sect. 1 (''same support length as both parent algorithms'': true only for the paper''s R_B)'
+  - 'Table 1, row $\psi_0 = 1$'
+  - 'Sect. 5, after (15) (''$R_B$ denotes the cubic B-spline'')'
+  - 'Abstract and Sect. 1 (''same support length as both parent algorithms'': true only for the paper''s $R_B$)'
   statement: R_B denotes the cubic B-spline associated with the mask
-  correction: 'R_A(1) has the symbol (1+z+z^2)^3 (1+z^2+z^4)/(27 z^5): an 11-coefficient C^2 scheme with support [-5/2, 5/2]
-    that reproduces Pi_1 -- not the ternary cubic B-spline (1+z+z^2)^4/(27 z^4) (9 coefficients, support [-2, 2], minimal
-    for C^2). The cubic B-spline is in the family, at psi0 = 4/7: R_A(4/7) = (1+z+z^2)^4/(27 z^4) exactly (end taps -4+7 psi0
-    = 0). Either Remark 1 reads ''when psi0 = 4/7 it becomes the cubic B-spline'' (and then R_B has support [-2, 2], not the
-    [-2.5, 2.5] of Sect. 1), or R_A(1) is not called the cubic B-spline and ''minimal support length'' is dropped'
-  evidence: 'masks_equal(ra_1, b3, up to shift) = false; support lengths ra_1: 5, b3: 4 (the support-length claim, decided
-    with the paper''s own R_B = R_A(1), matches: row abstract:support_length). Second referee: R_A(1) = b3 (1 - z + z^2)/z
-    (since 1 + z^2 + z^4 = (1+z+z^2)(1-z+z^2)); R_A(4/7) = b3 coefficient by coefficient (0, 1/27, 4/27, 10/27, 16/27, 19/27,
-    ...), so under the paper''s own mask the authors'' rebuttal (''R_B is the mask we print'') saves the support claim but
-    not the name: the paper describes one R_B two ways (cubic B-spline with minimal support, Sect. 1 and 5; R_A(1), Remark 1,
-    Table 1, B), and they are different schemes'
+  correction: '$R_A(1)$ has the symbol $(1+z+z^2)^3 (1+z^2+z^4)/(27 z^5)$: an 11-coefficient $C^2$ scheme with support
+    $[-5/2, 5/2]$ that reproduces $\Pi_1$ -- not the ternary cubic B-spline $(1+z+z^2)^4/(27 z^4)$ (9 coefficients,
+    support $[-2, 2]$, minimal for $C^2$). The cubic B-spline is in the family, at $\psi_0 = 4/7$: $R_A(4/7) =
+    (1+z+z^2)^4/(27 z^4)$ exactly (end taps $-4+7\psi_0 = 0$). Either Remark 1 reads ''when $\psi_0 = 4/7$ it becomes
+    the cubic B-spline'' (and then $R_B$ has support $[-2, 2]$, not the $[-2.5, 2.5]$ of Sect. 1), or $R_A(1)$ is not
+    called the cubic B-spline and ''minimal support length'' is dropped'
+  evidence: '`masks_equal(ra_1, b3, up to shift) = false`; support lengths `ra_1`: 5, `b3`: 4 (the support-length claim,
+    decided with the paper''s own $R_B = R_A(1)$, matches: row `abstract:support_length`). Second referee: $R_A(1) =
+    \mathbf{b}_3 (1 - z + z^2)/z$ (since $1 + z^2 + z^4 = (1+z+z^2)(1-z+z^2)$); $R_A(4/7) = \mathbf{b}_3$ coefficient by
+    coefficient (0, 1/27, 4/27, 10/27, 16/27, 19/27, ...), so under the paper''s own mask the authors'' rebuttal
+    (''$R_B$ is the mask we print'') saves the support claim but not the name: the paper describes one $R_B$ two ways
+    (cubic B-spline with minimal support, Sect. 1 and 5; $R_A(1)$, Remark 1, Table 1, B), and they are different
+    schemes'
   claims:
   - alshammari2025:table1:psi1_is_cubic_bspline
 - id: rb-mask-dropped-entry
   class: inconsistent
   severity: value
-  title: The R_B mask of Remark 1 and Table 1 (row psi0 = 1) has 10 entries, the mask B of Sect. 5 and Table 1's general row
-    at psi0 = 1 have 11 (one 13/27 dropped)
+  title: 'The $R_B$ mask of Remark 1 and Table 1 (row $\psi_0 = 1$) has 10 entries, the mask B of Sect. 5 and Table 1''s
+    general row at $\psi_0 = 1$ have 11 (one 13/27 dropped)'
   locations:
   - Remark 1
-  - Table 1, row psi0 = 1
-  - vs Table 1, general row at psi0 = 1, and Sect. 5, mask B after (15)
+  - 'Table 1, row $\psi_0 = 1$'
+  - 'vs Table 1, general row at $\psi_0 = 1$, and Sect. 5, mask B after (15)'
   statement: $\{\frac{1}{27}, \frac{1}{9}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27},
     \frac{1}{9}, \frac{1}{27}\}$
-  correction: '{1/27, 1/9, 7/27, 10/27, 13/27, 13/27, 13/27, 10/27, 7/27, 1/9, 1/27} (the general row of Table 1 at psi0 =
-    1, and the mask B of Sect. 5)'
-  evidence: 'the printed 10 entries sum to 68/27, not 3 (residue sums 22/27, 23/27, 23/27: the sum rules fail); R_A(1) from
-    (4) has three central entries 13/27, as the paper''s own B of Sect. 5 prints (3/27 = 1/9). Two places of the paper print
-    the same mask differently and one (B) is right: inconsistent (procedure step 2 before typo)'
+  correction: '{1/27, 1/9, 7/27, 10/27, 13/27, 13/27, 13/27, 10/27, 7/27, 1/9, 1/27} (the general row of Table 1 at
+    $\psi_0 = 1$, and the mask B of Sect. 5)'
+  evidence: 'the printed 10 entries sum to 68/27, not 3 (residue sums 22/27, 23/27, 23/27: the sum rules fail); $R_A(1)$
+    from (4) has three central entries 13/27, as the paper''s own B of Sect. 5 prints (3/27 = 1/9). Two places of the
+    paper print the same mask differently and one (B) is right: inconsistent (procedure step 2 before typo)'
   claims:
   - alshammari2025:table1:psi1_row
   - alshammari2025:remark1:rb_mask_sum_rules
 - id: smoothing-factor-degree
   class: inconsistent
   severity: statement
-  title: 'Sect. 3.2: the factor (1+a+a^2)^delta gives generation of degree delta - 1, not delta (Sect. 3.1 and Sect. 2 say
-    factor 4 <-> Pi_3)'
+  title: 'Sect. 3.2: the factor $(1+a+a^2)^\delta$ gives generation of degree $\delta - 1$, not $\delta$ (Sect. 3.1 and
+    Sect. 2 say factor $4 \leftrightarrow \Pi_3$)'
   locations:
   - Sect. 3.2, first paragraph
   - vs Sect. 3.1 before (8) and Sect. 2, end
   statement: The presence of smoothing factor $(1+a+a^2)^\delta$, $\delta \in \mathbb{N}$, in the symbol of a refinement
     algorithm is equal to ξ of R_A -algorithm satisfying the Strang-Fix condition of order δ . This condition ensures
     that the proposed refinement algorithm is capable of generating all polynomials of degree at most δ
-  correction: '... capable of generating all polynomials of degree at most δ - 1 (Strang-Fix condition of order δ); R_A, with
-    δ = 4, generates Π_3, as Sect. 3.1 says'
-  evidence: 'ra_3o7, ra_0, b3: δ = 4, generation degree 3. Under the paper''s own Definition 3 (R_A^inf q^0 in Pi_c) the sentence
-    fails directly: R_A(3/7) and R_A(4/7) (= the cubic B-spline) have the factor exactly 4, and their level-3 values of x^4
-    data have nonzero fifth differences (max 400/59049 and 8/6561), so their limits of x^4 are not quartics; R_A(5/7) = b4
-    (factor 5) does generate Pi_4 -- degree = exponent - 1 in all three. The two places: Sect. 3.1 designs the factor 4 for
-    cubic generation (exponent = degree + 1) and Sect. 2 ends ''generating polynomials up to degree Pi_3''; Sect. 3.2 makes
-    the same exponent 4 give Pi_4'
+  correction: '... capable of generating all polynomials of degree at most $\delta - 1$ (Strang-Fix condition of order
+    $\delta$); $R_A$, with $\delta = 4$, generates $\Pi_3$, as Sect. 3.1 says'
+  evidence: '`ra_3o7`, `ra_0`, `b3`: $\delta = 4$, generation degree 3. Under the paper''s own Definition 3 ($R_A^\infty
+    q^0 \in \Pi_c$) the sentence fails directly: $R_A(3/7)$ and $R_A(4/7)$ (= the cubic B-spline) have the factor
+    exactly 4, and their level-3 values of $x^4$ data have nonzero fifth differences (max 400/59049 and 8/6561), so
+    their limits of $x^4$ are not quartics; $R_A(5/7) = \mathbf{b}_4$ (factor 5) does generate $\Pi_4$ -- degree =
+    exponent - 1 in all three. The two places: Sect. 3.1 designs the factor 4 for cubic generation (exponent = degree +
+    1) and Sect. 2 ends ''generating polynomials up to degree $\Pi_3$''; Sect. 3.2 makes the same exponent 4 give
+    $\Pi_4$'
   claims:
   - alshammari2025:sect3:smoothing_factor_degree
 - id: thm4-symbol-exponents
   class: typo
   severity: proof
-  title: 'Theorem 4 proof: each printed L_beta has one factor (1+a+a^2)/3 too many (L_1 is printed equal to L of (8))'
+  title: 'Theorem 4 proof: each printed $L_\beta$ has one factor $(1+a+a^2)/3$ too many ($L_1$ is printed equal to $L$
+    of (8))'
   locations:
-  - Theorem 4 proof, L_1(a)
-  - Theorem 4 proof, L_2(a)
-  - Theorem 4 proof, L_3(a)
-  - Theorem 4 proof, L_4(a)
+  - 'Theorem 4 proof, $L_1(a)$'
+  - 'Theorem 4 proof, $L_2(a)$'
+  - 'Theorem 4 proof, $L_3(a)$'
+  - 'Theorem 4 proof, $L_4(a)$'
   statement: $$L_1(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3}(7\psi_0 - 4) + \frac{1}{a^4}(11 - 14\psi_0) + \frac{1}{a^5}(7\psi_0
     - 4) \right).$$
   correction: '$L_\beta(a) = \frac{(1+a+a^2)^{4-\beta}}{3^{4-\beta}} (\dots)$ (up to a power of $a$), $\beta = 1, \dots, 4$, with the bracket of (8); $L_4$ is the bracket itself. The printed masks $m^{[1]}, \dots, m^{[4]}$ are those of the corrected symbols'
-  evidence: m^[beta] = 3^beta L/(1+a+a^2)^beta computed exactly at psi0 = 3/7 is (1+a+a^2)^{4-beta}/3^{4-beta} times the (8)
-    bracket; the printed m^[beta] match (rows thm4:m1..m4)
+  evidence: '$m^{[\beta]} = 3^\beta L/(1+a+a^2)^\beta$ computed exactly at $\psi_0 = 3/7$ is
+    $(1+a+a^2)^{4-\beta}/3^{4-\beta}$ times the (8) bracket; the printed $m^{[\beta]}$ match (rows `thm4:m1..m4`)'
   claims:
   - alshammari2025:thm4:L1_symbol
   - alshammari2025:thm4:L2_symbol
@@ -170,46 +178,50 @@ errata:
 - id: lemma1-proof-scaling
   class: inconsistent
   severity: proof
-  title: 'Lemma 1 proof: (13) and ''D_2(g^i) = O(3^-2i)'' use D_2 built from the unscaled second difference of (1), (6)-(7)
-    define it with the scaled D^2 of (2) -- one change of convention, under which both lines hold (3^-2i dropped from (13)
-    and put into D_2)'
+  title: 'Lemma 1 proof: (13) and ''$\mathbb{D}_2(g^i) = O(3^{-2i})$'' use $\mathbb{D}_2$ built from the unscaled second
+    difference of (1), (6)-(7) define it with the scaled $D^2$ of (2) -- one change of convention, under which both
+    lines hold ($3^{-2i}$ dropped from (13) and put into $\mathbb{D}_2$)'
   locations:
   - Lemma 1 proof, (13)
-  - Lemma 1 proof, 'Clearly \mathbb{D}_2(\hat{g}^i)_{3n+1} = O(3^{-2i})'
+  - 'Lemma 1 proof, ''Clearly $\mathbb{D}_2(\hat{g}^i)_{3n+1} = O(3^{-2i})$'''
   - vs (2), (6), (7)
   statement: $$(R_A \hat{g}^i)_{3n+1} = (R_D \hat{g}^i)_{3n+1} + \frac{\tau}{81} 3^{-2i_0} \mathbb{D}_2(\hat{g}^i)_{3n+1}.
     \quad (13)$$ … Clearly $\mathbb{D}_2(\hat{g}^i)_{3n+1} = O(3^{-2i})$
   correction: '$(R_A \hat{g}^i)_{3n+1} = (R_D \hat{g}^i)_{3n+1} + \frac{\tau}{81} 3^{-2i_0} 3^{-2i} \mathbb{D}_2(\hat{g}^i)_{3n+1}$, with $\mathbb{D}_2(\hat{g}^i)_{3n+1} = 21 g''''(n3^{-i}) + O(3^{-i}) = O(1)$; the product is $O(3^{-2(i+i_0)})$, the term of (14), so Lemma 1 (with (5)) survives'
-  evidence: 'g = x^2, psi0 = 3^-2 (i0 = 1): (R_A - R_D)_(3n+1) / (tau/81 3^-2i0 D_2(g^i)_(3n+1)) = 1, 1/9, 1/81, 1/729 for
-    i = 0..3; max_n |D_2(g^i)_(3n+1)| = 42 at every level'
+  evidence: '$g = x^2$, $\psi_0 = 3^{-2}$ ($i_0 = 1$): $(R_A - R_D)_{3n+1} / (\frac{\tau}{81} 3^{-2i_0}
+    \mathbb{D}_2(g^i)_{3n+1}) = 1, 1/9, 1/81, 1/729$ for $i = 0, \dots, 3$; $\max_n |\mathbb{D}_2(g^i)_{3n+1}| = 42$ at
+    every level'
   claims:
   - alshammari2025:lemma1:eq13_level_factor
   - alshammari2025:lemma1:d2_order
 - id: table2-errors
   class: 'false'
   severity: value
-  title: 'Table 2: neither the printed maximum errors (~0.0077 * 81^-i0) nor the orders 4.0 computed from them follow from
-    Example 1''s stated setup (under psi0 = 3^-i0 the order is 3; under tau = 1 in (5) the errors are 22-75 times larger
-    and the first orders 3.4 (g1), 3.0 (g2))'
+  title: 'Table 2: neither the printed maximum errors ($\approx 0.0077 \cdot 81^{-i_0}$) nor the orders 4.0 computed
+    from them follow from Example 1''s stated setup (under $\psi_0 = 3^{-i_0}$ the order is 3; under $\tau = 1$ in (5)
+    the errors are 22-75 times larger and the first orders 3.4 ($g_1$), 3.0 ($g_2$))'
   locations:
-  - Table 2, columns 'Max. error g_1' and 'Max. error g_2'
-  - Table 2, columns 'Order g_1' and 'Order g_2'
+  - 'Table 2, columns ''Max. error $g_1$'' and ''Max. error $g_2$'''
+  - 'Table 2, columns ''Order $g_1$'' and ''Order $g_2$'''
   - Example 1 ('achieve the optimal approximation order of four')
   statement: '| 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — | … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
-  correction: 'Under the stated setup (h = 3^-i0, error on [0, 1/10]) with psi0 = 3^-i0: g1 1.76e-3, 4.87e-5, 1.02e-6, 6.44e-8,
-    2.38e-9, 8.99e-11, 3.33e-12, orders 3.3, 3.5, 2.5, 3.0, 3.0, 3.0 (third order, as the corrected Theorem 5 predicts);
-    with tau = 1 in (5): g1 3.35e-3, 8.14e-5, 1.05e-6, 1.31e-8, 1.61e-10, 1.99e-12, 2.46e-14, orders 3.4, 4.0, 4.0, 4.0,
-    4.0, 4.0 (g2: 3.0, 3.9, 4.0, 4.0, 4.0, 4.0); g2 alike (results/alshammari2025/table2.csv)'
-  evidence: 'One defect, not two: the printed orders are exactly log3 of the ratios of the printed errors (81.2, 83.6, 78.2,
-    81.0, 81.3, 81.0 for g1 -> 4.0 each), so they stand or fall with the error columns (merged from table2-orders). Example
-    1 contradicts itself (psi0 = 3^-i0 is tau = 3^i0 in (5), not tau = 1); the verdict is taken under both halves with the
-    stated density h = 3^-i0 (samples of g on the whole grid 3^-i0 Z: the interval [0, 1/10] alone holds only the sample
-    x = 0 for i0 = 1, 2) and fails under both. Proven suprema (adaptive search, 4-5 digits); recomputed independently by
-    the second referee from (4) (float64, limit values by the left 1-eigenvector of the local subdivision matrix, level
-    i0 + 5): 1.758e-3 ... 3.326e-12 (psi0 = 3^-i0), 3.31e-3, 8.137e-5, 1.052e-6, 1.306e-8 ... 2.458e-14 (tau = 1 in (5)),
-    the same digits up to grid-vs-supremum in the first row. Only h = 3^-i0/10 (the interval cut into 3^i0 pieces, which
-    the text does not say) with (5) gives orders 4.0 throughout, with errors 21-23 times smaller than printed: a finding
-    (table2:closest_reading_g1, _g2), not the verdict; the printed columns are C 81^-i0 within 2.8 %'
+  correction: 'Under the stated setup ($h = 3^{-i_0}$, error on $[0, 1/10]$) with $\psi_0 = 3^{-i_0}$: $g_1$ 1.76e-3,
+    4.87e-5, 1.02e-6, 6.44e-8, 2.38e-9, 8.99e-11, 3.33e-12, orders 3.3, 3.5, 2.5, 3.0, 3.0, 3.0 (third order, as the
+    corrected Theorem 5 predicts); with $\tau = 1$ in (5): $g_1$ 3.35e-3, 8.14e-5, 1.05e-6, 1.31e-8, 1.61e-10, 1.99e-12,
+    2.46e-14, orders 3.4, 4.0, 4.0, 4.0, 4.0, 4.0 ($g_2$: 3.0, 3.9, 4.0, 4.0, 4.0, 4.0); $g_2$ alike
+    (`results/alshammari2025/table2.csv`)'
+  evidence: 'One defect, not two: the printed orders are exactly $\log_3$ of the ratios of the printed errors (81.2,
+    83.6, 78.2, 81.0, 81.3, 81.0 for $g_1$ $\to$ 4.0 each), so they stand or fall with the error columns (merged from
+    `table2-orders`). Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); the
+    verdict is taken under both halves with the stated density $h = 3^{-i_0}$ (samples of $g$ on the whole grid
+    $3^{-i_0}\mathbb{Z}$: the interval $[0, 1/10]$ alone holds only the sample $x = 0$ for $i_0 = 1, 2$) and fails under
+    both. Proven suprema (adaptive search, 4-5 digits); recomputed independently by the second referee from (4)
+    (float64, limit values by the left 1-eigenvector of the local subdivision matrix, level $i_0 + 5$): 1.758e-3 ...
+    3.326e-12 ($\psi_0 = 3^{-i_0}$), 3.31e-3, 8.137e-5, 1.052e-6, 1.306e-8 ... 2.458e-14 ($\tau = 1$ in (5)), the same
+    digits up to grid-vs-supremum in the first row. Only $h = 3^{-i_0}/10$ (the interval cut into $3^{i_0}$ pieces,
+    which the text does not say) with (5) gives orders 4.0 throughout, with errors 21-23 times smaller than printed: a
+    finding (`table2:closest_reading_g1`, `_g2`), not the verdict; the printed columns are $C \cdot 81^{-i_0}$ within
+    2.8 %'
   claims:
   - alshammari2025:table2:values_g1
   - alshammari2025:table2:values_g2
@@ -218,37 +230,40 @@ errata:
 - id: thm4-c3-step-index
   class: typo
   severity: notation
-  title: 'Theorem 4 proof, C^3 step: R_{A,4} is called ''the third order difference'', and the norm bound is printed for R_{A,3}'
+  title: 'Theorem 4 proof, $C^3$ step: $R_{A,4}$ is called ''the third order difference'', and the norm bound is printed
+    for $R_{A,3}$'
   locations:
-  - Theorem 4 proof, C^3 step ('the third order difference R_{A,4}')
-  - Theorem 4 proof, C^3 step ('\|\frac{1}{3}R_{A,3}\|_\infty < 1 for \frac{4}{7} < \psi_0 < 1')
+  - 'Theorem 4 proof, $C^3$ step (''the third order difference $R_{A,4}$'')'
+  - 'Theorem 4 proof, $C^3$ step (''$\|\frac{1}{3}R_{A,3}\|_\infty < 1$ for $\frac{4}{7} < \psi_0 < 1$'')'
   statement: Let us assume that the third order difference $R_{A,4}$ with the symbol … also $\|\frac{1}{3}R_{A,3}\|_\infty
     < 1$ for $\frac{4}{7} < \psi_0 < 1$.
   correction: 'the fourth order difference $R_{A,4}$ ... also $\|\frac{1}{3}R_{A,4}\|_\infty < 1$ for $\frac{4}{7} < \psi_0 < 1$'
-  evidence: '||1/3 R_{A,3}|| < 1 exactly on (1/7, 10/7) (the C^2 step), ||1/3 R_{A,4}|| < 1 exactly on (4/7, 1) (results/alshammari2025/table_theorem4.csv)'
+  evidence: '$\|\frac{1}{3} R_{A,3}\| < 1$ exactly on $(1/7, 10/7)$ (the $C^2$ step), $\|\frac{1}{3} R_{A,4}\| < 1$
+    exactly on $(4/7, 1)$ (`results/alshammari2025/table_theorem4.csv`)'
   claims:
   - alshammari2025:thm4:c3_step_scheme_index
   - alshammari2025:thm4:c3_step_order_word
 - id: eq11-missing-an
   class: typo
   severity: notation
-  title: '(11) omits a^n: the symbol is L_beta(a) = sum_n m_n^[beta] a^n'
+  title: '(11) omits $a^n$: the symbol is $L_\beta(a) = \sum_n m_n^{[\beta]} a^n$'
   locations:
   - eq. (11)
   statement: $$L_\beta(a) = \sum_{n \in \mathbb{Z}} m_n^{[\beta]}. \quad (11)$$
   correction: '$L_\beta(a) = \sum_{n \in \mathbb{Z}} m_n^{[\beta]} a^n$ (as $L(a)$ in Sect. 2)'
-  evidence: as printed (11) is the number sum_n m_n^[1] = 3 (psi0 = 3/7), not the 9-term symbol of m^[1]
+  evidence: 'as printed (11) is the number $\sum_n m_n^{[1]} = 3$ ($\psi_0 = 3/7$), not the 9-term symbol of $m^{[1]}$'
   claims:
   - alshammari2025:eq11:symbol_definition
 - id: ex1-level-count
   class: inconsistent
   severity: notation
-  title: Example 1 samples at 'i = 0, 1, ..., 7' (eight levels, index i) but Table 2 has seven densities 3^-1..3^-7 (i0)
+  title: 'Example 1 samples at ''$i = 0, 1, \dots, 7$'' (eight levels, index $i$) but Table 2 has seven densities
+    $3^{-1}, \dots, 3^{-7}$ ($i_0$)'
   locations:
   - Example 1
-  - Table 2, column 'Density (h_0)'
+  - 'Table 2, column ''Density ($h_0$)'''
   statement: with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$
-  correction: with density 3^{-i_0} for i_0 = 1, 2, ..., 7
+  correction: 'with density $3^{-i_0}$ for $i_0 = 1, 2, \dots, 7$'
   evidence: eight values in the text, seven rows in the table
   claims:
   - alshammari2025:ex1:level_count
@@ -269,62 +284,65 @@ errata:
 - id: sum-rule-classes
   class: typo
   severity: notation
-  title: 'binary wording for a ternary scheme: ''even-indexed and odd-indexed'' coefficients (Sect. 2; three classes,
-    l = 0, 1, 2) and ''odd rules'' (proof of Lemma 1; rules 3n, 3n+1, 3n+2)'
+  title: 'binary wording for a ternary scheme: ''even-indexed and odd-indexed'' coefficients (Sect. 2; three classes, $l
+    = 0, 1, 2$) and ''odd rules'' (proof of Lemma 1; rules $3n$, $3n+1$, $3n+2$)'
   locations:
   - Sect. 2, necessary condition for convergence
-  - proof of Lemma 1 ('the case of odd rule' for 3n+1, 'similarly done for odd rules')
+  - 'proof of Lemma 1 (''the case of odd rule'' for $3n+1$, ''similarly done for odd rules'')'
   statement: both the even-indexed and odd-indexed coefficients must separately satisfy the partition of unity … Let
     us first estimate the case of odd rule … similarly done for odd rules
-  correction: 'the three subsequences {m_{3n}}, {m_{3n+1}}, {m_{3n+2}} must each sum to 1; in the proof of Lemma 1: ''the
-    rule 3n+1'' and ''similarly for the rules 3n and 3n+2'''
-  evidence: the formula that follows has l = 0, 1, 2; the R_A masks satisfy the three sum rules (row sect2:partition_of_unity)
+  correction: 'the three subsequences $\{m_{3n}\}$, $\{m_{3n+1}\}$, $\{m_{3n+2}\}$ must each sum to 1; in the proof of
+    Lemma 1: ''the rule $3n+1$'' and ''similarly for the rules $3n$ and $3n+2$'''
+  evidence: 'the formula that follows has $l = 0, 1, 2$; the $R_A$ masks satisfy the three sum rules (row
+    `sect2:partition_of_unity`)'
   claims:
   - alshammari2025:sect2:sum_rule_classes
 - id: q2-definition-symbol
   class: typo
   severity: notation
-  title: 'Sect. 3.2: q^{(2),i+1} is defined as D_2(q^2), for D_2(q^i)'
+  title: 'Sect. 3.2: $q^{(2),i+1}$ is defined as $\mathbb{D}_2(q^2)$, for $\mathbb{D}_2(q^i)$'
   locations:
   - Sect. 3.2, notation before Theorem 1
   statement: 'We use the following notation: for $q \in \Pi_3$ and $i \in \mathbb{N}_0$, … $$Q_n^i := q(n3^{-i}) \text{
     and } q^{(2), i+1} := \mathbb{D}_2(q^2)$$'
   correction: $q^{(2), i+1} := \mathbb{D}_2(q^i)$ with $q^i = Q^i$ the level-$i$ samples $q(n3^{-i})$
-  evidence: 'The display defines the level-i samples Q^i (written q^i in (10)); q^2 is no level, and read as the square
-    of q it leaves Pi_3, so the proof''s step ''(D^2 q^{(2),i})_n = 0 ... since q in Pi_3'' would fail. With D_2(q^i),
-    (10) holds exactly (row eq10:induction, i = 0..2) and the last display of the proof carries the factor 21 (row
-    thm1:proof_last_display). Third referee: listed like lemma3-level-index (a misprinted level in a definition the
-    proof uses), not as a coverage remark.'
+  evidence: 'The display defines the level-$i$ samples $Q^i$ (written $q^i$ in (10)); $q^2$ is no level, and read as the
+    square of $q$ it leaves $\Pi_3$, so the proof''s step ''$(D^2 q^{(2),i})_n = 0$ ... since $q \in \Pi_3$'' would
+    fail. With $\mathbb{D}_2(q^i)$, (10) holds exactly (row `eq10:induction`, $i = 0, 1, 2$) and the last display of the
+    proof carries the factor 21 (row `thm1:proof_last_display`). Third referee: listed like `lemma3-level-index` (a
+    misprinted level in a definition the proof uses), not as a coverage remark.'
   claims:
   - alshammari2025:sect3:q2_definition_symbol
 - id: eq2-operator-subscript
   class: typo
   severity: notation
-  title: '(2) defines D_k, D_k^2 with an undefined subscript k; the next sentence and the factor 3^i make it D_i'
+  title: '(2) defines $D_k$, $D_k^2$ with an undefined subscript $k$; the next sentence and the factor $3^i$ make it
+    $D_i$'
   locations:
   - eq. (2)
   - 'Sect. 2, after (2): ''That is, $Dg_n^i := D_i g_n^i$'''
   statement: '$$\begin{cases} (D_k g^i)_n := 3^i(g_n^i - g_{n-1}^i), \\ (D_k^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i +
     g_{n+1}^i). \end{cases} \quad (2)$$'
   correction: $(D_i g^i)_n := 3^i(g_n^i - g_{n-1}^i)$, $(D_i^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i + g_{n+1}^i)$
-  evidence: 'k occurs nowhere else in the paper; the factors 3^i, 3^{2i} are those of the level i of g^i, and the next
-    sentence abbreviates D_i (row eq2:operator_subscript). No verdict depends on the subscript: every row uses D, D^2
-    of (2) with the level i. Third referee: a misprinted symbol in a definition is a notation erratum under docs/errata.rst,
-    as eq11-missing-an is.'
+  evidence: '$k$ occurs nowhere else in the paper; the factors $3^i$, $3^{2i}$ are those of the level $i$ of $g^i$, and
+    the next sentence abbreviates $D_i$ (row `eq2:operator_subscript`). No verdict depends on the subscript: every row
+    uses $D$, $D^2$ of (2) with the level $i$. Third referee: a misprinted symbol in a definition is a notation erratum
+    under `docs/errata.rst`, as `eq11-missing-an` is.'
   claims:
   - alshammari2025:eq2:operator_subscript
 - id: def1-limit-symbol
   class: typo
   severity: notation
-  title: 'Definition 1: the limit function is written R_A^inf f^0 (f^0 undefined) for R_A^inf g^0'
+  title: 'Definition 1: the limit function is written $R_A^\infty f^0$ ($f^0$ undefined) for $R_A^\infty g^0$'
   locations:
   - Sect. 2, Definition 1
   statement: Definition 1 A technique for ternary refinement algorithm when a limit function $R_A^\infty f^0 \in C(\mathbb{R})$
     exists and $R_A^\infty g^0$ displays complex behavior for some initial non-zero values
   correction: a limit function $R_A^\infty g^0 \in C(\mathbb{R})$ exists
-  evidence: 'f^0 occurs nowhere else in the paper; the same sentence and (3) use R_A^inf g^0 (row def1:limit_symbol).
-    The definition itself (uniform convergence) is the standard one and is what the rows use. The same definition''s
-    ''G^i interpolating g^i at 3^{-i}'' (for the grid 3^{-i}Z) is read as shorthand, not listed (coverage, Sect. 2).'
+  evidence: '$f^0$ occurs nowhere else in the paper; the same sentence and (3) use $R_A^\infty g^0$ (row
+    `def1:limit_symbol`). The definition itself (uniform convergence) is the standard one and is what the rows use. The
+    same definition''s ''$G^i$ interpolating $g^i$ at $3^{-i}$'' (for the grid $3^{-i}\mathbb{Z}$) is read as shorthand,
+    not listed (coverage, Sect. 2).'
   claims:
   - alshammari2025:def1:limit_symbol
 notes:
