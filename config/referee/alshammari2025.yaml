@@ -347,271 +347,324 @@ errata:
   - alshammari2025:def1:limit_symbol
 notes:
   alshammari2025:sect3:q2_definition_symbol:
-    definition: 'Sect. 3.2: Q_n^i := q(n3^{-i}) (the level-i samples, written q^i in (10)); (6)-(7): D_2 acts on level-i
-      data'
-    hypothesis: 'not needed (a symbol of a definition); the quote carries the display and ''for q in Pi_3 and i in N_0'''
-    rebuttal: q^2 is an obvious slip for q^i that misleads no reader
-    outcome: 'agreed that it is a slip, and that is the erratum: as printed q^2 is no level and, read as the square of q,
-      leaves Pi_3, where the proof''s step D_2(q^{(2),i}) = 0 fails; a misprinted symbol in a definition the proof uses
-      (like lemma3-level-index). Third referee: was a coverage remark (''notation slip''), now a notation erratum so
-      that slips of the same kind are treated alike'
+    definition: 'Sect. 3.2: $Q_n^i := q(n3^{-i})$ (the level-$i$ samples, written $q^i$ in (10)); (6)-(7):
+      $\mathbb{D}_2$ acts on level-$i$ data'
+    hypothesis: 'not needed (a symbol of a definition); the quote carries the display and ''for $q \in \Pi_3$ and $i \in
+      \mathbb{N}_0$'''
+    rebuttal: '$q^2$ is an obvious slip for $q^i$ that misleads no reader'
+    outcome: 'agreed that it is a slip, and that is the erratum: as printed $q^2$ is no level and, read as the square of
+      $q$, leaves $\Pi_3$, where the proof''s step $\mathbb{D}_2(q^{(2),i}) = 0$ fails; a misprinted symbol in a
+      definition the proof uses (like `lemma3-level-index`). Third referee: was a coverage remark (''notation slip''),
+      now a notation erratum so that slips of the same kind are treated alike'
   alshammari2025:eq2:operator_subscript:
-    definition: '(2) and the sentence after it: ''That is, Dg_n^i := D_i g_n^i'''
+    definition: '(2) and the sentence after it: ''That is, $Dg_n^i := D_i g_n^i$'''
     hypothesis: not needed (a symbol of a definition)
-    rebuttal: k is a slip for i, and every later use writes D or D_i; no verdict depends on it
+    rebuttal: '$k$ is a slip for $i$, and every later use writes $D$ or $D_i$; no verdict depends on it'
     outcome: 'agreed on both, which makes it a notation typo, not a reason for no erratum: the operator is defined with
-      a subscript that is defined nowhere (the same standard as eq11-missing-an, a definition missing a symbol). Third
+      a subscript that is defined nowhere (the same standard as `eq11-missing-an`, a definition missing a symbol). Third
       referee: was a coverage remark'
   alshammari2025:def1:limit_symbol:
-    definition: 'Definition 1, (3): uniform convergence of R_A applied to g^0'
+    definition: 'Definition 1, (3): uniform convergence of $R_A$ applied to $g^0$'
     hypothesis: not needed (a symbol of a definition)
-    rebuttal: f^0 is a slip for g^0 and the definition is the standard one
-    outcome: 'agreed: a misprinted parameter name in a definition (notation typo), listed as param-name-beta is for Pitolli.
-      Third referee: was a coverage remark'
+    rebuttal: '$f^0$ is a slip for $g^0$ and the definition is the standard one'
+    outcome: 'agreed: a misprinted parameter name in a definition (notation typo), listed as `param-name-beta` is for
+      Pitolli. Third referee: was a coverage remark'
   alshammari2025:lemma1:one_step_bound:
-    definition: '(5): psi0 = tau 3^-2i0 (advised choice); Lemma 1 / Theorem 5 / Example 1 state psi0 = tau 3^-i0 (resp. <=);
-      (6): R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7), D^2 of (2)'
-    hypothesis: 'yes (re-quoted): the quote now carries ''with parameter psi0 = tau 3^-i0'' and ''c_g > 0 depending on g'''
-    rebuttal: '''psi0 = tau 3^-i0 is a slip for (5); with (5) the lemma is true'' -- or: ''c_g may depend on i0'''
-    outcome: the first is exactly the inconsistency the erratum psi0-scaling records (class inconsistent, not false); the
-      second fails, the lemma says c_g depends on g only. With psi0 = 3^-i0 the ratio grows like 3^i0 (14/9, 14/3, 14, 42);
-      verdict stands, under erratum psi0-scaling
+    definition: '(5): $\psi_0 = \tau 3^{-2i_0}$ (advised choice); Lemma 1 / Theorem 5 / Example 1 state $\psi_0 = \tau
+      3^{-i_0}$ (resp. $\le$); (6): $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7),
+      $D^2$ of (2)'
+    hypothesis: 'yes (re-quoted): the quote now carries ''with parameter $\psi_0 = \tau 3^{-i_0}$'' and ''$c_g > 0$
+      depending on $g$'''
+    rebuttal: '''$\psi_0 = \tau 3^{-i_0}$ is a slip for (5); with (5) the lemma is true'' -- or: ''$c_g$ may depend on
+      $i_0$'''
+    outcome: 'the first is exactly the inconsistency the erratum `psi0-scaling` records (class inconsistent, not false);
+      the second fails, the lemma says $c_g$ depends on $g$ only. With $\psi_0 = 3^{-i_0}$ the ratio grows like
+      $3^{i_0}$ (14/9, 14/3, 14, 42); verdict stands, under erratum `psi0-scaling`'
   alshammari2025:lemma1:psi_rule_vs_eq13:
-    definition: '(5): psi0 = tau 3^-2i0 (advised choice); Lemma 1 / Theorem 5 / Example 1 state psi0 = tau 3^-i0 (resp. <=);
-      (6): R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7), D^2 of (2)'
+    definition: '(5): $\psi_0 = \tau 3^{-2i_0}$ (advised choice); Lemma 1 / Theorem 5 / Example 1 state $\psi_0 = \tau
+      3^{-i_0}$ (resp. $\le$); (6): $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7),
+      $D^2$ of (2)'
     hypothesis: the quote joins both places (Lemma 1 statement, (13))
     rebuttal: (13) is the intended reading, the statement is a misprint
-    outcome: that is the correction of erratum psi0-scaling; the two places do disagree, verdict stands
+    outcome: 'that is the correction of erratum `psi0-scaling`; the two places do disagree, verdict stands'
   alshammari2025:eq14:perturbation_order:
-    definition: '(5): psi0 = tau 3^-2i0 (advised choice); Lemma 1 / Theorem 5 / Example 1 state psi0 = tau 3^-i0 (resp. <=);
-      (6): R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7), D^2 of (2); (14) sits in the proof of Lemma 1, under its hypothesis'
-    hypothesis: 'yes (re-quoted): the quote carries Lemma 1''s ''with parameter psi0 = tau 3^-i0'''
-    rebuttal: (14) follows from (13), which uses (5)'s 3^-2i0
-    outcome: true, and then (14) contradicts the lemma's own hypothesis; under psi0 = tau 3^-i0 the term is O(3^-(2i+i0))
-      (ratios 14/9, 14/3, 14). Same defect as psi0-scaling; verdict stands
+    definition: '(5): $\psi_0 = \tau 3^{-2i_0}$ (advised choice); Lemma 1 / Theorem 5 / Example 1 state $\psi_0 = \tau
+      3^{-i_0}$ (resp. $\le$); (6): $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7),
+      $D^2$ of (2); (14) sits in the proof of Lemma 1, under its hypothesis'
+    hypothesis: 'yes (re-quoted): the quote carries Lemma 1''s ''with parameter $\psi_0 = \tau 3^{-i_0}$'''
+    rebuttal: '(14) follows from (13), which uses (5)''s $3^{-2i_0}$'
+    outcome: 'true, and then (14) contradicts the lemma''s own hypothesis; under $\psi_0 = \tau 3^{-i_0}$ the term is
+      $O(3^{-(2i+i_0)})$ (ratios 14/9, 14/3, 14). Same defect as `psi0-scaling`; verdict stands'
   alshammari2025:thm5:limit_bound:
-    definition: '(5): psi0 = tau 3^-2i0 (advised choice); Lemma 1 / Theorem 5 / Example 1 state psi0 = tau 3^-i0 (resp. <=);
-      (6): R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7), D^2 of (2); g^0 = g(3^-i0 n), limit R_A^inf g^0 (Sect. 2)'
-    hypothesis: 'yes (re-quoted): the quote carries ''0 <= psi0 <= tau 3^-i0 with constant tau > 0'' and ''independent of
-      i0'''
-    rebuttal: the condition is a sufficient bound; take psi0 smaller
-    outcome: 'the theorem asserts the bound for every psi0 in [0, tau 3^-i0]; at the admissible endpoint psi0 = 3^-i0 the
-      error of x^2 samples is exactly (7/24) 3^-3i0 g'''' (ratio to 3^-4i0: 7/4, 21/4, 63/4, 189/4), so no c_g independent
-      of i0. With (5) the bound holds (row thm5:limit_bound_eq5). Verdict stands, under psi0-scaling'
+    definition: '(5): $\psi_0 = \tau 3^{-2i_0}$ (advised choice); Lemma 1 / Theorem 5 / Example 1 state $\psi_0 = \tau
+      3^{-i_0}$ (resp. $\le$); (6): $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7),
+      $D^2$ of (2); $g^0 = g(3^{-i_0} n)$, limit $R_A^\infty g^0$ (Sect. 2)'
+    hypothesis: 'yes (re-quoted): the quote carries ''$0 \le \psi_0 \le \tau 3^{-i_0}$ with constant $\tau > 0$'' and
+      ''independent of $i_0$'''
+    rebuttal: 'the condition is a sufficient bound; take $\psi_0$ smaller'
+    outcome: 'the theorem asserts the bound for every $\psi_0$ in $[0, \tau 3^{-i_0}]$; at the admissible endpoint
+      $\psi_0 = 3^{-i_0}$ the error of $x^2$ samples is exactly $(7/24) 3^{-3i_0} g''''$ (ratio to $3^{-4i_0}$: 7/4,
+      21/4, 63/4, 189/4), so no $c_g$ independent of $i_0$. With (5) the bound holds (row `thm5:limit_bound_eq5`).
+      Verdict stands, under `psi0-scaling`'
   alshammari2025:thm5:hypothesis_vs_proof:
-    definition: '(5): psi0 = tau 3^-2i0 (advised choice); Lemma 1 / Theorem 5 / Example 1 state psi0 = tau 3^-i0 (resp. <=);
-      (6): R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7), D^2 of (2)'
+    definition: '(5): $\psi_0 = \tau 3^{-2i_0}$ (advised choice); Lemma 1 / Theorem 5 / Example 1 state $\psi_0 = \tau
+      3^{-i_0}$ (resp. $\le$); (6): $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7),
+      $D^2$ of (2)'
     hypothesis: the quote joins the statement and the proof's assumption
     rebuttal: the proof shows the intended statement
-    outcome: 'then the statement is misprinted: the two places disagree; verdict stands (psi0-scaling)'
+    outcome: 'then the statement is misprinted: the two places disagree; verdict stands (`psi0-scaling`)'
   alshammari2025:ex1:psi0_rule:
-    definition: '(5): psi0 = tau 3^-2i0'
+    definition: '(5): $\psi_0 = \tau 3^{-2i_0}$'
     hypothesis: the quote is the whole sentence, both halves
-    rebuttal: '''tau = 1 in (5)'' names the intended rule; psi0 = 3^-i0 is the slip (or: the sentence follows Lemma 1 / Theorem
-      5, whose rule is tau 3^-i0)'
-    outcome: 'either way the sentence contradicts itself: psi0 = 3^-i0 is tau = 3^i0 in (5). Recorded under psi0-scaling;
-      Table 2 is decided under both halves (rows table2:*)'
+    rebuttal: '''$\tau = 1$ in (5)'' names the intended rule; $\psi_0 = 3^{-i_0}$ is the slip (or: the sentence follows
+      Lemma 1 / Theorem 5, whose rule is $\tau 3^{-i_0}$)'
+    outcome: 'either way the sentence contradicts itself: $\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5). Recorded under
+      `psi0-scaling`; Table 2 is decided under both halves (rows `table2:*`)'
   alshammari2025:thm1:constant_psi_2o7:
-    definition: 'Theorem 1: q in Pi_3, q^0 = Q^0 = {q(n)} (Sect. 3.2 notation), R_A^inf q^0 the limit of (3); psi0 as in (5)'
-    hypothesis: 'yes (re-quoted: ''For each q in Pi_3''); the verdict does not depend on the value of psi0 (any psi0 != 0
-      fails)'
-    rebuttal: q'' and q^(2) are normalised differently (divide D_2 by 21), or the data live on 3^-i0 Z
-    outcome: 'neither gives psi0/81: with D_2/21 the sum of (10) still gives 9/8 psi0/81 = psi0/72; on 3^-i0 Z the term is
-      (7 psi0/24) 3^-2i0 q''''. Exact limit: C = 1/12 = 7 psi0/24; verdict stands (one defect: erratum thm1-constant). Second referee: the authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s own (10) with (7) gives 7 psi0/24, so typo (was false), severity statement'
+    definition: 'Theorem 1: $q \in \Pi_3$, $q^0 = Q^0 = \{q(n)\}$ (Sect. 3.2 notation), $R_A^\infty q^0$ the limit of
+      (3); $\psi_0$ as in (5)'
+    hypothesis: 'yes (re-quoted: ''For each $q \in \Pi_3$''); the verdict does not depend on the value of $\psi_0$ (any
+      $\psi_0 \ne 0$ fails)'
+    rebuttal: '$q''''$ and $q^{(2)}$ are normalised differently (divide $\mathbb{D}_2$ by 21), or the data live on
+      $3^{-i_0}\mathbb{Z}$'
+    outcome: 'neither gives $\psi_0/81$: with $\mathbb{D}_2/21$ the sum of (10) still gives $\frac{9}{8} \cdot
+      \frac{\psi_0}{81} = \frac{\psi_0}{72}$; on $3^{-i_0}\mathbb{Z}$ the term is $(7\psi_0/24) 3^{-2i_0} q''''$. Exact
+      limit: $C = 1/12 = 7\psi_0/24$; verdict stands (one defect: erratum `thm1-constant`). Second referee: the
+      authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class:
+      the paper''s own (10) with (7) gives $7\psi_0/24$, so typo (was false), severity statement'
   alshammari2025:thm1:constant_psi_3o7:
-    definition: 'Theorem 1: q in Pi_3, q^0 = Q^0 = {q(n)} (Sect. 3.2 notation), R_A^inf q^0 the limit of (3); psi0 as in (5)'
-    hypothesis: 'yes (re-quoted: ''For each q in Pi_3''); the verdict does not depend on the value of psi0 (any psi0 != 0
-      fails)'
-    rebuttal: q'' and q^(2) are normalised differently (divide D_2 by 21), or the data live on 3^-i0 Z
-    outcome: 'neither gives psi0/81: with D_2/21 the sum of (10) still gives 9/8 psi0/81 = psi0/72; on 3^-i0 Z the term is
-      (7 psi0/24) 3^-2i0 q''''. Exact limit: C = 1/8 = 7 psi0/24; verdict stands (one defect: erratum thm1-constant). Second referee: the authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s own (10) with (7) gives 7 psi0/24, so typo (was false), severity statement'
+    definition: 'Theorem 1: $q \in \Pi_3$, $q^0 = Q^0 = \{q(n)\}$ (Sect. 3.2 notation), $R_A^\infty q^0$ the limit of
+      (3); $\psi_0$ as in (5)'
+    hypothesis: 'yes (re-quoted: ''For each $q \in \Pi_3$''); the verdict does not depend on the value of $\psi_0$ (any
+      $\psi_0 \ne 0$ fails)'
+    rebuttal: '$q''''$ and $q^{(2)}$ are normalised differently (divide $\mathbb{D}_2$ by 21), or the data live on
+      $3^{-i_0}\mathbb{Z}$'
+    outcome: 'neither gives $\psi_0/81$: with $\mathbb{D}_2/21$ the sum of (10) still gives $\frac{9}{8} \cdot
+      \frac{\psi_0}{81} = \frac{\psi_0}{72}$; on $3^{-i_0}\mathbb{Z}$ the term is $(7\psi_0/24) 3^{-2i_0} q''''$. Exact
+      limit: $C = 1/8 = 7\psi_0/24$; verdict stands (one defect: erratum `thm1-constant`). Second referee: the authors''
+      best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s
+      own (10) with (7) gives $7\psi_0/24$, so typo (was false), severity statement'
   alshammari2025:thm1:constant_psi_4o7:
-    definition: 'Theorem 1: q in Pi_3, q^0 = Q^0 = {q(n)} (Sect. 3.2 notation), R_A^inf q^0 the limit of (3); psi0 as in (5)'
-    hypothesis: 'yes (re-quoted: ''For each q in Pi_3''); the verdict does not depend on the value of psi0 (any psi0 != 0
-      fails)'
-    rebuttal: q'' and q^(2) are normalised differently (divide D_2 by 21), or the data live on 3^-i0 Z
-    outcome: 'neither gives psi0/81: with D_2/21 the sum of (10) still gives 9/8 psi0/81 = psi0/72; on 3^-i0 Z the term is
-      (7 psi0/24) 3^-2i0 q''''. Exact limit: C = 1/6 = 7 psi0/24; verdict stands (one defect: erratum thm1-constant). Second referee: the authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s own (10) with (7) gives 7 psi0/24, so typo (was false), severity statement'
+    definition: 'Theorem 1: $q \in \Pi_3$, $q^0 = Q^0 = \{q(n)\}$ (Sect. 3.2 notation), $R_A^\infty q^0$ the limit of
+      (3); $\psi_0$ as in (5)'
+    hypothesis: 'yes (re-quoted: ''For each $q \in \Pi_3$''); the verdict does not depend on the value of $\psi_0$ (any
+      $\psi_0 \ne 0$ fails)'
+    rebuttal: '$q''''$ and $q^{(2)}$ are normalised differently (divide $\mathbb{D}_2$ by 21), or the data live on
+      $3^{-i_0}\mathbb{Z}$'
+    outcome: 'neither gives $\psi_0/81$: with $\mathbb{D}_2/21$ the sum of (10) still gives $\frac{9}{8} \cdot
+      \frac{\psi_0}{81} = \frac{\psi_0}{72}$; on $3^{-i_0}\mathbb{Z}$ the term is $(7\psi_0/24) 3^{-2i_0} q''''$. Exact
+      limit: $C = 1/6 = 7\psi_0/24$; verdict stands (one defect: erratum `thm1-constant`). Second referee: the authors''
+      best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s
+      own (10) with (7) gives $7\psi_0/24$, so typo (was false), severity statement'
   alshammari2025:thm1:constant_psi_5o7:
-    definition: 'Theorem 1: q in Pi_3, q^0 = Q^0 = {q(n)} (Sect. 3.2 notation), R_A^inf q^0 the limit of (3); psi0 as in (5)'
-    hypothesis: 'yes (re-quoted: ''For each q in Pi_3''); the verdict does not depend on the value of psi0 (any psi0 != 0
-      fails)'
-    rebuttal: q'' and q^(2) are normalised differently (divide D_2 by 21), or the data live on 3^-i0 Z
-    outcome: 'neither gives psi0/81: with D_2/21 the sum of (10) still gives 9/8 psi0/81 = psi0/72; on 3^-i0 Z the term is
-      (7 psi0/24) 3^-2i0 q''''. Exact limit: C = 5/24 = 7 psi0/24; verdict stands (one defect: erratum thm1-constant). Second referee: the authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s own (10) with (7) gives 7 psi0/24, so typo (was false), severity statement'
+    definition: 'Theorem 1: $q \in \Pi_3$, $q^0 = Q^0 = \{q(n)\}$ (Sect. 3.2 notation), $R_A^\infty q^0$ the limit of
+      (3); $\psi_0$ as in (5)'
+    hypothesis: 'yes (re-quoted: ''For each $q \in \Pi_3$''); the verdict does not depend on the value of $\psi_0$ (any
+      $\psi_0 \ne 0$ fails)'
+    rebuttal: '$q''''$ and $q^{(2)}$ are normalised differently (divide $\mathbb{D}_2$ by 21), or the data live on
+      $3^{-i_0}\mathbb{Z}$'
+    outcome: 'neither gives $\psi_0/81$: with $\mathbb{D}_2/21$ the sum of (10) still gives $\frac{9}{8} \cdot
+      \frac{\psi_0}{81} = \frac{\psi_0}{72}$; on $3^{-i_0}\mathbb{Z}$ the term is $(7\psi_0/24) 3^{-2i_0} q''''$. Exact
+      limit: $C = 5/24 = 7\psi_0/24$; verdict stands (one defect: erratum `thm1-constant`). Second referee: the
+      authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class:
+      the paper''s own (10) with (7) gives $7\psi_0/24$, so typo (was false), severity statement'
   alshammari2025:thm1:constant_psi_6o7:
-    definition: 'Theorem 1: q in Pi_3, q^0 = Q^0 = {q(n)} (Sect. 3.2 notation), R_A^inf q^0 the limit of (3); psi0 as in (5)'
-    hypothesis: 'yes (re-quoted: ''For each q in Pi_3''); the verdict does not depend on the value of psi0 (any psi0 != 0
-      fails)'
-    rebuttal: q'' and q^(2) are normalised differently (divide D_2 by 21), or the data live on 3^-i0 Z
-    outcome: 'neither gives psi0/81: with D_2/21 the sum of (10) still gives 9/8 psi0/81 = psi0/72; on 3^-i0 Z the term is
-      (7 psi0/24) 3^-2i0 q''''. Exact limit: C = 1/4 = 7 psi0/24; verdict stands (one defect: erratum thm1-constant). Second referee: the authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s own (10) with (7) gives 7 psi0/24, so typo (was false), severity statement'
+    definition: 'Theorem 1: $q \in \Pi_3$, $q^0 = Q^0 = \{q(n)\}$ (Sect. 3.2 notation), $R_A^\infty q^0$ the limit of
+      (3); $\psi_0$ as in (5)'
+    hypothesis: 'yes (re-quoted: ''For each $q \in \Pi_3$''); the verdict does not depend on the value of $\psi_0$ (any
+      $\psi_0 \ne 0$ fails)'
+    rebuttal: '$q''''$ and $q^{(2)}$ are normalised differently (divide $\mathbb{D}_2$ by 21), or the data live on
+      $3^{-i_0}\mathbb{Z}$'
+    outcome: 'neither gives $\psi_0/81$: with $\mathbb{D}_2/21$ the sum of (10) still gives $\frac{9}{8} \cdot
+      \frac{\psi_0}{81} = \frac{\psi_0}{72}$; on $3^{-i_0}\mathbb{Z}$ the term is $(7\psi_0/24) 3^{-2i_0} q''''$. Exact
+      limit: $C = 1/4 = 7\psi_0/24$; verdict stands (one defect: erratum `thm1-constant`). Second referee: the authors''
+      best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s
+      own (10) with (7) gives $7\psi_0/24$, so typo (was false), severity statement'
   alshammari2025:thm1:constant_psi_1:
-    definition: 'Theorem 1: q in Pi_3, q^0 = Q^0 = {q(n)} (Sect. 3.2 notation), R_A^inf q^0 the limit of (3); psi0 as in (5)'
-    hypothesis: 'yes (re-quoted: ''For each q in Pi_3''); the verdict does not depend on the value of psi0 (any psi0 != 0
-      fails)'
-    rebuttal: q'' and q^(2) are normalised differently (divide D_2 by 21), or the data live on 3^-i0 Z
-    outcome: 'neither gives psi0/81: with D_2/21 the sum of (10) still gives 9/8 psi0/81 = psi0/72; on 3^-i0 Z the term is
-      (7 psi0/24) 3^-2i0 q''''. Exact limit: C = 7/24 = 7 psi0/24; verdict stands (one defect: erratum thm1-constant). Second referee: the authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class: the paper''s own (10) with (7) gives 7 psi0/24, so typo (was false), severity statement'
+    definition: 'Theorem 1: $q \in \Pi_3$, $q^0 = Q^0 = \{q(n)\}$ (Sect. 3.2 notation), $R_A^\infty q^0$ the limit of
+      (3); $\psi_0$ as in (5)'
+    hypothesis: 'yes (re-quoted: ''For each $q \in \Pi_3$''); the verdict does not depend on the value of $\psi_0$ (any
+      $\psi_0 \ne 0$ fails)'
+    rebuttal: '$q''''$ and $q^{(2)}$ are normalised differently (divide $\mathbb{D}_2$ by 21), or the data live on
+      $3^{-i_0}\mathbb{Z}$'
+    outcome: 'neither gives $\psi_0/81$: with $\mathbb{D}_2/21$ the sum of (10) still gives $\frac{9}{8} \cdot
+      \frac{\psi_0}{81} = \frac{\psi_0}{72}$; on $3^{-i_0}\mathbb{Z}$ the term is $(7\psi_0/24) 3^{-2i_0} q''''$. Exact
+      limit: $C = 7/24 = 7\psi_0/24$; verdict stands (one defect: erratum `thm1-constant`). Second referee: the
+      authors'' best rebuttal (''a misprinted constant; (10), the substance, is right'') succeeds only for the class:
+      the paper''s own (10) with (7) gives $7\psi_0/24$, so typo (was false), severity statement'
   alshammari2025:thm1:proof_last_display:
-    definition: q^(2),i+1 := D_2(q^i) (Sect. 3.2, printed D_2(q^2)); D_2 of (7) with D^2 of (2)
-    hypothesis: 'yes: ''for v = 0, 1, 2'' and the induction it concludes'
+    definition: '$q^{(2),i+1} := \mathbb{D}_2(q^i)$ (Sect. 3.2, printed $\mathbb{D}_2(q^2)$); $\mathbb{D}_2$ of (7) with
+      $D^2$ of (2)'
+    hypothesis: 'yes: ''for $v = 0, 1, 2$'' and the induction it concludes'
     rebuttal: the display is only meant up to a constant
-    outcome: the constant is what Theorem 1 reads off from it (21 lost); D_2(q^i)_(3n) = 21 q''(n 3^-i) exactly for cubic
-      q. Verdict stands (thm1-constant). Not split off, since the display is the step of the passage (10) -> Theorem 1 that loses
-      the 21; the same passage loses the 9/8; one correction (the constant 7 psi0/24 with the display 21 q'') fixes both
+    outcome: 'the constant is what Theorem 1 reads off from it (21 lost); $\mathbb{D}_2(q^i)_{3n} = 21 q''''(n 3^{-i})$
+      exactly for cubic $q$. Verdict stands (`thm1-constant`). Not split off, since the display is the step of the
+      passage (10) $\to$ Theorem 1 that loses the 21; the same passage loses the 9/8; one correction (the constant
+      $7\psi_0/24$ with the display $21 q''''$) fixes both'
   alshammari2025:abstract:c3_with_fourth_order:
-    definition: 'Theorem 4: C^3 for 4/7 < psi0 < 1; Theorem 5 / (5): fourth order for psi0 = tau 3^-2i0'
-    hypothesis: 're-quoted: the quote now joins the abstract, Sect. 2 (''still achieves fourth-order accuracy with improved
-      smoothness, i.e., C^3''), (5), Sect. 3.1 and the Conclusion (''while enhancing''): the conjunction and the rule the row
-      tests (tau = 1)'
-    rebuttal: 'tau > 0 is free: choose tau so that psi0 lies in (4/7, 1)'
-    outcome: for fixed tau that holds for at most the coarsest levels (9^i0 < 7 tau/4); the order is an asymptotic statement
-      in i0, and with psi0 fixed in (4/7, 1) Theorem 5's constant c_g tau = c_g psi0 9^i0 leaves order 2. A second rebuttal,
-      ''the abstract lists two properties of the family, not of one member'', fails on Sect. 2 and the Conclusion, which say
-      ''with'' and ''while''. Verdict stands (c3-with-fourth-order)
+    definition: 'Theorem 4: $C^3$ for $4/7 < \psi_0 < 1$; Theorem 5 / (5): fourth order for $\psi_0 = \tau 3^{-2i_0}$'
+    hypothesis: 're-quoted: the quote now joins the abstract, Sect. 2 (''still achieves fourth-order accuracy with
+      improved smoothness, i.e., $C^3$''), (5), Sect. 3.1 and the Conclusion (''while enhancing''): the conjunction and
+      the rule the row tests ($\tau = 1$)'
+    rebuttal: '$\tau > 0$ is free: choose $\tau$ so that $\psi_0$ lies in $(4/7, 1)$'
+    outcome: 'for fixed $\tau$ that holds for at most the coarsest levels ($9^{i_0} < 7\tau/4$); the order is an
+      asymptotic statement in $i_0$, and with $\psi_0$ fixed in $(4/7, 1)$ Theorem 5''s constant $c_g \tau = c_g \psi_0
+      9^{i_0}$ leaves order 2. A second rebuttal, ''the abstract lists two properties of the family, not of one
+      member'', fails on Sect. 2 and the Conclusion, which say ''with'' and ''while''. Verdict stands
+      (`c3-with-fourth-order`)'
   alshammari2025:table1:psi1_is_cubic_bspline:
-    definition: 'the paper''s R_B: Remark 1 / Table 1 (psi0 = 1), mask B of Sect. 5; ''cubic B-spline'' in Sect. 1 and Sect.
-      5'
+    definition: 'the paper''s $R_B$: Remark 1 / Table 1 ($\psi_0 = 1$), mask B of Sect. 5; ''cubic B-spline'' in Sect. 1
+      and Sect. 5'
     hypothesis: 're-quoted: the quote joins Sect. 1, Remark 1 and Sect. 5'
-    rebuttal: '''cubic B-spline'' loosely means the B-spline-like member psi0 = 1'
-    outcome: 'R_A(1) = b3 * (1+z^2+z^4)/(3z^2) is not a B-spline: 11 coefficients, support length 5, not minimal; the claims
-      built on the name (minimal support, same support as R_B) hold for one object and not the other. Verdict stands (rb-not-cubic-bspline)'
+    rebuttal: '''cubic B-spline'' loosely means the B-spline-like member $\psi_0 = 1$'
+    outcome: '$R_A(1) = \mathbf{b}_3 \cdot (1+z^2+z^4)/(3z^2)$ is not a B-spline: 11 coefficients, support length 5, not
+      minimal; the claims built on the name (minimal support, same support as $R_B$) hold for one object and not the
+      other. Verdict stands (`rb-not-cubic-bspline`)'
   alshammari2025:table1:psi1_row:
-    definition: (4) at psi0 = 1 (the general row of Table 1)
+    definition: '(4) at $\psi_0 = 1$ (the general row of Table 1)'
     hypothesis: the quote is the printed row
     rebuttal: a typesetting slip
-    outcome: 'the list as printed is still wrong (sum 68/27). Reclassified inconsistent (was typo): the same mask is printed
-      with 11 entries as B in Sect. 5 and follows from Table 1''s general row; two places disagree, one right (rb-mask-dropped-entry)'
+    outcome: 'the list as printed is still wrong (sum 68/27). Reclassified inconsistent (was typo): the same mask is
+      printed with 11 entries as B in Sect. 5 and follows from Table 1''s general row; two places disagree, one right
+      (`rb-mask-dropped-entry`)'
   alshammari2025:remark1:rb_mask_sum_rules:
     definition: sum rules of Sect. 2
     hypothesis: re-quoted with the printed mask
     rebuttal: same list as Table 1
-    outcome: one defect with table1:psi1_row (rb-mask-dropped-entry)
+    outcome: 'one defect with `table1:psi1_row` (`rb-mask-dropped-entry`)'
   alshammari2025:sect3:smoothing_factor_degree:
-    definition: 'Definition 3 (Pi_c-generating); Sect. 3.1: factor 4 <-> generation of cubics'
-    hypothesis: re-quoted with the premise '(1+a+a^2)^delta, delta in N, in the symbol'
-    rebuttal: '''degree at most delta'' counts from 1'
-    outcome: 'fails under Definition 3 itself: R_A(3/7) and R_A(4/7) (the cubic B-spline) have the factor exactly 4 and do
-      not generate Pi_4 (fifth differences of their level-3 values of x^4 data are nonzero; second referee, exact); R_A(5/7)
-      with factor 5 generates Pi_4. Class inconsistent kept: Sect. 3.1 builds the factor 4 for cubic generation and Sect.
-      2 says ''up to degree Pi_3'' for the same symbol, Sect. 3.2 gives exponent 4 degree 4 (strictly, Sect. 3.1 states only
-      the necessary direction; if one reads it so, the class falls to false, the verdict is the same)'
+    definition: 'Definition 3 ($\Pi_c$-generating); Sect. 3.1: factor $4 \leftrightarrow$ generation of cubics'
+    hypothesis: 're-quoted with the premise ''$(1+a+a^2)^\delta$, $\delta \in \mathbb{N}$, in the symbol'''
+    rebuttal: '''degree at most $\delta$'' counts from 1'
+    outcome: 'fails under Definition 3 itself: $R_A(3/7)$ and $R_A(4/7)$ (the cubic B-spline) have the factor exactly 4
+      and do not generate $\Pi_4$ (fifth differences of their level-3 values of $x^4$ data are nonzero; second referee,
+      exact); $R_A(5/7)$ with factor 5 generates $\Pi_4$. Class inconsistent kept: Sect. 3.1 builds the factor 4 for
+      cubic generation and Sect. 2 says ''up to degree $\Pi_3$'' for the same symbol, Sect. 3.2 gives exponent 4 degree
+      4 (strictly, Sect. 3.1 states only the necessary direction; if one reads it so, the class falls to false, the
+      verdict is the same)'
   alshammari2025:thm4:L1_symbol:
-    definition: (11) with a^n; L_1 = 3a^2 L/(1+a+a^2) (Sect. 4.1)
+    definition: '(11) with $a^n$; $L_1 = 3a^2 L/(1+a+a^2)$ (Sect. 4.1)'
     hypothesis: n/a (a displayed formula)
-    rebuttal: the printed masks m^[beta] are right, so only the display is off
-    outcome: 'agreed: typo in a proof step, the result survives; one defect for L_1..L_4 (thm4-symbol-exponents)'
+    rebuttal: 'the printed masks $m^{[\beta]}$ are right, so only the display is off'
+    outcome: 'agreed: typo in a proof step, the result survives; one defect for $L_1, \dots, L_4$
+      (`thm4-symbol-exponents`)'
   alshammari2025:thm4:L2_symbol:
-    definition: (11) with a^n; L_1 = 3a^2 L/(1+a+a^2) (Sect. 4.1)
+    definition: '(11) with $a^n$; $L_1 = 3a^2 L/(1+a+a^2)$ (Sect. 4.1)'
     hypothesis: n/a (a displayed formula)
-    rebuttal: the printed masks m^[beta] are right, so only the display is off
-    outcome: 'agreed: typo in a proof step, the result survives; one defect for L_1..L_4 (thm4-symbol-exponents)'
+    rebuttal: 'the printed masks $m^{[\beta]}$ are right, so only the display is off'
+    outcome: 'agreed: typo in a proof step, the result survives; one defect for $L_1, \dots, L_4$
+      (`thm4-symbol-exponents`)'
   alshammari2025:thm4:L3_symbol:
-    definition: (11) with a^n; L_1 = 3a^2 L/(1+a+a^2) (Sect. 4.1)
+    definition: '(11) with $a^n$; $L_1 = 3a^2 L/(1+a+a^2)$ (Sect. 4.1)'
     hypothesis: n/a (a displayed formula)
-    rebuttal: the printed masks m^[beta] are right, so only the display is off
-    outcome: 'agreed: typo in a proof step, the result survives; one defect for L_1..L_4 (thm4-symbol-exponents)'
+    rebuttal: 'the printed masks $m^{[\beta]}$ are right, so only the display is off'
+    outcome: 'agreed: typo in a proof step, the result survives; one defect for $L_1, \dots, L_4$
+      (`thm4-symbol-exponents`)'
   alshammari2025:thm4:L4_symbol:
-    definition: (11) with a^n; L_1 = 3a^2 L/(1+a+a^2) (Sect. 4.1)
+    definition: '(11) with $a^n$; $L_1 = 3a^2 L/(1+a+a^2)$ (Sect. 4.1)'
     hypothesis: n/a (a displayed formula)
-    rebuttal: the printed masks m^[beta] are right, so only the display is off
-    outcome: 'agreed: typo in a proof step, the result survives; one defect for L_1..L_4 (thm4-symbol-exponents)'
+    rebuttal: 'the printed masks $m^{[\beta]}$ are right, so only the display is off'
+    outcome: 'agreed: typo in a proof step, the result survives; one defect for $L_1, \dots, L_4$
+      (`thm4-symbol-exponents`)'
   alshammari2025:thm4:c3_step_scheme_index:
-    definition: 'Theorem 2/3: the C^3 step needs ||1/3 R_{A,4}|| < 1'
+    definition: 'Theorem 2/3: the $C^3$ step needs $\|\frac{1}{3} R_{A,4}\| < 1$'
     hypothesis: the quote is the whole step
-    rebuttal: R_{A,3} is a misprint for R_{A,4}
-    outcome: 'agreed: typo (thm4-c3-step-index), together with ''third order difference R_{A,4}'''
+    rebuttal: '$R_{A,3}$ is a misprint for $R_{A,4}$'
+    outcome: 'agreed: typo (`thm4-c3-step-index`), together with ''third order difference $R_{A,4}$'''
   alshammari2025:thm4:c3_step_order_word:
-    definition: 'R_{A,beta}: the beta-th order difference scheme (Sect. 4.1)'
+    definition: '$R_{A,\beta}$: the $\beta$-th order difference scheme (Sect. 4.1)'
     hypothesis: the quote names both
     rebuttal: an obvious misprint that misleads no reader
-    outcome: 'agreed: notation typo (thm4-c3-step-index)'
+    outcome: 'agreed: notation typo (`thm4-c3-step-index`)'
   alshammari2025:eq11:symbol_definition:
-    definition: L(a) = sum m_n a^n (Sect. 2)
+    definition: '$L(a) = \sum m_n a^n$ (Sect. 2)'
     hypothesis: the quote is the whole of (11)
-    rebuttal: the a^n is understood
+    rebuttal: 'the $a^n$ is understood'
     outcome: agreed it is a typo (notation); as printed (11) is a number
   alshammari2025:lemma1:eq13_level_factor:
-    definition: '(6): R_A = R_D + 3^-2i psi0/81 D_2; (7) with D^2 of (2)'
+    definition: '(6): $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$; (7) with $D^2$ of (2)'
     hypothesis: the quote is (13) itself
-    rebuttal: D_2 in (13) means the unscaled operator (Delta of (1))
-    outcome: 'the rebuttal names the defect: under the unscaled D_2 both (13) and ''D_2 = O(3^-2i)'' hold, under (6)-(7)
-      with D^2 of (2) neither does (ratio 1, 1/9, 1/81, 1/729 = 3^-2i). One change of convention, hence one erratum with
-      lemma1:d2_order (lemma1-proof-scaling, inconsistent, proof); separate from psi0-scaling (the 3^-2i0 of (13) is that
-      erratum''s row lemma1:psi_rule_vs_eq13); Lemma 1 survives with (5)'
+    rebuttal: '$\mathbb{D}_2$ in (13) means the unscaled operator ($\Delta$ of (1))'
+    outcome: 'the rebuttal names the defect: under the unscaled $\mathbb{D}_2$ both (13) and ''$\mathbb{D}_2 =
+      O(3^{-2i})$'' hold, under (6)-(7) with $D^2$ of (2) neither does (ratio $1, 1/9, 1/81, 1/729 = 3^{-2i}$). One
+      change of convention, hence one erratum with `lemma1:d2_order` (`lemma1-proof-scaling`, inconsistent, proof);
+      separate from `psi0-scaling` (the $3^{-2i_0}$ of (13) is that erratum''s row `lemma1:psi_rule_vs_eq13`); Lemma 1
+      survives with (5)'
   alshammari2025:lemma1:d2_order:
-    definition: (7) with D^2 of (2) (scaled by 3^2i)
-    hypothesis: the quote carries 'because g is C^3 and g'' is bounded'
-    rebuttal: the unscaled second difference is O(3^-2i)
-    outcome: true for Delta of (1), false for D^2 of (2) used by (7) (D_2 -> 21 g''); the same change of convention as in (13),
-      which it compensates -- one erratum (lemma1-proof-scaling). Verdict stands
+    definition: '(7) with $D^2$ of (2) (scaled by $3^{2i}$)'
+    hypothesis: 'the quote carries ''because $g$ is $C^3$ and $g''''$ is bounded'''
+    rebuttal: 'the unscaled second difference is $O(3^{-2i})$'
+    outcome: 'true for $\Delta$ of (1), false for $D^2$ of (2) used by (7) ($\mathbb{D}_2 \to 21 g''''$); the same
+      change of convention as in (13), which it compensates -- one erratum (`lemma1-proof-scaling`). Verdict stands'
   alshammari2025:table2:values_g1:
-    definition: 'Example 1: g sampled on [0, 1/10] ''with density 3^-i0'', psi0 = 3^-i0 ''which correspond to tau = 1 in (5)'';
-      maximum error of the limit'
+    definition: 'Example 1: $g$ sampled on $[0, 1/10]$ ''with density $3^{-i_0}$'', $\psi_0 = 3^{-i_0}$ ''which
+      correspond to $\tau = 1$ in (5)''; maximum error of the limit'
     hypothesis: re-quoted with the whole setup sentence; the sentence contradicts itself, so both halves are stated readings
     rebuttal: the authors used another grid, error measure or level count
-    outcome: no computed reading (psi0 rule x density, 4 readings, proven digits) reproduces the printed column; the closest,
-      psi0 = 3^-2i0 with h = 3^-i0/10, is 21-23 times smaller (finding). Verdict stands, decided under the stated setup (kind
-      table2_stated)
+    outcome: 'no computed reading ($\psi_0$ rule $\times$ density, 4 readings, proven digits) reproduces the printed
+      column; the closest, $\psi_0 = 3^{-2i_0}$ with $h = 3^{-i_0}/10$, is 21-23 times smaller (finding). Verdict
+      stands, decided under the stated setup (kind `table2_stated`)'
   alshammari2025:table2:orders_g1:
-    definition: as for the values; order = log_3(e_i/e_(i+1))
-    hypothesis: re-quoted with the setup; previously this row matched only under the one reading (h = 3^-i0/10 with (5)) that
-      reproduces the printed orders
-    rebuttal: '''density 3^-i0'' means the interval [0, 1/10] cut into 3^i0 pieces, and tau = 1 in (5) is the rule'
-    outcome: 'that grid is not what the text says, and the verdict may not be chosen by fit: under the stated density the
-      orders are 3.3 3.5 2.5 3.0 3.0 3.0 (psi0 = 3^-i0) or 3.4/3.0 then 4.0 (tau = 1 in (5)), not 4.0 throughout. Re-decided:
-      mismatch (was match); the fitting reading is the finding table2:closest_reading_g1. Second referee: the printed orders
-      are the log3 ratios of the printed errors, so this row is under the same erratum as the values (table2-errors; table2-orders
-      merged into it)'
+    definition: 'as for the values; order $= \log_3(e_i/e_{i+1})$'
+    hypothesis: 're-quoted with the setup; previously this row matched only under the one reading ($h = 3^{-i_0}/10$
+      with (5)) that reproduces the printed orders'
+    rebuttal: '''density $3^{-i_0}$'' means the interval $[0, 1/10]$ cut into $3^{i_0}$ pieces, and $\tau = 1$ in (5) is
+      the rule'
+    outcome: 'that grid is not what the text says, and the verdict may not be chosen by fit: under the stated density
+      the orders are 3.3 3.5 2.5 3.0 3.0 3.0 ($\psi_0 = 3^{-i_0}$) or 3.4/3.0 then 4.0 ($\tau = 1$ in (5)), not 4.0
+      throughout. Re-decided: mismatch (was match); the fitting reading is the finding `table2:closest_reading_g1`.
+      Second referee: the printed orders are the $\log_3$ ratios of the printed errors, so this row is under the same
+      erratum as the values (`table2-errors`; `table2-orders` merged into it)'
   alshammari2025:table2:values_g2:
-    definition: 'Example 1: g sampled on [0, 1/10] ''with density 3^-i0'', psi0 = 3^-i0 ''which correspond to tau = 1 in (5)'';
-      maximum error of the limit'
+    definition: 'Example 1: $g$ sampled on $[0, 1/10]$ ''with density $3^{-i_0}$'', $\psi_0 = 3^{-i_0}$ ''which
+      correspond to $\tau = 1$ in (5)''; maximum error of the limit'
     hypothesis: re-quoted with the whole setup sentence; the sentence contradicts itself, so both halves are stated readings
     rebuttal: the authors used another grid, error measure or level count
-    outcome: no computed reading (psi0 rule x density, 4 readings, proven digits) reproduces the printed column; the closest,
-      psi0 = 3^-2i0 with h = 3^-i0/10, is 21-23 times smaller (finding). Verdict stands, decided under the stated setup (kind
-      table2_stated)
+    outcome: 'no computed reading ($\psi_0$ rule $\times$ density, 4 readings, proven digits) reproduces the printed
+      column; the closest, $\psi_0 = 3^{-2i_0}$ with $h = 3^{-i_0}/10$, is 21-23 times smaller (finding). Verdict
+      stands, decided under the stated setup (kind `table2_stated`)'
   alshammari2025:table2:orders_g2:
-    definition: as for the values; order = log_3(e_i/e_(i+1))
-    hypothesis: re-quoted with the setup; previously this row matched only under the one reading (h = 3^-i0/10 with (5)) that
-      reproduces the printed orders
-    rebuttal: '''density 3^-i0'' means the interval [0, 1/10] cut into 3^i0 pieces, and tau = 1 in (5) is the rule'
-    outcome: 'that grid is not what the text says, and the verdict may not be chosen by fit: under the stated density the
-      orders are 3.3 3.5 2.5 3.0 3.0 3.0 (psi0 = 3^-i0) or 3.4/3.0 then 4.0 (tau = 1 in (5)), not 4.0 throughout. Re-decided:
-      mismatch (was match); the fitting reading is the finding table2:closest_reading_g2. Second referee: the printed orders
-      are the log3 ratios of the printed errors, so this row is under the same erratum as the values (table2-errors; table2-orders
-      merged into it)'
+    definition: 'as for the values; order $= \log_3(e_i/e_{i+1})$'
+    hypothesis: 're-quoted with the setup; previously this row matched only under the one reading ($h = 3^{-i_0}/10$
+      with (5)) that reproduces the printed orders'
+    rebuttal: '''density $3^{-i_0}$'' means the interval $[0, 1/10]$ cut into $3^{i_0}$ pieces, and $\tau = 1$ in (5) is
+      the rule'
+    outcome: 'that grid is not what the text says, and the verdict may not be chosen by fit: under the stated density
+      the orders are 3.3 3.5 2.5 3.0 3.0 3.0 ($\psi_0 = 3^{-i_0}$) or 3.4/3.0 then 4.0 ($\tau = 1$ in (5)), not 4.0
+      throughout. Re-decided: mismatch (was match); the fitting reading is the finding `table2:closest_reading_g2`.
+      Second referee: the printed orders are the $\log_3$ ratios of the printed errors, so this row is under the same
+      erratum as the values (`table2-errors`; `table2-orders` merged into it)'
   alshammari2025:ex1:level_count:
-    definition: 'Table 2 rows: densities 3^-1..3^-7'
+    definition: 'Table 2 rows: densities $3^{-1}, \dots, 3^{-7}$'
     hypothesis: the quote joins the text and the first and last rows
-    rebuttal: i = 0 was computed but not printed
+    rebuttal: '$i = 0$ was computed but not printed'
     outcome: possible, hence inconsistent (text vs table), not a claim about which is right
   alshammari2025:ex1:theorem_reference:
     definition: the paper numbers theorems 1-7 consecutively; Theorem 5 is the accuracy theorem
     hypothesis: the quote joins both references of Example 1
     rebuttal: '''Theorem 4.4'' is a draft numbering (Sect. 4, fourth result)'
-    outcome: in the printed numbering no Theorem 4.4 exists; typo (theorem-cross-references, with 'theorem 4.3' of Sect. 5)
+    outcome: 'in the printed numbering no Theorem 4.4 exists; typo (`theorem-cross-references`, with ''theorem 4.3'' of
+      Sect. 5)'
   alshammari2025:sect2:sum_rule_classes:
-    definition: the formula sum_n m_(l-3n) = 1, l = 0, 1, 2
+    definition: 'the formula $\sum_n m_{l-3n} = 1$, $l = 0, 1, 2$'
     hypothesis: the quote joins the words and the formula
     rebuttal: the words are loose, the formula is right
-    outcome: 'agreed: notation typo (sum-rule-classes). Third referee: the proof of Lemma 1 carries the same binary wording
-      (''the case of odd rule'' for 3n+1, ''similarly done for odd rules''); it is the same slip and is now a location
-      of this erratum, not a second one'
+    outcome: 'agreed: notation typo (`sum-rule-classes`). Third referee: the proof of Lemma 1 carries the same binary
+      wording (''the case of odd rule'' for $3n+1$, ''similarly done for odd rules''); it is the same slip and is now a
+      location of this erratum, not a second one'
   alshammari2025:abstract:support_length:
-    definition: the paper's R_B = R_A(1) (Remark 1, Table 1, mask B of Sect. 5)
-    hypothesis: the quote has no hypothesis; the old row measured the true cubic B-spline b3
-    rebuttal: our parent algorithm R_B is the mask we print, R_A(1), whose support is [-2.5, 2.5] (Sect. 1)
-    outcome: 'succeeds: with the paper''s own R_B the supports of R_A, R_D, R_B all have length 5 -> match (was mismatch).
-      The misnaming of R_A(1) as the cubic B-spline is the erratum rb-not-cubic-bspline'
+    definition: 'the paper''s $R_B = R_A(1)$ (Remark 1, Table 1, mask B of Sect. 5)'
+    hypothesis: 'the quote has no hypothesis; the old row measured the true cubic B-spline `b3`'
+    rebuttal: 'our parent algorithm $R_B$ is the mask we print, $R_A(1)$, whose support is $[-2.5, 2.5]$ (Sect. 1)'
+    outcome: 'succeeds: with the paper''s own $R_B$ the supports of $R_A$, $R_D$, $R_B$ all have length 5 $\to$ match
+      (was mismatch). The misnaming of $R_A(1)$ as the cubic B-spline is the erratum `rb-not-cubic-bspline`'
   alshammari2025:sect2:generates_pi3_psi_5o7:
-    definition: 'Definition 3: R_A is Pi_c-generating if R_A^inf q^0 in Pi_c for q in Pi_c'
-    hypothesis: the quote is about the family R_A (all psi0), not psi0 = 5/7
-    rebuttal: at 5/7 the scheme generates Pi_3 (and more), so the sentence holds
-    outcome: 'succeeds: Pi_4-generating implies Pi_3-generating under Definition 3; the old verdict (understated) read ''up
-      to'' as an exact degree for one parameter value. Re-decided as match with kind factor_power at_least 4; R_A(5/7) = b4
-      is the finding relation:ra_5o7_is_b4'
+    definition: 'Definition 3: $R_A$ is $\Pi_c$-generating if $R_A^\infty q^0 \in \Pi_c$ for $q \in \Pi_c$'
+    hypothesis: 'the quote is about the family $R_A$ (all $\psi_0$), not $\psi_0 = 5/7$'
+    rebuttal: 'at 5/7 the scheme generates $\Pi_3$ (and more), so the sentence holds'
+    outcome: 'succeeds: $\Pi_4$-generating implies $\Pi_3$-generating under Definition 3; the old verdict (understated)
+      read ''up to'' as an exact degree for one parameter value. Re-decided as match with kind `factor_power` `at_least`
+      4; $R_A(5/7) = \mathbf{b}_4$ is the finding `relation:ra_5o7_is_b4`'
 coverage:
 - section: Abstract
   statement: C^3 and fourth-order accuracy (together)
