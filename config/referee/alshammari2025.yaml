@@ -667,7 +667,7 @@ notes:
       4; $R_A(5/7) = \mathbf{b}_4$ is the finding `relation:ra_5o7_is_b4`'
 coverage:
 - section: Abstract
-  statement: C^3 and fourth-order accuracy (together)
+  statement: '$C^3$ and fourth-order accuracy (together)'
   claims:
   - alshammari2025:abstract:c3_with_fourth_order
 - section: Abstract
@@ -676,35 +676,36 @@ coverage:
   - alshammari2025:abstract:support_length
 - section: Abstract
   statement: conditions on the tension parameter for monotonicity and convexity
-  reason: Sect. 5 (shape referee, config/referee/alshammari2025-shape.yaml)
+  reason: 'Sect. 5 (shape referee, `config/referee/alshammari2025-shape.yaml`)'
 - section: Abstract
   statement: simple, efficient, well suited for discontinuous data
   reason: 'not checkable: informal (Example 3 is the shape referee''s)'
 - section: Sect. 1
-  statement: definition of R_A by convolution, interpolating vs approximating, finite support, locality
+  statement: 'definition of $R_A$ by convolution, interpolating vs approximating, finite support, locality'
   reason: definitions / informal background
 - section: Sect. 1
-  statement: history (de Rham C^0, Chaikin C^1, Dubuc, Dyn et al., DD, Weissman C^2, Tang et al. C^1, Hassan et al. C^2, ...)
+  statement: 'history (de Rham $C^0$, Chaikin $C^1$, Dubuc, Dyn et al., DD, Weissman $C^2$, Tang et al. $C^1$, Hassan et
+    al. $C^2$, ...)'
   reason: statements about cited works [2]-[22]; not checkable from this paper
 - section: Sect. 1
-  statement: '''the cubic B-spline (R_B-algorithm)''; R_B has optimal smoothness with minimal support length [16]'
+  statement: '''the cubic B-spline ($R_B$-algorithm)''; $R_B$ has optimal smoothness with minimal support length [16]'
   claims:
   - alshammari2025:table1:psi1_is_cubic_bspline
 - section: Sect. 1
-  statement: R_B retains convexity and monotonicity
+  statement: '$R_B$ retains convexity and monotonicity'
   claims:
   - alshammari2025:sect1:rb_shape
 - section: Sect. 1
-  statement: R_B reproduces linear polynomials, second-order accuracy
+  statement: '$R_B$ reproduces linear polynomials, second-order accuracy'
   claims:
   - alshammari2025:sect1:rb_reproduces_linear
 - section: Sect. 1
-  statement: R_D only C^1, fourth-order accuracy
+  statement: '$R_D$ only $C^1$, fourth-order accuracy'
   claims:
   - alshammari2025:sect1:rd_c1
   - alshammari2025:sect1:rd_fourth_order
 - section: Sect. 1
-  statement: 'contributions: C^3, support the same as R_B and R_D, that is [-2.5, 2.5]'
+  statement: 'contributions: $C^3$, support the same as $R_B$ and $R_D$, that is $[-2.5, 2.5]$'
   claims:
   - alshammari2025:sect1:support_interval
   - alshammari2025:abstract:c3_with_fourth_order
@@ -717,7 +718,8 @@ coverage:
   statement: shape preservation although linear and stationary; stochastic-gradient analogy; section plan
   reason: 'informal (shape claims: Sect. 5, other referee)'
 - section: Sect. 2
-  statement: '(1) nabla, Delta and (2) D, D^2 (printed with subscript k: ''(D_k g^i)_n := 3^i(...)'' vs ''Dg_n^i := D_i g_n^i'')'
+  statement: '(1) $\nabla$, $\Delta$ and (2) $D$, $D^2$ (printed with subscript $k$: ''$(D_k g^i)_n := 3^i(\dots)$'' vs
+    ''$Dg_n^i := D_i g_n^i$'')'
   claims:
   - alshammari2025:eq2:operator_subscript
 - section: Sect. 2
@@ -726,30 +728,32 @@ coverage:
   - alshammari2025:def1:limit_symbol
 - section: Sect. 2
   statement: 'Definition 1: ''$G^i$ interpolating $g^i$ at $3^{-i}$'' (for $3^{-i}\mathbb{Z}$)'
-  reason: 'shorthand, not a misprint: ''at 3^{-i}'' names the grid of the level (as ''connected to grid points 3^{-i}Z''
-    in Sect. 2); the intended definition (uniform convergence, (3)) is standard and used so in the rows'
+  reason: 'shorthand, not a misprint: ''at $3^{-i}$'' names the grid of the level (as ''connected to grid points
+    $3^{-i}\mathbb{Z}$'' in Sect. 2); the intended definition (uniform convergence, (3)) is standard and used so in the
+    rows'
 - section: Sect. 2
-  statement: Definition 2 (C^m-convergent), basic limit function xi = R_A^inf delta, R_A^inf g^0 = sum g_n^0 xi(. - n)
+  statement: 'Definition 2 ($C^m$-convergent), basic limit function $\xi = R_A^\infty \delta$, $R_A^\infty g^0 = \sum
+    g_n^0 \xi(\cdot - n)$'
   reason: definitions / linearity (used by the support and limit rows)
 - section: Sect. 2
   statement: 'necessary condition: ''both the even-indexed and odd-indexed coefficients'' ...'
   claims:
   - alshammari2025:sect2:sum_rule_classes
 - section: Sect. 2
-  statement: sum rules sum_n m_(l-3n) = 1, l = 0, 1, 2
+  statement: 'sum rules $\sum_n m_{l-3n} = 1$, $l = 0, 1, 2$'
   claims:
   - alshammari2025:sect2:partition_of_unity
 - section: Sect. 2
-  statement: symbol L(a) = sum m_n a^n; ||R_A||_inf (max over the three residue sums)
+  statement: 'symbol $L(a) = \sum m_n a^n$; $\|R_A\|_\infty$ (max over the three residue sums)'
   reason: definitions (the symbol is used by eq8 rows; the norm by thm4 rows)
 - section: Sect. 2
-  statement: Definition 3 (reproduction, Pi_c-generating)
+  statement: 'Definition 3 (reproduction, $\Pi_c$-generating)'
   reason: definition; used by the generation and reproduction rows
 - section: Sect. 2
-  statement: reproduction of degree c gives approximation order c + 1 [23]; generation does not
+  statement: 'reproduction of degree $c$ gives approximation order $c + 1$ [23]; generation does not'
   reason: cited standard result; not specific to this paper
 - section: Sect. 2
-  statement: R_B of degree c generates Pi_c, reproduces only Pi_1 (order 2)
+  statement: '$R_B$ of degree $c$ generates $\Pi_c$, reproduces only $\Pi_1$ (order 2)'
   claims:
   - alshammari2025:sect2:bspline_generates
   - alshammari2025:sect2:bspline_reproduces
@@ -757,7 +761,7 @@ coverage:
   statement: Levin [24] preprocessing
   reason: statement about a cited work
 - section: Sect. 2
-  statement: R_A reproduces linear polynomials and generates up to Pi_3 (grid psi0 = 0, 2/7, ..., 1)
+  statement: '$R_A$ reproduces linear polynomials and generates up to $\Pi_3$ (grid $\psi_0 = 0, 2/7, \dots, 1$)'
   claims:
   - alshammari2025:sect2:generates_pi3_psi_0
   - alshammari2025:sect2:generates_pi3_psi_2o7
@@ -767,11 +771,11 @@ coverage:
   - alshammari2025:sect2:generates_pi3_psi_6o7
   - alshammari2025:sect2:generates_pi3_psi_1
 - section: Sect. 2
-  statement: '''still achieves fourth-order accuracy with improved smoothness, i.e., C^3'''
+  statement: '''still achieves fourth-order accuracy with improved smoothness, i.e., $C^3$'''
   claims:
   - alshammari2025:abstract:c3_with_fourth_order
 - section: Sect. 3.1
-  statement: R_D fourth order, C^1; R_B C^2, shape preserving, second order
+  statement: '$R_D$ fourth order, $C^1$; $R_B$ $C^2$, shape preserving, second order'
   claims:
   - alshammari2025:sect3:rb_c2
   - alshammari2025:sect1:rd_c1
@@ -782,25 +786,25 @@ coverage:
   - alshammari2025:table1:general_row
   - alshammari2025:eq8:symbol_equals_rules
 - section: Sect. 3.1
-  statement: (5) psi0 = tau 3^-2i0
+  statement: '(5) $\psi_0 = \tau 3^{-2i_0}$'
   claims:
   - alshammari2025:ex1:psi0_rule
   - alshammari2025:lemma1:psi_rule_vs_eq13
 - section: Sect. 3.1
-  statement: R_D mask printed before (6)
+  statement: '$R_D$ mask printed before (6)'
   claims:
   - alshammari2025:table1:psi0_row
   - alshammari2025:table1:psi0_is_rd
 - section: Sect. 3.1
-  statement: (6) R_A = R_D + 3^-2i psi0/81 D_2
+  statement: '(6) $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$'
   claims:
   - alshammari2025:eq6:rd_plus_d2
 - section: Sect. 3.1
-  statement: (7) the operator D_2
+  statement: '(7) the operator $\mathbb{D}_2$'
   claims:
   - alshammari2025:eq7:d2_operator
 - section: Sect. 3.1
-  statement: '''The generation of cubic polynomials ... implies the inclusion of the factor (1+a+a^2)^4'''
+  statement: '''The generation of cubic polynomials ... implies the inclusion of the factor $(1+a+a^2)^4$'''
   claims:
   - alshammari2025:eq8:factor_four
 - section: Sect. 3.1
@@ -808,14 +812,14 @@ coverage:
   claims:
   - alshammari2025:eq8:symbol_equals_rules
 - section: Sect. 3.1
-  statement: 'Remark 1: psi0 = 0 is R_D, psi0 = 1 is R_B with the printed mask'
+  statement: 'Remark 1: $\psi_0 = 0$ is $R_D$, $\psi_0 = 1$ is $R_B$ with the printed mask'
   claims:
   - alshammari2025:table1:psi0_is_rd
   - alshammari2025:table1:psi1_row
   - alshammari2025:remark1:rb_mask_sum_rules
   - alshammari2025:table1:psi1_is_cubic_bspline
 - section: Sect. 3.1
-  statement: (9) R_A = R_B - 3^-2i (1-psi0)/81 D_2
+  statement: '(9) $R_A = R_B - 3^{-2i} \frac{1-\psi_0}{81} \mathbb{D}_2$'
   claims:
   - alshammari2025:eq9:rb_minus_d2
 - section: Sect. 3.1
@@ -825,11 +829,12 @@ coverage:
   - alshammari2025:table1:psi0_row
   - alshammari2025:table1:psi1_row
 - section: Sect. 3.2
-  statement: smoothing factor (1+a+a^2)^delta <-> Strang-Fix of order delta <-> generation of degree at most delta
+  statement: 'smoothing factor $(1+a+a^2)^\delta$ $\leftrightarrow$ Strang-Fix of order $\delta$ $\leftrightarrow$
+    generation of degree at most $\delta$'
   claims:
   - alshammari2025:sect3:smoothing_factor_degree
 - section: Sect. 3.2
-  statement: R_A (6) reproduces Pi_1 (psi0 = 2/7 .. 1) yet order four
+  statement: '$R_A$ (6) reproduces $\Pi_1$ ($\psi_0 = 2/7, \dots, 1$) yet order four'
   claims:
   - alshammari2025:sect3:reproduces_linear_psi_2o7
   - alshammari2025:sect3:reproduces_linear_psi_3o7
@@ -838,14 +843,17 @@ coverage:
   - alshammari2025:sect3:reproduces_linear_psi_6o7
   - alshammari2025:sect3:reproduces_linear_psi_1
 - section: Sect. 3.2
-  statement: notation Q_n^i := q(n3^{-i}) and 'q^{(2),i+1} := \mathbb{D}_2(q^2)'
+  statement: 'notation $Q_n^i := q(n3^{-i})$ and ''$q^{(2),i+1} := \mathbb{D}_2(q^2)$'''
   claims:
   - alshammari2025:sect3:q2_definition_symbol
 - section: Sect. 3.2
-  statement: 'Theorem 1: ''\mathbb{R}_A be the refinement algorithm'' (blackboard R for R_A)'
-  reason: 'a font slip only (blackboard R for R_A): the letter and the subscript are those of R_A, and no other object of the paper is written with a blackboard R and a subscript (the blackboard R alone is the real line), so no reader can take it for another symbol, unlike f^0 (def1-limit-symbol) or D_k (eq2-operator-subscript), which name symbols the paper never defines; no verdict depends on it'
+  statement: 'Theorem 1: ''$\mathbb{R}_A$ be the refinement algorithm'' (blackboard R for $R_A$)'
+  reason: 'a font slip only (blackboard R for $R_A$): the letter and the subscript are those of $R_A$, and no other
+    object of the paper is written with a blackboard R and a subscript (the blackboard R alone is the real line), so no
+    reader can take it for another symbol, unlike $f^0$ (`def1-limit-symbol`) or $D_k$ (`eq2-operator-subscript`), which
+    name symbols the paper never defines; no verdict depends on it'
 - section: Sect. 3.2
-  statement: 'Theorem 1: R_A^inf q^0 = q + psi0/81 q'''''
+  statement: 'Theorem 1: $R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''$'
   claims:
   - alshammari2025:thm1:constant_psi_2o7
   - alshammari2025:thm1:constant_psi_3o7
@@ -854,120 +862,122 @@ coverage:
   - alshammari2025:thm1:constant_psi_6o7
   - alshammari2025:thm1:constant_psi_1
 - section: Sect. 3.2, proof of Theorem 1
-  statement: (10) R_A^(i+1) q^0 = q^(i+1) + psi0/81 q^(2),i+1 sum_(n<=i) 3^-2n
+  statement: '(10) $R_A^{i+1} q^0 = q^{i+1} + \frac{\psi_0}{81} q^{(2),i+1} \sum_{n \le i} 3^{-2n}$'
   claims:
   - alshammari2025:eq10:induction
 - section: Sect. 3.2, proof of Theorem 1
-  statement: case i = 0 from (6), R_D reproduces Pi_3
+  statement: 'case $i = 0$ from (6), $R_D$ reproduces $\Pi_3$'
   claims:
   - alshammari2025:sect1:rd_fourth_order
   - alshammari2025:eq6:rd_plus_d2
 - section: Sect. 3.2, proof of Theorem 1
-  statement: (D^2 q^(2),i)_n = 0, hence D_2(q^(2),i) = 0 for q in Pi_3
-  reason: 'holds: q^(2),i samples 21 q'''' (linear) up to O(3^-i) shifts that are linear too, and the second difference of
-    linear data is 0; used inside eq10:induction, which is exact'
+  statement: '$(D^2 q^{(2),i})_n = 0$, hence $\mathbb{D}_2(q^{(2),i}) = 0$ for $q \in \Pi_3$'
+  reason: 'holds: $q^{(2),i}$ samples $21 q''''$ (linear) up to $O(3^{-i})$ shifts that are linear too, and the second
+    difference of linear data is 0; used inside `eq10:induction`, which is exact'
 - section: Sect. 3.2, proof of Theorem 1
-  statement: the induction step, three displayed lines (R_A(...) = (R_D + 3^-2i psi0/81 D_2)(...) = ...)
+  statement: 'the induction step, three displayed lines ($R_A(\dots) = (R_D + 3^{-2i} \frac{\psi_0}{81}
+    \mathbb{D}_2)(\dots) = \dots$)'
   claims:
   - alshammari2025:eq10:induction
 - section: Sect. 3.2, proof of Theorem 1
-  statement: last display q^(2),i+1_(3n+v) = q''(n3^-i) + O(3^-i), v = 0, 1, 2
+  statement: 'last display $q^{(2),i+1}_{3n+v} = q''''(n3^{-i}) + O(3^{-i})$, $v = 0, 1, 2$'
   claims:
   - alshammari2025:thm1:proof_last_display
 - section: Sect. 3.2, proof of Theorem 1
-  statement: the step from (10) to Theorem 1 (sum_n 3^-2n -> 9/8 is dropped)
+  statement: 'the step from (10) to Theorem 1 ($\sum_n 3^{-2n} \to 9/8$ is dropped)'
   claims:
   - alshammari2025:thm1:constant_psi_1
 - section: Sect. 4.1
-  statement: R_{A,1} with Dg^(i+1) = R_{A,1} Dg^i; L_1(a) = 3a^2/(1+a+a^2) L(a)
+  statement: '$R_{A,1}$ with $Dg^{i+1} = R_{A,1} Dg^i$; $L_1(a) = 3a^2/(1+a+a^2) L(a)$'
   claims:
   - alshammari2025:thm4:m1
   - alshammari2025:thm4:m1_sum_rules
 - section: Sect. 4.1
-  statement: (11) L_beta(a) = sum m_n^[beta] (missing a^n)
+  statement: '(11) $L_\beta(a) = \sum m_n^{[\beta]}$ (missing $a^n$)'
   claims:
   - alshammari2025:eq11:symbol_definition
 - section: Sect. 4.1
-  statement: 'Theorem 2 ([16]): uniformly convergent iff ||(1/3 R_{A,1})^s|| < 1 for some s'
-  reason: cited result (Dyn 1992), correctly stated for the ternary difference scheme (1/3) R_{A,1}; the rows use its sufficient
-    direction with s = 1 (interval_l1)
+  statement: 'Theorem 2 ([16]): uniformly convergent iff $\|(\frac{1}{3} R_{A,1})^s\| < 1$ for some $s$'
+  reason: 'cited result (Dyn 1992), correctly stated for the ternary difference scheme $\frac{1}{3} R_{A,1}$; the rows
+    use its sufficient direction with $s = 1$ (`interval_l1`)'
 - section: Sect. 4.1
-  statement: 'Theorem 3 ([16]): L = (1+a+a^2) e(a)/(3a^2), R_e C^a => R_A C^(a+1)'
-  reason: 'cited result, correctly stated: e = L_1, the divided-difference symbol (e(1) = 3); used by the thm4 range rows'
+  statement: 'Theorem 3 ([16]): $L = (1+a+a^2) e(a)/(3a^2)$, $R_e\ C^a \Rightarrow R_A\ C^{a+1}$'
+  reason: 'cited result, correctly stated: $e = L_1$, the divided-difference symbol ($e(1) = 3$); used by the thm4 range
+    rows'
 - section: Sect. 4.1
-  statement: '''If psi0 = 0, the mask ... is C^1-continuous'''
+  statement: '''If $\psi_0 = 0$, the mask ... is $C^1$-continuous'''
   claims:
   - alshammari2025:sect4:psi0_zero_c1
 - section: Sect. 4.1
-  statement: 'Theorem 4: C^3 for 4/7 < psi0 < 1 (''psi0 specified as in the same equation'')'
+  statement: 'Theorem 4: $C^3$ for $4/7 < \psi_0 < 1$ (''$\psi_0$ specified as in the same equation'')'
   claims:
   - alshammari2025:thm4:c3_range
   - alshammari2025:thm4:c3_grid
   - alshammari2025:thm4:c3_psi_5o7
   - alshammari2025:abstract:c3_with_fourth_order
 - section: Sect. 4.1, proof of Theorem 4
-  statement: L_1(a) as printed
+  statement: '$L_1(a)$ as printed'
   claims:
   - alshammari2025:thm4:L1_symbol
 - section: Sect. 4.1, proof of Theorem 4
-  statement: m^[1]
+  statement: '$m^{[1]}$'
   claims:
   - alshammari2025:thm4:m1
 - section: Sect. 4.1, proof of Theorem 4
-  statement: sum_n m^[1]_(l+3n) = 1, l = 0, 1, 2
+  statement: '$\sum_n m^{[1]}_{l+3n} = 1$, $l = 0, 1, 2$'
   claims:
   - alshammari2025:thm4:m1_sum_rules
 - section: Sect. 4.1, proof of Theorem 4
-  statement: '||1/3 R_{A,1}|| < 1; uniformly convergent for -25/14 < psi0 < 53/14'
+  statement: '$\|\frac{1}{3} R_{A,1}\| < 1$; uniformly convergent for $-25/14 < \psi_0 < 53/14$'
   claims:
   - alshammari2025:thm4:c0_range
 - section: Sect. 4.1, proof of Theorem 4
-  statement: L_2(a) as printed
+  statement: '$L_2(a)$ as printed'
   claims:
   - alshammari2025:thm4:L2_symbol
 - section: Sect. 4.1, proof of Theorem 4
-  statement: m^[2]
+  statement: '$m^{[2]}$'
   claims:
   - alshammari2025:thm4:m2
 - section: Sect. 4.1, proof of Theorem 4
-  statement: '||1/3 R_{A,2}|| < 1, C^1 for -1/14 < psi0 < 13/7'
+  statement: '$\|\frac{1}{3} R_{A,2}\| < 1$, $C^1$ for $-1/14 < \psi_0 < 13/7$'
   claims:
   - alshammari2025:thm4:c1_range
 - section: Sect. 4.1, proof of Theorem 4
-  statement: L_3(a) as printed
+  statement: '$L_3(a)$ as printed'
   claims:
   - alshammari2025:thm4:L3_symbol
 - section: Sect. 4.1, proof of Theorem 4
-  statement: m^[3]
+  statement: '$m^{[3]}$'
   claims:
   - alshammari2025:thm4:m3
 - section: Sect. 4.1, proof of Theorem 4
-  statement: '||1/3 R_{A,3}|| < 1, C^2 for 1/7 < psi0 < 10/7'
+  statement: '$\|\frac{1}{3} R_{A,3}\| < 1$, $C^2$ for $1/7 < \psi_0 < 10/7$'
   claims:
   - alshammari2025:thm4:c2_range
 - section: Sect. 4.1, proof of Theorem 4
-  statement: '''the third order difference R_{A,4}'''
+  statement: '''the third order difference $R_{A,4}$'''
   claims:
   - alshammari2025:thm4:c3_step_order_word
 - section: Sect. 4.1, proof of Theorem 4
-  statement: L_4(a) as printed
+  statement: '$L_4(a)$ as printed'
   claims:
   - alshammari2025:thm4:L4_symbol
 - section: Sect. 4.1, proof of Theorem 4
-  statement: m^[4] = (-4+7psi0, 11-14psi0, -4+7psi0)
+  statement: '$m^{[4]} = (-4+7\psi_0, 11-14\psi_0, -4+7\psi_0)$'
   claims:
   - alshammari2025:thm4:m4
 - section: Sect. 4.1, proof of Theorem 4
-  statement: '''also ||1/3 R_{A,3}|| < 1 for 4/7 < psi0 < 1'' (the C^3 step)'
+  statement: '''also $\|\frac{1}{3} R_{A,3}\| < 1$ for $4/7 < \psi_0 < 1$'' (the $C^3$ step)'
   claims:
   - alshammari2025:thm4:c3_step_scheme_index
 - section: Sect. 4.1, proof of Theorem 4
-  statement: '''It demonstrates that R_A-algorithm is C^3'''
+  statement: '''It demonstrates that $R_A$-algorithm is $C^3$'''
   claims:
   - alshammari2025:thm4:c3_range
   - alshammari2025:thm4:c3_grid
 - section: Sect. 4.1
-  statement: 'basic limit function: support confined to [-2.5, 2.5], like R_D and R_B'
+  statement: 'basic limit function: support confined to $[-2.5, 2.5]$, like $R_D$ and $R_B$'
   claims:
   - alshammari2025:sect4:support_psi_2o7
   - alshammari2025:sect4:support_psi_3o7
@@ -976,7 +986,7 @@ coverage:
   - alshammari2025:sect4:support_psi_6o7
   - alshammari2025:sect1:support_interval
 - section: Sect. 4.1
-  statement: 'Figure 1: basic limit functions for the five values psi0 = 2/7, 3/7, 4/7, 5/7, 6/7'
+  statement: 'Figure 1: basic limit functions for the five values $\psi_0 = 2/7, 3/7, 4/7, 5/7, 6/7$'
   claims:
   - alshammari2025:sect4:support_psi_2o7
   - alshammari2025:sect4:support_psi_3o7
@@ -985,38 +995,39 @@ coverage:
   - alshammari2025:sect4:support_psi_6o7
 - section: Sect. 4.1
   statement: Figure 1 'discuss the smoothness' (no smoothness level is stated per curve)
-  reason: 'no checkable statement: the caption names five psi0 values (five rows above) and no smoothness claim; 2/7 and 3/7
-    lie outside Theorem 4''s C^3 range (they are C^2: thm4:c2_range)'
+  reason: 'no checkable statement: the caption names five $\psi_0$ values (five rows above) and no smoothness claim; 2/7
+    and 3/7 lie outside Theorem 4''s $C^3$ range (they are $C^2$: `thm4:c2_range`)'
 - section: Sect. 4.2
-  statement: 'aim: ||g - R_A^inf g^0|| <= c_g 3^-4i0 for an appropriate psi0'
+  statement: 'aim: $\|g - R_A^\infty g^0\| \le c_g 3^{-4i_0}$ for an appropriate $\psi_0$'
   claims:
   - alshammari2025:thm5:limit_bound_eq5
 - section: Sect. 4.2
-  statement: (12) hat g^i := {g(n3^-i)}, 'i \in \mathbb{Z}_+'
+  statement: '(12) $\hat{g}^i := \{g(n3^{-i})\}$, ''$i \in \mathbb{Z}_+$'''
   reason: definition
 - section: Sect. 4.2
-  statement: Lemma 1 (psi0 = tau 3^-i0; 'density 3^{-i}, as given (4)')
+  statement: 'Lemma 1 ($\psi_0 = \tau 3^{-i_0}$; ''density $3^{-i}$, as given (4)'')'
   claims:
   - alshammari2025:lemma1:one_step_bound
   - alshammari2025:lemma1:psi_rule_vs_eq13
 - section: Sect. 4.2
   statement: 'Lemma 1: ''as given (4)'' (the sampling is (12), not (4))'
-  reason: 'not listed: the garbled sentence lets ''as given (4)'' name the rules (4) by which the sampled data are refined
-    (the lemma opens with ''R_A ... the proposed refinement algorithm''), a reading the authors can defend; read as the
-    sampling it would be (12). Third referee: was recorded as a cross-reference slip without an erratum, which the rules
-    do not allow for an unrebuttable slip'
+  reason: 'not listed: the garbled sentence lets ''as given (4)'' name the rules (4) by which the sampled data are
+    refined (the lemma opens with ''$R_A$ ... the proposed refinement algorithm''), a reading the authors can defend;
+    read as the sampling it would be (12). Third referee: was recorded as a cross-reference slip without an erratum,
+    which the rules do not allow for an unrebuttable slip'
 - section: Sect. 4.2, proof of Lemma 1
-  statement: '''the case of odd rule'' 3n+1 and ''similarly done for odd rules'' (a ternary scheme has rules 3n, 3n+1, 3n+2)'
-  reason: 'the binary wording ''odd'' for a ternary rule: recorded as a location of erratum sum-rule-classes (the same
-    carried-over binary wording, no second erratum); the one-step rows check the maximum over all three rules (one_step_error
-    takes the max over every new point)'
+  statement: '''the case of odd rule'' $3n+1$ and ''similarly done for odd rules'' (a ternary scheme has rules $3n$,
+    $3n+1$, $3n+2$)'
+  reason: 'the binary wording ''odd'' for a ternary rule: recorded as a location of erratum `sum-rule-classes` (the same
+    carried-over binary wording, no second erratum); the one-step rows check the maximum over all three rules
+    (`one_step_error` takes the max over every new point)'
 - section: Sect. 4.2, proof of Lemma 1
-  statement: (13) (R_A g)_(3n+1) = (R_D g)_(3n+1) + tau/81 3^-2i0 D_2(g)_(3n+1)
+  statement: '(13) $(R_A g)_{3n+1} = (R_D g)_{3n+1} + \frac{\tau}{81} 3^{-2i_0} \mathbb{D}_2(g)_{3n+1}$'
   claims:
   - alshammari2025:lemma1:eq13_level_factor
   - alshammari2025:lemma1:psi_rule_vs_eq13
 - section: Sect. 4.2, proof of Lemma 1
-  statement: '''Clearly D_2(hat g^i)_(3n+1) = O(3^-2i) ... because g is C^3 and g'''' is bounded'''
+  statement: '''Clearly $\mathbb{D}_2(\hat{g}^i)_{3n+1} = O(3^{-2i})$ ... because $g$ is $C^3$ and $g''''$ is bounded'''
   claims:
   - alshammari2025:lemma1:d2_order
 - section: Sect. 4.2, proof of Lemma 1
@@ -1024,85 +1035,91 @@ coverage:
   claims:
   - alshammari2025:eq14:perturbation_order
 - section: Sect. 4.2, proof of Lemma 1
-  statement: '''|(R_D hat g^i)_(3n+1) - hat g^(i+1)_(3n+1)| = O(3^-4i)'' (R_D fourth order, g in W^4)'
-  reason: 'holds: R_D reproduces Pi_3 (row sect1:rd_fourth_order), so by Taylor''s theorem its one-step error is O(3^-4i)
-    ||g^(4)||'
+  statement: '''$|(R_D \hat{g}^i)_{3n+1} - \hat{g}^{i+1}_{3n+1}| = O(3^{-4i})$'' ($R_D$ fourth order, $g \in W^4$)'
+  reason: 'holds: $R_D$ reproduces $\Pi_3$ (row `sect1:rd_fourth_order`), so by Taylor''s theorem its one-step error is
+    $O(3^{-4i}) \|g^{(4)}\|$'
 - section: Sect. 4.2, proof of Lemma 1
   statement: '''Combining this with (6) verifies the claim'''
-  reason: 'not a slip: (6) is the decomposition R_A = R_D + 3^-2i psi0/81 D_2 on which (13)-(14) rest, so the R_D estimate
-    combined with (6) does give the claim; the conclusion is checked by lemma1:one_step_bound'
+  reason: 'not a slip: (6) is the decomposition $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ on which (13)-(14)
+    rest, so the $R_D$ estimate combined with (6) does give the claim; the conclusion is checked by
+    `lemma1:one_step_bound`'
 - section: Sect. 4.2
-  statement: Theorem 5 (0 <= psi0 <= tau 3^-i0; ||R_A^inf g^0 - g|| <= c_g tau 3^-4i0)
+  statement: 'Theorem 5 ($0 \le \psi_0 \le \tau 3^{-i_0}$; $\|R_A^\infty g^0 - g\| \le c_g \tau 3^{-4i_0}$)'
   claims:
   - alshammari2025:thm5:limit_bound
   - alshammari2025:thm5:hypothesis_vs_proof
 - section: Sect. 4.2, proof of Theorem 5
-  statement: telescoping sum g^i = R_A hat g^(i-1) + sum_(l=i0)^(i-2) R_A^(i-l-1)(R_A hat g^l - hat g^(l+1))
-  reason: 'holds: an algebraic identity (the sum telescopes to R_A^(i-i0) hat g^i0 - R_A hat g^(i-1)); no computation needed'
+  statement: 'telescoping sum $g^i = R_A \hat{g}^{i-1} + \sum_{l=i_0}^{i-2} R_A^{i-l-1}(R_A \hat{g}^l - \hat{g}^{l+1})$'
+  reason: 'holds: an algebraic identity (the sum telescopes to $R_A^{i-i_0} \hat{g}^{i_0} - R_A \hat{g}^{i-1}$); no
+    computation needed'
 - section: Sect. 4.2, proof of Theorem 5
-  statement: stability ||R_A^i||_inf <= c for all i
-  reason: 'holds for psi0 in a compact part of the C^0 range (-25/14, 53/14) (thm4:c0_range): a convergent scheme has bounded
-    powers; uniform in psi0 near 0 is assumed, not shown, but true by continuity of the contraction bound'
+  statement: 'stability $\|R_A^i\|_\infty \le c$ for all $i$'
+  reason: 'holds for $\psi_0$ in a compact part of the $C^0$ range $(-25/14, 53/14)$ (`thm4:c0_range`): a convergent
+    scheme has bounded powers; uniform in $\psi_0$ near 0 is assumed, not shown, but true by continuity of the
+    contraction bound'
 - section: Sect. 4.2, proof of Theorem 5
-  statement: '|g_n^i - g(n3^-i)| <= ... <= c sum_(l=i0)^(i-1) ||R_A hat g^l - hat g^(l+1)||'
-  reason: holds from the telescoping sum and stability (with c >= 1)
+  statement: '$|g_n^i - g(n3^{-i})| \le \dots \le c \sum_{l=i_0}^{i-1} \|R_A \hat{g}^l - \hat{g}^{l+1}\|$'
+  reason: 'holds from the telescoping sum and stability (with $c \ge 1$)'
 - section: Sect. 4.2, proof of Theorem 5
-  statement: '''by assumption 0 <= psi0 <= 3^-2i0 for some tau > 0'''
+  statement: '''by assumption $0 \le \psi_0 \le 3^{-2i_0}$ for some $\tau > 0$'''
   claims:
   - alshammari2025:thm5:hypothesis_vs_proof
   - alshammari2025:thm5:limit_bound_eq5
 - section: Sect. 4.2, proof of Theorem 5
-  statement: '''By the previous lemma ... <= c_g tau 3^-2(i0+l)'''
+  statement: '''By the previous lemma ... $\le c_g \tau 3^{-2(i_0+l)}$'''
   claims:
   - alshammari2025:lemma1:one_step_bound
 - section: Sect. 4.2, proof of Theorem 5
-  statement: final sums sum_(l=i0)^(i-1) ... <= c_g sum 3^-2(i0+l) <= c_g 3^-4i0
-  reason: holds with generic constants (the geometric sum is (9/8) 3^-4i0; tau and c are absorbed into c_g), which the paper's
-    'c_g ... a constant depending on g and tau' allows; the passage from grid values to the limit function is left implicit
-    (standard); checked end to end by thm5:limit_bound_eq5
+  statement: 'final sums $\sum_{l=i_0}^{i-1} \dots \le c_g \sum 3^{-2(i_0+l)} \le c_g 3^{-4i_0}$'
+  reason: 'holds with generic constants (the geometric sum is $(9/8) 3^{-4i_0}$; $\tau$ and $c$ are absorbed into
+    $c_g$), which the paper''s ''$c_g$ ... a constant depending on $g$ and $\tau$'' allows; the passage from grid values
+    to the limit function is left implicit (standard); checked end to end by `thm5:limit_bound_eq5`'
 - section: Example 1 (Sect. 6)
   statement: '''predicted by Theorem 4.4'' vs ''in Theorem 5'''
   claims:
   - alshammari2025:ex1:theorem_reference
 - section: Example 1 (Sect. 6)
   statement: '''theorem 4.3'' (Sect. 5, after (16)), listed with the same erratum'
-  reason: in Sect. 5 (the shape referee's half; row eq16:best_smoothness quotes it); it is a location of erratum theorem-cross-references,
-    whose row is ex1:theorem_reference
+  reason: 'in Sect. 5 (the shape referee''s half; row `eq16:best_smoothness` quotes it); it is a location of erratum
+    `theorem-cross-references`, whose row is `ex1:theorem_reference`'
 - section: Example 1 (Sect. 6)
-  statement: g1 = x^4, g2 = x^4 cos x sampled on [0, 1/10] with density 3^-i0 'for i = 0, 1, 2, ..., 7'
+  statement: '$g_1 = x^4$, $g_2 = x^4 \cos x$ sampled on $[0, 1/10]$ with density $3^{-i_0}$ ''for $i = 0, 1, 2, \dots,
+    7$'''
   claims:
   - alshammari2025:ex1:level_count
 - section: Example 1 (Sect. 6)
-  statement: '''psi0 = 3^-i0 which correspond to tau = 1 in (5)'''
+  statement: '''$\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5)'''
   claims:
   - alshammari2025:ex1:psi0_rule
 - section: Example 1 (Sect. 6)
-  statement: '''g1 and g2 ... achieve the optimal approximation order of four''; ''consistent with ... Theorem 5'''
+  statement: '''$g_1$ and $g_2$ ... achieve the optimal approximation order of four''; ''consistent with ... Theorem
+    5'''
   claims:
   - alshammari2025:table2:orders_g1
   - alshammari2025:table2:orders_g2
 - section: Table 2
-  statement: maximum errors g1, g2 (seven rows)
+  statement: 'maximum errors $g_1$, $g_2$ (seven rows)'
   claims:
   - alshammari2025:table2:values_g1
   - alshammari2025:table2:values_g2
 - section: Table 2
-  statement: orders g1, g2 (six entries each)
+  statement: 'orders $g_1$, $g_2$ (six entries each)'
   claims:
   - alshammari2025:table2:orders_g1
   - alshammari2025:table2:orders_g2
 - section: Sect. 7, Conclusion
-  statement: fourth-order accuracy with C^3 continuity
+  statement: 'fourth-order accuracy with $C^3$ continuity'
   claims:
   - alshammari2025:abstract:c3_with_fourth_order
 - section: Sect. 7, Conclusion
   statement: constraints on the tension parameter; shape conditions; numerical scenarios
   reason: summary of Sects. 4-6; shape and Examples 2-6 are the shape referee's
 - section: Sect. 4.2, proof of Theorem 5
-  statement: '''For any point, R := {n3^{-i}: n in Z, i in Z_+}'' (a set named and never used; R also names the schemes)'
+  statement: '''For any point, $R := \{n3^{-i}: n \in \mathbb{Z}, i \in \mathbb{Z}_+\}$'' (a set named and never used;
+    $R$ also names the schemes)'
   reason: 'notation only: the set of triadic points is not used in the proof; no verdict depends on it (second referee)'
 - section: Sect. 4.2
-  statement: 'Theorem 5: ''where c_g, tau > 0 is a constant depending on g and tau'' (tau is the hypothesis'' parameter, not
-    a constant of the bound)'
-  reason: 'parameter-name slip: tau is given, c_g is the constant; the reading used by thm5:limit_bound (c_g independent of
-    i0) is the one the sentence ends with (''independent of i_0''); second referee'
+  statement: 'Theorem 5: ''where $c_g, \tau > 0$ is a constant depending on $g$ and $\tau$'' ($\tau$ is the hypothesis''
+    parameter, not a constant of the bound)'
+  reason: 'parameter-name slip: $\tau$ is given, $c_g$ is the constant; the reading used by `thm5:limit_bound` ($c_g$
+    independent of $i_0$) is the one the sentence ends with (''independent of $i_0$''); second referee'
