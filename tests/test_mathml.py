@@ -1,6 +1,7 @@
 """The papers' TeX as HTML with MathML (subdiv.repro.mathml): structure of what converts, the
 failure path (escaped source, a warning, a returned failure), escaping of the prose, and every
-quote of config/claims.yaml and statement of config/referee/*.yaml."""
+quote of config/claims.yaml and statement of config/referee/*.yaml; the referee's own prose (errata,
+notes, coverage) writes its mathematics as TeX."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+import yaml
 
 pytest.importorskip(
     "latex2mathml", reason="latex2mathml is a core dependency (pyproject.toml); not installed here"
@@ -297,3 +299,61 @@ def test_a_figure_with_mathtext_draws(tmp_path):
 
     out = plot_refinement(bspline(2), [0, 1, 0, 2, 0], 2, tmp_path / "r.png")
     assert out.stat().st_size > 1000
+
+
+#: mathematics written as ASCII in the referee's prose (outside ``$...$`` and backtick code spans)
+ASCII_MATH = {
+    "caret": re.compile(r"[A-Za-z0-9)\]}]\^[-+\w({]"),
+    "subscript": re.compile(r"(?<![A-Za-z0-9_])[A-Za-z]_[A-Za-z0-9{(]"),
+    "relation": re.compile(r"<=|>=|!=|=>|->"),
+    "greek": re.compile(
+        r"\b(?:alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nabla|rho|sigma|tau|psi|phi"
+        r"|omega|infty)(?:_?\d+)?\b"
+    ),
+}
+REFEREE_PROSE = ("title", "locations", "correction", "evidence")
+
+
+def ascii_math(text: str) -> list[str]:
+    """The ASCII formulas of a text's prose: ``psi0 = 5/7``, ``C^1``, ``R_B``, ``<=`` outside ``$...$``."""
+    prose = " ".join(s.text for s in split_math(text) if not s.math)
+    prose = re.sub(r"(?<!`)`[^`\s][^`]*?`(?!`)", " ", prose)
+    return [m.group() for pattern in ASCII_MATH.values() for m in pattern.finditer(prose)]
+
+
+@pytest.mark.parametrize(
+    "text, found",
+    [
+        ("at psi0 = 5/7 the scheme is C^1 and R_B <= 1", ["C^1", "R_B", "<=", "psi0"]),
+        (r"at $\psi_0 = 5/7$ the scheme is $C^1$ and $R_B \le 1$", []),
+        ("the row `lemma2:proof_last_line` of `a_gamma_n`", []),
+        ("Delta^2 and mu", ["a^2", "Delta", "mu"]),
+    ],
+)
+def test_ascii_math_is_found_outside_formulas_and_code(text, found):
+    assert sorted(ascii_math(text)) == sorted(found)
+
+
+def _referee_prose(path: Path):
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    for err in data["errata"]:
+        for key in REFEREE_PROSE:
+            values = err[key] if isinstance(err.get(key), list) else [err.get(key) or ""]
+            for value in values:
+                yield f"{err['id']}.{key}", str(value)
+    for claim, note in data.get("notes", {}).items():
+        yield f"notes.{claim}", str(note)
+    for i, entry in enumerate(data.get("coverage", [])):
+        for key, value in entry.items():
+            if key != "claims":
+                yield f"coverage[{i}].{key}", str(value)
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "config" / "referee").glob("*.yaml")), ids=lambda p: p.name)
+def test_referee_prose_typesets_its_mathematics(path):
+    """The errata, notes and coverage write their formulas as TeX (the report typesets them), and
+    every formula converts."""
+    bad = [(where, hits) for where, text in _referee_prose(path) if (hits := ascii_math(text))]
+    assert bad == [], f"{len(bad)} texts with ASCII mathematics, e.g. {bad[:3]}"
+    for where, text in _referee_prose(path):
+        assert to_html(text, warn=False)[1] == [], where
