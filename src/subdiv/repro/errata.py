@@ -80,6 +80,17 @@ def _paper_order(papers):
     return sorted(papers, key=lambda p: list(PAPER_NAMES).index(p) if p in PAPER_NAMES else 9)
 
 
+def _md_value(text: str) -> str:
+    """A published or computed value in Markdown: a code span, unless it carries ``$...$`` TeX.
+
+    Examples
+    --------
+    >>> _md_value("22/5"), _md_value(r"$22/5 \\ne 5$")
+    ('`22/5`', '$22/5 \\\\ne 5$')
+    """
+    return text if "$" in str(text) else f"`{text}`"
+
+
 def errata_markdown(
     rows: list[list],
     findings: list[list] | None = None,
@@ -150,8 +161,8 @@ def errata_markdown(
                     r = by_id[cid]
                     where = f"; output `results/{r['evidence']}`" if r["evidence"] else ""
                     lines.append(
-                        f"  - `{cid}` ({r['location']}): published `{r['published']}`, computed "
-                        f"`{r['computed']}`{where}; `python -m subdiv.repro.claims {cid}`"
+                        f"  - `{cid}` ({r['location']}): published {_md_value(r['published'])}, computed "
+                        f"{_md_value(r['computed'])}{where}; `python -m subdiv.repro.claims {cid}`"
                     )
                     note = notes.get(cid)
                     if note:
@@ -167,7 +178,7 @@ def errata_markdown(
         lines += ["## Findings (our own discoveries, not claims of the papers)", ""]
         for f in _dicts(findings, FINDING_COLUMNS):
             lines += [
-                f"- **{f['id']}** ({f['topic']}): {f['statement']}. Computed: `{f['computed']}`"
+                f"- **{f['id']}** ({f['topic']}): {f['statement']}. Computed: {_md_value(f['computed'])}"
                 + (f"; output `results/{f['evidence']}`" if f["evidence"] else "")
                 + "."
             ]
