@@ -49,14 +49,14 @@ claims:
   - id: pitolli2014:eq2.8:factor_d1
     location: "Sect. 2, after (2.9)"
     quote: 'can be factorized as  $a(z) = (1 + z + z^2) d(z)$ , where the *difference symbol*'
-    quantity: "masks with the sum rules (2.8) have a(z) = (1+z+z^2) d(z) with d(1) = 1 (random bell-shaped masks)"
+    quantity: 'masks with the sum rules (2.8) have $a(z) = (1+z+z^2) d(z)$ with $d(1) = 1$ (random bell-shaped masks)'
     published: true
     kind: random_bell
     property: d_at_1_is_1
   - id: pitolli2014:eq2.11:difference_scheme
     location: "eq. (2.11)"
     quote: '$$S_{\mathbf{d}} \Delta \lambda = \Delta (S_{\mathbf{a}} \lambda), \tag{2.11}$$'
-    quantity: "Delta(S_a lam) = S_d Delta lam with d = a/(1+z+z^2): factor 1"
+    quantity: '$\Delta(S_a \lambda) = S_d \Delta \lambda$ with $d = a/(1+z+z^2)$: factor 1'
     published: "1"
     kind: difference_factor
     order: 1
@@ -64,17 +64,17 @@ claims:
   - id: pitolli2014:eq2.13:derivative
     location: "eq. (2.13)"
     quote: '$$\varphi_{\mathbf{a}}^{(\ell)} = S_{\mathbf{d}}^\ell \delta, \quad 1 \leq \ell \leq m, \tag{2.13}$$ … where  $S_{\mathbf{d}}^\ell$  is the subdivision operator associated with the  $\ell$ -order *divided difference symbol*'
-    quantity: "phi_a^(l) equals the basic limit function of d^l (l = 1, b2 and b3)"
+    quantity: '$\varphi_a^{(\ell)}$ equals the basic limit function of $d^\ell$ ($\ell = 1$, $b_2$ and $b_3$)'
     published: true
     kind: derivative_identity
     order: 1
     masks: [b2, b3]
     corrected: false
-    explain: "phi_a' is the backward difference of phi_(d^1) (phi_b2' = B_1 - B_1(.-1)); as printed the derivative would have integral 1 instead of 0. Correct: phi_a^(l) = nabla^l S_(d^l)^inf delta."
+    explain: '$\varphi_a''$ is the backward difference of $\varphi_{d^1}$ ($\varphi_{b_2}'' = B_1 - B_1(\cdot-1)$); as printed the derivative would have integral 1 instead of 0. Correct: $\varphi_a^{(\ell)} = \nabla^\ell S_{d^\ell}^\infty \delta$.'
   - id: pitolli2014:eq2.14:divided_difference_factor
     location: "eq. (2.14)"
     quote: '$$d^\ell(z) = (1 + z + z^2)^{-\ell} 3^\ell a(z), \quad 1 \leq \ell \leq m. \tag{2.14}$$'
-    quantity: "divided second differences 3^(2k) Delta^2 lam^k are refined by 3^2 a/(1+z+z^2)^2"
+    quantity: 'divided second differences $3^{2k} \Delta^2 \lambda^k$ are refined by $3^2 a/(1+z+z^2)^2$'
     published: "9"
     kind: difference_factor
     order: 2
@@ -86,7 +86,7 @@ claims:
     quantity: "explicit B-spline coefficients (2.17), as printed, equal (2.16) for N = 1..8"
     published: true
     corrected: false
-    explain: "As printed, the sum starts at ceil((alpha+1)/2) and drops the beta = alpha/2 term for even alpha (b_(0,N) comes out 0); with ceil(alpha/2) it equals (2.16)."
+    explain: 'As printed, the sum starts at $\lceil(\alpha+1)/2\rceil$ and drops the $\beta = \alpha/2$ term for even $\alpha$ ($b_{0,N}$ comes out 0); with $\lceil\alpha/2\rceil$ it equals (2.16).'
     kind: formulas_equal
     max_N: 8
     evidence: pitolli2014/table_bspline_formulas.csv
@@ -99,7 +99,7 @@ claims:
   - id: pitolli2014:sect2:bN_bell_shaped
     location: "Sect. 2, after (2.17)"
     quote: 'For any  $N \geq 1$ ,  $\mathbf{b}_N$  is bell-shaped and the symbol  $b_N(z)$  satisfies the basic sum rules.'
-    quantity: "b_N bell-shaped for N = 1..8"
+    quantity: '$b_N$ bell-shaped for $N = 1, \dots, 8$'
     published: true
     kind: family_property
     family: bspline
@@ -108,7 +108,7 @@ claims:
   - id: pitolli2014:sect2:bN_sum_rules
     location: "Sect. 2, after (2.17)"
     quote: 'For any  $N \geq 1$ ,  $\mathbf{b}_N$  is bell-shaped and the symbol  $b_N(z)$  satisfies the basic sum rules.'
-    quantity: "b_N satisfies (2.8) for N = 1..8"
+    quantity: '$b_N$ satisfies (2.8) for $N = 1, \dots, 8$'
     published: true
     kind: family_property
     family: bspline
@@ -117,12 +117,12 @@ claims:
   - id: pitolli2014:sect2:masks11_convexity
     location: "Sect. 2, end"
     quote: 'the masks in [11] generate not only monotonicity preserving but also convexity preserving approximations'
-    quantity: "a_{gamma,N} (N = 2..6, gamma in [0, 3/2]) preserve the sign of Delta and Delta^2 for all data"
+    quantity: '$a_{\gamma,N}$ ($N = 2, \dots, 6$, $\gamma \in [0, 3/2]$) preserve the sign of $\Delta$ and $\Delta^2$ for all data'
     published: 2
     kind: shape_order_at_least
     family: a_gamma_n
     grid: {N: [2, 3, 4, 5, 6], gamma: ["0", "1/4", "3/4", "1", "3/2"]}
-    note: "N >= 2: (5.3) also defines N = 1 (from b_0), where a_{gamma,1} has one factor (1+z+z^2) and is not convexity preserving for gamma != 1; the Sect. 2 sentence is generic (the masks of [11] can generate convexity preserving approximations) and the paper uses N >= 2 in Sect. 5"
+    note: '$N \ge 2$: (5.3) also defines $N = 1$ (from $b_0$), where $a_{\gamma,1}$ has one factor $(1+z+z^2)$ and is not convexity preserving for $\gamma \ne 1$; the Sect. 2 sentence is generic (the masks of [11] can generate convexity preserving approximations) and the paper uses $N \ge 2$ in Sect. 5'
   - id: pitolli2014:sect2:limit_functions_positive
     location: "Sect. 2, after (2.15)"
     quote: 'so that refinable functions associated with bell-shaped masks are always positive'
@@ -133,25 +133,25 @@ claims:
   - id: pitolli2014:sect5:optimal_order
     location: "Sect. 5, after (5.4)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. … The subdivision scheme  $S_{a_{\gamma,N}}$  has *optimal shape-preserving properties* in the sense that it preserves the highest – w.r.t. to the mask support – possible order differences'
-    quantity: "a_{gamma,N} reaches the largest order of sign-preserved differences its support allows (N+1, as b_N), gamma in (0, 3/2], N = 2, 3"
+    quantity: '$a_{\gamma,N}$ reaches the largest order of sign-preserved differences its support allows ($N+1$, as $b_N$), $\gamma \in (0, 3/2]$, $N = 2, 3$'
     published: true
     kind: optimal_shape_order
     family: a_gamma_n
     grid: {N: [2, 3], gamma: ["1/4", "1/2", "3/4", "1", "3/2"]}
     corrected: false
-    explain: "With the support [0, 2(N+1)] the B-spline b_N = a_{1,N} preserves differences up to order N+1; a_{gamma,N} with gamma != 1 reaches N (and Pitolli's sentence claims N-1), so only gamma = 1 is optimal in this sense."
+    explain: 'With the support $[0, 2(N+1)]$ the B-spline $b_N = a_{1,N}$ preserves differences up to order $N+1$; $a_{\gamma,N}$ with $\gamma \ne 1$ reaches $N$ (and Pitolli''s sentence claims $N-1$), so only $\gamma = 1$ is optimal in this sense.'
   # ---- Sect. 3 ----
   - id: pitolli2014:sect3:abc_sum_rules
-    location: "Sect. 3, a(gamma, zeta, eta)"
+    location: 'Sect. 3, $a(\gamma, \zeta, \eta)$'
     quote: 'whose coefficients satisfy the basic sum rules (2.8)'
-    quantity: "a(gamma, zeta, eta) satisfies (2.8) (random exact parameters)"
+    quantity: '$a(\gamma, \zeta, \eta)$ satisfies (2.8) (random exact parameters)'
     published: true
     kind: random_family
     property: sum_rules
   - id: pitolli2014:sect3:abc_bell_region
-    location: "Sect. 3, a(gamma, zeta, eta)"
+    location: 'Sect. 3, $a(\gamma, \zeta, \eta)$'
     quote: 'in order  $\mathbf{a}(\gamma, \zeta, \eta)$  be bell-shaped'
-    quantity: "0 < gamma < zeta < eta < 1-gamma-eta < 1-2 zeta makes a(gamma, zeta, eta) bell-shaped (random exact parameters)"
+    quantity: '$0 < \gamma < \zeta < \eta < 1-\gamma-\eta < 1-2\zeta$ makes $a(\gamma, \zeta, \eta)$ bell-shaped (random exact parameters)'
     published: true
     kind: random_family
     property: bell_if_inequalities
@@ -188,7 +188,7 @@ claims:
   - id: pitolli2014:thm1:random
     location: "Theorem 1"
     quote: 'Any subdivision scheme associated with a bell-shaped mask satisfying the basic sum rules is monotonicity preserving.'
-    quantity: "bell-shaped + sum rules => monotonicity preserving (random exact test)"
+    quantity: 'bell-shaped + sum rules $\Rightarrow$ monotonicity preserving (random exact test)'
     published: true
     kind: random_theorem
     theorem: 1
@@ -202,14 +202,14 @@ claims:
   - id: pitolli2014:eq3.4:identity
     location: "eq. (3.4)"
     quote: '$$a_\alpha = d_\alpha + d_{\alpha-1} + d_{\alpha-2}, \quad 0 \leq \alpha \leq 2(N + 1), \tag{3.4}$$'
-    quantity: "a_alpha = d_alpha + d_(alpha-1) + d_(alpha-2) (random bell-shaped masks)"
+    quantity: '$a_\alpha = d_\alpha + d_{\alpha-1} + d_{\alpha-2}$ (random bell-shaped masks)'
     published: true
     kind: random_bell
     property: eq3_4
   - id: pitolli2014:eq3.5:identity
     location: "eq. (3.5)"
     quote: '$$d_{3\alpha+r} = \sum_{\beta=0}^{\alpha} \Delta a_{3\beta+r}, \quad r = 0, 1, 2. \tag{3.5}$$'
-    quantity: "d_(3 alpha + r) = sum_(beta <= alpha) Delta a_(3 beta + r) (random bell-shaped masks)"
+    quantity: '$d_{3\alpha + r} = \sum_{\beta \le \alpha} \Delta a_{3\beta + r}$ (random bell-shaped masks)'
     published: true
     kind: random_bell
     property: eq3_5
@@ -230,7 +230,7 @@ claims:
   - id: pitolli2014:eq3.2:difference_scheme
     location: "eq. (3.2)-(3.3)"
     quote: '$$\Delta\lambda^{k+1} = \Delta(S_{\mathbf{a}}\lambda^k) = S_{\mathbf{d}}(\Delta\lambda^k), \tag{3.2}$$'
-    quantity: "Delta lam^(k+1) = S_d Delta lam^k with d = (1+z+z^2)^-1 a(z): factor 1"
+    quantity: '$\Delta \lambda^{k+1} = S_d \Delta \lambda^k$ with $d = (1+z+z^2)^{-1} a(z)$: factor 1'
     published: "1"
     kind: difference_factor
     order: 1
@@ -238,18 +238,18 @@ claims:
   - id: pitolli2014:fig1:data_convex
     location: "Fig. 1 caption / Sect. 3"
     quote: 'when applied to the convex starting sequence  $\lambda = \{0, 5, 8, 9, 8, 5, 0\}$'
-    quantity: "lambda = {0,5,8,9,8,5,0} is convex (Delta^2 >= 0)"
+    quantity: '$\lambda = \{0,5,8,9,8,5,0\}$ is convex ($\Delta^2 \ge 0$)'
     published: true
     kind: data_property
     property: convex
     y: [0, 5, 8, 9, 8, 5, 0]
     corrected: false
-    explain: "Delta^2 lambda = -2 throughout: the sequence is concave; Fig. 1 shows the preservation of concavity ('resp. negative' in Definition 2)."
+    explain: '$\Delta^2 \lambda = -2$ throughout: the sequence is concave; Fig. 1 shows the preservation of concavity (''resp. negative'' in Definition 2).'
   # ---- Sect. 4 ----
   - id: pitolli2014:fig1:b3_convexity
     location: "Fig. 1 / Sect. 4"
     quote: 'Now, Fig. 1 shows that the B-spline subdivision scheme  $\mathcal{S}_{\mathbf{b}_3}$  preserves the convexity'
-    quantity: "S_b3 keeps the sign of Delta^2 of {0,5,8,9,8,5,0} (4 steps)"
+    quantity: '$S_{b_3}$ keeps the sign of $\Delta^2$ of $\{0,5,8,9,8,5,0\}$ (4 steps)'
     published: true
     kind: shape_kept
     mask: b3
@@ -259,7 +259,7 @@ claims:
   - id: pitolli2014:fig1:a_tilde_convexity
     location: "Fig. 1 / Sect. 4"
     quote: 'while the scheme  $\mathcal{S}_{\tilde{\mathbf{a}}}$  does not'
-    quantity: "S_a~ keeps the sign of Delta^2 of {0,5,8,9,8,5,0} (4 steps)"
+    quantity: '$S_{\tilde{a}}$ keeps the sign of $\Delta^2$ of $\{0,5,8,9,8,5,0\}$ (4 steps)'
     published: false
     kind: shape_kept
     mask: a_tilde
@@ -269,27 +269,27 @@ claims:
   - id: pitolli2014:eq4.4:factor
     location: "eq. (4.3)-(4.4)"
     quote: '$$\Delta^2 \lambda^{k+1} = \Delta^2(\mathcal{S}_{\mathbf{a}} \lambda^k) = \mathcal{S}_{\mathbf{c}}(\Delta^2 \lambda^k), \tag{4.3}$$ … $$c(z) = (1 + z + z^2)^{-2} 3a(z). \tag{4.4}$$'
-    quantity: "Delta^2(S_a lam) = S_c Delta^2 lam (plain Delta^2 of (4.2)) with c = kappa a/(1+z+z^2)^2: printed kappa = 3"
+    quantity: '$\Delta^2(S_a \lambda) = S_c \Delta^2 \lambda$ (plain $\Delta^2$ of (4.2)) with $c = \kappa a/(1+z+z^2)^2$: printed $\kappa = 3$'
     published: "3"
     kind: difference_factor
     order: 2
     masks: [b3, a_g025_n3]
     corrected: "1"
-    explain: "(4.3) holds with c = a(z)/(1+z+z^2)^2 (no factor); for divided differences (2.14) gives 3^2. Neither reading gives 3; positivity of c, the point of Sect. 4, is unaffected."
+    explain: '(4.3) holds with $c = a(z)/(1+z+z^2)^2$ (no factor); for divided differences (2.14) gives $3^2$. Neither reading gives 3; positivity of $c$, the point of Sect. 4, is unaffected.'
   - id: pitolli2014:sect4:d1_bell_if_factor2
     location: "Sect. 4, before (4.5)"
     quote: 'when  $a(z)$  is bell-shaped and has a factor  $(1 + z + z^2)^2$ , then  $d^1(z)$  is bell-shaped'
-    quantity: "bell-shaped + factor (1+z+z^2)^2 => d^1 bell-shaped (random exact masks)"
+    quantity: 'bell-shaped + factor $(1+z+z^2)^2$ $\Rightarrow$ $d^1$ bell-shaped (random exact masks)'
     published: true
     kind: random_bell
     property: d1_bell
     factor: 2
     corrected: false
-    explain: "A bell-shaped mask with the factor (1+z+z^2)^2 can have a d^1 that is not bell-shaped (counterexample in the computed column); this is why Theorem 2 fails."
+    explain: 'A bell-shaped mask with the factor $(1+z+z^2)^2$ can have a $d^1$ that is not bell-shaped (counterexample in the computed column); this is why Theorem 2 fails.'
   - id: pitolli2014:sect4:d1_sum_rules_if_factor2
     location: "Sect. 4, before (4.5)"
     quote: 'then  $d^1(z)$  is bell-shaped and satisfies the basic sum rules'
-    quantity: "factor (1+z+z^2)^2 => d^1 satisfies (2.8) (random exact masks)"
+    quantity: 'factor $(1+z+z^2)^2$ $\Rightarrow$ $d^1$ satisfies (2.8) (random exact masks)'
     published: true
     kind: random_bell
     property: d1_sum_rules
@@ -297,7 +297,7 @@ claims:
   - id: pitolli2014:eq4.5:factor
     location: "eq. (4.5) vs (4.4) and (2.14)"
     quote: '$$c(z) = (1 + z + z^2)^{-1} d^1(z) \tag{4.5}$$'
-    quantity: "(1+z+z^2)^-1 d^1(z) with d^1 = 3a/(1+z+z^2) of (2.14) equals kappa a/(1+z+z^2)^2 with the kappa = 3 printed in (4.4)"
+    quantity: '$(1+z+z^2)^{-1} d^1(z)$ with $d^1 = 3a/(1+z+z^2)$ of (2.14) equals $\kappa a/(1+z+z^2)^2$ with the $\kappa = 3$ printed in (4.4)'
     published: "3"
     kind: quotient_factor
     order: 1
@@ -307,7 +307,7 @@ claims:
   - id: pitolli2014:eq4.5:degree
     location: "after (4.5)"
     quote: 'is a Laurent polynomial of degree  $2(N - 1)$'
-    quantity: "c has degree 2(N-1) (random bell-shaped masks with factor (1+z+z^2)^2)"
+    quantity: '$c$ has degree $2(N-1)$ (random bell-shaped masks with factor $(1+z+z^2)^2$)'
     published: true
     kind: random_bell
     property: c_degree_2N_minus_2
@@ -315,7 +315,7 @@ claims:
   - id: pitolli2014:eq4.6:identity
     location: "eq. (4.6)"
     quote: '$$d_\alpha^1 = c_\alpha + c_{\alpha-1} + c_{\alpha-2}, \quad 0 \leq \alpha \leq 2N, \tag{4.6}$$'
-    quantity: "d^1_alpha = c_alpha + c_(alpha-1) + c_(alpha-2) (random masks)"
+    quantity: '$d^1_\alpha = c_\alpha + c_{\alpha-1} + c_{\alpha-2}$ (random masks)'
     published: true
     kind: random_bell
     property: eq4_6
@@ -323,7 +323,7 @@ claims:
   - id: pitolli2014:eq4.7:identity
     location: "eq. (4.7)"
     quote: '$$c_{3\alpha+r} = \sum_{\beta=0}^{\alpha} \Delta d_{3\beta+r}^1, \quad r = 0, 1, 2. \tag{4.7}$$'
-    quantity: "c_(3 alpha + r) = sum Delta d^1_(3 beta + r) (random masks)"
+    quantity: '$c_{3\alpha + r} = \sum \Delta d^1_{3\beta + r}$ (random masks)'
     published: true
     kind: random_bell
     property: eq4_7
@@ -331,7 +331,7 @@ claims:
   - id: pitolli2014:sect4:c_positive_if_d1_bell
     location: "after (4.7)"
     quote: 'Due to the bell-shape property of  $\mathbf{d}^1$ , the mask  $\mathbf{c}$  is symmetric and positive'
-    quantity: "d^1 bell-shaped => c positive (random masks)"
+    quantity: '$d^1$ bell-shaped $\Rightarrow$ $c$ positive (random masks)'
     published: true
     kind: random_bell
     property: c_positive_if_d1_bell
@@ -339,26 +339,26 @@ claims:
   - id: pitolli2014:thm2:random
     location: "Theorem 2"
     quote: 'Any subdivision scheme associated with a bell-shaped mask  $\mathbf{a}$  such that its symbol  $a(z)$  has a factor  $(1 + z + z^2)^2$  is convexity preserving.'
-    quantity: "bell-shaped + factor (1+z+z^2)^2 => convexity preserving (random exact test)"
+    quantity: 'bell-shaped + factor $(1+z+z^2)^2$ $\Rightarrow$ convexity preserving (random exact test)'
     published: true
     corrected: false
-    explain: "Bell shape and the factor (1+z+z^2)^2 do not make a/(1+z+z^2)^2 positive; the proof needs d^1 bell-shaped, which the counterexample lacks."
+    explain: 'Bell shape and the factor $(1+z+z^2)^2$ do not make $a/(1+z+z^2)^2$ positive; the proof needs $d^1$ bell-shaped, which the counterexample lacks.'
     kind: random_theorem
     theorem: 2
   - id: pitolli2014:thm2:c2
     location: "after Theorem 2"
     quote: 'Any subdivision scheme associated with a bell-shaped mask  $\mathbf{a}$  such that its symbol  $a(z)$  has a factor  $(1 + z + z^2)^2$  is convexity preserving. … We notice that in this case the limit curve is at least  $C^2$  (see (2.13)).'
-    quantity: "bell-shaped + factor (1+z+z^2)^2 => C^2 (random exact masks; C^2 excluded if the factor power is 2)"
+    quantity: 'bell-shaped + factor $(1+z+z^2)^2$ $\Rightarrow$ $C^2$ (random exact masks; $C^2$ excluded if the factor power is 2)'
     published: true
     kind: random_bell
     property: c2
     factor: 2
     corrected: false
-    explain: "With exactly two factors (1+z+z^2) the limit is at most C^1 ((2.13) with m = 1); C^2 needs (1+z+z^2)^3."
+    explain: 'With exactly two factors $(1+z+z^2)$ the limit is at most $C^1$ ((2.13) with $m = 1$); $C^2$ needs $(1+z+z^2)^3$.'
   - id: pitolli2014:sect4:b3_convexity_theorem2
     location: "after Theorem 2"
     quote: 'Theorem 2 allows us to conclude that the subdivision scheme  $S_{\mathbf{b}_3}$  is convexity preserving'
-    quantity: "S_b3 preserves the sign of Delta^2 for all data (nonnegative second difference mask)"
+    quantity: '$S_{b_3}$ preserves the sign of $\Delta^2$ for all data (nonnegative second difference mask)'
     published: 2
     perturbed: 5
     kind: shape_order_at_least
@@ -366,7 +366,7 @@ claims:
   - id: pitolli2014:table1:d1_b3
     location: "Table 1, first row"
     quote: '$d_\alpha^1$ for $\mathbf{b}_3$	$\frac{1}{9}$	$\frac{1}{3}$	$\frac{2}{3}$	$\frac{7}{9}$	$\frac{2}{3}$	$\frac{1}{3}$	$\frac{1}{9}$'
-    quantity: "first divided-difference mask 3 b3/(1+z+z^2)"
+    quantity: 'first divided-difference mask $3 b_3/(1+z+z^2)$'
     published: ["1/9", "1/3", "2/3", "7/9", "2/3", "1/3", "1/9"]
     kind: coefficients
     mask: b3
@@ -375,10 +375,10 @@ claims:
   - id: pitolli2014:table1:d1_a_tilde
     location: "Table 1, second row"
     quote: 'The coefficients of the first divided difference masks corresponding to  $\mathbf{b}_3$  (first row) and  $\tilde{\mathbf{a}}$  (second row). … $d_\alpha^1$ for $\tilde{\mathbf{a}}$	$\frac{1}{81}$	$\frac{3}{16}$	$\frac{9}{16}$	$\frac{3}{4}$	$\frac{9}{16}$	$\frac{3}{16}$	$\frac{3}{8}$'
-    quantity: "first divided-difference mask 3 a~/(1+z+z^2)"
+    quantity: 'first divided-difference mask $3 \tilde{a}/(1+z+z^2)$'
     published: ["1/81", "3/16", "9/16", "3/4", "9/16", "3/16", "3/8"]
     corrected: ["3/8", "3/16", "9/16", "3/4", "9/16", "3/16", "3/8"]
-    explain: "The first entry of 3 a~/(1+z+z^2) is 3 a~_0 = 3/8; the printed 1/81 is a typo (the rest of the row is right)."
+    explain: 'The first entry of $3 \tilde{a}/(1+z+z^2)$ is $3 \tilde{a}_0 = 3/8$; the printed 1/81 is a typo (the rest of the row is right).'
     kind: coefficients
     mask: a_tilde
     divided_difference: 1
@@ -411,14 +411,14 @@ claims:
   - id: pitolli2014:eq5.1:c2
     location: "Sect. 5, (5.1)"
     quote: 'The scheme in [20] generates  $C^2$  limit functions'
-    quantity: "S_{a~2} is C^2"
+    quantity: '$S_{\tilde{a}_2}$ is $C^2$'
     published: 2
     kind: smoothness
     mask: a_tilde_2
   - id: pitolli2014:eq5.2:c4
     location: "Sect. 5, (5.2)"
     quote: 'The scheme in [19] generates  $C^4$  limit functions'
-    quantity: "S_{a~4} is C^4"
+    quantity: '$S_{\tilde{a}_4}$ is $C^4$'
     published: 4
     kind: smoothness
     mask: a_tilde_4
@@ -449,55 +449,55 @@ claims:
   - id: pitolli2014:sect5:a_tilde_2_order
     location: "Sect. 5, after (5.2)"
     quote: 'but  $\tilde{\mathbf{a}}_2$  has just bell-shaped first and second order divided difference masks, while  $\tilde{\mathbf{a}}_4$  has bell-shaped difference masks till order forth. As a consequence,  $S_{\tilde{\mathbf{a}}_2}$  is monotonicity and convexity preserving'
-    quantity: "highest order l with Delta^l sign-preserving for all data (nonnegative difference masks): 2"
+    quantity: 'highest order $\ell$ with $\Delta^\ell$ sign-preserving for all data (nonnegative difference masks): 2'
     published: 2
     kind: shape_order
     masks: [a_tilde_2]
     corrected: 3
-    explain: "a~2 = a_{3/8,3} has a nonnegative third difference mask a/(1+z+z^2)^3 = (3/8, 9/4, 3/8)/27: it also preserves the sign of Delta^3."
+    explain: '$\tilde{a}_2 = a_{3/8,3}$ has a nonnegative third difference mask $a/(1+z+z^2)^3 = (3/8, 9/4, 3/8)/27$: it also preserves the sign of $\Delta^3$.'
   - id: pitolli2014:sect5:a_tilde_4_order
     location: "Sect. 5, after (5.2)"
     quote: 'while  $S_{\tilde{\mathbf{a}}_4}$  preserves differences till order forth'
-    quantity: "highest order l with Delta^l sign-preserving for all data: 4"
+    quantity: 'highest order $\ell$ with $\Delta^\ell$ sign-preserving for all data: 4'
     published: 4
     kind: shape_order
     masks: [a_tilde_4]
     corrected: 5
-    explain: "The fifth difference mask of (5.2) is nonnegative too: S_{a~4} preserves the sign of differences up to order 5."
+    explain: 'The fifth difference mask of (5.2) is nonnegative too: $S_{\tilde{a}_4}$ preserves the sign of differences up to order 5.'
   - id: pitolli2014:eq5.3:equals_eq5.4
     location: "eq. (5.3) vs (5.4)"
     quote: '$$a_{\gamma,N}(z) = \frac{1}{3^N} (1 + z + z^2)^N (\gamma z^2 + (3 - 2\gamma)z + \gamma), \tag{5.4}$$'
-    quantity: "coefficients (5.3) equal the symbol (5.4), gamma in {0, 1/4, 1/2, 3/4, 1, 5/4, 3/2}, N = 1..6"
+    quantity: 'coefficients (5.3) equal the symbol (5.4), $\gamma \in \{0, 1/4, 1/2, 3/4, 1, 5/4, 3/2\}$, $N = 1, \dots, 6$'
     published: true
     kind: families_equal
     a: {family: a_gamma_n_coefficients}
     b: {family: a_gamma_n}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"], N: [1, 2, 3, 4, 5, 6]}
   - id: pitolli2014:eq5.3:bell_shaped
-    location: "Sect. 5, (5.3), endpoint gamma = 3/2"
+    location: 'Sect. 5, (5.3), endpoint $\gamma = 3/2$'
     quote: 'They are bell-shaped compactly supported masks whose coefficients are given by … where  $0 \leq \gamma \leq 3/2$  is a shape parameter.'
-    quantity: "a_{3/2,N} bell-shaped (2.15), N = 1..6 (the admissible endpoint gamma = 3/2)"
+    quantity: '$a_{3/2,N}$ bell-shaped (2.15), $N = 1, \dots, 6$ (the admissible endpoint $\gamma = 3/2$)'
     published: true
     kind: family_property
     family: a_gamma_n
     property: bell_shaped
     grid: {N: [1, 2, 3, 4, 5, 6], gamma: ["3/2"]}
     corrected: false
-    explain: "At gamma = 3/2 the quadratic factor of (5.4) is (3/2)(1+z^2): a_{3/2,1} = (1,1,2,1,1)/2 and a_{3/2,2} = (1,2,4,4,4,2,1)/6 are not strictly increasing up to the centre ((2.15), last line); N >= 3 are bell-shaped."
+    explain: 'At $\gamma = 3/2$ the quadratic factor of (5.4) is $(3/2)(1+z^2)$: $a_{3/2,1} = (1,1,2,1,1)/2$ and $a_{3/2,2} = (1,2,4,4,4,2,1)/6$ are not strictly increasing up to the centre ((2.15), last line); $N \ge 3$ are bell-shaped.'
   - id: pitolli2014:eq5.3:bell_shaped_gamma0
-    location: "Sect. 5, (5.3), endpoint gamma = 0"
+    location: 'Sect. 5, (5.3), endpoint $\gamma = 0$'
     quote: 'They are bell-shaped compactly supported masks whose coefficients are given by … where  $0 \leq \gamma \leq 3/2$  is a shape parameter.'
-    quantity: "a_{0,N} = {a_(alpha,0,N)}_(0 <= alpha <= 2(N+1)) bell-shaped in the sense of (2.15) (supp [0, 2(N+1)], a_alpha > 0), N = 1..6"
+    quantity: '$a_{0,N} = \{a_{\alpha,0,N}\}_{0 \le \alpha \le 2(N+1)}$ bell-shaped in the sense of (2.15) ($\mathrm{supp}\, [0, 2(N+1)]$, $a_\alpha > 0$), $N = 1, \dots, 6$'
     published: true
     kind: bell_shaped_literal
     family: a_gamma_n
     grid: {N: [1, 2, 3, 4, 5, 6], gamma: ["0"]}
     corrected: false
-    explain: "At gamma = 0, (5.3) gives a_(0,0,N) = a_(2(N+1),0,N) = 0: a_{0,N} = z b_(N-1) violates a_alpha > 0 on [0, 2(N+1)] of (2.15) (it is b_(N-1) shifted, support [1, 2N+1])."
+    explain: 'At $\gamma = 0$, (5.3) gives $a_{0,0,N} = a_{2(N+1),0,N} = 0$: $a_{0,N} = z b_{N-1}$ violates $a_\alpha > 0$ on $[0, 2(N+1)]$ of (2.15) (it is $b_{N-1}$ shifted, support $[1, 2N+1]$).'
   - id: pitolli2014:eq5.3:bell_shaped_interior
-    location: "Sect. 5, (5.3), 0 < gamma < 3/2"
+    location: 'Sect. 5, (5.3), $0 < \gamma < 3/2$'
     quote: 'They are bell-shaped compactly supported masks whose coefficients are given by … where  $0 \leq \gamma \leq 3/2$  is a shape parameter.'
-    quantity: "a_{gamma,N} bell-shaped in the sense of (2.15) with supp [0, 2(N+1)] for the grid points inside (0, 3/2), N = 1..6"
+    quantity: '$a_{\gamma,N}$ bell-shaped in the sense of (2.15) with $\mathrm{supp}\, [0, 2(N+1)]$ for the grid points inside $(0, 3/2)$, $N = 1, \dots, 6$'
     published: true
     kind: bell_shaped_literal
     family: a_gamma_n
@@ -505,8 +505,8 @@ claims:
   - id: pitolli2014:sect5:a_gamma_converges
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges'
-    quantity: "S_{a_gamma,N} converges (certified C^0) for gamma in [0, 3/2], N = 2..6"
-    note: "N = 1 (gamma = 0: z b_0, not convergent) is the row sect5:a_gamma_N1_smoothness"
+    quantity: '$S_{a_{\gamma,N}}$ converges (certified $C^0$) for $\gamma \in [0, 3/2]$, $N = 2, \dots, 6$'
+    note: '$N = 1$ ($\gamma = 0$: $z b_0$, not convergent) is the row `sect5:a_gamma_N1_smoothness`'
     published: true
     kind: family_property
     family: a_gamma_n
@@ -515,95 +515,95 @@ claims:
   - id: pitolli2014:sect5:a_gamma_N1_smoothness
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges and generates  $C^{N-1}$  limit function'
-    quantity: "a_{gamma,1} (built by (5.3) from b_0) converges (C^0) for every gamma of the grid 0, 1/4, ..., 3/2 (endpoints included)"
+    quantity: '$a_{\gamma,1}$ (built by (5.3) from $b_0$) converges ($C^0$) for every $\gamma$ of the grid 0, 1/4, ..., 3/2 (endpoints included)'
     published: 0
     kind: smoothness_grid
     family: a_gamma_n
     fixed: {N: 1}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: -1
-    explain: "At gamma = 0, a_{0,1} = z b_0 = z(1+z+z^2): the scheme of the characteristic function of [1, 2], which does not converge (its difference scheme z has spectral radius 1); every other grid value converges."
+    explain: 'At $\gamma = 0$, $a_{0,1} = z b_0 = z(1+z+z^2)$: the scheme of the characteristic function of $[1, 2]$, which does not converge (its difference scheme $z$ has spectral radius 1); every other grid value converges.'
   - id: pitolli2014:sect5:a_gamma_N2_smoothness
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges and generates  $C^{N-1}$  limit function'
-    quantity: "a_{gamma,2} is C^1 for every gamma of the grid 0, 1/4, ..., 3/2 (endpoints included)"
+    quantity: '$a_{\gamma,2}$ is $C^1$ for every $\gamma$ of the grid 0, 1/4, ..., 3/2 (endpoints included)'
     published: 1
     kind: smoothness_grid
     family: a_gamma_n
     fixed: {N: 2}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: 0
-    explain: "At the endpoint gamma = 0, a_{0,N}(z) = z b_{N-1}(z) is only C^0 (excluded: the C^1 difference scheme is z, spectral radius 1); certified C^1 for every other grid value including gamma = 3/2."
+    explain: 'At the endpoint $\gamma = 0$, $a_{0,N}(z) = z b_{N-1}(z)$ is only $C^0$ (excluded: the $C^1$ difference scheme is $z$, spectral radius 1); certified $C^1$ for every other grid value including $\gamma = 3/2$.'
   - id: pitolli2014:sect5:a_gamma_N3_smoothness
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges and generates  $C^{N-1}$  limit function'
-    quantity: "a_{gamma,3} is C^2 for every gamma of the grid 0, 1/4, ..., 3/2 (endpoints included)"
+    quantity: '$a_{\gamma,3}$ is $C^2$ for every $\gamma$ of the grid 0, 1/4, ..., 3/2 (endpoints included)'
     published: 2
     kind: smoothness_grid
     family: a_gamma_n
     fixed: {N: 3}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: 1
-    explain: "At the endpoint gamma = 0, a_{0,N}(z) = z b_{N-1}(z) is only C^1 (excluded: the C^2 difference scheme is z, spectral radius 1); certified C^2 for every other grid value including gamma = 3/2."
+    explain: 'At the endpoint $\gamma = 0$, $a_{0,N}(z) = z b_{N-1}(z)$ is only $C^1$ (excluded: the $C^2$ difference scheme is $z$, spectral radius 1); certified $C^2$ for every other grid value including $\gamma = 3/2$.'
   - id: pitolli2014:sect5:a_gamma_N4_smoothness
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges and generates  $C^{N-1}$  limit function'
-    quantity: "a_{gamma,4} is C^3 for every gamma of the grid 0, 1/4, ..., 3/2 (endpoints included)"
+    quantity: '$a_{\gamma,4}$ is $C^3$ for every $\gamma$ of the grid 0, 1/4, ..., 3/2 (endpoints included)'
     published: 3
     kind: smoothness_grid
     family: a_gamma_n
     fixed: {N: 4}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: 2
-    explain: "At the endpoint gamma = 0, a_{0,N}(z) = z b_{N-1}(z) is only C^2 (excluded: the C^3 difference scheme is z, spectral radius 1); certified C^3 for every other grid value including gamma = 3/2."
+    explain: 'At the endpoint $\gamma = 0$, $a_{0,N}(z) = z b_{N-1}(z)$ is only $C^2$ (excluded: the $C^3$ difference scheme is $z$, spectral radius 1); certified $C^3$ for every other grid value including $\gamma = 3/2$.'
   - id: pitolli2014:sect5:a_gamma_N5_smoothness
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges and generates  $C^{N-1}$  limit function'
-    quantity: "a_{gamma,5} is C^4 for every gamma of the grid 0, 1/4, ..., 3/2 (endpoints included)"
+    quantity: '$a_{\gamma,5}$ is $C^4$ for every $\gamma$ of the grid 0, 1/4, ..., 3/2 (endpoints included)'
     published: 4
     kind: smoothness_grid
     family: a_gamma_n
     fixed: {N: 5}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: 3
-    explain: "At the endpoint gamma = 0, a_{0,N}(z) = z b_{N-1}(z) is only C^3 (excluded: the C^4 difference scheme is z, spectral radius 1); certified C^4 for every other grid value including gamma = 3/2."
+    explain: 'At the endpoint $\gamma = 0$, $a_{0,N}(z) = z b_{N-1}(z)$ is only $C^3$ (excluded: the $C^4$ difference scheme is $z$, spectral radius 1); certified $C^4$ for every other grid value including $\gamma = 3/2$.'
   - id: pitolli2014:sect5:a_gamma_N6_smoothness
     location: "Sect. 5, after (5.3)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. For any admissible  $\gamma$  the subdivision scheme  $S_{\mathbf{a}_{\gamma,N}}$  converges and generates  $C^{N-1}$  limit function'
-    quantity: "a_{gamma,6} is C^5 for every gamma of the grid 0, 1/4, ..., 3/2 (endpoints included)"
+    quantity: '$a_{\gamma,6}$ is $C^5$ for every $\gamma$ of the grid 0, 1/4, ..., 3/2 (endpoints included)'
     published: 5
     kind: smoothness_grid
     family: a_gamma_n
     fixed: {N: 6}
     grid: {gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: 4
-    explain: "At the endpoint gamma = 0, a_{0,N}(z) = z b_{N-1}(z) is only C^4 (excluded: the C^5 difference scheme is z, spectral radius 1); certified C^5 for every other grid value including gamma = 3/2."
+    explain: 'At the endpoint $\gamma = 0$, $a_{0,N}(z) = z b_{N-1}(z)$ is only $C^4$ (excluded: the $C^5$ difference scheme is $z$, spectral radius 1); certified $C^5$ for every other grid value including $\gamma = 3/2$.'
   - id: pitolli2014:sect5:a_gamma_dd_bell
-    location: "Sect. 5, after (5.4), endpoint gamma = 3/2"
+    location: 'Sect. 5, after (5.4), endpoint $\gamma = 3/2$'
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. … the divided difference masks having symbol  $d_{\gamma,N}^\ell(z) = (1+z+z^2)^{-\ell} 3^\ell a_{\gamma,N}(z)$ ,  $1 \leq \ell \leq N-1$ , are all bell-shaped'
-    quantity: "d^l_{3/2,N} bell-shaped for 1 <= l <= N-1, N = 2..6 (the admissible endpoint gamma = 3/2)"
+    quantity: '$d^\ell_{3/2,N}$ bell-shaped for $1 \le \ell \le N-1$, $N = 2, \dots, 6$ (the admissible endpoint $\gamma = 3/2$)'
     published: true
     kind: family_property
     family: a_gamma_n
     property: d_bell_1_to_N_minus_1
     grid: {N: [2, 3, 4, 5, 6], gamma: ["3/2"]}
     corrected: false
-    explain: "d^(N-1)_{3/2,N} = (1+z+z^2)(1+z^2)/2 = (1,1,2,1,1)/2 has equal neighbours: not bell-shaped (2.15) for any N."
+    explain: '$d^{N-1}_{3/2,N} = (1+z+z^2)(1+z^2)/2 = (1,1,2,1,1)/2$ has equal neighbours: not bell-shaped (2.15) for any $N$.'
   - id: pitolli2014:sect5:a_gamma_dd_bell_gamma0
-    location: "Sect. 5, after (5.4), endpoint gamma = 0"
+    location: 'Sect. 5, after (5.4), endpoint $\gamma = 0$'
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. … the divided difference masks having symbol  $d_{\gamma,N}^\ell(z) = (1+z+z^2)^{-\ell} 3^\ell a_{\gamma,N}(z)$ ,  $1 \leq \ell \leq N-1$ , are all bell-shaped'
-    quantity: "d^l_{0,N} bell-shaped for 1 <= l <= N-1, N = 2..6 (the admissible endpoint gamma = 0)"
+    quantity: '$d^\ell_{0,N}$ bell-shaped for $1 \le \ell \le N-1$, $N = 2, \dots, 6$ (the admissible endpoint $\gamma = 0$)'
     published: true
     kind: family_property
     family: a_gamma_n
     property: d_bell_1_to_N_minus_1
     grid: {N: [2, 3, 4, 5, 6], gamma: ["0"]}
     corrected: false
-    explain: "d^(N-1)_{0,N} = 3^(N-1) z b_(N-1)/(1+z+z^2)^(N-1) = z(1+z+z^2): the plateau (1,1,1) (and, read on [0, 2N-... ] of (2.15), zero end entries) is not bell-shaped."
+    explain: '$d^{N-1}_{0,N} = 3^{N-1} z b_{N-1}/(1+z+z^2)^{N-1} = z(1+z+z^2)$: the plateau (1,1,1) (and, read on $[0, 2N-\dots]$ of (2.15), zero end entries) is not bell-shaped.'
   - id: pitolli2014:sect5:a_gamma_dd_bell_interior
-    location: "Sect. 5, after (5.4), 0 < gamma < 3/2"
+    location: 'Sect. 5, after (5.4), $0 < \gamma < 3/2$'
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. … the divided difference masks having symbol  $d_{\gamma,N}^\ell(z) = (1+z+z^2)^{-\ell} 3^\ell a_{\gamma,N}(z)$ ,  $1 \leq \ell \leq N-1$ , are all bell-shaped'
-    quantity: "d^l_{gamma,N} bell-shaped for 1 <= l <= N-1, grid points inside (0, 3/2), N = 2..6"
+    quantity: '$d^\ell_{\gamma,N}$ bell-shaped for $1 \le \ell \le N-1$, grid points inside $(0, 3/2)$, $N = 2, \dots, 6$'
     published: true
     kind: family_property
     family: a_gamma_n
@@ -612,7 +612,7 @@ claims:
   - id: pitolli2014:eq5.4:bell_dd_gamma025_n3
     location: "Sect. 5, after (5.4)"
     quote: 'are all bell-shaped'
-    quantity: "a_{1/4,3} has bell-shaped divided-difference masks for l <= N-1 = 2"
+    quantity: '$a_{1/4,3}$ has bell-shaped divided-difference masks for $\ell \le N-1 = 2$'
     published: true
     kind: bell_difference_masks
     mask: a_g025_n3
@@ -620,7 +620,7 @@ claims:
   - id: pitolli2014:sect5:a_gamma_order
     location: "Sect. 5, after (5.4)"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. … has shape-preserving properties of order  $N-1$ , i.e.  $S_{a_{\gamma,N}}$  preserves the sign of the  $\ell$ -order difference  $\Delta^\ell \lambda$  for  $1 \leq \ell \leq N-1$'
-    quantity: "highest order of sign-preserved differences is N-1 (published: offset 0 from N-1), gamma in [0, 3/2], N = 2..6"
+    quantity: 'highest order of sign-preserved differences is $N-1$ (published: offset 0 from $N-1$), $\gamma \in [0, 3/2]$, $N = 2, \dots, 6$'
     published: 0
     kind: shape_order
     family: a_gamma_n
@@ -628,11 +628,11 @@ claims:
     grid: {N: [2, 3, 4, 5, 6], gamma: ["0", "1/4", "1/2", "3/4", "1", "5/4", "3/2"]}
     corrected: 1
     perturbed: -1
-    explain: "a_{gamma,N}/(1+z+z^2)^N = (gamma z^2 + (3-2 gamma) z + gamma)/3^N is nonnegative for 0 <= gamma <= 3/2, so the sign of Delta^N is preserved too (order N; N+1 for gamma = 1, the B-spline). Per grid point the computed column lists the order."
+    explain: '$a_{\gamma,N}/(1+z+z^2)^N = (\gamma z^2 + (3-2\gamma) z + \gamma)/3^N$ is nonnegative for $0 \le \gamma \le 3/2$, so the sign of $\Delta^N$ is preserved too (order $N$; $N+1$ for $\gamma = 1$, the B-spline). Per grid point the computed column lists the order.'
   - id: pitolli2014:sect5:bN_is_a1N
     location: "Sect. 5"
     quote: 'it is easy to show that for any  $N$   $b_N \equiv a_{1,N}$'
-    quantity: "b_N = a_{1,N}, N = 1..8"
+    quantity: '$b_N = a_{1,N}$, $N = 1, \dots, 8$'
     published: true
     kind: families_equal
     a: {family: bspline}
@@ -641,7 +641,7 @@ claims:
   - id: pitolli2014:eq5.1:is_a_gamma3
     location: "Sect. 5, (5.1)"
     quote: 'the mask (5.1) coincides with  $a_{\gamma,3}$  when  $\gamma = 3/2^3$'
-    quantity: "(5.1) = a_{gamma,3} at gamma = 3/2^3"
+    quantity: '(5.1) $= a_{\gamma,3}$ at $\gamma = 3/2^3$'
     published: true
     kind: masks_equal
     a: a_tilde_2
@@ -649,34 +649,34 @@ claims:
   - id: pitolli2014:eq5.2:is_a_gamma6
     location: "Sect. 5, (5.2)"
     quote: 'the mask (5.2) has approximately the same values of  $a_{\gamma,6}$  when  $\gamma = 3/2^7$ , being the difference in the order of 3%'
-    quantity: "max |(5.2) - a_{3/128,6}| / max (5.2), in whole percent"
+    quantity: '$\max |(5.2) - a_{3/128,6}| / \max (5.2)$, in whole percent'
     published: "3/100"
     kind: relative_difference
     a: a_tilde_4
     b: a_g3o128_n6
     perturbed: "30/100"
     evidence: pitolli2014/table_a_tilde_4_vs_a_gamma_6.csv
-    note: "the paper names no norm; every norm reading gives about 3% (max|diff|/max 3.29%, l1 3.28%, l2 3.05%, relative to max a_{3/128,6} 3.40%); only the entrywise relative difference (up to 63% at the small end entries) does not: the verdict holds under every norm reading"
+    note: 'the paper names no norm; every norm reading gives about 3% ($\max|\mathrm{diff}|/\max$ 3.29%, $\ell^1$ 3.28%, $\ell^2$ 3.05%, relative to $\max a_{3/128,6}$ 3.40%); only the entrywise relative difference (up to 63% at the small end entries) does not: the verdict holds under every norm reading'
   - id: pitolli2014:sect5:a_gamma6_c5
     location: "Sect. 5"
     quote: 'since the corresponding subdivision scheme is  $C^5$'
-    quantity: "S_{a_{3/128,6}} is C^5"
+    quantity: '$S_{a_{3/128,6}}$ is $C^5$'
     published: 5
     kind: smoothness
     mask: a_g3o128_n6
   - id: pitolli2014:sect5:a_gamma6_order
     location: "Sect. 5"
     quote: 'However, the mask  $a_{\gamma,6}$  generates smoother curves, since the corresponding subdivision scheme is  $C^5$ , and preserves the sign of the differences till order fifth'
-    quantity: "highest order of sign-preserved differences of a_{3/128,6}: 5"
+    quantity: 'highest order of sign-preserved differences of $a_{3/128,6}$: 5'
     published: 5
     kind: shape_order
     masks: [a_g3o128_n6]
     corrected: 6
-    explain: "All six difference masks of a_{3/128,6} are nonnegative: the sign of Delta^6 is preserved too."
+    explain: 'All six difference masks of $a_{3/128,6}$ are nonnegative: the sign of $\Delta^6$ is preserved too.'
   - id: pitolli2014:fig2:c1_n2
     location: "Fig. 2 caption"
     quote: 'Fig. 2. The  $C^1$  limit curves obtained by  $S_{a_{\gamma,2}}$  (left)'
-    quantity: "S_{a_{gamma,2}} for gamma = 0.75, 0.5, 0.25 is exactly C^1 (certified, and not C^2)"
+    quantity: '$S_{a_{\gamma,2}}$ for $\gamma = 0.75, 0.5, 0.25$ is exactly $C^1$ (certified, and not $C^2$)'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -684,7 +684,7 @@ claims:
   - id: pitolli2014:fig2:c2_n3
     location: "Fig. 2 caption"
     quote: 'the  $C^2$  limit curves obtained by  $S_{a_{\gamma,3}}$  (right) for  $\gamma=0.75$  (blue dashed line),  $\gamma=0.5$  (cyan dash-dotted line) and  $\gamma=0.25$  (black solid line). The B-spline curves'
-    quantity: "S_{a_{gamma,3}} for gamma = 0.75, 0.5, 0.25 is exactly C^2 (certified, and not C^3)"
+    quantity: '$S_{a_{\gamma,3}}$ for $\gamma = 0.75, 0.5, 0.25$ is exactly $C^2$ (certified, and not $C^3$)'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -692,7 +692,7 @@ claims:
   - id: pitolli2014:fig3:c1_n2
     location: "Fig. 3 caption"
     quote: 'Fig. 3. The  $C^1$  limit curves obtained by  $S_{a_{\gamma,2}}$  (left)'
-    quantity: "S_{a_{gamma,2}} for gamma = 0.75, 0.5, 0.25 is exactly C^1 (certified, and not C^2)"
+    quantity: '$S_{a_{\gamma,2}}$ for $\gamma = 0.75, 0.5, 0.25$ is exactly $C^1$ (certified, and not $C^2$)'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -700,7 +700,7 @@ claims:
   - id: pitolli2014:fig3:c2_n3
     location: "Fig. 3 caption"
     quote: 'the  $C^2$  limit curves obtained by  $S_{a_{\gamma,3}}$  (right) for  $\gamma=0.75$  (blue dashed line),  $\gamma=0.5$  (cyan dash-dotted line) and  $\gamma=0.25$  (black solid line). The B-spline curve generated'
-    quantity: "S_{a_{gamma,3}} for gamma = 0.75, 0.5, 0.25 is exactly C^2 (certified, and not C^3)"
+    quantity: '$S_{a_{\gamma,3}}$ for $\gamma = 0.75, 0.5, 0.25$ is exactly $C^2$ (certified, and not $C^3$)'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -708,7 +708,7 @@ claims:
   - id: pitolli2014:fig4:c1_n2
     location: "Fig. 4 caption"
     quote: 'Fig. 4. Details of Fig. 3: the  $C^1$  limit curves obtained by  $\mathcal{S}_{a,\gamma,2}$  (left)'
-    quantity: "S_{a_{gamma,2}} for gamma = 0.75, 0.5, 0.25 is exactly C^1 (certified, and not C^2)"
+    quantity: '$S_{a_{\gamma,2}}$ for $\gamma = 0.75, 0.5, 0.25$ is exactly $C^1$ (certified, and not $C^2$)'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -716,7 +716,7 @@ claims:
   - id: pitolli2014:fig4:c2_n3
     location: "Fig. 4 caption"
     quote: 'the  $C^2$  limit curves obtained by  $\mathcal{S}_{a,\gamma,3}$  (right)'
-    quantity: "S_{a_{gamma,3}} for gamma = 0.75, 0.5, 0.25 is exactly C^2 (certified, and not C^3)"
+    quantity: '$S_{a_{\gamma,3}}$ for $\gamma = 0.75, 0.5, 0.25$ is exactly $C^2$ (certified, and not $C^3$)'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -724,7 +724,7 @@ claims:
   - id: pitolli2014:fig5:c2_n3
     location: "Fig. 5 caption"
     quote: 'Fig. 5. The  $C^2$  limit curve obtained by  $\mathcal{S}_{a_{\gamma,3}}$  (black solid line)'
-    quantity: "S_{a_{0.25,3}} is exactly C^2"
+    quantity: '$S_{a_{0.25,3}}$ is exactly $C^2$'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -732,7 +732,7 @@ claims:
   - id: pitolli2014:fig5:c1_n2
     location: "Fig. 5 caption"
     quote: 'the  $C^1$  limit curve obtained by  $\mathcal{S}_{a_{\gamma,2}}$  (blue dashed line) for  $\gamma = 0.25$'
-    quantity: "S_{a_{0.25,2}} is exactly C^1"
+    quantity: '$S_{a_{0.25,2}}$ is exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -740,59 +740,59 @@ claims:
   - id: pitolli2014:eq5.5:c2
     location: "Sect. 5, (5.5)"
     quote: 'The linear 4-point scheme is  $C^2$  and convexity preserving for suitable values of the parameter  $\mu$  [4]'
-    quantity: "some mu makes the 4-point scheme (5.5) C^2 (the sentence's 'for suitable values of the parameter mu', an existence claim; no range printed): witness mu = 7/81, the value of Fig. 5. The exact C^2 range (1/15, 1/9) is our finding regularity:four_point_c2_range, not the paper's"
+    quantity: 'some $\mu$ makes the 4-point scheme (5.5) $C^2$ (the sentence''s ''for suitable values of the parameter $\mu$'', an existence claim; no range printed): witness $\mu = 7/81$, the value of Fig. 5. The exact $C^2$ range $(1/15, 1/9)$ is our finding `regularity:four_point_c2_range`, not the paper''s'
     published: 2
     kind: smoothness
     mask: four_point_7o81
   - id: pitolli2014:eq5.5:convexity
     location: "Sect. 5, after (5.5)"
     quote: 'This means that at any iteration  $k \geq 0$  the difference sequence  $\Delta^2 \lambda^k$  is positive (resp. negative) whenever the sequence  $\Delta^2 \lambda^0$  is positive (resp. negative). … The linear 4-point scheme is  $C^2$  and convexity preserving for suitable values of the parameter  $\mu$  [4]'
-    quantity: "some mu makes (5.5) convexity preserving in the sense of Definition 2 (every starting sequence), i.e. a/(1+z+z^2)^2 >= 0 (4.3)"
+    quantity: 'some $\mu$ makes (5.5) convexity preserving in the sense of Definition 2 (every starting sequence), i.e. $a/(1+z+z^2)^2 \ge 0$ (4.3)'
     published: true
     kind: parameter_exists_shape
     family: four_point_ternary
     var: mu
     order: 2
     corrected: false
-    explain: "The second difference mask of (5.5) is affine in mu with end entries (-1+3mu)/18 (>= 0 iff mu >= 1/3) and (1-9mu)/18 (>= 0 iff mu <= 1/9): no mu gives c >= 0, so no mu preserves convexity of every starting sequence (Definition 2). [4] (like Dyn-Kuijt-Levin-van Damme for the binary 4-point scheme) proves preservation of strictly convex data under conditions on the data, a notion the paper does not state."
+    explain: 'The second difference mask of (5.5) is affine in $\mu$ with end entries $(-1+3\mu)/18$ ($\ge 0$ iff $\mu \ge 1/3$) and $(1-9\mu)/18$ ($\ge 0$ iff $\mu \le 1/9$): no $\mu$ gives $c \ge 0$, so no $\mu$ preserves convexity of every starting sequence (Definition 2). [4] (like Dyn-Kuijt-Levin-van Damme for the binary 4-point scheme) proves preservation of strictly convex data under conditions on the data, a notion the paper does not state.'
   - id: pitolli2014:fig5:closer_than_4pt
     location: "Fig. 5 / Sect. 5"
     quote: 'it generates limit curve closer to the control polygon than the limit curve generates by the 4-point interpolatory scheme'
-    quantity: "S_{a_{0.25,2}} curve closer to the control polygon of Fig. 5 than the 4-point curve"
+    quantity: '$S_{a_{0.25,2}}$ curve closer to the control polygon of Fig. 5 than the 4-point curve'
     published: true
     kind: unverifiable
     reason: "the control polygon of Fig. 5 is not printed (nor any distance measure); the statement is about that picture. On our own polygon (results/pitolli2014/fig5.json, mean distance 0.0250 vs 0.1493) it holds, which checks our choice of polygon, not the paper"
   - id: pitolli2014:fig6:binary_c2
     location: "Fig. 6 / Sect. 6"
     quote: 'a binary 3-point approximating scheme generating  $C^2$  limit functions (cf. [10] for details)'
-    quantity: "the binary analogue of Fig. 6 is C^2"
+    quantity: 'the binary analogue of Fig. 6 is $C^2$'
     published: true
     kind: unverifiable
-    reason: "the mask of [10] is not printed; our reading of the binary analogue is C^2 (see findings), which checks our choice, not the paper"
+    reason: 'the mask of [10] is not printed; our reading of the binary analogue is $C^2$ (see findings), which checks our choice, not the paper'
   # ---- Sect. 6 ----
   - id: pitolli2014:sect6:convexity_needs_d1_bell
     location: "Sect. 6"
     quote: 'We showed that bell-shaped masks always preserve the monotonicity of the starting sequence while to preserve convexity the first order divided difference mask have to be bell-shaped, too'
-    quantity: "every convexity-preserving bell-shaped mask has a bell-shaped d^1 (tested on named masks incl. a_{3/2,3})"
+    quantity: 'every convexity-preserving bell-shaped mask has a bell-shaped $d^1$ (tested on named masks incl. $a_{3/2,3}$)'
     published: true
     kind: convexity_needs_d1_bell
     masks: [b3, a_tilde_2, a_g025_n3, a_g3o2_n3]
     corrected: false
-    explain: "a_{3/2,3} is bell-shaped and its second difference mask is nonnegative (so it preserves convexity for all data), but its d^1 is not bell-shaped: bell-shaped d^1 is sufficient (Sect. 4), not necessary."
+    explain: '$a_{3/2,3}$ is bell-shaped and its second difference mask is nonnegative (so it preserves convexity for all data), but its $d^1$ is not bell-shaped: bell-shaped $d^1$ is sufficient (Sect. 4), not necessary.'
   - id: pitolli2014:sect6:same_smoothness_as_bsplines
     location: "Sect. 6"
     quote: 'where  $0 \leq \gamma \leq 3/2$  is a shape parameter. … Instead, the ternary schemes  $\mathcal{S}_{a_{\gamma,N}}$  have the same smoothness as the B-spline schemes'
-    quantity: "a_{gamma,N} and b_N have the same smoothness, gamma in [0, 3/2] (grid), N = 2..5"
+    quantity: '$a_{\gamma,N}$ and $b_N$ have the same smoothness, $\gamma \in [0, 3/2]$ (grid), $N = 2, \dots, 5$'
     published: true
     kind: same_smoothness_as_bspline
     family: a_gamma_n
     grid: {N: [2, 3, 4, 5], gamma: ["0", "1/4", "3/4", "1", "3/2"]}
     corrected: false
-    explain: "Same smoothness C^(N-1) for 0 < gamma <= 3/2; at the admissible endpoint gamma = 0 the scheme is one order less smooth."
+    explain: 'Same smoothness $C^{N-1}$ for $0 < \gamma \le 3/2$; at the admissible endpoint $\gamma = 0$ the scheme is one order less smooth.'
   - id: pitolli2014:sect6:ternary_4pt_c2
     location: "Sect. 6"
     quote: 'the ternary 4-point scheme (5.5) is  $C^2$  while the well-known binary 4-point scheme is  $C^1$'
-    quantity: "ternary 4-point scheme (5.5), mu = 7/81, is exactly C^2 (the Sect. 6 sentence drops the 'for suitable values of the parameter mu' of Sect. 5; read with it, mu = 7/81 of Fig. 5 is the witness: C^2 fails outside 1/15 < mu < 1/9, finding regularity:four_point_c2_range)"
+    quantity: 'ternary 4-point scheme (5.5), $\mu = 7/81$, is exactly $C^2$ (the Sect. 6 sentence drops the ''for suitable values of the parameter $\mu$'' of Sect. 5; read with it, $\mu = 7/81$ of Fig. 5 is the witness: $C^2$ fails outside $1/15 < \mu < 1/9$, finding `regularity:four_point_c2_range`)'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -800,7 +800,7 @@ claims:
   - id: pitolli2014:sect6:binary_4pt_c1
     location: "Sect. 6"
     quote: 'while the well-known binary 4-point scheme is  $C^1$  (cf. [7])'
-    quantity: "binary 4-point scheme (w = 1/16) is exactly C^1"
+    quantity: 'binary 4-point scheme ($w = 1/16$) is exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -809,16 +809,16 @@ claims:
   - id: pitolli2014:sect2:positive_mask_converges
     location: "Sect. 2, after (2.15)"
     quote: 'Since a subdivision scheme associated with a positive mask satisfying the basic sum rules converges [8,14] … For  $N=0$  the mask  $\mathbf{b}_0 = \{1, 1, 1\}$ , corresponding to the characteristic function of the interval  $[0, 1]$'
-    quantity: "every positive mask with the sum rules (2.8) gives a convergent scheme (C^0, (2.3)); tested on b0 = {1,1,1} and positive bell-shaped masks"
+    quantity: 'every positive mask with the sum rules (2.8) gives a convergent scheme ($C^0$, (2.3)); tested on $b_0 = \{1,1,1\}$ and positive bell-shaped masks'
     published: 0
     kind: smoothness_grid
     masks: [b0, b1, b2, a_tilde]
     corrected: null
-    explain: "b0 = {1,1,1} is positive and satisfies (2.8) but its limit is the characteristic function of [0, 1] (the paper's own words): not continuous, so (2.3) fails (difference scheme d = 1, spectral radius 1). [8,14] need more than positivity (e.g. positive entries on an interval longer than the dilation); the consequence for bell-shaped masks (N >= 1) holds (row sect2:bell_masks_converge)."
+    explain: '$b_0 = \{1,1,1\}$ is positive and satisfies (2.8) but its limit is the characteristic function of $[0, 1]$ (the paper''s own words): not continuous, so (2.3) fails (difference scheme $d = 1$, spectral radius 1). [8,14] need more than positivity (e.g. positive entries on an interval longer than the dilation); the consequence for bell-shaped masks ($N \ge 1$) holds (row `sect2:bell_masks_converge`).'
   - id: pitolli2014:sect2:bell_masks_converge
     location: "Sect. 2, after (2.15)"
     quote: 'subdivision schemes associated with bell-shaped masks satisfying (2.8) are always convergent'
-    quantity: "the named bell-shaped masks with (2.8) give convergent schemes (certified C^0)"
+    quantity: 'the named bell-shaped masks with (2.8) give convergent schemes (certified $C^0$)'
     published: 0
     kind: smoothness_grid
     masks: [b1, b2, b3, a_tilde, a_tilde_2, a_tilde_4, a_g3o2_n3, a_g025_n2]
@@ -832,35 +832,35 @@ claims:
   - id: pitolli2014:thm1:delta_a_positive
     location: "Theorem 1, proof"
     quote: 'Now, since  $\mathbf{a}$  is bell-shaped,  $(\Delta a)_\alpha = a_\alpha - a_{\alpha-1} > 0$  for  $0 \leq \alpha \leq N$'
-    quantity: "(Delta a)_alpha > 0 for 0 <= alpha <= N (random bell-shaped masks on [0, 2(N+1)])"
+    quantity: '$(\Delta a)_\alpha > 0$ for $0 \le \alpha \le N$ (random bell-shaped masks on $[0, 2(N+1)]$)'
     published: true
     kind: random_bell_step
     step: delta_a_positive_0_N
   - id: pitolli2014:thm1:d_positive_0_N
     location: "Theorem 1, proof"
     quote: 'so that  $d_\alpha > 0$  for  $0 \leq \alpha \leq N$'
-    quantity: "d_alpha > 0 for 0 <= alpha <= N, from (3.5) (random bell-shaped masks)"
+    quantity: '$d_\alpha > 0$ for $0 \le \alpha \le N$, from (3.5) (random bell-shaped masks)'
     published: true
     kind: random_bell_step
     step: d_positive_0_N
   - id: pitolli2014:thm1:symmetry_display
     location: "Theorem 1, proof, first unnumbered display"
     quote: '$$a_\alpha = a_{2(N+1)-\alpha} = d_{2N-\alpha+2} + d_{2N-\alpha+1} + d_{2N-\alpha}, \quad 0 \leq \alpha \leq 2(N + 1),$$'
-    quantity: "a_alpha = a_(2(N+1)-alpha) = d_(2N-alpha+2) + d_(2N-alpha+1) + d_(2N-alpha) on [0, 2(N+1)] (random bell-shaped masks)"
+    quantity: '$a_\alpha = a_{2(N+1)-\alpha} = d_{2N-\alpha+2} + d_{2N-\alpha+1} + d_{2N-\alpha}$ on $[0, 2(N+1)]$ (random bell-shaped masks)'
     published: true
     kind: random_bell_step
     step: symmetry_display
   - id: pitolli2014:thm1:recursion_display
     location: "Theorem 1, proof, second unnumbered display and its recursion"
     quote: '$$d_{2N-\alpha} = a_\alpha - d_{2N-\alpha+2} - d_{2N-\alpha+1}, \quad 0 \leq \alpha \leq 2N.$$ … Applying the relation above recursively, we find that for  $\alpha = 0, 1, \dots, N$   $d_{2N-\alpha} = d_\alpha$'
-    quantity: "d_(2N-alpha) = a_alpha - d_(2N-alpha+2) - d_(2N-alpha+1) (0 <= alpha <= 2N) and d_(2N-alpha) = d_alpha (0 <= alpha <= N) (random bell-shaped masks)"
+    quantity: '$d_{2N-\alpha} = a_\alpha - d_{2N-\alpha+2} - d_{2N-\alpha+1}$ ($0 \le \alpha \le 2N$) and $d_{2N-\alpha} = d_\alpha$ ($0 \le \alpha \le N$) (random bell-shaped masks)'
     published: true
     kind: random_bell_step
     step: recursion_display
   - id: pitolli2014:sect4:c_symmetric
     location: "Sect. 4, after (4.7)"
     quote: 'Due to the bell-shape property of  $\mathbf{d}^1$ , the mask  $\mathbf{c}$  is symmetric and positive'
-    quantity: "c = d^1/(1+z+z^2) symmetric (random bell-shaped masks with the factor (1+z+z^2)^2)"
+    quantity: '$c = d^1/(1+z+z^2)$ symmetric (random bell-shaped masks with the factor $(1+z+z^2)^2$)'
     published: true
     kind: random_bell_step
     step: c_symmetric
@@ -868,7 +868,7 @@ claims:
   - id: pitolli2014:sect4:d1_support
     location: "Sect. 4, (4.6)"
     quote: '$$d_\alpha^1 = c_\alpha + c_{\alpha-1} + c_{\alpha-2}, \quad 0 \leq \alpha \leq 2N, \tag{4.6}$$'
-    quantity: "supp d^1 = [0, 2N], the range of (4.6) (random bell-shaped masks with the factor (1+z+z^2)^2)"
+    quantity: '$\mathrm{supp}\, d^1 = [0, 2N]$, the range of (4.6) (random bell-shaped masks with the factor $(1+z+z^2)^2$)'
     published: true
     kind: random_bell_step
     step: d1_support_0_2N
@@ -876,7 +876,7 @@ claims:
   - id: pitolli2014:sect3:param_name_b3
     location: "Sect. 3, before the mask b3"
     quote: '$$\mathbf{a}(\gamma, \zeta, \eta) = \{\gamma, \zeta, \eta, 1 - \gamma - \eta, 1 - 2\zeta, 1 - \gamma - \eta, \eta, \zeta, \gamma\},$$ … When  $\gamma = 1/27, \beta = 4/27, \eta = 10/27$'
-    quantity: "name of the second parameter of a(gamma, zeta, eta) (defined in the Sect. 3 display) as printed with the value 4/27"
+    quantity: 'name of the second parameter of $a(\gamma, \zeta, \eta)$ (defined in the Sect. 3 display) as printed with the value 4/27'
     published: '\beta'
     kind: printed_label
     labels: ['\zeta']
@@ -884,7 +884,7 @@ claims:
   - id: pitolli2014:sect3:param_name_a_tilde
     location: "Sect. 3, before the mask a~"
     quote: '$$\mathbf{a}(\gamma, \zeta, \eta) = \{\gamma, \zeta, \eta, 1 - \gamma - \eta, 1 - 2\zeta, 1 - \gamma - \eta, \eta, \zeta, \gamma\},$$ … When  $\gamma = 1/8, \beta = 3/16, \eta = 3/8$'
-    quantity: "name of the second parameter of a(gamma, zeta, eta) as printed with the value 3/16"
+    quantity: 'name of the second parameter of $a(\gamma, \zeta, \eta)$ as printed with the value 3/16'
     published: '\beta'
     kind: printed_label
     labels: ['\zeta']
@@ -892,7 +892,7 @@ claims:
   - id: pitolli2014:eq5.3:index_order
     location: "Sect. 5, (5.3), second line"
     quote: '\mathbf{a}_{\gamma,N} &= \{a_{\alpha,\gamma,N}\}_{0 \leq \alpha \leq 2(N+1)}, \\ a_{\alpha,N,\gamma} &='
-    quantity: "index order of the coefficient defined by (5.3), first line (a_{alpha,gamma,N}), as printed in its formula"
+    quantity: 'index order of the coefficient defined by (5.3), first line ($a_{\alpha,\gamma,N}$), as printed in its formula'
     published: 'a_{\alpha,N,\gamma}'
     kind: printed_label
     labels: ['a_{\alpha,\gamma,N}']
@@ -900,7 +900,7 @@ claims:
   - id: pitolli2014:eq5.4:index_order
     location: "Sect. 5, before (5.4)"
     quote: 'Since the symbol  $a_{\gamma,N}(z) = \sum_{\alpha=0}^{2(N+1)} a_{\alpha,N,\gamma} z^\alpha$  is given by'
-    quantity: "index order of the coefficient of (5.3), first line (a_{alpha,gamma,N}), as printed in the symbol"
+    quantity: 'index order of the coefficient of (5.3), first line ($a_{\alpha,\gamma,N}$), as printed in the symbol'
     published: 'a_{\alpha,N,\gamma}'
     kind: printed_label
     labels: ['a_{\alpha,\gamma,N}']
@@ -908,7 +908,7 @@ claims:
   - id: pitolli2014:fig4:scheme_symbol
     location: "Fig. 4 caption"
     quote: 'the  $C^1$  limit curves obtained by  $\mathcal{S}_{a,\gamma,2}$  (left) and the  $C^2$  limit curves obtained by  $\mathcal{S}_{a,\gamma,3}$  (right)'
-    quantity: "scheme symbol of Fig. 4 against the symbol of Figs. 2, 3 and (5.3) (S_{a_{gamma,N}})"
+    quantity: 'scheme symbol of Fig. 4 against the symbol of Figs. 2, 3 and (5.3) ($S_{a_{\gamma,N}}$)'
     published: '\mathcal{S}_{a,\gamma,2}'
     kind: printed_label
     labels: ['S_{\mathbf{a}_{\gamma,2}}', 'S_{a_{\gamma,2}}']
@@ -916,7 +916,7 @@ claims:
   - id: pitolli2014:sect5:scheme_symbol_fig5_text
     location: "Sect. 5, text on Fig. 5"
     quote: 'we compare the behavior of the  $C^1$  scheme  $\mathcal{S}_{a,\gamma,2}$  with  $\gamma=0.25$ , the  $C^2$  scheme  $\mathcal{S}_{a,\gamma,3}$'
-    quantity: "scheme symbol in the Fig. 5 text against the symbol of (5.3) and the Fig. 5 caption (S_{a_{gamma,N}})"
+    quantity: 'scheme symbol in the Fig. 5 text against the symbol of (5.3) and the Fig. 5 caption ($S_{a_{\gamma,N}}$)'
     published: '\mathcal{S}_{a,\gamma,2}'
     kind: printed_label
     labels: ['S_{\mathbf{a}_{\gamma,2}}', 'S_{a_{\gamma,2}}']
@@ -924,7 +924,7 @@ claims:
   - id: pitolli2014:sect5:ref19_c4
     location: "Sect. 5, before (5.2); reference list"
     quote: 'The scheme in [19] generates  $C^4$  limit functions … [19] S.S. Siddiqi, K. Rehan, A stationary ternary  $C^4$  scheme for curve sketching'
-    quantity: "reference cited for the ternary C^4 scheme (5.2): the reference-list entries whose title is a ternary C^4 scheme"
+    quantity: 'reference cited for the ternary $C^4$ scheme (5.2): the reference-list entries whose title is a ternary $C^4$ scheme'
     published: '[19]'
     kind: printed_label
     labels: ['[19]']
@@ -987,28 +987,28 @@ claims:
   - id: pitolli2014:fig6:gamma_caption_text
     location: "Fig. 6 caption vs Sect. 6"
     quote: 'two iterations of the ternary scheme  $\mathcal{S}_{a_{\gamma,3}}$  with  $\gamma = 0.25$ … two iterations of the subdivision scheme  $\mathcal{S}_{a_{\gamma,3}}$  for  $\gamma = 0.25$'
-    quantity: "gamma of Fig. 6: caption vs Sect. 6"
+    quantity: '$\gamma$ of Fig. 6: caption vs Sect. 6'
     published: {first: "0.25", second: "0.25"}
     perturbed: {first: "0.25", second: "0.5"}
     kind: printed_pair
   - id: pitolli2014:fig5:gamma_caption_text
     location: "Fig. 5 caption vs Sect. 5 text"
     quote: 'obtained by  $\mathcal{S}_{a_{\gamma,2}}$  (blue dashed line) for  $\gamma = 0.25$ … the  $C^1$  scheme  $\mathcal{S}_{a,\gamma,2}$  with  $\gamma=0.25$'
-    quantity: "gamma of Fig. 5: caption vs text"
+    quantity: '$\gamma$ of Fig. 5: caption vs text'
     published: {first: "0.25", second: "0.25"}
     perturbed: {first: "0.25", second: "0.75"}
     kind: printed_pair
   - id: pitolli2014:eq5.1:printed
     location: "Sect. 5, (5.1)"
     quote: '\left\{ \frac{1}{72}, \frac{1}{8}, \frac{25}{72}, \frac{23}{36}, \frac{3}{4}, \frac{23}{36}, \frac{25}{72}, \frac{1}{8}, \frac{1}{72} \right\}. \tag{5.1}$$ … the mask (5.1) coincides with  $a_{\gamma,3}$  when  $\gamma = 3/2^3$'
-    quantity: "the printed coefficients (5.1) against a_{3/8,3} of (5.4)"
+    quantity: 'the printed coefficients (5.1) against $a_{3/8,3}$ of (5.4)'
     published: ["1/72", "1/8", "25/72", "23/36", "3/4", "23/36", "25/72", "1/8", "1/72"]
     kind: coefficients
     mask: a_g3o8_n3
   - id: pitolli2014:eq5.2:printed
     location: "Sect. 5, (5.2)"
     quote: '\left\{ \frac{1}{31104}, \frac{1}{384}, \frac{625}{31104}, \frac{599}{7776}, \frac{19}{96}, \frac{2879}{7776}, \frac{2761}{5184}, \frac{115}{192}, \frac{2761}{5184}, \frac{2879}{7776}, \frac{19}{96}, \frac{599}{7776}, \frac{625}{31104}, \frac{1}{384}, \frac{1}{31104} \right\}. \tag{5.2}$$'
-    quantity: "the printed coefficients (5.2) against the mask used for a~4 (transcription; 15 entries for 0 <= alpha <= 14)"
+    quantity: 'the printed coefficients (5.2) against the mask used for $\tilde{a}_4$ (transcription; 15 entries for $0 \le \alpha \le 14$)'
     published: ["1/31104", "1/384", "625/31104", "599/7776", "19/96", "2879/7776", "2761/5184", "115/192", "2761/5184", "2879/7776", "19/96", "599/7776", "625/31104", "1/384", "1/31104"]
     kind: coefficients
     mask: a_tilde_4
