@@ -83,7 +83,7 @@ claims:
   - id: pitolli2014:eq2.17:equals_eq2.16
     location: "eq. (2.17) vs (2.16)"
     quote: '$$b_{\alpha,N} = \frac{1}{3^N} \sum_{\beta=\lceil(\alpha+1)/2\rceil}^{\alpha} \binom{N+1}{\beta} \binom{\beta}{\alpha-\beta}, \quad 0 \leq \alpha \leq 2(N+1). \tag{2.17}$$'
-    quantity: "explicit B-spline coefficients (2.17), as printed, equal (2.16) for N = 1..8"
+    quantity: 'explicit B-spline coefficients (2.17), as printed, equal (2.16) for $N = 1, \dots, 8$'
     published: true
     corrected: false
     explain: 'As printed, the sum starts at $\lceil(\alpha+1)/2\rceil$ and drops the $\beta = \alpha/2$ term for even $\alpha$ ($b_{0,N}$ comes out 0); with $\lceil\alpha/2\rceil$ it equals (2.16).'
@@ -93,7 +93,7 @@ claims:
   - id: pitolli2014:sect2:b0_sum_rules_not_bell
     location: "Sect. 2, after (2.17)"
     quote: 'is the unique mask of support  $[0, 2]$  satisfying the basic sum rules, so that there are no bell-shaped masks with support  $[0, 2]$  satisfying (2.8)'
-    quantity: "b0 = {1,1,1} is the only mask on [0,2] with (2.8) and it is not bell-shaped"
+    quantity: '$b_0 = \{1,1,1\}$ is the only mask on $[0,2]$ with (2.8) and it is not bell-shaped'
     published: true
     kind: b0_unique
   - id: pitolli2014:sect2:bN_bell_shaped
@@ -158,7 +158,7 @@ claims:
   - id: pitolli2014:sect3:abc_b3_member
     location: "Sect. 3"
     quote: 'is the ternary mask of the cardinal B-spline of degree 3'
-    quantity: "a(1/27, 4/27, 10/27) = b3"
+    quantity: '$a(1/27, 4/27, 10/27) = b_3$'
     published: true
     kind: masks_equal
     a: b3
@@ -166,21 +166,21 @@ claims:
   - id: pitolli2014:sect3:b3_printed
     location: "Sect. 3"
     quote: '\left\{ \frac{1}{27}, \frac{4}{27}, \frac{10}{27}, \frac{16}{27}, \frac{19}{27}, \frac{16}{27}, \frac{10}{27}, \frac{4}{27}, \frac{1}{27} \right\} \equiv \mathbf{b}_3'
-    quantity: "printed coefficients of b3 against (2.16)"
+    quantity: 'printed coefficients of $b_3$ against (2.16)'
     published: ["1/27", "4/27", "10/27", "16/27", "19/27", "16/27", "10/27", "4/27", "1/27"]
     kind: coefficients
     mask: b3
   - id: pitolli2014:sect3:a_tilde_printed
     location: "Sect. 3"
     quote: '\left\{ \frac{1}{8}, \frac{3}{16}, \frac{3}{8}, \frac{1}{2}, \frac{5}{8}, \frac{1}{2}, \frac{3}{8}, \frac{3}{16}, \frac{1}{8} \right\} \equiv \tilde{\mathbf{a}}'
-    quantity: "printed a~ equals a(1/8, 3/16, 3/8)"
+    quantity: 'printed $\tilde{a}$ equals $a(1/8, 3/16, 3/8)$'
     published: ["1/8", "3/16", "3/8", "1/2", "5/8", "1/2", "3/8", "3/16", "1/8"]
     kind: coefficients
     mask: abc_a_tilde
   - id: pitolli2014:sect3:a_tilde_bell_sum_rules
     location: "Sect. 3"
     quote: 'in order  $\mathbf{a}(\gamma, \zeta, \eta)$  be bell-shaped'
-    quantity: "a~ = a(1/8, 3/16, 3/8) is bell-shaped"
+    quantity: '$\tilde{a} = a(1/8, 3/16, 3/8)$ is bell-shaped'
     published: true
     kind: property
     property: bell_shaped
@@ -195,7 +195,7 @@ claims:
   - id: pitolli2014:thm1:d_support
     location: "Theorem 1, proof"
     quote: 'with  $\text{supp } \mathbf{d} = [0, 2N]$'
-    quantity: "supp d = [0, 2N] (random bell-shaped masks)"
+    quantity: '$\mathrm{supp}\, d = [0, 2N]$ (random bell-shaped masks)'
     published: true
     kind: random_bell
     property: d_support_0_2N
@@ -303,7 +303,7 @@ claims:
     order: 1
     box_power: 1
     masks: [b3, a_g025_n3, a_tilde_2]
-    note: "(4.5) restates (4.4) under (2.14); the factor 3 that breaks (4.3) is the erratum of eq4.4:factor, not a second defect"
+    note: "(4.5) restates (4.4) under (2.14); the factor 3 that breaks (4.3) is the erratum of `eq4.4:factor`, not a second defect"
   - id: pitolli2014:eq4.5:degree
     location: "after (4.5)"
     quote: 'is a Laurent polynomial of degree  $2(N - 1)$'
@@ -386,7 +386,7 @@ claims:
   - id: pitolli2014:sect4:d1_b3_bell
     location: "Sect. 4, after Theorem 2"
     quote: 'has bell-shaped coefficients (cf. (2.16))'
-    quantity: "first divided-difference mask of b3 is bell-shaped"
+    quantity: 'first divided-difference mask of $b_3$ is bell-shaped'
     published: true
     kind: property
     property: d1_bell_shaped
@@ -394,7 +394,7 @@ claims:
   - id: pitolli2014:sect4:d1_a_tilde_not_bell
     location: "Sect. 4, after Theorem 2"
     quote: 'neither is bell-shaped nor satisfies (2.8)'
-    quantity: "first divided-difference mask of a~ is bell-shaped"
+    quantity: 'first divided-difference mask of $\tilde{a}$ is bell-shaped'
     published: false
     kind: property
     property: d1_bell_shaped
@@ -402,7 +402,7 @@ claims:
   - id: pitolli2014:sect4:d1_a_tilde_no_sum_rules
     location: "Sect. 4, after Theorem 2"
     quote: 'neither is bell-shaped nor satisfies (2.8)'
-    quantity: "first divided-difference mask of a~ satisfies (2.8)"
+    quantity: 'first divided-difference mask of $\tilde{a}$ satisfies (2.8)'
     published: false
     kind: property
     property: d1_satisfies_sum_rules
@@ -433,7 +433,7 @@ claims:
   - id: pitolli2014:eq5.1:bell_dd_1_2
     location: "Sect. 5, after (5.2)"
     quote: 'has just bell-shaped first and second order divided difference masks'
-    quantity: "a~2 has bell-shaped divided-difference masks of orders 1-2"
+    quantity: '$\tilde{a}_2$ has bell-shaped divided-difference masks of orders 1-2'
     published: true
     kind: bell_difference_masks
     mask: a_tilde_2
@@ -441,7 +441,7 @@ claims:
   - id: pitolli2014:eq5.2:bell_dd_1_4
     location: "Sect. 5, after (5.2)"
     quote: 'has bell-shaped difference masks till order forth'
-    quantity: "a~4 has bell-shaped divided-difference masks of orders 1-4"
+    quantity: '$\tilde{a}_4$ has bell-shaped divided-difference masks of orders 1-4'
     published: true
     kind: bell_difference_masks
     mask: a_tilde_4
@@ -761,7 +761,7 @@ claims:
     quantity: '$S_{a_{0.25,2}}$ curve closer to the control polygon of Fig. 5 than the 4-point curve'
     published: true
     kind: unverifiable
-    reason: "the control polygon of Fig. 5 is not printed (nor any distance measure); the statement is about that picture. On our own polygon (results/pitolli2014/fig5.json, mean distance 0.0250 vs 0.1493) it holds, which checks our choice of polygon, not the paper"
+    reason: "the control polygon of Fig. 5 is not printed (nor any distance measure); the statement is about that picture. On our own polygon (`results/pitolli2014/fig5.json`, mean distance 0.0250 vs 0.1493) it holds, which checks our choice of polygon, not the paper"
   - id: pitolli2014:fig6:binary_c2
     location: "Fig. 6 / Sect. 6"
     quote: 'a binary 3-point approximating scheme generating  $C^2$  limit functions (cf. [10] for details)'
@@ -825,7 +825,7 @@ claims:
   - id: pitolli2014:sect2:b0_characteristic
     location: "Sect. 2, after (2.17)"
     quote: 'For  $N=0$  the mask  $\mathbf{b}_0 = \{1, 1, 1\}$ , corresponding to the characteristic function of the interval  $[0, 1]$'
-    quantity: "support of the basic limit function of b0"
+    quantity: 'support of the basic limit function of $b_0$'
     published: ["0", "1"]
     kind: support
     mask: b0
@@ -874,7 +874,7 @@ claims:
     step: d1_support_0_2N
     factor: 2
   - id: pitolli2014:sect3:param_name_b3
-    location: "Sect. 3, before the mask b3"
+    location: 'Sect. 3, before the mask $b_3$'
     quote: '$$\mathbf{a}(\gamma, \zeta, \eta) = \{\gamma, \zeta, \eta, 1 - \gamma - \eta, 1 - 2\zeta, 1 - \gamma - \eta, \eta, \zeta, \gamma\},$$ … When  $\gamma = 1/27, \beta = 4/27, \eta = 10/27$'
     quantity: 'name of the second parameter of $a(\gamma, \zeta, \eta)$ (defined in the Sect. 3 display) as printed with the value 4/27'
     published: '\beta'
@@ -882,7 +882,7 @@ claims:
     labels: ['\zeta']
     corrected: '\zeta'
   - id: pitolli2014:sect3:param_name_a_tilde
-    location: "Sect. 3, before the mask a~"
+    location: 'Sect. 3, before the mask $\tilde{a}$'
     quote: '$$\mathbf{a}(\gamma, \zeta, \eta) = \{\gamma, \zeta, \eta, 1 - \gamma - \eta, 1 - 2\zeta, 1 - \gamma - \eta, \eta, \zeta, \gamma\},$$ … When  $\gamma = 1/8, \beta = 3/16, \eta = 3/8$'
     quantity: 'name of the second parameter of $a(\gamma, \zeta, \eta)$ as printed with the value 3/16'
     published: '\beta'
