@@ -1015,27 +1015,27 @@ claims:
   # ==================================== Alshammari (2025) =====================================
   # ---- abstract, Sects. 1-2 ----
   - id: alshammari2025:abstract:c3_with_fourth_order
-    location: "Abstract; Sect. 2, end; Sect. 3.1, after (7); Sect. 7; eq. (5) with Example 1 (tau = 1)"
+    location: 'Abstract; Sect. 2, end; Sect. 3.1, after (7); Sect. 7; eq. (5) with Example 1 ($\tau = 1$)'
     quote: 'The algorithm achieves improved smoothness, reaching C^3 and fourth-order accuracy … and still achieves fourth-order accuracy with improved smoothness, i.e., C^3 … we advise choosing ψ_0 as … \psi_0 = \tau 3^{-2i_0}, \tau > 0. … This allows the proposed refinement algorithm to achieve fourth-order accuracy and improved smoothness without extending its support length … successfully achieves fourth-order accuracy, while enhancing smoothness to the level of C^3 continuity'
-    quantity: "R_A is C^3 for the psi0 = tau 3^-2i0 of (5) that gives fourth order (tau = 1, i0 = 1..4)"
+    quantity: '$R_A$ is $C^3$ for the $\psi_0 = \tau 3^{-2i_0}$ of (5) that gives fourth order ($\tau = 1$, $i_0 = 1, \dots, 4$)'
     published: 3
     kind: smoothness_grid
     family: alshammari
     grid: {psi0: ["1/9", "1/81", "1/729", "1/6561"]}
     corrected: 1
-    explain: "Fourth order needs psi0 = tau 3^-2i0 -> 0 (eq. (5), Theorem 5), C^3 needs 4/7 < psi0 < 1 (Theorem 4): at psi0 = 1/9, 1/81, ... R_A is C^1, not C^2; the two properties are never obtained together with tau = 1."
+    explain: 'Fourth order needs $\psi_0 = \tau 3^{-2i_0} \to 0$ (eq. (5), Theorem 5), $C^3$ needs $4/7 < \psi_0 < 1$ (Theorem 4): at $\psi_0 = 1/9, 1/81, \dots$ $R_A$ is $C^1$, not $C^2$; the two properties are never obtained together with $\tau = 1$.'
   - id: alshammari2025:abstract:support_length
     location: "Abstract; Sect. 1"
     quote: 'while maintaining the same support length as both parent algorithms'
-    quantity: "R_A(3/7), R_D and the paper's R_B (= R_A(1): Table 1, Remark 1, mask B of Sect. 5) have basic limit functions with the same support length"
+    quantity: '$R_A(3/7)$, $R_D$ and the paper''s $R_B$ ($= R_A(1)$: Table 1, Remark 1, mask B of Sect. 5) have basic limit functions with the same support length'
     published: true
     kind: support_length
     masks: [ra_3o7, rd_4pt, ra_1]
-    note: "the paper's R_B is R_A(1) (support [-5/2, 5/2]); the true cubic B-spline b3 has length 4 -- that misnaming is the erratum alshammari2025:rb-not-cubic-bspline (row table1:psi1_is_cubic_bspline)"
+    note: 'the paper''s $R_B$ is $R_A(1)$ (support $[-5/2, 5/2]$); the true cubic B-spline `b3` has length 4 -- that misnaming is the erratum `alshammari2025:rb-not-cubic-bspline` (row `table1:psi1_is_cubic_bspline`)'
   - id: alshammari2025:sect1:support_interval
     location: "Sect. 1, contributions"
     quote: 'while keeping the support length the same as R_B -algorithm and R_D -algorithm, that is, $[-2.5, 2.5]$'
-    quantity: "support of the basic limit functions of R_A(3/7), R_D, R_B = R_A(1)"
+    quantity: 'support of the basic limit functions of $R_A(3/7)$, $R_D$, $R_B = R_A(1)$'
     published: ["-5/2", "5/2"]
     kind: support_within
     equal: true
@@ -1043,7 +1043,7 @@ claims:
   - id: alshammari2025:sect1:rb_shape
     location: "Sect. 1"
     quote: 'It effectively retains the convexity and monotonicity of the input data'
-    quantity: "R_B = R_A(1) preserves the sign of Delta and Delta^2 for all data"
+    quantity: '$R_B = R_A(1)$ preserves the sign of $\Delta$ and $\Delta^2$ for all data'
     published: 2
     perturbed: 4
     kind: shape_order_at_least
@@ -1051,14 +1051,14 @@ claims:
   - id: alshammari2025:ex4:deviation_grows
     location: "Example 4 / Figure 4"
     quote: 'As ψ_0 increases towards C^3 continuity, the curve becomes smoother and moves further from the control polygon'
-    quantity: "gap 1 - xi(0) increases along the psi0 of Fig. 4 in increasing order (-1/5, 0, 5/7, 1)"
+    quantity: 'gap $1 - \xi(0)$ increases along the $\psi_0$ of Fig. 4 in increasing order ($-1/5, 0, 5/7, 1$)'
     published: true
     kind: vertex_deviation
     psi0: ["-1/5", "0", "5/7", "1"]
   - id: alshammari2025:sect1:rd_c1
     location: "Sect. 1"
     quote: 'only C^1 smoothness is provided by the R_D -algorithm, which achieves fourth-order accuracy'
-    quantity: "R_D (4-point ternary Deslauriers-Dubuc) is exactly C^1"
+    quantity: '$R_D$ (4-point ternary Deslauriers-Dubuc) is exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -1066,21 +1066,21 @@ claims:
   - id: alshammari2025:sect1:rd_fourth_order
     location: "Sect. 1"
     quote: 'only C^1 smoothness is provided by the R_D -algorithm, which achieves fourth-order accuracy'
-    quantity: "R_D reproduces cubics (approximation order 4)"
+    quantity: '$R_D$ reproduces cubics (approximation order 4)'
     published: 3
     kind: reproduction_degree
     masks: [rd_4pt]
   - id: alshammari2025:sect1:rb_reproduces_linear
     location: "Sect. 1"
     quote: 'its ability to reproduce linear polynomials indicates that it achieves a second-order accuracy'
-    quantity: "R_B = R_A(1) and the cubic B-spline reproduce exactly Pi_1"
+    quantity: '$R_B = R_A(1)$ and the cubic B-spline reproduce exactly $\Pi_1$'
     published: 1
     kind: reproduction_degree
     masks: [ra_1, b3]
   - id: alshammari2025:sect3:rb_c2
     location: "Sect. 3.1"
     quote: 'while the R_B -algorithm is C^2 smooth and shape-preserving but offers only second-order accuracy'
-    quantity: "R_B = R_A(1) is exactly C^2"
+    quantity: '$R_B = R_A(1)$ is exactly $C^2$'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -1103,7 +1103,7 @@ claims:
   - id: alshammari2025:eq6:rd_plus_d2
     location: "eq. (6)-(7)"
     quote: '$$R_A g^i = R_D g^i + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2(g^i), \quad (6)$$'
-    quantity: "mask of R_A(psi0) = R_D (as printed) + psi0/81 D_2 (7), psi0 in {-1/5, 0, 3/7, 5/7, 1, 2}"
+    quantity: 'mask of $R_A(\psi_0) = R_D$ (as printed) $+ \frac{\psi_0}{81} \mathbb{D}_2$ (7), $\psi_0$ in $\{-1/5, 0, 3/7, 5/7, 1, 2\}$'
     published: true
     kind: alshammari_identity
     equation: eq6
@@ -1113,7 +1113,7 @@ claims:
   - id: alshammari2025:eq7:d2_operator
     location: "eq. (7)"
     quote: '\mathbb{D}_2(g^i)_{3n} = 21(D^2g^i)_n'
-    quantity: "the psi0-part of the rules (4) is D_2/81 with D_2 of (7)"
+    quantity: 'the $\psi_0$-part of the rules (4) is $\mathbb{D}_2/81$ with $\mathbb{D}_2$ of (7)'
     published: true
     kind: alshammari_identity
     equation: eq7
@@ -1121,7 +1121,7 @@ claims:
   - id: alshammari2025:eq8:symbol_equals_rules
     location: "eq. (8) vs rules (4)"
     quote: '$$L(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3} (7\psi_0 - 4) + \frac{1}{a^4} (11 - 14\psi_0) + \frac{1}{a^5} (7\psi_0 - 4) \right). \quad (8)$$'
-    quantity: "symbol (8) equals the mask of rules (4), psi0 in {-1/5, 0, 2/7, 3/7, 5/7, 1}"
+    quantity: 'symbol (8) equals the mask of rules (4), $\psi_0$ in $\{-1/5, 0, 2/7, 3/7, 5/7, 1\}$'
     published: true
     kind: families_equal
     a: {family: alshammari}
@@ -1130,7 +1130,7 @@ claims:
   - id: alshammari2025:eq8:factor_four
     location: "Sect. 3.1, before (8)"
     quote: 'The generation of cubic polynomials by the proposed algorithm implies the inclusion of the factor $(1+a+a^2)^4$ in its symbol'
-    quantity: "(1+a+a^2)^4 divides the symbol, psi0 in {-1/5, 0, 2/7, ..., 1}"
+    quantity: '$(1+a+a^2)^4$ divides the symbol, $\psi_0$ in $\{-1/5, 0, 2/7, \dots, 1\}$'
     published: 4
     kind: factor_power
     at_least: true
@@ -1139,7 +1139,7 @@ claims:
   - id: alshammari2025:eq9:rb_minus_d2
     location: "eq. (9)"
     quote: '$$R_A g^i := R_B g^i - 3^{-2i} \frac{(1-\psi_0)}{81} \mathbb{D}_2(g^i), \quad (9)$$'
-    quantity: "mask of R_A(psi0) = R_B - (1-psi0)/81 D_2 with R_B = mask B of Sect. 5"
+    quantity: 'mask of $R_A(\psi_0) = R_B - \frac{1-\psi_0}{81} \mathbb{D}_2$ with $R_B$ = mask B of Sect. 5'
     published: true
     kind: alshammari_identity
     equation: eq9
@@ -1147,7 +1147,7 @@ claims:
   - id: alshammari2025:eq15:rb_minus_d2
     location: "eq. (15)"
     quote: '$$R_A g^i := R_B g^i - 3^{-2i-4}(1 - \psi_0)\mathbb{D}_2(g^i), \quad (15)$$'
-    quantity: "R_A(psi0) = R_B - 3^-4 (1-psi0) D_2 with the mask B printed after (15)"
+    quantity: '$R_A(\psi_0) = R_B - 3^{-4} (1-\psi_0) \mathbb{D}_2$ with the mask B printed after (15)'
     published: true
     kind: alshammari_identity
     equation: eq15
@@ -1155,45 +1155,45 @@ claims:
   - id: alshammari2025:table1:psi0_is_rd
     location: "Table 1 / Remark 1"
     quote: 'If $\psi_0 = 0$ , the algorithm is R_D -algorithm.'
-    quantity: "psi0 = 0 gives R_D (4-point Deslauriers-Dubuc, from Lagrange interpolation)"
+    quantity: '$\psi_0 = 0$ gives $R_D$ (4-point Deslauriers-Dubuc, from Lagrange interpolation)'
     published: true
     kind: masks_equal
     a: ra_0
     b: rd_4pt
   - id: alshammari2025:table1:psi0_row
-    location: "Table 1, row psi0 = 0"
+    location: 'Table 1, row $\psi_0 = 0$'
     quote: '| 0 | $\{\frac{-4}{81}, \frac{-5}{81}, 0, \frac{30}{81}, \frac{60}{81}, 1, \frac{60}{81}, \frac{30}{81}, 0, \frac{-5}{81}, \frac{-4}{81}\}$ | R_D -Algorithm |'
-    quantity: "printed R_D row against R_A(0)"
+    quantity: 'printed $R_D$ row against $R_A(0)$'
     published: ["-4/81", "-5/81", "0", "30/81", "60/81", "1", "60/81", "30/81", "0", "-5/81", "-4/81"]
     kind: coefficients
     mask: ra_0
     evidence: alshammari2025/table1.csv
   - id: alshammari2025:table1:general_row
-    location: "Table 1, row psi0"
+    location: 'Table 1, row $\psi_0$'
     quote: '$\{\frac{-4+7\psi_0}{81}, \frac{-5+14\psi_0}{81}, \frac{21\psi_0}{81}, \frac{30}{81}, \frac{60-21\psi_0}{81}, \frac{81-42\psi_0}{81}, \frac{60-21\psi_0}{81}, \frac{30}{81}, \frac{21\psi_0}{81}, \frac{-5+14\psi_0}{81}, \frac{-4+7\psi_0}{81}\}$'
-    quantity: "printed general row evaluated at psi0 = 3/7 against the rules (4)"
+    quantity: 'printed general row evaluated at $\psi_0 = 3/7$ against the rules (4)'
     published: ["-1/81", "1/81", "1/9", "10/27", "17/27", "7/9", "17/27", "10/27", "1/9", "1/81", "-1/81"]
     kind: coefficients
     mask: ra_3o7
     evidence: alshammari2025/table1.csv
-    note: "printed row evaluated at psi0 = 3/7"
+    note: 'printed row evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:table1:psi1_row
-    location: "Table 1, row psi0 = 1; Remark 1"
+    location: 'Table 1, row $\psi_0 = 1$; Remark 1'
     quote: '| 1 | $\{\frac{1}{27}, \frac{1}{9}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27}, \frac{1}{9}, \frac{1}{27}\}$ | R_B -Algorithm |'
-    quantity: "printed R_B row against R_A(1)"
+    quantity: 'printed $R_B$ row against $R_A(1)$'
     published: ["1/27", "1/9", "7/27", "10/27", "13/27", "13/27", "10/27", "7/27", "1/9", "1/27"]
     kind: coefficients
     mask: ra_1
     corrected: ["1/27", "1/9", "7/27", "10/27", "13/27", "13/27", "13/27", "10/27", "7/27", "1/9", "1/27"]
-    explain: "R_A(1) has 11 entries with three central 13/27; the printed row drops one 13/27."
+    explain: '$R_A(1)$ has 11 entries with three central 13/27; the printed row drops one 13/27.'
     evidence: alshammari2025/table1.csv
   - id: alshammari2025:table1:psi1_is_cubic_bspline
     location: "Table 1 / Remark 1 / Sect. 5"
     quote: 'the cubic B-spline (R_B -algorithm) are the most practical methods … when $\psi_0 = 1$ it becomes the R_B -algorithm … R_B denotes the cubic B-spline associated with the mask'
-    quantity: "psi0 = 1 gives the cubic B-spline (as coefficients, up to shift)"
+    quantity: '$\psi_0 = 1$ gives the cubic B-spline (as coefficients, up to shift)'
     published: true
     corrected: false
-    explain: "R_A(1) = (1+z+z^2)^3 (1+z^2+z^4)/27 (shifted), an 11-entry mask; the cubic B-spline b3 has 9 entries. The paper calls R_A(1) 'the cubic B-spline' and prints its 11-entry mask B."
+    explain: '$R_A(1) = (1+z+z^2)^3 (1+z^2+z^4)/27$ (shifted), an 11-entry mask; the cubic B-spline `b3` has 9 entries. The paper calls $R_A(1)$ ''the cubic B-spline'' and prints its 11-entry mask B.'
     kind: masks_equal
     a: ra_1
     b: b3
@@ -1201,17 +1201,17 @@ claims:
   - id: alshammari2025:remark1:rb_mask_sum_rules
     location: "Remark 1"
     quote: 'when $\psi_0 = 1$ it becomes the R_B -algorithm with the mask $\{\frac{1}{27}, \frac{1}{9}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27}, \frac{1}{9}, \frac{1}{27}\}$'
-    quantity: "R_B mask printed in Remark 1 (10 entries) satisfies the sum rules"
+    quantity: '$R_B$ mask printed in Remark 1 (10 entries) satisfies the sum rules'
     published: true
     corrected: false
-    explain: "The R_B mask of Remark 1 and Table 1 lists 10 entries (one 13/27 is missing) and sums to 68/27 instead of 3."
+    explain: 'The $R_B$ mask of Remark 1 and Table 1 lists 10 entries (one 13/27 is missing) and sums to 68/27 instead of 3.'
     kind: property
     property: satisfies_sum_rules
     masks: [rb_remark1]
   - id: alshammari2025:sect5:b_mask_is_psi1
     location: "Sect. 5, eq. (15)"
     quote: '$B = \{\frac{1}{27}, \frac{3}{27}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27}, \frac{3}{27}, \frac{1}{27}\}$'
-    quantity: "mask B of Sect. 5 equals R_A(1)"
+    quantity: 'mask B of Sect. 5 equals $R_A(1)$'
     published: true
     kind: masks_equal
     a: rb_sect5
@@ -1219,16 +1219,16 @@ claims:
   - id: alshammari2025:sect3:smoothing_factor_degree
     location: "Sect. 3.2"
     quote: 'The presence of smoothing factor $(1+a+a^2)^\delta$ , $\delta \in \mathbb{N}$ , in the symbol of a refinement algorithm … This condition ensures that the proposed refinement algorithm is capable of generating all polynomials of degree at most δ'
-    quantity: "(1+a+a^2)^delta in the symbol => generation of degree delta (published: degree - delta = 0)"
+    quantity: '$(1+a+a^2)^\delta$ in the symbol $\Rightarrow$ generation of degree $\delta$ (published: degree $- \delta = 0$)'
     published: 0
     kind: generation_from_factor
     masks: [ra_3o7, ra_0, b3]
     corrected: -1
-    explain: "The factor (1+a+a^2)^delta gives generation of degree delta - 1 (R_A: factor 4, Pi_3, as the paper says elsewhere)."
+    explain: 'The factor $(1+a+a^2)^\delta$ gives generation of degree $\delta - 1$ ($R_A$: factor 4, $\Pi_3$, as the paper says elsewhere).'
   - id: alshammari2025:sect2:generates_pi3_psi_0
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(0) (factor power - 1)"
+    quantity: 'generation degree of $R_A(0)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1237,7 +1237,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_2o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(2/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(2/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1246,7 +1246,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_3o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(3/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(3/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1255,7 +1255,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_4o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(4/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(4/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1264,18 +1264,18 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_5o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "R_A(5/7) is Pi_3-generating in the sense of Definition 3: (1+a+a^2)^4 divides its symbol (published: the power 4, at least)"
+    quantity: '$R_A(5/7)$ is $\Pi_3$-generating in the sense of Definition 3: $(1+a+a^2)^4$ divides its symbol (published: the power 4, at least)'
     published: 4
     perturbed: 6
     kind: factor_power
     at_least: true
     family: alshammari
     grid: {psi0: ["5/7"]}
-    note: "Definition 3: Pi_c-generating means R_A^inf q^0 in Pi_c for q in Pi_c, which R_A(5/7) = b4 (factor power 5, Pi_4-generating) satisfies for c = 3; the extra degree is the finding relation:ra_5o7_is_b4"
+    note: 'Definition 3: $\Pi_c$-generating means $R_A^\infty q^0 \in \Pi_c$ for $q \in \Pi_c$, which $R_A(5/7) =$ `b4` (factor power 5, $\Pi_4$-generating) satisfies for $c = 3$; the extra degree is the finding `relation:ra_5o7_is_b4`'
   - id: alshammari2025:sect2:generates_pi3_psi_6o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(6/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(6/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1284,7 +1284,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_1
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(1) (factor power - 1)"
+    quantity: 'generation degree of $R_A(1)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1293,125 +1293,125 @@ claims:
   - id: alshammari2025:sect3:reproduces_linear_psi_2o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(2/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(2/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_2o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_3o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(3/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(3/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_3o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_4o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(4/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(4/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_4o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_5o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(5/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(5/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_5o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_6o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(6/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(6/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_6o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_1
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(1) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(1)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_1]
   - id: alshammari2025:thm1:constant_psi_2o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 2/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 2/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "2/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_3o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 3/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 3/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "3/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_4o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 4/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 4/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "4/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_5o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 5/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 5/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "5/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_6o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 6/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 6/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "6/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_1
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 1 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 1$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "1"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:eq10:induction
     location: "Theorem 1 proof, eq. (10)"
     quote: '$$R_A^{i+1} q^0 = q^{i+1} + \frac{\psi_0}{81} q^{(2), i+1} \sum_{n=0}^i 3^{-2n}. \quad (10)$$'
-    quantity: "(10) for q = x^2 and a cubic, psi0 = 3/7, 5/7, i = 0..2 (exact)"
+    quantity: '(10) for $q = x^2$ and a cubic, $\psi_0 = 3/7, 5/7$, $i = 0, \dots, 2$ (exact)'
     published: true
     kind: eq10
     psi0: ["3/7", "5/7"]
     q: [[0, 0, 1], [1, 2, 3, 4]]
-    note: "(10) is right; summed to i -> inf it gives 21 * 9/8 / 81 = 7/24, not Theorem 1's 1/81"
+    note: '(10) is right; summed to $i \to \infty$ it gives $21 \cdot 9/8 / 81 = 7/24$, not Theorem 1''s 1/81'
   # ---- Sect. 4.1, Theorem 4 ----
   - id: alshammari2025:eq11:symbol_definition
     location: "eq. (11)"
     quote: '$$L_\beta(a) = \sum_{n \in \mathbb{Z}} m_n^{[\beta]}. \quad (11)$$'
-    quantity: "L_1(a) equals sum_n m_n^[1] (as printed, without a^n)"
+    quantity: '$L_1(a)$ equals $\sum_n m_n^{[1]}$ (as printed, without $a^n$)'
     published: true
     kind: eq11
     beta: 1
     mask: ra_3o7
     corrected: false
-    explain: "As printed (11) is a number (3); the symbol is sum_n m_n^[beta] a^n."
+    explain: 'As printed (11) is a number (3); the symbol is $\sum_n m_n^{[\beta]} a^n$.'
   - id: alshammari2025:thm4:L1_symbol
     location: "Theorem 4 proof, L_1(a)"
     quote: '$$L_1(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3}(7\psi_0 - 4)'
