@@ -1413,62 +1413,62 @@ claims:
     corrected: false
     explain: 'As printed (11) is a number (3); the symbol is $\sum_n m_n^{[\beta]} a^n$.'
   - id: alshammari2025:thm4:L1_symbol
-    location: "Theorem 4 proof, L_1(a)"
+    location: 'Theorem 4 proof, $L_1(a)$'
     quote: '$$L_1(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3}(7\psi_0 - 4)'
-    quantity: "printed L_1 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[1] (psi0 = 3/7)"
+    quantity: 'printed $L_1 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[1]}$ ($\psi_0 = 3/7$)'
     published: [4, 4]
     perturbed: [3, 4]
     kind: divided_symbol
     beta: 1
     mask: ra_3o7
     corrected: [3, 3]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_1 = 3^1 L/(1+a+a^2)^1 = (1+a+a^2)^3/3^3 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_1 = 3^1 L/(1+a+a^2)^1 = (1+a+a^2)^3/3^3 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:L2_symbol
-    location: "Theorem 4 proof, L_2(a)"
+    location: 'Theorem 4 proof, $L_2(a)$'
     quote: '$$L_2(a) := \frac{(1+a+a^2)^3}{3^3}'
-    quantity: "printed L_2 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[2] (psi0 = 3/7)"
+    quantity: 'printed $L_2 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[2]}$ ($\psi_0 = 3/7$)'
     published: [3, 3]
     perturbed: [2, 3]
     kind: divided_symbol
     beta: 2
     mask: ra_3o7
     corrected: [2, 2]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_2 = 3^2 L/(1+a+a^2)^2 = (1+a+a^2)^2/3^2 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_2 = 3^2 L/(1+a+a^2)^2 = (1+a+a^2)^2/3^2 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:L3_symbol
-    location: "Theorem 4 proof, L_3(a)"
+    location: 'Theorem 4 proof, $L_3(a)$'
     quote: '$$L_3(a) := \frac{(1+a+a^2)^2}{3^2}'
-    quantity: "printed L_3 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[3] (psi0 = 3/7)"
+    quantity: 'printed $L_3 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[3]}$ ($\psi_0 = 3/7$)'
     published: [2, 2]
     perturbed: [1, 2]
     kind: divided_symbol
     beta: 3
     mask: ra_3o7
     corrected: [1, 1]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_3 = 3^3 L/(1+a+a^2)^3 = (1+a+a^2)^1/3^1 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_3 = 3^3 L/(1+a+a^2)^3 = (1+a+a^2)^1/3^1 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:L4_symbol
-    location: "Theorem 4 proof, L_4(a)"
+    location: 'Theorem 4 proof, $L_4(a)$'
     quote: '$$L_4(a) := \frac{(1+a+a^2)}{3}'
-    quantity: "printed L_4 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[4] (psi0 = 3/7)"
+    quantity: 'printed $L_4 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[4]}$ ($\psi_0 = 3/7$)'
     published: [1, 1]
     perturbed: [0, 1]
     kind: divided_symbol
     beta: 4
     mask: ra_3o7
     corrected: [0, 0]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_4 = 3^4 L/(1+a+a^2)^4 = (1+a+a^2)^0/3^0 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_4 = 3^4 L/(1+a+a^2)^4 = (1+a+a^2)^0/3^0 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:m1
     location: "Theorem 4 proof, m^[1]"
     quote: '\frac{-4+7\psi_0}{27}, \frac{-1+7\psi_0}{27}, \frac{5+7\psi_0}{27}, \frac{26-14\psi_0}{27}, \frac{29-14\psi_0}{27}'
-    quantity: "first divided-difference mask at psi0 = 3/7"
+    quantity: 'first divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/27", "2/27", "8/27", "20/27", "23/27", "20/27", "8/27", "2/27", "-1/27"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 1
-    note: "printed m^[1] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[1]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m1_sum_rules
     location: "Theorem 4 proof"
     quote: 'It is clear that, $\sum_{n \in \mathbb{Z}} m_{l+3n}^{[1]} = 1$ for $l = 0, 1, 2$ .'
-    quantity: "m^[1] satisfies the sum rules (psi0 = 3/7, 5/7)"
+    quantity: '$m^{[1]}$ satisfies the sum rules ($\psi_0 = 3/7, 5/7$)'
     published: true
     kind: property
     property: d1_satisfies_sum_rules
@@ -1476,34 +1476,34 @@ claims:
   - id: alshammari2025:thm4:m2
     location: "Theorem 4 proof, m^[2]"
     quote: '\frac{-4+7\psi_0}{9}, \frac{1}{3}, \frac{2}{3}, \frac{17-14\psi_0}{9}, \frac{2}{3}, \frac{1}{3}, \frac{-4+7\psi_0}{9}'
-    quantity: "second divided-difference mask at psi0 = 3/7"
+    quantity: 'second divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/9", "1/3", "2/3", "11/9", "2/3", "1/3", "-1/9"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 2
-    note: "printed m^[2] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[2]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m3
     location: "Theorem 4 proof, m^[3]"
     quote: '\frac{-4+7\psi_0}{3}, \frac{7-7\psi_0}{3}, 1, \frac{7-7\psi_0}{3}, \frac{-4+7\psi_0}{3}'
-    quantity: "third divided-difference mask at psi0 = 3/7"
+    quantity: 'third divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/3", "4/3", "1", "4/3", "-1/3"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 3
-    note: "printed m^[3] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[3]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m4
     location: "Theorem 4 proof, m^[4]"
     quote: '$$m^{[4]} := (-4+7\psi_0, 11-14\psi_0, -4+7\psi_0),$$'
-    quantity: "fourth divided-difference mask at psi0 = 3/7"
+    quantity: 'fourth divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1", "5", "-1"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 4
-    note: "printed m^[4] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[4]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:c0_range
     location: "Theorem 4 proof"
     quote: 'Therefore, R_A -algorithm is uniformly convergent for the given range $-\frac{25}{14} < \psi_0 < \frac{53}{14}$ .'
-    quantity: "C^0 (L = 1) range of psi0: ||1/3 R_{A,1}|| < 1"
+    quantity: '$C^0$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,1}\| < 1$'
     published: ["-25/14", "53/14"]
     kind: interval_l1
     family: alshammari
@@ -1512,7 +1512,7 @@ claims:
   - id: alshammari2025:thm4:c1_range
     location: "Theorem 4 proof"
     quote: 'indicating that R_A -algorithm is C^1 for $-\frac{1}{14} < \psi_0 < \frac{13}{7}$ .'
-    quantity: "C^1 (L = 1) range of psi0: ||1/3 R_{A,2}|| < 1"
+    quantity: '$C^1$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,2}\| < 1$'
     published: ["-1/14", "13/7"]
     kind: interval_l1
     family: alshammari
@@ -1521,7 +1521,7 @@ claims:
   - id: alshammari2025:thm4:c2_range
     location: "Theorem 4 proof"
     quote: 'implying that R_A -algorithm is C^2 for $\frac{1}{7} < \psi_0 < \frac{10}{7}$ .'
-    quantity: "C^2 (L = 1) range of psi0: ||1/3 R_{A,3}|| < 1"
+    quantity: '$C^2$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,3}\| < 1$'
     published: ["1/7", "10/7"]
     kind: interval_l1
     family: alshammari
@@ -1530,27 +1530,27 @@ claims:
   - id: alshammari2025:thm4:c3_range
     location: "Theorem 4"
     quote: 'Then, the R_A -algorithm produces limit functions that are C^3 -smooth for $\frac{4}{7} < \psi_0 < 1$ .'
-    quantity: "C^3 (L = 1) range of psi0: ||1/3 R_{A,4}|| < 1"
+    quantity: '$C^3$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,4}\| < 1$'
     published: ["4/7", "1"]
     kind: interval_l1
     family: alshammari
     k: 3
     evidence: alshammari2025/table_theorem4.csv
   - id: alshammari2025:thm4:c3_step_scheme_index
-    location: "Theorem 4 proof, C^3 step"
+    location: 'Theorem 4 proof, $C^3$ step'
     quote: 'also $\|\frac{1}{3}R_{A,3}\|_\infty < 1$ for $\frac{4}{7} < \psi_0 < 1$ .'
-    quantity: "range where ||1/3 R_{A,3}|| < 1, as printed in the C^3 step"
+    quantity: 'range where $\|\frac{1}{3} R_{A,3}\| < 1$, as printed in the $C^3$ step'
     published: ["4/7", "1"]
     kind: interval_l1
     family: alshammari
     k: 2
     corrected: ["1/7", "10/7"]
-    explain: "||1/3 R_{A,3}|| < 1 holds on (1/7, 10/7) (the C^2 step); (4/7, 1) is the range of ||1/3 R_{A,4}||: R_{A,3} is printed where R_{A,4} is meant."
+    explain: '$\|\frac{1}{3} R_{A,3}\| < 1$ holds on $(1/7, 10/7)$ (the $C^2$ step); $(4/7, 1)$ is the range of $\|\frac{1}{3} R_{A,4}\|$: $R_{A,3}$ is printed where $R_{A,4}$ is meant.'
     evidence: alshammari2025/table_theorem4.csv
   - id: alshammari2025:thm4:c3_grid
     location: "Theorem 4"
     quote: 'Then, the R_A -algorithm produces limit functions that are C^3 -smooth for $\frac{4}{7} < \psi_0 < 1$ .'
-    quantity: "R_A(psi0) certified C^3 on a grid inside (4/7, 1)"
+    quantity: '$R_A(\psi_0)$ certified $C^3$ on a grid inside $(4/7, 1)$'
     published: 3
     kind: smoothness_grid
     family: alshammari
@@ -1558,14 +1558,14 @@ claims:
   - id: alshammari2025:thm4:c3_psi_5o7
     location: "Theorem 4"
     quote: 'Then, the R_A -algorithm produces limit functions that are C^3 -smooth'
-    quantity: "R_A(5/7) is C^3"
+    quantity: '$R_A(5/7)$ is $C^3$'
     published: 3
     kind: smoothness
     mask: ra_5o7
   - id: alshammari2025:sect4:psi0_zero_c1
     location: "Sect. 4.1, before Theorem 4"
     quote: 'If $\psi_0 = 0$ , the mask given in (4) corresponds to the four-point algorithm which is C^1 -continuous.'
-    quantity: "R_A(0) is exactly C^1"
+    quantity: '$R_A(0)$ is exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -1573,7 +1573,7 @@ claims:
   - id: alshammari2025:eq16:best_smoothness
     location: "eq. (16)"
     quote: 'provide the best smoothness as given in theorem 4.3'
-    quantity: "on (16) the smoothness is C^3 and not more (grid)"
+    quantity: 'on (16) the smoothness is $C^3$ and not more (grid)'
     published: 3
     kind: smoothness_grid
     mode: exact
@@ -1582,7 +1582,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_2o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(2/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(2/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1590,7 +1590,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_3o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(3/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(3/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1598,7 +1598,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_4o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(4/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(4/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1606,7 +1606,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_5o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(5/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(5/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1614,7 +1614,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_6o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(6/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(6/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1623,46 +1623,46 @@ claims:
   - id: alshammari2025:lemma1:one_step_bound
     location: "Lemma 1"
     quote: 'Suppose R_A be the proposed refinement algorithm with parameter $\psi_0 = \tau 3^{-i_0}$ . Let $\hat{g}^i, i \geq i_0$ , be a sequence of data sampled from a function $g \in W_\infty^4(\mathbb{R})$ … $$\|R_A \hat{g}^i - \hat{g}^{i+1}\|_\infty \leq c_g 3^{-2(i+i_0)},$$ … for some constant $c_g > 0$ depending on g .'
-    quantity: "||R_A g^i - g^(i+1)|| / 3^-2(i+i0) at i = i0 stays bounded for psi0 = tau 3^-i0 (Lemma 1), g = x^2, tau = 1"
+    quantity: '$\|R_A g^i - g^{i+1}\| / 3^{-2(i+i_0)}$ at $i = i_0$ stays bounded for $\psi_0 = \tau 3^{-i_0}$ (Lemma 1), $g = x^2$, $\tau = 1$'
     published: true
     kind: one_step_error
     psi_rule: lemma1
     i0: [1, 2, 3, 4]
     corrected: false
-    explain: "With psi0 = tau 3^-i0 the perturbation term is (7 tau/27) g'' 3^-(i0+2i), so the ratio grows like 3^i0 and no c_g independent of i0 exists; with (5), psi0 = tau 3^-2i0, the ratio is constant (14/27)."
+    explain: 'With $\psi_0 = \tau 3^{-i_0}$ the perturbation term is $(7 \tau/27) g'''' 3^{-(i_0+2i)}$, so the ratio grows like $3^{i_0}$ and no $c_g$ independent of $i_0$ exists; with (5), $\psi_0 = \tau 3^{-2i_0}$, the ratio is constant (14/27).'
   - id: alshammari2025:lemma1:psi_rule_vs_eq13
     location: "Lemma 1 vs eq. (13)"
     quote: 'Suppose R_A be the proposed refinement algorithm with parameter $\psi_0 = \tau 3^{-i_0}$ [...] \frac{\tau}{81} 3^{-2i_0} \mathbb{D}_2(\hat{g}^i)_{3n+1}. \quad (13)'
-    quantity: "the power of 3^-i0 in psi0: Lemma 1 (first) vs (13) (second)"
+    quantity: 'the power of $3^{-i_0}$ in $\psi_0$: Lemma 1 (first) vs (13) (second)'
     published: {first: "1", second: "2"}
     corrected: {first: "2", second: "2"}
     perturbed: {first: "2", second: "2"}
     kind: printed_pair
-    explain: "Lemma 1 assumes psi0 = tau 3^-i0, its proof (13) uses psi0 = tau 3^-2i0 of (5); only the latter gives the bound of Lemma 1 (see the Lemma 1 row)."
+    explain: 'Lemma 1 assumes $\psi_0 = \tau 3^{-i_0}$, its proof (13) uses $\psi_0 = \tau 3^{-2i_0}$ of (5); only the latter gives the bound of Lemma 1 (see the Lemma 1 row).'
   - id: alshammari2025:eq14:perturbation_order
     location: "eq. (14)"
     quote: 'with parameter $\psi_0 = \tau 3^{-i_0}$ … $$|(R_A \hat{g}^i)_{3n+1} - \hat{g}_{3n+1}^{i+1}| \leq |(R_D \hat{g}^i)_{3n+1} - \hat{g}_{3n+1}^{i+1}| + O(3^{-2(i+i_0)}). \quad (14)$$'
-    quantity: "the R_A - R_D term is O(3^-2(i+i0)) under Lemma 1's psi0 = tau 3^-i0 (g = x^2, where R_D is exact)"
+    quantity: 'the $R_A - R_D$ term is $O(3^{-2(i+i_0)})$ under Lemma 1''s $\psi_0 = \tau 3^{-i_0}$ ($g = x^2$, where $R_D$ is exact)'
     published: true
     kind: one_step_error
     psi_rule: lemma1
     i0: [1, 2, 3]
     corrected: false
-    explain: "Under (5) the term is O(3^-2(i+i0)) (constant ratio 14/27); under the psi0 = tau 3^-i0 of Lemma 1 it is only O(3^-(2i+i0))."
+    explain: 'Under (5) the term is $O(3^{-2(i+i_0)})$ (constant ratio 14/27); under the $\psi_0 = \tau 3^{-i_0}$ of Lemma 1 it is only $O(3^{-(2i+i_0)})$.'
   - id: alshammari2025:thm5:limit_bound
     location: "Theorem 5"
     quote: 'sampled from a function $g \in W_\infty^4(\mathbb{R})$ , i.e., $g^0: = \hat{g}^{i_0}$ . Let R_A be the proposed refinement algorithm with the refinement rule in (4), and $0 \leq \psi_0 \leq \tau 3^{-i_0}$ with constant $\tau > 0$ . Then we have … $$\|R_A^\infty g^0 - g\|_\infty \leq c_g \tau 3^{-4i_0},$$ … where $c_g, \tau > 0$ is a constant depending on g and τ but independent of i_0 .'
-    quantity: "||R_A^inf g^0 - g|| / 3^-4i0 bounded for psi0 = tau 3^-i0 (the hypothesis of Theorem 5), g = x^2, tau = 1"
+    quantity: '$\|R_A^\infty g^0 - g\| / 3^{-4i_0}$ bounded for $\psi_0 = \tau 3^{-i_0}$ (the hypothesis of Theorem 5), $g = x^2$, $\tau = 1$'
     published: true
     kind: limit_error
     psi_rule: theorem5
     i0: [1, 2, 3, 4]
     corrected: false
-    explain: "Exactly, R_A^inf g^0 - g = (7 psi0/24) h^2 g'' for g = x^2; with psi0 = 3^-i0 this is (7/12) 3^-3i0: third order, as Table 2's 'example1' reading shows. With psi0 = tau 3^-2i0 ((5)) the bound holds."
+    explain: 'Exactly, $R_A^\infty g^0 - g = (7 \psi_0/24) h^2 g''''$ for $g = x^2$; with $\psi_0 = 3^{-i_0}$ this is $(7/12) 3^{-3i_0}$: third order, as Table 2''s `example1` reading shows. With $\psi_0 = \tau 3^{-2i_0}$ ((5)) the bound holds.'
   - id: alshammari2025:thm5:limit_bound_eq5
     location: "Theorem 5 proof"
     quote: 'by assumption $0 \leq \psi_0 \leq 3^{-2i_0}$ for some $\tau > 0$'
-    quantity: "||R_A^inf g^0 - g|| / 3^-4i0 bounded for psi0 = 3^-2i0 (the proof's assumption), g = x^2"
+    quantity: '$\|R_A^\infty g^0 - g\| / 3^{-4i_0}$ bounded for $\psi_0 = 3^{-2i_0}$ (the proof''s assumption), $g = x^2$'
     published: true
     kind: limit_error
     psi_rule: eq5
@@ -1670,26 +1670,26 @@ claims:
   - id: alshammari2025:thm5:hypothesis_vs_proof
     location: "Theorem 5 vs its proof"
     quote: 'and $0 \leq \psi_0 \leq \tau 3^{-i_0}$ with constant $\tau > 0$ [...] by assumption $0 \leq \psi_0 \leq 3^{-2i_0}$ for some $\tau > 0$'
-    quantity: "the power of 3^-i0 bounding psi0: statement (first) vs proof (second)"
+    quantity: 'the power of $3^{-i_0}$ bounding $\psi_0$: statement (first) vs proof (second)'
     published: {first: "1", second: "2"}
     corrected: {first: "2", second: "2"}
     perturbed: {first: "2", second: "2"}
     kind: printed_pair
-    explain: "The theorem assumes psi0 <= tau 3^-i0, the proof uses psi0 <= 3^-2i0; only the latter gives 3^-4i0."
+    explain: 'The theorem assumes $\psi_0 \le \tau 3^{-i_0}$, the proof uses $\psi_0 \le 3^{-2i_0}$; only the latter gives $3^{-4i_0}$.'
   # ---- Sect. 5 ----
   - id: alshammari2025:eq17:rb_difference_rules
     location: "eq. (17)"
     quote: '(DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}'
-    quantity: "first divided-difference rules of R_B (as a mask, index -4..4)"
+    quantity: 'first divided-difference rules of $R_B$ (as a mask, index -4..4)'
     published: ["1/9", "2/9", "4/9", "4/9", "5/9", "4/9", "4/9", "2/9", "1/9"]
     kind: coefficients
     mask: ra_1
     divided_difference: 1
-    note: "mask assembled from the three rules of (17); R_B = R_A(1), the mask B of Sect. 5"
+    note: 'mask assembled from the three rules of (17); $R_B = R_A(1)$, the mask B of Sect. 5'
   - id: alshammari2025:lemma2:eq20
     location: "Lemma 2, eq. (20)"
     quote: '\psi_0 = \tau 3^{-2i_0}, \tau > 0. … Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, … $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c} |(D^3g^i)_n|, \quad \forall n \in \mathbb{Z}. \quad (20)$$'
-    quantity: "Condition-M at level i0 = 0 (psi0 of (5), i.e. any tau > 0; c > 0) implies (20) at levels 1..3 (random exact data, psi0 in (0, 1), D^3 = D(D^2) as in (18))"
+    quantity: 'Condition-M at level $i_0 = 0$ ($\psi_0$ of (5), i.e. any $\tau > 0$; $c > 0$) implies (20) at levels 1..3 (random exact data, $\psi_0$ in $(0, 1)$, $D^3 = D(D^2)$ as in (18))'
     published: true
     kind: random_alshammari
     statement: lemma2
@@ -1699,28 +1699,28 @@ claims:
   - id: alshammari2025:eq21:lemma2_3j_bound
     location: "Lemma 2 proof, before (21)"
     quote: '$$|(D^3 g^{i+1})_{3j}| \leq 7|(D^3 g^i)_j|.$$'
-    quantity: "|(D^3 g^(i+1))_3j| <= 7 |(D^3 g^i)_j|, every reading of D^3 (D(D^2), D^2(D), forward, centred) in both labellings ((4), (18))"
+    quantity: '$|(D^3 g^{i+1})_{3j}| \le 7 |(D^3 g^i)_j|$, every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred) in both labellings ((4), (18))'
     published: true
     kind: proof_step
     relation: "abs(D3G(3*j)) <= 7*abs(D3g(j))"
     readings: ["D(D2)", "D2(D)", "forward", "centred", "D(D2)|(18)", "D2(D)|(18)", "forward|(18)", "centred|(18)"]
     psi0: ["1/20", "2/7", "4/7", "5/7", "6/7"]
     count: 3
-    note: "holds under D(D^2) in the labelling of (18) (there (D^3 g^(i+1))_3j = (D^3 g^i)_j exactly, so the 7 is loose) and under the centred reading; fails under D(D^2) with the indices of (4)"
+    note: 'holds under $D(D^2)$ in the labelling of (18) (there $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ exactly, so the 7 is loose) and under the centred reading; fails under $D(D^2)$ with the indices of (4)'
   - id: alshammari2025:thm6:monotone
     location: "Theorem 6"
     quote: '\psi_0 = \tau 3^{-2i_0}, \tau > 0. … Assume that ψ_0 be provided in (5) … where $c > 0$ … $g^{i+1} = R_A g^i$ , $i \geq i_0$ , with R_A -algorithm in (4). If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n \geq 0$ with $i \geq i_0$ and $n \in \mathbb{Z}$ . Thus R_A -algorithm maintains monotonicity.'
-    quantity: "Condition-M (psi0 of (5): any tau > 0; c > 0) => monotone at levels 1..3 (random exact data, psi0 in (0, 1), i0 = 0)"
+    quantity: 'Condition-M ($\psi_0$ of (5): any $\tau > 0$; $c > 0$) $\Rightarrow$ monotone at levels 1..3 (random exact data, $\psi_0$ in $(0, 1)$, $i_0 = 0$)'
     published: true
     kind: random_alshammari
     statement: theorem6
     psi_range: ["0", "1"]
     corrected: false
-    explain: "For psi0 < 4/7 the first difference mask has negative entries; strictly increasing data satisfying Condition-M (with the smallest c) lose monotonicity (computed column). For 4/7 <= psi0 <= 1 monotonicity holds for all data."
+    explain: 'For $\psi_0 < 4/7$ the first difference mask has negative entries; strictly increasing data satisfying Condition-M (with the smallest $c$) lose monotonicity (computed column). For $4/7 \le \psi_0 \le 1$ monotonicity holds for all data.'
   - id: alshammari2025:thm6:unconditional_range
     location: "Theorem 6 (range (16))"
     quote: 'Thus R_A -algorithm maintains monotonicity.'
-    quantity: "on (16) the first difference mask is nonnegative (monotone for all data), psi0 grid in [4/7, 1]"
+    quantity: 'on (16) the first difference mask is nonnegative (monotone for all data), $\psi_0$ grid in $[4/7, 1]$'
     published: true
     kind: shape_unconditional
     order: 1
@@ -1729,7 +1729,7 @@ claims:
   - id: alshammari2025:lemma3:eq22
     location: "Lemma 3, eq. (22)"
     quote: '(D^2R_B g^{i+1})_{3n+1} = \frac{2}{3}(D^2g^i)_n + \frac{1}{3}(D^2g^i)_{n+1}'
-    quantity: "second divided-difference rules of R_B (as a mask, index -3..3)"
+    quantity: 'second divided-difference rules of $R_B$ (as a mask, index -3..3)'
     published: ["1/3", "1/3", "2/3", "1/3", "2/3", "1/3", "1/3"]
     kind: coefficients
     mask: ra_1
@@ -1738,25 +1738,25 @@ claims:
   - id: alshammari2025:lemma4:second_difference_psi
     location: "Lemma 4, eq. (23)"
     quote: '(D^2g^{i+1})_{3n+1} = \frac{2}{3}(D^2g^i)_n + \frac{1}{3}(D^2g^i)_{n+1}, \\ (D^2g^{i+1})_{3n+2} = \frac{1}{3}(D^2g^i)_n + \frac{2}{3}(D^2g^i)_{n+1}.'
-    quantity: "second divided-difference mask of R_A(5/7) (rules 3n+1, 3n+2 free of psi0)"
+    quantity: 'second divided-difference mask of $R_A(5/7)$ (rules $3n+1$, $3n+2$ free of $\psi_0$)'
     published: ["1/9", "1/3", "2/3", "7/9", "2/3", "1/3", "1/9"]
     kind: coefficients
     mask: ra_5o7
     divided_difference: 2
-    note: "(23) evaluated at psi0 = 5/7 with D^3 g_n = 3^i (D^2 g_n - D^2 g_(n-1)); consistent with m^[2]"
+    note: '(23) evaluated at $\psi_0 = 5/7$ with $D^3 g_n = 3^i (D^2 g_n - D^2 g_{n-1})$; consistent with $m^{[2]}$'
   - id: alshammari2025:lemma5:zeros
     location: "Lemma 5, eq. (24)"
     quote: 'Lemma 5 Suppose R_A -algorithm denote the refinement algorithm given in (4) … \nabla(D^3 g^{i+1})_{3n+1} = 0, \\ \nabla(D^3 g^{i+1})_{3n+2} = 0.'
-    quantity: "nabla(D^3 g^(i+1)) vanishes at positions 3n+1 and 3n+2 (psi0 = 5/7; Lemma 5 restricts psi0 by nothing but (4))"
+    quantity: '$\nabla(D^3 g^{i+1})$ vanishes at positions $3n+1$ and $3n+2$ ($\psi_0 = 5/7$; Lemma 5 restricts $\psi_0$ by nothing but (4))'
     published: true
     kind: lemma5_zeros
     mask: ra_5o7
     corrected: false
-    explain: "Lemma 5 is false: one step of R_A multiplies the fourth differences of each residue class by a nonzero tap of m^[4]."
+    explain: 'Lemma 5 is false: one step of $R_A$ multiplies the fourth differences of each residue class by a nonzero tap of $m^{[4]}$.'
   - id: alshammari2025:thm7:convex
     location: "Theorem 7"
     quote: 'Then, for any $i > i_0$ , $(\Delta g^i)_n \geq 0$ for $n \in \mathbb{Z}$ , which indicates convexity preservation property of R_A -algorithm.'
-    quantity: "Condition-A and psi0 in (16) => convex at levels 1..3 (random exact data)"
+    quantity: 'Condition-A and $\psi_0$ in (16) $\Rightarrow$ convex at levels 1..3 (random exact data)'
     published: true
     kind: random_alshammari
     statement: theorem7
@@ -1772,12 +1772,12 @@ claims:
     family: alshammari
     grid: {psi0: ["4/7", "3/5", "5/7", "6/7", "99/100"]}
     corrected: true
-    explain: "For 4/7 <= psi0 <= 1 the second difference mask m^[2]/9 = ((7psi0-4), 3, 6, (17-14psi0), 6, 3, (7psi0-4))/81 is nonnegative, so R_A preserves convexity of all convex data; Condition-A is not needed."
+    explain: 'For $4/7 \le \psi_0 \le 1$ the second difference mask $m^{[2]}/9 = ((7\psi_0-4), 3, 6, (17-14\psi_0), 6, 3, (7\psi_0-4))/81$ is nonnegative, so $R_A$ preserves convexity of all convex data; Condition-A is not needed.'
     note: "published false encodes 'not for all convex data' (the theorem assumes Condition-A)"
   - id: alshammari2025:eq26:induction
     location: "Theorem 7 proof, eq. (26)"
     quote: '$$(D^2 g^i)_n \geq \frac{1-\psi_0}{c} 3^{-i} |\nabla(D^3 g^i)_{n+1}|, \quad \forall n \in \mathbb{Z}. \quad (26)$$'
-    quantity: "Condition-A at i0 = 0 implies (26) at levels 1..3 (random exact convex data, psi0 in (16))"
+    quantity: 'Condition-A at $i_0 = 0$ implies (26) at levels 1..3 (random exact convex data, $\psi_0$ in (16))'
     published: true
     kind: random_alshammari
     statement: eq26
@@ -1786,7 +1786,7 @@ claims:
   - id: alshammari2025:eq17:rule_3n
     location: eq. (17), rule 3n
     quote: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n with the indices of (4) (R_B = the mask B of (15) = R_A(1), D of (2)), levels 0..2
+    quantity: '(17) rule $3n$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
     kind: proof_step
     relation: DB(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9
@@ -1795,7 +1795,7 @@ claims:
     psi0: [1/2]
     count: 3
     corrected: false
-    explain: With g^(i+1) indexed as in (4) (and R_B tied to (4) by (15)), the printed rule 3n holds at the index one lower, 3n-1.
+    explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n$ holds at the index one lower, $3n-1$.'
   - id: alshammari2025:eq17:rule_3n_labels18
     location: eq. (17), rule 3n
     quote: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
@@ -1810,7 +1810,7 @@ claims:
   - id: alshammari2025:eq18:rule_3n
     location: eq. (18), rule 3n
     quote: (Dg^{i+1})_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n with the indices of (4), every reading of D^3 (D(D^2), D^2(D), forward, centred), levels 0..2
+    quantity: '(18) rule $3n$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
     kind: proof_step
     relation: DG(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1819,11 +1819,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: With the indices of (4) no reading of D^3 gives the printed rule 3n; it holds at index 3n-1 with D^3 = D(D^2).
+    explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n$; it holds at index $3n-1$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n_labels18
     location: eq. (18), rule 3n
     quote: (Dg^{i+1})_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n in the labelling of (17)-(18) with D^3 = D(D^2) = D^2(D)
+    quantity: '(18) rule $3n$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
     kind: proof_step
     relation: DG(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1834,7 +1834,7 @@ claims:
   - id: alshammari2025:eq17:rule_3n1
     location: eq. (17), rule 3n+1
     quote: (DR_B g^i)_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n+1 with the indices of (4) (R_B = the mask B of (15) = R_A(1), D of (2)), levels 0..2
+    quantity: '(17) rule $3n+1$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
     kind: proof_step
     relation: DB(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9
@@ -1843,7 +1843,7 @@ claims:
     psi0: [1/2]
     count: 3
     corrected: false
-    explain: With g^(i+1) indexed as in (4) (and R_B tied to (4) by (15)), the printed rule 3n+1 holds at the index one lower, 3n.
+    explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n+1$ holds at the index one lower, $3n$.'
   - id: alshammari2025:eq17:rule_3n1_labels18
     location: eq. (17), rule 3n+1
     quote: (DR_B g^i)_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1}
@@ -1858,7 +1858,7 @@ claims:
   - id: alshammari2025:eq18:rule_3n1
     location: eq. (18), rule 3n+1
     quote: (Dg^{i+1})_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n+1 with the indices of (4), every reading of D^3 (D(D^2), D^2(D), forward, centred), levels 0..2
+    quantity: '(18) rule $3n+1$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
     kind: proof_step
     relation: DG(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1867,11 +1867,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: With the indices of (4) no reading of D^3 gives the printed rule 3n+1; it holds at index 3n with D^3 = D(D^2).
+    explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n+1$; it holds at index $3n$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n1_labels18
     location: eq. (18), rule 3n+1
     quote: (Dg^{i+1})_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n+1 in the labelling of (17)-(18) with D^3 = D(D^2) = D^2(D)
+    quantity: '(18) rule $3n+1$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
     kind: proof_step
     relation: DG(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1882,7 +1882,7 @@ claims:
   - id: alshammari2025:eq17:rule_3n2
     location: eq. (17), rule 3n+2
     quote: (DR_B g^i)_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2}
-    quantity: (17) rule 3n+2 with the indices of (4) (R_B = the mask B of (15) = R_A(1), D of (2)), levels 0..2
+    quantity: '(17) rule $3n+2$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
     kind: proof_step
     relation: DB(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9
@@ -1891,7 +1891,7 @@ claims:
     psi0: [1/2]
     count: 3
     corrected: false
-    explain: With g^(i+1) indexed as in (4) (and R_B tied to (4) by (15)), the printed rule 3n+2 holds at the index one lower, 3n+1.
+    explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n+2$ holds at the index one lower, $3n+1$.'
   - id: alshammari2025:eq17:rule_3n2_labels18
     location: eq. (17), rule 3n+2
     quote: (DR_B g^i)_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2}
@@ -1906,7 +1906,7 @@ claims:
   - id: alshammari2025:eq18:rule_3n2
     location: eq. (18), rule 3n+2
     quote: (Dg^{i+1})_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_{n+1}]
-    quantity: (18) rule 3n+2 with the indices of (4), every reading of D^3 (D(D^2), D^2(D), forward, centred), levels 0..2
+    quantity: '(18) rule $3n+2$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
     kind: proof_step
     relation: DG(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n+1)
@@ -1915,11 +1915,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: With the indices of (4) no reading of D^3 gives the printed rule 3n+2; it holds at index 3n+1 with D^3 = D(D^2).
+    explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n+2$; it holds at index $3n+1$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n2_labels18
     location: eq. (18), rule 3n+2
     quote: (Dg^{i+1})_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_{n+1}]
-    quantity: (18) rule 3n+2 in the labelling of (17)-(18) with D^3 = D(D^2) = D^2(D)
+    quantity: '(18) rule $3n+2$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
     kind: proof_step
     relation: DG(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n+1)
@@ -1930,7 +1930,7 @@ claims:
   - id: alshammari2025:lemma2:proof_3j_identity
     location: Lemma 2 proof, case n = 3j, first line
     quote: (D^3g^{i+1})_{3j} = 7 \cdot 3^{2(i+1)} ((Dg^{i+1})_{3j-1} - 2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1})
-    quantity: the first displayed line of the case 3j, every reading of D^3 and both labellings
+    quantity: 'the first displayed line of the case $3j$, every reading of $D^3$ and both labellings'
     published: true
     kind: proof_step
     relation: D3G(3*j) == 7*3**(2*(i+1))*(DG(3*j-1)-2*DG(3*j)+DG(3*j+1))
@@ -1938,11 +1938,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'Under D^3 = D^2(D) the right side is 7 (D^3 g^(i+1))_3j: the factor 7 is spurious; no reading gives it.'
+    explain: 'Under $D^3 = D^2(D)$ the right side is $7 (D^3 g^{i+1})_{3j}$: the factor 7 is spurious; no reading gives it.'
   - id: alshammari2025:lemma2:proof_3j_expansion
     location: Lemma 2 proof, case n = 3j, second line
     quote: = 7(D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j).
-    quantity: (D^3 g^(i+1))_3j = 7 (D^3 g^i)_j - (1-psi0)/9 7 (21 - 42 + 21)(D^3 g^i)_j, every reading and labelling
+    quantity: '$(D^3 g^{i+1})_{3j} = 7 (D^3 g^i)_j - \frac{1-\psi_0}{9} 7 (21 - 42 + 21)(D^3 g^i)_j$, every reading and labelling'
     published: true
     kind: proof_step
     relation: D3G(3*j) == 7*D3g(j) - (1-psi)/9*7*(21*D3g(j)-42*D3g(j)+21*D3g(j))
@@ -1950,11 +1950,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: The bracket vanishes; the true relation (labelling of (18), D^3 = D(D^2)) is (D^3 g^(i+1))_3j = (D^3 g^i)_j (the middle tap 1 of m^[3]).
+    explain: 'The bracket vanishes; the true relation (labelling of (18), $D^3 = D(D^2)$) is $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ (the middle tap 1 of $m^{[3]}$).'
   - id: alshammari2025:lemma2:proof_3j1_expansion
     location: Lemma 2 proof, case n = 3j + 1, first line
     quote: (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j)
-    quantity: (D^3 g^(i+1))_(3j+1) = (D^3 g^i)_j (the bracket vanishes), every reading and labelling
+    quantity: '$(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j$ (the bracket vanishes), every reading and labelling'
     published: true
     kind: proof_step
     relation: D3G(3*j+1) == D3g(j) - (1-psi)/9*7*(21*D3g(j)-42*D3g(j)+21*D3g(j))
@@ -1965,7 +1965,7 @@ claims:
   - id: alshammari2025:lemma2:proof_3j1_bound
     location: Lemma 2 proof, case n = 3j + 1, bound
     quote: '|(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j|.'
-    quantity: '|(D^3 g^(i+1))_(3j+1)| <= 7 |(D^3 g^i)_j|, every reading and labelling'
+    quantity: '$|(D^3 g^{i+1})_{3j+1}| \le 7 |(D^3 g^i)_j|$, every reading and labelling'
     published: true
     kind: proof_step
     relation: abs(D3G(3*j+1)) <= 7*abs(D3g(j))
@@ -1976,7 +1976,7 @@ claims:
   - id: alshammari2025:lemma2:proof_3j1_expansion_from18
     location: Lemma 2 proof, case n = 3j + 1, first line (derived from (18))
     quote: From the discussion above and the identities in (18), it follows that … (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j)
-    quantity: the line under every reading and labelling of D^3 in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)
+    quantity: 'the line under every reading and labelling of $D^3$ in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)'
     published: true
     kind: proof_step
     relation: D3G(3*j+1) == D3g(j) - (1-psi)/9*7*(21*D3g(j)-42*D3g(j)+21*D3g(j))
@@ -1988,11 +1988,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'The line holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling: lemma2:proof_3j1_expansion); where (18) holds (D^3 = D(D^2) = D^2(D), (18)''s labelling) (D^3 g^(i+1))_(3j+1) = (D^3 g^i)_j is false: the true relation is (7-7psi0)/3 (D^3 g^i)_j + (7psi0-4)/3 (D^3 g^i)_(j+1).'
+    explain: 'The line holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling: `lemma2:proof_3j1_expansion`); where (18) holds ($D^3 = D(D^2) = D^2(D)$, (18)''s labelling) $(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j$ is false: the true relation is $(7-7\psi_0)/3\, (D^3 g^i)_j + (7\psi_0-4)/3\, (D^3 g^i)_{j+1}$.'
   - id: alshammari2025:lemma2:proof_3j1_bound_from18
     location: Lemma 2 proof, case n = 3j + 1, bound (derived from (18))
     quote: From the discussion above and the identities in (18), it follows that … |(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j|.
-    quantity: the bound under every reading and labelling of D^3 in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)
+    quantity: 'the bound under every reading and labelling of $D^3$ in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)'
     published: true
     kind: proof_step
     relation: abs(D3G(3*j+1)) <= 7*abs(D3g(j))
@@ -2004,7 +2004,7 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'Where (18) holds, (D^3 g^(i+1))_(3j+1) involves (D^3 g^i)_(j+1), which 7 |(D^3 g^i)_j| does not bound; the bound holds only under readings in which (18) fails (lemma2:proof_3j1_bound).'
+    explain: 'Where (18) holds, $(D^3 g^{i+1})_{3j+1}$ involves $(D^3 g^i)_{j+1}$, which $7 |(D^3 g^i)_j|$ does not bound; the bound holds only under readings in which (18) fails (`lemma2:proof_3j1_bound`).'
   - id: alshammari2025:eq21:inequality_3j
     location: Lemma 2 proof, (21)
     quote: where $c > 0$ … (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
@@ -2017,7 +2017,7 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: '(18) leaves the term -3^-2i (1-psi0) 21/81 (D^3 g^i)_j, which is not multiplied by 1/c: for large c it dominates and (21) fails.'
+    explain: '(18) leaves the term $-3^{-2i} (1-\psi_0) 21/81 (D^3 g^i)_j$, which is not multiplied by $1/c$: for large $c$ it dominates and (21) fails.'
   - id: alshammari2025:lemma2:proof_3j1_inequality
     location: Lemma 2 proof, case n = 3j + 1, inequality
     quote: where $c > 0$ … (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
@@ -2030,11 +2030,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: 'As for (21): the D^3 term of (18) is not multiplied by 1/c.'
+    explain: 'As for (21): the $D^3$ term of (18) is not multiplied by $1/c$.'
   - id: alshammari2025:lemma2:proof_3j2_bound
     location: Lemma 2 proof, case n = 3j + 2, bound
     quote: '|(D^3 g^{i+1})_{3j+2}| \leq \frac{49}{3} |(D^3 g^i)_j| + \frac{-28}{3} |(D^3 g^i)_{j+1}|.'
-    quantity: '|(D^3 g^(i+1))_(3j+2)| <= 49/3 |(D^3 g^i)_j| - 28/3 |(D^3 g^i)_(j+1)|, every reading and labelling'
+    quantity: '$|(D^3 g^{i+1})_{3j+2}| \le 49/3 |(D^3 g^i)_j| - 28/3 |(D^3 g^i)_{j+1}|$, every reading and labelling'
     published: true
     kind: proof_step
     relation: abs(D3G(3*j+2)) <= 49*abs(D3g(j))/3 - 28*abs(D3g(j+1))/3
@@ -2042,11 +2042,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: The right side is negative whenever 28|D^3 g_(j+1)| > 49|D^3 g_j|; the true relation (labelling of (18), D^3 = D(D^2)) is (D^3 g^(i+1))_(3j+2) = (7psi0-4)/3 (D^3 g^i)_j + (7-7psi0)/3 (D^3 g^i)_(j+1).
+    explain: 'The right side is negative whenever $28|D^3 g_{j+1}| > 49|D^3 g_j|$; the true relation (labelling of (18), $D^3 = D(D^2)$) is $(D^3 g^{i+1})_{3j+2} = (7\psi_0-4)/3\, (D^3 g^i)_j + (7-7\psi_0)/3\, (D^3 g^i)_{j+1}$.'
   - id: alshammari2025:lemma2:proof_last_line
     location: Lemma 2 proof, case n = 3j + 2, last line
     quote: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
-    quantity: the last line (as printed, index 3j+1 in the D^3 term) under the induction hypothesis (20) at level i, c the smallest constant for it, increasing data
+    quantity: 'the last line (as printed, index $3j+1$ in the $D^3$ term) under the induction hypothesis (20) at level $i$, $c$ the smallest constant for it, increasing data'
     published: true
     kind: proof_step
     relation: DG(3*j+2) - 3**(-2*(i+1))*(1-psi)/c*abs(D3G(3*j+1)) >= 0
@@ -2057,9 +2057,9 @@ claims:
     c_min: 3**(-2*i)*(1-psi)*abs(D3g(j))/Dg(j)
     sample: increasing
   - id: alshammari2025:lemma2:induction_step
-    location: Lemma 2, induction step (20) at i => (20) at i+1
+    location: 'Lemma 2, induction step (20) at $i$ $\Rightarrow$ (20) at $i+1$'
     quote: Definition 4 (*Condition-M*). Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, … $$(Dg^{i+1})_n \geq 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_n|.$$
-    quantity: 'one step: (20) at level i (c the smallest constant) implies (20) at level i+1, psi0 of (5) (tau > 0: 1/20, 2/7, ...), every reading and labelling'
+    quantity: 'one step: (20) at level $i$ ($c$ the smallest constant) implies (20) at level $i+1$, $\psi_0$ of (5) ($\tau > 0$: 1/20, 2/7, ...), every reading and labelling'
     published: true
     kind: proof_step
     relation: DG(j) >= 3**(-2*(i+1))*(1-psi)/c*abs(D3G(j))
@@ -2070,11 +2070,11 @@ claims:
     c_min: 3**(-2*i)*(1-psi)*abs(D3g(j))/Dg(j)
     sample: increasing
     corrected: false
-    explain: For psi0 = 1/20 (tau = 1/20 in (5)) increasing data satisfying (20) with their smallest c lose (20) -- and monotonicity -- after one step; on (16) no counterexample (lemma2:induction_step_range16).
+    explain: 'For $\psi_0 = 1/20$ ($\tau = 1/20$ in (5)) increasing data satisfying (20) with their smallest $c$ lose (20) -- and monotonicity -- after one step; on (16) no counterexample (`lemma2:induction_step_range16`).'
   - id: alshammari2025:lemma2:induction_step_range16
     location: Lemma 2, induction step on the range (16)
     quote: $$(Dg^{i+1})_n \geq 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_n|.$$
-    quantity: 'the same step for psi0 in (16) (3/5, 5/7, 6/7), every reading and labelling (evidence: on (16) the step survives)'
+    quantity: 'the same step for $\psi_0$ in (16) (3/5, 5/7, 6/7), every reading and labelling (evidence: on (16) the step survives)'
     published: true
     kind: proof_step
     relation: DG(j) >= 3**(-2*(i+1))*(1-psi)/c*abs(D3G(j))
@@ -2087,7 +2087,7 @@ claims:
   - id: alshammari2025:lemma5:eq24_first
     location: Lemma 5, eq. (24), first relation
     quote: \nabla(D^3 g^{i+1})_{3n} = -\frac{161}{27} \nabla(D^3 g^i)_{n+1}
-    quantity: nabla(D^3 g^(i+1))_3n = -161/27 nabla(D^3 g^i)_(n+1), every reading and labelling
+    quantity: '$\nabla(D^3 g^{i+1})_{3n} = -161/27 \nabla(D^3 g^i)_{n+1}$, every reading and labelling'
     published: true
     kind: proof_step
     relation: nD3G(3*n) == -161*nD3g(n+1)/27
@@ -2096,7 +2096,7 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'One step multiplies nabla D^3 by a tap of m^[4]/3: (7psi0-4)/3, (11-14psi0)/3, (7psi0-4)/3 per residue; never -161/27 for psi0 in (16).'
+    explain: 'One step multiplies $\nabla D^3$ by a tap of $m^{[4]}/3$: $(7\psi_0-4)/3$, $(11-14\psi_0)/3$, $(7\psi_0-4)/3$ per residue; never $-161/27$ for $\psi_0$ in (16).'
   - id: alshammari2025:lemma5:proof_line1
     location: Lemma 5 proof, first line
     quote: 3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} &= \frac{7}{3} ((D^2 g^{i+1})_{3n-1} - 2(D^2 g^{i+1})_{3n} + (D^2 g^{i+1})_{3n+1})
@@ -2926,7 +2926,7 @@ claims:
     corrected: 0
     explain: "With the scaled D^2 of (2), D_2(g^i)_(3n+1) -> 21 g'': O(1), not O(3^-2i); the claim holds for the unscaled second difference of (1), which is what compensates the factor 3^-2i that (13) drops."
   - id: alshammari2025:thm4:c3_step_order_word
-    location: "Theorem 4 proof, C^3 step"
+    location: 'Theorem 4 proof, $C^3$ step'
     quote: 'Let us assume that the third order difference $R_{A,4}$ with the symbol'
     quantity: "order of the difference scheme of the C^3 step: the word 'third order' (first) vs the index of R_{A,4} (second)"
     published: {first: "3", second: "4"}
