@@ -2100,7 +2100,7 @@ claims:
   - id: alshammari2025:lemma5:proof_line1
     location: Lemma 5 proof, first line
     quote: 3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} &= \frac{7}{3} ((D^2 g^{i+1})_{3n-1} - 2(D^2 g^{i+1})_{3n} + (D^2 g^{i+1})_{3n+1})
-    quantity: 3^-(i+1) nabla(D^3 g^(i+1))_3n = 7/3 Delta(D^2 g^(i+1))_3n, every reading and labelling
+    quantity: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} = 7/3\, \Delta(D^2 g^{i+1})_{3n}$, every reading and labelling'
     published: true
     kind: proof_step
     relation: 3**(-(i+1))*nD3G(3*n) == 7*(D2G(3*n-1)-2*D2G(3*n)+D2G(3*n+1))/3
@@ -2109,11 +2109,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'With D^3 = D(D^2) and the nabla of (1), 3^-(i+1) nabla(D^3 g^(i+1))_n = Delta(D^2 g^(i+1))_(n-1): no factor 7/3, and the index is shifted.'
+    explain: 'With $D^3 = D(D^2)$ and the $\nabla$ of (1), $3^{-(i+1)} \nabla(D^3 g^{i+1})_n = \Delta(D^2 g^{i+1})_{n-1}$: no factor 7/3, and the index is shifted.'
   - id: alshammari2025:lemma5:proof_line2
     location: Lemma 5 proof, second line
     quote: '&= \frac{-7}{9} 3^{-i} \nabla(D^3 g^i)_{n+1} - 3^{-i} \frac{(1-\psi_0)}{81} (98 \nabla(D^3 g^i)_{n+1})'
-    quantity: 3^-(i+1) nabla(D^3 g^(i+1))_3n = -7/9 3^-i nabla(D^3 g^i)_(n+1) - 3^-i (1-psi0)/81 98 nabla(D^3 g^i)_(n+1)
+    quantity: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} = -7/9\, 3^{-i} \nabla(D^3 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{81} 98 \nabla(D^3 g^i)_{n+1}$'
     published: true
     kind: proof_step
     relation: 3**(-(i+1))*nD3G(3*n) == -7*3**(-i)*nD3g(n+1)/9 - 3**(-i)*(1-psi)/81*98*nD3g(n+1)
@@ -2126,7 +2126,7 @@ claims:
   - id: alshammari2025:lemma5:proof_arithmetic
     location: Lemma 5 proof, second to third line
     quote: '&= -\frac{161}{27} \nabla(D^3 g^i)_{n+1},'
-    quantity: 'the arithmetic of the last step: -7/9 3^-i - 3^-i (1-psi0) 98/81 = -161/27 (independent of the data)'
+    quantity: 'the arithmetic of the last step: $-7/9\, 3^{-i} - 3^{-i} (1-\psi_0) 98/81 = -161/27$ (independent of the data)'
     published: true
     kind: proof_step
     relation: -7*3**(-i)/9 - 3**(-i)*(1-psi)*98/81 == -161/27
@@ -2134,11 +2134,11 @@ claims:
     psi0: ['0', 3/5, 5/7, 6/7]
     count: 1
     corrected: false
-    explain: At psi0 = 0, i = 0 the left side is -161/81, not -161/27; for psi0 > 0 and i > 0 it also depends on psi0 and i.
+    explain: 'At $\psi_0 = 0$, $i = 0$ the left side is $-161/81$, not $-161/27$; for $\psi_0 > 0$ and $i > 0$ it also depends on $\psi_0$ and $i$.'
   - id: alshammari2025:thm7:eq25_implies_eq26
-    location: Theorem 7 proof, start of the induction ((25) => (26) at i0)
+    location: 'Theorem 7 proof, start of the induction ((25) $\Rightarrow$ (26) at $i_0$)'
     quote: (D^2 g^{i_0})_n \geq 3^{-2i_0} \frac{1-\psi_0}{c} |\nabla(D^3 g^{i_0})_{n+1}|, \quad \forall n \in \mathbb{Z}, \quad (25) … As assumed, the initial sequence g^{i_0} clearly meets (26).
-    quantity: data meeting Condition-A (25) at level i0 = i (c the smallest constant) meet (26) at i0 (factor 3^-i0 instead of 3^-2i0), i0 = 0, 1, 2
+    quantity: 'data meeting Condition-A (25) at level $i_0 = i$ ($c$ the smallest constant) meet (26) at $i_0$ (factor $3^{-i_0}$ instead of $3^{-2i_0}$), $i_0 = 0, 1, 2$'
     published: true
     kind: proof_step
     relation: D2g(j) >= (1-psi)/c*3**(-i)*abs(nD3g(j+1))
@@ -2149,11 +2149,11 @@ claims:
     c_min: 3**(-2*i)*(1-psi)*abs(nD3g(j+1))/D2g(j)
     sample: convex
     corrected: false
-    explain: '(25) carries 3^-2i0, (26) 3^-i: for i0 >= 1 (25) is the weaker condition, so (26) does not follow at i0 (equal only for i0 = 0).'
+    explain: '(25) carries $3^{-2i_0}$, (26) $3^{-i}$: for $i_0 \ge 1$ (25) is the weaker condition, so (26) does not follow at $i_0$ (equal only for $i_0 = 0$).'
   - id: alshammari2025:eq26:induction_step
-    location: Theorem 7 proof, induction step (26) at i => (26) at i+1
+    location: 'Theorem 7 proof, induction step (26) at $i$ $\Rightarrow$ (26) at $i+1$'
     quote: $$(D^2 g^i)_n \geq \frac{1-\psi_0}{c} 3^{-i} |\nabla(D^3 g^i)_{n+1}|, \quad \forall n \in \mathbb{Z}. \quad (26)$$
-    quantity: 'one step: (26) at level i (c the smallest constant) implies (26) at level i+1, psi0 in (16), convex data, every reading and labelling'
+    quantity: 'one step: (26) at level $i$ ($c$ the smallest constant) implies (26) at level $i+1$, $\psi_0$ in (16), convex data, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(j) >= (1-psi)/c*3**(-(i+1))*abs(nD3G(j+1))
@@ -2166,7 +2166,7 @@ claims:
   - id: alshammari2025:thm7:proof_case_3n_minus_1_a
     location: Theorem 7 proof, case 3n-1, first inequality
     quote: (D^2 g^{i+1})_{3n-1} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{2}{3} (D^2 g^i)_n \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} \frac{161}{27} |\nabla(D^3 g^i)_{n+1}|.
-    quantity: the first inequality of the case 3n-1 for all data, psi0 in (16), c in 1/10, 1, 10, 1000, every reading and labelling
+    quantity: 'the first inequality of the case $3n-1$ for all data, $\psi_0$ in (16), $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j-1) - (1-psi)/c*3**(-(i+1))*abs(nD3G(3*j)) >= D2g(j-1)/3 + 2*D2g(j)/3 - 3**(-(i+1))*(1-psi)/c*161/27*abs(nD3g(j+1))
@@ -2177,7 +2177,7 @@ claims:
   - id: alshammari2025:thm7:proof_case_3n_minus_1_b
     location: Theorem 7 proof, case 3n-1, second inequality
     quote: (D^2 g^{i+1})_{3n-1} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|).
-    quantity: the second inequality of the case 3n-1 for all data, psi0 in (16), c in 1/10, 1, 10, 1000, every reading and labelling
+    quantity: 'the second inequality of the case $3n-1$ for all data, $\psi_0$ in (16), $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j-1) - (1-psi)/c*3**(-(i+1))*abs(nD3G(3*j)) >= 1/3*(D2g(j-1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+0))) + 2/3*(D2g(j+0) - 3**(-i)*(1-psi)/c*abs(nD3g(j+1)))
@@ -2188,7 +2188,7 @@ claims:
   - id: alshammari2025:thm7:proof_case_3n_a
     location: Theorem 7 proof, case 3n, first inequality
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
-    quantity: the first inequality of the case 3n (the bars read as |nabla D^3_n - 2 nabla D^3_(n+1) + nabla D^3_(n+2)|) for all data, psi0 in (16), c in 1/10 .. 1000
+    quantity: 'the first inequality of the case $3n$ (the bars read as $|\nabla D^3_n - 2 \nabla D^3_{n+1} + \nabla D^3_{n+2}|$) for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000'
     published: true
     kind: proof_step
     relation: D2G(3*j) - (1-psi)/c*3**(-(i+1))*abs(nD3G(3*j+1)) >= (D2g(j-1)+D2g(j)+D2g(j+1))/3 - 3**(-i)*(1-psi)/27*abs(21*nD3g(j)) - 3**(-(i+1))*(1-psi)/c*abs(nD3g(j)-2*nD3g(j+1)+nD3g(j+2))
@@ -2197,11 +2197,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: 'The psi0-term of (23) is not multiplied by 1/c: fails for some data and c (computed column).'
+    explain: 'The $\psi_0$-term of (23) is not multiplied by $1/c$: fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_b
     location: Theorem 7 proof, case 3n, second inequality
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
-    quantity: the second inequality of the case 3n as printed (no 3^-(i+1) on the left) for all data, psi0 in (16), c in 1/10 .. 1000
+    quantity: 'the second inequality of the case $3n$ as printed (no $3^{-(i+1)}$ on the left) for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000'
     published: true
     kind: proof_step
     relation: D2G(3*j) - (1-psi)/c*abs(nD3G(3*j+1)) >= 1/3*(D2g(j-1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+0))) + 1/3*(D2g(j+0) - 3**(-i)*(1-psi)/c*abs(nD3g(j+1))) + 1/3*(D2g(j+1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+2)))
@@ -2214,7 +2214,7 @@ claims:
   - id: alshammari2025:thm7:proof_case_3n_plus_1_a
     location: Theorem 7 proof, case 3n+1, first inequality
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
-    quantity: the first inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
+    quantity: 'the first inequality of the case $3n+1$ for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j+1) - (1-psi)/c*abs(nD3G(3*j+2)) >= 2*D2g(j)/3 + D2g(j+1)/3 - 3**(-(i+1))*(1-psi)/c*abs(nD3g(j+2)-nD3g(j+1))
@@ -2227,7 +2227,7 @@ claims:
   - id: alshammari2025:thm7:proof_case_3n_plus_1_b
     location: Theorem 7 proof, case 3n+1, second inequality
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
-    quantity: the second inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
+    quantity: 'the second inequality of the case $3n+1$ for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j+1) - (1-psi)/c*abs(nD3G(3*j+2)) >= 2/3*(D2g(j+0) - 3**(-i)*(1-psi)/c*abs(nD3g(j+1))) + 1/3*(D2g(j+1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+2)))
@@ -2240,57 +2240,57 @@ claims:
   - id: alshammari2025:lemma3:index_level
     location: Lemma 3, eq. (22)
     quote: (D^2R_B g^{i+1})_{3n} = \frac{1}{3}(D^2g^i)_{n-1}
-    quantity: the data R_B acts on in (22) (R_B g^i is the level-(i+1) sequence; its right side is in g^i)
+    quantity: 'the data $R_B$ acts on in (22) ($R_B g^i$ is the level-$(i+1)$ sequence; its right side is in $g^i$)'
     published: D^2R_B g^{i+1}
     kind: printed_label
     labels: [D^2R_B g^i]
     perturbed: D^2R_B g^i
     corrected: D^2R_B g^i
-    explain: R_B applied to g^(i+1) would be level i+2; the right sides are level-i differences, so (22) is about R_B g^i.
+    explain: '$R_B$ applied to $g^{i+1}$ would be level $i+2$; the right sides are level-$i$ differences, so (22) is about $R_B g^i$.'
   - id: alshammari2025:lemma2:proof_last_line_index
     location: Lemma 2 proof, case n = 3j + 2, last line
     quote: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
-    quantity: the index of the D^3 term in the conclusion of the case n = 3j+2
+    quantity: 'the index of the $D^3$ term in the conclusion of the case $n = 3j+2$'
     published: 3j+1
     kind: printed_label
     labels: [3j+2]
     perturbed: 3j+2
     corrected: 3j+2
-    explain: The case proves (20) at n = 3j+2, whose D^3 term is (D^3 g^(i+1))_(3j+2).
+    explain: 'The case proves (20) at $n = 3j+2$, whose $D^3$ term is $(D^3 g^{i+1})_{3j+2}$.'
   - id: alshammari2025:thm7:proof_case_labels
     location: Theorem 7 proof, case labels
     quote: To begin with, we consider the case of $3i - 1$ . … Next consider the case $3i$ . … Next consider the case $3i + 1$ .
-    quantity: the case labels of the proof (indices of g^(i+1)) against the indices the displayed lines use
+    quantity: 'the case labels of the proof (indices of $g^{i+1}$) against the indices the displayed lines use'
     published: 3i-1, 3i, 3i+1
     kind: printed_label
     labels: ['3n-1, 3n, 3n+1']
     perturbed: 3n-1, 3n, 3n+1
     corrected: 3n-1, 3n, 3n+1
-    explain: i is the level; the cases are the indices 3n-1, 3n, 3n+1 of g^(i+1).
+    explain: '$i$ is the level; the cases are the indices $3n-1$, $3n$, $3n+1$ of $g^{i+1}$.'
   - id: alshammari2025:lemma2:induction_range
     location: Lemma 2 proof, induction hypothesis
     quote: then for each $i \geq i_0$, … Under the assumption that (20) is satisfied for $i > i_0$ , we proceed to prove that
-    quantity: the range of levels of the induction hypothesis, against the range i >= i0 the base case i0 and (20) ('for each i >= i0') need
+    quantity: 'the range of levels of the induction hypothesis, against the range $i \ge i_0$ the base case $i_0$ and (20) (''for each $i \ge i_0$'') need'
     published: i > i_0
     kind: printed_label
     labels: [i \geq i_0]
     perturbed: i \geq i_0
     corrected: i \geq i_0
-    explain: With the hypothesis only for i > i0 the step from the base case i0 to i0+1 is not covered; i >= i0 is meant.
+    explain: 'With the hypothesis only for $i > i_0$ the step from the base case $i_0$ to $i_0+1$ is not covered; $i \ge i_0$ is meant.'
   - id: alshammari2025:thm7:induction_range
     location: Theorem 7 proof, induction hypothesis
     quote: beginning with a verification for all $i \geq i_0$, … Hence, supposing the inequality (26) holds for the case $i > i_0$ , we will check it for the case $i + 1$
-    quantity: the range of levels of the induction hypothesis, against the range i >= i0 the base case i0 and (26) ('for all i >= i0') need
+    quantity: 'the range of levels of the induction hypothesis, against the range $i \ge i_0$ the base case $i_0$ and (26) (''for all $i \ge i_0$'') need'
     published: i > i_0
     kind: printed_label
     labels: [i \geq i_0]
     perturbed: i \geq i_0
     corrected: i \geq i_0
-    explain: With the hypothesis only for i > i0 the step from the base case i0 to i0+1 is not covered; i >= i0 is meant.
+    explain: 'With the hypothesis only for $i > i_0$ the step from the base case $i_0$ to $i_0+1$ is not covered; $i \ge i_0$ is meant.'
   - id: alshammari2025:fig6:psi0_caption_vs_text
     location: Example 6 text vs Figure 6 caption
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$ … Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$'
-    quantity: the psi0 values of the Figure 6 caption (first, 5 values) and of the Example 6 text (second, 4 values, in the caption's order)
+    quantity: 'the $\psi_0$ values of the Figure 6 caption (first, 5 values) and of the Example 6 text (second, 4 values, in the caption''s order)'
     published:
       first: [6/7, 5/7, 4/7, 3/7, 2/7]
       second: [6/7, 5/7, 4/7, 3/7]
@@ -2302,7 +2302,7 @@ claims:
   - id: alshammari2025:fig5:psi0_caption_vs_text
     location: Example 5 text vs Figure 5 caption
     quote: The tension parameter $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$ … Limit functions for $\psi_0 = \frac{6}{7}$ (blue), $\psi_0 = \frac{5}{7}$ (red), $\psi_0 = \frac{4}{7}$ (green), $\psi_0 = \frac{3}{7}$ (gray)
-    quantity: the psi0 values of the Figure 5 caption (first) and of the Example 5 text (second, in the caption's order)
+    quantity: 'the $\psi_0$ values of the Figure 5 caption (first) and of the Example 5 text (second, in the caption''s order)'
     published:
       first: [6/7, 5/7, 4/7, 3/7]
       second: [6/7, 5/7, 4/7, 3/7]
@@ -2314,24 +2314,24 @@ claims:
   - id: alshammari2025:ex1:psi0_rule
     location: "Example 1 vs eq. (5)"
     quote: 'The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5)'
-    quantity: "tau of (5) for psi0 = 3^-i0, i0 = 1..7"
+    quantity: '$\tau$ of (5) for $\psi_0 = 3^{-i_0}$, $i_0 = 1, \dots, 7$'
     published: "1"
     kind: eq5_tau
     i0: [1, 2, 3, 4, 5, 6, 7]
     corrected: "3^i0"
     perturbed: "3"
-    explain: "(5) is psi0 = tau 3^-2i0, so psi0 = 3^-i0 is tau = 3^i0, not 1; Table 2 is computed for both readings and only (5) with tau = 1 gives the printed orders."
+    explain: '(5) is $\psi_0 = \tau 3^{-2i_0}$, so $\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$, not 1; Table 2 is computed for both readings and only (5) with $\tau = 1$ gives the printed orders.'
   - id: alshammari2025:ex2:deviation_grows
     location: "Example 2"
     quote: 'when ψ_0 increases toward 1 it becomes R_B -algorithm the curves deviate more significantly from the control polygon'
-    quantity: "gap 1 - xi(0) between a control point and the limit increases with psi0 = 0, 1/7, ..., 1"
+    quantity: 'gap $1 - \xi(0)$ between a control point and the limit increases with $\psi_0 = 0, 1/7, \dots, 1$'
     published: true
     kind: vertex_deviation
     psi0: ["0", "1/7", "2/7", "3/7", "4/7", "5/7", "6/7", "1"]
   - id: alshammari2025:ex2:psi0_zero_rd
     location: "Example 2"
     quote: 'when ψ_0 is set to 0, it corresponds the R_D -algorithm'
-    quantity: "R_A(0) is R_D"
+    quantity: '$R_A(0)$ is $R_D$'
     published: true
     kind: masks_equal
     a: ra_0
@@ -2339,7 +2339,7 @@ claims:
   - id: alshammari2025:ex3:no_oscillation_psi_5o7
     location: "Example 3"
     quote: 'The results show that R_A -algorithm effectively handles discontinuities without introducing unwanted oscillations'
-    quantity: "R_A(5/7) keeps the nine increasing samples of the step function increasing (4 steps, exact)"
+    quantity: '$R_A(5/7)$ keeps the nine increasing samples of the step function increasing (4 steps, exact)'
     published: true
     kind: shape_kept
     mask: ra_5o7
@@ -2349,7 +2349,7 @@ claims:
   - id: alshammari2025:ex3:no_oscillation_psi_6o7
     location: "Example 3 / Figure 3"
     quote: 'The results show that R_A -algorithm effectively handles discontinuities without introducing unwanted oscillations'
-    quantity: "R_A(6/7) keeps the step-function samples increasing (4 steps, exact)"
+    quantity: '$R_A(6/7)$ keeps the step-function samples increasing (4 steps, exact)'
     published: true
     kind: shape_kept
     mask: ra_6o7
@@ -2359,30 +2359,30 @@ claims:
   - id: alshammari2025:fig3:psi0_text_vs_caption
     location: "Example 3 text vs Figure 3 caption"
     quote: 'the algorithm is applied using fixed parameter value $\psi_0 = \frac{5}{7}$ [...] Figure 3. Discontinuous function with R_A -algorithm at $\psi_0 = 6/7$'
-    quantity: "psi0 of Example 3 (first) and of the caption of Figure 3 (second)"
+    quantity: '$\psi_0$ of Example 3 (first) and of the caption of Figure 3 (second)'
     published: {first: "5/7", second: "6/7"}
     corrected: {first: "5/7", second: "5/7"}
     perturbed: {first: "5/7", second: "5/7"}
     kind: printed_pair
     data: [0, "1/4", "1/2", "3/4", 2, "9/4", "5/2", "11/4", 3]
-    explain: "Example 3 says psi0 = 5/7, the caption of Figure 3 says 6/7; fig3 draws both."
+    explain: 'Example 3 says $\psi_0 = 5/7$, the caption of Figure 3 says 6/7; `fig3` draws both.'
     evidence: alshammari2025/fig3.json
   - id: alshammari2025:fig4:label_psi_m1o5
-    location: "Figure 4 caption, panel (a) C^0 continuity"
+    location: 'Figure 4 caption, panel (a) $C^0$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (a) C^0 continuity: exactly C^0"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (a) $C^0$ continuity: exactly $C^0$'
     published: 0
     kind: smoothness_grid
     mode: exact
     masks: [ra_m1o5]
     evidence: alshammari2025/fig4.json
     corrected: 1
-    explain: "R_A(-1/5) is certified C^1 (exact contractivity test with L <= max_L) and not C^2: the panel labelled C^0 shows a C^1 curve."
-    note: "the figure labels it C^0; exactly C^1 is computed"
+    explain: '$R_A(-1/5)$ is certified $C^1$ (exact contractivity test with $L \le$ `max_L`) and not $C^2$: the panel labelled $C^0$ shows a $C^1$ curve.'
+    note: 'the figure labels it $C^0$; exactly $C^1$ is computed'
   - id: alshammari2025:fig4:label_psi_0
-    location: "Figure 4 caption, panel (b) C^1 continuity"
+    location: 'Figure 4 caption, panel (b) $C^1$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (b) C^1 continuity: exactly C^1"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (b) $C^1$ continuity: exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -2390,9 +2390,9 @@ claims:
     evidence: alshammari2025/fig4.json
 
   - id: alshammari2025:fig4:label_psi_1
-    location: "Figure 4 caption, panel (c) C^2 continuity"
+    location: 'Figure 4 caption, panel (c) $C^2$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (c) C^2 continuity: exactly C^2"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (c) $C^2$ continuity: exactly $C^2$'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -2400,9 +2400,9 @@ claims:
     evidence: alshammari2025/fig4.json
 
   - id: alshammari2025:fig4:label_psi_5o7
-    location: "Figure 4 caption, panel (d) C^3 continuity"
+    location: 'Figure 4 caption, panel (d) $C^3$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (d) C^3 continuity: exactly C^3"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (d) $C^3$ continuity: exactly $C^3$'
     published: 3
     kind: smoothness_grid
     mode: exact
@@ -2659,17 +2659,17 @@ claims:
   - id: alshammari2025:ex5:condition_m
     location: "Example 5"
     quote: '$$(Dg^{i_0})_n \geq 3^{-2i_0} \frac{(1-\psi_0)}{c} |(D^3g^{i_0})_n|, \quad \forall n \in \mathbb{Z}, \quad (19)$$ … where $c > 0$ … and therefore fulfills Condition M for the refinement process'
-    quantity: "Table 3 data fulfil Condition-M (19) for some c > 0 (psi0 = 5/7; any psi0 < 1 of Example 5 gives the same), D^3 = D(D^2) as in (18)"
+    quantity: 'Table 3 data fulfil Condition-M (19) for some $c > 0$ ($\psi_0 = 5/7$; any $\psi_0 < 1$ of Example 5 gives the same), $D^3 = D(D^2)$ as in (18)'
     published: true
     kind: condition_m
     psi0: "5/7"
     y: ["0.0067", "0.018", "0.048", "0.12", "0.27", "0.50", "0.71", "0.91", "1.0", "1.0", "1.0"]
     corrected: false
-    explain: "Condition-M needs Dg_n >= (1-psi0)/c |D^3 g_n|; at the flat end Dg_n = 0 while D^3 g_n != 0, so no c > 0 works."
+    explain: 'Condition-M needs $Dg_n \ge (1-\psi_0)/c\, |D^3 g_n|$; at the flat end $Dg_n = 0$ while $D^3 g_n \ne 0$, so no $c > 0$ works.'
   - id: alshammari2025:ex5:table4
     location: "Table 4"
     quote: 'Table 4. First derivative of given monotonic function'
-    quantity: "Table 4 samples, to its printed digits, the first derivative e^-x/(1+e^-x)^2 of the logistic function (the monotone function the paper leaves unnamed)"
+    quantity: 'Table 4 samples, to its printed digits, the first derivative $e^{-x}/(1+e^{-x})^2$ of the logistic function (the monotone function the paper leaves unnamed)'
     published: true
     kind: samples_function
     candidate: logistic_derivative
@@ -2679,7 +2679,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_3o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 3/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 3/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2688,7 +2688,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_4o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 4/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 4/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2697,7 +2697,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_5o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 5/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 5/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2706,7 +2706,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_6o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 6/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 6/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2742,7 +2742,7 @@ claims:
   - id: alshammari2025:ex6:condition_a
     location: "Example 6"
     quote: 'and therefore fulfills Condition-A for the refinement process'
-    quantity: "Table 5 data fulfil Condition-A (psi0 = 5/7)"
+    quantity: 'Table 5 data fulfil Condition-A ($\psi_0 = 5/7$)'
     published: true
     kind: condition_a
     psi0: "5/7"
@@ -2751,30 +2751,30 @@ claims:
   - id: alshammari2025:ex6:convex_psi_2o7
     location: "Example 6 / Figure 6"
     quote: 'Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$ (a) and their 2nd derivative (b)'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 2/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 2/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
     compare: equal
     path: [verdicts, "psi0 = 2/7", kept]
     corrected: false
-    explain: "For psi0 = 2/7 the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16))."
+    explain: 'For $\psi_0 = 2/7$ the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16)).'
   - id: alshammari2025:ex6:convex_psi_3o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 3/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 3/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
     compare: equal
     path: [verdicts, "psi0 = 3/7", kept]
     corrected: false
-    explain: "For psi0 = 3/7, one of the four values the text names, the exact second derivative of the limit of the Table 5 data is negative somewhere (minimum -188/25), so the limit is not convex; 3/7 lies outside (16)."
+    explain: 'For $\psi_0 = 3/7$, one of the four values the text names, the exact second derivative of the limit of the Table 5 data is negative somewhere (minimum -188/25), so the limit is not convex; 3/7 lies outside (16).'
 
   - id: alshammari2025:ex6:convex_psi_4o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 4/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 4/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
@@ -2784,7 +2784,7 @@ claims:
   - id: alshammari2025:ex6:convex_psi_5o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 5/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 5/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
@@ -2794,7 +2794,7 @@ claims:
   - id: alshammari2025:ex6:convex_psi_6o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 6/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 6/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
@@ -2805,34 +2805,34 @@ claims:
   - id: alshammari2025:table2:orders_g1
     location: "Table 2, order g1"
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
-    quantity: "approximation order log3(e_i/e_(i+1)) for g1 = x^4, i0 = 2..7, under the setup Example 1 states (h = 3^-i0 on [0, 1/10]; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'approximation order $\log_3(e_i/e_{i+1})$ for $g_1 = x^4$, $i_0 = 2, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$ on $[0, 1/10]$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
     kind: table2_stated
     measure: orders
     readings: [example1_absolute, eq5_absolute]
     function: g1
     corrected: ["3.4", "4.0", "4.0", "4.0", "4.0", "4.0"]
-    explain: "Example 1 contradicts itself (psi0 = 3^-i0 is tau = 3^i0 in (5), not tau = 1); under neither half, with the stated density h = 3^-i0, are the orders 4.0 throughout: psi0 = 3^-i0 gives order 3 (Theorem 5 erratum), tau = 1 in (5) gives 4.0 only from i0 = 3 on. Only the unstated grid h = 3^-i0/10 with (5) reproduces the column (finding table2:closest_reading_g1)."
+    explain: 'Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); under neither half, with the stated density $h = 3^{-i_0}$, are the orders 4.0 throughout: $\psi_0 = 3^{-i_0}$ gives order 3 (Theorem 5 erratum), $\tau = 1$ in (5) gives 4.0 only from $i_0 = 3$ on. Only the unstated grid $h = 3^{-i_0}/10$ with (5) reproduces the column (finding `table2:closest_reading_g1`).'
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:orders_g2
     location: "Table 2, order g2"
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
-    quantity: "approximation order log3(e_i/e_(i+1)) for g2 = x^4 cos x, i0 = 2..7, under the setup Example 1 states (h = 3^-i0 on [0, 1/10]; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'approximation order $\log_3(e_i/e_{i+1})$ for $g_2 = x^4 \cos x$, $i_0 = 2, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$ on $[0, 1/10]$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
     kind: table2_stated
     measure: orders
     readings: [example1_absolute, eq5_absolute]
     function: g2
     corrected: ["3.0", "3.9", "4.0", "4.0", "4.0", "4.0"]
-    explain: "Example 1 contradicts itself (psi0 = 3^-i0 is tau = 3^i0 in (5), not tau = 1); under neither half, with the stated density h = 3^-i0, are the orders 4.0 throughout: psi0 = 3^-i0 gives order 3 (Theorem 5 erratum), tau = 1 in (5) gives 4.0 only from i0 = 3 on. Only the unstated grid h = 3^-i0/10 with (5) reproduces the column (finding table2:closest_reading_g2)."
+    explain: 'Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); under neither half, with the stated density $h = 3^{-i_0}$, are the orders 4.0 throughout: $\psi_0 = 3^{-i_0}$ gives order 3 (Theorem 5 erratum), $\tau = 1$ in (5) gives 4.0 only from $i_0 = 3$ on. Only the unstated grid $h = 3^{-i_0}/10$ with (5) reproduces the column (finding `table2:closest_reading_g2`).'
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:values_g1
     location: "Table 2, max error g1"
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — |'
-    quantity: "maximum errors sup_[0, 1/10] |R_A^inf g^0 - g| for g1, i0 = 1..7, under the setup Example 1 states (h = 3^-i0; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'maximum errors $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ for $g_1$, $i_0 = 1, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["9.5e-5", "1.17e-6", "1.4e-8", "1.79e-10", "2.21e-12", "2.72e-14", "3.36e-16"]
     corrected: ["3.4e-3", "8.14e-5", "1.1e-6", "1.31e-8", "1.61e-10", "1.99e-12", "2.46e-14"]
-    explain: "No reading of the setup (and no other computed reading) reproduces the printed errors; the printed column is almost exactly C 81^-i0."
+    explain: 'No reading of the setup (and no other computed reading) reproduces the printed errors; the printed column is almost exactly $C\, 81^{-i_0}$.'
     kind: table2_stated
     measure: values
     readings: [example1_absolute, eq5_absolute]
@@ -2841,7 +2841,7 @@ claims:
   - id: alshammari2025:table2:values_g2
     location: "Table 2, max error g2"
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — |'
-    quantity: "maximum errors sup_[0, 1/10] |R_A^inf g^0 - g| for g2, i0 = 1..7, under the setup Example 1 states (h = 3^-i0; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'maximum errors $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ for $g_2$, $i_0 = 1, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["9.4e-5", "1.2e-6", "1.4e-8", "1.8e-10", "2.2e-12", "2.7e-14", "3.34e-16"]
     corrected: ["2.1e-3", "7.8e-5", "1.0e-6", "1.3e-8", "1.6e-10", "2.0e-12", "2.46e-14"]
     explain: "As for g1."
@@ -2854,7 +2854,7 @@ claims:
   - id: alshammari2025:sect2:partition_of_unity
     location: "Sect. 2, necessary condition for convergence"
     quote: '$$\sum_{n \in \mathbb{Z}} m_{l-3n} = 1, \quad l = 0, 1, 2.$$'
-    quantity: "the masks of R_A(0), R_A(3/7), R_A(5/7), R_A(1) satisfy the three sum rules"
+    quantity: 'the masks of $R_A(0)$, $R_A(3/7)$, $R_A(5/7)$, $R_A(1)$ satisfy the three sum rules'
     published: true
     kind: property
     property: satisfies_sum_rules
@@ -2870,77 +2870,77 @@ claims:
   - id: alshammari2025:sect3:q2_definition_symbol
     location: "Sect. 3.2, notation before Theorem 1"
     quote: 'We use the following notation: for $q \in \Pi_3$ and $i \in \mathbb{N}_0$, … $$Q_n^i := q(n3^{-i}) \text{ and } q^{(2), i+1} := \mathbb{D}_2(q^2)$$'
-    quantity: "the sequence D_2 acts on in the definition of q^(2),i+1 (the level-i samples q^i = Q^i of the same display; the proof of Theorem 1 applies (6) to q^i and D_2 to q^(2),i)"
+    quantity: 'the sequence $\mathbb{D}_2$ acts on in the definition of $q^{(2),i+1}$ (the level-$i$ samples $q^i = Q^i$ of the same display; the proof of Theorem 1 applies (6) to $q^i$ and $\mathbb{D}_2$ to $q^{(2),i}$)'
     published: '\mathbb{D}_2(q^2)'
     kind: printed_label
     labels: ['\mathbb{D}_2(q^i)', '\mathbb{D}_2(Q^i)']
     perturbed: '\mathbb{D}_2(q^i)'
     corrected: '\mathbb{D}_2(q^i)'
-    explain: "q^2 is not a level (q^i, Q^i are the level-i samples) and read as the square of q it is a polynomial of degree 6, outside Pi_3 where D_2 of it would not vanish as the proof needs; (10) holds exactly with D_2(q^i)."
+    explain: '$q^2$ is not a level ($q^i$, $Q^i$ are the level-$i$ samples) and read as the square of $q$ it is a polynomial of degree 6, outside $\Pi_3$ where $\mathbb{D}_2$ of it would not vanish as the proof needs; (10) holds exactly with $\mathbb{D}_2(q^i)$.'
   - id: alshammari2025:eq2:operator_subscript
     location: "Sect. 2, eq. (2) and the sentence after it"
     quote: '$$\begin{cases} (D_k g^i)_n := 3^i(g_n^i - g_{n-1}^i), \\ (D_k^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i + g_{n+1}^i). \end{cases} \quad (2)$$ … That is, $Dg_n^i := D_i g_n^i$'
-    quantity: "the subscript of the divided-difference operators defined in (2): the level index i of the factor 3^i (the next sentence writes D_i; k is defined nowhere in the paper)"
+    quantity: 'the subscript of the divided-difference operators defined in (2): the level index $i$ of the factor $3^i$ (the next sentence writes $D_i$; $k$ is defined nowhere in the paper)'
     published: 'D_k'
     kind: printed_label
     labels: ['D_i']
     perturbed: 'D_i'
     corrected: 'D_i'
-    explain: "The factor 3^i of (2) is the level of g^i, and the next sentence abbreviates D_i; the printed subscript k is never defined."
+    explain: 'The factor $3^i$ of (2) is the level of $g^i$, and the next sentence abbreviates $D_i$; the printed subscript $k$ is never defined.'
   - id: alshammari2025:def1:limit_symbol
     location: "Sect. 2, Definition 1"
     quote: 'Definition 1 A technique for ternary refinement algorithm when a limit function $R_A^\infty f^0 \in C(\mathbb{R})$ exists and $R_A^\infty g^0$ displays complex behavior for some initial non-zero values'
-    quantity: "the initial data of the limit function in Definition 1 (the definition is about R_A applied to g^0; f^0 is defined nowhere in the paper)"
+    quantity: 'the initial data of the limit function in Definition 1 (the definition is about $R_A$ applied to $g^0$; $f^0$ is defined nowhere in the paper)'
     published: 'R_A^\infty f^0'
     kind: printed_label
     labels: ['R_A^\infty g^0']
     perturbed: 'R_A^\infty g^0'
     corrected: 'R_A^\infty g^0'
-    explain: "Definition 1 defines uniform convergence of R_A applied to g^0 (its (3) and the same sentence use g^0); f^0 occurs nowhere else."
+    explain: 'Definition 1 defines uniform convergence of $R_A$ applied to $g^0$ (its (3) and the same sentence use $g^0$); $f^0$ occurs nowhere else.'
   - id: alshammari2025:thm1:proof_last_display
     location: "Theorem 1 proof, last display"
     quote: 'Here, the mathematical induction is done, so we can easily find that … $$q_{3n+v}^{(2), i+1} = q''''(n3^{-i}) + O(3^{-i}) \text{ for } v = 0, 1, 2.$$'
-    quantity: "factor C in q^(2),i+1_(3n+v) = C q''(n 3^-i) + O(3^-i), q^(2),i+1 := D_2(q^i) with D_2 of (7), D^2 of (2) (cubic q = 1 + 2x + 3x^2 + 4x^3)"
+    quantity: 'factor $C$ in $q^{(2),i+1}_{3n+v} = C q''''(n 3^{-i}) + O(3^{-i})$, $q^{(2),i+1} := \mathbb{D}_2(q^i)$ with $\mathbb{D}_2$ of (7), $D^2$ of (2) (cubic $q = 1 + 2x + 3x^2 + 4x^3$)'
     published: "1"
     kind: d2_cubic_factor
     q: [1, 2, 3, 4]
     corrected: "21"
-    explain: "D_2(q^i)_(3n) = 21 (D^2 q^i)_n = 21 q''(n 3^-i) by (7) (weights 21, 14 + 7, 7 + 14): the factor is 21, not 1; with it and the sum 9/8 of (10), Theorem 1's constant is 21 * 9/8 / 81 = 7/24."
+    explain: '$\mathbb{D}_2(q^i)_{3n} = 21 (D^2 q^i)_n = 21 q''''(n 3^{-i})$ by (7) (weights 21, 14 + 7, 7 + 14): the factor is 21, not 1; with it and the sum 9/8 of (10), Theorem 1''s constant is $21 \cdot 9/8 / 81 = 7/24$.'
   - id: alshammari2025:lemma1:eq13_level_factor
     location: "Lemma 1 proof, eq. (13)"
     quote: '$$(R_A \hat{g}^i)_{3n+1} = (R_D \hat{g}^i)_{3n+1} + \frac{\tau}{81} 3^{-2i_0} \mathbb{D}_2(\hat{g}^i)_{3n+1}. \quad (13)$$'
-    quantity: "power p of the level factor 3^-pi in (13) (printed: none, p = 0), against (6) with psi0 = tau 3^-2i0 (g = x^2, i0 = 1, i = 0..3)"
+    quantity: 'power $p$ of the level factor $3^{-pi}$ in (13) (printed: none, $p = 0$), against (6) with $\psi_0 = \tau 3^{-2i_0}$ ($g = x^2$, $i_0 = 1$, $i = 0, \dots, 3$)'
     published: 0
     kind: lemma1_scaling
     variant: eq13
     i0: [1]
     corrected: 2
-    explain: "(6) has R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7) built from the scaled D^2 of (2); (13) drops the level factor 3^-2i."
+    explain: '(6) has $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7) built from the scaled $D^2$ of (2); (13) drops the level factor $3^{-2i}$.'
   - id: alshammari2025:lemma1:d2_order
     location: "Lemma 1 proof, after (13)"
     quote: 'Clearly $\mathbb{D}_2(\hat{g}^i)_{3n+1} = O(3^{-2i})$ for $n \in \mathbb{Z}$ because g is C^3 and g'''' is bounded'
-    quantity: "order p of D_2(g^i)_(3n+1) = O(3^-pi) with D_2 of (7), D^2 of (2), g = x^2 (printed p = 2)"
+    quantity: 'order $p$ of $\mathbb{D}_2(g^i)_{3n+1} = O(3^{-pi})$ with $\mathbb{D}_2$ of (7), $D^2$ of (2), $g = x^2$ (printed $p = 2$)'
     published: 2
     kind: lemma1_scaling
     variant: d2_order
     corrected: 0
-    explain: "With the scaled D^2 of (2), D_2(g^i)_(3n+1) -> 21 g'': O(1), not O(3^-2i); the claim holds for the unscaled second difference of (1), which is what compensates the factor 3^-2i that (13) drops."
+    explain: 'With the scaled $D^2$ of (2), $\mathbb{D}_2(g^i)_{3n+1} \to 21 g''''$: $O(1)$, not $O(3^{-2i})$; the claim holds for the unscaled second difference of (1), which is what compensates the factor $3^{-2i}$ that (13) drops.'
   - id: alshammari2025:thm4:c3_step_order_word
     location: 'Theorem 4 proof, $C^3$ step'
     quote: 'Let us assume that the third order difference $R_{A,4}$ with the symbol'
-    quantity: "order of the difference scheme of the C^3 step: the word 'third order' (first) vs the index of R_{A,4} (second)"
+    quantity: 'order of the difference scheme of the $C^3$ step: the word ''third order'' (first) vs the index of $R_{A,4}$ (second)'
     published: {first: "3", second: "4"}
     corrected: {first: "4", second: "4"}
     kind: printed_pair
-    explain: "R_{A,4} (symbol L_4, mask m^[4]) is the fourth-order divided-difference scheme; the C^2 step already used the third-order one, R_{A,3}."
+    explain: '$R_{A,4}$ (symbol $L_4$, mask $m^{[4]}$) is the fourth-order divided-difference scheme; the $C^2$ step already used the third-order one, $R_{A,3}$.'
   - id: alshammari2025:ex1:level_count
     location: "Example 1 vs Table 2"
     quote: 'with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — | … | 3^{-7} | 3.36×10^{-16} | 4.0 | 3.34×10^{-16} | 4.0 |'
-    quantity: "the sampling levels: Example 1 text, i = 0..7 (first) vs the densities of Table 2, 3^-1..3^-7 (second)"
+    quantity: 'the sampling levels: Example 1 text, $i = 0, \dots, 7$ (first) vs the densities of Table 2, $3^{-1}, \dots, 3^{-7}$ (second)'
     published: {first: ["0", "1", "2", "3", "4", "5", "6", "7"], second: ["1", "2", "3", "4", "5", "6", "7"]}
     corrected: {first: ["1", "2", "3", "4", "5", "6", "7"], second: ["1", "2", "3", "4", "5", "6", "7"]}
     kind: printed_pair
-    explain: "The text names eight levels i = 0..7 (and the index i, not i0); Table 2 has seven rows, densities 3^-1..3^-7 (i0 = 1..7)."
+    explain: 'The text names eight levels $i = 0, \dots, 7$ (and the index $i$, not $i_0$); Table 2 has seven rows, densities $3^{-1}, \dots, 3^{-7}$ ($i_0 = 1, \dots, 7$).'
   - id: alshammari2025:ex1:theorem_reference
     location: "Example 1"
     quote: 'we evaluate the approximation orders predicted by Theorem 4.4 using the following two functions … These numerical results are consistent with the theoretical results in Theorem 5.'
