@@ -1088,14 +1088,14 @@ claims:
   - id: alshammari2025:sect2:bspline_generates
     location: "Sect. 2, after Definition 3"
     quote: 'R_B -algorithm of degree $c \in \mathbb{N}$ is known to generate Π_c , but only reproduce Π_1'
-    quantity: "cubic B-spline b3 generates Pi_3"
+    quantity: 'cubic B-spline `b3` generates $\Pi_3$'
     published: 3
     kind: generation_degree
     masks: [b3]
   - id: alshammari2025:sect2:bspline_reproduces
     location: "Sect. 2, after Definition 3"
     quote: 'R_B -algorithm of degree $c \in \mathbb{N}$ is known to generate Π_c , but only reproduce Π_1'
-    quantity: "B-splines b2, b3, b4 reproduce exactly Pi_1"
+    quantity: 'B-splines `b2`, `b3`, `b4` reproduce exactly $\Pi_1$'
     published: 1
     kind: reproduction_degree
     masks: [b2, b3, b4]
@@ -1457,7 +1457,7 @@ claims:
     corrected: [0, 0]
     explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_4 = 3^4 L/(1+a+a^2)^4 = (1+a+a^2)^0/3^0 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:m1
-    location: "Theorem 4 proof, m^[1]"
+    location: 'Theorem 4 proof, $m^{[1]}$'
     quote: '\frac{-4+7\psi_0}{27}, \frac{-1+7\psi_0}{27}, \frac{5+7\psi_0}{27}, \frac{26-14\psi_0}{27}, \frac{29-14\psi_0}{27}'
     quantity: 'first divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/27", "2/27", "8/27", "20/27", "23/27", "20/27", "8/27", "2/27", "-1/27"]
@@ -1474,7 +1474,7 @@ claims:
     property: d1_satisfies_sum_rules
     masks: [ra_3o7, ra_5o7]
   - id: alshammari2025:thm4:m2
-    location: "Theorem 4 proof, m^[2]"
+    location: 'Theorem 4 proof, $m^{[2]}$'
     quote: '\frac{-4+7\psi_0}{9}, \frac{1}{3}, \frac{2}{3}, \frac{17-14\psi_0}{9}, \frac{2}{3}, \frac{1}{3}, \frac{-4+7\psi_0}{9}'
     quantity: 'second divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/9", "1/3", "2/3", "11/9", "2/3", "1/3", "-1/9"]
@@ -1483,7 +1483,7 @@ claims:
     divided_difference: 2
     note: 'printed $m^{[2]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m3
-    location: "Theorem 4 proof, m^[3]"
+    location: 'Theorem 4 proof, $m^{[3]}$'
     quote: '\frac{-4+7\psi_0}{3}, \frac{7-7\psi_0}{3}, 1, \frac{7-7\psi_0}{3}, \frac{-4+7\psi_0}{3}'
     quantity: 'third divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/3", "4/3", "1", "4/3", "-1/3"]
@@ -1492,7 +1492,7 @@ claims:
     divided_difference: 3
     note: 'printed $m^{[3]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m4
-    location: "Theorem 4 proof, m^[4]"
+    location: 'Theorem 4 proof, $m^{[4]}$'
     quote: '$$m^{[4]} := (-4+7\psi_0, 11-14\psi_0, -4+7\psi_0),$$'
     quantity: 'fourth divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1", "5", "-1"]
@@ -1695,7 +1695,7 @@ claims:
     statement: lemma2
     psi_range: ["0", "1"]
     corrected: false
-    explain: "A random strictly increasing data set satisfying Condition-M with its smallest c breaks (20) after one step (computed column)."
+    explain: 'A random strictly increasing data set satisfying Condition-M with its smallest $c$ breaks (20) after one step (computed column).'
   - id: alshammari2025:eq21:lemma2_3j_bound
     location: "Lemma 2 proof, before (21)"
     quote: '$$|(D^3 g^{i+1})_{3j}| \leq 7|(D^3 g^i)_j|.$$'
@@ -1784,7 +1784,7 @@ claims:
     psi_range: ["4/7", "1"]
   # ---- Sect. 5, proof steps and labels (kind proof_step: subdiv.repro.checks_proofs) ----
   - id: alshammari2025:eq17:rule_3n
-    location: eq. (17), rule 3n
+    location: 'eq. (17), rule $3n$'
     quote: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
     quantity: '(17) rule $3n$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
@@ -1797,9 +1797,9 @@ claims:
     corrected: false
     explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n$ holds at the index one lower, $3n-1$.'
   - id: alshammari2025:eq17:rule_3n_labels18
-    location: eq. (17), rule 3n
+    location: 'eq. (17), rule $3n$'
     quote: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n with the level-(i+1) data indexed one place later than (4) (the labelling of (17)-(18))
+    quantity: '(17) rule $3n$ with the level-$(i+1)$ data indexed one place later than (4) (the labelling of (17)-(18))'
     published: true
     kind: proof_step
     relation: DB(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9
@@ -1808,7 +1808,7 @@ claims:
     psi0: [1/2]
     count: 3
   - id: alshammari2025:eq18:rule_3n
-    location: eq. (18), rule 3n
+    location: 'eq. (18), rule $3n$'
     quote: (Dg^{i+1})_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
     quantity: '(18) rule $3n$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
@@ -1821,7 +1821,7 @@ claims:
     corrected: false
     explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n$; it holds at index $3n-1$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n_labels18
-    location: eq. (18), rule 3n
+    location: 'eq. (18), rule $3n$'
     quote: (Dg^{i+1})_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
     quantity: '(18) rule $3n$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
@@ -1832,7 +1832,7 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
   - id: alshammari2025:eq17:rule_3n1
-    location: eq. (17), rule 3n+1
+    location: 'eq. (17), rule $3n+1$'
     quote: (DR_B g^i)_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1}
     quantity: '(17) rule $3n+1$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
@@ -1845,9 +1845,9 @@ claims:
     corrected: false
     explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n+1$ holds at the index one lower, $3n$.'
   - id: alshammari2025:eq17:rule_3n1_labels18
-    location: eq. (17), rule 3n+1
+    location: 'eq. (17), rule $3n+1$'
     quote: (DR_B g^i)_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n+1 with the level-(i+1) data indexed one place later than (4) (the labelling of (17)-(18))
+    quantity: '(17) rule $3n+1$ with the level-$(i+1)$ data indexed one place later than (4) (the labelling of (17)-(18))'
     published: true
     kind: proof_step
     relation: DB(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9
@@ -1856,7 +1856,7 @@ claims:
     psi0: [1/2]
     count: 3
   - id: alshammari2025:eq18:rule_3n1
-    location: eq. (18), rule 3n+1
+    location: 'eq. (18), rule $3n+1$'
     quote: (Dg^{i+1})_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
     quantity: '(18) rule $3n+1$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
@@ -1869,7 +1869,7 @@ claims:
     corrected: false
     explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n+1$; it holds at index $3n$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n1_labels18
-    location: eq. (18), rule 3n+1
+    location: 'eq. (18), rule $3n+1$'
     quote: (Dg^{i+1})_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
     quantity: '(18) rule $3n+1$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
@@ -1880,7 +1880,7 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
   - id: alshammari2025:eq17:rule_3n2
-    location: eq. (17), rule 3n+2
+    location: 'eq. (17), rule $3n+2$'
     quote: (DR_B g^i)_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2}
     quantity: '(17) rule $3n+2$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
@@ -1893,9 +1893,9 @@ claims:
     corrected: false
     explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n+2$ holds at the index one lower, $3n+1$.'
   - id: alshammari2025:eq17:rule_3n2_labels18
-    location: eq. (17), rule 3n+2
+    location: 'eq. (17), rule $3n+2$'
     quote: (DR_B g^i)_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2}
-    quantity: (17) rule 3n+2 with the level-(i+1) data indexed one place later than (4) (the labelling of (17)-(18))
+    quantity: '(17) rule $3n+2$ with the level-$(i+1)$ data indexed one place later than (4) (the labelling of (17)-(18))'
     published: true
     kind: proof_step
     relation: DB(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9
@@ -1904,7 +1904,7 @@ claims:
     psi0: [1/2]
     count: 3
   - id: alshammari2025:eq18:rule_3n2
-    location: eq. (18), rule 3n+2
+    location: 'eq. (18), rule $3n+2$'
     quote: (Dg^{i+1})_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_{n+1}]
     quantity: '(18) rule $3n+2$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
@@ -1917,7 +1917,7 @@ claims:
     corrected: false
     explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n+2$; it holds at index $3n+1$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n2_labels18
-    location: eq. (18), rule 3n+2
+    location: 'eq. (18), rule $3n+2$'
     quote: (Dg^{i+1})_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_{n+1}]
     quantity: '(18) rule $3n+2$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
@@ -1928,7 +1928,7 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
   - id: alshammari2025:lemma2:proof_3j_identity
-    location: Lemma 2 proof, case n = 3j, first line
+    location: 'Lemma 2 proof, case $n = 3j$, first line'
     quote: (D^3g^{i+1})_{3j} = 7 \cdot 3^{2(i+1)} ((Dg^{i+1})_{3j-1} - 2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1})
     quantity: 'the first displayed line of the case $3j$, every reading of $D^3$ and both labellings'
     published: true
@@ -1940,7 +1940,7 @@ claims:
     corrected: false
     explain: 'Under $D^3 = D^2(D)$ the right side is $7 (D^3 g^{i+1})_{3j}$: the factor 7 is spurious; no reading gives it.'
   - id: alshammari2025:lemma2:proof_3j_expansion
-    location: Lemma 2 proof, case n = 3j, second line
+    location: 'Lemma 2 proof, case $n = 3j$, second line'
     quote: = 7(D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j).
     quantity: '$(D^3 g^{i+1})_{3j} = 7 (D^3 g^i)_j - \frac{1-\psi_0}{9} 7 (21 - 42 + 21)(D^3 g^i)_j$, every reading and labelling'
     published: true
@@ -1952,7 +1952,7 @@ claims:
     corrected: false
     explain: 'The bracket vanishes; the true relation (labelling of (18), $D^3 = D(D^2)$) is $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ (the middle tap 1 of $m^{[3]}$).'
   - id: alshammari2025:lemma2:proof_3j1_expansion
-    location: Lemma 2 proof, case n = 3j + 1, first line
+    location: 'Lemma 2 proof, case $n = 3j + 1$, first line'
     quote: (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j)
     quantity: '$(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j$ (the bracket vanishes), every reading and labelling'
     published: true
@@ -1961,9 +1961,9 @@ claims:
     readings: [D(D2), D2(D), forward, centred, D(D2)|(18), D2(D)|(18), forward|(18), centred|(18)]
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
-    note: holds only under readings in which (18) fails (forward with (4)'s indices, centred in (18)'s labelling); as derived from (18) it fails (row lemma2:proof_3j1_expansion_from18, erratum lemma2-d3-refinement)
+    note: 'holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling); as derived from (18) it fails (row `lemma2:proof_3j1_expansion_from18`, erratum `lemma2-d3-refinement`)'
   - id: alshammari2025:lemma2:proof_3j1_bound
-    location: Lemma 2 proof, case n = 3j + 1, bound
+    location: 'Lemma 2 proof, case $n = 3j + 1$, bound'
     quote: '|(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j|.'
     quantity: '$|(D^3 g^{i+1})_{3j+1}| \le 7 |(D^3 g^i)_j|$, every reading and labelling'
     published: true
@@ -1972,9 +1972,9 @@ claims:
     readings: [D(D2), D2(D), forward, centred, D(D2)|(18), D2(D)|(18), forward|(18), centred|(18)]
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
-    note: holds only under readings in which (18) fails (forward with (4)'s indices, centred in (18)'s labelling); as derived from (18) it fails (row lemma2:proof_3j1_bound_from18, erratum lemma2-d3-refinement)
+    note: 'holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling); as derived from (18) it fails (row `lemma2:proof_3j1_bound_from18`, erratum `lemma2-d3-refinement`)'
   - id: alshammari2025:lemma2:proof_3j1_expansion_from18
-    location: Lemma 2 proof, case n = 3j + 1, first line (derived from (18))
+    location: 'Lemma 2 proof, case $n = 3j + 1$, first line (derived from (18))'
     quote: From the discussion above and the identities in (18), it follows that … (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j)
     quantity: 'the line under every reading and labelling of $D^3$ in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)'
     published: true
@@ -1990,7 +1990,7 @@ claims:
     corrected: false
     explain: 'The line holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling: `lemma2:proof_3j1_expansion`); where (18) holds ($D^3 = D(D^2) = D^2(D)$, (18)''s labelling) $(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j$ is false: the true relation is $(7-7\psi_0)/3\, (D^3 g^i)_j + (7\psi_0-4)/3\, (D^3 g^i)_{j+1}$.'
   - id: alshammari2025:lemma2:proof_3j1_bound_from18
-    location: Lemma 2 proof, case n = 3j + 1, bound (derived from (18))
+    location: 'Lemma 2 proof, case $n = 3j + 1$, bound (derived from (18))'
     quote: From the discussion above and the identities in (18), it follows that … |(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j|.
     quantity: 'the bound under every reading and labelling of $D^3$ in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)'
     published: true
@@ -2008,7 +2008,7 @@ claims:
   - id: alshammari2025:eq21:inequality_3j
     location: Lemma 2 proof, (21)
     quote: where $c > 0$ … (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
-    quantity: (21) for all data and every c > 0 of Definition 4 (c in 1/10, 1, 10, 1000), every reading and labelling
+    quantity: '(21) for all data and every $c > 0$ of Definition 4 ($c$ in 1/10, 1, 10, 1000), every reading and labelling'
     published: true
     kind: proof_step
     relation: DG(3*j) - 3**(-2*(i+1))*(1-psi)/c*abs(D3G(3*j)) >= 2/9*(Dg(j-1)-3**(-2*i)*(1-psi)/c*abs(D3g(j-1))) + 5/9*(Dg(j+0)-3**(-2*i)*(1-psi)/c*abs(D3g(j+0))) + 2/9*(Dg(j+1)-3**(-2*i)*(1-psi)/c*abs(D3g(j+1)))
@@ -2019,9 +2019,9 @@ claims:
     corrected: false
     explain: '(18) leaves the term $-3^{-2i} (1-\psi_0) 21/81 (D^3 g^i)_j$, which is not multiplied by $1/c$: for large $c$ it dominates and (21) fails.'
   - id: alshammari2025:lemma2:proof_3j1_inequality
-    location: Lemma 2 proof, case n = 3j + 1, inequality
+    location: 'Lemma 2 proof, case $n = 3j + 1$, inequality'
     quote: where $c > 0$ … (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
-    quantity: the 3j+1 analogue of (21) for all data and c in 1/10, 1, 10, 1000, every reading and labelling
+    quantity: 'the $3j+1$ analogue of (21) for all data and $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: DG(3*j+1) - 3**(-2*(i+1))*(1-psi)/c*abs(D3G(3*j+1)) >= 1/9*(Dg(j-1)-3**(-2*i)*(1-psi)/c*abs(D3g(j-1))) + 4/9*(Dg(j+0)-3**(-2*i)*(1-psi)/c*abs(D3g(j+0))) + 4/9*(Dg(j+1)-3**(-2*i)*(1-psi)/c*abs(D3g(j+1)))
@@ -2032,7 +2032,7 @@ claims:
     corrected: false
     explain: 'As for (21): the $D^3$ term of (18) is not multiplied by $1/c$.'
   - id: alshammari2025:lemma2:proof_3j2_bound
-    location: Lemma 2 proof, case n = 3j + 2, bound
+    location: 'Lemma 2 proof, case $n = 3j + 2$, bound'
     quote: '|(D^3 g^{i+1})_{3j+2}| \leq \frac{49}{3} |(D^3 g^i)_j| + \frac{-28}{3} |(D^3 g^i)_{j+1}|.'
     quantity: '$|(D^3 g^{i+1})_{3j+2}| \le 49/3 |(D^3 g^i)_j| - 28/3 |(D^3 g^i)_{j+1}|$, every reading and labelling'
     published: true
@@ -2044,7 +2044,7 @@ claims:
     corrected: false
     explain: 'The right side is negative whenever $28|D^3 g_{j+1}| > 49|D^3 g_j|$; the true relation (labelling of (18), $D^3 = D(D^2)$) is $(D^3 g^{i+1})_{3j+2} = (7\psi_0-4)/3\, (D^3 g^i)_j + (7-7\psi_0)/3\, (D^3 g^i)_{j+1}$.'
   - id: alshammari2025:lemma2:proof_last_line
-    location: Lemma 2 proof, case n = 3j + 2, last line
+    location: 'Lemma 2 proof, case $n = 3j + 2$, last line'
     quote: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
     quantity: 'the last line (as printed, index $3j+1$ in the $D^3$ term) under the induction hypothesis (20) at level $i$, $c$ the smallest constant for it, increasing data'
     published: true
@@ -2122,7 +2122,7 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: No reading gives it (see lemma5:eq24_first for the true factors).
+    explain: 'No reading gives it (see `lemma5:eq24_first` for the true factors).'
   - id: alshammari2025:lemma5:proof_arithmetic
     location: Lemma 5 proof, second to third line
     quote: '&= -\frac{161}{27} \nabla(D^3 g^i)_{n+1},'
@@ -2164,7 +2164,7 @@ claims:
     c_min: (1-psi)*3**(-i)*abs(nD3g(j+1))/D2g(j)
     sample: convex
   - id: alshammari2025:thm7:proof_case_3n_minus_1_a
-    location: Theorem 7 proof, case 3n-1, first inequality
+    location: 'Theorem 7 proof, case $3n-1$, first inequality'
     quote: (D^2 g^{i+1})_{3n-1} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{2}{3} (D^2 g^i)_n \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} \frac{161}{27} |\nabla(D^3 g^i)_{n+1}|.
     quantity: 'the first inequality of the case $3n-1$ for all data, $\psi_0$ in (16), $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
@@ -2175,7 +2175,7 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
   - id: alshammari2025:thm7:proof_case_3n_minus_1_b
-    location: Theorem 7 proof, case 3n-1, second inequality
+    location: 'Theorem 7 proof, case $3n-1$, second inequality'
     quote: (D^2 g^{i+1})_{3n-1} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|).
     quantity: 'the second inequality of the case $3n-1$ for all data, $\psi_0$ in (16), $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
@@ -2186,7 +2186,7 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
   - id: alshammari2025:thm7:proof_case_3n_a
-    location: Theorem 7 proof, case 3n, first inequality
+    location: 'Theorem 7 proof, case $3n$, first inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
     quantity: 'the first inequality of the case $3n$ (the bars read as $|\nabla D^3_n - 2 \nabla D^3_{n+1} + \nabla D^3_{n+2}|$) for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000'
     published: true
@@ -2199,7 +2199,7 @@ claims:
     corrected: false
     explain: 'The $\psi_0$-term of (23) is not multiplied by $1/c$: fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_b
-    location: Theorem 7 proof, case 3n, second inequality
+    location: 'Theorem 7 proof, case $3n$, second inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
     quantity: 'the second inequality of the case $3n$ as printed (no $3^{-(i+1)}$ on the left) for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000'
     published: true
@@ -2210,9 +2210,9 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: Fails for some data and c (computed column).
+    explain: 'Fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_plus_1_a
-    location: Theorem 7 proof, case 3n+1, first inequality
+    location: 'Theorem 7 proof, case $3n+1$, first inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
     quantity: 'the first inequality of the case $3n+1$ for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000, every reading and labelling'
     published: true
@@ -2223,9 +2223,9 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: Fails for some data and c (computed column).
+    explain: 'Fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_plus_1_b
-    location: Theorem 7 proof, case 3n+1, second inequality
+    location: 'Theorem 7 proof, case $3n+1$, second inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
     quantity: 'the second inequality of the case $3n+1$ for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000, every reading and labelling'
     published: true
@@ -2236,7 +2236,7 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: Fails for some data and c (computed column).
+    explain: 'Fails for some data and $c$ (computed column).'
   - id: alshammari2025:lemma3:index_level
     location: Lemma 3, eq. (22)
     quote: (D^2R_B g^{i+1})_{3n} = \frac{1}{3}(D^2g^i)_{n-1}
@@ -2248,7 +2248,7 @@ claims:
     corrected: D^2R_B g^i
     explain: '$R_B$ applied to $g^{i+1}$ would be level $i+2$; the right sides are level-$i$ differences, so (22) is about $R_B g^i$.'
   - id: alshammari2025:lemma2:proof_last_line_index
-    location: Lemma 2 proof, case n = 3j + 2, last line
+    location: 'Lemma 2 proof, case $n = 3j + 2$, last line'
     quote: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
     quantity: 'the index of the $D^3$ term in the conclusion of the case $n = 3j+2$'
     published: 3j+1
@@ -2298,7 +2298,7 @@ claims:
       first: [6/7, 5/7, 4/7, 3/7]
       second: [6/7, 5/7, 4/7, 3/7]
     kind: printed_pair
-    explain: 'The caption lists 2/7 as well (a fifth curve, outside (16), where the limit is not convex: ex6:convex_psi_2o7); the text names four values.'
+    explain: 'The caption lists 2/7 as well (a fifth curve, outside (16), where the limit is not convex: `ex6:convex_psi_2o7`); the text names four values.'
   - id: alshammari2025:fig5:psi0_caption_vs_text
     location: Example 5 text vs Figure 5 caption
     quote: The tension parameter $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$ … Limit functions for $\psi_0 = \frac{6}{7}$ (blue), $\psi_0 = \frac{5}{7}$ (red), $\psi_0 = \frac{4}{7}$ (green), $\psi_0 = \frac{3}{7}$ (gray)
@@ -2675,7 +2675,7 @@ claims:
     candidate: logistic_derivative
     x: [-5, -4, -3, -2, -1, 0, 1, 2, 3, 4, 5]
     y: ["0.007", "0.018", "0.045", "0.105", "0.197", "0.250", "0.197", "0.105", "0.045", "0.018", "0.007"]
-    note: "all 11 printed values agree; Table 3 is not the logistic function to its digits (finding data:table3_not_logistic), so the two tables are not samples of one named function -- the paper names none"
+    note: 'all 11 printed values agree; Table 3 is not the logistic function to its digits (finding `data:table3_not_logistic`), so the two tables are not samples of one named function -- the paper names none'
   - id: alshammari2025:ex5:monotone_psi_3o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
@@ -2803,7 +2803,7 @@ claims:
 
   # ---- Table 2 (read from the table2 jobs; see subdiv.repro.table2) ----
   - id: alshammari2025:table2:orders_g1
-    location: "Table 2, order g1"
+    location: 'Table 2, order $g_1$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
     quantity: 'approximation order $\log_3(e_i/e_{i+1})$ for $g_1 = x^4$, $i_0 = 2, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$ on $[0, 1/10]$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
@@ -2815,7 +2815,7 @@ claims:
     explain: 'Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); under neither half, with the stated density $h = 3^{-i_0}$, are the orders 4.0 throughout: $\psi_0 = 3^{-i_0}$ gives order 3 (Theorem 5 erratum), $\tau = 1$ in (5) gives 4.0 only from $i_0 = 3$ on. Only the unstated grid $h = 3^{-i_0}/10$ with (5) reproduces the column (finding `table2:closest_reading_g1`).'
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:orders_g2
-    location: "Table 2, order g2"
+    location: 'Table 2, order $g_2$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
     quantity: 'approximation order $\log_3(e_i/e_{i+1})$ for $g_2 = x^4 \cos x$, $i_0 = 2, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$ on $[0, 1/10]$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
@@ -2827,7 +2827,7 @@ claims:
     explain: 'Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); under neither half, with the stated density $h = 3^{-i_0}$, are the orders 4.0 throughout: $\psi_0 = 3^{-i_0}$ gives order 3 (Theorem 5 erratum), $\tau = 1$ in (5) gives 4.0 only from $i_0 = 3$ on. Only the unstated grid $h = 3^{-i_0}/10$ with (5) reproduces the column (finding `table2:closest_reading_g2`).'
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:values_g1
-    location: "Table 2, max error g1"
+    location: 'Table 2, max error $g_1$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — |'
     quantity: 'maximum errors $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ for $g_1$, $i_0 = 1, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["9.5e-5", "1.17e-6", "1.4e-8", "1.79e-10", "2.21e-12", "2.72e-14", "3.36e-16"]
@@ -2839,12 +2839,12 @@ claims:
     function: g1
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:values_g2
-    location: "Table 2, max error g2"
+    location: 'Table 2, max error $g_2$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — |'
     quantity: 'maximum errors $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ for $g_2$, $i_0 = 1, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["9.4e-5", "1.2e-6", "1.4e-8", "1.8e-10", "2.2e-12", "2.7e-14", "3.34e-16"]
     corrected: ["2.1e-3", "7.8e-5", "1.0e-6", "1.3e-8", "1.6e-10", "2.0e-12", "2.46e-14"]
-    explain: "As for g1."
+    explain: 'As for $g_1$.'
     kind: table2_stated
     measure: values
     readings: [example1_absolute, eq5_absolute]
@@ -2862,11 +2862,11 @@ claims:
   - id: alshammari2025:sect2:sum_rule_classes
     location: "Sect. 2, necessary condition for convergence"
     quote: 'both the even-indexed and odd-indexed coefficients must separately satisfy the partition of unity. In other words, … $$\sum_{n \in \mathbb{Z}} m_{l-3n} = 1, \quad l = 0, 1, 2.$$'
-    quantity: "number of coefficient classes that must each sum to 1: the words 'even-indexed and odd-indexed' (first) vs the formula l = 0, 1, 2 (second)"
+    quantity: 'number of coefficient classes that must each sum to 1: the words ''even-indexed and odd-indexed'' (first) vs the formula $l = 0, 1, 2$ (second)'
     published: {first: "2", second: "3"}
     corrected: {first: "3", second: "3"}
     kind: printed_pair
-    explain: "A ternary mask has three residue classes mod 3 (the formula, l = 0, 1, 2); 'even-indexed and odd-indexed' is the binary wording."
+    explain: 'A ternary mask has three residue classes mod 3 (the formula, $l = 0, 1, 2$); ''even-indexed and odd-indexed'' is the binary wording.'
   - id: alshammari2025:sect3:q2_definition_symbol
     location: "Sect. 3.2, notation before Theorem 1"
     quote: 'We use the following notation: for $q \in \Pi_3$ and $i \in \mathbb{N}_0$, … $$Q_n^i := q(n3^{-i}) \text{ and } q^{(2), i+1} := \mathbb{D}_2(q^2)$$'
