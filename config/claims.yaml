@@ -1015,27 +1015,27 @@ claims:
   # ==================================== Alshammari (2025) =====================================
   # ---- abstract, Sects. 1-2 ----
   - id: alshammari2025:abstract:c3_with_fourth_order
-    location: "Abstract; Sect. 2, end; Sect. 3.1, after (7); Sect. 7; eq. (5) with Example 1 (tau = 1)"
+    location: 'Abstract; Sect. 2, end; Sect. 3.1, after (7); Sect. 7; eq. (5) with Example 1 ($\tau = 1$)'
     quote: 'The algorithm achieves improved smoothness, reaching C^3 and fourth-order accuracy … and still achieves fourth-order accuracy with improved smoothness, i.e., C^3 … we advise choosing ψ_0 as … \psi_0 = \tau 3^{-2i_0}, \tau > 0. … This allows the proposed refinement algorithm to achieve fourth-order accuracy and improved smoothness without extending its support length … successfully achieves fourth-order accuracy, while enhancing smoothness to the level of C^3 continuity'
-    quantity: "R_A is C^3 for the psi0 = tau 3^-2i0 of (5) that gives fourth order (tau = 1, i0 = 1..4)"
+    quantity: '$R_A$ is $C^3$ for the $\psi_0 = \tau 3^{-2i_0}$ of (5) that gives fourth order ($\tau = 1$, $i_0 = 1, \dots, 4$)'
     published: 3
     kind: smoothness_grid
     family: alshammari
     grid: {psi0: ["1/9", "1/81", "1/729", "1/6561"]}
     corrected: 1
-    explain: "Fourth order needs psi0 = tau 3^-2i0 -> 0 (eq. (5), Theorem 5), C^3 needs 4/7 < psi0 < 1 (Theorem 4): at psi0 = 1/9, 1/81, ... R_A is C^1, not C^2; the two properties are never obtained together with tau = 1."
+    explain: 'Fourth order needs $\psi_0 = \tau 3^{-2i_0} \to 0$ (eq. (5), Theorem 5), $C^3$ needs $4/7 < \psi_0 < 1$ (Theorem 4): at $\psi_0 = 1/9, 1/81, \dots$ $R_A$ is $C^1$, not $C^2$; the two properties are never obtained together with $\tau = 1$.'
   - id: alshammari2025:abstract:support_length
     location: "Abstract; Sect. 1"
     quote: 'while maintaining the same support length as both parent algorithms'
-    quantity: "R_A(3/7), R_D and the paper's R_B (= R_A(1): Table 1, Remark 1, mask B of Sect. 5) have basic limit functions with the same support length"
+    quantity: '$R_A(3/7)$, $R_D$ and the paper''s $R_B$ ($= R_A(1)$: Table 1, Remark 1, mask B of Sect. 5) have basic limit functions with the same support length'
     published: true
     kind: support_length
     masks: [ra_3o7, rd_4pt, ra_1]
-    note: "the paper's R_B is R_A(1) (support [-5/2, 5/2]); the true cubic B-spline b3 has length 4 -- that misnaming is the erratum alshammari2025:rb-not-cubic-bspline (row table1:psi1_is_cubic_bspline)"
+    note: 'the paper''s $R_B$ is $R_A(1)$ (support $[-5/2, 5/2]$); the true cubic B-spline `b3` has length 4 -- that misnaming is the erratum `alshammari2025:rb-not-cubic-bspline` (row `table1:psi1_is_cubic_bspline`)'
   - id: alshammari2025:sect1:support_interval
     location: "Sect. 1, contributions"
     quote: 'while keeping the support length the same as R_B -algorithm and R_D -algorithm, that is, $[-2.5, 2.5]$'
-    quantity: "support of the basic limit functions of R_A(3/7), R_D, R_B = R_A(1)"
+    quantity: 'support of the basic limit functions of $R_A(3/7)$, $R_D$, $R_B = R_A(1)$'
     published: ["-5/2", "5/2"]
     kind: support_within
     equal: true
@@ -1043,7 +1043,7 @@ claims:
   - id: alshammari2025:sect1:rb_shape
     location: "Sect. 1"
     quote: 'It effectively retains the convexity and monotonicity of the input data'
-    quantity: "R_B = R_A(1) preserves the sign of Delta and Delta^2 for all data"
+    quantity: '$R_B = R_A(1)$ preserves the sign of $\Delta$ and $\Delta^2$ for all data'
     published: 2
     perturbed: 4
     kind: shape_order_at_least
@@ -1051,14 +1051,14 @@ claims:
   - id: alshammari2025:ex4:deviation_grows
     location: "Example 4 / Figure 4"
     quote: 'As ψ_0 increases towards C^3 continuity, the curve becomes smoother and moves further from the control polygon'
-    quantity: "gap 1 - xi(0) increases along the psi0 of Fig. 4 in increasing order (-1/5, 0, 5/7, 1)"
+    quantity: 'gap $1 - \xi(0)$ increases along the $\psi_0$ of Fig. 4 in increasing order ($-1/5, 0, 5/7, 1$)'
     published: true
     kind: vertex_deviation
     psi0: ["-1/5", "0", "5/7", "1"]
   - id: alshammari2025:sect1:rd_c1
     location: "Sect. 1"
     quote: 'only C^1 smoothness is provided by the R_D -algorithm, which achieves fourth-order accuracy'
-    quantity: "R_D (4-point ternary Deslauriers-Dubuc) is exactly C^1"
+    quantity: '$R_D$ (4-point ternary Deslauriers-Dubuc) is exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -1066,21 +1066,21 @@ claims:
   - id: alshammari2025:sect1:rd_fourth_order
     location: "Sect. 1"
     quote: 'only C^1 smoothness is provided by the R_D -algorithm, which achieves fourth-order accuracy'
-    quantity: "R_D reproduces cubics (approximation order 4)"
+    quantity: '$R_D$ reproduces cubics (approximation order 4)'
     published: 3
     kind: reproduction_degree
     masks: [rd_4pt]
   - id: alshammari2025:sect1:rb_reproduces_linear
     location: "Sect. 1"
     quote: 'its ability to reproduce linear polynomials indicates that it achieves a second-order accuracy'
-    quantity: "R_B = R_A(1) and the cubic B-spline reproduce exactly Pi_1"
+    quantity: '$R_B = R_A(1)$ and the cubic B-spline reproduce exactly $\Pi_1$'
     published: 1
     kind: reproduction_degree
     masks: [ra_1, b3]
   - id: alshammari2025:sect3:rb_c2
     location: "Sect. 3.1"
     quote: 'while the R_B -algorithm is C^2 smooth and shape-preserving but offers only second-order accuracy'
-    quantity: "R_B = R_A(1) is exactly C^2"
+    quantity: '$R_B = R_A(1)$ is exactly $C^2$'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -1088,14 +1088,14 @@ claims:
   - id: alshammari2025:sect2:bspline_generates
     location: "Sect. 2, after Definition 3"
     quote: 'R_B -algorithm of degree $c \in \mathbb{N}$ is known to generate Π_c , but only reproduce Π_1'
-    quantity: "cubic B-spline b3 generates Pi_3"
+    quantity: 'cubic B-spline `b3` generates $\Pi_3$'
     published: 3
     kind: generation_degree
     masks: [b3]
   - id: alshammari2025:sect2:bspline_reproduces
     location: "Sect. 2, after Definition 3"
     quote: 'R_B -algorithm of degree $c \in \mathbb{N}$ is known to generate Π_c , but only reproduce Π_1'
-    quantity: "B-splines b2, b3, b4 reproduce exactly Pi_1"
+    quantity: 'B-splines `b2`, `b3`, `b4` reproduce exactly $\Pi_1$'
     published: 1
     kind: reproduction_degree
     masks: [b2, b3, b4]
@@ -1103,7 +1103,7 @@ claims:
   - id: alshammari2025:eq6:rd_plus_d2
     location: "eq. (6)-(7)"
     quote: '$$R_A g^i = R_D g^i + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2(g^i), \quad (6)$$'
-    quantity: "mask of R_A(psi0) = R_D (as printed) + psi0/81 D_2 (7), psi0 in {-1/5, 0, 3/7, 5/7, 1, 2}"
+    quantity: 'mask of $R_A(\psi_0) = R_D$ (as printed) $+ \frac{\psi_0}{81} \mathbb{D}_2$ (7), $\psi_0$ in $\{-1/5, 0, 3/7, 5/7, 1, 2\}$'
     published: true
     kind: alshammari_identity
     equation: eq6
@@ -1113,7 +1113,7 @@ claims:
   - id: alshammari2025:eq7:d2_operator
     location: "eq. (7)"
     quote: '\mathbb{D}_2(g^i)_{3n} = 21(D^2g^i)_n'
-    quantity: "the psi0-part of the rules (4) is D_2/81 with D_2 of (7)"
+    quantity: 'the $\psi_0$-part of the rules (4) is $\mathbb{D}_2/81$ with $\mathbb{D}_2$ of (7)'
     published: true
     kind: alshammari_identity
     equation: eq7
@@ -1121,7 +1121,7 @@ claims:
   - id: alshammari2025:eq8:symbol_equals_rules
     location: "eq. (8) vs rules (4)"
     quote: '$$L(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3} (7\psi_0 - 4) + \frac{1}{a^4} (11 - 14\psi_0) + \frac{1}{a^5} (7\psi_0 - 4) \right). \quad (8)$$'
-    quantity: "symbol (8) equals the mask of rules (4), psi0 in {-1/5, 0, 2/7, 3/7, 5/7, 1}"
+    quantity: 'symbol (8) equals the mask of rules (4), $\psi_0$ in $\{-1/5, 0, 2/7, 3/7, 5/7, 1\}$'
     published: true
     kind: families_equal
     a: {family: alshammari}
@@ -1130,7 +1130,7 @@ claims:
   - id: alshammari2025:eq8:factor_four
     location: "Sect. 3.1, before (8)"
     quote: 'The generation of cubic polynomials by the proposed algorithm implies the inclusion of the factor $(1+a+a^2)^4$ in its symbol'
-    quantity: "(1+a+a^2)^4 divides the symbol, psi0 in {-1/5, 0, 2/7, ..., 1}"
+    quantity: '$(1+a+a^2)^4$ divides the symbol, $\psi_0$ in $\{-1/5, 0, 2/7, \dots, 1\}$'
     published: 4
     kind: factor_power
     at_least: true
@@ -1139,7 +1139,7 @@ claims:
   - id: alshammari2025:eq9:rb_minus_d2
     location: "eq. (9)"
     quote: '$$R_A g^i := R_B g^i - 3^{-2i} \frac{(1-\psi_0)}{81} \mathbb{D}_2(g^i), \quad (9)$$'
-    quantity: "mask of R_A(psi0) = R_B - (1-psi0)/81 D_2 with R_B = mask B of Sect. 5"
+    quantity: 'mask of $R_A(\psi_0) = R_B - \frac{1-\psi_0}{81} \mathbb{D}_2$ with $R_B$ = mask B of Sect. 5'
     published: true
     kind: alshammari_identity
     equation: eq9
@@ -1147,7 +1147,7 @@ claims:
   - id: alshammari2025:eq15:rb_minus_d2
     location: "eq. (15)"
     quote: '$$R_A g^i := R_B g^i - 3^{-2i-4}(1 - \psi_0)\mathbb{D}_2(g^i), \quad (15)$$'
-    quantity: "R_A(psi0) = R_B - 3^-4 (1-psi0) D_2 with the mask B printed after (15)"
+    quantity: '$R_A(\psi_0) = R_B - 3^{-4} (1-\psi_0) \mathbb{D}_2$ with the mask B printed after (15)'
     published: true
     kind: alshammari_identity
     equation: eq15
@@ -1155,45 +1155,45 @@ claims:
   - id: alshammari2025:table1:psi0_is_rd
     location: "Table 1 / Remark 1"
     quote: 'If $\psi_0 = 0$ , the algorithm is R_D -algorithm.'
-    quantity: "psi0 = 0 gives R_D (4-point Deslauriers-Dubuc, from Lagrange interpolation)"
+    quantity: '$\psi_0 = 0$ gives $R_D$ (4-point Deslauriers-Dubuc, from Lagrange interpolation)'
     published: true
     kind: masks_equal
     a: ra_0
     b: rd_4pt
   - id: alshammari2025:table1:psi0_row
-    location: "Table 1, row psi0 = 0"
+    location: 'Table 1, row $\psi_0 = 0$'
     quote: '| 0 | $\{\frac{-4}{81}, \frac{-5}{81}, 0, \frac{30}{81}, \frac{60}{81}, 1, \frac{60}{81}, \frac{30}{81}, 0, \frac{-5}{81}, \frac{-4}{81}\}$ | R_D -Algorithm |'
-    quantity: "printed R_D row against R_A(0)"
+    quantity: 'printed $R_D$ row against $R_A(0)$'
     published: ["-4/81", "-5/81", "0", "30/81", "60/81", "1", "60/81", "30/81", "0", "-5/81", "-4/81"]
     kind: coefficients
     mask: ra_0
     evidence: alshammari2025/table1.csv
   - id: alshammari2025:table1:general_row
-    location: "Table 1, row psi0"
+    location: 'Table 1, row $\psi_0$'
     quote: '$\{\frac{-4+7\psi_0}{81}, \frac{-5+14\psi_0}{81}, \frac{21\psi_0}{81}, \frac{30}{81}, \frac{60-21\psi_0}{81}, \frac{81-42\psi_0}{81}, \frac{60-21\psi_0}{81}, \frac{30}{81}, \frac{21\psi_0}{81}, \frac{-5+14\psi_0}{81}, \frac{-4+7\psi_0}{81}\}$'
-    quantity: "printed general row evaluated at psi0 = 3/7 against the rules (4)"
+    quantity: 'printed general row evaluated at $\psi_0 = 3/7$ against the rules (4)'
     published: ["-1/81", "1/81", "1/9", "10/27", "17/27", "7/9", "17/27", "10/27", "1/9", "1/81", "-1/81"]
     kind: coefficients
     mask: ra_3o7
     evidence: alshammari2025/table1.csv
-    note: "printed row evaluated at psi0 = 3/7"
+    note: 'printed row evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:table1:psi1_row
-    location: "Table 1, row psi0 = 1; Remark 1"
+    location: 'Table 1, row $\psi_0 = 1$; Remark 1'
     quote: '| 1 | $\{\frac{1}{27}, \frac{1}{9}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27}, \frac{1}{9}, \frac{1}{27}\}$ | R_B -Algorithm |'
-    quantity: "printed R_B row against R_A(1)"
+    quantity: 'printed $R_B$ row against $R_A(1)$'
     published: ["1/27", "1/9", "7/27", "10/27", "13/27", "13/27", "10/27", "7/27", "1/9", "1/27"]
     kind: coefficients
     mask: ra_1
     corrected: ["1/27", "1/9", "7/27", "10/27", "13/27", "13/27", "13/27", "10/27", "7/27", "1/9", "1/27"]
-    explain: "R_A(1) has 11 entries with three central 13/27; the printed row drops one 13/27."
+    explain: '$R_A(1)$ has 11 entries with three central 13/27; the printed row drops one 13/27.'
     evidence: alshammari2025/table1.csv
   - id: alshammari2025:table1:psi1_is_cubic_bspline
     location: "Table 1 / Remark 1 / Sect. 5"
     quote: 'the cubic B-spline (R_B -algorithm) are the most practical methods … when $\psi_0 = 1$ it becomes the R_B -algorithm … R_B denotes the cubic B-spline associated with the mask'
-    quantity: "psi0 = 1 gives the cubic B-spline (as coefficients, up to shift)"
+    quantity: '$\psi_0 = 1$ gives the cubic B-spline (as coefficients, up to shift)'
     published: true
     corrected: false
-    explain: "R_A(1) = (1+z+z^2)^3 (1+z^2+z^4)/27 (shifted), an 11-entry mask; the cubic B-spline b3 has 9 entries. The paper calls R_A(1) 'the cubic B-spline' and prints its 11-entry mask B."
+    explain: '$R_A(1) = (1+z+z^2)^3 (1+z^2+z^4)/27$ (shifted), an 11-entry mask; the cubic B-spline `b3` has 9 entries. The paper calls $R_A(1)$ ''the cubic B-spline'' and prints its 11-entry mask B.'
     kind: masks_equal
     a: ra_1
     b: b3
@@ -1201,17 +1201,17 @@ claims:
   - id: alshammari2025:remark1:rb_mask_sum_rules
     location: "Remark 1"
     quote: 'when $\psi_0 = 1$ it becomes the R_B -algorithm with the mask $\{\frac{1}{27}, \frac{1}{9}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27}, \frac{1}{9}, \frac{1}{27}\}$'
-    quantity: "R_B mask printed in Remark 1 (10 entries) satisfies the sum rules"
+    quantity: '$R_B$ mask printed in Remark 1 (10 entries) satisfies the sum rules'
     published: true
     corrected: false
-    explain: "The R_B mask of Remark 1 and Table 1 lists 10 entries (one 13/27 is missing) and sums to 68/27 instead of 3."
+    explain: 'The $R_B$ mask of Remark 1 and Table 1 lists 10 entries (one 13/27 is missing) and sums to 68/27 instead of 3.'
     kind: property
     property: satisfies_sum_rules
     masks: [rb_remark1]
   - id: alshammari2025:sect5:b_mask_is_psi1
     location: "Sect. 5, eq. (15)"
     quote: '$B = \{\frac{1}{27}, \frac{3}{27}, \frac{7}{27}, \frac{10}{27}, \frac{13}{27}, \frac{13}{27}, \frac{13}{27}, \frac{10}{27}, \frac{7}{27}, \frac{3}{27}, \frac{1}{27}\}$'
-    quantity: "mask B of Sect. 5 equals R_A(1)"
+    quantity: 'mask B of Sect. 5 equals $R_A(1)$'
     published: true
     kind: masks_equal
     a: rb_sect5
@@ -1219,16 +1219,16 @@ claims:
   - id: alshammari2025:sect3:smoothing_factor_degree
     location: "Sect. 3.2"
     quote: 'The presence of smoothing factor $(1+a+a^2)^\delta$ , $\delta \in \mathbb{N}$ , in the symbol of a refinement algorithm … This condition ensures that the proposed refinement algorithm is capable of generating all polynomials of degree at most δ'
-    quantity: "(1+a+a^2)^delta in the symbol => generation of degree delta (published: degree - delta = 0)"
+    quantity: '$(1+a+a^2)^\delta$ in the symbol $\Rightarrow$ generation of degree $\delta$ (published: degree $- \delta = 0$)'
     published: 0
     kind: generation_from_factor
     masks: [ra_3o7, ra_0, b3]
     corrected: -1
-    explain: "The factor (1+a+a^2)^delta gives generation of degree delta - 1 (R_A: factor 4, Pi_3, as the paper says elsewhere)."
+    explain: 'The factor $(1+a+a^2)^\delta$ gives generation of degree $\delta - 1$ ($R_A$: factor 4, $\Pi_3$, as the paper says elsewhere).'
   - id: alshammari2025:sect2:generates_pi3_psi_0
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(0) (factor power - 1)"
+    quantity: 'generation degree of $R_A(0)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1237,7 +1237,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_2o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(2/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(2/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1246,7 +1246,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_3o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(3/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(3/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1255,7 +1255,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_4o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(4/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(4/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1264,18 +1264,18 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_5o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "R_A(5/7) is Pi_3-generating in the sense of Definition 3: (1+a+a^2)^4 divides its symbol (published: the power 4, at least)"
+    quantity: '$R_A(5/7)$ is $\Pi_3$-generating in the sense of Definition 3: $(1+a+a^2)^4$ divides its symbol (published: the power 4, at least)'
     published: 4
     perturbed: 6
     kind: factor_power
     at_least: true
     family: alshammari
     grid: {psi0: ["5/7"]}
-    note: "Definition 3: Pi_c-generating means R_A^inf q^0 in Pi_c for q in Pi_c, which R_A(5/7) = b4 (factor power 5, Pi_4-generating) satisfies for c = 3; the extra degree is the finding relation:ra_5o7_is_b4"
+    note: 'Definition 3: $\Pi_c$-generating means $R_A^\infty q^0 \in \Pi_c$ for $q \in \Pi_c$, which $R_A(5/7) =$ `b4` (factor power 5, $\Pi_4$-generating) satisfies for $c = 3$; the extra degree is the finding `relation:ra_5o7_is_b4`'
   - id: alshammari2025:sect2:generates_pi3_psi_6o7
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(6/7) (factor power - 1)"
+    quantity: 'generation degree of $R_A(6/7)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1284,7 +1284,7 @@ claims:
   - id: alshammari2025:sect2:generates_pi3_psi_1
     location: "Sect. 2, end"
     quote: 'it is capable of generating polynomials up to degree Π_3'
-    quantity: "generation degree of R_A(1) (factor power - 1)"
+    quantity: 'generation degree of $R_A(1)$ (factor power $- 1$)'
     published: 3
     kind: generation_degree
     family: alshammari
@@ -1293,217 +1293,217 @@ claims:
   - id: alshammari2025:sect3:reproduces_linear_psi_2o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(2/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(2/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_2o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_3o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(3/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(3/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_3o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_4o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(4/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(4/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_4o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_5o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(5/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(5/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_5o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_6o7
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(6/7) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(6/7)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_6o7]
   - id: alshammari2025:sect3:reproduces_linear_psi_1
     location: "Sect. 3.2"
     quote: 'even though R_A -algorithm in (6) reproduce polynomial in Π_1'
-    quantity: "R_A(1) reproduces exactly Pi_1 (and not Pi_2)"
+    quantity: '$R_A(1)$ reproduces exactly $\Pi_1$ (and not $\Pi_2$)'
     published: 1
     kind: reproduction_degree
     masks: [ra_1]
   - id: alshammari2025:thm1:constant_psi_2o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 2/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 2/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "2/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_3o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 3/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 3/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "3/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_4o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 4/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 4/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "4/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_5o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 5/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 5/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "5/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_6o7
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 6/7 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 6/7$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "6/7"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:thm1:constant_psi_1
     location: "Theorem 1"
     quote: 'For each $q \in \Pi_3$ , the algorithm satisfies the following generation property: … $$R_A^\infty q^0 = q + \frac{\psi_0}{81} q''''.$$'
-    quantity: "C in R_A^inf q^0 = q + C q'' at psi0 = 1 (exact limit of x^2 samples)"
+    quantity: '$C$ in $R_A^\infty q^0 = q + C q''''$ at $\psi_0 = 1$ (exact limit of $x^2$ samples)'
     published: "psi0/81"
     perturbed: "psi0/80"
     kind: theorem1_psi
     psi0: "1"
     corrected: "7psi0/24"
-    explain: "Exact limits of sampled quadratics give R_A^inf q^0 = q + (7 psi0/24) q'' = q + psi0/81 * 21 * 9/8 q'': the psi-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81."
+    explain: 'Exact limits of sampled quadratics give $R_A^\infty q^0 = q + (7 \psi_0/24) q'''' = q + \psi_0/81 \cdot 21 \cdot 9/8\, q''''$: the $\psi$-terms of all levels add up (see (10)), Theorem 1 keeps only 1/81.'
   - id: alshammari2025:eq10:induction
     location: "Theorem 1 proof, eq. (10)"
     quote: '$$R_A^{i+1} q^0 = q^{i+1} + \frac{\psi_0}{81} q^{(2), i+1} \sum_{n=0}^i 3^{-2n}. \quad (10)$$'
-    quantity: "(10) for q = x^2 and a cubic, psi0 = 3/7, 5/7, i = 0..2 (exact)"
+    quantity: '(10) for $q = x^2$ and a cubic, $\psi_0 = 3/7, 5/7$, $i = 0, \dots, 2$ (exact)'
     published: true
     kind: eq10
     psi0: ["3/7", "5/7"]
     q: [[0, 0, 1], [1, 2, 3, 4]]
-    note: "(10) is right; summed to i -> inf it gives 21 * 9/8 / 81 = 7/24, not Theorem 1's 1/81"
+    note: '(10) is right; summed to $i \to \infty$ it gives $21 \cdot 9/8 / 81 = 7/24$, not Theorem 1''s 1/81'
   # ---- Sect. 4.1, Theorem 4 ----
   - id: alshammari2025:eq11:symbol_definition
     location: "eq. (11)"
     quote: '$$L_\beta(a) = \sum_{n \in \mathbb{Z}} m_n^{[\beta]}. \quad (11)$$'
-    quantity: "L_1(a) equals sum_n m_n^[1] (as printed, without a^n)"
+    quantity: '$L_1(a)$ equals $\sum_n m_n^{[1]}$ (as printed, without $a^n$)'
     published: true
     kind: eq11
     beta: 1
     mask: ra_3o7
     corrected: false
-    explain: "As printed (11) is a number (3); the symbol is sum_n m_n^[beta] a^n."
+    explain: 'As printed (11) is a number (3); the symbol is $\sum_n m_n^{[\beta]} a^n$.'
   - id: alshammari2025:thm4:L1_symbol
-    location: "Theorem 4 proof, L_1(a)"
+    location: 'Theorem 4 proof, $L_1(a)$'
     quote: '$$L_1(a) = \frac{(1+a+a^2)^4}{3^4} \left(\frac{1}{a^3}(7\psi_0 - 4)'
-    quantity: "printed L_1 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[1] (psi0 = 3/7)"
+    quantity: 'printed $L_1 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[1]}$ ($\psi_0 = 3/7$)'
     published: [4, 4]
     perturbed: [3, 4]
     kind: divided_symbol
     beta: 1
     mask: ra_3o7
     corrected: [3, 3]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_1 = 3^1 L/(1+a+a^2)^1 = (1+a+a^2)^3/3^3 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_1 = 3^1 L/(1+a+a^2)^1 = (1+a+a^2)^3/3^3 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:L2_symbol
-    location: "Theorem 4 proof, L_2(a)"
+    location: 'Theorem 4 proof, $L_2(a)$'
     quote: '$$L_2(a) := \frac{(1+a+a^2)^3}{3^3}'
-    quantity: "printed L_2 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[2] (psi0 = 3/7)"
+    quantity: 'printed $L_2 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[2]}$ ($\psi_0 = 3/7$)'
     published: [3, 3]
     perturbed: [2, 3]
     kind: divided_symbol
     beta: 2
     mask: ra_3o7
     corrected: [2, 2]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_2 = 3^2 L/(1+a+a^2)^2 = (1+a+a^2)^2/3^2 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_2 = 3^2 L/(1+a+a^2)^2 = (1+a+a^2)^2/3^2 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:L3_symbol
-    location: "Theorem 4 proof, L_3(a)"
+    location: 'Theorem 4 proof, $L_3(a)$'
     quote: '$$L_3(a) := \frac{(1+a+a^2)^2}{3^2}'
-    quantity: "printed L_3 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[3] (psi0 = 3/7)"
+    quantity: 'printed $L_3 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[3]}$ ($\psi_0 = 3/7$)'
     published: [2, 2]
     perturbed: [1, 2]
     kind: divided_symbol
     beta: 3
     mask: ra_3o7
     corrected: [1, 1]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_3 = 3^3 L/(1+a+a^2)^3 = (1+a+a^2)^1/3^1 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_3 = 3^3 L/(1+a+a^2)^3 = (1+a+a^2)^1/3^1 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:L4_symbol
-    location: "Theorem 4 proof, L_4(a)"
+    location: 'Theorem 4 proof, $L_4(a)$'
     quote: '$$L_4(a) := \frac{(1+a+a^2)}{3}'
-    quantity: "printed L_4 = (1+a+a^2)^p/3^e (8-bracket): [p, e] against m^[4] (psi0 = 3/7)"
+    quantity: 'printed $L_4 = (1+a+a^2)^p/3^e$ (8-bracket): $[p, e]$ against $m^{[4]}$ ($\psi_0 = 3/7$)'
     published: [1, 1]
     perturbed: [0, 1]
     kind: divided_symbol
     beta: 4
     mask: ra_3o7
     corrected: [0, 0]
-    explain: "Each printed L_beta carries one factor (1+a+a^2)/3 too many: L_4 = 3^4 L/(1+a+a^2)^4 = (1+a+a^2)^0/3^0 (...); the printed masks m^[beta] are those of the correct symbols."
+    explain: 'Each printed $L_\beta$ carries one factor $(1+a+a^2)/3$ too many: $L_4 = 3^4 L/(1+a+a^2)^4 = (1+a+a^2)^0/3^0 (\dots)$; the printed masks $m^{[\beta]}$ are those of the correct symbols.'
   - id: alshammari2025:thm4:m1
-    location: "Theorem 4 proof, m^[1]"
+    location: 'Theorem 4 proof, $m^{[1]}$'
     quote: '\frac{-4+7\psi_0}{27}, \frac{-1+7\psi_0}{27}, \frac{5+7\psi_0}{27}, \frac{26-14\psi_0}{27}, \frac{29-14\psi_0}{27}'
-    quantity: "first divided-difference mask at psi0 = 3/7"
+    quantity: 'first divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/27", "2/27", "8/27", "20/27", "23/27", "20/27", "8/27", "2/27", "-1/27"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 1
-    note: "printed m^[1] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[1]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m1_sum_rules
     location: "Theorem 4 proof"
     quote: 'It is clear that, $\sum_{n \in \mathbb{Z}} m_{l+3n}^{[1]} = 1$ for $l = 0, 1, 2$ .'
-    quantity: "m^[1] satisfies the sum rules (psi0 = 3/7, 5/7)"
+    quantity: '$m^{[1]}$ satisfies the sum rules ($\psi_0 = 3/7, 5/7$)'
     published: true
     kind: property
     property: d1_satisfies_sum_rules
     masks: [ra_3o7, ra_5o7]
   - id: alshammari2025:thm4:m2
-    location: "Theorem 4 proof, m^[2]"
+    location: 'Theorem 4 proof, $m^{[2]}$'
     quote: '\frac{-4+7\psi_0}{9}, \frac{1}{3}, \frac{2}{3}, \frac{17-14\psi_0}{9}, \frac{2}{3}, \frac{1}{3}, \frac{-4+7\psi_0}{9}'
-    quantity: "second divided-difference mask at psi0 = 3/7"
+    quantity: 'second divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/9", "1/3", "2/3", "11/9", "2/3", "1/3", "-1/9"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 2
-    note: "printed m^[2] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[2]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m3
-    location: "Theorem 4 proof, m^[3]"
+    location: 'Theorem 4 proof, $m^{[3]}$'
     quote: '\frac{-4+7\psi_0}{3}, \frac{7-7\psi_0}{3}, 1, \frac{7-7\psi_0}{3}, \frac{-4+7\psi_0}{3}'
-    quantity: "third divided-difference mask at psi0 = 3/7"
+    quantity: 'third divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1/3", "4/3", "1", "4/3", "-1/3"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 3
-    note: "printed m^[3] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[3]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:m4
-    location: "Theorem 4 proof, m^[4]"
+    location: 'Theorem 4 proof, $m^{[4]}$'
     quote: '$$m^{[4]} := (-4+7\psi_0, 11-14\psi_0, -4+7\psi_0),$$'
-    quantity: "fourth divided-difference mask at psi0 = 3/7"
+    quantity: 'fourth divided-difference mask at $\psi_0 = 3/7$'
     published: ["-1", "5", "-1"]
     kind: coefficients
     mask: ra_3o7
     divided_difference: 4
-    note: "printed m^[4] evaluated at psi0 = 3/7"
+    note: 'printed $m^{[4]}$ evaluated at $\psi_0 = 3/7$'
   - id: alshammari2025:thm4:c0_range
     location: "Theorem 4 proof"
     quote: 'Therefore, R_A -algorithm is uniformly convergent for the given range $-\frac{25}{14} < \psi_0 < \frac{53}{14}$ .'
-    quantity: "C^0 (L = 1) range of psi0: ||1/3 R_{A,1}|| < 1"
+    quantity: '$C^0$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,1}\| < 1$'
     published: ["-25/14", "53/14"]
     kind: interval_l1
     family: alshammari
@@ -1512,7 +1512,7 @@ claims:
   - id: alshammari2025:thm4:c1_range
     location: "Theorem 4 proof"
     quote: 'indicating that R_A -algorithm is C^1 for $-\frac{1}{14} < \psi_0 < \frac{13}{7}$ .'
-    quantity: "C^1 (L = 1) range of psi0: ||1/3 R_{A,2}|| < 1"
+    quantity: '$C^1$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,2}\| < 1$'
     published: ["-1/14", "13/7"]
     kind: interval_l1
     family: alshammari
@@ -1521,7 +1521,7 @@ claims:
   - id: alshammari2025:thm4:c2_range
     location: "Theorem 4 proof"
     quote: 'implying that R_A -algorithm is C^2 for $\frac{1}{7} < \psi_0 < \frac{10}{7}$ .'
-    quantity: "C^2 (L = 1) range of psi0: ||1/3 R_{A,3}|| < 1"
+    quantity: '$C^2$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,3}\| < 1$'
     published: ["1/7", "10/7"]
     kind: interval_l1
     family: alshammari
@@ -1530,27 +1530,27 @@ claims:
   - id: alshammari2025:thm4:c3_range
     location: "Theorem 4"
     quote: 'Then, the R_A -algorithm produces limit functions that are C^3 -smooth for $\frac{4}{7} < \psi_0 < 1$ .'
-    quantity: "C^3 (L = 1) range of psi0: ||1/3 R_{A,4}|| < 1"
+    quantity: '$C^3$ ($L = 1$) range of $\psi_0$: $\|\frac{1}{3} R_{A,4}\| < 1$'
     published: ["4/7", "1"]
     kind: interval_l1
     family: alshammari
     k: 3
     evidence: alshammari2025/table_theorem4.csv
   - id: alshammari2025:thm4:c3_step_scheme_index
-    location: "Theorem 4 proof, C^3 step"
+    location: 'Theorem 4 proof, $C^3$ step'
     quote: 'also $\|\frac{1}{3}R_{A,3}\|_\infty < 1$ for $\frac{4}{7} < \psi_0 < 1$ .'
-    quantity: "range where ||1/3 R_{A,3}|| < 1, as printed in the C^3 step"
+    quantity: 'range where $\|\frac{1}{3} R_{A,3}\| < 1$, as printed in the $C^3$ step'
     published: ["4/7", "1"]
     kind: interval_l1
     family: alshammari
     k: 2
     corrected: ["1/7", "10/7"]
-    explain: "||1/3 R_{A,3}|| < 1 holds on (1/7, 10/7) (the C^2 step); (4/7, 1) is the range of ||1/3 R_{A,4}||: R_{A,3} is printed where R_{A,4} is meant."
+    explain: '$\|\frac{1}{3} R_{A,3}\| < 1$ holds on $(1/7, 10/7)$ (the $C^2$ step); $(4/7, 1)$ is the range of $\|\frac{1}{3} R_{A,4}\|$: $R_{A,3}$ is printed where $R_{A,4}$ is meant.'
     evidence: alshammari2025/table_theorem4.csv
   - id: alshammari2025:thm4:c3_grid
     location: "Theorem 4"
     quote: 'Then, the R_A -algorithm produces limit functions that are C^3 -smooth for $\frac{4}{7} < \psi_0 < 1$ .'
-    quantity: "R_A(psi0) certified C^3 on a grid inside (4/7, 1)"
+    quantity: '$R_A(\psi_0)$ certified $C^3$ on a grid inside $(4/7, 1)$'
     published: 3
     kind: smoothness_grid
     family: alshammari
@@ -1558,14 +1558,14 @@ claims:
   - id: alshammari2025:thm4:c3_psi_5o7
     location: "Theorem 4"
     quote: 'Then, the R_A -algorithm produces limit functions that are C^3 -smooth'
-    quantity: "R_A(5/7) is C^3"
+    quantity: '$R_A(5/7)$ is $C^3$'
     published: 3
     kind: smoothness
     mask: ra_5o7
   - id: alshammari2025:sect4:psi0_zero_c1
     location: "Sect. 4.1, before Theorem 4"
     quote: 'If $\psi_0 = 0$ , the mask given in (4) corresponds to the four-point algorithm which is C^1 -continuous.'
-    quantity: "R_A(0) is exactly C^1"
+    quantity: '$R_A(0)$ is exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -1573,7 +1573,7 @@ claims:
   - id: alshammari2025:eq16:best_smoothness
     location: "eq. (16)"
     quote: 'provide the best smoothness as given in theorem 4.3'
-    quantity: "on (16) the smoothness is C^3 and not more (grid)"
+    quantity: 'on (16) the smoothness is $C^3$ and not more (grid)'
     published: 3
     kind: smoothness_grid
     mode: exact
@@ -1582,7 +1582,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_2o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(2/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(2/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1590,7 +1590,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_3o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(3/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(3/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1598,7 +1598,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_4o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(4/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(4/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1606,7 +1606,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_5o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(5/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(5/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1614,7 +1614,7 @@ claims:
   - id: alshammari2025:sect4:support_psi_6o7
     location: "Sect. 4.1, Basic limit function; Figure 1"
     quote: 'is confined to the interval $[-2.5, 2.5]$'
-    quantity: "support of the basic limit function of R_A(6/7) lies in [-2.5, 2.5]"
+    quantity: 'support of the basic limit function of $R_A(6/7)$ lies in $[-2.5, 2.5]$'
     published: ["-5/2", "5/2"]
     perturbed: ["-5/2", "3/2"]
     kind: support_within
@@ -1623,46 +1623,46 @@ claims:
   - id: alshammari2025:lemma1:one_step_bound
     location: "Lemma 1"
     quote: 'Suppose R_A be the proposed refinement algorithm with parameter $\psi_0 = \tau 3^{-i_0}$ . Let $\hat{g}^i, i \geq i_0$ , be a sequence of data sampled from a function $g \in W_\infty^4(\mathbb{R})$ … $$\|R_A \hat{g}^i - \hat{g}^{i+1}\|_\infty \leq c_g 3^{-2(i+i_0)},$$ … for some constant $c_g > 0$ depending on g .'
-    quantity: "||R_A g^i - g^(i+1)|| / 3^-2(i+i0) at i = i0 stays bounded for psi0 = tau 3^-i0 (Lemma 1), g = x^2, tau = 1"
+    quantity: '$\|R_A g^i - g^{i+1}\| / 3^{-2(i+i_0)}$ at $i = i_0$ stays bounded for $\psi_0 = \tau 3^{-i_0}$ (Lemma 1), $g = x^2$, $\tau = 1$'
     published: true
     kind: one_step_error
     psi_rule: lemma1
     i0: [1, 2, 3, 4]
     corrected: false
-    explain: "With psi0 = tau 3^-i0 the perturbation term is (7 tau/27) g'' 3^-(i0+2i), so the ratio grows like 3^i0 and no c_g independent of i0 exists; with (5), psi0 = tau 3^-2i0, the ratio is constant (14/27)."
+    explain: 'With $\psi_0 = \tau 3^{-i_0}$ the perturbation term is $(7 \tau/27) g'''' 3^{-(i_0+2i)}$, so the ratio grows like $3^{i_0}$ and no $c_g$ independent of $i_0$ exists; with (5), $\psi_0 = \tau 3^{-2i_0}$, the ratio is constant (14/27).'
   - id: alshammari2025:lemma1:psi_rule_vs_eq13
     location: "Lemma 1 vs eq. (13)"
     quote: 'Suppose R_A be the proposed refinement algorithm with parameter $\psi_0 = \tau 3^{-i_0}$ [...] \frac{\tau}{81} 3^{-2i_0} \mathbb{D}_2(\hat{g}^i)_{3n+1}. \quad (13)'
-    quantity: "the power of 3^-i0 in psi0: Lemma 1 (first) vs (13) (second)"
+    quantity: 'the power of $3^{-i_0}$ in $\psi_0$: Lemma 1 (first) vs (13) (second)'
     published: {first: "1", second: "2"}
     corrected: {first: "2", second: "2"}
     perturbed: {first: "2", second: "2"}
     kind: printed_pair
-    explain: "Lemma 1 assumes psi0 = tau 3^-i0, its proof (13) uses psi0 = tau 3^-2i0 of (5); only the latter gives the bound of Lemma 1 (see the Lemma 1 row)."
+    explain: 'Lemma 1 assumes $\psi_0 = \tau 3^{-i_0}$, its proof (13) uses $\psi_0 = \tau 3^{-2i_0}$ of (5); only the latter gives the bound of Lemma 1 (see the Lemma 1 row).'
   - id: alshammari2025:eq14:perturbation_order
     location: "eq. (14)"
     quote: 'with parameter $\psi_0 = \tau 3^{-i_0}$ … $$|(R_A \hat{g}^i)_{3n+1} - \hat{g}_{3n+1}^{i+1}| \leq |(R_D \hat{g}^i)_{3n+1} - \hat{g}_{3n+1}^{i+1}| + O(3^{-2(i+i_0)}). \quad (14)$$'
-    quantity: "the R_A - R_D term is O(3^-2(i+i0)) under Lemma 1's psi0 = tau 3^-i0 (g = x^2, where R_D is exact)"
+    quantity: 'the $R_A - R_D$ term is $O(3^{-2(i+i_0)})$ under Lemma 1''s $\psi_0 = \tau 3^{-i_0}$ ($g = x^2$, where $R_D$ is exact)'
     published: true
     kind: one_step_error
     psi_rule: lemma1
     i0: [1, 2, 3]
     corrected: false
-    explain: "Under (5) the term is O(3^-2(i+i0)) (constant ratio 14/27); under the psi0 = tau 3^-i0 of Lemma 1 it is only O(3^-(2i+i0))."
+    explain: 'Under (5) the term is $O(3^{-2(i+i_0)})$ (constant ratio 14/27); under the $\psi_0 = \tau 3^{-i_0}$ of Lemma 1 it is only $O(3^{-(2i+i_0)})$.'
   - id: alshammari2025:thm5:limit_bound
     location: "Theorem 5"
     quote: 'sampled from a function $g \in W_\infty^4(\mathbb{R})$ , i.e., $g^0: = \hat{g}^{i_0}$ . Let R_A be the proposed refinement algorithm with the refinement rule in (4), and $0 \leq \psi_0 \leq \tau 3^{-i_0}$ with constant $\tau > 0$ . Then we have … $$\|R_A^\infty g^0 - g\|_\infty \leq c_g \tau 3^{-4i_0},$$ … where $c_g, \tau > 0$ is a constant depending on g and τ but independent of i_0 .'
-    quantity: "||R_A^inf g^0 - g|| / 3^-4i0 bounded for psi0 = tau 3^-i0 (the hypothesis of Theorem 5), g = x^2, tau = 1"
+    quantity: '$\|R_A^\infty g^0 - g\| / 3^{-4i_0}$ bounded for $\psi_0 = \tau 3^{-i_0}$ (the hypothesis of Theorem 5), $g = x^2$, $\tau = 1$'
     published: true
     kind: limit_error
     psi_rule: theorem5
     i0: [1, 2, 3, 4]
     corrected: false
-    explain: "Exactly, R_A^inf g^0 - g = (7 psi0/24) h^2 g'' for g = x^2; with psi0 = 3^-i0 this is (7/12) 3^-3i0: third order, as Table 2's 'example1' reading shows. With psi0 = tau 3^-2i0 ((5)) the bound holds."
+    explain: 'Exactly, $R_A^\infty g^0 - g = (7 \psi_0/24) h^2 g''''$ for $g = x^2$; with $\psi_0 = 3^{-i_0}$ this is $(7/12) 3^{-3i_0}$: third order, as Table 2''s `example1` reading shows. With $\psi_0 = \tau 3^{-2i_0}$ ((5)) the bound holds.'
   - id: alshammari2025:thm5:limit_bound_eq5
     location: "Theorem 5 proof"
     quote: 'by assumption $0 \leq \psi_0 \leq 3^{-2i_0}$ for some $\tau > 0$'
-    quantity: "||R_A^inf g^0 - g|| / 3^-4i0 bounded for psi0 = 3^-2i0 (the proof's assumption), g = x^2"
+    quantity: '$\|R_A^\infty g^0 - g\| / 3^{-4i_0}$ bounded for $\psi_0 = 3^{-2i_0}$ (the proof''s assumption), $g = x^2$'
     published: true
     kind: limit_error
     psi_rule: eq5
@@ -1670,57 +1670,57 @@ claims:
   - id: alshammari2025:thm5:hypothesis_vs_proof
     location: "Theorem 5 vs its proof"
     quote: 'and $0 \leq \psi_0 \leq \tau 3^{-i_0}$ with constant $\tau > 0$ [...] by assumption $0 \leq \psi_0 \leq 3^{-2i_0}$ for some $\tau > 0$'
-    quantity: "the power of 3^-i0 bounding psi0: statement (first) vs proof (second)"
+    quantity: 'the power of $3^{-i_0}$ bounding $\psi_0$: statement (first) vs proof (second)'
     published: {first: "1", second: "2"}
     corrected: {first: "2", second: "2"}
     perturbed: {first: "2", second: "2"}
     kind: printed_pair
-    explain: "The theorem assumes psi0 <= tau 3^-i0, the proof uses psi0 <= 3^-2i0; only the latter gives 3^-4i0."
+    explain: 'The theorem assumes $\psi_0 \le \tau 3^{-i_0}$, the proof uses $\psi_0 \le 3^{-2i_0}$; only the latter gives $3^{-4i_0}$.'
   # ---- Sect. 5 ----
   - id: alshammari2025:eq17:rb_difference_rules
     location: "eq. (17)"
     quote: '(DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}'
-    quantity: "first divided-difference rules of R_B (as a mask, index -4..4)"
+    quantity: 'first divided-difference rules of $R_B$ (as a mask, index -4..4)'
     published: ["1/9", "2/9", "4/9", "4/9", "5/9", "4/9", "4/9", "2/9", "1/9"]
     kind: coefficients
     mask: ra_1
     divided_difference: 1
-    note: "mask assembled from the three rules of (17); R_B = R_A(1), the mask B of Sect. 5"
+    note: 'mask assembled from the three rules of (17); $R_B = R_A(1)$, the mask B of Sect. 5'
   - id: alshammari2025:lemma2:eq20
     location: "Lemma 2, eq. (20)"
     quote: '\psi_0 = \tau 3^{-2i_0}, \tau > 0. … Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, … $$(Dg^i)_n \geq 3^{-2i} \frac{(1-\psi_0)}{c} |(D^3g^i)_n|, \quad \forall n \in \mathbb{Z}. \quad (20)$$'
-    quantity: "Condition-M at level i0 = 0 (psi0 of (5), i.e. any tau > 0; c > 0) implies (20) at levels 1..3 (random exact data, psi0 in (0, 1), D^3 = D(D^2) as in (18))"
+    quantity: 'Condition-M at level $i_0 = 0$ ($\psi_0$ of (5), i.e. any $\tau > 0$; $c > 0$) implies (20) at levels 1..3 (random exact data, $\psi_0$ in $(0, 1)$, $D^3 = D(D^2)$ as in (18))'
     published: true
     kind: random_alshammari
     statement: lemma2
     psi_range: ["0", "1"]
     corrected: false
-    explain: "A random strictly increasing data set satisfying Condition-M with its smallest c breaks (20) after one step (computed column)."
+    explain: 'A random strictly increasing data set satisfying Condition-M with its smallest $c$ breaks (20) after one step (computed column).'
   - id: alshammari2025:eq21:lemma2_3j_bound
     location: "Lemma 2 proof, before (21)"
     quote: '$$|(D^3 g^{i+1})_{3j}| \leq 7|(D^3 g^i)_j|.$$'
-    quantity: "|(D^3 g^(i+1))_3j| <= 7 |(D^3 g^i)_j|, every reading of D^3 (D(D^2), D^2(D), forward, centred) in both labellings ((4), (18))"
+    quantity: '$|(D^3 g^{i+1})_{3j}| \le 7 |(D^3 g^i)_j|$, every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred) in both labellings ((4), (18))'
     published: true
     kind: proof_step
     relation: "abs(D3G(3*j)) <= 7*abs(D3g(j))"
     readings: ["D(D2)", "D2(D)", "forward", "centred", "D(D2)|(18)", "D2(D)|(18)", "forward|(18)", "centred|(18)"]
     psi0: ["1/20", "2/7", "4/7", "5/7", "6/7"]
     count: 3
-    note: "holds under D(D^2) in the labelling of (18) (there (D^3 g^(i+1))_3j = (D^3 g^i)_j exactly, so the 7 is loose) and under the centred reading; fails under D(D^2) with the indices of (4)"
+    note: 'holds under $D(D^2)$ in the labelling of (18) (there $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ exactly, so the 7 is loose) and under the centred reading; fails under $D(D^2)$ with the indices of (4)'
   - id: alshammari2025:thm6:monotone
     location: "Theorem 6"
     quote: '\psi_0 = \tau 3^{-2i_0}, \tau > 0. … Assume that ψ_0 be provided in (5) … where $c > 0$ … $g^{i+1} = R_A g^i$ , $i \geq i_0$ , with R_A -algorithm in (4). If g^{i_0} assure the *condition-M*, then we have $(Dg^i)_n \geq 0$ with $i \geq i_0$ and $n \in \mathbb{Z}$ . Thus R_A -algorithm maintains monotonicity.'
-    quantity: "Condition-M (psi0 of (5): any tau > 0; c > 0) => monotone at levels 1..3 (random exact data, psi0 in (0, 1), i0 = 0)"
+    quantity: 'Condition-M ($\psi_0$ of (5): any $\tau > 0$; $c > 0$) $\Rightarrow$ monotone at levels 1..3 (random exact data, $\psi_0$ in $(0, 1)$, $i_0 = 0$)'
     published: true
     kind: random_alshammari
     statement: theorem6
     psi_range: ["0", "1"]
     corrected: false
-    explain: "For psi0 < 4/7 the first difference mask has negative entries; strictly increasing data satisfying Condition-M (with the smallest c) lose monotonicity (computed column). For 4/7 <= psi0 <= 1 monotonicity holds for all data."
+    explain: 'For $\psi_0 < 4/7$ the first difference mask has negative entries; strictly increasing data satisfying Condition-M (with the smallest $c$) lose monotonicity (computed column). For $4/7 \le \psi_0 \le 1$ monotonicity holds for all data.'
   - id: alshammari2025:thm6:unconditional_range
     location: "Theorem 6 (range (16))"
     quote: 'Thus R_A -algorithm maintains monotonicity.'
-    quantity: "on (16) the first difference mask is nonnegative (monotone for all data), psi0 grid in [4/7, 1]"
+    quantity: 'on (16) the first difference mask is nonnegative (monotone for all data), $\psi_0$ grid in $[4/7, 1]$'
     published: true
     kind: shape_unconditional
     order: 1
@@ -1729,7 +1729,7 @@ claims:
   - id: alshammari2025:lemma3:eq22
     location: "Lemma 3, eq. (22)"
     quote: '(D^2R_B g^{i+1})_{3n+1} = \frac{2}{3}(D^2g^i)_n + \frac{1}{3}(D^2g^i)_{n+1}'
-    quantity: "second divided-difference rules of R_B (as a mask, index -3..3)"
+    quantity: 'second divided-difference rules of $R_B$ (as a mask, index -3..3)'
     published: ["1/3", "1/3", "2/3", "1/3", "2/3", "1/3", "1/3"]
     kind: coefficients
     mask: ra_1
@@ -1738,25 +1738,25 @@ claims:
   - id: alshammari2025:lemma4:second_difference_psi
     location: "Lemma 4, eq. (23)"
     quote: '(D^2g^{i+1})_{3n+1} = \frac{2}{3}(D^2g^i)_n + \frac{1}{3}(D^2g^i)_{n+1}, \\ (D^2g^{i+1})_{3n+2} = \frac{1}{3}(D^2g^i)_n + \frac{2}{3}(D^2g^i)_{n+1}.'
-    quantity: "second divided-difference mask of R_A(5/7) (rules 3n+1, 3n+2 free of psi0)"
+    quantity: 'second divided-difference mask of $R_A(5/7)$ (rules $3n+1$, $3n+2$ free of $\psi_0$)'
     published: ["1/9", "1/3", "2/3", "7/9", "2/3", "1/3", "1/9"]
     kind: coefficients
     mask: ra_5o7
     divided_difference: 2
-    note: "(23) evaluated at psi0 = 5/7 with D^3 g_n = 3^i (D^2 g_n - D^2 g_(n-1)); consistent with m^[2]"
+    note: '(23) evaluated at $\psi_0 = 5/7$ with $D^3 g_n = 3^i (D^2 g_n - D^2 g_{n-1})$; consistent with $m^{[2]}$'
   - id: alshammari2025:lemma5:zeros
     location: "Lemma 5, eq. (24)"
     quote: 'Lemma 5 Suppose R_A -algorithm denote the refinement algorithm given in (4) … \nabla(D^3 g^{i+1})_{3n+1} = 0, \\ \nabla(D^3 g^{i+1})_{3n+2} = 0.'
-    quantity: "nabla(D^3 g^(i+1)) vanishes at positions 3n+1 and 3n+2 (psi0 = 5/7; Lemma 5 restricts psi0 by nothing but (4))"
+    quantity: '$\nabla(D^3 g^{i+1})$ vanishes at positions $3n+1$ and $3n+2$ ($\psi_0 = 5/7$; Lemma 5 restricts $\psi_0$ by nothing but (4))'
     published: true
     kind: lemma5_zeros
     mask: ra_5o7
     corrected: false
-    explain: "Lemma 5 is false: one step of R_A multiplies the fourth differences of each residue class by a nonzero tap of m^[4]."
+    explain: 'Lemma 5 is false: one step of $R_A$ multiplies the fourth differences of each residue class by a nonzero tap of $m^{[4]}$.'
   - id: alshammari2025:thm7:convex
     location: "Theorem 7"
     quote: 'Then, for any $i > i_0$ , $(\Delta g^i)_n \geq 0$ for $n \in \mathbb{Z}$ , which indicates convexity preservation property of R_A -algorithm.'
-    quantity: "Condition-A and psi0 in (16) => convex at levels 1..3 (random exact data)"
+    quantity: 'Condition-A and $\psi_0$ in (16) $\Rightarrow$ convex at levels 1..3 (random exact data)'
     published: true
     kind: random_alshammari
     statement: theorem7
@@ -1772,21 +1772,21 @@ claims:
     family: alshammari
     grid: {psi0: ["4/7", "3/5", "5/7", "6/7", "99/100"]}
     corrected: true
-    explain: "For 4/7 <= psi0 <= 1 the second difference mask m^[2]/9 = ((7psi0-4), 3, 6, (17-14psi0), 6, 3, (7psi0-4))/81 is nonnegative, so R_A preserves convexity of all convex data; Condition-A is not needed."
+    explain: 'For $4/7 \le \psi_0 \le 1$ the second difference mask $m^{[2]}/9 = ((7\psi_0-4), 3, 6, (17-14\psi_0), 6, 3, (7\psi_0-4))/81$ is nonnegative, so $R_A$ preserves convexity of all convex data; Condition-A is not needed.'
     note: "published false encodes 'not for all convex data' (the theorem assumes Condition-A)"
   - id: alshammari2025:eq26:induction
     location: "Theorem 7 proof, eq. (26)"
     quote: '$$(D^2 g^i)_n \geq \frac{1-\psi_0}{c} 3^{-i} |\nabla(D^3 g^i)_{n+1}|, \quad \forall n \in \mathbb{Z}. \quad (26)$$'
-    quantity: "Condition-A at i0 = 0 implies (26) at levels 1..3 (random exact convex data, psi0 in (16))"
+    quantity: 'Condition-A at $i_0 = 0$ implies (26) at levels 1..3 (random exact convex data, $\psi_0$ in (16))'
     published: true
     kind: random_alshammari
     statement: eq26
     psi_range: ["4/7", "1"]
   # ---- Sect. 5, proof steps and labels (kind proof_step: subdiv.repro.checks_proofs) ----
   - id: alshammari2025:eq17:rule_3n
-    location: eq. (17), rule 3n
+    location: 'eq. (17), rule $3n$'
     quote: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n with the indices of (4) (R_B = the mask B of (15) = R_A(1), D of (2)), levels 0..2
+    quantity: '(17) rule $3n$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
     kind: proof_step
     relation: DB(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9
@@ -1795,11 +1795,11 @@ claims:
     psi0: [1/2]
     count: 3
     corrected: false
-    explain: With g^(i+1) indexed as in (4) (and R_B tied to (4) by (15)), the printed rule 3n holds at the index one lower, 3n-1.
+    explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n$ holds at the index one lower, $3n-1$.'
   - id: alshammari2025:eq17:rule_3n_labels18
-    location: eq. (17), rule 3n
+    location: 'eq. (17), rule $3n$'
     quote: (DR_B g^i)_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n with the level-(i+1) data indexed one place later than (4) (the labelling of (17)-(18))
+    quantity: '(17) rule $3n$ with the level-$(i+1)$ data indexed one place later than (4) (the labelling of (17)-(18))'
     published: true
     kind: proof_step
     relation: DB(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9
@@ -1808,9 +1808,9 @@ claims:
     psi0: [1/2]
     count: 3
   - id: alshammari2025:eq18:rule_3n
-    location: eq. (18), rule 3n
+    location: 'eq. (18), rule $3n$'
     quote: (Dg^{i+1})_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n with the indices of (4), every reading of D^3 (D(D^2), D^2(D), forward, centred), levels 0..2
+    quantity: '(18) rule $3n$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
     kind: proof_step
     relation: DG(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1819,11 +1819,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: With the indices of (4) no reading of D^3 gives the printed rule 3n; it holds at index 3n-1 with D^3 = D(D^2).
+    explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n$; it holds at index $3n-1$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n_labels18
-    location: eq. (18), rule 3n
+    location: 'eq. (18), rule $3n$'
     quote: (Dg^{i+1})_{3n} = \frac{2}{9}(Dg^i)_{n-1} + \frac{5}{9}(Dg^i)_n + \frac{2}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n in the labelling of (17)-(18) with D^3 = D(D^2) = D^2(D)
+    quantity: '(18) rule $3n$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
     kind: proof_step
     relation: DG(3*n) == 2*Dg(n-1)/9 + 5*Dg(n)/9 + 2*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1832,9 +1832,9 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
   - id: alshammari2025:eq17:rule_3n1
-    location: eq. (17), rule 3n+1
+    location: 'eq. (17), rule $3n+1$'
     quote: (DR_B g^i)_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n+1 with the indices of (4) (R_B = the mask B of (15) = R_A(1), D of (2)), levels 0..2
+    quantity: '(17) rule $3n+1$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
     kind: proof_step
     relation: DB(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9
@@ -1843,11 +1843,11 @@ claims:
     psi0: [1/2]
     count: 3
     corrected: false
-    explain: With g^(i+1) indexed as in (4) (and R_B tied to (4) by (15)), the printed rule 3n+1 holds at the index one lower, 3n.
+    explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n+1$ holds at the index one lower, $3n$.'
   - id: alshammari2025:eq17:rule_3n1_labels18
-    location: eq. (17), rule 3n+1
+    location: 'eq. (17), rule $3n+1$'
     quote: (DR_B g^i)_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1}
-    quantity: (17) rule 3n+1 with the level-(i+1) data indexed one place later than (4) (the labelling of (17)-(18))
+    quantity: '(17) rule $3n+1$ with the level-$(i+1)$ data indexed one place later than (4) (the labelling of (17)-(18))'
     published: true
     kind: proof_step
     relation: DB(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9
@@ -1856,9 +1856,9 @@ claims:
     psi0: [1/2]
     count: 3
   - id: alshammari2025:eq18:rule_3n1
-    location: eq. (18), rule 3n+1
+    location: 'eq. (18), rule $3n+1$'
     quote: (Dg^{i+1})_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n+1 with the indices of (4), every reading of D^3 (D(D^2), D^2(D), forward, centred), levels 0..2
+    quantity: '(18) rule $3n+1$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
     kind: proof_step
     relation: DG(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1867,11 +1867,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: With the indices of (4) no reading of D^3 gives the printed rule 3n+1; it holds at index 3n with D^3 = D(D^2).
+    explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n+1$; it holds at index $3n$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n1_labels18
-    location: eq. (18), rule 3n+1
+    location: 'eq. (18), rule $3n+1$'
     quote: (Dg^{i+1})_{3n+1} = \frac{1}{9}(Dg^i)_{n-1} + \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_n]
-    quantity: (18) rule 3n+1 in the labelling of (17)-(18) with D^3 = D(D^2) = D^2(D)
+    quantity: '(18) rule $3n+1$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
     kind: proof_step
     relation: DG(3*n+1) == Dg(n-1)/9 + 4*Dg(n)/9 + 4*Dg(n+1)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n)
@@ -1880,9 +1880,9 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
   - id: alshammari2025:eq17:rule_3n2
-    location: eq. (17), rule 3n+2
+    location: 'eq. (17), rule $3n+2$'
     quote: (DR_B g^i)_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2}
-    quantity: (17) rule 3n+2 with the indices of (4) (R_B = the mask B of (15) = R_A(1), D of (2)), levels 0..2
+    quantity: '(17) rule $3n+2$ with the indices of (4) ($R_B$ = the mask B of (15) $= R_A(1)$, $D$ of (2)), levels 0..2'
     published: true
     kind: proof_step
     relation: DB(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9
@@ -1891,11 +1891,11 @@ claims:
     psi0: [1/2]
     count: 3
     corrected: false
-    explain: With g^(i+1) indexed as in (4) (and R_B tied to (4) by (15)), the printed rule 3n+2 holds at the index one lower, 3n+1.
+    explain: 'With $g^{i+1}$ indexed as in (4) (and $R_B$ tied to (4) by (15)), the printed rule $3n+2$ holds at the index one lower, $3n+1$.'
   - id: alshammari2025:eq17:rule_3n2_labels18
-    location: eq. (17), rule 3n+2
+    location: 'eq. (17), rule $3n+2$'
     quote: (DR_B g^i)_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2}
-    quantity: (17) rule 3n+2 with the level-(i+1) data indexed one place later than (4) (the labelling of (17)-(18))
+    quantity: '(17) rule $3n+2$ with the level-$(i+1)$ data indexed one place later than (4) (the labelling of (17)-(18))'
     published: true
     kind: proof_step
     relation: DB(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9
@@ -1904,9 +1904,9 @@ claims:
     psi0: [1/2]
     count: 3
   - id: alshammari2025:eq18:rule_3n2
-    location: eq. (18), rule 3n+2
+    location: 'eq. (18), rule $3n+2$'
     quote: (Dg^{i+1})_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_{n+1}]
-    quantity: (18) rule 3n+2 with the indices of (4), every reading of D^3 (D(D^2), D^2(D), forward, centred), levels 0..2
+    quantity: '(18) rule $3n+2$ with the indices of (4), every reading of $D^3$ ($D(D^2)$, $D^2(D)$, forward, centred), levels 0..2'
     published: true
     kind: proof_step
     relation: DG(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n+1)
@@ -1915,11 +1915,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: With the indices of (4) no reading of D^3 gives the printed rule 3n+2; it holds at index 3n+1 with D^3 = D(D^2).
+    explain: 'With the indices of (4) no reading of $D^3$ gives the printed rule $3n+2$; it holds at index $3n+1$ with $D^3 = D(D^2)$.'
   - id: alshammari2025:eq18:rule_3n2_labels18
-    location: eq. (18), rule 3n+2
+    location: 'eq. (18), rule $3n+2$'
     quote: (Dg^{i+1})_{3n+2} = \frac{4}{9}(Dg^i)_n + \frac{4}{9}(Dg^i)_{n+1} + \frac{1}{9}(Dg^i)_{n+2} \\ \qquad \qquad \qquad - 3^{-2i} \frac{(1-\psi_0)}{81} [21(D^3g^i)_{n+1}]
-    quantity: (18) rule 3n+2 in the labelling of (17)-(18) with D^3 = D(D^2) = D^2(D)
+    quantity: '(18) rule $3n+2$ in the labelling of (17)-(18) with $D^3 = D(D^2) = D^2(D)$'
     published: true
     kind: proof_step
     relation: DG(3*n+2) == 4*Dg(n)/9 + 4*Dg(n+1)/9 + Dg(n+2)/9 - 3**(-2*i)*(1-psi)/81*21*D3g(n+1)
@@ -1928,9 +1928,9 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
   - id: alshammari2025:lemma2:proof_3j_identity
-    location: Lemma 2 proof, case n = 3j, first line
+    location: 'Lemma 2 proof, case $n = 3j$, first line'
     quote: (D^3g^{i+1})_{3j} = 7 \cdot 3^{2(i+1)} ((Dg^{i+1})_{3j-1} - 2(Dg^{i+1})_{3j} + (Dg^{i+1})_{3j+1})
-    quantity: the first displayed line of the case 3j, every reading of D^3 and both labellings
+    quantity: 'the first displayed line of the case $3j$, every reading of $D^3$ and both labellings'
     published: true
     kind: proof_step
     relation: D3G(3*j) == 7*3**(2*(i+1))*(DG(3*j-1)-2*DG(3*j)+DG(3*j+1))
@@ -1938,11 +1938,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'Under D^3 = D^2(D) the right side is 7 (D^3 g^(i+1))_3j: the factor 7 is spurious; no reading gives it.'
+    explain: 'Under $D^3 = D^2(D)$ the right side is $7 (D^3 g^{i+1})_{3j}$: the factor 7 is spurious; no reading gives it.'
   - id: alshammari2025:lemma2:proof_3j_expansion
-    location: Lemma 2 proof, case n = 3j, second line
+    location: 'Lemma 2 proof, case $n = 3j$, second line'
     quote: = 7(D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j).
-    quantity: (D^3 g^(i+1))_3j = 7 (D^3 g^i)_j - (1-psi0)/9 7 (21 - 42 + 21)(D^3 g^i)_j, every reading and labelling
+    quantity: '$(D^3 g^{i+1})_{3j} = 7 (D^3 g^i)_j - \frac{1-\psi_0}{9} 7 (21 - 42 + 21)(D^3 g^i)_j$, every reading and labelling'
     published: true
     kind: proof_step
     relation: D3G(3*j) == 7*D3g(j) - (1-psi)/9*7*(21*D3g(j)-42*D3g(j)+21*D3g(j))
@@ -1950,33 +1950,33 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: The bracket vanishes; the true relation (labelling of (18), D^3 = D(D^2)) is (D^3 g^(i+1))_3j = (D^3 g^i)_j (the middle tap 1 of m^[3]).
+    explain: 'The bracket vanishes; the true relation (labelling of (18), $D^3 = D(D^2)$) is $(D^3 g^{i+1})_{3j} = (D^3 g^i)_j$ (the middle tap 1 of $m^{[3]}$).'
   - id: alshammari2025:lemma2:proof_3j1_expansion
-    location: Lemma 2 proof, case n = 3j + 1, first line
+    location: 'Lemma 2 proof, case $n = 3j + 1$, first line'
     quote: (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j)
-    quantity: (D^3 g^(i+1))_(3j+1) = (D^3 g^i)_j (the bracket vanishes), every reading and labelling
+    quantity: '$(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j$ (the bracket vanishes), every reading and labelling'
     published: true
     kind: proof_step
     relation: D3G(3*j+1) == D3g(j) - (1-psi)/9*7*(21*D3g(j)-42*D3g(j)+21*D3g(j))
     readings: [D(D2), D2(D), forward, centred, D(D2)|(18), D2(D)|(18), forward|(18), centred|(18)]
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
-    note: holds only under readings in which (18) fails (forward with (4)'s indices, centred in (18)'s labelling); as derived from (18) it fails (row lemma2:proof_3j1_expansion_from18, erratum lemma2-d3-refinement)
+    note: 'holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling); as derived from (18) it fails (row `lemma2:proof_3j1_expansion_from18`, erratum `lemma2-d3-refinement`)'
   - id: alshammari2025:lemma2:proof_3j1_bound
-    location: Lemma 2 proof, case n = 3j + 1, bound
+    location: 'Lemma 2 proof, case $n = 3j + 1$, bound'
     quote: '|(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j|.'
-    quantity: '|(D^3 g^(i+1))_(3j+1)| <= 7 |(D^3 g^i)_j|, every reading and labelling'
+    quantity: '$|(D^3 g^{i+1})_{3j+1}| \le 7 |(D^3 g^i)_j|$, every reading and labelling'
     published: true
     kind: proof_step
     relation: abs(D3G(3*j+1)) <= 7*abs(D3g(j))
     readings: [D(D2), D2(D), forward, centred, D(D2)|(18), D2(D)|(18), forward|(18), centred|(18)]
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
-    note: holds only under readings in which (18) fails (forward with (4)'s indices, centred in (18)'s labelling); as derived from (18) it fails (row lemma2:proof_3j1_bound_from18, erratum lemma2-d3-refinement)
+    note: 'holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling); as derived from (18) it fails (row `lemma2:proof_3j1_bound_from18`, erratum `lemma2-d3-refinement`)'
   - id: alshammari2025:lemma2:proof_3j1_expansion_from18
-    location: Lemma 2 proof, case n = 3j + 1, first line (derived from (18))
+    location: 'Lemma 2 proof, case $n = 3j + 1$, first line (derived from (18))'
     quote: From the discussion above and the identities in (18), it follows that … (D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j - \frac{1 - \psi_0}{9} \cdot 7(21(D^3 g^i)_j - 42(D^3 g^i)_j + 21(D^3 g^i)_j)
-    quantity: the line under every reading and labelling of D^3 in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)
+    quantity: 'the line under every reading and labelling of $D^3$ in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)'
     published: true
     kind: proof_step
     relation: D3G(3*j+1) == D3g(j) - (1-psi)/9*7*(21*D3g(j)-42*D3g(j)+21*D3g(j))
@@ -1988,11 +1988,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'The line holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling: lemma2:proof_3j1_expansion); where (18) holds (D^3 = D(D^2) = D^2(D), (18)''s labelling) (D^3 g^(i+1))_(3j+1) = (D^3 g^i)_j is false: the true relation is (7-7psi0)/3 (D^3 g^i)_j + (7psi0-4)/3 (D^3 g^i)_(j+1).'
+    explain: 'The line holds only under readings in which (18) fails (forward with (4)''s indices, centred in (18)''s labelling: `lemma2:proof_3j1_expansion`); where (18) holds ($D^3 = D(D^2) = D^2(D)$, (18)''s labelling) $(D^3 g^{i+1})_{3j+1} = (D^3 g^i)_j$ is false: the true relation is $(7-7\psi_0)/3\, (D^3 g^i)_j + (7\psi_0-4)/3\, (D^3 g^i)_{j+1}$.'
   - id: alshammari2025:lemma2:proof_3j1_bound_from18
-    location: Lemma 2 proof, case n = 3j + 1, bound (derived from (18))
+    location: 'Lemma 2 proof, case $n = 3j + 1$, bound (derived from (18))'
     quote: From the discussion above and the identities in (18), it follows that … |(D^3 g^{i+1})_{3j+1}| \leq 7|(D^3 g^i)_j|.
-    quantity: the bound under every reading and labelling of D^3 in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)
+    quantity: 'the bound under every reading and labelling of $D^3$ in which the three rules of (18) it is derived from hold (assumed; a reading where (18) fails tests 0 samples)'
     published: true
     kind: proof_step
     relation: abs(D3G(3*j+1)) <= 7*abs(D3g(j))
@@ -2004,11 +2004,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'Where (18) holds, (D^3 g^(i+1))_(3j+1) involves (D^3 g^i)_(j+1), which 7 |(D^3 g^i)_j| does not bound; the bound holds only under readings in which (18) fails (lemma2:proof_3j1_bound).'
+    explain: 'Where (18) holds, $(D^3 g^{i+1})_{3j+1}$ involves $(D^3 g^i)_{j+1}$, which $7 |(D^3 g^i)_j|$ does not bound; the bound holds only under readings in which (18) fails (`lemma2:proof_3j1_bound`).'
   - id: alshammari2025:eq21:inequality_3j
     location: Lemma 2 proof, (21)
     quote: where $c > 0$ … (Dg^{i+1})_{3j} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j}| &\geq \frac{2}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|) \\ &+ \frac{5}{9} ((Dg^i)_j - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_j|)
-    quantity: (21) for all data and every c > 0 of Definition 4 (c in 1/10, 1, 10, 1000), every reading and labelling
+    quantity: '(21) for all data and every $c > 0$ of Definition 4 ($c$ in 1/10, 1, 10, 1000), every reading and labelling'
     published: true
     kind: proof_step
     relation: DG(3*j) - 3**(-2*(i+1))*(1-psi)/c*abs(D3G(3*j)) >= 2/9*(Dg(j-1)-3**(-2*i)*(1-psi)/c*abs(D3g(j-1))) + 5/9*(Dg(j+0)-3**(-2*i)*(1-psi)/c*abs(D3g(j+0))) + 2/9*(Dg(j+1)-3**(-2*i)*(1-psi)/c*abs(D3g(j+1)))
@@ -2017,11 +2017,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: '(18) leaves the term -3^-2i (1-psi0) 21/81 (D^3 g^i)_j, which is not multiplied by 1/c: for large c it dominates and (21) fails.'
+    explain: '(18) leaves the term $-3^{-2i} (1-\psi_0) 21/81 (D^3 g^i)_j$, which is not multiplied by $1/c$: for large $c$ it dominates and (21) fails.'
   - id: alshammari2025:lemma2:proof_3j1_inequality
-    location: Lemma 2 proof, case n = 3j + 1, inequality
+    location: 'Lemma 2 proof, case $n = 3j + 1$, inequality'
     quote: where $c > 0$ … (Dg^{i+1})_{3j+1} - 3^{-2(i+1)} \frac{1 - \psi_0}{c} |(D^3 g^{i+1})_{3j+1}| \geq \frac{1}{9} ((Dg^i)_{j-1} - 3^{-2i} \frac{1 - \psi_0}{c} |(D^3 g^i)_{j-1}|)
-    quantity: the 3j+1 analogue of (21) for all data and c in 1/10, 1, 10, 1000, every reading and labelling
+    quantity: 'the $3j+1$ analogue of (21) for all data and $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: DG(3*j+1) - 3**(-2*(i+1))*(1-psi)/c*abs(D3G(3*j+1)) >= 1/9*(Dg(j-1)-3**(-2*i)*(1-psi)/c*abs(D3g(j-1))) + 4/9*(Dg(j+0)-3**(-2*i)*(1-psi)/c*abs(D3g(j+0))) + 4/9*(Dg(j+1)-3**(-2*i)*(1-psi)/c*abs(D3g(j+1)))
@@ -2030,11 +2030,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: 'As for (21): the D^3 term of (18) is not multiplied by 1/c.'
+    explain: 'As for (21): the $D^3$ term of (18) is not multiplied by $1/c$.'
   - id: alshammari2025:lemma2:proof_3j2_bound
-    location: Lemma 2 proof, case n = 3j + 2, bound
+    location: 'Lemma 2 proof, case $n = 3j + 2$, bound'
     quote: '|(D^3 g^{i+1})_{3j+2}| \leq \frac{49}{3} |(D^3 g^i)_j| + \frac{-28}{3} |(D^3 g^i)_{j+1}|.'
-    quantity: '|(D^3 g^(i+1))_(3j+2)| <= 49/3 |(D^3 g^i)_j| - 28/3 |(D^3 g^i)_(j+1)|, every reading and labelling'
+    quantity: '$|(D^3 g^{i+1})_{3j+2}| \le 49/3 |(D^3 g^i)_j| - 28/3 |(D^3 g^i)_{j+1}|$, every reading and labelling'
     published: true
     kind: proof_step
     relation: abs(D3G(3*j+2)) <= 49*abs(D3g(j))/3 - 28*abs(D3g(j+1))/3
@@ -2042,11 +2042,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: The right side is negative whenever 28|D^3 g_(j+1)| > 49|D^3 g_j|; the true relation (labelling of (18), D^3 = D(D^2)) is (D^3 g^(i+1))_(3j+2) = (7psi0-4)/3 (D^3 g^i)_j + (7-7psi0)/3 (D^3 g^i)_(j+1).
+    explain: 'The right side is negative whenever $28|D^3 g_{j+1}| > 49|D^3 g_j|$; the true relation (labelling of (18), $D^3 = D(D^2)$) is $(D^3 g^{i+1})_{3j+2} = (7\psi_0-4)/3\, (D^3 g^i)_j + (7-7\psi_0)/3\, (D^3 g^i)_{j+1}$.'
   - id: alshammari2025:lemma2:proof_last_line
-    location: Lemma 2 proof, case n = 3j + 2, last line
+    location: 'Lemma 2 proof, case $n = 3j + 2$, last line'
     quote: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
-    quantity: the last line (as printed, index 3j+1 in the D^3 term) under the induction hypothesis (20) at level i, c the smallest constant for it, increasing data
+    quantity: 'the last line (as printed, index $3j+1$ in the $D^3$ term) under the induction hypothesis (20) at level $i$, $c$ the smallest constant for it, increasing data'
     published: true
     kind: proof_step
     relation: DG(3*j+2) - 3**(-2*(i+1))*(1-psi)/c*abs(D3G(3*j+1)) >= 0
@@ -2057,9 +2057,9 @@ claims:
     c_min: 3**(-2*i)*(1-psi)*abs(D3g(j))/Dg(j)
     sample: increasing
   - id: alshammari2025:lemma2:induction_step
-    location: Lemma 2, induction step (20) at i => (20) at i+1
+    location: 'Lemma 2, induction step (20) at $i$ $\Rightarrow$ (20) at $i+1$'
     quote: Definition 4 (*Condition-M*). Assume that ψ_0 be provided in (5) … where $c > 0$ … If g^{i_0} satisfies the *condition-M*, then for each $i \geq i_0$, … $$(Dg^{i+1})_n \geq 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_n|.$$
-    quantity: 'one step: (20) at level i (c the smallest constant) implies (20) at level i+1, psi0 of (5) (tau > 0: 1/20, 2/7, ...), every reading and labelling'
+    quantity: 'one step: (20) at level $i$ ($c$ the smallest constant) implies (20) at level $i+1$, $\psi_0$ of (5) ($\tau > 0$: 1/20, 2/7, ...), every reading and labelling'
     published: true
     kind: proof_step
     relation: DG(j) >= 3**(-2*(i+1))*(1-psi)/c*abs(D3G(j))
@@ -2070,11 +2070,11 @@ claims:
     c_min: 3**(-2*i)*(1-psi)*abs(D3g(j))/Dg(j)
     sample: increasing
     corrected: false
-    explain: For psi0 = 1/20 (tau = 1/20 in (5)) increasing data satisfying (20) with their smallest c lose (20) -- and monotonicity -- after one step; on (16) no counterexample (lemma2:induction_step_range16).
+    explain: 'For $\psi_0 = 1/20$ ($\tau = 1/20$ in (5)) increasing data satisfying (20) with their smallest $c$ lose (20) -- and monotonicity -- after one step; on (16) no counterexample (`lemma2:induction_step_range16`).'
   - id: alshammari2025:lemma2:induction_step_range16
     location: Lemma 2, induction step on the range (16)
     quote: $$(Dg^{i+1})_n \geq 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_n|.$$
-    quantity: 'the same step for psi0 in (16) (3/5, 5/7, 6/7), every reading and labelling (evidence: on (16) the step survives)'
+    quantity: 'the same step for $\psi_0$ in (16) (3/5, 5/7, 6/7), every reading and labelling (evidence: on (16) the step survives)'
     published: true
     kind: proof_step
     relation: DG(j) >= 3**(-2*(i+1))*(1-psi)/c*abs(D3G(j))
@@ -2087,7 +2087,7 @@ claims:
   - id: alshammari2025:lemma5:eq24_first
     location: Lemma 5, eq. (24), first relation
     quote: \nabla(D^3 g^{i+1})_{3n} = -\frac{161}{27} \nabla(D^3 g^i)_{n+1}
-    quantity: nabla(D^3 g^(i+1))_3n = -161/27 nabla(D^3 g^i)_(n+1), every reading and labelling
+    quantity: '$\nabla(D^3 g^{i+1})_{3n} = -161/27 \nabla(D^3 g^i)_{n+1}$, every reading and labelling'
     published: true
     kind: proof_step
     relation: nD3G(3*n) == -161*nD3g(n+1)/27
@@ -2096,11 +2096,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'One step multiplies nabla D^3 by a tap of m^[4]/3: (7psi0-4)/3, (11-14psi0)/3, (7psi0-4)/3 per residue; never -161/27 for psi0 in (16).'
+    explain: 'One step multiplies $\nabla D^3$ by a tap of $m^{[4]}/3$: $(7\psi_0-4)/3$, $(11-14\psi_0)/3$, $(7\psi_0-4)/3$ per residue; never $-161/27$ for $\psi_0$ in (16).'
   - id: alshammari2025:lemma5:proof_line1
     location: Lemma 5 proof, first line
     quote: 3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} &= \frac{7}{3} ((D^2 g^{i+1})_{3n-1} - 2(D^2 g^{i+1})_{3n} + (D^2 g^{i+1})_{3n+1})
-    quantity: 3^-(i+1) nabla(D^3 g^(i+1))_3n = 7/3 Delta(D^2 g^(i+1))_3n, every reading and labelling
+    quantity: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} = 7/3\, \Delta(D^2 g^{i+1})_{3n}$, every reading and labelling'
     published: true
     kind: proof_step
     relation: 3**(-(i+1))*nD3G(3*n) == 7*(D2G(3*n-1)-2*D2G(3*n)+D2G(3*n+1))/3
@@ -2109,11 +2109,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: 'With D^3 = D(D^2) and the nabla of (1), 3^-(i+1) nabla(D^3 g^(i+1))_n = Delta(D^2 g^(i+1))_(n-1): no factor 7/3, and the index is shifted.'
+    explain: 'With $D^3 = D(D^2)$ and the $\nabla$ of (1), $3^{-(i+1)} \nabla(D^3 g^{i+1})_n = \Delta(D^2 g^{i+1})_{n-1}$: no factor 7/3, and the index is shifted.'
   - id: alshammari2025:lemma5:proof_line2
     location: Lemma 5 proof, second line
     quote: '&= \frac{-7}{9} 3^{-i} \nabla(D^3 g^i)_{n+1} - 3^{-i} \frac{(1-\psi_0)}{81} (98 \nabla(D^3 g^i)_{n+1})'
-    quantity: 3^-(i+1) nabla(D^3 g^(i+1))_3n = -7/9 3^-i nabla(D^3 g^i)_(n+1) - 3^-i (1-psi0)/81 98 nabla(D^3 g^i)_(n+1)
+    quantity: '$3^{-(i+1)} \nabla(D^3 g^{i+1})_{3n} = -7/9\, 3^{-i} \nabla(D^3 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{81} 98 \nabla(D^3 g^i)_{n+1}$'
     published: true
     kind: proof_step
     relation: 3**(-(i+1))*nD3G(3*n) == -7*3**(-i)*nD3g(n+1)/9 - 3**(-i)*(1-psi)/81*98*nD3g(n+1)
@@ -2122,11 +2122,11 @@ claims:
     psi0: [1/20, 2/7, 4/7, 5/7, 6/7]
     count: 3
     corrected: false
-    explain: No reading gives it (see lemma5:eq24_first for the true factors).
+    explain: 'No reading gives it (see `lemma5:eq24_first` for the true factors).'
   - id: alshammari2025:lemma5:proof_arithmetic
     location: Lemma 5 proof, second to third line
     quote: '&= -\frac{161}{27} \nabla(D^3 g^i)_{n+1},'
-    quantity: 'the arithmetic of the last step: -7/9 3^-i - 3^-i (1-psi0) 98/81 = -161/27 (independent of the data)'
+    quantity: 'the arithmetic of the last step: $-7/9\, 3^{-i} - 3^{-i} (1-\psi_0) 98/81 = -161/27$ (independent of the data)'
     published: true
     kind: proof_step
     relation: -7*3**(-i)/9 - 3**(-i)*(1-psi)*98/81 == -161/27
@@ -2134,11 +2134,11 @@ claims:
     psi0: ['0', 3/5, 5/7, 6/7]
     count: 1
     corrected: false
-    explain: At psi0 = 0, i = 0 the left side is -161/81, not -161/27; for psi0 > 0 and i > 0 it also depends on psi0 and i.
+    explain: 'At $\psi_0 = 0$, $i = 0$ the left side is $-161/81$, not $-161/27$; for $\psi_0 > 0$ and $i > 0$ it also depends on $\psi_0$ and $i$.'
   - id: alshammari2025:thm7:eq25_implies_eq26
-    location: Theorem 7 proof, start of the induction ((25) => (26) at i0)
+    location: 'Theorem 7 proof, start of the induction ((25) $\Rightarrow$ (26) at $i_0$)'
     quote: (D^2 g^{i_0})_n \geq 3^{-2i_0} \frac{1-\psi_0}{c} |\nabla(D^3 g^{i_0})_{n+1}|, \quad \forall n \in \mathbb{Z}, \quad (25) … As assumed, the initial sequence g^{i_0} clearly meets (26).
-    quantity: data meeting Condition-A (25) at level i0 = i (c the smallest constant) meet (26) at i0 (factor 3^-i0 instead of 3^-2i0), i0 = 0, 1, 2
+    quantity: 'data meeting Condition-A (25) at level $i_0 = i$ ($c$ the smallest constant) meet (26) at $i_0$ (factor $3^{-i_0}$ instead of $3^{-2i_0}$), $i_0 = 0, 1, 2$'
     published: true
     kind: proof_step
     relation: D2g(j) >= (1-psi)/c*3**(-i)*abs(nD3g(j+1))
@@ -2149,11 +2149,11 @@ claims:
     c_min: 3**(-2*i)*(1-psi)*abs(nD3g(j+1))/D2g(j)
     sample: convex
     corrected: false
-    explain: '(25) carries 3^-2i0, (26) 3^-i: for i0 >= 1 (25) is the weaker condition, so (26) does not follow at i0 (equal only for i0 = 0).'
+    explain: '(25) carries $3^{-2i_0}$, (26) $3^{-i}$: for $i_0 \ge 1$ (25) is the weaker condition, so (26) does not follow at $i_0$ (equal only for $i_0 = 0$).'
   - id: alshammari2025:eq26:induction_step
-    location: Theorem 7 proof, induction step (26) at i => (26) at i+1
+    location: 'Theorem 7 proof, induction step (26) at $i$ $\Rightarrow$ (26) at $i+1$'
     quote: $$(D^2 g^i)_n \geq \frac{1-\psi_0}{c} 3^{-i} |\nabla(D^3 g^i)_{n+1}|, \quad \forall n \in \mathbb{Z}. \quad (26)$$
-    quantity: 'one step: (26) at level i (c the smallest constant) implies (26) at level i+1, psi0 in (16), convex data, every reading and labelling'
+    quantity: 'one step: (26) at level $i$ ($c$ the smallest constant) implies (26) at level $i+1$, $\psi_0$ in (16), convex data, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(j) >= (1-psi)/c*3**(-(i+1))*abs(nD3G(j+1))
@@ -2164,9 +2164,9 @@ claims:
     c_min: (1-psi)*3**(-i)*abs(nD3g(j+1))/D2g(j)
     sample: convex
   - id: alshammari2025:thm7:proof_case_3n_minus_1_a
-    location: Theorem 7 proof, case 3n-1, first inequality
+    location: 'Theorem 7 proof, case $3n-1$, first inequality'
     quote: (D^2 g^{i+1})_{3n-1} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{2}{3} (D^2 g^i)_n \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} \frac{161}{27} |\nabla(D^3 g^i)_{n+1}|.
-    quantity: the first inequality of the case 3n-1 for all data, psi0 in (16), c in 1/10, 1, 10, 1000, every reading and labelling
+    quantity: 'the first inequality of the case $3n-1$ for all data, $\psi_0$ in (16), $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j-1) - (1-psi)/c*3**(-(i+1))*abs(nD3G(3*j)) >= D2g(j-1)/3 + 2*D2g(j)/3 - 3**(-(i+1))*(1-psi)/c*161/27*abs(nD3g(j+1))
@@ -2175,9 +2175,9 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
   - id: alshammari2025:thm7:proof_case_3n_minus_1_b
-    location: Theorem 7 proof, case 3n-1, second inequality
+    location: 'Theorem 7 proof, case $3n-1$, second inequality'
     quote: (D^2 g^{i+1})_{3n-1} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|).
-    quantity: the second inequality of the case 3n-1 for all data, psi0 in (16), c in 1/10, 1, 10, 1000, every reading and labelling
+    quantity: 'the second inequality of the case $3n-1$ for all data, $\psi_0$ in (16), $c$ in 1/10, 1, 10, 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j-1) - (1-psi)/c*3**(-(i+1))*abs(nD3G(3*j)) >= 1/3*(D2g(j-1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+0))) + 2/3*(D2g(j+0) - 3**(-i)*(1-psi)/c*abs(nD3g(j+1)))
@@ -2186,9 +2186,9 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
   - id: alshammari2025:thm7:proof_case_3n_a
-    location: Theorem 7 proof, case 3n, first inequality
+    location: 'Theorem 7 proof, case $3n$, first inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} 3^{-(i+1)} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} (D^2 g^i)_{n-1} + \frac{1}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-i} \frac{1-\psi_0}{27} |21 \nabla(D^3 g^i)_n| \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n - 2 \nabla(D^3 g^i)_{n+1}| \\ &\quad + \nabla(D^3 g^i)_{n+2}|.
-    quantity: the first inequality of the case 3n (the bars read as |nabla D^3_n - 2 nabla D^3_(n+1) + nabla D^3_(n+2)|) for all data, psi0 in (16), c in 1/10 .. 1000
+    quantity: 'the first inequality of the case $3n$ (the bars read as $|\nabla D^3_n - 2 \nabla D^3_{n+1} + \nabla D^3_{n+2}|$) for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000'
     published: true
     kind: proof_step
     relation: D2G(3*j) - (1-psi)/c*3**(-(i+1))*abs(nD3G(3*j+1)) >= (D2g(j-1)+D2g(j)+D2g(j+1))/3 - 3**(-i)*(1-psi)/27*abs(21*nD3g(j)) - 3**(-(i+1))*(1-psi)/c*abs(nD3g(j)-2*nD3g(j+1)+nD3g(j+2))
@@ -2197,11 +2197,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: 'The psi0-term of (23) is not multiplied by 1/c: fails for some data and c (computed column).'
+    explain: 'The $\psi_0$-term of (23) is not multiplied by $1/c$: fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_b
-    location: Theorem 7 proof, case 3n, second inequality
+    location: 'Theorem 7 proof, case $3n$, second inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+1}| &\geq \frac{1}{3} ((D^2 g^i)_{n-1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_n|) \\ &\quad + \frac{1}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|)
-    quantity: the second inequality of the case 3n as printed (no 3^-(i+1) on the left) for all data, psi0 in (16), c in 1/10 .. 1000
+    quantity: 'the second inequality of the case $3n$ as printed (no $3^{-(i+1)}$ on the left) for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000'
     published: true
     kind: proof_step
     relation: D2G(3*j) - (1-psi)/c*abs(nD3G(3*j+1)) >= 1/3*(D2g(j-1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+0))) + 1/3*(D2g(j+0) - 3**(-i)*(1-psi)/c*abs(nD3g(j+1))) + 1/3*(D2g(j+1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+2)))
@@ -2210,11 +2210,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: Fails for some data and c (computed column).
+    explain: 'Fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_plus_1_a
-    location: Theorem 7 proof, case 3n+1, first inequality
+    location: 'Theorem 7 proof, case $3n+1$, first inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| &\geq \frac{2}{3} (D^2 g^i)_n + \frac{1}{3} (D^2 g^i)_{n+1} \\ &\quad - 3^{-(i+1)} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2} - \nabla(D^3 g^i)_{n+1}|.
-    quantity: the first inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
+    quantity: 'the first inequality of the case $3n+1$ for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j+1) - (1-psi)/c*abs(nD3G(3*j+2)) >= 2*D2g(j)/3 + D2g(j+1)/3 - 3**(-(i+1))*(1-psi)/c*abs(nD3g(j+2)-nD3g(j+1))
@@ -2223,11 +2223,11 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: Fails for some data and c (computed column).
+    explain: 'Fails for some data and $c$ (computed column).'
   - id: alshammari2025:thm7:proof_case_3n_plus_1_b
-    location: Theorem 7 proof, case 3n+1, second inequality
+    location: 'Theorem 7 proof, case $3n+1$, second inequality'
     quote: Let R_A be the refinement rule in (4) with ψ_0 in (16). … where $c > 0$ … (D^2 g^{i+1})_{3n+1} - \frac{1-\psi_0}{c} |\nabla(D^3 g^{i+1})_{3n+2}| \geq \frac{2}{3} ((D^2 g^i)_n - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+1}|) + \frac{1}{3} ((D^2 g^i)_{n+1} - 3^{-i} \frac{1-\psi_0}{c} |\nabla(D^3 g^i)_{n+2}|).
-    quantity: the second inequality of the case 3n+1 for all data, psi0 in (16), c in 1/10 .. 1000, every reading and labelling
+    quantity: 'the second inequality of the case $3n+1$ for all data, $\psi_0$ in (16), $c$ in 1/10 .. 1000, every reading and labelling'
     published: true
     kind: proof_step
     relation: D2G(3*j+1) - (1-psi)/c*abs(nD3G(3*j+2)) >= 2/3*(D2g(j+0) - 3**(-i)*(1-psi)/c*abs(nD3g(j+1))) + 1/3*(D2g(j+1) - 3**(-i)*(1-psi)/c*abs(nD3g(j+2)))
@@ -2236,61 +2236,61 @@ claims:
     c: [1/10, '1', '10', '1000']
     count: 3
     corrected: false
-    explain: Fails for some data and c (computed column).
+    explain: 'Fails for some data and $c$ (computed column).'
   - id: alshammari2025:lemma3:index_level
     location: Lemma 3, eq. (22)
     quote: (D^2R_B g^{i+1})_{3n} = \frac{1}{3}(D^2g^i)_{n-1}
-    quantity: the data R_B acts on in (22) (R_B g^i is the level-(i+1) sequence; its right side is in g^i)
+    quantity: 'the data $R_B$ acts on in (22) ($R_B g^i$ is the level-$(i+1)$ sequence; its right side is in $g^i$)'
     published: D^2R_B g^{i+1}
     kind: printed_label
     labels: [D^2R_B g^i]
     perturbed: D^2R_B g^i
     corrected: D^2R_B g^i
-    explain: R_B applied to g^(i+1) would be level i+2; the right sides are level-i differences, so (22) is about R_B g^i.
+    explain: '$R_B$ applied to $g^{i+1}$ would be level $i+2$; the right sides are level-$i$ differences, so (22) is about $R_B g^i$.'
   - id: alshammari2025:lemma2:proof_last_line_index
-    location: Lemma 2 proof, case n = 3j + 2, last line
+    location: 'Lemma 2 proof, case $n = 3j + 2$, last line'
     quote: (Dg^{i+1})_{3j+2} - 3^{-2(i+1)} \frac{1-\psi_0}{c} |(D^3g^{i+1})_{3j+1}| \geq 0.
-    quantity: the index of the D^3 term in the conclusion of the case n = 3j+2
+    quantity: 'the index of the $D^3$ term in the conclusion of the case $n = 3j+2$'
     published: 3j+1
     kind: printed_label
     labels: [3j+2]
     perturbed: 3j+2
     corrected: 3j+2
-    explain: The case proves (20) at n = 3j+2, whose D^3 term is (D^3 g^(i+1))_(3j+2).
+    explain: 'The case proves (20) at $n = 3j+2$, whose $D^3$ term is $(D^3 g^{i+1})_{3j+2}$.'
   - id: alshammari2025:thm7:proof_case_labels
     location: Theorem 7 proof, case labels
     quote: To begin with, we consider the case of $3i - 1$ . … Next consider the case $3i$ . … Next consider the case $3i + 1$ .
-    quantity: the case labels of the proof (indices of g^(i+1)) against the indices the displayed lines use
+    quantity: 'the case labels of the proof (indices of $g^{i+1}$) against the indices the displayed lines use'
     published: 3i-1, 3i, 3i+1
     kind: printed_label
     labels: ['3n-1, 3n, 3n+1']
     perturbed: 3n-1, 3n, 3n+1
     corrected: 3n-1, 3n, 3n+1
-    explain: i is the level; the cases are the indices 3n-1, 3n, 3n+1 of g^(i+1).
+    explain: '$i$ is the level; the cases are the indices $3n-1$, $3n$, $3n+1$ of $g^{i+1}$.'
   - id: alshammari2025:lemma2:induction_range
     location: Lemma 2 proof, induction hypothesis
     quote: then for each $i \geq i_0$, … Under the assumption that (20) is satisfied for $i > i_0$ , we proceed to prove that
-    quantity: the range of levels of the induction hypothesis, against the range i >= i0 the base case i0 and (20) ('for each i >= i0') need
+    quantity: 'the range of levels of the induction hypothesis, against the range $i \ge i_0$ the base case $i_0$ and (20) (''for each $i \ge i_0$'') need'
     published: i > i_0
     kind: printed_label
     labels: [i \geq i_0]
     perturbed: i \geq i_0
     corrected: i \geq i_0
-    explain: With the hypothesis only for i > i0 the step from the base case i0 to i0+1 is not covered; i >= i0 is meant.
+    explain: 'With the hypothesis only for $i > i_0$ the step from the base case $i_0$ to $i_0+1$ is not covered; $i \ge i_0$ is meant.'
   - id: alshammari2025:thm7:induction_range
     location: Theorem 7 proof, induction hypothesis
     quote: beginning with a verification for all $i \geq i_0$, … Hence, supposing the inequality (26) holds for the case $i > i_0$ , we will check it for the case $i + 1$
-    quantity: the range of levels of the induction hypothesis, against the range i >= i0 the base case i0 and (26) ('for all i >= i0') need
+    quantity: 'the range of levels of the induction hypothesis, against the range $i \ge i_0$ the base case $i_0$ and (26) (''for all $i \ge i_0$'') need'
     published: i > i_0
     kind: printed_label
     labels: [i \geq i_0]
     perturbed: i \geq i_0
     corrected: i \geq i_0
-    explain: With the hypothesis only for i > i0 the step from the base case i0 to i0+1 is not covered; i >= i0 is meant.
+    explain: 'With the hypothesis only for $i > i_0$ the step from the base case $i_0$ to $i_0+1$ is not covered; $i \ge i_0$ is meant.'
   - id: alshammari2025:fig6:psi0_caption_vs_text
     location: Example 6 text vs Figure 6 caption
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$ … Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$'
-    quantity: the psi0 values of the Figure 6 caption (first, 5 values) and of the Example 6 text (second, 4 values, in the caption's order)
+    quantity: 'the $\psi_0$ values of the Figure 6 caption (first, 5 values) and of the Example 6 text (second, 4 values, in the caption''s order)'
     published:
       first: [6/7, 5/7, 4/7, 3/7, 2/7]
       second: [6/7, 5/7, 4/7, 3/7]
@@ -2298,11 +2298,11 @@ claims:
       first: [6/7, 5/7, 4/7, 3/7]
       second: [6/7, 5/7, 4/7, 3/7]
     kind: printed_pair
-    explain: 'The caption lists 2/7 as well (a fifth curve, outside (16), where the limit is not convex: ex6:convex_psi_2o7); the text names four values.'
+    explain: 'The caption lists 2/7 as well (a fifth curve, outside (16), where the limit is not convex: `ex6:convex_psi_2o7`); the text names four values.'
   - id: alshammari2025:fig5:psi0_caption_vs_text
     location: Example 5 text vs Figure 5 caption
     quote: The tension parameter $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$ … Limit functions for $\psi_0 = \frac{6}{7}$ (blue), $\psi_0 = \frac{5}{7}$ (red), $\psi_0 = \frac{4}{7}$ (green), $\psi_0 = \frac{3}{7}$ (gray)
-    quantity: the psi0 values of the Figure 5 caption (first) and of the Example 5 text (second, in the caption's order)
+    quantity: 'the $\psi_0$ values of the Figure 5 caption (first) and of the Example 5 text (second, in the caption''s order)'
     published:
       first: [6/7, 5/7, 4/7, 3/7]
       second: [6/7, 5/7, 4/7, 3/7]
@@ -2314,24 +2314,24 @@ claims:
   - id: alshammari2025:ex1:psi0_rule
     location: "Example 1 vs eq. (5)"
     quote: 'The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5)'
-    quantity: "tau of (5) for psi0 = 3^-i0, i0 = 1..7"
+    quantity: '$\tau$ of (5) for $\psi_0 = 3^{-i_0}$, $i_0 = 1, \dots, 7$'
     published: "1"
     kind: eq5_tau
     i0: [1, 2, 3, 4, 5, 6, 7]
     corrected: "3^i0"
     perturbed: "3"
-    explain: "(5) is psi0 = tau 3^-2i0, so psi0 = 3^-i0 is tau = 3^i0, not 1; Table 2 is computed for both readings and only (5) with tau = 1 gives the printed orders."
+    explain: '(5) is $\psi_0 = \tau 3^{-2i_0}$, so $\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$, not 1; Table 2 is computed for both readings and only (5) with $\tau = 1$ gives the printed orders.'
   - id: alshammari2025:ex2:deviation_grows
     location: "Example 2"
     quote: 'when ψ_0 increases toward 1 it becomes R_B -algorithm the curves deviate more significantly from the control polygon'
-    quantity: "gap 1 - xi(0) between a control point and the limit increases with psi0 = 0, 1/7, ..., 1"
+    quantity: 'gap $1 - \xi(0)$ between a control point and the limit increases with $\psi_0 = 0, 1/7, \dots, 1$'
     published: true
     kind: vertex_deviation
     psi0: ["0", "1/7", "2/7", "3/7", "4/7", "5/7", "6/7", "1"]
   - id: alshammari2025:ex2:psi0_zero_rd
     location: "Example 2"
     quote: 'when ψ_0 is set to 0, it corresponds the R_D -algorithm'
-    quantity: "R_A(0) is R_D"
+    quantity: '$R_A(0)$ is $R_D$'
     published: true
     kind: masks_equal
     a: ra_0
@@ -2339,7 +2339,7 @@ claims:
   - id: alshammari2025:ex3:no_oscillation_psi_5o7
     location: "Example 3"
     quote: 'The results show that R_A -algorithm effectively handles discontinuities without introducing unwanted oscillations'
-    quantity: "R_A(5/7) keeps the nine increasing samples of the step function increasing (4 steps, exact)"
+    quantity: '$R_A(5/7)$ keeps the nine increasing samples of the step function increasing (4 steps, exact)'
     published: true
     kind: shape_kept
     mask: ra_5o7
@@ -2349,7 +2349,7 @@ claims:
   - id: alshammari2025:ex3:no_oscillation_psi_6o7
     location: "Example 3 / Figure 3"
     quote: 'The results show that R_A -algorithm effectively handles discontinuities without introducing unwanted oscillations'
-    quantity: "R_A(6/7) keeps the step-function samples increasing (4 steps, exact)"
+    quantity: '$R_A(6/7)$ keeps the step-function samples increasing (4 steps, exact)'
     published: true
     kind: shape_kept
     mask: ra_6o7
@@ -2359,30 +2359,30 @@ claims:
   - id: alshammari2025:fig3:psi0_text_vs_caption
     location: "Example 3 text vs Figure 3 caption"
     quote: 'the algorithm is applied using fixed parameter value $\psi_0 = \frac{5}{7}$ [...] Figure 3. Discontinuous function with R_A -algorithm at $\psi_0 = 6/7$'
-    quantity: "psi0 of Example 3 (first) and of the caption of Figure 3 (second)"
+    quantity: '$\psi_0$ of Example 3 (first) and of the caption of Figure 3 (second)'
     published: {first: "5/7", second: "6/7"}
     corrected: {first: "5/7", second: "5/7"}
     perturbed: {first: "5/7", second: "5/7"}
     kind: printed_pair
     data: [0, "1/4", "1/2", "3/4", 2, "9/4", "5/2", "11/4", 3]
-    explain: "Example 3 says psi0 = 5/7, the caption of Figure 3 says 6/7; fig3 draws both."
+    explain: 'Example 3 says $\psi_0 = 5/7$, the caption of Figure 3 says 6/7; `fig3` draws both.'
     evidence: alshammari2025/fig3.json
   - id: alshammari2025:fig4:label_psi_m1o5
-    location: "Figure 4 caption, panel (a) C^0 continuity"
+    location: 'Figure 4 caption, panel (a) $C^0$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (a) C^0 continuity: exactly C^0"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (a) $C^0$ continuity: exactly $C^0$'
     published: 0
     kind: smoothness_grid
     mode: exact
     masks: [ra_m1o5]
     evidence: alshammari2025/fig4.json
     corrected: 1
-    explain: "R_A(-1/5) is certified C^1 (exact contractivity test with L <= max_L) and not C^2: the panel labelled C^0 shows a C^1 curve."
-    note: "the figure labels it C^0; exactly C^1 is computed"
+    explain: '$R_A(-1/5)$ is certified $C^1$ (exact contractivity test with $L \le$ `max_L`) and not $C^2$: the panel labelled $C^0$ shows a $C^1$ curve.'
+    note: 'the figure labels it $C^0$; exactly $C^1$ is computed'
   - id: alshammari2025:fig4:label_psi_0
-    location: "Figure 4 caption, panel (b) C^1 continuity"
+    location: 'Figure 4 caption, panel (b) $C^1$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (b) C^1 continuity: exactly C^1"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (b) $C^1$ continuity: exactly $C^1$'
     published: 1
     kind: smoothness_grid
     mode: exact
@@ -2390,9 +2390,9 @@ claims:
     evidence: alshammari2025/fig4.json
 
   - id: alshammari2025:fig4:label_psi_1
-    location: "Figure 4 caption, panel (c) C^2 continuity"
+    location: 'Figure 4 caption, panel (c) $C^2$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (c) C^2 continuity: exactly C^2"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (c) $C^2$ continuity: exactly $C^2$'
     published: 2
     kind: smoothness_grid
     mode: exact
@@ -2400,9 +2400,9 @@ claims:
     evidence: alshammari2025/fig4.json
 
   - id: alshammari2025:fig4:label_psi_5o7
-    location: "Figure 4 caption, panel (d) C^3 continuity"
+    location: 'Figure 4 caption, panel (d) $C^3$ continuity'
     quote: 'Comparison of curves for different smoothness levels C^0 , C^1 , C^2 , C^3 corresponding to $\psi_0 = -\frac{1}{5}, 0, 1, \frac{5}{7}$'
-    quantity: "smoothness level of R_A at the psi0 of panel (d) C^3 continuity: exactly C^3"
+    quantity: 'smoothness level of $R_A$ at the $\psi_0$ of panel (d) $C^3$ continuity: exactly $C^3$'
     published: 3
     kind: smoothness_grid
     mode: exact
@@ -2659,27 +2659,27 @@ claims:
   - id: alshammari2025:ex5:condition_m
     location: "Example 5"
     quote: '$$(Dg^{i_0})_n \geq 3^{-2i_0} \frac{(1-\psi_0)}{c} |(D^3g^{i_0})_n|, \quad \forall n \in \mathbb{Z}, \quad (19)$$ … where $c > 0$ … and therefore fulfills Condition M for the refinement process'
-    quantity: "Table 3 data fulfil Condition-M (19) for some c > 0 (psi0 = 5/7; any psi0 < 1 of Example 5 gives the same), D^3 = D(D^2) as in (18)"
+    quantity: 'Table 3 data fulfil Condition-M (19) for some $c > 0$ ($\psi_0 = 5/7$; any $\psi_0 < 1$ of Example 5 gives the same), $D^3 = D(D^2)$ as in (18)'
     published: true
     kind: condition_m
     psi0: "5/7"
     y: ["0.0067", "0.018", "0.048", "0.12", "0.27", "0.50", "0.71", "0.91", "1.0", "1.0", "1.0"]
     corrected: false
-    explain: "Condition-M needs Dg_n >= (1-psi0)/c |D^3 g_n|; at the flat end Dg_n = 0 while D^3 g_n != 0, so no c > 0 works."
+    explain: 'Condition-M needs $Dg_n \ge (1-\psi_0)/c\, |D^3 g_n|$; at the flat end $Dg_n = 0$ while $D^3 g_n \ne 0$, so no $c > 0$ works.'
   - id: alshammari2025:ex5:table4
     location: "Table 4"
     quote: 'Table 4. First derivative of given monotonic function'
-    quantity: "Table 4 samples, to its printed digits, the first derivative e^-x/(1+e^-x)^2 of the logistic function (the monotone function the paper leaves unnamed)"
+    quantity: 'Table 4 samples, to its printed digits, the first derivative $e^{-x}/(1+e^{-x})^2$ of the logistic function (the monotone function the paper leaves unnamed)'
     published: true
     kind: samples_function
     candidate: logistic_derivative
     x: [-5, -4, -3, -2, -1, 0, 1, 2, 3, 4, 5]
     y: ["0.007", "0.018", "0.045", "0.105", "0.197", "0.250", "0.197", "0.105", "0.045", "0.018", "0.007"]
-    note: "all 11 printed values agree; Table 3 is not the logistic function to its digits (finding data:table3_not_logistic), so the two tables are not samples of one named function -- the paper names none"
+    note: 'all 11 printed values agree; Table 3 is not the logistic function to its digits (finding `data:table3_not_logistic`), so the two tables are not samples of one named function -- the paper names none'
   - id: alshammari2025:ex5:monotone_psi_3o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 3/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 3/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2688,7 +2688,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_4o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 4/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 4/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2697,7 +2697,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_5o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 5/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 5/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2706,7 +2706,7 @@ claims:
   - id: alshammari2025:ex5:monotone_psi_6o7
     location: "Example 5 / Figure 5"
     quote: 'these results confirm the monotone preservation of our R_A -algorithm'
-    quantity: "the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, psi0 = 6/7"
+    quantity: 'the exact limit of the Table 3 data is nondecreasing with a nonnegative first derivative, $\psi_0 = 6/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig5
@@ -2742,7 +2742,7 @@ claims:
   - id: alshammari2025:ex6:condition_a
     location: "Example 6"
     quote: 'and therefore fulfills Condition-A for the refinement process'
-    quantity: "Table 5 data fulfil Condition-A (psi0 = 5/7)"
+    quantity: 'Table 5 data fulfil Condition-A ($\psi_0 = 5/7$)'
     published: true
     kind: condition_a
     psi0: "5/7"
@@ -2751,30 +2751,30 @@ claims:
   - id: alshammari2025:ex6:convex_psi_2o7
     location: "Example 6 / Figure 6"
     quote: 'Figure 6. Convexity preservation: Limit functions for $\psi_0 = \frac{6}{7}, \frac{5}{7}, \frac{4}{7}, \frac{3}{7}, \frac{2}{7}$ (a) and their 2nd derivative (b)'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 2/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 2/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
     compare: equal
     path: [verdicts, "psi0 = 2/7", kept]
     corrected: false
-    explain: "For psi0 = 2/7 the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16))."
+    explain: 'For $\psi_0 = 2/7$ the exact second derivative of the limit of the Table 5 data is negative somewhere, so that limit is not convex (2/7 lies outside the recommended range (16)).'
   - id: alshammari2025:ex6:convex_psi_3o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 3/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 3/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
     compare: equal
     path: [verdicts, "psi0 = 3/7", kept]
     corrected: false
-    explain: "For psi0 = 3/7, one of the four values the text names, the exact second derivative of the limit of the Table 5 data is negative somewhere (minimum -188/25), so the limit is not convex; 3/7 lies outside (16)."
+    explain: 'For $\psi_0 = 3/7$, one of the four values the text names, the exact second derivative of the limit of the Table 5 data is negative somewhere (minimum -188/25), so the limit is not convex; 3/7 lies outside (16).'
 
   - id: alshammari2025:ex6:convex_psi_4o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 4/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 4/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
@@ -2784,7 +2784,7 @@ claims:
   - id: alshammari2025:ex6:convex_psi_5o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 5/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 5/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
@@ -2794,7 +2794,7 @@ claims:
   - id: alshammari2025:ex6:convex_psi_6o7
     location: "Example 6 / Figure 6"
     quote: 'with the choice of tension parameter as $\psi_0 = \frac{3}{7}, \frac{4}{7}, \frac{5}{7}, \frac{6}{7}$, then This result shows that the proposed refinement algorithm R_A maintain the convexity of initial data.'
-    quantity: "the exact limit of the Table 5 data has a nonnegative second derivative, psi0 = 6/7"
+    quantity: 'the exact limit of the Table 5 data has a nonnegative second derivative, $\psi_0 = 6/7$'
     published: true
     kind: result_value
     result: alshammari2025_fig6
@@ -2803,48 +2803,48 @@ claims:
 
   # ---- Table 2 (read from the table2 jobs; see subdiv.repro.table2) ----
   - id: alshammari2025:table2:orders_g1
-    location: "Table 2, order g1"
+    location: 'Table 2, order $g_1$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
-    quantity: "approximation order log3(e_i/e_(i+1)) for g1 = x^4, i0 = 2..7, under the setup Example 1 states (h = 3^-i0 on [0, 1/10]; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'approximation order $\log_3(e_i/e_{i+1})$ for $g_1 = x^4$, $i_0 = 2, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$ on $[0, 1/10]$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
     kind: table2_stated
     measure: orders
     readings: [example1_absolute, eq5_absolute]
     function: g1
     corrected: ["3.4", "4.0", "4.0", "4.0", "4.0", "4.0"]
-    explain: "Example 1 contradicts itself (psi0 = 3^-i0 is tau = 3^i0 in (5), not tau = 1); under neither half, with the stated density h = 3^-i0, are the orders 4.0 throughout: psi0 = 3^-i0 gives order 3 (Theorem 5 erratum), tau = 1 in (5) gives 4.0 only from i0 = 3 on. Only the unstated grid h = 3^-i0/10 with (5) reproduces the column (finding table2:closest_reading_g1)."
+    explain: 'Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); under neither half, with the stated density $h = 3^{-i_0}$, are the orders 4.0 throughout: $\psi_0 = 3^{-i_0}$ gives order 3 (Theorem 5 erratum), $\tau = 1$ in (5) gives 4.0 only from $i_0 = 3$ on. Only the unstated grid $h = 3^{-i_0}/10$ with (5) reproduces the column (finding `table2:closest_reading_g1`).'
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:orders_g2
-    location: "Table 2, order g2"
+    location: 'Table 2, order $g_2$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-2} | 1.17×10^{-6} | 4.0 | 1.2×10^{-6} | 4.0 |'
-    quantity: "approximation order log3(e_i/e_(i+1)) for g2 = x^4 cos x, i0 = 2..7, under the setup Example 1 states (h = 3^-i0 on [0, 1/10]; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'approximation order $\log_3(e_i/e_{i+1})$ for $g_2 = x^4 \cos x$, $i_0 = 2, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$ on $[0, 1/10]$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
     kind: table2_stated
     measure: orders
     readings: [example1_absolute, eq5_absolute]
     function: g2
     corrected: ["3.0", "3.9", "4.0", "4.0", "4.0", "4.0"]
-    explain: "Example 1 contradicts itself (psi0 = 3^-i0 is tau = 3^i0 in (5), not tau = 1); under neither half, with the stated density h = 3^-i0, are the orders 4.0 throughout: psi0 = 3^-i0 gives order 3 (Theorem 5 erratum), tau = 1 in (5) gives 4.0 only from i0 = 3 on. Only the unstated grid h = 3^-i0/10 with (5) reproduces the column (finding table2:closest_reading_g2)."
+    explain: 'Example 1 contradicts itself ($\psi_0 = 3^{-i_0}$ is $\tau = 3^{i_0}$ in (5), not $\tau = 1$); under neither half, with the stated density $h = 3^{-i_0}$, are the orders 4.0 throughout: $\psi_0 = 3^{-i_0}$ gives order 3 (Theorem 5 erratum), $\tau = 1$ in (5) gives 4.0 only from $i_0 = 3$ on. Only the unstated grid $h = 3^{-i_0}/10$ with (5) reproduces the column (finding `table2:closest_reading_g2`).'
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:values_g1
-    location: "Table 2, max error g1"
+    location: 'Table 2, max error $g_1$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — |'
-    quantity: "maximum errors sup_[0, 1/10] |R_A^inf g^0 - g| for g1, i0 = 1..7, under the setup Example 1 states (h = 3^-i0; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'maximum errors $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ for $g_1$, $i_0 = 1, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["9.5e-5", "1.17e-6", "1.4e-8", "1.79e-10", "2.21e-12", "2.72e-14", "3.36e-16"]
     corrected: ["3.4e-3", "8.14e-5", "1.1e-6", "1.31e-8", "1.61e-10", "1.99e-12", "2.46e-14"]
-    explain: "No reading of the setup (and no other computed reading) reproduces the printed errors; the printed column is almost exactly C 81^-i0."
+    explain: 'No reading of the setup (and no other computed reading) reproduces the printed errors; the printed column is almost exactly $C\, 81^{-i_0}$.'
     kind: table2_stated
     measure: values
     readings: [example1_absolute, eq5_absolute]
     function: g1
     evidence: alshammari2025/table2_fit.json
   - id: alshammari2025:table2:values_g2
-    location: "Table 2, max error g2"
+    location: 'Table 2, max error $g_2$'
     quote: 'sampling these functions over the interval $[0, \frac{1}{10}]$ with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ . The parameter ψ_0 is set as $\psi_0 = 3^{-i_0}$ which correspond to $\tau = 1$ in (5) for each level of sampling … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — |'
-    quantity: "maximum errors sup_[0, 1/10] |R_A^inf g^0 - g| for g2, i0 = 1..7, under the setup Example 1 states (h = 3^-i0; psi0 = 3^-i0, or tau = 1 in (5))"
+    quantity: 'maximum errors $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ for $g_2$, $i_0 = 1, \dots, 7$, under the setup Example 1 states ($h = 3^{-i_0}$; $\psi_0 = 3^{-i_0}$, or $\tau = 1$ in (5))'
     published: ["9.4e-5", "1.2e-6", "1.4e-8", "1.8e-10", "2.2e-12", "2.7e-14", "3.34e-16"]
     corrected: ["2.1e-3", "7.8e-5", "1.0e-6", "1.3e-8", "1.6e-10", "2.0e-12", "2.46e-14"]
-    explain: "As for g1."
+    explain: 'As for $g_1$.'
     kind: table2_stated
     measure: values
     readings: [example1_absolute, eq5_absolute]
@@ -2854,7 +2854,7 @@ claims:
   - id: alshammari2025:sect2:partition_of_unity
     location: "Sect. 2, necessary condition for convergence"
     quote: '$$\sum_{n \in \mathbb{Z}} m_{l-3n} = 1, \quad l = 0, 1, 2.$$'
-    quantity: "the masks of R_A(0), R_A(3/7), R_A(5/7), R_A(1) satisfy the three sum rules"
+    quantity: 'the masks of $R_A(0)$, $R_A(3/7)$, $R_A(5/7)$, $R_A(1)$ satisfy the three sum rules'
     published: true
     kind: property
     property: satisfies_sum_rules
@@ -2862,85 +2862,85 @@ claims:
   - id: alshammari2025:sect2:sum_rule_classes
     location: "Sect. 2, necessary condition for convergence"
     quote: 'both the even-indexed and odd-indexed coefficients must separately satisfy the partition of unity. In other words, … $$\sum_{n \in \mathbb{Z}} m_{l-3n} = 1, \quad l = 0, 1, 2.$$'
-    quantity: "number of coefficient classes that must each sum to 1: the words 'even-indexed and odd-indexed' (first) vs the formula l = 0, 1, 2 (second)"
+    quantity: 'number of coefficient classes that must each sum to 1: the words ''even-indexed and odd-indexed'' (first) vs the formula $l = 0, 1, 2$ (second)'
     published: {first: "2", second: "3"}
     corrected: {first: "3", second: "3"}
     kind: printed_pair
-    explain: "A ternary mask has three residue classes mod 3 (the formula, l = 0, 1, 2); 'even-indexed and odd-indexed' is the binary wording."
+    explain: 'A ternary mask has three residue classes mod 3 (the formula, $l = 0, 1, 2$); ''even-indexed and odd-indexed'' is the binary wording.'
   - id: alshammari2025:sect3:q2_definition_symbol
     location: "Sect. 3.2, notation before Theorem 1"
     quote: 'We use the following notation: for $q \in \Pi_3$ and $i \in \mathbb{N}_0$, … $$Q_n^i := q(n3^{-i}) \text{ and } q^{(2), i+1} := \mathbb{D}_2(q^2)$$'
-    quantity: "the sequence D_2 acts on in the definition of q^(2),i+1 (the level-i samples q^i = Q^i of the same display; the proof of Theorem 1 applies (6) to q^i and D_2 to q^(2),i)"
+    quantity: 'the sequence $\mathbb{D}_2$ acts on in the definition of $q^{(2),i+1}$ (the level-$i$ samples $q^i = Q^i$ of the same display; the proof of Theorem 1 applies (6) to $q^i$ and $\mathbb{D}_2$ to $q^{(2),i}$)'
     published: '\mathbb{D}_2(q^2)'
     kind: printed_label
     labels: ['\mathbb{D}_2(q^i)', '\mathbb{D}_2(Q^i)']
     perturbed: '\mathbb{D}_2(q^i)'
     corrected: '\mathbb{D}_2(q^i)'
-    explain: "q^2 is not a level (q^i, Q^i are the level-i samples) and read as the square of q it is a polynomial of degree 6, outside Pi_3 where D_2 of it would not vanish as the proof needs; (10) holds exactly with D_2(q^i)."
+    explain: '$q^2$ is not a level ($q^i$, $Q^i$ are the level-$i$ samples) and read as the square of $q$ it is a polynomial of degree 6, outside $\Pi_3$ where $\mathbb{D}_2$ of it would not vanish as the proof needs; (10) holds exactly with $\mathbb{D}_2(q^i)$.'
   - id: alshammari2025:eq2:operator_subscript
     location: "Sect. 2, eq. (2) and the sentence after it"
     quote: '$$\begin{cases} (D_k g^i)_n := 3^i(g_n^i - g_{n-1}^i), \\ (D_k^2 g^i)_n := 3^{2i}(g_{n-1}^i - 2g_n^i + g_{n+1}^i). \end{cases} \quad (2)$$ … That is, $Dg_n^i := D_i g_n^i$'
-    quantity: "the subscript of the divided-difference operators defined in (2): the level index i of the factor 3^i (the next sentence writes D_i; k is defined nowhere in the paper)"
+    quantity: 'the subscript of the divided-difference operators defined in (2): the level index $i$ of the factor $3^i$ (the next sentence writes $D_i$; $k$ is defined nowhere in the paper)'
     published: 'D_k'
     kind: printed_label
     labels: ['D_i']
     perturbed: 'D_i'
     corrected: 'D_i'
-    explain: "The factor 3^i of (2) is the level of g^i, and the next sentence abbreviates D_i; the printed subscript k is never defined."
+    explain: 'The factor $3^i$ of (2) is the level of $g^i$, and the next sentence abbreviates $D_i$; the printed subscript $k$ is never defined.'
   - id: alshammari2025:def1:limit_symbol
     location: "Sect. 2, Definition 1"
     quote: 'Definition 1 A technique for ternary refinement algorithm when a limit function $R_A^\infty f^0 \in C(\mathbb{R})$ exists and $R_A^\infty g^0$ displays complex behavior for some initial non-zero values'
-    quantity: "the initial data of the limit function in Definition 1 (the definition is about R_A applied to g^0; f^0 is defined nowhere in the paper)"
+    quantity: 'the initial data of the limit function in Definition 1 (the definition is about $R_A$ applied to $g^0$; $f^0$ is defined nowhere in the paper)'
     published: 'R_A^\infty f^0'
     kind: printed_label
     labels: ['R_A^\infty g^0']
     perturbed: 'R_A^\infty g^0'
     corrected: 'R_A^\infty g^0'
-    explain: "Definition 1 defines uniform convergence of R_A applied to g^0 (its (3) and the same sentence use g^0); f^0 occurs nowhere else."
+    explain: 'Definition 1 defines uniform convergence of $R_A$ applied to $g^0$ (its (3) and the same sentence use $g^0$); $f^0$ occurs nowhere else.'
   - id: alshammari2025:thm1:proof_last_display
     location: "Theorem 1 proof, last display"
     quote: 'Here, the mathematical induction is done, so we can easily find that … $$q_{3n+v}^{(2), i+1} = q''''(n3^{-i}) + O(3^{-i}) \text{ for } v = 0, 1, 2.$$'
-    quantity: "factor C in q^(2),i+1_(3n+v) = C q''(n 3^-i) + O(3^-i), q^(2),i+1 := D_2(q^i) with D_2 of (7), D^2 of (2) (cubic q = 1 + 2x + 3x^2 + 4x^3)"
+    quantity: 'factor $C$ in $q^{(2),i+1}_{3n+v} = C q''''(n 3^{-i}) + O(3^{-i})$, $q^{(2),i+1} := \mathbb{D}_2(q^i)$ with $\mathbb{D}_2$ of (7), $D^2$ of (2) (cubic $q = 1 + 2x + 3x^2 + 4x^3$)'
     published: "1"
     kind: d2_cubic_factor
     q: [1, 2, 3, 4]
     corrected: "21"
-    explain: "D_2(q^i)_(3n) = 21 (D^2 q^i)_n = 21 q''(n 3^-i) by (7) (weights 21, 14 + 7, 7 + 14): the factor is 21, not 1; with it and the sum 9/8 of (10), Theorem 1's constant is 21 * 9/8 / 81 = 7/24."
+    explain: '$\mathbb{D}_2(q^i)_{3n} = 21 (D^2 q^i)_n = 21 q''''(n 3^{-i})$ by (7) (weights 21, 14 + 7, 7 + 14): the factor is 21, not 1; with it and the sum 9/8 of (10), Theorem 1''s constant is $21 \cdot 9/8 / 81 = 7/24$.'
   - id: alshammari2025:lemma1:eq13_level_factor
     location: "Lemma 1 proof, eq. (13)"
     quote: '$$(R_A \hat{g}^i)_{3n+1} = (R_D \hat{g}^i)_{3n+1} + \frac{\tau}{81} 3^{-2i_0} \mathbb{D}_2(\hat{g}^i)_{3n+1}. \quad (13)$$'
-    quantity: "power p of the level factor 3^-pi in (13) (printed: none, p = 0), against (6) with psi0 = tau 3^-2i0 (g = x^2, i0 = 1, i = 0..3)"
+    quantity: 'power $p$ of the level factor $3^{-pi}$ in (13) (printed: none, $p = 0$), against (6) with $\psi_0 = \tau 3^{-2i_0}$ ($g = x^2$, $i_0 = 1$, $i = 0, \dots, 3$)'
     published: 0
     kind: lemma1_scaling
     variant: eq13
     i0: [1]
     corrected: 2
-    explain: "(6) has R_A = R_D + 3^-2i psi0/81 D_2 with D_2 of (7) built from the scaled D^2 of (2); (13) drops the level factor 3^-2i."
+    explain: '(6) has $R_A = R_D + 3^{-2i} \frac{\psi_0}{81} \mathbb{D}_2$ with $\mathbb{D}_2$ of (7) built from the scaled $D^2$ of (2); (13) drops the level factor $3^{-2i}$.'
   - id: alshammari2025:lemma1:d2_order
     location: "Lemma 1 proof, after (13)"
     quote: 'Clearly $\mathbb{D}_2(\hat{g}^i)_{3n+1} = O(3^{-2i})$ for $n \in \mathbb{Z}$ because g is C^3 and g'''' is bounded'
-    quantity: "order p of D_2(g^i)_(3n+1) = O(3^-pi) with D_2 of (7), D^2 of (2), g = x^2 (printed p = 2)"
+    quantity: 'order $p$ of $\mathbb{D}_2(g^i)_{3n+1} = O(3^{-pi})$ with $\mathbb{D}_2$ of (7), $D^2$ of (2), $g = x^2$ (printed $p = 2$)'
     published: 2
     kind: lemma1_scaling
     variant: d2_order
     corrected: 0
-    explain: "With the scaled D^2 of (2), D_2(g^i)_(3n+1) -> 21 g'': O(1), not O(3^-2i); the claim holds for the unscaled second difference of (1), which is what compensates the factor 3^-2i that (13) drops."
+    explain: 'With the scaled $D^2$ of (2), $\mathbb{D}_2(g^i)_{3n+1} \to 21 g''''$: $O(1)$, not $O(3^{-2i})$; the claim holds for the unscaled second difference of (1), which is what compensates the factor $3^{-2i}$ that (13) drops.'
   - id: alshammari2025:thm4:c3_step_order_word
-    location: "Theorem 4 proof, C^3 step"
+    location: 'Theorem 4 proof, $C^3$ step'
     quote: 'Let us assume that the third order difference $R_{A,4}$ with the symbol'
-    quantity: "order of the difference scheme of the C^3 step: the word 'third order' (first) vs the index of R_{A,4} (second)"
+    quantity: 'order of the difference scheme of the $C^3$ step: the word ''third order'' (first) vs the index of $R_{A,4}$ (second)'
     published: {first: "3", second: "4"}
     corrected: {first: "4", second: "4"}
     kind: printed_pair
-    explain: "R_{A,4} (symbol L_4, mask m^[4]) is the fourth-order divided-difference scheme; the C^2 step already used the third-order one, R_{A,3}."
+    explain: '$R_{A,4}$ (symbol $L_4$, mask $m^{[4]}$) is the fourth-order divided-difference scheme; the $C^2$ step already used the third-order one, $R_{A,3}$.'
   - id: alshammari2025:ex1:level_count
     location: "Example 1 vs Table 2"
     quote: 'with density 3^{-i_0} for $i = 0, 1, 2, \dots, 7$ … | 3^{-1} | 9.5×10^{-5} | — | 9.4×10^{-5} | — | … | 3^{-7} | 3.36×10^{-16} | 4.0 | 3.34×10^{-16} | 4.0 |'
-    quantity: "the sampling levels: Example 1 text, i = 0..7 (first) vs the densities of Table 2, 3^-1..3^-7 (second)"
+    quantity: 'the sampling levels: Example 1 text, $i = 0, \dots, 7$ (first) vs the densities of Table 2, $3^{-1}, \dots, 3^{-7}$ (second)'
     published: {first: ["0", "1", "2", "3", "4", "5", "6", "7"], second: ["1", "2", "3", "4", "5", "6", "7"]}
     corrected: {first: ["1", "2", "3", "4", "5", "6", "7"], second: ["1", "2", "3", "4", "5", "6", "7"]}
     kind: printed_pair
-    explain: "The text names eight levels i = 0..7 (and the index i, not i0); Table 2 has seven rows, densities 3^-1..3^-7 (i0 = 1..7)."
+    explain: 'The text names eight levels $i = 0, \dots, 7$ (and the index $i$, not $i_0$); Table 2 has seven rows, densities $3^{-1}, \dots, 3^{-7}$ ($i_0 = 1, \dots, 7$).'
   - id: alshammari2025:ex1:theorem_reference
     location: "Example 1"
     quote: 'we evaluate the approximation orders predicted by Theorem 4.4 using the following two functions … These numerical results are consistent with the theoretical results in Theorem 5.'
