@@ -303,11 +303,11 @@ def test_a_figure_with_mathtext_draws(tmp_path):
 
 #: mathematics written as ASCII in the referee's prose (outside ``$...$`` and backtick code spans)
 ASCII_MATH = {
-    "caret": re.compile(r"[A-Za-z0-9)\]}]\^[-+\w({]"),
+    "caret": re.compile(r"[A-Za-z0-9)\]}]\^[-+\w({\[]"),
     "subscript": re.compile(r"(?<![A-Za-z0-9_])[A-Za-z]_[A-Za-z0-9{(]"),
     "relation": re.compile(r"<=|>=|!=|=>|->"),
     "greek": re.compile(
-        r"\b(?:alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nabla|rho|sigma|tau|psi|phi"
+        r"\b(?:alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nabla|rho|sigma|tau|psi|phi|Pi"
         r"|omega|infty)(?:_?\d+)?\b"
     ),
 }
@@ -328,6 +328,7 @@ def ascii_math(text: str) -> list[str]:
         (r"at $\psi_0 = 5/7$ the scheme is $C^1$ and $R_B \le 1$", []),
         ("the row `lemma2:proof_last_line` of `a_gamma_n`", []),
         ("Delta^2 and mu", ["a^2", "Delta", "mu"]),
+        ("m^[1] on Pi_3", ["m^[", "Pi_3"]),
     ],
 )
 def test_ascii_math_is_found_outside_formulas_and_code(text, found):
@@ -347,6 +348,29 @@ def _referee_prose(path: Path):
         for key, value in entry.items():
             if key != "claims":
                 yield f"coverage[{i}].{key}", str(value)
+
+
+def _ledger_prose():
+    for claim in yaml.safe_load((ROOT / "config" / "claims.yaml").read_text(encoding="utf-8"))["claims"]:
+        for key in ("quantity", "explain", "note", "location", "reason"):
+            if key in claim:
+                yield f"claims.{claim['id']}.{key}", str(claim[key])
+    for finding in yaml.safe_load((ROOT / "config" / "findings.yaml").read_text(encoding="utf-8"))[
+        "findings"
+    ]:
+        for key in ("statement", "topic"):
+            yield f"findings.{finding['id']}.{key}", str(finding[key])
+
+
+def test_ledger_prose_typesets_its_mathematics():
+    """The claims' and findings' own prose (not the papers' quotes, not the values the checkers
+    parse) writes its formulas as TeX, and every formula converts."""
+    texts = list(_ledger_prose())
+    assert len(texts) > 600
+    bad = [(where, hits) for where, text in texts if (hits := ascii_math(text))]
+    assert bad == [], f"{len(bad)} texts with ASCII mathematics, e.g. {bad[:3]}"
+    for where, text in texts:
+        assert to_html(text, warn=False)[1] == [], where
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "config" / "referee").glob("*.yaml")), ids=lambda p: p.name)
