@@ -26,7 +26,7 @@ def test_divided_difference_matches_alshammari_eq2_computed_directly():
     assert ok and "holds at 1 samples" in computed
     claim["relation"] = f"Dg(j) == {direct.numerator + 1}/{direct.denominator}"
     computed, ok, _ = k_proof_step(claim, {})
-    assert not ok and "fails at i = 2" in computed
+    assert not ok and "fails at $i = 2$" in computed
 
 
 def test_definitions_are_evaluated_afresh_for_every_level_psi0_and_sample():
@@ -44,7 +44,7 @@ def test_definitions_are_evaluated_afresh_for_every_level_psi0_and_sample():
     computed, ok, _ = k_proof_step(claim, {})
     assert ok and f"holds at {3 * 2 * 3 * 7} samples" in computed, computed  # levels x psi0 x seeds x indices
     computed, ok, _ = k_proof_step({**claim, "relation": "Dg(j) == 9*F(j)"}, {})
-    assert not ok and "fails at i = 1" in computed, computed
+    assert not ok and "fails at $i = 1$" in computed, computed
     computed, ok, _ = k_proof_step({**claim, "relation": "Dg(j) == 9*F(j)", "levels": [2]}, {})
     assert ok, computed
 

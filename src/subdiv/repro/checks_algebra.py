@@ -57,9 +57,12 @@ from .claim_args import (
     _mask,
     _masks_of,
     _named_mask,
+    _point,
     _q,
     _random_exact,
     _search_verdict,
+    _sup,
+    _values_for,
 )
 from .config import ConfigError
 
@@ -184,7 +187,7 @@ def k_property(claim, ctx):
         (
             ""
             if len(values) == 1
-            else "per mask: " + ", ".join(f"{n}={str(v).lower()}" for n, v in zip(claim["masks"], values))
+            else "per mask: " + ", ".join(f"`{n}`: {str(v).lower()}" for n, v in zip(claim["masks"], values))
         ),
     )
 
@@ -205,7 +208,7 @@ def k_masks_equal(claim, ctx):
     note = (
         ""
         if same
-        else f"{claim['a']} = {_fmt_list(a.coefficients)}; {claim['b']} = {_fmt_list(b.coefficients)}"
+        else f"`{claim['a']}` = {_fmt_list(a.coefficients)}; `{claim['b']}` = {_fmt_list(b.coefficients)}"
     )
     return str(same).lower(), same == bool(claim["published"]), note
 
@@ -223,7 +226,7 @@ def k_bell_difference_masks(claim, ctx):
     flags = []
     for order in orders:
         flags.append(mask.factor_power() >= order and mask.divided_difference_mask(order).is_bell_shaped())
-    computed = ", ".join(f"d^{o}: {'bell' if f else 'not bell'}" for o, f in zip(orders, flags))
+    computed = ", ".join(f"$d^{_sup(o)}$: {'bell' if f else 'not bell'}" for o, f in zip(orders, flags))
     return computed, all(flags) == bool(claim["published"]), ""
 
 
@@ -241,7 +244,7 @@ def k_formulas_equal(claim, ctx):
     return (
         computed,
         (not diffs) == bool(claim["published"]),
-        "(2.17) lower limit should be ceil(alpha/2)" if diffs else "",
+        "(2.17) lower limit should be $\\lceil \\alpha/2 \\rceil$" if diffs else "",
     )
 
 
@@ -334,9 +337,9 @@ def k_generation_from_factor(claim, ctx):
     offset = _int(claim)  # printed: degree = delta + offset
     ok = all(d == p + offset for _, p, d in rows)
     return (
-        "; ".join(f"{label}: delta={p}, degree={d}" for label, p, d in rows),
+        "; ".join(f"{label}: $\\delta = {p}$, degree {d}" for label, p, d in rows),
         ok,
-        "published: degree - delta",
+        "published: degree minus $\\delta$",
     )
 
 
@@ -441,9 +444,9 @@ def k_alshammari_identity(claim, ctx):
     return _search_verdict(
         claim,
         bad,
-        f"holds for psi0 in {claim['grid']['psi0']}",
-        lambda b: f"fails for psi0 = {', '.join(map(str, b))}",
-        "D_2 assembled from (7) with D^2 of (2); R_D as printed before (6)",
+        f"holds for {_values_for('psi0', claim['grid']['psi0'])}",
+        lambda b: f"fails for {_values_for('psi0', b)}",
+        "$D_2$ assembled from (7) with $D^2$ of (2); $R_D$ as printed before (6)",
     )
 
 
@@ -458,9 +461,9 @@ def k_divided_symbol(claim, ctx):
     true = mask.divided_difference_mask(beta)
     same = tuple(printed.coeffs) == true.coefficients
     return (
-        f"m^[{beta}] = (1+a+a^2)^{4 - beta}/3^{4 - beta} (...), i.e. [{4 - beta}, {4 - beta}]",
+        f"$m^{{[{beta}]}} = (1+a+a^2)^{_sup(4 - beta)}/3^{_sup(4 - beta)}\\,(\\dots)$, i.e. [{4 - beta}, {4 - beta}]",
         same,
-        "the (...) bracket is that of (8)",
+        "the bracket $(\\dots)$ is that of (8)",
     )
 
 
@@ -471,9 +474,9 @@ def k_eq11(claim, ctx):
     total = sum(m.coefficients, Fraction(0))
     equal = len(m.coefficients) == 1 and m.coefficients[0] == total
     return (
-        f"sum_n m_n^[{beta}] = {format_rational(total)}; L_{beta} has {len(m.coefficients)} coefficients",
+        f"$\\sum_n m^{{[{beta}]}}_n = {format_rational(total)}$; $L_{_sup(beta)}$ has {len(m.coefficients)} coefficients",
         equal == _bool(claim),
-        "with a^n the definition is the symbol of m^[beta]",
+        "with $a^n$ the definition is the symbol of $m^{[\\beta]}$",
     )
 
 
@@ -503,16 +506,16 @@ def k_quotient_factor(claim, ctx):
         rhs = Mask(m.quotient_by_box(order + extra), m.arity).coefficients
         ratios = {x / y for x, y in zip(lhs, rhs) if y != 0}
         if len(lhs) != len(rhs) or len(ratios) != 1 or any(y == 0 and x != 0 for x, y in zip(lhs, rhs)):
-            parts.append(f"{name}: not constant")
+            parts.append(f"`{name}`: not constant")
             ok = False
             continue
         r = ratios.pop()
-        parts.append(f"{name}: {format_rational(r)}")
+        parts.append(f"`{name}`: {format_rational(r)}")
         ok = ok and r == want
     return (
         "; ".join(parts),
         ok,
-        f"d^{order} of (2.14) divided by (1+z+z^2)^{extra} over a/(1+z+z^2)^{order + extra}",
+        f"$d^{_sup(order)}$ of (2.14) divided by $(1+z+z^2)^{_sup(extra)}$ over $a/(1+z+z^2)^{_sup(order + extra)}$",
     )
 
 
@@ -522,7 +525,7 @@ def _grid(claim):
     keys = sorted(grid)
     pts = []
     for combo in itertools.product(*(grid[k] for k in keys)):
-        pts.append((",".join(f"{k}={v}" for k, v in zip(keys, combo)), dict(fixed, **dict(zip(keys, combo)))))
+        pts.append((_point(dict(zip(keys, combo))), dict(fixed, **dict(zip(keys, combo)))))
     return pts or [("", dict(fixed))]
 
 
@@ -566,7 +569,7 @@ def k_bell_shaped_literal(claim, ctx):
         elif not _bell_literal(m, n):
             failed.append(label)
     computed = f"holds at all {len(pts)} grid points" if not failed else "fails at " + ", ".join(failed)
-    return computed, (not failed) == pub, "(2.15) with the support [0, 2(N+1)] of the paper's indexing"
+    return computed, (not failed) == pub, "(2.15) with the support $[0, 2(N+1)]$ of the paper's indexing"
 
 
 #: kind name -> checker (registered in subdiv.repro.ledger.KINDS)

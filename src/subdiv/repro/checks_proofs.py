@@ -435,13 +435,13 @@ def k_proof_step(claim, ctx):
                 (
                     rname,
                     False,
-                    f"{rname}: fails at i = {level}, psi0 = {format_rational(psi)}, "
-                    f"c = {format_rational(c)}, seed {seed}, {var} = {n}: lhs = {format_rational(a)}, "
-                    f"rhs = {format_rational(b)}",
+                    f"`{rname}`: fails at $i = {level}$, $\\psi_0 = {format_rational(psi)}$, "
+                    f"$c = {format_rational(c)}$, seed {seed}, ${var} = {n}$: "
+                    f"$\\mathrm{{lhs}} = {format_rational(a)}$, $\\mathrm{{rhs}} = {format_rational(b)}$",
                 )
             )
         else:
-            results.append((rname, tested > 0, f"{rname}: holds at {tested} samples"))
+            results.append((rname, tested > 0, f"`{rname}`: holds at {tested} samples"))
     if tested_total == 0:
         raise _err(
             claim,
@@ -450,7 +450,7 @@ def k_proof_step(claim, ctx):
             "no sample tested it (indices outside the data, or no sample meets 'assume')",
         )
     holds = any(ok for _, ok, _ in results)
-    note = "holds if it holds under one reading of D^3" if len(readings) > 1 else ""
+    note = "holds if it holds under one reading of $D^3$" if len(readings) > 1 else ""
     return "; ".join(text for _, _, text in results), holds == pub, note
 
 

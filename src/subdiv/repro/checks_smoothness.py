@@ -27,7 +27,7 @@ from ..errors import SubdivError
 from ..families import alshammari_rules, bspline
 from ..rational import format_rational, parse_rational
 from ..smoothness import certify_smoothness, contractivity_interval_l1, smoothness_upper_bound
-from .claim_args import _family_mask, _grid_points, _int, _masks_of, _named_mask, _search_verdict
+from .claim_args import _ck, _family_mask, _grid_points, _int, _masks_of, _named_mask, _search_verdict
 
 __all__ = [
     "CHECKS",
@@ -52,7 +52,7 @@ def k_smoothness(claim, ctx):
     cert = certify_smoothness(mask, ctx["max_L"])
     upper = smoothness_upper_bound(mask)
     k = int(claim["published"])
-    computed = f"certified C^{cert.certified_k} (L={cert.L}); not C^{upper['upper_k'] + 1}"
+    computed = f"certified {_ck(cert.certified_k)} ($L = {cert.L}$); not {_ck(upper['upper_k'] + 1)}"
     if cert.certified_k >= k:
         ok = True
     elif upper["upper_k"] < k:
@@ -99,7 +99,7 @@ def k_smoothness_grid(claim, ctx):
     parts, ok = [], True
     for label, mask in _masks_of(claim, ctx):
         cert, upper = _smooth(mask, ctx["max_L"])
-        parts.append(f"{label}: certified C^{cert}, not C^{upper + 1}")
+        parts.append(f"{label}: certified {_ck(cert)}, not {_ck(upper + 1)}")
         if upper < k or (exact and cert > k):
             ok = False
         elif ok is not False and (cert < k or (exact and upper > k)):
@@ -107,7 +107,7 @@ def k_smoothness_grid(claim, ctx):
     return (
         "; ".join(parts),
         ok,
-        "certified = proven by the exact norm test; 'not C^j' = excluded by the spectral bound",
+        "certified = proven by the exact norm test; 'not $C^j$' = excluded by the spectral bound",
     )
 
 
@@ -118,7 +118,7 @@ def k_same_smoothness_as_bspline(claim, ctx):
         cert, upper = _smooth(_family_mask(claim, claim["family"], params), ctx["max_L"])
         bc, bu = _smooth(bspline(int(params["N"])), ctx["max_L"])
         if cert != bc or upper != bu:
-            bad.append(f"{label} (C^{cert}, B-spline C^{bc})")
+            bad.append(f"{label} ({_ck(cert)}, B-spline {_ck(bc)})")
     return _search_verdict(
         claim,
         bad,

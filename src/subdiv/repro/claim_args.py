@@ -18,6 +18,14 @@ formatting helpers shared by the checker modules (``subdiv.repro.checks_*``) and
 - ``_d2_operator`` -- The operator D_2 of Alshammari (7) at level 0 as a mask (D^2 g_n = g_(n-1) - 2 g_n + g_(n+1)).
 - ``_family``
 - ``_coef``
+- ``_tex`` -- A formula as inline TeX, ``$...$`` (the report typesets it).
+- ``_tex_name`` -- A parameter name as TeX: ``psi0`` -> ``\\psi_0``, ``gamma`` -> ``\\gamma``, ``i0`` -> ``i_0``.
+- ``_sup`` -- A superscript (or subscript) braced when longer than one character.
+- ``_ck`` -- The smoothness class ``$C^k$``.
+- ``_ne`` -- ``$a \\ne b$``.
+- ``_code`` -- An identifier (mask, family, file name) as a code span.
+- ``_point`` -- One parameter point as TeX, ``$N = 2, \\gamma = 1/4$``.
+- ``_values_for`` -- ``"<values> for $\\psi_0$ = ..."`` style lists: ``$\\psi_0 \\in \\{0, 2/7\\}$``.
 """
 
 from __future__ import annotations
@@ -48,7 +56,106 @@ __all__ = [
     "_d2_operator",
     "_family",
     "_coef",
+    "_tex",
+    "_tex_name",
+    "_sup",
+    "_ck",
+    "_ne",
+    "_code",
+    "_point",
+    "_values_for",
 ]
+
+
+#: the parameter names of the claims (grid keys, ``psi0:`` ...) as TeX
+_TEX_NAMES = {
+    "psi0": r"\psi_0",
+    "gamma": r"\gamma",
+    "mu": r"\mu",
+    "tau": r"\tau",
+    "delta": r"\delta",
+    "kappa": r"\kappa",
+    "zeta": r"\zeta",
+    "eta": r"\eta",
+    "alpha": r"\alpha",
+    "beta": r"\beta",
+    "i0": "i_0",
+}
+
+
+def _tex(formula) -> str:
+    """A formula as inline TeX (``$...$``), which the report typesets.
+
+    >>> _tex("x^2")
+    '$x^2$'
+    """
+    return f"${formula}$"
+
+
+def _tex_name(name) -> str:
+    r"""A parameter name as TeX (unknown names as they are).
+
+    >>> _tex_name("psi0"), _tex_name("N"), _tex_name("i0")
+    ('\\psi_0', 'N', 'i_0')
+    """
+    return _TEX_NAMES.get(str(name), str(name))
+
+
+def _sup(value) -> str:
+    """A super- or subscript, braced when longer than one character.
+
+    >>> _sup(2), _sup(-1), _sup("-2i_0")
+    ('2', '{-1}', '{-2i_0}')
+    """
+    text = str(value)
+    return text if len(text) == 1 else "{" + text + "}"
+
+
+def _ck(k) -> str:
+    """The smoothness class ``C^k`` as TeX.
+
+    >>> _ck(1), _ck(-1)
+    ('$C^1$', '$C^{-1}$')
+    """
+    return _tex(f"C^{_sup(k)}")
+
+
+def _ne(a, b) -> str:
+    r"""``a != b`` as TeX.
+
+    >>> _ne("22/5", 5)
+    '$22/5 \\ne 5$'
+    """
+    return _tex(f"{a} \\ne {b}")
+
+
+def _code(name) -> str:
+    """An identifier (a mask, family or file name) as a code span.
+
+    >>> _code("a_g3o2_n3")
+    '`a_g3o2_n3`'
+    """
+    return f"`{name}`"
+
+
+def _point(params) -> str:
+    r"""One parameter point ``{name: value}`` (in the given order) as TeX, ``""`` if empty.
+
+    >>> _point({"N": 2, "gamma": "1/4"})
+    '$N = 2, \\gamma = 1/4$'
+    """
+    if not params:
+        return ""
+    return _tex(", ".join(f"{_tex_name(k)} = {v}" for k, v in params.items()))
+
+
+def _values_for(name, values) -> str:
+    r"""A list of parameter values as TeX, ``$\psi_0 \in \{0, 2/7\}$``.
+
+    >>> _values_for("psi0", ["0", "2/7"])
+    '$\\psi_0 \\in \\{0, 2/7\\}$'
+    """
+    return _tex(f"{_tex_name(name)} \\in \\{{{', '.join(map(str, values))}\\}}")
 
 
 def _fmt_list(values) -> str:
@@ -102,14 +209,15 @@ def _mask(ctx, claim, name):
 
 
 def _grid_points(claim):
-    """``[(label, params)]`` of the cartesian product ``claim['grid']`` plus ``claim['fixed']``."""
+    """``[(label, params)]`` of the cartesian product ``claim['grid']`` plus ``claim['fixed']``; the
+    label is the point as TeX (:func:`_point`)."""
     grid = claim.get("grid", {})
     fixed = claim.get("fixed", {})
     keys = sorted(grid)
     out = []
     for combo in itertools.product(*(grid[k] for k in keys)):
         params = dict(fixed, **dict(zip(keys, combo)))
-        label = ",".join(f"{k}={v}" for k, v in zip(keys, combo))
+        label = _point(dict(zip(keys, combo)))
         out.append((label, params))
     return out or [("", dict(fixed))]
 
@@ -122,11 +230,12 @@ def _family_mask(claim, family, params):
 
 
 def _masks_of(claim, ctx):
-    """``[(label, mask)]`` from ``masks: [names]`` or ``family`` + ``grid``."""
+    """``[(label, mask)]`` from ``masks: [names]`` (labels: the names as code) or ``family`` +
+    ``grid`` (labels: the points as TeX)."""
     if "masks" in claim:
-        return [(n, _mask(ctx, claim, n)) for n in claim["masks"]]
+        return [(_code(n), _mask(ctx, claim, n)) for n in claim["masks"]]
     if "mask" in claim:
-        return [(claim["mask"], _mask(ctx, claim, claim["mask"]))]
+        return [(_code(claim["mask"]), _mask(ctx, claim, claim["mask"]))]
     return [(label, _family_mask(claim, claim["family"], p)) for label, p in _grid_points(claim)]
 
 
