@@ -81,11 +81,11 @@ def k_d2_cubic_factor(claim, ctx):
     bounded = all(b <= a for a, b in zip(scaled[:-1], scaled[1:]))
     fac = ", ".join(sorted(format_rational(f) for f in factors))
     return (
-        f"D_2(q^i)_3n / q''(n 3^-i) = {fac}; max |D_2(q^i) - {format_rational(c)} q''| 3^i = "
+        f"$D_2(q^i)_{{3n}} / q''(n 3^{{-i}}) = {fac}$; $\\max |D_2(q^i) - {format_rational(c)}\\, q''|\\, 3^i = "
         + ", ".join(format_rational(s) for s in scaled)
-        + " for i = 0..3",
+        + "$ for $i = 0, \\dots, 3$",
         bounded,
-        "q^(2),i+1 := D_2(q^i), D_2 of (7) with D^2 of (2)",
+        "$q^{(2),i+1} := D_2(q^i)$, $D_2$ of (7) with $D^2$ of (2)",
     )
 
 
@@ -122,12 +122,12 @@ def k_lemma1_scaling(claim, ctx):
         ok = all(r == Fraction(1, 3 ** (p_pub * i)) for i, r in enumerate(ratios))
         return (
             (
-                "(R_A - R_D)_(3n+1) / (tau/81 3^-2i0 D_2(g^i)_(3n+1)) = "
+                "$(R_A - R_D)_{3n+1} / (\\tau/81\\, 3^{-2i_0} D_2(g^i)_{3n+1}) = "
                 + ", ".join(format_rational(r) for r in ratios)
-                + " for i = 0..3 (i.e. 3^-2i, the factor of (6))"
+                + "$ for $i = 0, \\dots, 3$ (i.e. $3^{-2i}$, the factor of (6))"
             ),
             ok,
-            f"g = x^2, i0 = {i0}, psi0 = tau 3^-2i0 of (5)",
+            f"$g = x^2$, $i_0 = {i0}$, $\\psi_0 = \\tau\\, 3^{{-2i_0}}$ of (5)",
         )
     if variant == "d2_order":
         sizes = []
@@ -144,9 +144,10 @@ def k_lemma1_scaling(claim, ctx):
             )
         )
         return (
-            f"max_n |D_2(g^i)_(3n+1)| = {', '.join(format_rational(s) for s in sizes)} for i = 0..3: O(3^-{order}i)",
+            f"$\\max_n |D_2(g^i)_{{3n+1}}| = {', '.join(format_rational(s) for s in sizes)}$ for $i = 0, \\dots, 3$: "
+            f"$O(3^{{-{order}i}})$",
             order == p_pub,
-            "g = x^2; D_2 of (7) with the scaled D^2 of (2)",
+            "$g = x^2$; $D_2$ of (7) with the scaled $D^2$ of (2)",
         )
     raise _err(claim, "variant", variant, "use eq13 or d2_order")
 

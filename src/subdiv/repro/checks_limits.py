@@ -37,7 +37,7 @@ from ..limit import basic_limit_at_integers, support_of_basic_limit_function
 from ..polynomials import limit_of_polynomial, poly_eval, reproduction_degree
 from ..rational import format_rational, parse_rational
 from ..refine import Sequence, refine
-from .claim_args import _bool, _err, _masks_of, _named_mask, _q, _search_verdict
+from .claim_args import _bool, _err, _masks_of, _named_mask, _q, _search_verdict, _sup, _values_for
 
 __all__ = [
     "CHECKS",
@@ -78,7 +78,7 @@ def k_reproduction_degree(claim, ctx):
     """
     degs = [reproduction_degree(_named_mask(ctx, n, claim)) for n in claim["masks"]]
     ok = all(d == int(claim["published"]) for d in degs)
-    return ", ".join(f"{n}: {d}" for n, d in zip(claim["masks"], degs)), ok, ""
+    return ", ".join(f"`{n}`: {d}" for n, d in zip(claim["masks"], degs)), ok, ""
 
 
 def _dig(obj, path):
@@ -96,7 +96,7 @@ def k_result_value(claim, ctx):
     if claim["compare"] == "less":
         a, b = _dig(data, claim["left"]), _dig(data, claim["right"])
         ok = a < b
-        return f"{a} < {b}: {str(ok).lower()}", ok == bool(claim["published"]), ""
+        return f"${a} < {b}$: {str(ok).lower()}", ok == bool(claim["published"]), ""
     value = _dig(data, claim["path"])
     return json.dumps(value, sort_keys=True), value == claim["published"], ""
 
@@ -148,10 +148,13 @@ def k_derivative_identity(claim, ctx):
         literal = literal and all(dv.get(j, 0) == pv.get(j, 0) for j in keys)
         corrected = corrected and all(dv.get(j, 0) == nab.get(j, 0) for j in keys)
         parts.append(
-            f"{label}: phi^({order}) at integers = [{', '.join(format_rational(dv.get(j, Fraction(0))) for j in keys)}], "
-            f"phi_(d^{order}) = [{', '.join(format_rational(pv.get(j, Fraction(0))) for j in keys)}]"
+            f"{label}: $\\varphi^{{({order})}}$ at integers = "
+            f"[{', '.join(format_rational(dv.get(j, Fraction(0))) for j in keys)}], "
+            f"$\\varphi_{{d^{_sup(order)}}}$ = [{', '.join(format_rational(pv.get(j, Fraction(0))) for j in keys)}]"
         )
-    computed = "; ".join(parts) + f"; phi^(l) = nabla^l phi_(d^l): {str(corrected).lower()}"
+    computed = (
+        "; ".join(parts) + f"; $\\varphi^{{(l)}} = \\nabla^l \\varphi_{{d^l}}$: {str(corrected).lower()}"
+    )
     return computed, literal == _bool(claim), ""
 
 
@@ -184,9 +187,13 @@ def k_eq10(claim, ctx):
                         break
                 rows.append((p, i, ok))
                 holds = holds and ok
-    fails = [f"psi0={p}, i={i}" for p, i, ok in rows if not ok]
-    computed = "holds for all tested psi0, q, i" if holds else "fails at " + ", ".join(fails[:4])
-    return computed, holds == _bool(claim), "q^(2),i+1 read as 21 q'' (the value of D_2(q^i) for cubic q)"
+    fails = [f"$\\psi_0 = {p}, i = {i}$" for p, i, ok in rows if not ok]
+    computed = "holds for all tested $\\psi_0$, $q$, $i$" if holds else "fails at " + ", ".join(fails[:4])
+    return (
+        computed,
+        holds == _bool(claim),
+        "$q^{(2),i+1}$ read as $21 q''$ (the value of $D_2(q^i)$ for cubic $q$)",
+    )
 
 
 def k_theorem1_psi(claim, ctx):
@@ -200,7 +207,8 @@ def k_theorem1_psi(claim, ctx):
     psi = _q(claim["psi0"], claim, "psi0")
     c = limit_of_polynomial(alshammari_rules(psi), [0, 0, 1])[0] / 2
     return (
-        f"C = {format_rational(c)} (= {format_rational(c / psi) if psi else '-'} psi0)",
+        f"$C = {format_rational(c)}$ "
+        + (f"($= {format_rational(c / psi)}\\,\\psi_0$)" if psi else "(at $\\psi_0 = 0$)"),
         c == coef * psi,
         "",
     )
@@ -220,8 +228,10 @@ def k_one_step_error(claim, ctx):
         err = max(abs(v - ((out.start + k) * h / 3) ** 2) for k, v in enumerate(out.values))
         ratios.append(err / Fraction(1, 3 ** (4 * i0)))
     bounded = all(b <= a for a, b in zip(ratios[:-1], ratios[1:]))
-    computed = "ratios " + ", ".join(format_rational(r) for r in ratios) + f" for i0 = {claim['i0']}"
-    return computed, bounded == _bool(claim), "exact for g = x^2"
+    computed = (
+        "ratios " + ", ".join(format_rational(r) for r in ratios) + f" for {_values_for('i0', claim['i0'])}"
+    )
+    return computed, bounded == _bool(claim), "exact for $g = x^2$"
 
 
 def k_limit_error(claim, ctx):
@@ -237,9 +247,11 @@ def k_limit_error(claim, ctx):
         ratios.append(err / h**4)
     bounded = all(b <= a for a, b in zip(ratios[:-1], ratios[1:]))
     return (
-        "error / 3^-4i0 = " + ", ".join(format_rational(r) for r in ratios) + f" for i0 = {claim['i0']}",
+        "$\\mathrm{error}/3^{-4i_0} = "
+        + ", ".join(format_rational(r) for r in ratios)
+        + f"$ for {_values_for('i0', claim['i0'])}",
         bounded == _bool(claim),
-        "exact for g = x^2",
+        "exact for $g = x^2$",
     )
 
 
@@ -253,7 +265,10 @@ def k_eq5_tau(claim, ctx):
     else:
         want = _q(text, claim)
         ok = all(t == want for t in taus)
-    return "tau = " + ", ".join(format_rational(t) for t in taus) + f" for i0 = {claim['i0']}", ok, ""
+    computed = (
+        "$\\tau = " + ", ".join(format_rational(t) for t in taus) + f"$ for {_values_for('i0', claim['i0'])}"
+    )
+    return computed, ok, ""
 
 
 def k_basic_limit_positive(claim, ctx):
@@ -273,7 +288,7 @@ def k_basic_limit_positive(claim, ctx):
         bad,
         f"positive at all level-{level} points inside the support",
         lambda b: f"not positive for {', '.join(b)}",
-        "sampled at i/3^level (exact values)",
+        f"sampled at $i/3^{_sup(level)}$ (exact values)",
     )
 
 

@@ -29,7 +29,7 @@ from pathlib import Path
 from ..families import alshammari_rules
 from ..rational import format_rational, parse_rational, printed_digits
 from ..refine import Sequence, refine
-from .claim_args import _diff, _err, _q
+from .claim_args import _diff, _err, _ne, _q, _tex
 
 __all__ = [
     "CHECKS",
@@ -179,7 +179,12 @@ def k_printed_pair(claim, ctx):
         ra = refine(alshammari_rules(a), Sequence.from_values(data), 3)
         rb = refine(alshammari_rules(b), Sequence.from_values(data), 3)
         note = f"curves for the two values differ by up to {float(max(abs(x - y) for x, y in zip(ra.values, rb.values))):.4f} after 3 steps"
-    return f"{format_rational(a)} {'=' if a == b else '!='} {format_rational(b)}", a == b, note
+    relation = (
+        _tex(f"{format_rational(a)} = {format_rational(b)}")
+        if a == b
+        else _ne(format_rational(a), format_rational(b))
+    )
+    return relation, a == b, note
 
 
 def k_printed_difference(claim, ctx):

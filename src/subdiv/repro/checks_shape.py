@@ -48,6 +48,8 @@ from .claim_args import (
     _named_mask,
     _q,
     _search_verdict,
+    _tex_name,
+    _values_for,
 )
 
 __all__ = [
@@ -115,13 +117,13 @@ def k_condition_m(claim, ctx):
     if impossible:
         return (
             (
-                f"fails for every c > 0: Dg_n = {format_rational(d1[impossible[0] - 1])} but D^3 g_n != 0 at "
-                f"n = {impossible}"
+                f"fails for every $c > 0$: $Dg_n = {format_rational(d1[impossible[0] - 1])}$ but $D^3 g_n \\ne 0$ at "
+                f"{_values_for('n', impossible)}"
             ),
             bool(claim["published"]) is False,
             "",
         )
-    return f"holds for c >= {format_rational(worst)}", bool(claim["published"]) is True, ""
+    return f"holds for $c \\ge {format_rational(worst)}$", bool(claim["published"]) is True, ""
 
 
 def k_condition_a(claim, ctx):
@@ -135,11 +137,15 @@ def k_condition_a(claim, ctx):
         (n, d2[n - 1] / h**2, abs(d4[n - 2]) / h**4 * (1 - psi)) for n in range(2, len(y) - 2)
     )
     if impossible:
-        return f"fails for every c > 0 at n = {impossible}", bool(claim["published"]) is False, ""
+        return (
+            f"fails for every $c > 0$ at {_values_for('n', impossible)}",
+            bool(claim["published"]) is False,
+            "",
+        )
     return (
-        f"holds for c >= {float(worst):.6g}",
+        f"holds for $c \\ge {float(worst):.6g}$",
         bool(claim["published"]) is True,
-        "on the interior points, D^2 scaled by 1/h^2",
+        "on the interior points, $D^2$ scaled by $1/h^2$",
     )
 
 
@@ -164,7 +170,8 @@ def k_lemma5_zeros(claim, ctx):
         (f"residues mod 3 where the 4th difference vanishes identically: {vanishing or 'none'}"),
         ok == bool(claim["published"]),
         (
-            "the 4th divided-difference scheme has one tap per residue: (7psi0-4, 11-14psi0, 7psi0-4), so no residue vanishes unless psi0 = 4/7 or 11/14"
+            "the 4th divided-difference scheme has one tap per residue: $(7\\psi_0-4, 11-14\\psi_0, 7\\psi_0-4)$, "
+            "so no residue vanishes unless $\\psi_0 = 4/7$ or $\\psi_0 = 11/14$"
         ),
     )
 
@@ -180,9 +187,9 @@ def k_shape_order(claim, ctx):
             offsets.append(order - (int(params["N"]) - 1))
             parts.append(f"{label}: {order}")
         return (
-            "; ".join(parts) + f"; smallest order - (N-1) = {min(offsets)}",
+            "; ".join(parts) + f"; smallest order $- (N-1) = {min(offsets)}$",
             min(offsets) == k,
-            "published: the order guaranteed for every grid point, as an offset from N-1 (0: order N-1 as printed)",
+            "published: the order guaranteed for every grid point, as an offset from $N-1$ (0: order $N-1$ as printed)",
         )
     orders = [(label, shape_preservation_order(m)) for label, m in _masks_of(claim, ctx)]
     computed = "; ".join(f"{label}: {o}" for label, o in orders)
@@ -253,7 +260,7 @@ def k_convexity_needs_d1_bell(claim, ctx):
         claim,
         counter,
         "no counterexample among the masks",
-        lambda c: f"{', '.join(c)}: bell-shaped, convexity preserving (c >= 0), d^1 not bell-shaped",
+        lambda c: f"{', '.join(c)}: bell-shaped, convexity preserving ($c \\ge 0$), $d^1$ not bell-shaped",
     )
 
 
@@ -267,7 +274,9 @@ def k_vertex_deviation(claim, ctx):
         gaps.append(1 - phi.values[-phi.start])
     increasing = all(b > a for a, b in zip(gaps[:-1], gaps[1:]))
     return (
-        "1 - xi(0) = " + ", ".join(format_rational(g) for g in gaps) + f" for psi0 = {claim['psi0']}",
+        "$1 - \\xi(0) = "
+        + ", ".join(format_rational(g) for g in gaps)
+        + f"$ for {_values_for('psi0', claim['psi0'])}",
         increasing == _bool(claim),
         "",
     )
@@ -331,7 +340,7 @@ def k_parameter_exists_shape(claim, ctx):
         q = q1 - p  # entry = p + t q >= 0
         if q == 0:
             if p < 0:
-                empty_by.append(f"entry {lo + j} = {format_rational(p)} < 0 for every {var}")
+                empty_by.append(f"entry {lo + j} $= {format_rational(p)} < 0$ for every ${_tex_name(var)}$")
             continue
         bound = -p / q
         if q > 0:
@@ -342,13 +351,16 @@ def k_parameter_exists_shape(claim, ctx):
     if empty:
         computed = "empty"
     else:
-        computed = f"[{'-inf' if low is None else format_rational(low)}, {'inf' if high is None else format_rational(high)}]"
+        left = "-\\infty" if low is None else format_rational(low)
+        right = "\\infty" if high is None else format_rational(high)
+        computed = f"$[{left}, {right}]$"
+    tvar = _tex_name(var)
     note = "; ".join(empty_by) or (
-        f"entries need {var} >= {format_rational(low)} and {var} <= {format_rational(high)}"
+        f"entries need ${tvar} \\ge {format_rational(low)}$ and ${tvar} \\le {format_rational(high)}$"
         if low is not None and high is not None
         else ""
     )
-    return f"{var} with a nonnegative order-{order} difference mask: {computed}", (not empty) == pub, note
+    return f"${tvar}$ with a nonnegative order-{order} difference mask: {computed}", (not empty) == pub, note
 
 
 #: kind name -> checker (registered in subdiv.repro.ledger.KINDS)

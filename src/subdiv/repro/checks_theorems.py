@@ -240,7 +240,7 @@ def k_random_family(claim, ctx):
         claim,
         bad,
         f"holds for {tested} random parameter triples",
-        lambda b: f"fails at (gamma, zeta, eta) = {tuple(map(_fmt, b))}",
+        lambda b: f"fails at $(\\gamma, \\zeta, \\eta) = ({', '.join(map(_fmt, b))})$",
     )
 
 
@@ -277,11 +277,11 @@ def k_eq18(claim, ctx):
         found.append(result)
     ok = all(f is not None and f[0] == want_factor and f[1] == s for f, s in zip(found, want_shift))
     computed = "; ".join(
-        f"rule 3n+{r}: "
-        + ("no consistent factor" if f is None else f"factor {format_rational(f[0])}, (D^3 g)_(n+{f[1]})")
+        f"rule $3n+{r}$: "
+        + ("no consistent factor" if f is None else f"factor {format_rational(f[0])}, $(D^3 g)_{{n+{f[1]}}}$")
         for r, f in enumerate(found)
     )
-    return computed, ok, "published factor 1 means the printed 3^-2i (1-psi0)/81 [21 D^3 g]"
+    return computed, ok, "published factor 1 means the printed $3^{-2i} (1-\\psi_0)/81\\, [21 D^3 g]$"
 
 
 def _condition_c(values, psi):
@@ -362,10 +362,10 @@ def k_random_alshammari(claim, ctx):
         bad,
         f"no counterexample in {cases} random cases",
         lambda b: (
-            f"counterexample: psi0 = {format_rational(b[0])}, data "
+            f"counterexample: $\\psi_0 = {format_rational(b[0])}$, data "
             f"{[format_rational(x) for x in b[1]]}, fails at level {b[2]}"
         ),
-        "i0 = 0; c = the smallest constant for which the condition holds",
+        "$i_0 = 0$; $c$ = the smallest constant for which the condition holds",
     )
 
 
