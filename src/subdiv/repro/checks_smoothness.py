@@ -27,7 +27,7 @@ from ..errors import SubdivError
 from ..families import alshammari_rules, bspline
 from ..rational import format_rational, parse_rational
 from ..smoothness import certify_smoothness, contractivity_interval_l1, smoothness_upper_bound
-from .claim_args import _ck, _family_mask, _grid_points, _int, _masks_of, _named_mask, _search_verdict
+from .claim_args import _ck, _family_mask, _grid_points, _int, _masks_of, _named_mask, _search_verdict, _sup
 
 __all__ = [
     "CHECKS",
@@ -59,7 +59,23 @@ def k_smoothness(claim, ctx):
         ok = False
     else:
         ok = None
-    return computed, ok, upper["reason"]
+    return computed, ok, _upper_reason(upper, mask.arity)
+
+
+def _upper_reason(upper: dict, arity: int) -> str:
+    r"""The reason of :func:`~subdiv.smoothness.smoothness_upper_bound` with its formulas as TeX.
+
+    >>> _upper_reason({"excluded_k": 4, "spectral_bound": 1.0, "reason": ""}, 3)
+    'spectral radius bound $1 \\ge 1$ for $m^4 a/(1+z+\\dots)^5$'
+    >>> _upper_reason({"excluded_k": 3, "spectral_bound": None, "reason": ""}, 3)
+    'symbol has only 3 factors $(1+z+\\dots+z^2)$'
+    """
+    k, rho = upper["excluded_k"], upper["spectral_bound"]
+    if upper.get("upper_k") == -1:
+        return upper["reason"]  # sum rules (2.8) fail
+    if rho is not None:
+        return f"spectral radius bound ${rho:.6g} \\ge 1$ for $m^{_sup(k)} a/(1+z+\\dots)^{_sup(k + 1)}$"
+    return f"symbol has only {k} factors $(1+z+\\dots+z^{_sup(arity - 1)})$"
 
 
 def k_interval_l1(claim, ctx):
