@@ -81,14 +81,15 @@ def _paper_order(papers):
 
 
 def _md_value(text: str) -> str:
-    """A published or computed value in Markdown: a code span, unless it carries ``$...$`` TeX.
+    """A published or computed value in Markdown: a code span, unless it carries ``$...$`` TeX or
+    code spans of its own.
 
     Examples
     --------
     >>> _md_value("22/5"), _md_value(r"$22/5 \\ne 5$")
     ('`22/5`', '$22/5 \\\\ne 5$')
     """
-    return text if "$" in str(text) else f"`{text}`"
+    return text if "$" in str(text) or "`" in str(text) else f"`{text}`"
 
 
 def errata_markdown(
