@@ -156,6 +156,29 @@ def test_ledger_parses_and_every_match_matches(built):
 
 @pytest.mark.slow
 @pytest.mark.workflow
+def test_the_ledger_writes_its_mathematics_as_tex(built):
+    """What the ledger and the findings say in their own words (computed values, notes, quantities,
+    places; not the papers' quotes and printed values) writes its formulas as TeX that converts."""
+    from subdiv.repro.mathml import to_html
+
+    from .test_mathml import ascii_math
+
+    columns = {
+        "claims.csv": ("quantity", "location", "computed", "note"),
+        "findings.csv": ("topic", "statement", "computed", "note"),
+    }
+    for name, cols in columns.items():
+        with open(built / "results" / name, newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        assert rows and set(cols) <= set(rows[0]), name
+        bad = [(r["id"], c, hits) for r in rows for c in cols if (hits := ascii_math(r[c]))]
+        assert bad == [], f"{name}: {len(bad)} cells with ASCII mathematics, e.g. {bad[:3]}"
+        failed = [(r["id"], c) for r in rows for c in cols if to_html(r[c], warn=False)[1]]
+        assert failed == [], f"{name}: formulas that do not convert: {failed[:5]}"
+
+
+@pytest.mark.slow
+@pytest.mark.workflow
 def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     repo = copy_repo(tmp_path / "repo")
     shutil.copytree(built / "results", repo / "results")

@@ -18,6 +18,7 @@ import json
 from pathlib import Path
 
 from ..errors import SubdivError
+from .claim_args import _ck
 
 __all__ = ["CHECKS", "range_text", "k_exact_range_ends"]
 
@@ -47,11 +48,11 @@ def k_exact_range_ends(claim, ctx):
     if not entries:
         raise SubdivError(f"no exact range of curve {claim['curve']!r} for k = {claim['k']}")
     if entries[0]["lower"] is None:
-        return f"C^{claim['k']} proven nowhere on the scan {entries[0]['scan']}", False, ""
+        return f"{_ck(claim['k'])} proven nowhere on the scan {entries[0]['scan']}", False, ""
     texts = [range_text(e) for e in entries]
     forms = [end["form"] for e in entries for end in (e["lower"], e["upper"])]
     computed = (
-        f"C^{claim['k']} on {' and '.join(texts)} (ends "
+        f"{_ck(claim['k'])} on {' and '.join(texts)} (ends "
         + "; ".join(
             f"{end['exact']}: {end['kind']}, {end['form']}"
             for e in entries

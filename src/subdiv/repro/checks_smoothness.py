@@ -211,7 +211,7 @@ def k_exact_range(claim, ctx):
     brackets = "[]" if closed else "()"
     computed = (
         f"paper {brackets[0]}{entry['paper']['range'][0]}, {entry['paper']['range'][1]}{brackets[1]}: "
-        f"{ends[0]}/{ends[1]}; proven: " + "; ".join(shown) + f" -> {relation}"
+        f"{ends[0]}/{ends[1]}; proven: " + "; ".join(shown) + f" $\\to$ {relation}"
     )
     if relation == "unknown":
         return computed, None, "a printed end lies inside the isolating interval of an irrational end"

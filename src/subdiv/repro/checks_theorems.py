@@ -402,19 +402,20 @@ def _n_of(a: Mask) -> int:
 
 
 def _step_delta_a(a):
-    """Theorem 1 proof: (Delta a)_alpha = a_alpha - a_(alpha-1) > 0 for 0 <= alpha <= N."""
+    r"""Theorem 1 proof: $(\Delta a)_\alpha = a_\alpha - a_{\alpha-1} > 0$ for $0 \le \alpha \le N$."""
     c, n = _coef(a), _n_of(a)
     return all(c.get(al, 0) - c.get(al - 1, 0) > 0 for al in range(0, n + 1))
 
 
 def _step_d_positive_0_n(a):
-    """Theorem 1 proof: d_alpha > 0 for 0 <= alpha <= N."""
+    r"""Theorem 1 proof: $d_\alpha > 0$ for $0 \le \alpha \le N$."""
     d, n = _d(a), _n_of(a)
     return all(d.get(al, 0) > 0 for al in range(0, n + 1))
 
 
 def _step_symmetry(a):
-    """Theorem 1 proof: a_alpha = a_(2(N+1)-alpha) = d_(2N-alpha+2) + d_(2N-alpha+1) + d_(2N-alpha), 0 <= alpha <= 2(N+1)."""
+    r"""Theorem 1 proof: $a_\alpha = a_{2(N+1)-\alpha} = d_{2N-\alpha+2} + d_{2N-\alpha+1} + d_{2N-\alpha}$,
+    $0 \le \alpha \le 2(N+1)$."""
     c, d, n = _coef(a), _d(a), _n_of(a)
     return all(
         c.get(al, 0)
@@ -425,8 +426,8 @@ def _step_symmetry(a):
 
 
 def _step_recursion(a):
-    """Theorem 1 proof: d_(2N-alpha) = a_alpha - d_(2N-alpha+2) - d_(2N-alpha+1), 0 <= alpha <= 2N,
-    and, applied for alpha = 0..N, d_(2N-alpha) = d_alpha."""
+    r"""Theorem 1 proof: $d_{2N-\alpha} = a_\alpha - d_{2N-\alpha+2} - d_{2N-\alpha+1}$, $0 \le \alpha \le 2N$,
+    and, applied for $\alpha = 0, \dots, N$, $d_{2N-\alpha} = d_\alpha$."""
     c, d, n = _coef(a), _d(a), _n_of(a)
     rec = all(
         d.get(2 * n - al, 0) == c.get(al, 0) - d.get(2 * n - al + 2, 0) - d.get(2 * n - al + 1, 0)
@@ -436,12 +437,12 @@ def _step_recursion(a):
 
 
 def _step_c_symmetric(a):
-    """Sect. 4, after (4.7): the mask c = d^1/(1+z+z^2) ((4.5)) is symmetric."""
+    """Sect. 4, after (4.7): the mask $c = d^1/(1+z+z^2)$ ((4.5)) is symmetric."""
     return Mask(a.divided_difference_mask(1).quotient_by_box(1), a.arity).is_symmetric()
 
 
 def _step_d1_degree(a):
-    """Sect. 4: d^1 has support [0, 2N] ((4.6) with 0 <= alpha <= 2N)."""
+    r"""Sect. 4: $d^1$ has support $[0, 2N]$ ((4.6) with $0 \le \alpha \le 2N$)."""
     d1 = a.divided_difference_mask(1)
     return d1.support == (a.support[0], a.support[1] - 2)
 

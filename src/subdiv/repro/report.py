@@ -90,22 +90,27 @@ def shorten_tex(text: str, n: int) -> str:
 
 
 _TEX_COMMAND = re.compile(r"\\[A-Za-z]+")
+_SCRIPT = re.compile(r"[A-Za-z0-9)}\]][_^]")
+_WORD = re.compile(r"[A-Za-z]{3,}")
 
 
 def value_tex(text: str) -> str:
     r"""A ledger value as text for :func:`subdiv.repro.mathml.to_html`: bare TeX source becomes a formula.
 
     A value with ``$...$`` is left as it is; one with a TeX command but no ``$`` (a printed label
-    such as ``a_{\alpha,N,\gamma}``) is one formula; any other value is prose.
+    such as ``a_{\alpha,N,\gamma}``), or with a sub- or superscript and no word or code span
+    (``i > i_0``, ``D^2R_B g^{i+1}``), is one formula; any other value is prose.
 
     Examples
     --------
-    >>> value_tex(r"a_{\alpha,N,\gamma}")
-    '$a_{\\alpha,N,\\gamma}$'
-    >>> value_tex("3/7"), value_tex(r"C^2 at $\mu = 1$")
-    ('3/7', 'C^2 at $\\mu = 1$')
+    >>> value_tex(r"a_{\alpha,N,\gamma}"), value_tex("i > i_0")
+    ('$a_{\\alpha,N,\\gamma}$', '$i > i_0$')
+    >>> value_tex("3/7"), value_tex(r"C^2 at $\mu = 1$"), value_tex("a_gamma_n")
+    ('3/7', 'C^2 at $\\mu = 1$', 'a_gamma_n')
     """
-    if "$" not in text and _TEX_COMMAND.search(text):
+    if "$" in text or "`" in text:
+        return text
+    if _TEX_COMMAND.search(text) or (_SCRIPT.search(text) and not _WORD.search(text)):
         return f"${text}$"
     return text
 
