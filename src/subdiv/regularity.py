@@ -55,6 +55,7 @@ floats computed from these bounds (rounding ``~1e-15``); decisions use the exact
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable, Iterable, Iterator
@@ -178,6 +179,34 @@ def spectral_lower(mats_float: list[np.ndarray], max_length: int = 8) -> tuple[f
     return best, arg
 
 
+@functools.lru_cache(maxsize=16)
+def _lyndon_words_by_length(
+    alphabet: int, max_length: int
+) -> dict[int, tuple[list[tuple[int, ...]], np.ndarray]]:
+    """The Lyndon words of :func:`lyndon_words` grouped by length, each group with the words'
+    positions among all words of that length in lexicographic order (base-``alphabet`` numbers).
+
+    The result is shared between calls: do not modify it.
+
+    Examples
+    --------
+    >>> words, index = _lyndon_words_by_length(2, 3)[3]
+    >>> words, index.tolist()
+    ([(0, 0, 1), (0, 1, 1)], [1, 3])
+    """
+    grouped: dict[int, list[tuple[int, ...]]] = {}
+    for word in lyndon_words(alphabet, max_length):
+        grouped.setdefault(len(word), []).append(word)
+    out = {}
+    for length, words in grouped.items():
+        index = np.array(
+            [sum(e * alphabet ** (length - 1 - i) for i, e in enumerate(w)) for w in words], dtype=np.intp
+        )
+        index.setflags(write=False)
+        out[length] = (words, index)
+    return out
+
+
 def _spectral_search(
     mats_float: list[np.ndarray], max_length: int, ties: int = 6
 ) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
@@ -185,9 +214,7 @@ def _spectral_search(
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]
     m = len(mats_float)
     stack = np.stack(mats_float)  # (m, W, W)
-    words_by_len: dict[int, list[tuple[int, ...]]] = {}
-    for word in lyndon_words(m, max_length):
-        words_by_len.setdefault(len(word), []).append(word)
+    words_by_len = _lyndon_words_by_length(m, max_length)
     best = -1.0
     arg: tuple[int, ...] = (0,)
     found: list[tuple[float, tuple[int, ...]]] = []
@@ -195,10 +222,9 @@ def _spectral_search(
     for length in range(1, max_length + 1):
         if length > 1:
             level = np.einsum("aij,bjk->abik", level, stack).reshape(-1, *stack.shape[1:])
-        words = words_by_len.get(length, [])
-        if not words:
+        if length not in words_by_len:
             continue
-        index = [sum(e * m ** (length - 1 - i) for i, e in enumerate(w)) for w in words]
+        words, index = words_by_len[length]
         rhos = np.max(np.abs(np.linalg.eigvals(level[index])), axis=1) ** (1.0 / length)
         found += list(zip(rhos.tolist(), words))
         top = int(np.argmax(rhos))
