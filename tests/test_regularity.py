@@ -11,9 +11,11 @@ import math
 from fractions import Fraction as F
 from pathlib import Path
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 
+from subdiv import regularity
 from subdiv.cli import main
 from subdiv.errors import SubdivError
 from subdiv.families import a_gamma_n_symbol, alshammari_rules, bspline, four_point_ternary
@@ -153,6 +155,78 @@ def test_lyndon_words_count():
     words = list(lyndon_words(3, 6))
     for n in range(1, 7):
         assert sum(len(w) == n for w in words) == count(3, n)
+
+
+def test_lyndon_words_by_length_indexes_all_products():
+    """Each group holds the Lyndon words of one length in order, each with its base-m number."""
+    grouped = regularity._lyndon_words_by_length(3, 5)
+    assert [w for n in sorted(grouped) for w in grouped[n][0]] == sorted(
+        lyndon_words(3, 5), key=lambda w: (len(w), w)
+    )
+    for words, index in grouped.values():
+        assert index.tolist() == [int("".join(map(str, w)), 3) for w in words]
+    assert regularity._lyndon_words_by_length(3, 5) is grouped  # cached
+
+
+def _gauge_problems(count=400, seed=26):
+    """Seeded gauge LPs like the polytope's: some exact zeros, some rank deficient or infeasible."""
+    rng = np.random.default_rng(seed)
+    for trial in range(count):
+        width, n = int(rng.integers(2, 7)), int(rng.integers(1, 12))
+        vertices = rng.standard_normal((width, n))
+        if trial % 3 == 0:
+            vertices[rng.random((width, n)) < 0.3] = 0.0
+        if trial % 5 == 0:
+            vertices[-1] = vertices[0]
+        w = vertices @ rng.standard_normal(n)
+        if trial % 7 == 0:
+            w = w + rng.standard_normal(width)
+        yield vertices, w
+
+
+def _linprog_gauge(vertices, w):
+    from scipy.optimize import linprog
+
+    n = vertices.shape[1]
+    res = linprog(
+        np.ones(2 * n),
+        A_eq=np.hstack([vertices, -vertices]),
+        b_eq=w,
+        bounds=(0, None),
+        method="highs",
+        options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
+    )
+    return (float(res.fun), res.x[:n] - res.x[n:]) if res.status == 0 else (math.inf, None)
+
+
+def _same_gauge(got, want):
+    return got[0] == want[0] and (
+        (got[1] is None and want[1] is None)
+        or (got[1] is not None and want[1] is not None and got[1].tobytes() == want[1].tobytes())
+    )
+
+
+def test_gauge_lp_is_linprog_bit_for_bit():
+    """The direct HiGHS call gives linprog's optimum and solution exactly, also where linprog fails."""
+    if regularity._highs_core() is None:
+        pytest.skip("this SciPy has no private HiGHS bindings: _gauge_lp is linprog itself")
+    problems = list(_gauge_problems())
+    results = [(regularity._gauge_lp(v, w), _linprog_gauge(v, w)) for v, w in problems]
+    assert all(_same_gauge(got, want) for got, want in results)
+    assert sum(want[1] is None for _, want in results) >= 10  # infeasible ones were compared too
+
+
+def test_gauge_lp_without_direct_highs_uses_linprog(monkeypatch):
+    monkeypatch.setattr(regularity, "_highs_core", lambda: None)
+    for v, w in list(_gauge_problems(60)):
+        assert _same_gauge(regularity._gauge_lp(v, w), _linprog_gauge(v, w))
+    with pytest.raises(ValueError):  # linprog's own input check, not hidden by the direct path
+        regularity._gauge_lp(np.array([[1.0, math.nan]]), np.array([1.0]))
+
+
+def test_gauge_lp_leaves_non_finite_input_to_linprog():
+    with pytest.raises(ValueError):
+        regularity._gauge_lp(np.array([[1.0, math.inf]]), np.array([1.0]))
 
 
 @settings(max_examples=25, deadline=None)

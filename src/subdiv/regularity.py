@@ -337,22 +337,121 @@ def norm_upper(mats: list[RationalMatrix], max_length: int = 5) -> tuple[Fractio
     return best, best_l
 
 
-def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | None]:
-    """``min sum |lam_j|`` s.t. ``V lam = w`` (HiGHS); ``(inf, None)`` if ``w`` is not in the span."""
-    from scipy.optimize import linprog
+_LP_TOLERANCES = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
+
+def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | None]:
+    """``min sum |lam_j|`` s.t. ``V lam = w`` (HiGHS); ``(inf, None)`` if ``w`` is not in the span.
+
+    Solved as ``min 1^T x`` over ``x = (lam+, lam-) >= 0`` with ``[V, -V] x = w``: the model, the
+    options and the acceptance test of ``scipy.optimize.linprog(method="highs")``, so the answers are
+    linprog's, bit for bit.
+
+    Examples
+    --------
+    >>> val, lam = _gauge_lp(np.array([[1.0, 1.0], [1.0, -1.0]]), np.array([1.0, 0.0]))
+    >>> val, lam.tolist()
+    (1.0, [0.5, 0.5])
+    >>> _gauge_lp(np.array([[1.0], [0.0]]), np.array([0.0, 1.0]))
+    (inf, None)
+    """
     n = vertices.shape[1]
-    res = linprog(
-        np.ones(2 * n),
-        A_eq=np.hstack([vertices, -vertices]),
-        b_eq=w,
-        bounds=(0, None),
-        method="highs",
-        options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
-    )
-    if res.status != 0:
+    a_eq = np.hstack([vertices, -vertices])
+    solved = _gauge_lp_highs(a_eq, w)
+    if solved is None:
+        from scipy.optimize import linprog
+
+        res = linprog(
+            np.ones(2 * n), A_eq=a_eq, b_eq=w, bounds=(0, None), method="highs", options=_LP_TOLERANCES
+        )
+        solved = (float(res.fun), res.x) if res.status == 0 else (math.inf, None)
+    val, x = solved
+    if x is None:
         return math.inf, None
-    return float(res.fun), res.x[:n] - res.x[n:]
+    return val, x[:n] - x[n:]
+
+
+@functools.cache
+def _highs_core() -> Any:
+    """SciPy's HiGHS bindings (``scipy.optimize._highspy._core``, private), or ``None`` without them.
+
+    linprog spends most of its time on these small LPs checking inputs and options in Python;
+    :func:`_gauge_lp_highs` passes the same model and options to these bindings directly.  The module
+    is private, so a SciPy without it (or with other names in it) makes :func:`_gauge_lp` use linprog;
+    ``tests/test_regularity.py`` checks that both give the same answers, bit for bit.
+    """
+    try:
+        from scipy.optimize._highspy import _core as core
+
+        options = core.HighsOptions()
+        # what linprog(method="highs", options=_LP_TOLERANCES) sets (scipy 1.17 _linprog_highs)
+        for key, value in {
+            "presolve": "on",
+            "highs_debug_level": core.HighsDebugLevel.kHighsDebugLevelNone,
+            **_LP_TOLERANCES,
+            "log_to_console": False,
+            "output_flag": False,
+            "simplex_strategy": core.simplex_constants.SimplexStrategy.kSimplexStrategyDual,
+        }.items():
+            if not hasattr(options, key):
+                return None
+            setattr(options, key, value)
+        for name in ("HighsLp", "_Highs", "HighsStatus", "HighsModelStatus", "MatrixFormat", "kHighsInf"):
+            getattr(core, name)
+    except (ImportError, AttributeError, TypeError):
+        return None
+    return core, options
+
+
+def _gauge_lp_highs(a_eq: np.ndarray, b_eq: np.ndarray) -> tuple[float, np.ndarray | None] | None:
+    """``(optimum, x)`` of ``min 1^T x, a_eq x = b_eq, x >= 0`` as linprog(method="highs") finds it
+    (``(inf, None)`` where linprog's status is not 0), or ``None`` if it must be left to linprog
+    (no bindings, or input linprog rejects).
+    """
+    found = _highs_core()
+    a_eq = np.asarray(a_eq, dtype=float)
+    b_eq = np.asarray(b_eq, dtype=float).reshape(-1)
+    if found is None or not (np.isfinite(a_eq).all() and np.isfinite(b_eq).all()):
+        return None
+    if a_eq.ndim != 2 or a_eq.shape[0] != b_eq.size or a_eq.shape[1] == 0:
+        return None
+    core, options = found
+    rows, cols = a_eq.shape
+    # the CSC form of scipy.sparse.csc_array(a_eq): nonzeros column by column, rows ascending
+    nonzero_cols, nonzero_rows = np.nonzero(a_eq.T)
+    lp = core.HighsLp()
+    lp.num_col_ = cols
+    lp.num_row_ = rows
+    lp.a_matrix_.num_col_ = cols
+    lp.a_matrix_.num_row_ = rows
+    lp.a_matrix_.format_ = core.MatrixFormat.kColwise
+    lp.col_cost_ = np.ones(cols)
+    lp.col_lower_ = np.zeros(cols)
+    lp.col_upper_ = np.full(cols, core.kHighsInf)
+    lp.row_lower_ = b_eq
+    lp.row_upper_ = b_eq
+    lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(nonzero_cols, minlength=cols))])
+    lp.a_matrix_.index_ = nonzero_rows
+    lp.a_matrix_.value_ = a_eq.T[nonzero_cols, nonzero_rows]
+    highs = core._Highs()
+    if (
+        highs.passOptions(options) == core.HighsStatus.kError
+        or highs.passModel(lp) == core.HighsStatus.kError
+    ):
+        return math.inf, None
+    if highs.run() == core.HighsStatus.kError or highs.getModelStatus() != core.HighsModelStatus.kOptimal:
+        return math.inf, None
+    solution = highs.getSolution()
+    x = np.array(solution.col_value)
+    fun = highs.getInfo().objective_function_value
+    # linprog's _check_result: an "optimal" x off the constraints by more than sqrt(1e-9) * 10 is status 4
+    tol = np.sqrt(1e-9) * 10
+    residual = b_eq - np.array(solution.row_value)
+    if np.isnan(x).any() or np.isnan(fun) or np.isnan(residual).any():
+        return math.inf, None
+    if not np.all(x >= -tol) or (np.abs(residual) > tol).any():
+        return math.inf, None
+    return float(fun), x
 
 
 @dataclass
