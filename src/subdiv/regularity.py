@@ -656,33 +656,32 @@ class PolytopeCheck:
         return None if not self.spans or self.factor is None else self.r * max(self.factor, Fraction(0))
 
 
-def _exact_coefficients(columns: list[list[Fraction]], w: list[Fraction]) -> list[Fraction] | None:
+def _exact_coefficients(columns: list[list[fmpq]], w: list[fmpq]) -> list[fmpq] | None:
     """Exact ``mu`` with ``sum mu_j columns[j] = w`` (rref), or ``None`` if ``w`` is not in the span."""
     from flint import fmpq, fmpq_mat
 
     width = len(w)
     q = len(columns)
-    aug = fmpq_mat(
-        [
-            [fmpq(columns[j][i].numerator, columns[j][i].denominator) for j in range(q)]
-            + [fmpq(w[i].numerator, w[i].denominator)]
-            for i in range(width)
-        ]
-    )
+    aug = fmpq_mat(width, q + 1, [x for i in range(width) for x in [col[i] for col in columns] + [w[i]]])
     rref, rank = aug.rref()
-    mu = [Fraction(0)] * q
+    mu = [fmpq(0)] * q
     row = 0
     for col in range(q + 1):
         if row < rank and rref[row, col] != 0:
             if col == q:
                 return None
-            mu[col] = _to_fraction(rref[row, q])
+            mu[col] = rref[row, q]
             row += 1
     return mu
 
 
-def _l1(mu: list[Fraction]) -> Fraction:
-    return sum((abs(x) for x in mu), Fraction(0))
+def _l1(mu: list[fmpq]) -> Fraction:
+    from flint import fmpq
+
+    total = fmpq(0)
+    for x in mu:
+        total += abs(x)
+    return _to_fraction(total)
 
 
 def _support(lam: np.ndarray | None, count: int) -> list[int]:
@@ -693,19 +692,15 @@ def _support(lam: np.ndarray | None, count: int) -> list[int]:
     return [int(j) for j in np.argsort(-np.abs(lam)) if abs(lam[j]) > 1e-12 * big]
 
 
-def _representation(
-    verts: list[list[Fraction]], order: list[int], w: list[Fraction]
-) -> list[Fraction] | None:
-    """Exact coefficients of ``w`` over the vertices ``order`` (completed by others if needed)."""
+def _representation_l1(verts: list[list[fmpq]], order: list[int], w: list[fmpq]) -> Fraction | None:
+    """``sum |mu_j|`` of the exact coefficients of ``w`` over the vertices ``order`` (completed by
+    others if needed), or ``None`` if ``w`` is not in the span of all vertices."""
     chosen = list(order)
     rest = [j for j in range(len(verts)) if j not in set(chosen)]
     while True:
         coeffs = _exact_coefficients([verts[j] for j in chosen], w) if chosen else None
         if coeffs is not None:
-            mu = [Fraction(0)] * len(verts)
-            for j, c in zip(chosen, coeffs):
-                mu[j] = c
-            return mu
+            return _l1(coeffs)
         if not rest:
             return None
         chosen.append(rest.pop(0))
@@ -736,41 +731,41 @@ def verify_invariant_polytope(
 
     r = Fraction(r)
     width = len(mats[0])
-    verts = [[Fraction(x) for x in v] for v in vertices]
-    full = fmpq_mat(
-        [
-            [fmpq(verts[j][i].numerator, verts[j][i].denominator) for j in range(len(verts))]
-            for i in range(width)
-        ]
-    )
-    spans = full.rank() == width
-    fl_vertices = np.array([[float(x) for x in v] for v in verts]).T
+    exact_vertices = [[Fraction(x) for x in v] for v in vertices]
+    # exact rational arithmetic in python-flint: the same rationals as with Fraction, faster
+    verts = [[fmpq(x.numerator, x.denominator) for x in v] for v in exact_vertices]
+    count = len(verts)
+    spans = fmpq_mat(width, count, [verts[j][i] for i in range(width) for j in range(count)]).rank() == width
+    fl_vertices = np.array([[float(x) for x in v] for v in exact_vertices]).T
+    mats_q = _fmpq_mats(mats)
+    r_q = fmpq(r.numerator, r.denominator)
     hints = hints or {}
     worst = Fraction(0)
     for vi, v in enumerate(verts):
-        for i, t in enumerate(mats):
-            w = [sum((t[a][b] * v[b] for b in range(width)), Fraction(0)) / r for a in range(width)]
+        column = fmpq_mat(width, 1, v)
+        for i, t in enumerate(mats_q):
+            image = t * column / r_q
+            w = [image[a, 0] for a in range(width)]
             hint = hints.get((vi, i))
             candidates = []
             if isinstance(hint, tuple) and hint[0] == "vertex":
                 candidates.append([hint[1]])
             else:
                 candidates.append(_support(hint, len(verts)))
-            best_mu = None
+            best_l1 = None
             for attempt in range(2):
                 for order in candidates:
-                    mu = _representation(verts, order, w)
-                    if mu is not None and (best_mu is None or _l1(mu) < _l1(best_mu)):
-                        best_mu = mu
-                if best_mu is not None and _l1(best_mu) <= 1:
+                    l1 = _representation_l1(verts, order, w)
+                    if l1 is not None and (best_l1 is None or l1 < best_l1):
+                        best_l1 = l1
+                if best_l1 is not None and best_l1 <= 1:
                     break
                 if attempt == 0:  # a fresh LP against all vertices
-                    _, lam = _gauge_lp(fl_vertices, np.array([float(x) for x in w]))
+                    _, lam = _gauge_lp(fl_vertices, np.array([float(_to_fraction(x)) for x in w]))
                     candidates = [_support(lam, len(verts))]
-            if best_mu is None:
+            if best_l1 is None:
                 return PolytopeCheck(spans, None, r)
-            mu = best_mu
-            worst = max(worst, _l1(mu))
+            worst = max(worst, best_l1)
     return PolytopeCheck(spans, worst, r)
 
 
