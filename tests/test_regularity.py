@@ -168,6 +168,22 @@ def test_lyndon_words_by_length_indexes_all_products():
     assert regularity._lyndon_words_by_length(3, 5) is grouped  # cached
 
 
+@pytest.mark.parametrize("arity", [2, 3, 4])
+def test_last_letter_products_are_the_full_products_bit_for_bit(arity):
+    """The last level of the spectral search multiplies out only the Lyndon words: the very floats
+    of the full product table it replaced (else the regularity curves change in the last bits)."""
+    rng = np.random.default_rng(arity)
+    for width in range(1, 9):
+        stack = rng.standard_normal((arity, width, width)) / width
+        level = stack
+        for length in range(2, 6):
+            prefixes = level
+            level = np.einsum("aij,bjk->abik", prefixes, stack).reshape(-1, width, width)
+            _, index = regularity._lyndon_words_by_length(arity, 5)[length]
+            got = regularity._last_letter_products(prefixes, stack, index)
+            assert got.tobytes() == level[index].tobytes()
+
+
 def _gauge_problems(count=400, seed=26):
     """Seeded gauge LPs like the polytope's: some exact zeros, some rank deficient or infeasible."""
     rng = np.random.default_rng(seed)

@@ -207,6 +207,13 @@ def _lyndon_words_by_length(
     return out
 
 
+def _last_letter_products(prefixes: np.ndarray, stack: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``T_w`` for the words numbered ``index`` (base ``m``), ``prefixes`` the products of all words one
+    letter shorter: ``T_(w_1 .. w_(n-1)) T_(w_n)``, as ``np.einsum("aij,bjk->abik", ...)`` forms it."""
+    m = len(stack)
+    return np.einsum("aij,ajk->aik", prefixes[index // m], stack[index % m])
+
+
 def _spectral_search(
     mats_float: list[np.ndarray], max_length: int, ties: int = 6
 ) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
@@ -220,12 +227,21 @@ def _spectral_search(
     found: list[tuple[float, tuple[int, ...]]] = []
     level = stack  # products of all words of this length
     for length in range(1, max_length + 1):
-        if length > 1:
-            level = np.einsum("aij,bjk->abik", level, stack).reshape(-1, *stack.shape[1:])
-        if length not in words_by_len:
-            continue
-        words, index = words_by_len[length]
-        rhos = np.max(np.abs(np.linalg.eigvals(level[index])), axis=1) ** (1.0 / length)
+        if length == max_length and length > 1:
+            # no longer words are built on these: multiply out the Lyndon words only (the same
+            # einsum terms, so the same floats; tests/test_regularity.py checks against all products)
+            if length not in words_by_len:
+                continue
+            words, index = words_by_len[length]
+            products = _last_letter_products(level, stack, index)
+        else:
+            if length > 1:
+                level = np.einsum("aij,bjk->abik", level, stack).reshape(-1, *stack.shape[1:])
+            if length not in words_by_len:
+                continue
+            words, index = words_by_len[length]
+            products = level[index]
+        rhos = np.max(np.abs(np.linalg.eigvals(products)), axis=1) ** (1.0 / length)
         found += list(zip(rhos.tolist(), words))
         top = int(np.argmax(rhos))
         if rhos[top] > best * (1 + 1e-12) + 1e-300:
