@@ -157,30 +157,38 @@ def test_lyndon_words_count():
         assert sum(len(w) == n for w in words) == count(3, n)
 
 
-def test_lyndon_words_by_length_indexes_all_products():
-    """Each group holds the Lyndon words of one length in order, each with its base-m number."""
-    grouped = regularity._lyndon_words_by_length(3, 5)
-    assert [w for n in sorted(grouped) for w in grouped[n][0]] == sorted(
-        lyndon_words(3, 5), key=lambda w: (len(w), w)
+def test_product_plan_forms_every_lyndon_word_from_its_prefix():
+    """Level by level the plan forms the prefixes of the longer Lyndon words, prefix times letter,
+    and reads each Lyndon word (in lyndon_words order) off the right product."""
+    words = list(lyndon_words(3, 6))
+    plan = regularity._product_plan(3, 6)
+    formed: list[tuple[int, ...]] = [(e,) for e in range(3)]
+    for length in range(1, 7):
+        step = plan[length]
+        if length > 1:
+            formed = [formed[j] + (e,) for j, e in zip(step.prefix_positions, step.letters)]
+        assert formed == sorted({w[:length] for w in words if len(w) >= length})
+        assert step.words == [w for w in words if len(w) == length]
+        assert [formed[j] for j in step.word_positions] == step.words
+    assert regularity._product_plan(3, 6) is plan  # cached
+    assert regularity._product_plan(1, 3)[2].words == [] and not len(
+        regularity._product_plan(1, 3)[2].letters
     )
-    for words, index in grouped.values():
-        assert index.tolist() == [int("".join(map(str, w)), 3) for w in words]
-    assert regularity._lyndon_words_by_length(3, 5) is grouped  # cached
 
 
 @pytest.mark.parametrize("arity", [2, 3, 4])
 def test_last_letter_products_are_the_full_products_bit_for_bit(arity):
-    """The last level of the spectral search multiplies out only the Lyndon words: the very floats
-    of the full product table it replaced (else the regularity curves change in the last bits)."""
+    """The spectral search multiplies out only the products it reads: the very floats of the full
+    product table it replaced (else the regularity curves change in the last bits)."""
     rng = np.random.default_rng(arity)
     for width in range(1, 9):
         stack = rng.standard_normal((arity, width, width)) / width
         level = stack
-        for length in range(2, 6):
+        for _ in range(2, 6):  # lengths 2..5
             prefixes = level
             level = np.einsum("aij,bjk->abik", prefixes, stack).reshape(-1, width, width)
-            _, index = regularity._lyndon_words_by_length(arity, 5)[length]
-            got = regularity._last_letter_products(prefixes, stack, index)
+            index = np.sort(rng.choice(len(level), size=max(1, len(level) // 3), replace=False))
+            got = regularity._last_letter_products(prefixes, stack, index // arity, index % arity)
             assert got.tobytes() == level[index].tobytes()
 
 

@@ -179,39 +179,62 @@ def spectral_lower(mats_float: list[np.ndarray], max_length: int = 8) -> tuple[f
     return best, arg
 
 
-@functools.lru_cache(maxsize=16)
-def _lyndon_words_by_length(
-    alphabet: int, max_length: int
-) -> dict[int, tuple[list[tuple[int, ...]], np.ndarray]]:
-    """The Lyndon words of :func:`lyndon_words` grouped by length, each group with the words'
-    positions among all words of that length in lexicographic order (base-``alphabet`` numbers).
+@dataclass(frozen=True)
+class _ProductLevel:
+    """The products of one word length that :func:`_spectral_search` forms (see :func:`_product_plan`)."""
 
-    The result is shared between calls: do not modify it.
+    words: list[tuple[int, ...]]  # the Lyndon words of this length, in the order of lyndon_words
+    word_positions: np.ndarray  # where each of them is among the products formed
+    prefix_positions: np.ndarray  # per product: its prefix (one letter shorter) among the previous level's
+    letters: np.ndarray  # per product: its last letter
+
+
+@functools.lru_cache(maxsize=16)
+def _product_plan(alphabet: int, max_length: int) -> dict[int, _ProductLevel]:
+    """Which products ``T_w`` the spectral search needs, length by length, and how to form them.
+
+    At length ``L`` these are the prefixes of length ``L`` of the Lyndon words of length ``>= L``
+    (prefixes of prefixes are prefixes, so each is a product of the previous level times a letter),
+    in lexicographic order.  The result is shared between calls: do not modify it.
 
     Examples
     --------
-    >>> words, index = _lyndon_words_by_length(2, 3)[3]
-    >>> words, index.tolist()
-    ([(0, 0, 1), (0, 1, 1)], [1, 3])
+    >>> level = _product_plan(2, 3)[3]
+    >>> level.words, level.word_positions.tolist()
+    ([(0, 0, 1), (0, 1, 1)], [0, 1])
+    >>> _product_plan(2, 3)[2].words, _product_plan(2, 3)[2].letters.tolist()   # (0, 0): for (0, 0, 1)
+    ([(0, 1)], [0, 1])
     """
-    grouped: dict[int, list[tuple[int, ...]]] = {}
-    for word in lyndon_words(alphabet, max_length):
-        grouped.setdefault(len(word), []).append(word)
-    out = {}
-    for length, words in grouped.items():
-        index = np.array(
-            [sum(e * alphabet ** (length - 1 - i) for i, e in enumerate(w)) for w in words], dtype=np.intp
+
+    def frozen(values: list[int]) -> np.ndarray:
+        out = np.array(values, dtype=np.intp)
+        out.setflags(write=False)
+        return out
+
+    all_words = list(lyndon_words(alphabet, max_length))
+    plan: dict[int, _ProductLevel] = {}
+    previous: dict[tuple[int, ...], int] = {}
+    for length in range(1, max_length + 1):
+        formed = sorted({w[:length] for w in all_words if len(w) >= length})
+        position = {w: j for j, w in enumerate(formed)}
+        words = [w for w in all_words if len(w) == length]
+        plan[length] = _ProductLevel(
+            words,
+            frozen([position[w] for w in words]),
+            frozen([previous[w[:-1]] for w in formed] if length > 1 else []),
+            frozen([w[-1] for w in formed]),
         )
-        index.setflags(write=False)
-        out[length] = (words, index)
-    return out
+        previous = position
+    return plan
 
 
-def _last_letter_products(prefixes: np.ndarray, stack: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """``T_w`` for the words numbered ``index`` (base ``m``), ``prefixes`` the products of all words one
-    letter shorter: ``T_(w_1 .. w_(n-1)) T_(w_n)``, as ``np.einsum("aij,bjk->abik", ...)`` forms it."""
-    m = len(stack)
-    return np.einsum("aij,ajk->aik", prefixes[index // m], stack[index % m])
+def _last_letter_products(
+    prefixes: np.ndarray, stack: np.ndarray, prefix_positions: np.ndarray, letters: np.ndarray
+) -> np.ndarray:
+    """``T_p T_e`` for each ``(prefixes[prefix_positions[j]], stack[letters[j]])``: the same floats as
+    the full product table ``np.einsum("aij,bjk->abik", prefixes, stack)`` has for these words
+    (the same einsum terms, checked in ``tests/test_regularity.py``)."""
+    return np.einsum("aij,ajk->aik", prefixes[prefix_positions], stack[letters])
 
 
 def _spectral_search(
@@ -221,26 +244,21 @@ def _spectral_search(
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]
     m = len(mats_float)
     stack = np.stack(mats_float)  # (m, W, W)
-    words_by_len = _lyndon_words_by_length(m, max_length)
+    plan = _product_plan(m, max_length)
     best = -1.0
     arg: tuple[int, ...] = (0,)
     found: list[tuple[float, tuple[int, ...]]] = []
-    level = stack  # products of all words of this length
+    level = stack  # the products of plan[length] (length 1: every letter)
     for length in range(1, max_length + 1):
-        if length == max_length and length > 1:
-            # no longer words are built on these: multiply out the Lyndon words only (the same
-            # einsum terms, so the same floats; tests/test_regularity.py checks against all products)
-            if length not in words_by_len:
-                continue
-            words, index = words_by_len[length]
-            products = _last_letter_products(level, stack, index)
-        else:
-            if length > 1:
-                level = np.einsum("aij,bjk->abik", level, stack).reshape(-1, *stack.shape[1:])
-            if length not in words_by_len:
-                continue
-            words, index = words_by_len[length]
-            products = level[index]
+        step = plan[length]
+        if not step.words and not len(step.letters):
+            break
+        if length > 1:
+            level = _last_letter_products(level, stack, step.prefix_positions, step.letters)
+        if not step.words:
+            continue
+        words = step.words
+        products = level[step.word_positions]
         rhos = np.max(np.abs(np.linalg.eigvals(products)), axis=1) ** (1.0 / length)
         found += list(zip(rhos.tolist(), words))
         top = int(np.argmax(rhos))
