@@ -55,6 +55,7 @@ floats computed from these bounds (rounding ``~1e-15``); decisions use the exact
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable, Iterable, Iterator
@@ -178,6 +179,64 @@ def spectral_lower(mats_float: list[np.ndarray], max_length: int = 8) -> tuple[f
     return best, arg
 
 
+@dataclass(frozen=True)
+class _ProductLevel:
+    """The products of one word length that :func:`_spectral_search` forms (see :func:`_product_plan`)."""
+
+    words: list[tuple[int, ...]]  # the Lyndon words of this length, in the order of lyndon_words
+    word_positions: np.ndarray  # where each of them is among the products formed
+    prefix_positions: np.ndarray  # per product: its prefix (one letter shorter) among the previous level's
+    letters: np.ndarray  # per product: its last letter
+
+
+@functools.lru_cache(maxsize=16)
+def _product_plan(alphabet: int, max_length: int) -> dict[int, _ProductLevel]:
+    """Which products ``T_w`` the spectral search needs, length by length, and how to form them.
+
+    At length ``L`` these are the prefixes of length ``L`` of the Lyndon words of length ``>= L``
+    (prefixes of prefixes are prefixes, so each is a product of the previous level times a letter),
+    in lexicographic order.  The result is shared between calls: do not modify it.
+
+    Examples
+    --------
+    >>> level = _product_plan(2, 3)[3]
+    >>> level.words, level.word_positions.tolist()
+    ([(0, 0, 1), (0, 1, 1)], [0, 1])
+    >>> _product_plan(2, 3)[2].words, _product_plan(2, 3)[2].letters.tolist()   # (0, 0): for (0, 0, 1)
+    ([(0, 1)], [0, 1])
+    """
+
+    def frozen(values: list[int]) -> np.ndarray:
+        out = np.array(values, dtype=np.intp)
+        out.setflags(write=False)
+        return out
+
+    all_words = list(lyndon_words(alphabet, max_length))
+    plan: dict[int, _ProductLevel] = {}
+    previous: dict[tuple[int, ...], int] = {}
+    for length in range(1, max_length + 1):
+        formed = sorted({w[:length] for w in all_words if len(w) >= length})
+        position = {w: j for j, w in enumerate(formed)}
+        words = [w for w in all_words if len(w) == length]
+        plan[length] = _ProductLevel(
+            words,
+            frozen([position[w] for w in words]),
+            frozen([previous[w[:-1]] for w in formed] if length > 1 else []),
+            frozen([w[-1] for w in formed]),
+        )
+        previous = position
+    return plan
+
+
+def _last_letter_products(
+    prefixes: np.ndarray, stack: np.ndarray, prefix_positions: np.ndarray, letters: np.ndarray
+) -> np.ndarray:
+    """``T_p T_e`` for each ``(prefixes[prefix_positions[j]], stack[letters[j]])``: the same floats as
+    the full product table ``np.einsum("aij,bjk->abik", prefixes, stack)`` has for these words
+    (the same einsum terms, checked in ``tests/test_regularity.py``)."""
+    return np.einsum("aij,ajk->aik", prefixes[prefix_positions], stack[letters])
+
+
 def _spectral_search(
     mats_float: list[np.ndarray], max_length: int, ties: int = 6
 ) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
@@ -185,21 +244,22 @@ def _spectral_search(
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]
     m = len(mats_float)
     stack = np.stack(mats_float)  # (m, W, W)
-    words_by_len: dict[int, list[tuple[int, ...]]] = {}
-    for word in lyndon_words(m, max_length):
-        words_by_len.setdefault(len(word), []).append(word)
+    plan = _product_plan(m, max_length)
     best = -1.0
     arg: tuple[int, ...] = (0,)
     found: list[tuple[float, tuple[int, ...]]] = []
-    level = stack  # products of all words of this length
+    level = stack  # the products of plan[length] (length 1: every letter)
     for length in range(1, max_length + 1):
+        step = plan[length]
+        if not step.words and not len(step.letters):
+            break
         if length > 1:
-            level = np.einsum("aij,bjk->abik", level, stack).reshape(-1, *stack.shape[1:])
-        words = words_by_len.get(length, [])
-        if not words:
+            level = _last_letter_products(level, stack, step.prefix_positions, step.letters)
+        if not step.words:
             continue
-        index = [sum(e * m ** (length - 1 - i) for i, e in enumerate(w)) for w in words]
-        rhos = np.max(np.abs(np.linalg.eigvals(level[index])), axis=1) ** (1.0 / length)
+        words = step.words
+        products = level[step.word_positions]
+        rhos = np.max(np.abs(np.linalg.eigvals(products)), axis=1) ** (1.0 / length)
         found += list(zip(rhos.tolist(), words))
         top = int(np.argmax(rhos))
         if rhos[top] > best * (1 + 1e-12) + 1e-300:
@@ -311,22 +371,121 @@ def norm_upper(mats: list[RationalMatrix], max_length: int = 5) -> tuple[Fractio
     return best, best_l
 
 
-def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | None]:
-    """``min sum |lam_j|`` s.t. ``V lam = w`` (HiGHS); ``(inf, None)`` if ``w`` is not in the span."""
-    from scipy.optimize import linprog
+_LP_TOLERANCES = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
+
+def _gauge_lp(vertices: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray | None]:
+    """``min sum |lam_j|`` s.t. ``V lam = w`` (HiGHS); ``(inf, None)`` if ``w`` is not in the span.
+
+    Solved as ``min 1^T x`` over ``x = (lam+, lam-) >= 0`` with ``[V, -V] x = w``: the model, the
+    options and the acceptance test of ``scipy.optimize.linprog(method="highs")``, so the answers are
+    linprog's, bit for bit.
+
+    Examples
+    --------
+    >>> val, lam = _gauge_lp(np.array([[1.0, 1.0], [1.0, -1.0]]), np.array([1.0, 0.0]))
+    >>> val, lam.tolist()
+    (1.0, [0.5, 0.5])
+    >>> _gauge_lp(np.array([[1.0], [0.0]]), np.array([0.0, 1.0]))
+    (inf, None)
+    """
     n = vertices.shape[1]
-    res = linprog(
-        np.ones(2 * n),
-        A_eq=np.hstack([vertices, -vertices]),
-        b_eq=w,
-        bounds=(0, None),
-        method="highs",
-        options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
-    )
-    if res.status != 0:
+    a_eq = np.hstack([vertices, -vertices])
+    solved = _gauge_lp_highs(a_eq, w)
+    if solved is None:
+        from scipy.optimize import linprog
+
+        res = linprog(
+            np.ones(2 * n), A_eq=a_eq, b_eq=w, bounds=(0, None), method="highs", options=_LP_TOLERANCES
+        )
+        solved = (float(res.fun), res.x) if res.status == 0 else (math.inf, None)
+    val, x = solved
+    if x is None:
         return math.inf, None
-    return float(res.fun), res.x[:n] - res.x[n:]
+    return val, x[:n] - x[n:]
+
+
+@functools.cache
+def _highs_core() -> Any:
+    """SciPy's HiGHS bindings (``scipy.optimize._highspy._core``, private), or ``None`` without them.
+
+    linprog spends most of its time on these small LPs checking inputs and options in Python;
+    :func:`_gauge_lp_highs` passes the same model and options to these bindings directly.  The module
+    is private, so a SciPy without it (or with other names in it) makes :func:`_gauge_lp` use linprog;
+    ``tests/test_regularity.py`` checks that both give the same answers, bit for bit.
+    """
+    try:
+        from scipy.optimize._highspy import _core as core
+
+        options = core.HighsOptions()
+        # what linprog(method="highs", options=_LP_TOLERANCES) sets (scipy 1.17 _linprog_highs)
+        for key, value in {
+            "presolve": "on",
+            "highs_debug_level": core.HighsDebugLevel.kHighsDebugLevelNone,
+            **_LP_TOLERANCES,
+            "log_to_console": False,
+            "output_flag": False,
+            "simplex_strategy": core.simplex_constants.SimplexStrategy.kSimplexStrategyDual,
+        }.items():
+            if not hasattr(options, key):
+                return None
+            setattr(options, key, value)
+        for name in ("HighsLp", "_Highs", "HighsStatus", "HighsModelStatus", "MatrixFormat", "kHighsInf"):
+            getattr(core, name)
+    except (ImportError, AttributeError, TypeError):
+        return None
+    return core, options
+
+
+def _gauge_lp_highs(a_eq: np.ndarray, b_eq: np.ndarray) -> tuple[float, np.ndarray | None] | None:
+    """``(optimum, x)`` of ``min 1^T x, a_eq x = b_eq, x >= 0`` as linprog(method="highs") finds it
+    (``(inf, None)`` where linprog's status is not 0), or ``None`` if it must be left to linprog
+    (no bindings, or input linprog rejects).
+    """
+    found = _highs_core()
+    a_eq = np.asarray(a_eq, dtype=float)
+    b_eq = np.asarray(b_eq, dtype=float).reshape(-1)
+    if found is None or not (np.isfinite(a_eq).all() and np.isfinite(b_eq).all()):
+        return None
+    if a_eq.ndim != 2 or a_eq.shape[0] != b_eq.size or a_eq.shape[1] == 0:
+        return None
+    core, options = found
+    rows, cols = a_eq.shape
+    # the CSC form of scipy.sparse.csc_array(a_eq): nonzeros column by column, rows ascending
+    nonzero_cols, nonzero_rows = np.nonzero(a_eq.T)
+    lp = core.HighsLp()
+    lp.num_col_ = cols
+    lp.num_row_ = rows
+    lp.a_matrix_.num_col_ = cols
+    lp.a_matrix_.num_row_ = rows
+    lp.a_matrix_.format_ = core.MatrixFormat.kColwise
+    lp.col_cost_ = np.ones(cols)
+    lp.col_lower_ = np.zeros(cols)
+    lp.col_upper_ = np.full(cols, core.kHighsInf)
+    lp.row_lower_ = b_eq
+    lp.row_upper_ = b_eq
+    lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(nonzero_cols, minlength=cols))])
+    lp.a_matrix_.index_ = nonzero_rows
+    lp.a_matrix_.value_ = a_eq.T[nonzero_cols, nonzero_rows]
+    highs = core._Highs()
+    if (
+        highs.passOptions(options) == core.HighsStatus.kError
+        or highs.passModel(lp) == core.HighsStatus.kError
+    ):
+        return math.inf, None
+    if highs.run() == core.HighsStatus.kError or highs.getModelStatus() != core.HighsModelStatus.kOptimal:
+        return math.inf, None
+    solution = highs.getSolution()
+    x = np.array(solution.col_value)
+    fun = highs.getInfo().objective_function_value
+    # linprog's _check_result: an "optimal" x off the constraints by more than sqrt(1e-9) * 10 is status 4
+    tol = np.sqrt(1e-9) * 10
+    residual = b_eq - np.array(solution.row_value)
+    if np.isnan(x).any() or np.isnan(fun) or np.isnan(residual).any():
+        return math.inf, None
+    if not np.all(x >= -tol) or (np.abs(residual) > tol).any():
+        return math.inf, None
+    return float(fun), x
 
 
 @dataclass
@@ -531,33 +690,32 @@ class PolytopeCheck:
         return None if not self.spans or self.factor is None else self.r * max(self.factor, Fraction(0))
 
 
-def _exact_coefficients(columns: list[list[Fraction]], w: list[Fraction]) -> list[Fraction] | None:
+def _exact_coefficients(columns: list[list[fmpq]], w: list[fmpq]) -> list[fmpq] | None:
     """Exact ``mu`` with ``sum mu_j columns[j] = w`` (rref), or ``None`` if ``w`` is not in the span."""
     from flint import fmpq, fmpq_mat
 
     width = len(w)
     q = len(columns)
-    aug = fmpq_mat(
-        [
-            [fmpq(columns[j][i].numerator, columns[j][i].denominator) for j in range(q)]
-            + [fmpq(w[i].numerator, w[i].denominator)]
-            for i in range(width)
-        ]
-    )
+    aug = fmpq_mat(width, q + 1, [x for i in range(width) for x in [col[i] for col in columns] + [w[i]]])
     rref, rank = aug.rref()
-    mu = [Fraction(0)] * q
+    mu = [fmpq(0)] * q
     row = 0
     for col in range(q + 1):
         if row < rank and rref[row, col] != 0:
             if col == q:
                 return None
-            mu[col] = _to_fraction(rref[row, q])
+            mu[col] = rref[row, q]
             row += 1
     return mu
 
 
-def _l1(mu: list[Fraction]) -> Fraction:
-    return sum((abs(x) for x in mu), Fraction(0))
+def _l1(mu: list[fmpq]) -> Fraction:
+    from flint import fmpq
+
+    total = fmpq(0)
+    for x in mu:
+        total += abs(x)
+    return _to_fraction(total)
 
 
 def _support(lam: np.ndarray | None, count: int) -> list[int]:
@@ -568,19 +726,15 @@ def _support(lam: np.ndarray | None, count: int) -> list[int]:
     return [int(j) for j in np.argsort(-np.abs(lam)) if abs(lam[j]) > 1e-12 * big]
 
 
-def _representation(
-    verts: list[list[Fraction]], order: list[int], w: list[Fraction]
-) -> list[Fraction] | None:
-    """Exact coefficients of ``w`` over the vertices ``order`` (completed by others if needed)."""
+def _representation_l1(verts: list[list[fmpq]], order: list[int], w: list[fmpq]) -> Fraction | None:
+    """``sum |mu_j|`` of the exact coefficients of ``w`` over the vertices ``order`` (completed by
+    others if needed), or ``None`` if ``w`` is not in the span of all vertices."""
     chosen = list(order)
     rest = [j for j in range(len(verts)) if j not in set(chosen)]
     while True:
         coeffs = _exact_coefficients([verts[j] for j in chosen], w) if chosen else None
         if coeffs is not None:
-            mu = [Fraction(0)] * len(verts)
-            for j, c in zip(chosen, coeffs):
-                mu[j] = c
-            return mu
+            return _l1(coeffs)
         if not rest:
             return None
         chosen.append(rest.pop(0))
@@ -611,41 +765,41 @@ def verify_invariant_polytope(
 
     r = Fraction(r)
     width = len(mats[0])
-    verts = [[Fraction(x) for x in v] for v in vertices]
-    full = fmpq_mat(
-        [
-            [fmpq(verts[j][i].numerator, verts[j][i].denominator) for j in range(len(verts))]
-            for i in range(width)
-        ]
-    )
-    spans = full.rank() == width
-    fl_vertices = np.array([[float(x) for x in v] for v in verts]).T
+    exact_vertices = [[Fraction(x) for x in v] for v in vertices]
+    # exact rational arithmetic in python-flint: the same rationals as with Fraction, faster
+    verts = [[fmpq(x.numerator, x.denominator) for x in v] for v in exact_vertices]
+    count = len(verts)
+    spans = fmpq_mat(width, count, [verts[j][i] for i in range(width) for j in range(count)]).rank() == width
+    fl_vertices = np.array([[float(x) for x in v] for v in exact_vertices]).T
+    mats_q = _fmpq_mats(mats)
+    r_q = fmpq(r.numerator, r.denominator)
     hints = hints or {}
     worst = Fraction(0)
     for vi, v in enumerate(verts):
-        for i, t in enumerate(mats):
-            w = [sum((t[a][b] * v[b] for b in range(width)), Fraction(0)) / r for a in range(width)]
+        column = fmpq_mat(width, 1, v)
+        for i, t in enumerate(mats_q):
+            image = t * column / r_q
+            w = [image[a, 0] for a in range(width)]
             hint = hints.get((vi, i))
             candidates = []
             if isinstance(hint, tuple) and hint[0] == "vertex":
                 candidates.append([hint[1]])
             else:
                 candidates.append(_support(hint, len(verts)))
-            best_mu = None
+            best_l1 = None
             for attempt in range(2):
                 for order in candidates:
-                    mu = _representation(verts, order, w)
-                    if mu is not None and (best_mu is None or _l1(mu) < _l1(best_mu)):
-                        best_mu = mu
-                if best_mu is not None and _l1(best_mu) <= 1:
+                    l1 = _representation_l1(verts, order, w)
+                    if l1 is not None and (best_l1 is None or l1 < best_l1):
+                        best_l1 = l1
+                if best_l1 is not None and best_l1 <= 1:
                     break
                 if attempt == 0:  # a fresh LP against all vertices
-                    _, lam = _gauge_lp(fl_vertices, np.array([float(x) for x in w]))
+                    _, lam = _gauge_lp(fl_vertices, np.array([float(_to_fraction(x)) for x in w]))
                     candidates = [_support(lam, len(verts))]
-            if best_mu is None:
+            if best_l1 is None:
                 return PolytopeCheck(spans, None, r)
-            mu = best_mu
-            worst = max(worst, _l1(mu))
+            worst = max(worst, best_l1)
     return PolytopeCheck(spans, worst, r)
 
 
