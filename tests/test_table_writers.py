@@ -13,7 +13,7 @@ import io
 import re
 from fractions import Fraction
 
-from subdiv.repro.io import csv_table, format_cell, latex_table, markdown_table, merge_csv_chunks
+from subdiv.repro.io import _text_frame, csv_table, format_cell, latex_table, markdown_table, merge_csv_chunks
 from subdiv.repro.regularity_curves import aggregate
 
 #: cells that need quoting, escaping or exact text: commas, quotes, newlines, pipes, TeX specials,
@@ -67,9 +67,32 @@ def test_latex_table_escapes_every_tex_special():
         assert len(fields) == len(COLUMNS)
         for field in fields:
             # once the escapes (control words, backslash + special) are removed, no special is left
-            bare = re.sub(r"\\[A-Za-z]+(\{\})? ?|\\[&%$#_{}]", "", field)
+            # and the formulas ``$...$`` kept as math are cut out, no special is left
+            bare = re.sub(r"\$[^$]*\$|\\[A-Za-z]+(\{\})? ?|\\[&%$#_{}]", "", field)
             assert not re.search(r"[&%$#_{}~^\\]", bare), field
-    assert r"k\_max" in lines[3] and r"50\% of \$a\_\{1\}\$ \& \#2" in lines[7]
+    assert r"k\_max" in lines[3] and r"50\% of $a_{1}$ \& \#2" in lines[7]
+
+
+def test_latex_table_keeps_formulas_as_math_and_escapes_the_rest():
+    """``$...$`` in a header or cell stays math; ``_`` and ``&`` outside it are escaped."""
+    lines = latex_table(["$x_1$ & x_1", "k"], [["$x_1$ & x_1", "a_b"]], "c").split("\n")
+    assert lines[3] == r"$x_1$ \& x\_1 & k \\"
+    assert lines[5] == r"$x_1$ \& x\_1 & a\_b \\"
+    # a lone dollar is no formula: escaped as before
+    assert latex_table(["a"], [["$5 & $x$"]]).split("\n")[4] == r"\midrule"
+    assert latex_table(["a"], [["costs $5"]]).split("\n")[5] == r"costs \$5 \\"
+
+
+def test_latex_table_without_dollar_is_written_as_with_plain_latex_escaping():
+    """A table with no ``$`` comes out byte for byte as pandas' ``escape="latex"`` writes it (the
+    tables before formulas were kept), ``\\(...\\)`` included."""
+    columns = ["name", "k_max", "x \\(y\\)"]
+    rows = [row for row in ROWS if "$" not in format_cell(row[2])] + [["5% & #", "\\(a_1\\)", "~^"]]
+    frame = _text_frame(columns, rows)
+    plain = frame.style.hide(axis="index").format(escape="latex").format_index(escape="latex", axis=1)
+    expected = "% cap\n" + plain.to_latex(hrules=True, column_format="lll").rstrip("\n")
+    assert latex_table(columns, rows, "cap") == expected
+    assert r"5\% \& \#" in expected and r"\textbackslash (a\_1\textbackslash )" in expected
 
 
 def test_merged_chunks_keep_every_cell_as_text_and_sort_by_point():

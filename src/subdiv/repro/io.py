@@ -233,8 +233,11 @@ def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
     Parameters
     ----------
     columns, rows
-        The table, as for :func:`csv_table`; TeX specials in a header or cell are escaped
-        (pandas' ``escape="latex"``: ``\\&``, ``\\_``, ..., ``~`` as ``\\textasciitilde``).
+        The table, as for :func:`csv_table`; a formula ``$...$`` in a header or cell is kept as
+        math, TeX specials outside it are escaped (pandas' ``escape="latex-math"``: ``\\&``,
+        ``\\_``, ..., ``~`` as ``\\textasciitilde``).  Headers and cells are escaped each with
+        ``escape="latex"`` when none of them has a ``$``, so a table without formulas is written
+        exactly as before formulas were kept (``latex-math`` also keeps ``\\(...\\)`` and ``\\$``).
     caption : str, optional
         Written as the first line ``% caption`` (``% table`` if empty).
 
@@ -254,9 +257,15 @@ def latex_table(columns: list[str], rows: list[list], caption: str = "") -> str:
     b3 & 1/2 \\\\
     \\bottomrule
     \\end{tabular}
+    >>> print("\\n".join(latex_table(["$x_1$ & x_1"], [["$a_{3/128,6}$ of b_3"]]).split("\\n")[3:6]))
+    $x_1$ \\& x\\_1 \\\\
+    \\midrule
+    $a_{3/128,6}$ of b\\_3 \\\\
     """
     frame = _text_frame(columns, rows)
-    styler = frame.style.hide(axis="index").format(escape="latex").format_index(escape="latex", axis=1)
+    math_cells = "latex-math" if any("$" in text for text in frame.to_numpy().ravel()) else "latex"
+    math_header = "latex-math" if any("$" in text for text in frame.columns) else "latex"
+    styler = frame.style.hide(axis="index").format(escape=math_cells).format_index(escape=math_header, axis=1)
     tabular = styler.to_latex(hrules=True, column_format="l" * len(columns))
     return (f"% {caption}" if caption else "% table") + "\n" + tabular.rstrip("\n")
 
