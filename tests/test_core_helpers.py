@@ -141,8 +141,12 @@ def test_properties_table_and_sweep_rows_come_from_mask_properties():
 
     masks = {"b3": bspline(3), "broken": MASKS[-1]}
     rows = {r[0]: dict(zip(PROPERTY_COLUMNS, r)) for r in properties_rows(list(masks), masks, {}, 6)}
-    assert rows["broken"]["not C^(k+1) proof"] == "sum rules fail" and rows["broken"]["upper k"] == -1
-    assert rows["b3"]["upper k"] == mask_properties(bspline(3), spectral_length=4).upper_k == 2
+    assert rows["broken"]["not $C^{k+1}$ proof"] == "sum rules fail" and rows["broken"]["upper $k$"] == -1
+    assert rows["b3"]["upper $k$"] == mask_properties(bspline(3), spectral_length=4).upper_k == 2
+    # the core's plain-text reason (the CLI's) as TeX, the same number
+    reason = mask_properties(bspline(3), spectral_length=4).upper_bound["reason"]
+    assert reason == "spectral radius bound 1 >= 1 for m^3 a/(1+z+...)^4"
+    assert rows["b3"]["not $C^{k+1}$ proof"] == r"spectral radius bound $1 \ge 1$ for $m^3 a/(1+z+\dots)^4$"
     row = analyse_point(
         "bspline",
         {"N": 3},

@@ -399,11 +399,15 @@ def test_claim_without_evidence_links_to_the_properties_table(tmp_path):
     results = make_results(tmp_path, OLD_COLUMNS, findings=False)
     _csv(
         results / "pitolli2014" / "table_properties.csv",
-        ["mask", "bell-shaped", "certified C^k"],
-        [{"mask": "b3", "bell-shaped": "yes", "certified C^k": "2"}],
+        ["mask", "bell-shaped", "certified $C^k$"],
+        [{"mask": "b3", "bell-shaped": "yes", "certified $C^k$": "2"}],
     )
     claims = {"pitolli2014:thm2:random": {"kind": "smoothness", "mask": "b3"}}
     text = build_report(results, {**CONFIG, "_claims": claims})
+    table = text.split('id="table-pitolli2014-table_properties-data"')[1].split("</table>")[0]
+    header = table.split("<thead>")[1].split("</thead>")[0]
+    assert header.startswith("<tr><th>mask</th><th>bell-shaped</th><th>certified <math")
+    assert "$" not in table and "<td>b3</td><td>yes</td><td>2</td>" in table
     row = text.split('id="claim-pitolli2014-thm2-random"')[1].split("</tr>")[0]
     assert 'href="#table-pitolli2014-table_properties"' in row
     text = build_report(

@@ -33,6 +33,7 @@ from ..plotting import new_figure, tex_label
 from ..rational import format_rational, parse_rational
 from ..refine import Sequence
 from ..smoothness import certified_interval, contractivity_interval_l1, smoothness_upper_bound
+from .claim_args import _ck
 from .common import apply_zoom, fractions_of, limit_curve, plot_polygon, polygon_spec, save_all
 from .io import write_json, write_table
 from .table2 import orders
@@ -231,7 +232,7 @@ def table1(job: Job) -> None:
         note = "" if ok else f" ({len(printed)} entries printed, {len(computed)} computed)"
         rows.append(
             [
-                f"psi0={psi}",
+                f"$\\psi_0 = {psi}$",
                 " ".join(format_rational(v) for v in printed),
                 "",
                 " ".join(format_rational(v) for v in computed),
@@ -246,15 +247,15 @@ def table1(job: Job) -> None:
         [
             "index",
             "printed const",
-            "printed psi-coef",
+            r"printed $\psi_0$-coef",
             "rules (4) const",
-            "rules (4) psi-coef",
+            r"rules (4) $\psi_0$-coef",
             "symbol (8) const",
-            "symbol (8) psi-coef",
+            r"symbol (8) $\psi_0$-coef",
             "verdict",
         ],
         rows,
-        "Alshammari Table 1: mask entries c + s psi0 (index -5..5)",
+        r"Alshammari Table 1: mask entries $c + s \psi_0$ (index -5..5)",
     )
 
 
@@ -305,24 +306,25 @@ def table2(job: Job) -> None:
                         comp_o[idx],
                     ]
                 rows.append(row)
-    columns = ["reading", "i0", "h", "psi0"]
+    columns = ["reading", "$i_0$", "$h$", r"$\psi_0$"]
     for func in ("g1", "g2"):
+        g = f"${func[0]}_{func[1]}$"  # g1 -> $g_1$
         columns += [
-            f"published {func}",
-            f"computed {func}",
-            f"lower {func} (proven)",
-            f"upper {func} (proven)",
-            f"status {func}",
-            f"argmax x {func}",
-            f"ratio {func}",
-            f"published order {func}",
-            f"computed order {func}",
+            f"published {g}",
+            f"computed {g}",
+            f"lower {g} (proven)",
+            f"upper {g} (proven)",
+            f"status {g}",
+            f"argmax $x$ {g}",
+            f"ratio {g}",
+            f"published order {g}",
+            f"computed order {g}",
         ]
     write_table(
         job.stem,
         columns,
         rows,
-        "Alshammari Table 2: sup over [0, 1/10] of |limit - g| (adaptive search, proven lower end; "
+        r"Alshammari Table 2: $\sup_{[0, 1/10]} |R_A^\infty g^0 - g|$ (adaptive search, proven lower end; "
         "proven upper end where the cells close, else converged over the levels shown), every reading "
         "vs published",
     )
@@ -402,7 +404,7 @@ def table_theorem4(job: Job) -> None:
             outer = (pts[i_lo - 1] if i_lo > 0 else None, pts[i_hi + 1] if i_hi < grid else None)
         rows.append(
             [
-                f"C^{k}",
+                _ck(k),
                 f"({format_rational(printed[0])}, {format_rational(printed[1])})",
                 f"({format_rational(l1[0])}, {format_rational(l1[1])})" if l1 else "empty",
                 "match" if l1 and list(l1) == printed else "MISMATCH",
@@ -422,13 +424,13 @@ def table_theorem4(job: Job) -> None:
         [
             "smoothness",
             "printed range",
-            "exact L=1 range",
+            "exact $L = 1$ range",
             "verdict",
-            f"certified with L<={job.spec['max_L']} (grid+bisection)",
+            f"certified with $L \\le {job.spec['max_L']}$ (grid+bisection)",
             "true range lies (spectral bound, grid)",
         ],
         rows,
-        "Alshammari Theorem 4: ranges of psi0 for C^k",
+        r"Alshammari Theorem 4: ranges of $\psi_0$ for $C^k$",
     )
     write_json(job.summary, summary)
 

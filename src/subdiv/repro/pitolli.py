@@ -121,9 +121,18 @@ def table_fig1_signs(job: Job) -> None:
             )
     write_table(
         job.stem,
-        ["scheme", "k", "n", "negative", "zero", "positive", "Delta^2 <= 0 (concave kept)", "pattern"],
+        [
+            "scheme",
+            "$k$",
+            "$n$",
+            "negative",
+            "zero",
+            "positive",
+            r"$\Delta^2 \le 0$ (concave kept)",
+            "pattern",
+        ],
         rows,
-        "Sign pattern of Delta^2 lambda^k (Pitolli Fig. 1 data; determined points only)",
+        r"Sign pattern of $\Delta^2 \lambda^k$ (Pitolli Fig. 1 data; determined points only)",
     )
 
 
@@ -217,9 +226,9 @@ def table1(job: Job) -> None:
             rows.append([row_spec["mask"], alpha, p, c, "match" if same else "MISMATCH"])
     write_table(
         job.stem,
-        ["mask", "alpha", "published", "computed", "verdict"],
+        ["mask", r"$\alpha$", "published", "computed", "verdict"],
         rows,
-        "Pitolli Table 1: d^1 = 3 a / (1+z+z^2), published vs computed",
+        "Pitolli Table 1: $d^1 = 3 a / (1+z+z^2)$, published vs computed",
     )
 
 
@@ -245,9 +254,10 @@ def table_bspline_formulas(job: Job) -> None:
         )
     write_table(
         job.stem,
-        ["N", "b_N by (2.16)", "b_N by (2.17) as printed", "equal", "differing alpha"],
+        ["$N$", "$b_N$ by (2.16)", "$b_N$ by (2.17) as printed", "equal", r"differing $\alpha$"],
         rows,
-        "Pitolli (2.16) vs (2.17): the printed lower limit ceil((alpha+1)/2) drops the beta = alpha/2 term",
+        r"Pitolli (2.16) vs (2.17): the printed lower limit $\lceil(\alpha+1)/2\rceil$ drops the "
+        r"$\beta = \alpha/2$ term",
     )
 
 
@@ -273,16 +283,16 @@ def table_a_tilde_4_vs_a_gamma_6(job: Job) -> None:
     max_abs = max(abs(d) for d in diffs)
     l2 = (float(sum(d * d for d in diffs)) / float(sum(c * c for c in a4.coefficients))) ** 0.5
     norms = {
-        "max |a6 - a4| / max |a4|": float(max_abs / max(a4.coefficients)),
-        "sum |a6 - a4| / sum |a4|": float(sum(abs(d) for d in diffs) / sum(a4.coefficients)),
-        "max_alpha |a6 - a4| / a4 (entrywise relative)": float(max(abs(r) for r in rels)),
-        "l2 relative": l2,
+        r"$\max |a_6 - a_4| / \max |a_4|$": float(max_abs / max(a4.coefficients)),
+        r"$\sum |a_6 - a_4| / \sum |a_4|$": float(sum(abs(d) for d in diffs) / sum(a4.coefficients)),
+        r"$\max_\alpha |a_6 - a_4| / a_4$ (entrywise relative)": float(max(abs(r) for r in rels)),
+        r"$\ell^2$ relative": l2,
     }
     for name, value in norms.items():
         rows.append([name, "", "", "", f"{value * 100:.3f}%"])
     write_table(
         job.stem,
-        ["alpha / norm", "a~4 (5.2)", "a_{3/128,6}", "difference", "relative"],
+        [r"$\alpha$ / norm", r"$\tilde{a}_4$ (5.2)", "$a_{3/128,6}$", "difference", "relative"],
         rows,
-        "Pitolli Sect. 5: mask (5.2) vs a_{gamma,6} at gamma = 3/2^7",
+        r"Pitolli Sect. 5: mask (5.2) vs $a_{\gamma,6}$ at $\gamma = 3/2^7$",
     )

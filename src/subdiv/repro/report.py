@@ -420,7 +420,7 @@ def evidence_anchor(claim: dict, artifacts: dict[str, str]) -> tuple[str, str]:
 PROPERTY_COLUMNS = {
     ("property", "bell_shaped"): "bell-shaped",
     ("property", "satisfies_sum_rules"): "sum rules",
-    ("smoothness", None): "certified C^k",
+    ("smoothness", None): "certified $C^k$",
     ("support", None): "support",
     ("reproduction_degree", None): "reproduction degree",
 }
