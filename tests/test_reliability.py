@@ -34,7 +34,7 @@ CFG, MASKS, CLAIMS, SWEEPS = (
     "config/sweeps.yaml",
 )
 A_TILDE = 'coefficients: "1/8 3/16 3/8 1/2 5/8 1/2 3/8 3/16 1/8"'
-B3 = 'b3:        {family: bspline, params: {N: 3}, source: "Pitolli eq. (2.16), N = 3; Sect. 3"}'
+B3 = 'b3:        {family: bspline, params: {N: 3}, source: "Pitolli eq. (2.16), $N = 3$; Sect. 3"}'
 
 # (id, file, old text, new text, substrings that the one error line must contain)
 PARSE_TIME = [
@@ -63,8 +63,8 @@ PARSE_TIME = [
     (
         "arity-below-two",
         MASKS,
-        '    arity: 3\n    source: "Pitolli Sect. 3, a(1/8',
-        '    arity: 1\n    source: "Pitolli Sect. 3, a(1/8',
+        '    arity: 3\n    source: "Pitolli Sect. 3, $a(1/8',
+        '    arity: 1\n    source: "Pitolli Sect. 3, $a(1/8',
         ["config/masks.yaml", "a_tilde", "arity"],
     ),
     ("parameter-out-of-range", MASKS, B3, B3.replace("N: 3", "N: -1"), ["config/masks.yaml", "b3", "N=-1"]),
@@ -629,8 +629,8 @@ CONFIG_CASES = [
     (
         "huge-arity",
         MASKS,
-        '    arity: 3\n    source: "Pitolli Sect. 3, a(1/8',
-        '    arity: 100\n    source: "Pitolli Sect. 3, a(1/8',
+        '    arity: 3\n    source: "Pitolli Sect. 3, $a(1/8',
+        '    arity: 100\n    source: "Pitolli Sect. 3, $a(1/8',
         ["config/masks.yaml", "a_tilde", "arity 100", "limit of 16"],
     ),
     (

@@ -186,7 +186,7 @@ def test_changing_one_mask_reruns_only_its_dependents(built, tmp_path):
     masks = repo / "config" / "masks.yaml"
     masks.write_text(
         masks.read_text().replace(
-            'source: "Alshammari Remark 1, R_B mask as printed (10 entries)"',
+            'source: "Alshammari Remark 1, $R_B$ mask as printed (10 entries)"',
             'source: "Alshammari Remark 1 (edited)"',
         )
     )

@@ -17,7 +17,6 @@
 
 from __future__ import annotations
 
-import re
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
@@ -43,8 +42,6 @@ __all__ = [
     "apply_zoom",
     "GAMMA_STYLES",
     "PROPERTY_COLUMNS",
-    "SOURCE_TEX",
-    "source_tex",
     "properties_rows",
     "table_properties",
 ]
@@ -289,47 +286,9 @@ PROPERTY_COLUMNS = [
 ]
 
 
-#: the formulas of the masks' sources (``config/masks.yaml: source``, prose written in ASCII) as TeX,
-#: phrase by phrase; a source with none of these phrases is shown as it is written
-SOURCE_TEX = {
-    "a_{gamma,6} at gamma = 3/2^7": r"$a_{\gamma,6}$ at $\gamma = 3/2^7$",
-    "a_{gamma,3} at gamma = 3/2^3": r"$a_{\gamma,3}$ at $\gamma = 3/2^3$",
-    "gamma = 3/2": r"$\gamma = 3/2$",
-    "gamma = 1": r"$\gamma = 1$",
-    "mu = 7/81": r"$\mu = 7/81$",
-    "psi0 = 0 (R_D)": r"$\psi_0 = 0$ ($R_D$)",
-    "psi0 = 1 ('R_B')": r"$\psi_0 = 1$ ('$R_B$')",
-    "psi0 = 3/7": r"$\psi_0 = 3/7$",
-    "(C^0 label)": r"($C^0$ label)",
-    "R_D (ref. [6])": r"$R_D$ (ref. [6])",
-    "R_B mask": r"$R_B$ mask",
-    "R_A relation": r"$R_A$ relation",
-    "a(1/8, 3/16, 3/8)": r"$a(1/8, 3/16, 3/8)$",
-    "a(1/27, 4/27, 10/27)": r"$a(1/27, 4/27, 10/27)$",
-    **{f"N = {n}": f"$N = {n}$" for n in range(10)},
-}
-# longest phrase first; a phrase ends at a word end and is not followed by more of a number
-_SOURCE_PHRASE = re.compile(
-    "(" + "|".join(re.escape(k) for k in sorted(SOURCE_TEX, key=len, reverse=True)) + r")(?![\w/^.])"
-)
-
-
-def source_tex(text: str) -> str:
-    r"""A mask's source with the formulas of :data:`SOURCE_TEX` as TeX (the rest as written).
-
-    Examples
-    --------
-    >>> source_tex("Pitolli Sect. 5, a_{gamma,6} at gamma = 3/2^7")
-    'Pitolli Sect. 5, $a_{\\gamma,6}$ at $\\gamma = 3/2^7$'
-    >>> source_tex("Pitolli eq. (2.16), N = 3; Sect. 3"), source_tex("gamma = 1/2, N = 10")
-    ('Pitolli eq. (2.16), $N = 3$; Sect. 3', 'gamma = 1/2, N = 10')
-    """
-    return _SOURCE_PHRASE.sub(lambda m: SOURCE_TEX[m.group(1)], text)
-
-
 def properties_rows(names: list[str], masks: dict, sources: dict, max_L: int) -> list[list]:
     """One row of :data:`PROPERTY_COLUMNS` per mask (from :func:`subdiv.analysis.mask_properties`,
-    spectral products of length <= 4); the source's formulas (:func:`source_tex`) and the upper
+    spectral products of length <= 4); the source as ``config/masks.yaml`` writes it (TeX) and the upper
     bound's reason (the checker's :func:`~subdiv.repro.checks_smoothness._upper_reason`, rebuilt
     from the structured bound: the core's reason stays plain text for the CLI) as TeX."""
     from ..analysis import mask_properties
@@ -343,7 +302,7 @@ def properties_rows(names: list[str], masks: dict, sources: dict, max_L: int) ->
         rows.append(
             [
                 name,
-                source_tex(sources.get(name, "")),
+                sources.get(name, ""),
                 mask.arity,
                 f"[{mask.support[0]}, {mask.support[1]}]",
                 props.sum_rules,
