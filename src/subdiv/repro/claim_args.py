@@ -38,6 +38,7 @@ from ..families import FAMILIES, make_mask, mask_from_rules
 from ..mask import Mask
 from ..rational import format_rational, parse_rational
 from .config import ConfigError
+from .mathml import PARAMETER_TEX
 
 __all__ = [
     "_fmt_list",
@@ -67,22 +68,6 @@ __all__ = [
 ]
 
 
-#: the parameter names of the claims (grid keys, ``psi0:`` ...) as TeX
-_TEX_NAMES = {
-    "psi0": r"\psi_0",
-    "gamma": r"\gamma",
-    "mu": r"\mu",
-    "tau": r"\tau",
-    "delta": r"\delta",
-    "kappa": r"\kappa",
-    "zeta": r"\zeta",
-    "eta": r"\eta",
-    "alpha": r"\alpha",
-    "beta": r"\beta",
-    "i0": "i_0",
-}
-
-
 def _tex(formula) -> str:
     """A formula as inline TeX (``$...$``), which the report typesets.
 
@@ -98,7 +83,7 @@ def _tex_name(name) -> str:
     >>> _tex_name("psi0"), _tex_name("N"), _tex_name("i0")
     ('\\psi_0', 'N', 'i_0')
     """
-    return _TEX_NAMES.get(str(name), str(name))
+    return PARAMETER_TEX.get(str(name), str(name))
 
 
 def _sup(value) -> str:

@@ -19,6 +19,8 @@ TexFailure
     One formula that was shown as source: its TeX, display or inline, and why.
 Segment
     One piece of a text as :func:`split_math` cuts it: prose or formula.
+PARAMETER_TEX
+    The papers' parameter names as TeX (``psi0`` -> ``\\psi_0``).
 formula_to_mathml
     One formula (without delimiters) as a ``<math>`` element.
 split_math
@@ -46,6 +48,21 @@ import warnings
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
+
+#: the papers' parameter names (grid keys, family parameters) as TeX
+PARAMETER_TEX = {
+    "psi0": r"\psi_0",
+    "gamma": r"\gamma",
+    "mu": r"\mu",
+    "tau": r"\tau",
+    "delta": r"\delta",
+    "kappa": r"\kappa",
+    "zeta": r"\zeta",
+    "eta": r"\eta",
+    "alpha": r"\alpha",
+    "beta": r"\beta",
+    "i0": "i_0",
+}
 
 __all__ = [
     "Segment",

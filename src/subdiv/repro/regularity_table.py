@@ -54,6 +54,7 @@ from typing import Any
 from ..errors import SubdivError
 from ..exact_ends import affine_matrices, generic_samples, real_roots
 from ..rational import format_rational
+from .mathml import PARAMETER_TEX
 from .regularity_curves import CURVES, scan_interval
 
 __all__ = [
@@ -67,9 +68,6 @@ __all__ = [
     "end_tex",
     "CSV_COLUMNS",
 ]
-
-#: TeX of the curves' parameters.
-PARAM_TEX = {"psi0": r"\psi_0", "gamma": r"\gamma", "mu": r"\mu"}
 
 CSV_COLUMNS = [
     "curve",
@@ -385,7 +383,7 @@ def _scan_end(value: Fraction) -> dict:
 
 def _alpha_texts(K: int, word: tuple[int, ...], t_poly: Any, factor: Any, param: str) -> tuple[str, str]:
     """``alpha(p)`` of a piece as plain text and as TeX ``$...$``."""
-    var = PARAM_TEX.get(param, param)
+    var = PARAMETER_TEX.get(param, param)
     scale = "" if len(word) == 1 else f"\\frac{{1}}{{{len(word)}}}"
     scale_text = "" if len(word) == 1 else f"(1/{len(word)}) "
     if t_poly is not None:
@@ -781,7 +779,7 @@ def closed_form_md(tables: list[dict]) -> str:
         "",
     ]
     for t in tables:
-        var = PARAM_TEX.get(t["param"], t["param"])
+        var = PARAMETER_TEX.get(t["param"], t["param"])
         scan_tex = [_frac_tex(Fraction(v)) for v in t["scan"]]
         lines += [
             f"## {t['curve']} (`{t['family']}`, ${var} \\in [{scan_tex[0]}, {scan_tex[1]}]$, $K = {t['K']}$)",

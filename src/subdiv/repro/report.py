@@ -35,9 +35,9 @@ from pathlib import Path
 
 from .artifacts import REGISTRY, artifacts_of
 from .errata import CLASS_TEXT, SEVERITY_TEXT, errata_headline
+from .mathml import PARAMETER_TEX
 from .referee import CLASSES as ERRATA_CLASSES
 from .referee import SEVERITIES
-from .regularity_table import PARAM_TEX
 
 __all__ = ["build_report", "markdown_html", "value_tex", "anchor", "read_csv", "evidence_anchor"]
 
@@ -650,7 +650,7 @@ def build_report(
             "tables": [
                 dict(
                     t,
-                    param_tex=PARAM_TEX.get(t["param"], t["param"]),
+                    param_tex=PARAMETER_TEX.get(t["param"], t["param"]),
                     scan_tex=[_rational_tex(v) for v in t["scan"]],
                 )
                 for t in json.loads((reg_dir / "closed_form.json").read_text(encoding="utf-8"))
