@@ -317,7 +317,7 @@ REFEREE_PROSE = ("title", "locations", "correction", "evidence")
 def ascii_math(text: str) -> list[str]:
     """The ASCII formulas of a text's prose: ``psi0 = 5/7``, ``C^1``, ``R_B``, ``<=`` outside ``$...$``."""
     prose = " ".join(s.text for s in split_math(text) if not s.math)
-    prose = re.sub(r"(?<!`)`[^`\s][^`]*?`(?!`)", " ", prose)
+    prose = mathml.CODE_SPAN.sub(" ", prose)
     return [m.group() for pattern in ASCII_MATH.values() for m in pattern.finditer(prose)]
 
 

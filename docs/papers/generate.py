@@ -22,6 +22,7 @@ from pathlib import Path
 import yaml
 
 from subdiv.repro.artifacts import REGISTRY
+from subdiv.repro.mathml import CODE_SPAN
 from subdiv.repro.referee import load_referee
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -39,7 +40,7 @@ TITLES = {
 def _escape_prose(text: str) -> str:
     """reST prose: markup characters escaped, a span in single backticks as an inline literal."""
     out = []
-    for k, part in enumerate(re.split(r"(?<!`)`([^`\s][^`]*?)`(?!`)", text)):
+    for k, part in enumerate(CODE_SPAN.split(text)):
         if k % 2:
             out.append(f"\\ ``{part}``\\ ")
             continue

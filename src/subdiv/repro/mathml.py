@@ -19,6 +19,8 @@ TexFailure
     One formula that was shown as source: its TeX, display or inline, and why.
 Segment
     One piece of a text as :func:`split_math` cuts it: prose or formula.
+CODE_SPAN
+    A span in single backticks of the prose (an identifier), shown as code.
 PARAMETER_TEX
     The papers' parameter names as TeX (``psi0`` -> ``\\psi_0``).
 formula_to_mathml
@@ -342,7 +344,7 @@ def split_math(text: str) -> list[Segment]:
 
 #: a code span of the referee's prose (an identifier such as a claim id or a file); never the TeX
 #: quotes ````like this'' `` of the papers, whose backticks come in pairs with no closing one
-_CODE_SPAN = re.compile(r"(?<!`)`([^`\s][^`]*?)`(?!`)")
+CODE_SPAN = re.compile(r"(?<!`)`([^`\s][^`]*?)`(?!`)")
 
 
 def _escape(text: str) -> str:
@@ -354,7 +356,7 @@ def _escape(text: str) -> str:
     'row <code>lemma2:proof_last_line</code> &amp; ``quoted&#x27;&#x27;'
     """
     out, pos = [], 0
-    for m in _CODE_SPAN.finditer(text):
+    for m in CODE_SPAN.finditer(text):
         out.append(_html.escape(text[pos : m.start()].replace(r"\$", "$")))
         out.append(f"<code>{_html.escape(m.group(1))}</code>")
         pos = m.end()
