@@ -234,7 +234,8 @@ def _last_letter_products(
     """``T_p T_e`` for each ``(prefixes[prefix_positions[j]], stack[letters[j]])``: the same floats as
     the full product table ``np.einsum("aij,bjk->abik", prefixes, stack)`` has for these words
     (the same einsum terms, checked in ``tests/test_regularity.py``)."""
-    return np.einsum("aij,ajk->aik", prefixes[prefix_positions], stack[letters])
+    products: np.ndarray = np.einsum("aij,ajk->aik", prefixes[prefix_positions], stack[letters])
+    return products
 
 
 def _spectral_search(
