@@ -127,9 +127,8 @@ findings:
     statement: 'Of the computed readings of Example 1 ($\psi_0 = 3^{-i_0}$ or $3^{-2i_0}$, spacing $3^{-i_0}$ or $3^{-i_0}/10$), the closest to the printed errors (smallest worst-row $|\log_{10}(\mathrm{computed}/\mathrm{printed})|$ over $i_0 = 1, \dots, 7$) is $\psi_0 = 3^{-2i_0}$ with $h = 3^{-i_0}/10$ -- not the stated density: it reproduces the printed orders 4.0 but its errors are 21-22 times smaller than printed (by the mean instead of the worst row, $\psi_0 = 3^{-i_0}$ with $h = 3^{-i_0}/10$ is closer, but its orders are 3.0). Other error measures, data extents and level counts were not computed'
     kind: table2_closest
     function: g1
-    y: ["9.5e-5", "1.17e-6", "1.4e-8", "1.79e-10", "2.21e-12", "2.72e-14", "3.36e-16"]
-    # the orders Table 2 prints for i0 = 2..7 (as in alshammari2025:table2:orders_g1)
-    printed_orders: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
+    errors_claim: alshammari2025:table2:values_g1
+    orders_claim: alshammari2025:table2:orders_g1
     expected: eq5_relative
     evidence: alshammari2025/table2_fit.json
   - id: table2:closest_reading_g2
@@ -137,8 +136,7 @@ findings:
     statement: 'As for $g_1$: the closest computed reading is $\psi_0 = 3^{-2i_0}$ with $h = 3^{-i_0}/10$ (orders 4.0; errors 21-23 times smaller than printed)'
     kind: table2_closest
     function: g2
-    y: ["9.4e-5", "1.2e-6", "1.4e-8", "1.8e-10", "2.2e-12", "2.7e-14", "3.34e-16"]
-    # the orders Table 2 prints for i0 = 2..7 (as in alshammari2025:table2:orders_g2)
-    printed_orders: ["4.0", "4.0", "4.0", "4.0", "4.0", "4.0"]
+    errors_claim: alshammari2025:table2:values_g2
+    orders_claim: alshammari2025:table2:orders_g2
     expected: eq5_relative
     evidence: alshammari2025/table2_fit.json

@@ -154,6 +154,21 @@ def _assert_flips(claim, ctx, corrected=None):
             )
 
 
+def test_table2_closest_reads_the_printed_values_from_the_ledger():
+    """The closest-reading findings compare with the printed errors and orders of the ledger rows they
+    name (one copy of the published values, in config/claims.yaml); a name that is no claim is a
+    config error naming the finding and the key."""
+    finding = next(f for f in FINDINGS if f["kind"] == "table2_closest")
+    claims = {c["id"]: c for c in CLAIMS}
+    for key in ("errors_claim", "orders_claim"):
+        assert claims[finding[key]]["id"].startswith("alshammari2025:table2:"), key
+        broken = dict(finding, **{key: "alshammari2025:table2:no_such_row"})
+        with pytest.raises(
+            ConfigError, match=f"config/findings.yaml: {finding['id']}.{key}: .*no such claim"
+        ):
+            run_checker(broken, dict(CTX, claims=claims))
+
+
 def test_eq6_reads_the_printed_rd_mask():
     """Alshammari (6) is checked against R_D as the paper prints it (claim key ``rd_printed``): one
     changed entry of the printed mask makes the identity fail, and a missing mask is a config error."""
@@ -249,7 +264,11 @@ def test_findings_are_not_claims():
 def _results_ctx(built):
     from subdiv.repro.ledger import RESULT_FILES
 
-    return dict(CTX, results={k: str(built / "results" / v) for k, v in RESULT_FILES.items()})
+    return dict(
+        CTX,
+        results={k: str(built / "results" / v) for k, v in RESULT_FILES.items()},
+        claims={c["id"]: c for c in CLAIMS},
+    )
 
 
 def _table2_corrected(claim, ctx):

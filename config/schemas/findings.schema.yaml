@@ -39,4 +39,5 @@ properties:
         curve: {type: string, description: "exact_range: a curve of results/regularity/exact_ranges.json"}
         k: {type: integer, minimum: 0}
         function: {enum: [g1, g2], description: "table2_closest: the function of Alshammari Table 2"}
-        printed_orders: {type: array, items: {type: string}, description: "table2_closest: the orders Table 2 prints (i0 = 2..7)"}
+        errors_claim: {type: string, description: "table2_closest: the ledger row whose published values are the printed errors"}
+        orders_claim: {type: string, description: "table2_closest: the ledger row whose published values are the printed orders (i0 = 2..7)"}

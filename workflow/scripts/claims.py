@@ -19,7 +19,8 @@ def body(log):
         progress=lambda i, n, cid: log(f"claim {i + 1}/{n}: {cid}"),
         referee=referee,
     )
-    findings = evaluate_findings(snakemake.params.findings, ctx)
+    claims = {c["id"]: c for c in snakemake.params.claims}
+    findings = evaluate_findings(snakemake.params.findings, {**ctx, "claims": claims})
     errata = errata_rows(referee, [dict(zip(LEDGER_COLUMNS, r)) for r in rows])
     atomic_write(snakemake.output.ledger, csv_table(LEDGER_COLUMNS, rows))
     atomic_write(snakemake.output.errata_csv, csv_table(ERRATA_COLUMNS, errata))

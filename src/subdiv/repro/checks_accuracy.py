@@ -221,20 +221,32 @@ def k_table2_stated(claim, ctx):
     )
 
 
-def k_table2_closest(claim, ctx):
-    """The reading of Alshammari Table 2 closest to the printed errors ``y`` of ``function`` (a finding).
+def _ledger_row(finding, ctx, key):
+    """The claim of config/claims.yaml that ``finding[key]`` names."""
+    row = ctx.get("claims", {}).get(finding[key])
+    if row is None:
+        raise ConfigError(f"config/findings.yaml: {finding['id']}.{key}: {finding[key]!r}: no such claim")
+    return row
 
-    Over the non-reference readings of the Table 2 jobs: the largest ``|log10(computed/printed)|``
-    over ``i0 = 1..7`` (smaller is closer).  ``published`` is the name of the closest reading; the
-    computed text gives its ratio range ``printed/computed`` and whether its orders (one decimal,
-    ``i0 = 2..7``) are the printed ``printed_orders``.
+
+def k_table2_closest(claim, ctx):
+    """The reading of Alshammari Table 2 closest to the printed errors of ``function`` (a finding).
+
+    The printed errors and orders are the ``published`` values of the ledger rows ``errors_claim`` and
+    ``orders_claim`` (``ctx["claims"]``: id -> claim of config/claims.yaml).  Over the non-reference
+    readings of the Table 2 jobs: the largest ``|log10(computed/printed)|`` over ``i0 = 1..7``
+    (smaller is closer).  ``published`` is the name of the closest reading; the computed text gives
+    its ratio range ``printed/computed`` and whether its orders (one decimal, ``i0 = 2..7``) are the
+    printed ones.
     """
     import mpmath
 
+    printed, printed_orders = (
+        [str(v) for v in _ledger_row(claim, ctx, key)["published"]]
+        for key in ("errors_claim", "orders_claim")
+    )
     data = _table2_fit(ctx)
     func = claim["function"]
-    printed = [str(v) for v in claim["y"]]
-    printed_orders = [str(v) for v in claim["printed_orders"]]
     same = f"all {printed_orders[0]}" if len(set(printed_orders)) == 1 else "as printed"
     scores = []
     with mpmath.workdps(30):

@@ -241,7 +241,8 @@ def run_checker(claim: dict, ctx: dict) -> tuple[str, bool | None, str]:
     claim : dict
         The claim (its ``kind`` selects the checker of :data:`KINDS`).
     ctx : dict
-        ``masks`` (name -> Mask), ``results`` (name -> path of a results file) and ``max_L``.
+        ``masks`` (name -> Mask), ``results`` (name -> path of a results file), ``max_L`` and,
+        for findings that compare with printed values, ``claims`` (id -> claim of config/claims.yaml).
 
     Returns
     -------

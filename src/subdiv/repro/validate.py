@@ -119,7 +119,7 @@ KIND_ARGS = {
     "support_within": ((), ("equal", "masks")),
     "table2_orders": (("function",), ()),
     "table2_stated": (("function", "measure", "readings"), ()),
-    "table2_closest": (("function", "y", "printed_orders"), ()),
+    "table2_closest": (("function", "errors_claim", "orders_claim"), ()),
     "d2_cubic_factor": (("q",), ()),
     "lemma1_scaling": (("variant",), ("i0", "tau")),
     "table2_values": (("function",), ()),
