@@ -68,6 +68,9 @@ include: "workflow/rules/ledger.smk"
 include: "workflow/rules/report.smk"
 
 
+save_cache(CODE_HASH_CACHE)
+
+
 rule all:
     default_target: True
     input:

@@ -81,3 +81,57 @@ def test_editing_one_module_reruns_only_its_dependents(built, tmp_path):
     # chunk jobs), and the provenance that describes every job's code
     jobs = {m.group(1) for m in re.finditer(r"(?m)^(\w+)\s+\d+\s*$", res.stdout)} - {"total"}
     assert jobs == {"sweep_aggregate", "provenance", "report_html", "all"}, res.stdout
+
+
+def _fresh_process_state(monkeypatch):
+    """Forget what this process parsed, as a new Snakemake start would."""
+    from subdiv.repro import codehash
+
+    monkeypatch.setattr(codehash, "_PARSED", {})
+    monkeypatch.setattr(codehash, "_LOADED", set())
+    codehash._read.cache_clear()
+    codehash._resolved_imports.cache_clear()
+    codehash._closure.cache_clear()
+    return codehash
+
+
+def test_the_cache_file_gives_the_same_hashes_and_follows_edits(tmp_path, monkeypatch):
+    src = tmp_path / "src"
+    shutil.copytree(ROOT / "src" / "subdiv", src / "subdiv", ignore=shutil.ignore_patterns("__pycache__"))
+    cache_file = tmp_path / "cache.json"
+    codehash = _fresh_process_state(monkeypatch)
+    uncached = {s.name: codehash.source_hash(s, src) for s in SCRIPTS.glob("*.py")}
+    assert codehash.save_cache(cache_file) and not codehash.save_cache(cache_file)  # nothing new
+
+    codehash = _fresh_process_state(monkeypatch)
+    assert codehash.load_cache(cache_file) > 0
+    parses = []
+    real_parse = codehash.ast.parse
+    monkeypatch.setattr(codehash.ast, "parse", lambda *a, **k: parses.append(a) or real_parse(*a, **k))
+    assert {s.name: codehash.source_hash(s, src) for s in SCRIPTS.glob("*.py")} == uncached
+    assert parses == []  # every file came from the cache
+
+    # an edit is new content: parsed again, and only its dependents' hashes change
+    path = src / "subdiv" / "repro" / "provenance.py"
+    path.write_text(path.read_text() + "\n_EDITED = 1\n")
+    after = {s.name: codehash.source_hash(s, src) for s in SCRIPTS.glob("*.py")}
+    assert len(parses) == 1 and sorted(n for n in uncached if uncached[n] != after[n]) == ["provenance.py"]
+    # a new import is followed too (the import records are keyed by content as well)
+    sweeps = src / "subdiv" / "repro" / "sweeps.py"
+    sweeps.write_text(sweeps.read_text() + "\nfrom subdiv.repro import provenance as _p\n")
+    codehash._closure.cache_clear()
+    assert "provenance.py" in {p.name for p in codehash.module_files(SCRIPTS / "sweep_chunk.py", src)}
+
+
+@pytest.mark.parametrize(
+    "content", ["{not json", '{"version": 999, "files": {}}', '{"version": 1}', "[]", ""]
+)
+def test_a_broken_cache_file_is_no_cache(tmp_path, monkeypatch, content):
+    codehash = _fresh_process_state(monkeypatch)
+    expected = codehash.source_hash("subdiv.errors")
+    cache_file = tmp_path / "cache.json"
+    cache_file.write_text(content)
+    codehash = _fresh_process_state(monkeypatch)
+    assert codehash.load_cache(cache_file) == 0
+    assert codehash.source_hash("subdiv.errors") == expected
+    assert codehash.save_cache(cache_file) and codehash.load_cache(cache_file) > 0

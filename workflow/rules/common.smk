@@ -7,7 +7,7 @@ import re
 import sys
 
 from subdiv.repro.artifacts import REGISTRY, artifacts_of, masks_used, names_of_kind
-from subdiv.repro.codehash import package_hash, source_hash
+from subdiv.repro.codehash import load_cache, package_hash, save_cache, source_hash
 from subdiv.repro.config import ConfigError
 from subdiv.repro.validate import load_workflow_config
 
@@ -17,6 +17,12 @@ SUBDIV_SRC = (
     if os.path.isfile(os.path.join(workflow.basedir, "src", "subdiv", "__init__.py"))
     else None
 )
+
+
+# What parsing the subdiv sources found, kept between runs by content (subdiv.repro.codehash):
+# a start parses only the files that changed.  Written at the end of the Snakefile.
+CODE_HASH_CACHE = os.path.join(".snakemake", "subdiv-codehash.json")
+load_cache(CODE_HASH_CACHE)
 
 
 def code_hash(script):

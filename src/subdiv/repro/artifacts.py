@@ -265,6 +265,7 @@ def check_registry(config: Mapping[str, Any], published_tables: Mapping[str, Any
     import importlib.util
 
     names_of_kind()
+    functions_of: dict[str, set[str]] = {}  # module source -> its top-level functions (parsed once)
     for artifact in REGISTRY.values():
         where = f"{REGISTRY_SOURCE}: {artifact.key}"
         module, _, func = artifact.build.partition(":")
@@ -273,9 +274,11 @@ def check_registry(config: Mapping[str, Any], published_tables: Mapping[str, Any
             raise ConfigError(
                 f"{where}: build {artifact.build!r}: no such module (write 'subdiv.repro.<module>:<function>')"
             )
-        with open(spec.origin, encoding="utf-8") as fh:
-            defined = {node.name for node in ast.parse(fh.read()).body if isinstance(node, ast.FunctionDef)}
-        if func not in defined:
+        if spec.origin not in functions_of:
+            with open(spec.origin, encoding="utf-8") as fh:
+                tree = ast.parse(fh.read())
+            functions_of[spec.origin] = {node.name for node in tree.body if isinstance(node, ast.FunctionDef)}
+        if func not in functions_of[spec.origin]:
             raise ConfigError(f"{where}: build {artifact.build!r}: {module} defines no function {func!r}")
         if artifact.section and artifact.section not in config.get(artifact.paper, {}):
             raise ConfigError(

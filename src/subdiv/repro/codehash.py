@@ -10,19 +10,36 @@
 - :func:`package_hash` -- the same over every file of the package (what ``results/provenance.json``
   describes).
 - :func:`code_meaning` -- the bytes that stand for one file in the hashes.
+- :func:`load_cache`, :func:`save_cache` -- keep what parsing found (imports, meaning) in a file,
+  keyed by each file's content, so that a Snakemake start parses only the files that changed.
 - :data:`PACKAGE_DATA` -- module -> glob patterns (beside the module) of the data files it reads.
 
-Cheap enough for parse time: a few dozen small files, cached per process.
+Each Python file is parsed once per process and content; with the cache file, a Snakemake start
+reads and hashes the sources (a few milliseconds) instead of parsing them (about a second).
 """
 
 from __future__ import annotations
 
 import ast
 import hashlib
+import json
+import os
+import sys
 from functools import cache
 from pathlib import Path
 
-__all__ = ["module_files", "source_hash", "package_hash", "code_meaning", "PACKAGE_DATA"]
+from subdiv._atomic import replaced_atomically
+from subdiv.errors import SubdivError
+
+__all__ = [
+    "module_files",
+    "source_hash",
+    "package_hash",
+    "code_meaning",
+    "load_cache",
+    "save_cache",
+    "PACKAGE_DATA",
+]
 
 PACKAGE = "subdiv"
 # package data read at run time by a module (relative to the module's directory)
@@ -42,25 +59,65 @@ def _module_path(name: str, root: Path) -> Path | None:
     return None
 
 
+# One parse of a Python file: its import statements as (level, module, names) and the sha256 of its
+# docstring-free syntax tree.  Keyed by the sha256 of the file's bytes and the Python version (the
+# syntax tree's dump differs between versions), so an entry is never stale.
+_ImportRecord = tuple[int, str, tuple[str, ...]]
+_PARSED: dict[str, tuple[tuple[_ImportRecord, ...], str]] = {}
+_CACHE_VERSION = 1
+_LOADED: set[str] = set()  # keys read from a cache file (save_cache writes only when there are others)
+
+
+def _content_key(data: bytes) -> str:
+    return f"{sys.version_info[0]}.{sys.version_info[1]}:{hashlib.sha256(data).hexdigest()}"
+
+
 @cache
+def _read(path: str, mtime_ns: int, size: int) -> tuple[str, bytes]:
+    data = Path(path).read_bytes()
+    return _content_key(data), data
+
+
+def _parsed(path: Path) -> tuple[tuple[_ImportRecord, ...], str]:
+    name = os.path.abspath(path)
+    stat = os.stat(name)
+    key, data = _read(name, stat.st_mtime_ns, stat.st_size)
+    if key not in _PARSED:
+        tree = ast.parse(data.decode("utf-8"), str(path))
+        records: list[_ImportRecord] = []
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                records.append((0, "", tuple(a.name for a in node.names)))
+            elif isinstance(node, ast.ImportFrom):
+                records.append((node.level, node.module or "", tuple(a.name for a in node.names)))
+        meaning = hashlib.sha256(ast.dump(_strip_docstrings(tree)).encode()).hexdigest()
+        _PARSED[key] = (tuple(records), meaning)
+    return _PARSED[key]
+
+
 def _imports(path: Path, module: str, root: Path) -> frozenset[str]:
-    """Dotted names of ``subdiv`` modules (or candidate modules) imported by one file (parsed once
-    per process: the closures of every rule share the core modules)."""
+    """Dotted names of ``subdiv`` modules (or candidate modules) imported by one file."""
+    stat = os.stat(path)
+    return _resolved_imports(path, module, stat.st_mtime_ns, stat.st_size)
+
+
+@cache
+def _resolved_imports(path: Path, module: str, mtime_ns: int, size: int) -> frozenset[str]:
     is_pkg = path.name == "__init__.py"
     package = module if is_pkg else module.rpartition(".")[0]
     found = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
-        if isinstance(node, ast.Import):
-            found.update(a.name for a in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                parts = package.split(".")
-                base = ".".join(parts[: len(parts) - (node.level - 1)])
-                base = f"{base}.{node.module}" if node.module else base
-            else:
-                base = node.module or ""
-            found.add(base)
-            found.update(f"{base}.{a.name}" for a in node.names)  # `from pkg import module`
+    for level, name, names in _parsed(path)[0]:
+        if level == 0 and not name:  # `import a, b`
+            found.update(names)
+            continue
+        if level:
+            parts = package.split(".")
+            base = ".".join(parts[: len(parts) - (level - 1)])
+            base = f"{base}.{name}" if name else base
+        else:
+            base = name
+        found.add(base)
+        found.update(f"{base}.{a}" for a in names)  # `from pkg import module`
     return frozenset(n for n in found if n == PACKAGE or n.startswith(PACKAGE + "."))
 
 
@@ -147,8 +204,9 @@ def source_hash(script: str | Path, root: str | Path | None = None) -> str:
 
 def _digest(files, root: Path) -> str:
     digest = hashlib.sha256()
+    root = root.resolve()
     for path in files:
-        digest.update(path.relative_to(root.resolve()).as_posix().encode())
+        digest.update(path.relative_to(root).as_posix().encode())
         digest.update(b"\0")
         digest.update(code_meaning(path))
     return digest.hexdigest()[:16]
@@ -198,15 +256,76 @@ def code_meaning(path: str | Path) -> bytes:
     path = Path(path)
     if path.suffix != ".py":
         return path.read_bytes()
-    stat = path.stat()
-    return _python_meaning(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    return _parsed(path)[1].encode()
 
 
-@cache
-def _python_meaning(path: str, mtime_ns: int, size: int) -> bytes:
-    """The docstring-free syntax tree of one module, parsed once per process and version of the file."""
-    text = Path(path).read_text(encoding="utf-8")
-    return ast.dump(_strip_docstrings(ast.parse(text, path))).encode()
+def load_cache(path: str | os.PathLike[str]) -> int:
+    """Take the parse results kept in a cache file (a missing or unreadable file is no cache).
+
+    Parameters
+    ----------
+    path : str or PathLike
+        A file written by :func:`save_cache`.
+
+    Returns
+    -------
+    int
+        How many entries were taken.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> d = Path(tempfile.mkdtemp())
+    >>> _ = source_hash("subdiv.errors"); save_cache(d / "cache.json")
+    True
+    >>> load_cache(d / "cache.json") > 0, load_cache(d / "missing.json")
+    (True, 0)
+    """
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+        if data.get("version") != _CACHE_VERSION:
+            return 0
+        entries = {
+            key: (tuple((int(lv), str(m), tuple(map(str, ns))) for lv, m, ns in records), str(meaning))
+            for key, (records, meaning) in data["files"].items()
+        }
+    except (OSError, ValueError, TypeError, KeyError, AttributeError):
+        return 0
+    for key, entry in entries.items():
+        _PARSED.setdefault(key, entry)
+    _LOADED.update(entries)
+    return len(entries)
+
+
+def save_cache(path: str | os.PathLike[str]) -> bool:
+    """Keep this process's parse results in a cache file, when it parsed any file not loaded from it.
+
+    Written atomically (a concurrent reader sees the old or the new file); a failed write is ignored,
+    since the cache only saves time.
+
+    Parameters
+    ----------
+    path : str or PathLike
+        The cache file (its folder is created).
+
+    Returns
+    -------
+    bool
+        Whether the file was written.
+    """
+    if not set(_PARSED) - _LOADED:
+        return False
+    files = {
+        key: [[list(r) for r in records], meaning] for key, (records, meaning) in sorted(_PARSED.items())
+    }
+    try:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        with replaced_atomically(path) as tmp:
+            tmp.write_text(json.dumps({"version": _CACHE_VERSION, "files": files}), encoding="utf-8")
+    except (OSError, SubdivError):
+        return False
+    _LOADED.update(_PARSED)
+    return True
 
 
 def package_hash(root: str | Path | None = None) -> str:

@@ -55,7 +55,7 @@ _BaseLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 # budgets of a configuration file: checked before parsing, and while constructing
-MAX_CONFIG_BYTES = 1_000_000  # claims.yaml, the largest, is about 105 kB
+MAX_CONFIG_BYTES = 1_000_000  # claims.yaml, the largest, is about 175 kB
 MAX_CONFIG_NODES = 200_000  # scalars, sequences and mappings of one file
 
 
