@@ -33,9 +33,12 @@ if workflow.is_main_process:
 
 # A failed group job (sweep chunks on Slurm) would show `message: None` instead of e.g. Slurm's
 # "sbatch: error: Memory specification can not be satisfied" (subdiv.repro.snakemake_fixes).
-from subdiv.repro.snakemake_fixes import show_group_job_messages
+from subdiv.repro.snakemake_fixes import one_reevaluation_timer, show_group_job_messages
 
 show_group_job_messages()
+# ...and a 2-core rebuild would spend a large share of its main process's CPU re-evaluating
+# waiting jobs, about once a second per job already finished (subdiv.repro.snakemake_fixes).
+one_reevaluation_timer()
 
 
 onstart:
