@@ -62,6 +62,7 @@ def median_time(fn, repeat=5, warmup=1):
 
 
 MARKDOWN = False
+RECORD = False
 SUMMARY: list[list[str]] = []
 
 
@@ -454,8 +455,16 @@ def _parse_path_imports(repo: Path) -> str:
 
 _COUNTER = """import os, sys
 if os.environ.get("TERNARY_BENCH_PROCESSES"):
+    import atexit, resource
+
+    def _own_cpu(path=os.environ["TERNARY_BENCH_PROCESSES"], pid=os.getpid()):
+        ru = resource.getrusage(resource.RUSAGE_SELF)
+        with open(path, "a") as fh:
+            fh.write(f"exit {pid} {ru.ru_utime + ru.ru_stime:.3f}\\n")
+
     with open(os.environ["TERNARY_BENCH_PROCESSES"], "a") as _fh:
-        _fh.write(" ".join(sys.argv[:1]) + "\\n")
+        _fh.write(f"start {os.getpid()} {' '.join(sys.argv[:1])}\\n")
+    atexit.register(_own_cpu)
 """
 
 
@@ -475,7 +484,10 @@ def _counted_run(cmd, cwd, tmp: Path) -> dict:
         ),
     }
     run = _measured_run(cmd, cwd, env)
-    run["processes"] = len(tally.read_text().splitlines())
+    lines = [line.split(" ", 2) for line in tally.read_text().splitlines()]
+    run["processes"] = sum(kind == "start" for kind, *_ in lines)
+    own = {int(pid): float(cpu) for kind, pid, cpu in lines if kind == "exit"}
+    run["main_cpu"] = own.get(run["pid"], float("nan"))  # the process we started: Snakemake's own
     return run
 
 
@@ -609,8 +621,9 @@ def section3():
     )
     jobs_cpu = sum(sum(v) for v in per_rule.values())
     print(
-        f"jobs (benchmark: files, sampled): {jobs_cpu:.1f} CPU-s; the rest, {clean['cpu'] - jobs_cpu:.1f} CPU-s, is "
-        f"Snakemake itself (parse, DAG, scheduling) and what the sampling misses"
+        f"jobs (benchmark: files, sampled): {jobs_cpu:.1f} CPU-s; Snakemake's own process (parse, DAG, "
+        f"scheduling, the in-process mask exports): {clean['main_cpu']:.1f} CPU-s; the rest, "
+        f"{clean['cpu'] - jobs_cpu - clean['main_cpu']:.1f} CPU-s, is job start-up and what the sampling misses"
     )
     bare, ours = cost["bare"], cost["subdiv"]
     print(
@@ -656,6 +669,24 @@ def section3():
         1.5,
         at_most=True,
     )
+    if RECORD:
+        from rebuild_note import update_readme
+
+        update_readme(
+            {
+                "date": time.strftime("%Y-%m-%d", time.gmtime()),
+                "cores": os.cpu_count(),
+                "load_before": round(load_before, 2),
+                "load_after": round(load_after, 2),
+                "wall": round(t_clean, 1),
+                "cpu": round(clean["cpu"], 1),
+                "main_cpu": round(clean["main_cpu"], 1),
+                "jobs": n_jobs + len(list((repo / "results" / "masks").glob("*.json"))),
+                "processes": clean["processes"],
+                "python": platform.python_version(),
+            }
+        )
+        print("recorded in benchmarks/rebuild.json; README.md's run-time sentence rewritten from it")
     print()
     shutil.rmtree(tmp, ignore_errors=True)
 
@@ -754,6 +785,7 @@ def _measured_run(cmd, cwd, env) -> dict:
     done.set()
     sampler.join()
     return {
+        "pid": proc.pid,
         "wall": wall,
         "cpu": ru.ru_utime + ru.ru_stime,
         "maxrss": ru.ru_maxrss * 1024,
@@ -1244,19 +1276,21 @@ SECTION_TITLES = {
 
 
 def main(argv):
-    global MARKDOWN
+    global MARKDOWN, RECORD
     sections = {"1": section1, "2": section2, "3": section3, "4": section4, "5": section5, "6": section6}
     if "-h" in argv or "--help" in argv:
         print("usage: python benchmarks/run.py [SECTION ...] [--markdown]\n\nsections (default: all):")
         for key, title in SECTION_TITLES.items():
             print(f"  {key}  {title}")
         print("  --markdown  print tables as Markdown (benchmarks/README.md is made from this output)")
+        print("  --record    with section 3: write benchmarks/rebuild.json and README.md's run-time sentence")
         return
-    unknown = [a for a in argv if a != "--markdown" and a not in sections]
+    unknown = [a for a in argv if a not in ("--markdown", "--record") and a not in sections]
     if unknown:
         sys.exit(f"error: unknown section {unknown[0]!r}: choose from {', '.join(sections)} (or --help)")
     MARKDOWN = "--markdown" in argv
-    chosen = [a for a in argv if a != "--markdown"] or list(sections)
+    RECORD = "--record" in argv
+    chosen = [a for a in argv if a not in ("--markdown", "--record")] or list(sections)
     machine()
     for key in chosen:
         sections[key]()

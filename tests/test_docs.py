@@ -102,3 +102,18 @@ def test_sphinx_build_has_no_warnings(tmp_path):
     # :math: and .. math:: are MathML converted at build time (docs/_ext/mathml_math.py): no MathJax
     assert "<math " in api and 'display="block"' in api and "tex-failed" not in api
     assert "mathjax" not in api.lower()
+
+
+def test_readme_run_time_sentence_is_generated_from_the_recorded_rebuild():
+    import json
+    import sys
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        from rebuild_note import RECORD, readme_sentence, sentence
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    record = json.loads(RECORD.read_text())
+    assert readme_sentence(ROOT / "README.md") == sentence(record), (
+        "README.md's run-time sentence is not the recorded rebuild: run `python benchmarks/run.py 3 --record`"
+    )
