@@ -151,9 +151,9 @@ def test_table2_rows_carry_bounds_status_and_argmax():
 @pytest.mark.parametrize("func", [power_function(4), x4_cos()], ids=["x^4", "x^4 cos x"])
 @pytest.mark.parametrize("psi, h", [(F(1, 9), F(1, 3)), (F(1, 9**3), F(1, 270)), (F(0), F(1, 90))])
 def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
-    # the search decides most cells from enclosures of their bound (cheap >= bound >= floor); the
-    # float replay only orders cells, and is still checked to be >= the bound (a good order);
-    # check them against the full bound on every cell of a run
+    # the search decides most cells from enclosures of their bound (cheap >= bound >= floor, and
+    # close, between the bound and cheap, much closer to the bound: it also orders the cells of the
+    # running maximum); check them against the full bound on every cell of a run
     from flint import fmpq
 
     import subdiv.supremum as sup
@@ -167,9 +167,8 @@ def test_shortcut_enclosures_hold_for_every_cell(monkeypatch, func, psi, h):
             b = leaf.bound
             exact = sup._Search.full_bound(self, b) - self.data_err_q
             assert b.floor().lower() <= exact <= b.cheap
+            assert exact <= b.close() <= b.cheap * (1 + fmpq(1, 10**6))
             checked.append(exact)
-        batch = sup._float_bounds([leaf.bound for leaf in leaves])  # the numpy form of the replay
-        assert all(v >= float(e) for v, e in zip(batch, checked[-len(leaves) :]))
         return leaves
 
     monkeypatch.setattr(sup._Search, "evaluate", checking)

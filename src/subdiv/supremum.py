@@ -74,7 +74,6 @@ from fractions import Fraction
 from typing import Any, Protocol, TypeVar, cast
 
 import flint
-import numpy as np
 from flint import arb, fmpq, fmpz, fmpz_mat, fmpz_poly
 
 from . import _exact
@@ -123,7 +122,9 @@ class SampledFunction:
     exactly for rational ``x`` (then data and the error at the points are exact); ``derivative``
     (optional) returns the single ball ``g^(k)(x)``, equal to ``derivatives(x, k)[k]`` but
     without computing the lower orders; ``taylor`` (optional) returns enclosures of the Taylor
-    coefficients ``s^k g^(k)(x) / k!``, ``k = 0..n``, of ``u -> g(x + s u)`` (e.g. by power series).
+    coefficients ``s^k g^(k)(x) / k!``, ``k = 0..n``, of ``u -> g(x + s u)`` (e.g. by power series);
+    ``taylor_many`` (optional) the same for many points ``x`` with one ``s`` (what depends on ``s``
+    alone made once).
     """
 
     name: str
@@ -131,6 +132,7 @@ class SampledFunction:
     exact: ExactFunction | None = None
     derivative: Callable[[arb, int], arb] | None = None
     taylor: Callable[[arb, arb, int], list[arb]] | None = None
+    taylor_many: Callable[[list[arb], arb, int], list[list[arb]]] | None = None
 
     def ball(self, x: arb) -> arb:
         """Enclosure of ``g`` on the ball ``x``."""
@@ -152,6 +154,12 @@ class SampledFunction:
             return self.taylor(x, step, n)
         powers = _powers(step, n)
         return [powers[k] * d / math.factorial(k) for k, d in enumerate(self.derivatives(x, n))]
+
+    def taylor_balls_many(self, xs: list[arb], step: arb, n: int) -> list[list[arb]]:
+        """:meth:`taylor_balls` at every point of ``xs`` (the same ``step``)."""
+        if self.taylor_many is not None:
+            return self.taylor_many(xs, step, n)
+        return [self.taylor_balls(x, step, n) for x in xs]
 
 
 def _powers(x: arb, p: int) -> list[arb]:
@@ -193,9 +201,32 @@ def power_function(p: int) -> SampledFunction:
     def taylor(x: arb, step: arb, n: int) -> list[arb]:  # (x + step u)^p as a power series
         return _series_coeffs(_series_power(flint.arb_series([x, step], prec=n + 1), p), n)
 
+    def taylor_many(xs: list[arb], step: arb, n: int) -> list[list[arb]]:
+        return _power_taylor_many(p, xs, step, n)
+
     return SampledFunction(
-        name=f"x^{p}", derivatives=derivatives, exact=exact, derivative=derivative, taylor=taylor
+        name=f"x^{p}",
+        derivatives=derivatives,
+        exact=exact,
+        derivative=derivative,
+        taylor=taylor,
+        taylor_many=taylor_many,
     )
+
+
+def _power_taylor_many(p: int, xs: list[arb], step: arb, n: int) -> list[list[arb]]:
+    """The coefficients ``C(p, k) x^(p-k) step^k``, ``k = 0..n``, of ``(x + step u)^p`` at each
+    ``x`` (products of balls: enclosures)."""
+    top = min(n, p)
+    scales = [math.comb(p, k) * s for k, s in enumerate(_powers(step, top))]
+    zeros = [arb(0)] * (n - top)
+    out = []
+    for x in xs:
+        pw = [arb(1), x]
+        for _ in range(p - 1):
+            pw.append(pw[-1] * x)
+        out.append([pw[p]] + [pw[p - k] * scales[k] for k in range(1, top + 1)] + zeros)
+    return out
 
 
 def _leibniz_x4_cos(k: int, powers: list[arb], cos_d: list[arb]) -> arb:
@@ -239,7 +270,30 @@ def x4_cos() -> SampledFunction:
         derivatives=_x4_cos_derivatives,
         derivative=_x4_cos_derivative,
         taylor=_x4_cos_taylor,
+        taylor_many=_x4_cos_taylor_many,
     )
+
+
+def _x4_cos_taylor_many(xs: list[arb], step: arb, n: int) -> list[list[arb]]:
+    """The Taylor coefficients of ``u -> g(x + step u)``, ``g = x^4 cos x``, at each ``x``: the
+    product of the coefficients of ``(x + step u)^4`` and of ``cos(x + step u)``, which are
+    ``cos x``, ``-sin x``, ``-cos x``, ``sin x`` (in turn) times ``step^k / k!``."""
+    quartic = _power_taylor_many(4, xs, step, n)
+    scales = [s / math.factorial(k) for k, s in enumerate(_powers(step, n))]
+    signs = [1, -1, -1, 1]
+    scales = [scales[k] if signs[k % 4] > 0 else -scales[k] for k in range(n + 1)]
+    out = []
+    for x, a in zip(xs, quartic):
+        sin, cos = x.sin_cos()
+        b = [cos] + [(sin if k % 2 else cos) * scales[k] for k in range(1, n + 1)]
+        coeffs = []
+        for k in range(n + 1):
+            total = a[0] * b[k]
+            for i in range(1, min(k, 4) + 1):
+                total = total + a[i] * b[k - i]
+            coeffs.append(total)
+        out.append(coeffs)
+    return out
 
 
 def _x4_cos_taylor(x: arb, step: arb, n: int) -> list[arb]:
@@ -279,8 +333,7 @@ def _fraction(q: fmpq) -> Fraction:
 
 def _dyadic(point: arb) -> fmpq:
     """The exact ``fmpq`` value of an ``arb`` of radius 0 (a midpoint or an end)."""
-    man, exp = point.man_exp()
-    return fmpq(man * (fmpz(1) << int(exp))) if exp >= 0 else fmpq(man, fmpz(1) << int(-exp))
+    return point.fmpq()
 
 
 def _fmpq_upper(x: arb) -> fmpq:
@@ -399,6 +452,7 @@ def _upsample_convolve(values: list[int], ints: list[int], m: int) -> list[int]:
 # ----------------------------------------------------------------------------------------
 # significant digits
 # ----------------------------------------------------------------------------------------
+@functools.lru_cache(maxsize=4096)  # a search prints the same lower end at many levels
 def significant_digits(value: Fraction, digits: int) -> str:
     """``value`` rounded to ``digits`` significant digits (mpmath ``nstr`` at 60 digits).
 
@@ -462,11 +516,16 @@ def _mid_str(v: Real) -> str:
     if isinstance(v, arb):
         return str(v.mid().str(40, radius=False))
     if isinstance(v, Fraction):
-        import mpmath
-
-        with mpmath.workdps(60):
-            return str(mpmath.nstr(mpmath.mpf(v.numerator) / v.denominator, 50))
+        return _fraction_str(v)
     return repr(v)
+
+
+@functools.lru_cache(maxsize=4096)  # the lower end of a search is compared at many levels
+def _fraction_str(v: Fraction) -> str:
+    import mpmath
+
+    with mpmath.workdps(60):
+        return str(mpmath.nstr(mpmath.mpf(v.numerator) / v.denominator, 50))
 
 
 # ----------------------------------------------------------------------------------------
@@ -533,9 +592,12 @@ class _Scheme:
 
 
 def clear_caches() -> None:
-    """Forget the per-mask data kept between searches (for timing a search from cold)."""
+    """Forget the per-mask data and the printed digits kept between searches (for timing a
+    search from cold)."""
     _scheme.cache_clear()
     _lebesgue_bound.cache_clear()
+    significant_digits.cache_clear()
+    _fraction_str.cache_clear()
 
 
 # (Phi, P, start) with phi(start + i) = Phi[i] / P, or None
@@ -695,6 +757,10 @@ _OMEGA = [
     for k in range(8)
 ]
 _OUTER_MIDS = (_MIDS[0], _MIDS[-1])
+# the pieces in pairs +-c (the bound is even in c): |c|, c^2 and |c| + w, exact dyadics
+_ABS_MIDS = _MIDS[_PIECES // 2 :]
+_ABS_MIDS_SQUARED = [mid * mid for mid in _ABS_MIDS]
+_ABS_REACH = [mid + _HALF_WIDTH for mid in _ABS_MIDS]
 
 
 def _sup_taylor(q: list[arb]) -> arb:
@@ -714,6 +780,26 @@ def _sup_taylor(q: list[arb]) -> arb:
     return best
 
 
+def _sup_taylor_above(c: list[arb]) -> arb:
+    """An upper bound (up to the radii and rounding of its own coefficients) of what
+    :func:`_sup_taylor` gives for the polynomial ``p(u) = sum_k c_k u^k`` enclosed by ``c``.
+
+    On the pieces ``+-c`` of half width ``w``, ``max |p(+-c)| = |E(c^2)| + |c O(c^2)|`` with
+    ``p(u) = E(u^2) + u O(u^2)``, and Horner's rule on the ball ``+-c + [-w, w]`` bounds ``|p'|`` by
+    ``sum_k k |c_k| (|c| + w)^(k-1)``; the largest of the four sums is returned (an ``arb`` point).
+    """
+    even, odd = c[0::2], c[1::2]
+    slopes = [k * abs(ck) for k, ck in enumerate(c)][1:]
+    best = arb(0)
+    for mu, mu2, reach in zip(_ABS_MIDS, _ABS_MIDS_SQUARED, _ABS_REACH):
+        value = abs(_horner(even, mu2))
+        if odd:
+            value = value + abs(_horner(odd, mu2) * mu) + _horner(slopes, reach) * _HALF_WIDTH
+        value = value.upper()
+        best = value if value > best else best
+    return best
+
+
 def _horner(coeffs: list[arb], u: arb) -> arb:
     acc = coeffs[-1]
     for c in coeffs[-2::-1]:
@@ -727,10 +813,11 @@ class _Level:
 
     level: int
     node_den_arb: arb  # f~(node) = integer / node_den (exact ball)
-    node_step: fmpq  # node i is at x = c0 + i node_step
+    node_x: tuple[int, int, int]  # node i is at x = c0 + i node_step = (a + b i) / d, as (a, b, d)
+    node_range: tuple[int, int]  # the nodes i in the interval [xa, xb]
     res_den: arb  # r = integer / res_den (exact ball)
     q_dens: list[int]  # Q^(k)(1/2) = integer / q_dens[k]
-    c_dens: list[arb]  # Q^(k)(1/2) / k! = integer / c_dens[k] (exact balls)
+    inv_c_dens: list[arb]  # Q^(k)(1/2) / k! = integer / c_dens[k]: balls around 1 / c_dens[k]
     hd_pows: list[arb]  # (h m^-K)^k, k = 0..deg+1, as the bound multiplies them
     centre0: fmpq  # x of the centre of cell 0; cell j: centre0 + j step
     step: fmpq
@@ -742,14 +829,17 @@ class _Level:
 class _Bound:
     """The proven bound of one cell (the module docstring's inequality), computed only when needed.
 
-    ``cheap >= value() >= floor`` always (see :meth:`_Search.evaluate`), so a cell is pruned when
-    ``cheap < lower`` and kept when ``floor >= lower`` without the bound itself; ``value()`` is the
-    bound, computed as the search defines it.  ``cheap`` and ``floor`` are kept without the data
-    error ``delta Lambda_a`` that every bound adds; comparisons with them are ball comparisons
+    ``cheap >= value() >= floor`` and ``close() >= value()`` always (see
+    :meth:`_Search.evaluate` and :meth:`close`), so a cell is pruned when ``cheap < lower`` and kept when ``floor >= lower``
+    without the bound itself; ``value()`` is the bound, computed as the search defines it.
+    ``close()`` (much nearer ``value()`` than ``cheap``: parts in ``10^5`` for the cells near the
+    maximum, where ``cheap`` is off by per cent; at a fraction of the cost of ``value()``) settles
+    most cells that ``cheap`` leaves open.  ``cheap``, ``close()`` and ``floor`` are kept without the
+    data error ``delta Lambda_a`` that every bound adds; comparisons with them are ball comparisons
     (true only when certain), so an undecided one falls back on ``value()``.
     """
 
-    __slots__ = ("search", "lv", "j", "row", "xa", "xb", "lam_r", "cheap", "coeffs", "_value")
+    __slots__ = ("search", "lv", "j", "row", "xa", "xb", "lam_r", "cheap", "coeffs", "_value", "_close")
 
     def __init__(
         self,
@@ -766,11 +856,26 @@ class _Bound:
         self.search, self.lv, self.j, self.row = search, lv, j, row
         self.xa, self.xb, self.lam_r, self.cheap, self.coeffs = xa, xb, lam_r, cheap, coeffs
         self._value: fmpq | None = None
+        self._close: arb | None = None
 
     def value(self) -> fmpq:
         if self._value is None:
             self._value = self.search.full_bound(self)
         return self._value
+
+    def close(self) -> arb:
+        """A ball whose upper end is ``>= value() - delta Lambda_a`` (an ``arb`` point).
+
+        As ``cheap``, with the sum ``sum_k |c_k| omega_k`` replaced by :func:`_sup_taylor_above`
+        of the coefficient enclosures: the largest piece of :func:`_sup_taylor` up to the radii of
+        the bound's own coefficients (``eps_terms`` in ``extra``) and its rounding (relative
+        ``2^-prec`` of terms at most a fixed multiple of the supremum of a cubic: within the
+        factor ``1 + 2^-16``).
+        """
+        if self._close is None:
+            total = _sup_taylor_above(self.coeffs) + self.lv.extra + self.lam_r.upper()
+            self._close = (total * _UP_SLACK).upper()
+        return self._close
 
     def floor(self) -> arb:
         """A ball whose lower end is ``<= value() - delta Lambda_a``."""
@@ -783,57 +888,25 @@ class _Bound:
             return False
         if self.floor() >= threshold:
             return True
+        if self.close() < threshold:
+            return False
         return self.value() >= lower  # decided by the exact bound: a float estimate never prunes a cell
 
 
 _DOWN_SLACK = arb(1 - fmpq(1, 2**60))
 _UP_SLACK = arb(1 + fmpq(1, 2**16))
-_MIDS_F = [float(mid) for mid in _MIDS]
-_OMEGA_F = [float(w) for w in _OMEGA]
-_W_F = float(_HALF_WIDTH)
-
-
-def _float_bounds(bounds: list[_Bound]) -> np.ndarray:
-    """Close estimates (double precision, numpy, many cells at once) of the full bounds minus
-    ``delta Lambda_a``: the midpoint-radius propagation of the bound's ball arithmetic
-    (``_sup_taylor``: Horner's rule at the piece centres and on the pieces) replayed in floats on
-    the coefficient enclosures, with margins for the replay's rounding.  Used only to *order* the
-    cells in :func:`_lazy_max` (likely largest first); every decision that the proven ends depend
-    on -- skipping a cell, pruning it -- is taken on ``arb`` enclosures or the exact bound."""
-    a = np.array([[float(c.mid()) for c in b.coeffs] for b in bounds])
-    r = np.array([[float(c.rad()) for c in b.coeffs] for b in bounds])
-    rest = np.array([float(b.lam_r.upper()) + float(b.lv.extra) for b in bounds])
-    n, w = a.shape[1], _W_F
-    size = (np.abs(a) + r) @ np.array(_OMEGA_F[:n])
-    best = np.zeros(len(bounds))
-    for m in _MIDS_F:
-        am = abs(m)
-        mid, rad = a[:, -1], r[:, -1]
-        for k in range(n - 2, -1, -1):
-            mid, rad = mid * m + a[:, k], rad * am + r[:, k]
-        value = np.abs(mid) + rad
-        if n > 1:
-            mid, rad = (n - 1) * a[:, -1], (n - 1) * r[:, -1]
-            for k in range(n - 2, 0, -1):
-                mid, rad = mid * m + k * a[:, k], np.abs(mid) * w + rad * (am + w) + k * r[:, k]
-            value = value + (np.abs(mid) + rad) * w
-        best = np.maximum(best, value)
-    out: np.ndarray = (best + 1e-12 * size + rest) * (1 + 1e-6)
-    return out
 
 
 def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
     best = start
     skip = arb(best - data_err)  # the same ball as before, made once per value of best
-    open_ = [b for b in bounds if not b.cheap <= skip]  # value() <= cheap + data_err
-    if not open_:
-        return best
-    estimates = _float_bounds(open_)  # only the order: the likely largest first, so that ...
-    for i in np.argsort(-estimates, kind="stable"):
-        bound = open_[i]
-        if bound.cheap <= skip:  # ... most are then skipped by a proven test
-            continue  # (value() <= cheap + data_err <= best)
+    # the cells that cheap leaves open, likely largest first (close() is near the bound): only
+    # the order of the work, every skip is the proven test below
+    open_ = sorted((b for b in bounds if not b.cheap <= skip), key=lambda b: float(b.close()), reverse=True)
+    for bound in open_:
+        if bound.close() <= skip:  # (value() <= close() + data_err <= best)
+            continue
         v = bound.value()
         if v > best:
             best = v
@@ -901,7 +974,7 @@ class _Search:
         self.scheme, self.g, self.s0 = scheme, g, s0
         self.h_q = _fmpq(h)
         self.c0 = _fmpq(x0) - self.h_q * _fmpq(scheme.tau)  # x(t) = c0 + h t
-        self.xa_q, self.xb_q = _fmpq(interval[0]), _fmpq(interval[1])
+        self.xa, self.xb = interval
         self.data_err_q = _fmpq(data_err)
         self.lam_a_arb = _arb(scheme.lam_a)
         self.tail_factor = 2 ** (scheme.deg + 1) * math.factorial(scheme.deg + 1)
@@ -957,21 +1030,33 @@ class _Search:
     def next_level(self) -> None:
         self.previous, self.nodes = self.nodes, {}
 
-    def node(self, lv: _Level, i: int, f_num: fmpz) -> _Node:
-        """The node ``t = i / m^K`` with ``f~ = f_num / node_den`` there (cached, also across levels)."""
-        hit = self.nodes.get(i)
-        if hit is None and i % self.scheme.arity == 0:
-            hit = self.previous.get(i // self.scheme.arity)  # the same point, one level up
-        if hit is not None:
-            self.nodes[i] = hit
-            return hit
-        x = self.c0 + lv.node_step * i
-        f_val = arb(f_num) / lv.node_den_arb  # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
-        g = self.g
-        err_ball = abs(f_val - arb(g.exact(x))) if g.exact is not None else abs(f_val - g.ball(arb(x)))
-        out = (x, _fmpq_lower(err_ball) - self.data_err_q if self.xa_q <= x <= self.xb_q else None)
-        self.nodes[i] = out
-        return out
+    def add_nodes(self, lv: _Level, cells: list[_Cell]) -> None:
+        """Both nodes of every cell into :attr:`nodes`: node ``t = i / m^K`` of cell ``j`` is
+        ``i = j`` or ``j + 1``, with ``f~ = f_num / node_den`` there (``f_num`` the cell's first or
+        second functional; the nodes of the level above are reused)."""
+        nodes, previous, m = self.nodes, self.previous, self.scheme.arity
+        g, data_err = self.g, self.data_err_q
+        exact, ball = g.exact, g.ball
+        x_num, x_step, x_den = lv.node_x
+        i_first, i_last = lv.node_range
+        node_den = lv.node_den_arb
+        for cell in cells:
+            j, row = cell[0], cell[2]
+            for i, f_num in ((j, row[0]), (j + 1, row[1])):
+                if i in nodes:
+                    continue
+                hit = previous.get(i // m) if i % m == 0 else None  # the same point, one level up
+                if hit is not None:
+                    nodes[i] = hit
+                    continue
+                x = fmpq(x_num + x_step * i, x_den)  # = c0 + node_step i
+                if not i_first <= i <= i_last:  # outside the interval: no lower end
+                    nodes[i] = (x, None)
+                    continue
+                f_val = arb(f_num) / node_den  # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
+                err_ball = abs(f_val - arb(exact(x))) if exact is not None else abs(f_val - ball(arb(x)))
+                low = err_ball.abs_lower().fmpq()
+                nodes[i] = (x, low - data_err if data_err else low)
 
     def level_constants(self, level: int) -> _Level:
         sch, deg = self.scheme, self.scheme.deg
@@ -989,13 +1074,20 @@ class _Search:
         for k in range(deg + 1):
             extra = extra + 2 * self.eps * _OMEGA[k] * hd_abs[k] * self.sup_g[k] / math.factorial(k)
         centre0 = self.c0 + half_step
+        c0, node_step = _fraction(self.c0), _fraction(self.h_q) / m**level
+        node_x = (
+            c0.numerator * node_step.denominator,
+            node_step.numerator * c0.denominator,
+            c0.denominator * node_step.denominator,
+        )
         return _Level(
             level=level,
             node_den_arb=arb(scale * sch.phi_den),
-            node_step=self.h_q / m**level,
+            node_x=node_x,
+            node_range=(math.ceil((self.xa - c0) / node_step), math.floor((self.xb - c0) / node_step)),
             res_den=arb(sch.res_den * scale),
             q_dens=q_dens,
-            c_dens=[arb(qd * math.factorial(k)) for k, qd in enumerate(q_dens)],
+            inv_c_dens=[1 / arb(qd * math.factorial(k)) for k, qd in enumerate(q_dens)],
             hd_pows=hd_pows,
             centre0=centre0,
             step=2 * half_step,
@@ -1027,18 +1119,17 @@ class _Search:
         deg, n_res = sch.deg, sch.n_res
         lv = self.level_constants(level)
         qb = 2 + n_res
-        lam_a_arb, omega, ks = self.lam_a_arb, _OMEGA, range(deg + 1)
-        hd, c_dens, res_den, extra = lv.hd_pows[1], lv.c_dens, lv.res_den, lv.extra
+        lam_a_arb, omega = self.lam_a_arb, _OMEGA
+        hd, inv_c_dens, res_den, extra = lv.hd_pows[1], lv.inv_c_dens, lv.res_den, lv.extra
         centre0, step = lv.centre0_arb, lv.step_arb
         out = []
-        node, taylor = self.node, g.taylor_balls
         nodes = self.nodes
-        for cell in cells:
+        self.add_nodes(lv, cells)
+        all_series = g.taylor_balls_many([centre0 + step * cell[0] for cell in cells], hd, deg)
+        for cell, series in zip(cells, all_series):
             j, row = cell[0], cell[2]
-            # node(): a cell's left node is often the right node of the cell before (cache hit)
-            hit = nodes.get(j)
-            xa, low_a = hit if hit is not None else node(lv, j, row[0])
-            xb, low_b = node(lv, j + 1, row[1])
+            xa, low_a = nodes[j]
+            xb, low_b = nodes[j + 1]
             if low_a is None:
                 lows, low = ([] if low_b is None else [(low_b, xb)]), low_b
             elif low_b is None:
@@ -1046,13 +1137,10 @@ class _Search:
             else:
                 lows, low = [(low_a, xa), (low_b, xb)], (low_b if low_b > low_a else low_a)
             lam_r = lam_a_arb * (arb(max(map(abs, row[2:qb]))) / res_den)
-            series = taylor(centre0 + step * j, hd, deg)
             total = extra + lam_r.upper()  # lam_r >= 0
-            coeffs = []
-            for k in ks:
-                ck = arb(row[qb + k]) / c_dens[k] - series[k]
-                coeffs.append(ck)
-                total = total + abs(ck).upper() * omega[k]
+            coeffs = [arb(q) * inv - t for q, inv, t in zip(row[qb:], inv_c_dens, series)]
+            for ck, w in zip(coeffs, omega):
+                total = total + ck.abs_upper() * w
             cheap = (total * _UP_SLACK).upper()
             out.append(_Leaf(cell, _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs), lows, low))
         return out
@@ -1071,15 +1159,20 @@ class _Search:
 def _update_lower(leaves: list[_Leaf], lower: fmpq, argmax: fmpq) -> tuple[fmpq, fmpq]:
     """The largest node lower end of the level if it exceeds ``lower``, at the first node (in the
     order of the chosen cells, each cell's left node first) that attains it."""
-    best_val, best = lower, []
-    for leaf in leaves:
-        for k, (value, x) in enumerate(leaf.lows):
-            if value > best_val:
-                best_val, best = value, [(leaf.rank, k, x)]
-            elif best and value == best_val:
-                best.append((leaf.rank, k, x))
-    if not best:
+    best_val = lower
+    for leaf in leaves:  # leaf.low: the largest of the leaf's node lower ends
+        low = leaf.low
+        if low is not None and low > best_val:
+            best_val = low
+    if best_val is lower:
         return lower, argmax
+    best = [
+        (leaf.rank, k, x)
+        for leaf in leaves
+        if leaf.low == best_val
+        for k, (value, x) in enumerate(leaf.lows)
+        if value == best_val
+    ]
     return best_val, min(best, key=lambda t: (t[0], t[1]))[2]
 
 
