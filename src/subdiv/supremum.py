@@ -60,6 +60,9 @@ least-squares and Taylor functionals) is computed once per mask and cached.  At 
 exact integer work of all cells (limit values at the nodes, residuals ``r``, Taylor coefficients of
 ``Q``) is one ``fmpz_mat`` product of the cells' windows with a fixed integer matrix; ``g`` is
 enclosed once per node (a node of level ``K`` is node ``m i`` of level ``K + 1``, and is reused).
+A cell's bound itself is computed only when two cheaper proven enclosures of it (from the same
+coefficient balls, compared as balls) cannot decide: whether the cell is pruned, and whether it
+can raise the upper end.
 """
 
 from __future__ import annotations
@@ -1103,7 +1106,8 @@ class _Search:
         is one product of the windows with :attr:`_Scheme.functionals`.  The bound itself is left
         to :meth:`full_bound`; here only enclosures of it (:class:`_Bound`).  Let
         ``p(u) = sum_k c_k u^k`` be the Taylor polynomial of ``Q - g`` at the centre, in the cell
-        variable ``|u| <= 1/2``; ``c_k`` is enclosed from a power series of ``g`` at the centre;
+        variable ``|u| <= 1/2``; ``c_k`` is enclosed from the Taylor coefficients of ``g`` at the
+        centre (:meth:`SampledFunction.taylor_balls_many`, once for all cells of the level);
         ``lam_r = Lambda_a r`` is computed as in the bound.  Horner's rule in ball arithmetic
         gives ``|p(c)| + w |p'(piece)| <= sum_k |c_k| omega_k`` up to rounding, ``omega_k`` the
         largest ``|c|^k + w k (|c| + w)^(k-1)`` over the 8 pieces, so
