@@ -746,8 +746,9 @@ def _initial_data(
 #: parent's window and r until it is needed, the window's functionals (see _Scheme), its rank).
 _Window = list[fmpz] | tuple[list[fmpz], int]
 _Cell = tuple[int, _Window, list[fmpz], "_Rank"]
-#: A node: (x, lower end of |e| there if x lies in the interval, else None).
-_Node = tuple[fmpq, fmpq | None]
+#: A node: (x, and if x lies in the interval: the lower end of |e| there, and the same plus
+#: delta Lambda_a as an exact ball (the order of the nodes, compared fast); else None).
+_Node = tuple[fmpq, tuple[fmpq, arb] | None]
 
 # the 8 pieces of [-1/2, 1/2] on which _sup_taylor bounds the Taylor polynomial (exact dyadics)
 _PIECES = 8
@@ -759,7 +760,11 @@ _OMEGA = [
     arb(fmpq(_PIECES - 1, 2 * _PIECES) ** k + (fmpq(k, 2 * _PIECES) * fmpq(1, 2) ** (k - 1) if k else 0))
     for k in range(8)
 ]
-_OUTER_MIDS = (_MIDS[0], _MIDS[-1])
+# the centre 7/16 of the outer pieces; as |c_0 + c_2 c^2| <= max(|c_0|, |c_0 + c_2 (7/16)^2|) on
+# every piece, cheap keeps of c_2's omega only the derivative part w 2 (|c| + w) <= w
+_EDGE = _MIDS[-1]
+_EDGE_SQUARED = _EDGE * _EDGE
+_OMEGA_SPLIT = [_OMEGA[0], _OMEGA[1], _HALF_WIDTH] + _OMEGA[3:]
 # the pieces in pairs +-c (the bound is even in c): |c|, c^2 and |c| + w, exact dyadics
 _ABS_MIDS = _MIDS[_PIECES // 2 :]
 _ABS_MIDS_SQUARED = [mid * mid for mid in _ABS_MIDS]
@@ -881,8 +886,15 @@ class _Bound:
         return self._close
 
     def floor(self) -> arb:
-        """A ball whose lower end is ``<= value() - delta Lambda_a``."""
-        at_ends = max(_horner(self.coeffs, u).abs_lower() for u in _OUTER_MIDS)
+        """A ball whose lower end is ``<= value() - delta Lambda_a``.
+
+        ``max |p(+-c)| = |E(c^2)| + |c O(c^2)|`` (``p(u) = E(u^2) + u O(u^2)``) at the centre
+        ``c = 7/16`` of the outer pieces, whose values the bound is at least.
+        """
+        c = self.coeffs
+        at_ends = _horner(c[0::2], _EDGE_SQUARED).abs_lower()
+        if len(c) > 1:
+            at_ends = at_ends + (_horner(c[1::2], _EDGE_SQUARED) * _EDGE).abs_lower()
         return (at_ends + self.lam_r.mid()) * _DOWN_SLACK
 
     def at_least(self, lower: fmpq, threshold: arb) -> bool:
@@ -904,11 +916,11 @@ def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
     best = start
     skip = arb(best - data_err)  # the same ball as before, made once per value of best
-    # the cells that cheap leaves open, likely largest first (close() is near the bound): only
-    # the order of the work, every skip is the proven test below
-    open_ = sorted((b for b in bounds if not b.cheap <= skip), key=lambda b: float(b.close()), reverse=True)
+    # the cells that cheap leaves open, likely largest first (cheap is within a few per cent of
+    # the bound): only the order of the work, every skip is one of the proven tests below
+    open_ = sorted((b for b in bounds if not b.cheap <= skip), key=lambda b: float(b.cheap), reverse=True)
     for bound in open_:
-        if bound.close() <= skip:  # (value() <= close() + data_err <= best)
+        if bound.cheap <= skip or bound.close() <= skip:  # value() <= close() + data_err <= best
             continue
         v = bound.value()
         if v > best:
@@ -950,13 +962,25 @@ _Rank = tuple[_Position, int]
 
 
 class _Leaf:
-    """An evaluated cell: window, bound, node lower ends ``(value, x)`` and rank."""
+    """An evaluated cell: window, bound, node lower ends ``(value, x)`` and rank.
 
-    __slots__ = ("j", "window", "row", "bound", "lows", "low", "rank")
+    ``low`` is the largest of ``lows`` (``None`` if none), ``key`` the same plus
+    ``delta Lambda_a`` (the same for every node) as an exact ``arb``: lower ends are ordered by
+    their keys (exact comparisons of dyadic points, much faster than those of ``fmpq``).
+    """
 
-    def __init__(self, cell: _Cell, bound: _Bound, lows: list[tuple[fmpq, fmpq]], low: fmpq | None) -> None:
+    __slots__ = ("j", "window", "row", "bound", "lows", "low", "key", "rank")
+
+    def __init__(
+        self,
+        cell: _Cell,
+        bound: _Bound,
+        lows: list[tuple[fmpq, fmpq]],
+        low: fmpq | None,
+        key: arb | None,
+    ) -> None:
         self.j, self.window, self.row, self.rank = cell
-        self.bound, self.lows, self.low = bound, lows, low  # low: the largest of lows (None if none)
+        self.bound, self.lows, self.low, self.key = bound, lows, low, key
 
 
 class _Search:
@@ -1058,8 +1082,9 @@ class _Search:
                     continue
                 f_val = arb(f_num) / node_den  # = arb(fmpq(f_num, node_den)), bit for bit, without the gcd
                 err_ball = abs(f_val - arb(exact(x))) if exact is not None else abs(f_val - ball(arb(x)))
-                low = err_ball.abs_lower().fmpq()
-                nodes[i] = (x, low - data_err if data_err else low)
+                key = err_ball.abs_lower()
+                low = key.fmpq()
+                nodes[i] = (x, (low - data_err if data_err else low, key))
 
     def level_constants(self, level: int) -> _Level:
         sch, deg = self.scheme, self.scheme.deg
@@ -1109,12 +1134,14 @@ class _Search:
         variable ``|u| <= 1/2``; ``c_k`` is enclosed from the Taylor coefficients of ``g`` at the
         centre (:meth:`SampledFunction.taylor_balls_many`, once for all cells of the level);
         ``lam_r = Lambda_a r`` is computed as in the bound.  Horner's rule in ball arithmetic
-        gives ``|p(c)| + w |p'(piece)| <= sum_k |c_k| omega_k`` up to rounding, ``omega_k`` the
-        largest ``|c|^k + w k (|c| + w)^(k-1)`` over the 8 pieces, so
+        gives ``|p(c)| + w |p'(piece)| <= |c_0 + c_2 c^2| + sum_(k != 0, 2) |c_k| |c|^k +
+        w sum_k k |c_k| (|c| + w)^(k-1)`` up to rounding on the piece of centre ``c``, and
+        ``|c_0 + c_2 c^2| <= e := max(|c_0|, |c_0 + c_2 (7/16)^2|)`` (it is linear in ``c^2``), so
 
-        ``bound - delta Lambda_a <= (sum_k |c_k| omega_k + rem + eps_terms + |lam_r|) (1 + 2^-16)``
+        ``bound - delta Lambda_a <= (e + sum_(k >= 1) |c_k| omega_k + rem + eps_terms + |lam_r|) (1 + 2^-16)``
 
-        with ``rem`` the Taylor remainder bounded by ``|g^(d+1)|`` over all cells, and ``eps_terms``
+        with ``omega_k`` the largest ``|c|^k + w k (|c| + w)^(k-1)`` over the 8 pieces (for ``k = 2``
+        only the second term, ``w``: the first is in ``e``), ``rem`` the Taylor remainder bounded by ``|g^(d+1)|`` over all cells, and ``eps_terms``
         ``2^(-prec/2)`` times the sizes of the terms of the bound's own coefficients (their radii
         are ``~2^-prec`` of those); and, as the bound is at least its value on the outer pieces,
         ``bound - delta Lambda_a >= max |p(+-7/16)| + mid(lam_r)``.
@@ -1123,7 +1150,9 @@ class _Search:
         deg, n_res = sch.deg, sch.n_res
         lv = self.level_constants(level)
         qb = 2 + n_res
-        lam_a_arb, omega = self.lam_a_arb, _OMEGA
+        lam_a_arb = self.lam_a_arb
+        split = deg >= 2  # p has a term c_2 u^2 (then e is not |c_0|)
+        omega = (_OMEGA_SPLIT if split else _OMEGA)[1:]
         hd, inv_c_dens, res_den, extra = lv.hd_pows[1], lv.inv_c_dens, lv.res_den, lv.extra
         centre0, step = lv.centre0_arb, lv.step_arb
         out = []
@@ -1132,21 +1161,32 @@ class _Search:
         all_series = g.taylor_balls_many([centre0 + step * cell[0] for cell in cells], hd, deg)
         for cell, series in zip(cells, all_series):
             j, row = cell[0], cell[2]
-            xa, low_a = nodes[j]
-            xb, low_b = nodes[j + 1]
-            if low_a is None:
-                lows, low = ([] if low_b is None else [(low_b, xb)]), low_b
-            elif low_b is None:
-                lows, low = [(low_a, xa)], low_a
+            xa, end_a = nodes[j]
+            xb, end_b = nodes[j + 1]
+            low: fmpq | None
+            key: arb | None
+            if end_a is None:
+                lows, (low, key) = ([], (None, None)) if end_b is None else ([(end_b[0], xb)], end_b)
+            elif end_b is None:
+                lows, (low, key) = [(end_a[0], xa)], end_a
             else:
-                lows, low = [(low_a, xa), (low_b, xb)], (low_b if low_b > low_a else low_a)
-            lam_r = lam_a_arb * (arb(max(map(abs, row[2:qb]))) / res_den)
+                lows = [(end_a[0], xa), (end_b[0], xb)]
+                low, key = end_b if end_b[1] > end_a[1] else end_a
+            residuals = row[2:qb]
+            largest, smallest = max(residuals), min(residuals)
+            lam_r = lam_a_arb * (arb(largest if largest >= -smallest else -smallest) / res_den)
             total = extra + lam_r.upper()  # lam_r >= 0
             coeffs = [arb(q) * inv - t for q, inv, t in zip(row[qb:], inv_c_dens, series)]
-            for ck, w in zip(coeffs, omega):
+            head = coeffs[0].abs_upper()
+            if split:
+                edge = (coeffs[0] + coeffs[2] * _EDGE_SQUARED).abs_upper()
+                head = edge if edge > head else head
+            total = total + head
+            for ck, w in zip(coeffs[1:], omega):
                 total = total + ck.abs_upper() * w
             cheap = (total * _UP_SLACK).upper()
-            out.append(_Leaf(cell, _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs), lows, low))
+            bound = _Bound(self, lv, j, row[qb:], xa, xb, lam_r, cheap, coeffs)
+            out.append(_Leaf(cell, bound, lows, low, key))
         return out
 
     def full_bound(self, b: _Bound) -> fmpq:
@@ -1163,17 +1203,18 @@ class _Search:
 def _update_lower(leaves: list[_Leaf], lower: fmpq, argmax: fmpq) -> tuple[fmpq, fmpq]:
     """The largest node lower end of the level if it exceeds ``lower``, at the first node (in the
     order of the chosen cells, each cell's left node first) that attains it."""
-    best_val = lower
-    for leaf in leaves:  # leaf.low: the largest of the leaf's node lower ends
-        low = leaf.low
-        if low is not None and low > best_val:
-            best_val = low
-    if best_val is lower:
+    best_val: fmpq | None = None  # the largest lower end (found by the keys: the same order)
+    best_key: arb | None = None
+    for leaf in leaves:
+        key = leaf.key
+        if key is not None and (best_key is None or key > best_key):
+            best_val, best_key = leaf.low, key
+    if best_val is None or not best_val > lower:
         return lower, argmax
     best = [
         (leaf.rank, k, x)
         for leaf in leaves
-        if leaf.low == best_val
+        if leaf.key is not None and leaf.key == best_key
         for k, (value, x) in enumerate(leaf.lows)
         if value == best_val
     ]
@@ -1299,11 +1340,12 @@ def _max_limit_error(
 
     # level 0 cells, in order of j
     level = 0
-    windows = [data[j - wr - n_lo : j + 2 + wr - n_lo] for j in range(j_first, j_last + 1)]
+    data_z = [fmpz(v) for v in data]
+    windows = [data_z[j - wr - n_lo : j + 2 + wr - n_lo] for j in range(j_first, j_last + 1)]
     n_cols = sch.functionals.ncols()
     rows = (fmpz_mat(len(windows), 2 * wr + 2, [v for w in windows for v in w]) * sch.functionals).entries()
     cells: list[_Cell] = [
-        (j, [fmpz(v) for v in w], rows[idx * n_cols : (idx + 1) * n_cols], (_Position(0, (j, j)), 0))
+        (j, w, rows[idx * n_cols : (idx + 1) * n_cols], (_Position(0, (j, j)), 0))
         for idx, (j, w) in enumerate(zip(range(j_first, j_last + 1), windows))
     ]
     lower, argmax = fmpq(-1), search.xq(j_first, 1)
