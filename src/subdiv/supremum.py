@@ -837,14 +837,15 @@ class _Level:
 class _Bound:
     """The proven bound of one cell (the module docstring's inequality), computed only when needed.
 
-    ``cheap >= value() >= floor`` and ``close() >= value()`` always (see
-    :meth:`_Search.evaluate` and :meth:`close`), so a cell is pruned when ``cheap < lower`` and kept when ``floor >= lower``
+    ``cheap >= value() >= floor`` and ``close() >= value()`` always (see :meth:`_Search.evaluate`
+    and :meth:`close`), so a cell is pruned when ``cheap < lower`` and kept when ``floor >= lower``
     without the bound itself; ``value()`` is the bound, computed as the search defines it.
-    ``close()`` (much nearer ``value()`` than ``cheap``: parts in ``10^5`` for the cells near the
-    maximum, where ``cheap`` is off by per cent; at a fraction of the cost of ``value()``) settles
-    most cells that ``cheap`` leaves open.  ``cheap``, ``close()`` and ``floor`` are kept without the
-    data error ``delta Lambda_a`` that every bound adds; comparisons with them are ball comparisons
-    (true only when certain), so an undecided one falls back on ``value()``.
+    ``close()`` (nearer ``value()`` than ``cheap``: on the Table 2 cells near the maximum parts in
+    ``10^5`` where ``cheap`` is off by about one per cent; at a fraction of the cost of ``value()``,
+    and computed only when ``cheap`` does not decide) settles most cells that ``cheap`` leaves
+    open.  ``cheap``, ``close()`` and ``floor`` are kept without the data error ``delta Lambda_a``
+    that every bound adds; comparisons with them are ball comparisons (true only when certain), so
+    an undecided one falls back on ``value()``.
     """
 
     __slots__ = ("search", "lv", "j", "row", "xa", "xb", "lam_r", "cheap", "coeffs", "_value", "_close")
@@ -916,8 +917,8 @@ def _lazy_max(bounds: list[_Bound], start: fmpq, data_err: fmpq) -> fmpq:
     """``max(start, max(b.value() for b in bounds))``, computing only the values that can matter."""
     best = start
     skip = arb(best - data_err)  # the same ball as before, made once per value of best
-    # the cells that cheap leaves open, likely largest first (cheap is within a few per cent of
-    # the bound): only the order of the work, every skip is one of the proven tests below
+    # the cells that cheap leaves open, likely largest first (cheap is within about one per cent
+    # of the bound): only the order of the work, every skip is one of the proven tests below
     open_ = sorted((b for b in bounds if not b.cheap <= skip), key=lambda b: float(b.cheap), reverse=True)
     for bound in open_:
         if bound.cheap <= skip or bound.close() <= skip:  # value() <= close() + data_err <= best
@@ -1141,9 +1142,10 @@ class _Search:
         ``bound - delta Lambda_a <= (e + sum_(k >= 1) |c_k| omega_k + rem + eps_terms + |lam_r|) (1 + 2^-16)``
 
         with ``omega_k`` the largest ``|c|^k + w k (|c| + w)^(k-1)`` over the 8 pieces (for ``k = 2``
-        only the second term, ``w``: the first is in ``e``), ``rem`` the Taylor remainder bounded by ``|g^(d+1)|`` over all cells, and ``eps_terms``
-        ``2^(-prec/2)`` times the sizes of the terms of the bound's own coefficients (their radii
-        are ``~2^-prec`` of those); and, as the bound is at least its value on the outer pieces,
+        only the second term, ``w``: the first is in ``e``), ``rem`` the Taylor remainder bounded
+        by ``|g^(d+1)|`` over all cells, and ``eps_terms`` ``2^(-prec/2)`` times the sizes of the
+        terms of the bound's own coefficients (their radii are ``~2^-prec`` of those); and, as the
+        bound is at least its value on the outer pieces,
         ``bound - delta Lambda_a >= max |p(+-7/16)| + mid(lam_r)``.
         """
         sch, g = self.scheme, self.g
