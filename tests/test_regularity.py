@@ -192,6 +192,156 @@ def test_last_letter_products_are_the_full_products_bit_for_bit(arity):
             assert got.tobytes() == level[index].tobytes()
 
 
+def _full_spectral_search(mats_float, max_length, ties=6):
+    """The spectral search as it was before products were left out by their norms: every Lyndon
+    word's eigenvalues, products from the full einsum (the reference of the test below)."""
+    stack = np.stack([np.asarray(t, dtype=float) for t in mats_float])
+    plan = regularity._product_plan(len(stack), max_length)
+    best, arg, found, level = -1.0, (0,), [], stack
+    for length in range(1, max_length + 1):
+        step = plan[length]
+        if not step.words and not len(step.letters):
+            break
+        if length > 1:
+            level = np.einsum("aij,ajk->aik", level[step.prefix_positions], stack[step.letters])
+        if not step.words:
+            continue
+        rhos = np.max(np.abs(np.linalg.eigvals(level[step.word_positions])), axis=1) ** (1.0 / length)
+        found += list(zip(rhos.tolist(), step.words))
+        top = int(np.argmax(rhos))
+        if rhos[top] > best * (1 + 1e-12) + 1e-300:
+            best, arg = float(rhos[top]), step.words[top]
+    return best, arg, [w for r, w in found if r >= best * (1 - 1e-10) and w != arg][:ties]
+
+
+def _search_families(seed=11):
+    """Matrix families for the spectral search: the 4-point scheme's (5.5) d_2 on its scan, random
+    ones, dyadic ones (ties, exact zeros), a matrix with its transpose (equal spectral radii)."""
+    for mu in ["-1", "-5/7", "-2/5", "-1/9", "0", "1/15", "1/11", "1/9", "1/3", "7/9", "1"]:
+        yield regularity._floats(difference_matrices(four_point_ternary(F(mu)))[0])
+    rng = np.random.default_rng(seed)
+    for trial in range(60):
+        m, width = int(rng.integers(2, 4)), int(rng.integers(2, 6))
+        mats = [rng.standard_normal((width, width)) for _ in range(m)]
+        if trial % 3 == 0:
+            mats = [np.round(t * 4) / 4 for t in mats]
+        if trial % 4 == 0:
+            mats[1] = mats[0].T.copy()
+        yield mats
+
+
+def test_spectral_search_leaves_out_only_what_cannot_matter():
+    """Products whose norm keeps them below the best value so far get no eigenvalues: the word, the
+    value and the ties are still those of the full search, bit for bit."""
+    for mats in _search_families():
+        for length in (3, 8):
+            assert regularity._spectral_search(mats, length) == _full_spectral_search(mats, length)
+
+
+def _plane_problems(count=3000, seed=5):
+    """Gauge LPs in the plane as the polytope growth poses them: images on an edge, on a vertex, a
+    hair inside or outside the threshold, vertices parallel, repeated or on one line."""
+    rng = np.random.default_rng(seed)
+    for trial in range(count):
+        n = int(rng.integers(1, 9))
+        vertices = rng.standard_normal((2, n))
+        if trial % 4 == 0:
+            vertices = np.round(vertices * 8) / 8
+        if trial % 9 == 0:
+            vertices = np.outer(rng.standard_normal(2), rng.standard_normal(n))  # one line
+        if trial % 11 == 0 and n > 1:
+            vertices[:, -1] = -vertices[:, 0]
+        j, k = rng.integers(0, n, size=2)
+        t = float(rng.integers(0, 9)) / 8
+        kind = trial % 6
+        if kind == 0:
+            w = vertices @ rng.standard_normal(n)
+        elif kind == 1:
+            w = t * vertices[:, j] - (1 - t) * vertices[:, k]
+        elif kind == 2:
+            w = vertices[:, j] * (1 + float(rng.choice([-2e-10, 5e-11, 1e-10, 2e-10, 1e-9])))
+        elif kind == 3:
+            w = vertices[:, j] * float(rng.choice([-1.0, 1.0, 0.5, 2.0]))
+        elif kind == 4:
+            w = rng.standard_normal(2)
+        else:
+            w = np.zeros(2)
+        yield vertices, w
+
+
+def test_gauge_plane_decides_as_the_lp():
+    """Where _gauge_plane answers, its decision is the LP's (HiGHS), and its coefficients write w
+    within the threshold; it answers nearly everywhere, also on edges and vertices."""
+    threshold = 1 + 1e-10
+    problems = list(_plane_problems())
+    answered = 0
+    for vertices, w in problems:
+        got = regularity._gauge_plane(list(vertices.T), w, threshold)
+        if got is None:
+            continue
+        answered += 1
+        value, _ = regularity._gauge_lp(vertices, w)
+        assert got[0] == (value <= threshold), (vertices, w, value)
+        if got[0]:
+            assert np.allclose(vertices @ got[1], w, rtol=0, atol=1e-9) and np.sum(np.abs(got[1])) < threshold
+    assert answered >= 0.8 * len(problems)  # the hairs around the threshold are left to the LP
+    assert regularity._gauge_plane([np.ones(2)] * 25, np.ones(2), threshold) is None  # left to the LP
+
+
+def test_polytope_growth_without_lps_is_the_same_polytope(monkeypatch):
+    """The 4-point scheme's (5.5) 2 x 2 polytopes: grown with _gauge_plane's decisions they have the
+    very vertices of the LP growth, and jsr_bounds gives the same bounds either way."""
+    for mu in ["-1", "-2/3", "-1/3", "-1/9", "1/15", "1/11", "1/9", "1/3", "1"]:
+        mats = difference_matrices(four_point_ternary(F(mu)))[0]
+        fl = regularity._floats(mats)
+        _, word, near = regularity._spectral_search(fl, 8)
+        mq = regularity._fmpq_mats(mats)
+        _, exact_rho, lead = regularity._rigorous_rho(mq, word)
+        extra = [(w, regularity._rigorous_rho(mq, w)[2] if exact_rho is not None else None) for w in near]
+        polys = [
+            regularity.invariant_polytope(
+                mats, word, exact_rho=exact_rho, exact_lead=lead, extra_words=extra, predict=predict
+            )
+            for predict in (True, False)
+        ]
+        assert polys[0].closed == polys[1].closed
+        assert [v.tobytes() for v in polys[0].vertices] == [v.tobytes() for v in polys[1].vertices]
+        assert polys[0].exact == polys[1].exact
+    fast = [jsr_bounds(difference_matrices(four_point_ternary(F(mu)))[0]) for mu in ["-1", "1/11", "1/3"]]
+    monkeypatch.setattr(regularity, "_gauge_plane", lambda *args: None)
+    slow = [jsr_bounds(difference_matrices(four_point_ternary(F(mu)))[0]) for mu in ["-1", "1/11", "1/3"]]
+    for a, b in zip(fast, slow):
+        assert {**a.__dict__, "seconds": 0} == {**b.__dict__, "seconds": 0}
+
+
+def test_exact_coefficients_in_the_plane_are_the_rref_ones():
+    """Cramer's rule for one or two columns in the plane: the rationals of the rref, or no solution."""
+    from flint import fmpq, fmpq_mat
+
+    def rref_way(columns, w):
+        q = len(columns)
+        aug = fmpq_mat(2, q + 1, [x for i in range(2) for x in [col[i] for col in columns] + [w[i]]])
+        rref, rank = aug.rref()
+        mu, row = [fmpq(0)] * q, 0
+        for col in range(q + 1):
+            if row < rank and rref[row, col] != 0:
+                if col == q:
+                    return None
+                mu[col], row = rref[row, q], row + 1
+        return mu
+
+    rng = np.random.default_rng(3)
+    values = [fmpq(int(p), int(q)) for p, q in zip(rng.integers(-3, 4, 4000), rng.integers(1, 4, 4000))]
+    for trial in range(400):
+        a, b, w = (values[8 * trial + 2 * i : 8 * trial + 2 * i + 2] for i in range(3))
+        if trial % 5 == 0:
+            b = [2 * a[0], 2 * a[1]]  # parallel columns: the rref path
+        if trial % 7 == 0:
+            w = [3 * a[0], 3 * a[1]]
+        for columns in ([a], [a, b]):
+            assert regularity._exact_coefficients(columns, w) == rref_way(columns, w)
+
+
 def _gauge_problems(count=400, seed=26):
     """Seeded gauge LPs like the polytope's: some exact zeros, some rank deficient or infeasible."""
     rng = np.random.default_rng(seed)

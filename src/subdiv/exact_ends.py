@@ -26,6 +26,8 @@ Contents
 - :func:`affine_matrices` -- :math:`A_\varepsilon, B_\varepsilon` from three parameter values (checked).
 - :func:`threshold_polynomial` -- :math:`P_\pm` of a word by exact interpolation.
 - :func:`solve_end` -- the end of a ``C^k`` run between a proven and an unproven parameter.
+- :func:`decide` -- ``C^k`` proven, excluded or undecided at one parameter, with its proof text.
+- :func:`bounds_of` -- the regularity bounds of a mask, once per mask and process.
 
 Scalar families (``1 x 1`` matrices, three-tap ``d_K``: ``R_A`` and ``a_{gamma,N}``) have
 :math:`\operatorname{JSR}(p) = \max_\varepsilon |t_\varepsilon(p)|` identically, so the closed form holds
@@ -36,6 +38,7 @@ the end lies between the proven-inside point and the root, a gap below ``1e-12``
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
@@ -45,7 +48,7 @@ from typing import Any
 from .errors import SubdivError
 from .mask import Mask
 from .rational import format_rational
-from .regularity import difference_matrices, regularity_bounds, smoothness_decision
+from .regularity import Regularity, difference_matrices, regularity_bounds, smoothness_decision
 
 __all__ = [
     "AlgebraicNumber",
@@ -55,6 +58,7 @@ __all__ = [
     "threshold_polynomial",
     "solve_end",
     "decide",
+    "bounds_of",
     "poly_text",
 ]
 
@@ -353,6 +357,21 @@ def threshold_polynomial(A: list[Any], B: list[Any], word: tuple[int, ...], targ
     return poly
 
 
+@functools.lru_cache(maxsize=4096)
+def bounds_of(mask: Mask) -> Regularity:
+    """:func:`subdiv.regularity.regularity_bounds` of ``mask`` (default options), computed once per
+    mask in a process: a curve meets the same parameter in its scan, on its grid, at its range
+    ends and among its special points (``seconds`` is that of the first computation).
+
+    Examples
+    --------
+    >>> from subdiv.families import bspline
+    >>> bounds_of(bspline(3)) is bounds_of(bspline(3))
+    True
+    """
+    return regularity_bounds(mask)
+
+
 def decide(build: Callable[[Fraction], Mask], value: Fraction, k: int) -> tuple[bool | None, str]:
     """``(verdict, proof text)`` of ``C^k`` at one rational parameter (:func:`subdiv.regularity.smoothness_decision`).
 
@@ -366,7 +385,7 @@ def decide(build: Callable[[Fraction], Mask], value: Fraction, k: int) -> tuple[
     fp = mask.factor_power()
     if k >= fp:
         return False, f"excluded at {format_rational(value)}: only {fp} factors (1+z+...+z^(m-1))"
-    reg = regularity_bounds(mask)
+    reg = bounds_of(mask)
     verdict = smoothness_decision(reg, k, fp)
     m, K = reg.arity, reg.k
     thr = Fraction(m) ** (K - k)

@@ -57,6 +57,7 @@ from __future__ import annotations
 
 import functools
 import math
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
@@ -234,14 +235,45 @@ def _last_letter_products(
     """``T_p T_e`` for each ``(prefixes[prefix_positions[j]], stack[letters[j]])``: the same floats as
     the full product table ``np.einsum("aij,bjk->abik", prefixes, stack)`` has for these words
     (the same einsum terms, checked in ``tests/test_regularity.py``)."""
-    products: np.ndarray = np.einsum("aij,ajk->aik", prefixes[prefix_positions], stack[letters])
+    left, right = prefixes[prefix_positions], stack[letters]
+    # einsum's sums, term by term from 0 (so 0 + -0 = 0), as elementwise products: ~5x faster on 2 x 2
+    products: np.ndarray = left[:, :, 0, None] * right[:, None, 0, :]
+    products += 0.0
+    for j in range(1, left.shape[2]):
+        products += left[:, :, j, None] * right[:, None, j, :]
     return products
+
+
+def _may_reach(products: np.ndarray, threshold: float, length: int) -> np.ndarray | None:
+    """Positions of the ``products`` whose computed ``max |eigvals|^(1/length)`` may reach
+    ``threshold``; ``None`` when that is all of them.
+
+    The others are left out by ``rho(P) <= ||P||_F``, with room for rounding: LAPACK's eigenvalues
+    of ``P`` are exact ones of some ``P + E``, ``||E||_F <= c(W) eps ||P||_F`` (backward stability),
+    so each is at most ``||P||_F (1 + c(W) eps)`` in modulus.  A product with
+    ``||P||_F^2 < threshold^(2 length) (1 - 1e-9)`` in floats thus has its computed value below
+    ``threshold`` -- by far more than the roundings of the norm, the power and the root.
+    """
+    limit = threshold ** (2 * length) * (1 - 1e-9)
+    if not 0 < limit < math.inf:
+        return None
+    squares = np.einsum("aij,aij->a", products, products)
+    keep = np.flatnonzero(~(squares < limit))  # NaN norms are kept
+    return None if len(keep) == len(products) else keep
 
 
 def _spectral_search(
     mats_float: list[np.ndarray], max_length: int, ties: int = 6
 ) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
-    """The search of :func:`spectral_lower`, also returning up to ``ties`` other words within ``1e-10``."""
+    """The search of :func:`spectral_lower`, also returning up to ``ties`` other words within ``1e-10``.
+
+    From the second length on, the eigenvalues of a product are computed only if its norm lets it
+    reach ``(1 - 1e-10)`` times the best value so far (:func:`_may_reach`); the words left out are
+    below that, so they change neither a length's maximiser (it is at least that value, or no
+    longer word would beat the best so far), nor the best, nor the ties: the same result as
+    computing every one, bit for bit (the eigenvalues of a product do not depend on the others
+    computed with it; ``tests/test_regularity.py`` compares both searches).
+    """
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]
     m = len(mats_float)
     stack = np.stack(mats_float)  # (m, W, W)
@@ -260,6 +292,12 @@ def _spectral_search(
             continue
         words = step.words
         products = level[step.word_positions]
+        keep = _may_reach(products, best * (1 - 1e-10), length) if best > 0 else None
+        if keep is not None:
+            if not len(keep):
+                continue
+            products = products[keep]
+            words = [words[j] for j in keep.tolist()]
         rhos = np.max(np.abs(np.linalg.eigvals(products)), axis=1) ** (1.0 / length)
         found += list(zip(rhos.tolist(), words))
         top = int(np.argmax(rhos))
@@ -438,6 +476,25 @@ def _highs_core() -> Any:
     return core, options
 
 
+_SOLVERS = threading.local()
+
+
+def _highs_solver(core: Any, options: Any) -> Any:
+    """This thread's HiGHS instance with ``options`` passed once (``None`` if HiGHS refuses them).
+
+    Each model passed replaces the last one and clears its solver state (basis, solution), so a
+    solve does not depend on the ones before: the same answers as a new instance each time, bit
+    for bit (``tests/test_regularity.py``), without its set-up cost (~0.2 ms of ~0.8 ms per LP).
+    """
+    highs = getattr(_SOLVERS, "highs", False)
+    if highs is False:
+        highs = core._Highs()
+        if highs.passOptions(options) == core.HighsStatus.kError:
+            highs = None
+        _SOLVERS.highs = highs
+    return highs
+
+
 def _gauge_lp_highs(a_eq: np.ndarray, b_eq: np.ndarray) -> tuple[float, np.ndarray | None] | None:
     """``(optimum, x)`` of ``min 1^T x, a_eq x = b_eq, x >= 0`` as linprog(method="highs") finds it
     (``(inf, None)`` where linprog's status is not 0), or ``None`` if it must be left to linprog
@@ -451,6 +508,7 @@ def _gauge_lp_highs(a_eq: np.ndarray, b_eq: np.ndarray) -> tuple[float, np.ndarr
     if a_eq.ndim != 2 or a_eq.shape[0] != b_eq.size or a_eq.shape[1] == 0:
         return None
     core, options = found
+    highs = _highs_solver(core, options)
     rows, cols = a_eq.shape
     # the CSC form of scipy.sparse.csc_array(a_eq): nonzeros column by column, rows ascending
     nonzero_cols, nonzero_rows = np.nonzero(a_eq.T)
@@ -468,11 +526,7 @@ def _gauge_lp_highs(a_eq: np.ndarray, b_eq: np.ndarray) -> tuple[float, np.ndarr
     lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(nonzero_cols, minlength=cols))])
     lp.a_matrix_.index_ = nonzero_rows
     lp.a_matrix_.value_ = a_eq.T[nonzero_cols, nonzero_rows]
-    highs = core._Highs()
-    if (
-        highs.passOptions(options) == core.HighsStatus.kError
-        or highs.passModel(lp) == core.HighsStatus.kError
-    ):
+    if highs is None or highs.passModel(lp) == core.HighsStatus.kError:
         return math.inf, None
     if highs.run() == core.HighsStatus.kError or highs.getModelStatus() != core.HighsModelStatus.kOptimal:
         return math.inf, None
@@ -487,6 +541,91 @@ def _gauge_lp_highs(a_eq: np.ndarray, b_eq: np.ndarray) -> tuple[float, np.ndarr
     if not np.all(x >= -tol) or (np.abs(residual) > tol).any():
         return math.inf, None
     return float(fun), x
+
+
+#: room left to HiGHS's own rounding when :func:`_gauge_plane` predicts its decision
+_HIGHS_ROOM = 2e-11
+#: more vertices than this: :func:`_gauge_plane` leaves the decision to the LP
+_PLANE_VERTICES = 24
+
+
+def _gauge_plane(
+    vertices: list[np.ndarray], w: np.ndarray, threshold: float
+) -> tuple[bool, np.ndarray | None] | None:
+    """``(optimum <= threshold, lam)`` for the gauge LP of :func:`_gauge_lp` over vectors of the
+    plane, decided from its bases; ``None`` where that is too close to call (then the LP is solved).
+
+    A basic solution writes ``w = a v_j + b v_k`` over two independent vertices, and the optimum is
+    the least ``|a| + |b|`` over all of them (where every vertex lies on one line through 0: the
+    least ``|a|`` with ``w = a v_j``, or no solution off that line).  Each pair's value is known
+    within its condition number times a few roundings; the answer is given only when every value
+    that could be the optimum lies on the same side of ``threshold`` by more than that and
+    ``_HIGHS_ROOM`` besides (what HiGHS's optimum may differ from the exact one by), so it is
+    HiGHS's decision (``tests/test_regularity.py`` compares them).  ``lam`` (the pair's ``a, b``
+    where ``w`` is inside, else ``None``) only guides :func:`verify_invariant_polytope`.  A
+    floating-point choice: it proves nothing.
+    """
+    count = len(vertices)
+    if count > _PLANE_VERTICES:
+        return None
+    xs = [float(v[0]) for v in vertices]
+    ys = [float(v[1]) for v in vertices]
+    w0, w1 = float(w[0]), float(w[1])
+    inside: tuple[float, int, int, float, float] | None = None
+    outside = True  # every pair's value is certainly above the threshold
+    regular = False
+    for j in range(count):
+        xj, yj = xs[j], ys[j]
+        size_j = abs(xj) + abs(yj)
+        for k in range(j + 1, count):
+            xk, yk = xs[k], ys[k]
+            det = xj * yk - xk * yj
+            if det == 0:
+                outside = False  # a basis HiGHS might still use, nearly singular
+                continue
+            regular = True
+            a = (w0 * yk - w1 * xk) / det
+            b = (xj * w1 - yj * w0) / det
+            value = abs(a) + abs(b)
+            # the 1-norm condition number of [v_j, v_k]: a and b are off by ~ cond * eps relatively
+            cond = max(size_j, abs(xk) + abs(yk)) * max(abs(yj) + abs(yk), abs(xj) + abs(xk)) / abs(det)
+            slack = value * 1e-13 * cond + _HIGHS_ROOM
+            if cond >= 1e8:
+                outside = False
+                continue
+            if value - slack <= threshold:
+                outside = False
+            if value + slack < threshold and (inside is None or value + slack < inside[0]):
+                inside = (value + slack, j, k, a, b)
+    if regular:
+        if inside is not None:
+            lam = np.zeros(count)
+            lam[inside[1]], lam[inside[2]] = inside[3], inside[4]
+            return True, lam
+        return (False, None) if outside else None
+    # every vertex on one line through 0 (or zero): w must lie on it too
+    scale = 1.0 + math.hypot(w0, w1)
+    line: tuple[float, int, float] | None = None
+    for j in range(count):
+        norm = math.hypot(xs[j], ys[j])
+        if norm == 0:
+            continue
+        off = abs(w0 * ys[j] - w1 * xs[j]) / norm  # distance of w from the line
+        if off > 1e-8 * scale:
+            return False, None  # far off the line: the LP has no solution
+        if off > 1e-14 * scale:
+            return None
+        coefficient = (w0 * xs[j] + w1 * ys[j]) / (norm * norm)
+        if line is None or abs(coefficient) < line[0]:
+            line = (abs(coefficient), j, coefficient)
+    if line is None:
+        return None
+    slack = line[0] * 1e-13 + _HIGHS_ROOM
+    if line[0] + slack < threshold:
+        lam = np.zeros(count)
+        lam[line[1]] = line[2]
+        return True, lam
+    return (False, None) if line[0] - slack > threshold else None
 
 
 @dataclass
@@ -512,6 +651,7 @@ def invariant_polytope(
     exact_rho: Fraction | None = None,
     exact_lead: Any = None,
     extra_words: Iterable[tuple[tuple[int, ...], Any]] = (),
+    predict: bool = False,
 ) -> _Polytope | None:
     """Grow ``absconv(V)`` from the leading eigenvector of ``T_w`` (Guglielmi--Protasov).
 
@@ -528,6 +668,11 @@ def invariant_polytope(
 
     ``extra_words``: further products with the same ``rho`` (``(word, exact_lead or None)``); their
     leading eigenvectors are initial vertices too, as in Guglielmi--Protasov for several s.m.p.
+
+    ``predict``: for ``2 x 2`` matrices, decide the growth tests by :func:`_gauge_plane` where it can
+    (the LP's decisions: the same vertices) and by the LP elsewhere; the recorded coefficients are
+    then not the LP's, which changes nothing where :func:`verify_invariant_polytope` proves ``rho``
+    exact (:func:`jsr_bounds` keeps such a polytope only then).
 
     Examples
     --------
@@ -588,16 +733,20 @@ def invariant_polytope(
         poly.vertices.append(u)
         poly.exact.append(u_exact if u_exact is not None else _rational_vector(u))
 
+    plane = predict and width == 2
+
     def grow(frontier: list[int]) -> bool:
         while frontier:
             new_frontier = []
             for vi in frontier:
                 for i, t in enumerate(fl):
                     w = t @ poly.vertices[vi] / rho
-                    mat = np.array(poly.vertices).T
-                    val, lam = _gauge_lp(mat, w)
-                    if val <= 1 + tol:
-                        poly.records[(vi, i)] = lam
+                    decided = _gauge_plane(poly.vertices, w, 1 + tol) if plane else None
+                    if decided is None:
+                        val, lam = _gauge_lp(np.array(poly.vertices).T, w)
+                        decided = val <= 1 + tol, lam
+                    if decided[0]:
+                        poly.records[(vi, i)] = decided[1]
                         continue
                     if len(poly.vertices) >= max_vertices:
                         return False
@@ -692,11 +841,24 @@ class PolytopeCheck:
 
 
 def _exact_coefficients(columns: list[list[fmpq]], w: list[fmpq]) -> list[fmpq] | None:
-    """Exact ``mu`` with ``sum mu_j columns[j] = w`` (rref), or ``None`` if ``w`` is not in the span."""
+    """Exact ``mu`` with ``sum mu_j columns[j] = w`` (rref: where the columns are dependent, those
+    without a pivot get 0), or ``None`` if ``w`` is not in their span.  In the plane, one nonzero
+    column or two independent ones have one solution, found by Cramer's rule (the same rationals)."""
     from flint import fmpq, fmpq_mat
 
     width = len(w)
     q = len(columns)
+    if width == 2 and q == 2:
+        (a0, a1), (b0, b1) = columns
+        det = a0 * b1 - b0 * a1
+        if det != 0:
+            return [(w[0] * b1 - w[1] * b0) / det, (a0 * w[1] - a1 * w[0]) / det]
+    elif width == 2 and q == 1:
+        a0, a1 = columns[0]
+        if a0 != 0 or a1 != 0:
+            if a0 * w[1] - a1 * w[0] != 0:
+                return None
+            return [w[0] / a0 if a0 != 0 else w[1] / a1]
     aug = fmpq_mat(width, q + 1, [x for i in range(width) for x in [col[i] for col in columns] + [w[i]]])
     rref, rank = aug.rref()
     mu = [fmpq(0)] * q
@@ -710,35 +872,42 @@ def _exact_coefficients(columns: list[list[fmpq]], w: list[fmpq]) -> list[fmpq] 
     return mu
 
 
-def _l1(mu: list[fmpq]) -> Fraction:
+def _l1(mu: list[fmpq]) -> fmpq:
     from flint import fmpq
 
     total = fmpq(0)
     for x in mu:
         total += abs(x)
-    return _to_fraction(total)
+    return total
 
 
 def _support(lam: np.ndarray | None, count: int) -> list[int]:
+    """The indices of ``lam``'s nonzero entries (relative to its largest), largest first
+    (``np.argsort`` of ``-|lam|`` padded with zeros to ``count``: its order for ties)."""
     if lam is None:
         return []
-    lam = np.concatenate([lam, np.zeros(count - len(lam))])
-    big = np.max(np.abs(lam)) if len(lam) else 0.0
-    return [int(j) for j in np.argsort(-np.abs(lam)) if abs(lam[j]) > 1e-12 * big]
+    mags = np.abs(np.concatenate([lam, np.zeros(count - len(lam))]))
+    if not len(mags):
+        return []
+    order = np.argsort(-mags)
+    kept: list[int] = order[mags[order] > 1e-12 * np.max(mags)].tolist()
+    return kept
 
 
-def _representation_l1(verts: list[list[fmpq]], order: list[int], w: list[fmpq]) -> Fraction | None:
+def _representation_l1(verts: list[list[fmpq]], order: list[int], w: list[fmpq]) -> fmpq | None:
     """``sum |mu_j|`` of the exact coefficients of ``w`` over the vertices ``order`` (completed by
     others if needed), or ``None`` if ``w`` is not in the span of all vertices."""
     chosen = list(order)
-    rest = [j for j in range(len(verts)) if j not in set(chosen)]
+    taken = set(chosen)
+    rest = [j for j in range(len(verts)) if j not in taken]
+    rest.reverse()  # popped from the end: in index order
     while True:
         coeffs = _exact_coefficients([verts[j] for j in chosen], w) if chosen else None
         if coeffs is not None:
             return _l1(coeffs)
         if not rest:
             return None
-        chosen.append(rest.pop(0))
+        chosen.append(rest.pop())
 
 
 def verify_invariant_polytope(
@@ -771,11 +940,10 @@ def verify_invariant_polytope(
     verts = [[fmpq(x.numerator, x.denominator) for x in v] for v in exact_vertices]
     count = len(verts)
     spans = fmpq_mat(width, count, [verts[j][i] for i in range(width) for j in range(count)]).rank() == width
-    fl_vertices = np.array([[float(x) for x in v] for v in exact_vertices]).T
     mats_q = _fmpq_mats(mats)
     r_q = fmpq(r.numerator, r.denominator)
     hints = hints or {}
-    worst = Fraction(0)
+    worst = fmpq(0)
     for vi, v in enumerate(verts):
         column = fmpq_mat(width, 1, v)
         for i, t in enumerate(mats_q):
@@ -796,12 +964,13 @@ def verify_invariant_polytope(
                 if best_l1 is not None and best_l1 <= 1:
                     break
                 if attempt == 0:  # a fresh LP against all vertices
+                    fl_vertices = np.array([[float(x) for x in v] for v in exact_vertices]).T
                     _, lam = _gauge_lp(fl_vertices, np.array([float(_to_fraction(x)) for x in w]))
                     candidates = [_support(lam, len(verts))]
             if best_l1 is None:
                 return PolytopeCheck(spans, None, r)
             worst = max(worst, best_l1)
-    return PolytopeCheck(spans, worst, r)
+    return PolytopeCheck(spans, _to_fraction(worst), r)
 
 
 # ----------------------------------------------------------------------------- driver
@@ -863,13 +1032,36 @@ def jsr_bounds(
     lower_q, exact_rho, lead = _rigorous_rho(mq, word)
     extra = [(w, _rigorous_rho(mq, w)[2] if exact_rho is not None else None) for w in near]
     upper_q, method, size, closed, exact = None, "norms", 0, False, None
-    poly = invariant_polytope(
-        mats, word, max_vertices=max_vertices, exact_rho=exact_rho, exact_lead=lead, extra_words=extra
-    )
-    if poly is not None:
+
+    def grown(predict: bool) -> tuple[_Polytope | None, PolytopeCheck | None]:
+        poly = invariant_polytope(
+            mats,
+            word,
+            max_vertices=max_vertices,
+            exact_rho=exact_rho,
+            exact_lead=lead,
+            extra_words=extra,
+            predict=predict,
+        )
+        return poly, None if poly is None else verify_invariant_polytope(
+            mats, poly.exact, poly.r, hints=poly.records
+        )
+
+    # Where the polytope may prove rho exact, its 2 x 2 growth tests are decided without LPs
+    # (_gauge_plane: the LP's decisions, so the same vertices).  That polytope is kept only if the
+    # exact proof succeeds -- then the bound is rho itself, whatever guided the proof -- else it is
+    # grown again with the LPs, whose solutions guide the proof and so decide the bound.
+    predict = exact_rho is not None and fl[0].shape == (2, 2)
+    poly, check = grown(predict)
+    if (
+        predict
+        and poly is not None
+        and not (poly.closed and check is not None and check.invariant and check.r == exact_rho)
+    ):
+        poly, check = grown(False)
+    if poly is not None and check is not None:
         size = len(poly.vertices)
         closed = poly.closed
-        check = verify_invariant_polytope(mats, poly.exact, poly.r, hints=poly.records)
         if check.bound is not None:
             upper_q = check.bound
             method = "polytope" if closed else "polytope (not closed)"

@@ -73,10 +73,10 @@ from fractions import Fraction
 from functools import cache
 
 from ..errors import SubdivError
-from ..exact_ends import AlgebraicNumber, decide, solve_end
+from ..exact_ends import AlgebraicNumber, bounds_of, decide, solve_end
 from ..families import FAMILIES
 from ..rational import format_rational
-from ..regularity import regularity_bounds, smoothness_decision
+from ..regularity import smoothness_decision
 from .io import merge_csv_chunks
 
 __all__ = [
@@ -514,7 +514,7 @@ def evaluate(curve: str, value: Fraction) -> tuple:
         the mask's factor power.
     """
     mask = _mask(curve, value)
-    reg = regularity_bounds(mask)
+    reg = bounds_of(mask)  # once per parameter: the scan and the range ends meet grid points too
     row = {
         "param": format_rational(value),
         "factor_power": mask.factor_power(),
