@@ -238,6 +238,53 @@ def test_spectral_search_leaves_out_only_what_cannot_matter():
             assert regularity._spectral_search(mats, length) == _full_spectral_search(mats, length)
 
 
+def _rigorous_rho_by_balls(mats_fmpq, word):
+    """_rigorous_rho as it was: the largest modulus from the roots' balls (the reference below)."""
+    from flint import arb
+
+    prod = mats_fmpq[word[0]]
+    for e in word[1:]:
+        prod = prod * mats_fmpq[e]
+    n, poly = len(word), prod.charpoly()
+    best = max((abs(r) for r, _ in poly.complex_roots()), key=lambda x: float(x.mid()))
+    exact = lead = None
+    for fac, _ in poly.factor()[1]:
+        if fac.degree() == 1:
+            root = -fac[0] / fac[1]
+            lam = abs(regularity._to_fraction(root))
+            if lam > 0 and abs(float(lam) - float(best.mid())) <= 1e-9 * max(1.0, float(lam)):
+                lead = regularity._to_fraction(root)
+                num, den = regularity._int_root(lam.numerator, n), regularity._int_root(lam.denominator, n)
+                if num is not None and den is not None:
+                    exact = F(num, den)
+    if exact is not None:
+        return exact, exact, lead
+    lo = best.lower()
+    if lo <= 0:
+        return F(0), None, lead
+    return regularity._arb_floor(lo ** (arb(1) / n)), None, lead
+
+
+def test_rigorous_rho_with_rational_roots_needs_no_balls():
+    """Characteristic polynomials with rational roots only (the 4-point scheme's products, integer
+    triangular ones with roots of equal modulus, zero) give the values of the ball computation."""
+    families = [
+        regularity._fmpq_mats(difference_matrices(four_point_ternary(F(mu)))[0])
+        for mu in ["-1", "-1/3", "0", "1/15", "1/11", "1/9", "1/3", "1"]
+    ]
+    rng = np.random.default_rng(8)
+    for _ in range(40):
+        diag = [int(x) for x in rng.integers(-4, 5, 3)]
+        upper = [
+            [F(diag[i]) if i == j else F(int(rng.integers(-3, 4))) if j > i else F(0) for j in range(3)]
+            for i in range(3)
+        ]
+        families.append(regularity._fmpq_mats([upper, [[F(v) for v in row] for row in np.array(upper).T]]))
+    for mats in families:
+        for word in [(0,), (1,), (0, 1), (0, 0, 1), (1, 1, 0, 1)]:
+            assert regularity._rigorous_rho(mats, word) == _rigorous_rho_by_balls(mats, word), word
+
+
 def _plane_problems(count=3000, seed=5):
     """Gauge LPs in the plane as the polytope growth poses them: images on an edge, on a vertex, a
     hair inside or outside the threshold, vertices parallel, repeated or on one line."""
@@ -307,9 +354,17 @@ def test_polytope_growth_without_lps_is_the_same_polytope(monkeypatch):
         assert polys[0].closed == polys[1].closed
         assert [v.tobytes() for v in polys[0].vertices] == [v.tobytes() for v in polys[1].vertices]
         assert polys[0].exact == polys[1].exact
-    fast = [jsr_bounds(difference_matrices(four_point_ternary(F(mu)))[0]) for mu in ["-1", "1/11", "1/3"]]
+        replayed = regularity._lp_records(polys[0])  # the LP growth's records, LPs solved afterwards
+        assert replayed is not None and replayed.keys() == polys[1].records.keys()
+        for key, lam in polys[1].records.items():
+            assert (lam.tobytes() if isinstance(lam, np.ndarray) else lam) == (
+                replayed[key].tobytes() if isinstance(replayed[key], np.ndarray) else replayed[key]
+            )
+    # -1 and 1 - 10^-12: rho rational, the polytope closes but is not exactly invariant (records replayed)
+    ends = ["-1", "1/11", "1/3", "999999999999/1000000000000"]
+    fast = [jsr_bounds(difference_matrices(four_point_ternary(F(mu)))[0]) for mu in ends]
     monkeypatch.setattr(regularity, "_gauge_plane", lambda *args: None)
-    slow = [jsr_bounds(difference_matrices(four_point_ternary(F(mu)))[0]) for mu in ["-1", "1/11", "1/3"]]
+    slow = [jsr_bounds(difference_matrices(four_point_ternary(F(mu)))[0]) for mu in ends]
     for a, b in zip(fast, slow):
         assert {**a.__dict__, "seconds": 0} == {**b.__dict__, "seconds": 0}
 

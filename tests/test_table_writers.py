@@ -13,7 +13,18 @@ import io
 import re
 from fractions import Fraction
 
-from subdiv.repro.io import _text_frame, csv_table, format_cell, latex_table, markdown_table, merge_csv_chunks
+import pytest
+
+from subdiv.errors import SubdivError
+from subdiv.repro.io import (
+    _text_frame,
+    csv_table,
+    format_cell,
+    latex_table,
+    markdown_table,
+    merge_csv_chunks,
+    merge_csv_text,
+)
 from subdiv.repro.regularity_curves import aggregate
 
 #: cells that need quoting, escaping or exact text: commas, quotes, newlines, pipes, TeX specials,
@@ -102,3 +113,38 @@ def test_merged_chunks_keep_every_cell_as_text_and_sort_by_point():
     ordered = sorted(rows, key=lambda r: int(r[0]))
     assert merge_csv_chunks(chunks).values.tolist() == ordered
     assert aggregate(chunks[::-1]) == _stdlib_csv(["point", "a", "b"], ordered)
+
+
+def test_merged_text_without_pandas_is_pandas_text():
+    """merge_csv_text writes what merge_csv_chunks(...).to_csv writes, also for cells with commas,
+    quotes, newlines, for equal point numbers (stable) and for chunks it leaves to pandas."""
+
+    def by_pandas(chunks, first=None):
+        return merge_csv_chunks(chunks, first=first).to_csv(index=False, lineterminator="\n")
+
+    rows = [
+        ["3", "NA", "1e5"],
+        ["0", "", 'x, "y"'],
+        ["12", "a\nb", " 0.10 "],
+        ["3", "true", "-0"],
+        ["1", "", ""],
+    ]
+    header = ["point", "a", "b"]
+    cases = [
+        [_stdlib_csv(header, rows[:2]), "", _stdlib_csv(header, rows[2:])],
+        [_stdlib_csv(header, rows[3:]), _stdlib_csv(header, rows[:3])],
+        [_stdlib_csv(header, [])],
+        [_stdlib_csv(["point"], [["2"], ["1"]])],
+        ["point,a\n2,x\n\n1,y\n"],  # a blank line: pandas skips it
+        ["point,point\n1,2\n"],  # repeated names: pandas renames
+        ["point,a\r\n1,x\r\n"],
+        ["\ufeffpoint,a\n1,x\n"],
+    ]
+    for chunks in cases:
+        assert merge_csv_text(chunks) == by_pandas(chunks), chunks
+    assert merge_csv_text(cases[0], first="point") == by_pandas(cases[0], first="point")
+    for bad in (["point,a\n1,x\n", "point,b\n2,y\n"], ["p,a\n1,x\n"]):
+        with pytest.raises(SubdivError, match="different columns"):
+            merge_csv_text(bad, first="point" if len(bad) == 1 else None)
+    with pytest.raises(ValueError):
+        merge_csv_text(["point,a\nx,1\n"])

@@ -32,6 +32,7 @@ Registry: :data:`FAMILIES` (used by configs and sweeps), :func:`make_mask`.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from fractions import Fraction
@@ -254,12 +255,19 @@ def a_gamma_n_symbol(gamma: RationalLike, box_power: int) -> Mask:
     return _gamma_symbol(gamma, box_power, 3)
 
 
+@functools.lru_cache(maxsize=64)
+def _box_power(arity: int, power: int) -> Laurent:
+    """``(1 + z + ... + z^(m-1))^power``, once per arity and power (a curve builds its family's
+    mask at hundreds of parameters; Laurent polynomials are immutable)."""
+    return box(arity) ** power
+
+
 def _gamma_symbol(gamma: RationalLike, box_power: int, arity: int) -> Mask:
     """``(1+...+z^(m-1))^N (gamma z^2 + (m - 2 gamma) z + gamma) / m^N``: (5.4) for ``m = 3``,
     its binary analogue for ``m = 2``."""
     g = _gamma(gamma)
     n = require_int(box_power, "N", minimum=1)
-    return Mask(box(arity) ** n * Laurent([g, arity - 2 * g, g], 0) * Fraction(1, arity**n), arity)
+    return Mask(_box_power(arity, n) * Laurent([g, arity - 2 * g, g], 0) * Fraction(1, arity**n), arity)
 
 
 def four_point_ternary(mu: RationalLike) -> Mask:
@@ -329,7 +337,7 @@ def alshammari_symbol(psi0: RationalLike) -> Mask:
     """``R_A(psi_0)`` read off the symbol (8):
     ``L(a) = (1+a+a^2)^4/3^4 ((7psi-4) a^-3 + (11-14psi) a^-4 + (7psi-4) a^-5)``."""
     p = _psi(psi0)
-    return Mask(box(3) ** 4 * Laurent([7 * p - 4, 11 - 14 * p, 7 * p - 4], -5) * Fraction(1, 81), 3)
+    return Mask(_box_power(3, 4) * Laurent([7 * p - 4, 11 - 14 * p, 7 * p - 4], -5) * Fraction(1, 81), 3)
 
 
 def alshammari_b_mask_sect5() -> Mask:

@@ -322,12 +322,17 @@ def _rigorous_rho(
         prod = prod * mats_fmpq[e]
     n = len(word)
     poly = prod.charpoly()
+    factors = poly.factor()[1]
+    if all(fac.degree() == 1 for fac, _ in factors):
+        found = _rational_rho(factors, n)
+        if found is not None:
+            return found[0], found[0], found[1]
     # the python-flint stub says list[acb]; complex_roots returns (root, multiplicity) pairs
     roots = cast("list[tuple[acb, int]]", poly.complex_roots())
     best = max((abs(r) for r, _ in roots), key=lambda x: float(x.mid()))
     exact = None
     lead = None
-    for fac, _ in poly.factor()[1]:
+    for fac, _ in factors:
         if fac.degree() == 1:
             root = -fac[0] / fac[1]
             lam = abs(_to_fraction(root))
@@ -346,6 +351,33 @@ def _rigorous_rho(
     root_ball = lo ** (arb(1) / n)
     low = _arb_floor(root_ball)
     return low, None, lead
+
+
+def _rational_rho(factors: list[tuple[Any, int]], n: int) -> tuple[Fraction, Fraction] | None:
+    """``(exact, lead)`` of :func:`_rigorous_rho` for a characteristic polynomial with rational
+    roots only (``factors`` all linear), without isolating its roots in balls: its loop over the
+    factors with the exact largest modulus where it reads the ball's midpoint.  ``None`` where
+    that loop finds no exact ``rho^(1/n)``, or a root's distance to the largest modulus is too
+    near its ``1e-9`` tolerance for the midpoint (within ~1e-16 of that modulus) not to matter:
+    then the balls decide, as before."""
+    roots = [_to_fraction(-fac[0] / fac[1]) for fac, _ in factors]
+    top = max(abs(x) for x in roots)
+    exact = lead = None
+    for root in roots:
+        lam = abs(root)
+        if lam == 0:
+            continue
+        tol = 1e-9 * max(1.0, float(lam))
+        gap = float(top - lam)
+        if lam != top and abs(gap - tol) <= 1e-3 * tol:
+            return None
+        if lam == top or gap <= tol:
+            lead = root
+            num = _int_root(lam.numerator, n)
+            den = _int_root(lam.denominator, n)
+            if num is not None and den is not None:
+                exact = Fraction(num, den)
+    return None if exact is None or lead is None else (exact, lead)
 
 
 def _int_root(value: int, n: int) -> int | None:
@@ -636,6 +668,23 @@ class _Polytope:
     r: Fraction  # the rational scaling used in the exact check
     closed: bool
     records: Hints = field(default_factory=dict)  # (vertex, i) -> float coefficients over vertices[:len]
+    tol: float = 1e-10  # a growth test passes where the gauge is <= 1 + tol
+    # the growth tests _gauge_plane decided: (vertex, i) -> (vertices then, image, inside)
+    predicted: dict[tuple[int, int], tuple[int, np.ndarray, bool]] = field(default_factory=dict)
+
+
+def _lp_records(poly: _Polytope) -> Hints | None:
+    """The records of the LP growth of ``poly``: its LPs solved where :func:`_gauge_plane` decided,
+    on the vertices of that moment (the same inputs, so the same solutions); ``None`` if an LP
+    decides otherwise (then the LP growth would give other vertices)."""
+    records = dict(poly.records)
+    for key, (count, w, inside) in poly.predicted.items():
+        val, lam = _gauge_lp(np.array(poly.vertices[:count]).T, w)
+        if (val <= 1 + poly.tol) != inside:
+            return None
+        if inside:
+            records[key] = lam
+    return records
 
 
 def _rational_vector(v: np.ndarray, bits: int = 60) -> list[Fraction]:
@@ -712,7 +761,7 @@ def invariant_polytope(
     if v_exact is not None:
         v = np.array([float(x) for x in v_exact])
     r = exact_rho if exact_mode and exact_rho is not None else Fraction(rho)
-    poly = _Polytope([v], [v_exact if v_exact is not None else _rational_vector(v)], rho, r, False)
+    poly = _Polytope([v], [v_exact if v_exact is not None else _rational_vector(v)], rho, r, False, tol=tol)
     for other, other_lead in extra_words:
         ovals, ovecs = np.linalg.eig(_product(fl, other))
         top = int(np.argmax(np.abs(ovals)))
@@ -745,6 +794,8 @@ def invariant_polytope(
                     if decided is None:
                         val, lam = _gauge_lp(np.array(poly.vertices).T, w)
                         decided = val <= 1 + tol, lam
+                    else:
+                        poly.predicted[(vi, i)] = (len(poly.vertices), w, decided[0])
                     if decided[0]:
                         poly.records[(vi, i)] = decided[1]
                         continue
@@ -1048,9 +1099,11 @@ def jsr_bounds(
         )
 
     # Where the polytope may prove rho exact, its 2 x 2 growth tests are decided without LPs
-    # (_gauge_plane: the LP's decisions, so the same vertices).  That polytope is kept only if the
-    # exact proof succeeds -- then the bound is rho itself, whatever guided the proof -- else it is
-    # grown again with the LPs, whose solutions guide the proof and so decide the bound.
+    # (_gauge_plane: the LP's decisions, so the same vertices).  That polytope is kept as it is only
+    # if the exact proof succeeds -- then the bound is rho itself, whatever guided the proof.  Else
+    # the proof is redone with the LP growth's records -- those LPs solved now (_lp_records) --
+    # whose solutions guide it and so decide the bound, or, should an LP decide otherwise, the
+    # polytope is grown again with the LPs.
     predict = exact_rho is not None and fl[0].shape == (2, 2)
     poly, check = grown(predict)
     if (
@@ -1058,7 +1111,12 @@ def jsr_bounds(
         and poly is not None
         and not (poly.closed and check is not None and check.invariant and check.r == exact_rho)
     ):
-        poly, check = grown(False)
+        records = _lp_records(poly)
+        if records is None:
+            poly, check = grown(False)
+        else:
+            poly.records = records
+            check = verify_invariant_polytope(mats, poly.exact, poly.r, hints=records)
     if poly is not None and check is not None:
         size = len(poly.vertices)
         closed = poly.closed

@@ -9,7 +9,8 @@
   (``DataFrame.to_csv``, ``DataFrame.to_markdown`` through tabulate, ``Styler.to_latex``) from a
   frame of text cells (:func:`format_cell`), so pandas never infers or formats a number.
 - :func:`merge_csv_chunks` -- the rows of chunked CSV outputs (sweeps, regularity curves), in order, as
-  one ``pd.concat`` frame of text.
+  one ``pd.concat`` frame of text; :func:`merge_csv_text` -- the same written back as CSV text,
+  without pandas.
 - :func:`format_cell` -- the text of one table cell (booleans, exact rationals, lists).
 """
 
@@ -31,6 +32,7 @@ __all__ = [
     "csv_table",
     "format_cell",
     "merge_csv_chunks",
+    "merge_csv_text",
 ]
 
 
@@ -194,6 +196,60 @@ def merge_csv_chunks(chunk_texts: list[str], what: str = "chunks", first: str | 
     return merged.sort_values(
         merged.columns[0], key=lambda c: c.astype(int), kind="stable", ignore_index=True
     )
+
+
+def merge_csv_text(chunk_texts: list[str], what: str = "chunks", first: str | None = None) -> str:
+    """The text of :func:`merge_csv_chunks` written back as CSV
+    (``merge_csv_chunks(...).to_csv(index=False, lineterminator="\\n")``), without pandas.
+
+    The chunks are read and written with the :mod:`csv` module, as pandas reads and writes text
+    cells (no number or NA parsing, minimal quoting): a job that only joins chunks -- a
+    regularity curve of one chunk -- does not import pandas (~0.3 s).  Chunks that pandas might
+    read differently (blank lines, rows of another length, repeated or empty column names, a
+    byte-order mark, a first column that is no integer) and the case of no chunk at all go
+    through pandas itself.
+
+    Examples
+    --------
+    >>> merge_csv_text(["i,v\\n2,b\\n", "i,v\\n1,\\n"])
+    'i,v\\n1,\\n2,b\\n'
+    """
+    import csv
+    import io
+
+    header: list[str] | None = None
+    rows: list[list[str]] = []
+    keys: list[int] = []
+    for text in chunk_texts:
+        if not text.strip():
+            continue
+        table = list(csv.reader(io.StringIO(text)))
+        head, body = table[0], table[1:]
+        header = head if header is None else header
+        try:
+            keys += [int(row[0]) for row in body]
+        except (ValueError, IndexError):
+            header = None
+        if (
+            header is None
+            or head != header
+            or (first is not None and head[:1] != [first])
+            or text.startswith("\ufeff")
+            or "\r" in text
+            or not all(head)
+            or len(set(head)) != len(head)
+            or any(len(row) != len(head) for row in body)
+        ):  # pandas decides: it reads these its own way, or raises
+            return merge_csv_chunks(chunk_texts, what, first).to_csv(index=False, lineterminator="\n")
+        rows += body
+    if header is None:
+        return merge_csv_chunks(chunk_texts, what, first).to_csv(index=False, lineterminator="\n")
+    order = sorted(range(len(rows)), key=keys.__getitem__)  # stable, as pandas' kind="stable"
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows(rows[i] for i in order)
+    return buf.getvalue()
 
 
 def markdown_table(columns: list[str], rows: list[list]) -> str:

@@ -77,7 +77,7 @@ from ..exact_ends import AlgebraicNumber, bounds_of, decide, solve_end
 from ..families import FAMILIES
 from ..rational import format_rational
 from ..regularity import smoothness_decision
-from .io import merge_csv_chunks
+from .io import merge_csv_text
 
 __all__ = [
     "CURVES",
@@ -599,7 +599,7 @@ def aggregate(chunk_texts: list[str]) -> str:
     >>> aggregate(["point,alpha\n1,b\n", "point,alpha\n0,a\n"])
     'point,alpha\n0,a\n1,b\n'
     """
-    return merge_csv_chunks(chunk_texts, "regularity chunks").to_csv(index=False, lineterminator="\n")
+    return merge_csv_text(chunk_texts, "regularity chunks")
 
 
 def _decide_row(row: dict, k: int, arity: int):
