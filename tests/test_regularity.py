@@ -215,11 +215,16 @@ def _full_spectral_search(mats_float, max_length, ties=6):
 
 
 def _search_families(seed=11):
-    """Matrix families for the spectral search: the 4-point scheme's (5.5) d_2 on its scan, random
-    ones, dyadic ones (ties, exact zeros), a matrix with its transpose (equal spectral radii)."""
+    """Matrix families for the spectral search: the 4-point scheme's (5.5) d_2 on its scan, 2 x 2
+    ones far from normal (the diagonally scaled bound), random ones, dyadic ones (ties, exact
+    zeros), a matrix with its transpose (equal spectral radii)."""
     for mu in ["-1", "-5/7", "-2/5", "-1/9", "0", "1/15", "1/11", "1/9", "1/3", "7/9", "1"]:
         yield regularity._floats(difference_matrices(four_point_ternary(F(mu)))[0])
+    yield [np.array([[1.0, 1000.0], [0.0, 0.5]]), np.array([[0.5, 0.0], [0.001, 1.0]])]  # far from normal
     rng = np.random.default_rng(seed)
+    for trial in range(20):  # 2 x 2, off-diagonal entries of very different sizes
+        mats = [rng.standard_normal((2, 2)) * np.array([[1.0, 10.0**e], [10.0**-e, 1.0]]) for e in (3, -2, 4)]
+        yield mats[: 2 + trial % 2]
     for trial in range(60):
         m, width = int(rng.integers(2, 4)), int(rng.integers(2, 6))
         mats = [rng.standard_normal((width, width)) for _ in range(m)]

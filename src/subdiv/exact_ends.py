@@ -27,7 +27,8 @@ Contents
 - :func:`threshold_polynomial` -- :math:`P_\pm` of a word by exact interpolation.
 - :func:`solve_end` -- the end of a ``C^k`` run between a proven and an unproven parameter.
 - :func:`decide` -- ``C^k`` proven, excluded or undecided at one parameter, with its proof text.
-- :func:`bounds_of` -- the regularity bounds of a mask, once per mask and process.
+- :func:`bounds_at`, :func:`mask_at` -- the mask and its regularity bounds at a parameter, once per
+  builder, parameter and process.
 
 Scalar families (``1 x 1`` matrices, three-tap ``d_K``: ``R_A`` and ``a_{gamma,N}``) have
 :math:`\operatorname{JSR}(p) = \max_\varepsilon |t_\varepsilon(p)|` identically, so the closed form holds
@@ -58,7 +59,8 @@ __all__ = [
     "threshold_polynomial",
     "solve_end",
     "decide",
-    "bounds_of",
+    "bounds_at",
+    "mask_at",
     "poly_text",
 ]
 
@@ -358,18 +360,26 @@ def threshold_polynomial(A: list[Any], B: list[Any], word: tuple[int, ...], targ
 
 
 @functools.lru_cache(maxsize=4096)
-def bounds_of(mask: Mask) -> Regularity:
-    """:func:`subdiv.regularity.regularity_bounds` of ``mask`` (default options), computed once per
-    mask in a process: a curve meets the same parameter in its scan, on its grid, at its range
-    ends and among its special points (``seconds`` is that of the first computation).
+def mask_at(build: Callable[[Fraction], Mask], value: Fraction) -> Mask:
+    """``build(value)``, once per builder and parameter in a process (see :func:`bounds_at`)."""
+    return build(value)
+
+
+@functools.lru_cache(maxsize=4096)
+def bounds_at(build: Callable[[Fraction], Mask], value: Fraction) -> Regularity:
+    """:func:`subdiv.regularity.regularity_bounds` of ``build(value)`` (default options), once per
+    builder and parameter in a process: a curve meets the same parameter in its scan, on its grid,
+    at its range ends and among its special points (``seconds`` is that of the first computation).
+    Keyed by the builder itself and the parameter, not by the mask (hashing a mask's rationals costs
+    more than it saves on a scalar curve).
 
     Examples
     --------
-    >>> from subdiv.families import bspline
-    >>> bounds_of(bspline(3)) is bounds_of(bspline(3))
+    >>> from subdiv.families import alshammari_rules
+    >>> bounds_at(alshammari_rules, Fraction(5, 7)) is bounds_at(alshammari_rules, Fraction(5, 7))
     True
     """
-    return regularity_bounds(mask)
+    return regularity_bounds(mask_at(build, value))
 
 
 def decide(build: Callable[[Fraction], Mask], value: Fraction, k: int) -> tuple[bool | None, str]:
@@ -381,11 +391,11 @@ def decide(build: Callable[[Fraction], Mask], value: Fraction, k: int) -> tuple[
     >>> decide(alshammari_rules, Fraction(1), 3)                  # Alshammari Theorem 4: alpha(1) = 3
     (False, 'excluded at 1: JSR(T(d_3)) >= 1 >= 3^(3-3) (alpha = 3 exactly)')
     """
-    mask = build(value)
+    mask = mask_at(build, value)
     fp = mask.factor_power()
     if k >= fp:
         return False, f"excluded at {format_rational(value)}: only {fp} factors (1+z+...+z^(m-1))"
-    reg = bounds_of(mask)
+    reg = bounds_at(build, value)
     verdict = smoothness_decision(reg, k, fp)
     m, K = reg.arity, reg.k
     thr = Fraction(m) ** (K - k)

@@ -248,17 +248,24 @@ def _may_reach(products: np.ndarray, threshold: float, length: int) -> np.ndarra
     """Positions of the ``products`` whose computed ``max |eigvals|^(1/length)`` may reach
     ``threshold``; ``None`` when that is all of them.
 
-    The others are left out by ``rho(P) <= ||P||_F``, with room for rounding: LAPACK's eigenvalues
-    of ``P`` are exact ones of some ``P + E``, ``||E||_F <= c(W) eps ||P||_F`` (backward stability),
-    so each is at most ``||P||_F (1 + c(W) eps)`` in modulus.  A product with
-    ``||P||_F^2 < threshold^(2 length) (1 - 1e-9)`` in floats thus has its computed value below
-    ``threshold`` -- by far more than the roundings of the norm, the power and the root.
+    The others are left out by a bound ``rho(P)^2 <= beta(P)`` with room for rounding: LAPACK's
+    eigenvalues of ``P`` are exact ones of some ``P + E``, ``||E||_F <= c(W) eps ||P||_F``
+    (backward stability), so each squared modulus is at most ``beta(P + E)``.  In general
+    ``beta = ||P||_F^2``, which ``E`` moves by a factor ``1 + 3 c(W) eps``.  For ``2 x 2``
+    matrices ``beta = a^2 + d^2 + 2|bc|``, the squared Frobenius norm of ``P`` scaled diagonally
+    to ``|b'| = |c'|`` (a similar matrix), far tighter for non-normal ``P``; ``E`` moves it by at
+    most ``5 c eps ||P||_F^2``, taken as ``1e-12 ||P||_F^2``.  A product with ``beta`` (so padded)
+    below ``threshold^(2 length) (1 - 1e-9)`` in floats thus has its computed value below
+    ``threshold`` -- by far more than the roundings of the bound, the power and the root.
     """
     limit = threshold ** (2 * length) * (1 - 1e-9)
     if not 0 < limit < math.inf:
         return None
     squares = np.einsum("aij,aij->a", products, products)
-    keep = np.flatnonzero(~(squares < limit))  # NaN norms are kept
+    if products.shape[1:] == (2, 2):
+        a, b, c, d = products[:, 0, 0], products[:, 0, 1], products[:, 1, 0], products[:, 1, 1]
+        squares = a * a + d * d + 2 * np.abs(b * c) + 1e-12 * squares
+    keep = np.flatnonzero(~(squares < limit))  # NaN bounds are kept
     return None if len(keep) == len(products) else keep
 
 
@@ -267,11 +274,12 @@ def _spectral_search(
 ) -> tuple[float, tuple[int, ...], list[tuple[int, ...]]]:
     """The search of :func:`spectral_lower`, also returning up to ``ties`` other words within ``1e-10``.
 
-    From the second length on, the eigenvalues of a product are computed only if its norm lets it
-    reach ``(1 - 1e-10)`` times the best value so far (:func:`_may_reach`); the words left out are
-    below that, so they change neither a length's maximiser (it is at least that value, or no
-    longer word would beat the best so far), nor the best, nor the ties: the same result as
-    computing every one, bit for bit (the eigenvalues of a product do not depend on the others
+    From the second length on, the eigenvalues of a product are computed only if a bound lets it
+    reach ``t = (1 - 1e-10)`` times the best value so far (:func:`_may_reach`).  The words left out
+    are below ``t``: where a length's maximiser reaches ``t`` it is among the words kept (the same
+    one, ties included); where it does not, it cannot beat the best so far either way; and the
+    ties of the final best are above ``t``.  So the word, the value and the ties are those of
+    computing every word, bit for bit (the eigenvalues of a product do not depend on the others
     computed with it; ``tests/test_regularity.py`` compares both searches).
     """
     mats_float = [np.asarray(t, dtype=float) for t in mats_float]

@@ -73,7 +73,7 @@ from fractions import Fraction
 from functools import cache
 
 from ..errors import SubdivError
-from ..exact_ends import AlgebraicNumber, bounds_of, decide, solve_end
+from ..exact_ends import AlgebraicNumber, bounds_at, decide, mask_at, solve_end
 from ..families import FAMILIES
 from ..rational import format_rational
 from ..regularity import smoothness_decision
@@ -217,7 +217,9 @@ def _spec(curve: str) -> dict:
     return CURVES[curve]
 
 
+@cache
 def _builder(curve: str):
+    """The curve's mask at a parameter; one function per curve (the key of exact_ends.bounds_at)."""
     spec = _spec(curve)
 
     def build(value):
@@ -513,8 +515,9 @@ def evaluate(curve: str, value: Fraction) -> tuple:
         (a dict of text and ints), the result of :func:`subdiv.regularity.regularity_bounds`, and
         the mask's factor power.
     """
-    mask = _mask(curve, value)
-    reg = bounds_of(mask)  # once per parameter: the scan and the range ends meet grid points too
+    build = _builder(curve)
+    mask = mask_at(build, value)
+    reg = bounds_at(build, value)  # once per parameter: the scan and the range ends meet grid points too
     row = {
         "param": format_rational(value),
         "factor_power": mask.factor_power(),
