@@ -338,6 +338,7 @@ def test_gauge_plane_decides_as_the_lp():
             assert np.allclose(vertices @ got[1], w, rtol=0, atol=1e-9) and np.sum(np.abs(got[1])) < threshold
     assert answered >= 0.8 * len(problems)  # the hairs around the threshold are left to the LP
     assert regularity._gauge_plane([np.ones(2)] * 25, np.ones(2), threshold) is None  # left to the LP
+    assert regularity._gauge_plane([np.array([1.0, math.nan])], np.ones(2), threshold) is None
 
 
 def test_polytope_growth_without_lps_is_the_same_polytope(monkeypatch):

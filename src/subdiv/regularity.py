@@ -611,6 +611,8 @@ def _gauge_plane(
     xs = [float(v[0]) for v in vertices]
     ys = [float(v[1]) for v in vertices]
     w0, w1 = float(w[0]), float(w[1])
+    if not all(map(math.isfinite, [*xs, *ys, w0, w1])):
+        return None  # the LP's input checks answer
     inside: tuple[float, int, int, float, float] | None = None
     outside = True  # every pair's value is certainly above the threshold
     regular = False
