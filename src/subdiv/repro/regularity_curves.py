@@ -73,11 +73,11 @@ from fractions import Fraction
 from functools import cache
 
 from ..errors import SubdivError
-from ..exact_ends import AlgebraicNumber, decide, solve_end
+from ..exact_ends import AlgebraicNumber, bounds_at, decide, mask_at, solve_end
 from ..families import FAMILIES
 from ..rational import format_rational
-from ..regularity import regularity_bounds, smoothness_decision
-from .io import merge_csv_chunks
+from ..regularity import smoothness_decision
+from .io import merge_csv_text
 
 __all__ = [
     "CURVES",
@@ -217,7 +217,9 @@ def _spec(curve: str) -> dict:
     return CURVES[curve]
 
 
+@cache
 def _builder(curve: str):
+    """The curve's mask at a parameter; one function per curve (the key of exact_ends.bounds_at)."""
     spec = _spec(curve)
 
     def build(value):
@@ -513,8 +515,9 @@ def evaluate(curve: str, value: Fraction) -> tuple:
         (a dict of text and ints), the result of :func:`subdiv.regularity.regularity_bounds`, and
         the mask's factor power.
     """
-    mask = _mask(curve, value)
-    reg = regularity_bounds(mask)
+    build = _builder(curve)
+    mask = mask_at(build, value)
+    reg = bounds_at(build, value)  # once per parameter: the scan and the range ends meet grid points too
     row = {
         "param": format_rational(value),
         "factor_power": mask.factor_power(),
@@ -599,7 +602,7 @@ def aggregate(chunk_texts: list[str]) -> str:
     >>> aggregate(["point,alpha\n1,b\n", "point,alpha\n0,a\n"])
     'point,alpha\n0,a\n1,b\n'
     """
-    return merge_csv_chunks(chunk_texts, "regularity chunks").to_csv(index=False, lineterminator="\n")
+    return merge_csv_text(chunk_texts, "regularity chunks")
 
 
 def _decide_row(row: dict, k: int, arity: int):
